@@ -1,0 +1,31 @@
+# One test executable per tests/test_<name>.cpp; tests/test_agent_*.cpp link the LibTorch agent.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+file(GLOB _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+file(GLOB _support CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(emnav_test_support STATIC ${_support} ${CMAKE_CURRENT_SOURCE_DIR}/support_dummy.cpp)
+target_include_directories(emnav_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(emnav_test_support PUBLIC emnav_render GTest::gtest)
+target_compile_definitions(emnav_test_support PUBLIC
+  EMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  EMNAV_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+  EMNAV_BINARY="$<TARGET_FILE:emnav>")
+foreach(lib emnav_scenes emnav_sim)
+  if(TARGET ${lib})
+    target_link_libraries(emnav_test_support PUBLIC ${lib})
+  endif()
+endforeach()
+foreach(src ${_tests})
+  get_filename_component(name ${src} NAME_WE)
+  if(name MATCHES "^test_agent" AND NOT TARGET emnav_agent)
+    continue()
+  endif()
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE emnav_test_support GTest::gtest_main)
+  if(name MATCHES "^test_agent")
+    target_link_libraries(${name} PRIVATE emnav_agent)
+  endif()
+  add_dependencies(${name} emnav)
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+                       DISCOVERY_TIMEOUT 60)
+endforeach()

@@ -1,0 +1,1 @@
+// Keeps emnav_test_support non-empty before tests/support/ has sources.

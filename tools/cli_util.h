@@ -1,0 +1,22 @@
+// Small helpers shared by the subcommands: option parsing and the config.json every run writes.
+#pragma once
+
+#include "render/camera.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace emnav::tools {
+
+// "x,y,z" -> vector; throws emnav::Error naming the option.
+Eigen::Vector3f parseVec3(const std::string& option, const std::string& text);
+// "WxH" -> (w, h); throws emnav::Error naming the option.
+std::pair<int, int> parseSize(const std::string& option, const std::string& text);
+// Writes DIR/config.json (atomically) with the command name and its options.
+void writeConfig(const std::filesystem::path& dir, const std::string& command, const nlohmann::json& options);
+// Threads to use: 0 -> hardware concurrency.
+int resolveThreads(int requested);
+
+}  // namespace emnav::tools

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages emnav needs; skips what is already present.
+#   tools/install-deps.sh           build + run dependencies
+#   tools/install-deps.sh --test    also the real meshes the tests render (assimp-testmodels)
+set -euo pipefail
+
+pkgs=(
+  cmake g++ ninja-build pkg-config
+  libassimp-dev libembree-dev libosmesa6-dev libbullet-dev libompl-dev libeigen3-dev
+  libtorch-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libstb-dev
+  libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev
+  # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
+  # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
+  libopenblas0-openmp
+  # c10d's ProcessGroupGloo headers
+  libgloo-dev
+)
+if [[ "${1:-}" == "--test" ]]; then
+  pkgs+=(assimp-testmodels)
+fi
+
+missing=()
+for p in "${pkgs[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [[ ${#missing[@]} -eq 0 ]]; then
+  echo "install-deps: all ${#pkgs[@]} packages present"
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}"
+SUDO=""
+if [[ $(id -u) -ne 0 ]]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
