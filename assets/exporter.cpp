@@ -1,0 +1,292 @@
+#include "assets/exporter.h"
+
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "assets/gltf_writer.h"
+#include "assets/node_names.h"
+#include "assets/semantics.h"
+
+#include <assimp/Exporter.hpp>
+#include <assimp/material.h>
+#include <assimp/scene.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <numeric>
+#include <unordered_map>
+
+// Declared in stb_image_write.h's implementation part only; libstb.so exports it.
+extern "C" unsigned char* stbi_write_png_to_mem(const unsigned char* pixels, int stride_bytes, int x, int y, int n,
+                                                int* out_len);
+
+namespace emnav::assets {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lowerExt(const fs::path& p) {
+  std::string e = p.extension().string();
+  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::string encodePng(const Texture& t) {
+  int len = 0;
+  unsigned char* png = stbi_write_png_to_mem(t.texels.data(), t.width * t.channels, t.width, t.height, t.channels, &len);
+  if (!png) throw Error(t.source, "cannot encode texture as PNG");
+  std::string out(reinterpret_cast<const char*>(png), std::size_t(len));
+  std::free(png);
+  return out;
+}
+
+// A vertex of an exported mesh; identical ones are shared.
+struct VKey {
+  float v[8];
+  bool operator==(const VKey& o) const { return std::memcmp(v, o.v, sizeof v) == 0; }
+};
+struct VKeyHash {
+  std::size_t operator()(const VKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    const auto* b = reinterpret_cast<const unsigned char*>(k.v);
+    for (std::size_t i = 0; i < sizeof k.v; ++i) h = (h ^ b[i]) * 1099511628211ull;
+    return h;
+  }
+};
+
+struct Format {
+  const char* assimp_id;  // for assimp's exporter; glTF is written by gltf_writer
+  bool gltf;
+  bool y_up;          // the format's own convention
+  bool embed;         // textures inside the file
+  bool vertex_colors; // materials do not survive: carry colours per vertex
+};
+
+Format formatOf(const fs::path& path) {
+  const std::string e = lowerExt(path);
+  if (e == ".glb") return {"", true, true, true, false};
+  if (e == ".gltf") return {"", true, true, false, false};
+  if (e == ".obj") return {"obj", false, true, false, false};
+  // ASCII: assimp 5.2 cannot read back the binary PLY its own exporter writes.
+  if (e == ".ply") return {"ply", false, false, false, true};
+  throw Error(path.string(), "cannot write '" + e + "' files (use .glb, .gltf, .obj or .ply)");
+}
+
+}  // namespace
+
+void saveScene(const Scene& scene, const fs::path& path, bool with_sidecar) {
+  ExportOptions opt;
+  opt.with_sidecar = with_sidecar;
+  saveScene(scene, path, opt);
+}
+
+void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& opt) {
+  const Format fmt = formatOf(path);
+  if (opt.up != "auto" && opt.up != "y" && opt.up != "z")
+    throw Error(path.string(), "up must be auto, y or z, got '" + opt.up + "'");
+  const bool y_up = opt.up == "auto" ? fmt.y_up : opt.up == "y";
+  if (scene.triangles.empty()) throw Error(path.string(), "scene has no triangles to write");
+  const std::size_t ntri = scene.triangles.size();
+  const int nobj = int(scene.objects.size());
+
+  // Export order: by object (unassigned last), then material; stable so ranges stay compact.
+  std::vector<std::uint32_t> order(ntri);
+  std::iota(order.begin(), order.end(), 0u);
+  auto objKey = [&](std::uint32_t t) {
+    const int o = scene.triangle_object[t];
+    return o > 0 && o <= nobj ? o : nobj + 1;
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+    const int oa = objKey(a), ob = objKey(b);
+    return oa != ob ? oa < ob : scene.triangle_material[a] < scene.triangle_material[b];
+  });
+
+  const auto node_names = exportNodeNames(scene);
+  const std::string stem = path.stem().string();
+  const bool has_uv = scene.uvs.size() == scene.positions.size();
+  const bool has_n = scene.normals.size() == scene.positions.size();
+
+  // Textures as PNG (embedded in GLB, files next to the mesh otherwise; none in PLY).
+  std::vector<std::string> pngs;
+  if (!fmt.vertex_colors)
+    for (const auto& t : scene.textures) pngs.push_back(encodePng(t));
+  std::vector<ExportMaterial> mats;
+  for (std::size_t i = 0; i < scene.materials.size(); ++i) {
+    const Material& m = scene.materials[i];
+    mats.push_back({m.name.empty() ? "material_" + std::to_string(i) : m.name, m.diffuse,
+                    m.texture >= 0 && std::size_t(m.texture) < pngs.size() ? m.texture : -1});
+  }
+  if (mats.empty()) mats.push_back({"default", Vec3(0.8f, 0.8f, 0.8f), -1});
+
+  // One mesh per (object, material) run, one node per object, vertices shared within a mesh.
+  std::vector<ExportMesh> meshes;
+  std::vector<ExportNode> nodes;
+  auto put = [&](std::vector<float>& dst, const Vec3& p) {
+    if (y_up)
+      dst.insert(dst.end(), {p.x(), p.z(), -p.y()});
+    else
+      dst.insert(dst.end(), {p.x(), p.y(), p.z()});
+  };
+  for (std::size_t i = 0; i < ntri;) {
+    const int ok = objKey(order[i]);
+    std::size_t obj_end = i;
+    while (obj_end < ntri && objKey(order[obj_end]) == ok) ++obj_end;
+    ExportNode node;
+    node.name = ok <= nobj ? node_names[std::size_t(ok - 1)] : kUnassignedNode;
+    for (std::size_t j = i; j < obj_end;) {
+      const int mat = scene.triangle_material[order[j]];
+      std::size_t end = j;
+      while (end < obj_end && scene.triangle_material[order[end]] == mat) ++end;
+      ExportMesh mesh;
+      mesh.material = mat >= 0 && std::size_t(mat) < mats.size() ? mat : 0;
+      std::unordered_map<VKey, std::uint32_t, VKeyHash> index;
+      index.reserve((end - j) * 2);
+      mesh.indices.reserve((end - j) * 3);
+      for (std::size_t k = j; k < end; ++k) {
+        const std::uint32_t t = order[k];
+        const Vec3 fn = scene.faceNormal(t);
+        for (int c = 0; c < 3; ++c) {
+          const int v = scene.triangles[t][c];
+          const Vec3& p = scene.positions[std::size_t(v)];
+          const Vec3 n = has_n ? scene.normals[std::size_t(v)] : fn;
+          const Vec2 u = has_uv ? scene.uvs[std::size_t(v)] : Vec2(0, 0);
+          const VKey key{{p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), u.x(), u.y()}};
+          auto [it, fresh] = index.emplace(key, std::uint32_t(mesh.positions.size() / 3));
+          if (fresh) {
+            put(mesh.positions, p);
+            put(mesh.normals, n);
+            mesh.uvs.insert(mesh.uvs.end(), {u.x(), u.y()});
+          }
+          mesh.indices.push_back(it->second);
+        }
+      }
+      node.meshes.push_back(int(meshes.size()));
+      meshes.push_back(std::move(mesh));
+      j = end;
+    }
+    nodes.push_back(std::move(node));
+    i = obj_end;
+  }
+
+  std::vector<std::pair<std::string, std::string>> files;  // (name in the mesh's folder, bytes); [0] = mesh
+  if (fmt.gltf) {
+    files = writeGltf(path.filename().string(), stem, fmt.embed, nodes, meshes, mats, pngs);
+  } else {
+    files.emplace_back(path.filename().string(), std::string());
+    for (std::size_t i = 0; i < pngs.size(); ++i) files.emplace_back(stem + "_texture_" + std::to_string(i) + ".png", pngs[i]);
+  }
+
+  // OBJ and PLY go through assimp's exporters.
+  auto ai = std::make_unique<aiScene>();
+  if (!fmt.gltf) {
+    ai->mRootNode = new aiNode("emnav_scene");
+    ai->mNumMaterials = unsigned(mats.size());
+    ai->mMaterials = new aiMaterial*[ai->mNumMaterials];
+    for (std::size_t i = 0; i < mats.size(); ++i) {
+      auto* m = new aiMaterial();
+      const aiString name(mats[i].name);
+      m->AddProperty(&name, AI_MATKEY_NAME);
+      const aiColor4D c(mats[i].diffuse.x(), mats[i].diffuse.y(), mats[i].diffuse.z(), 1.0f);
+      m->AddProperty(&c, 1, AI_MATKEY_COLOR_DIFFUSE);
+      if (mats[i].texture >= 0) {
+        const aiString ref(files[std::size_t(mats[i].texture) + 1].first);
+        m->AddProperty(&ref, AI_MATKEY_TEXTURE_DIFFUSE(0));
+      }
+      ai->mMaterials[i] = m;
+    }
+    ai->mNumMeshes = unsigned(meshes.size());
+    ai->mMeshes = new aiMesh*[meshes.size()];
+    std::vector<std::string> mesh_name(meshes.size());
+    for (const auto& n : nodes)
+      for (int k : n.meshes) mesh_name[std::size_t(k)] = n.name;
+    for (std::size_t i = 0; i < meshes.size(); ++i) {
+      const ExportMesh& em = meshes[i];
+      auto* mesh = new aiMesh();
+      ai->mMeshes[i] = mesh;
+      const unsigned nv = unsigned(em.positions.size() / 3);
+      mesh->mName = aiString(mesh_name[i]);
+      mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+      mesh->mMaterialIndex = unsigned(em.material);
+      mesh->mNumVertices = nv;
+      mesh->mVertices = new aiVector3D[nv];
+      mesh->mNormals = new aiVector3D[nv];
+      std::memcpy(static_cast<void*>(mesh->mVertices), em.positions.data(), nv * sizeof(aiVector3D));
+      std::memcpy(static_cast<void*>(mesh->mNormals), em.normals.data(), nv * sizeof(aiVector3D));
+      if (has_uv) {
+        mesh->mNumUVComponents[0] = 2;
+        mesh->mTextureCoords[0] = new aiVector3D[nv];
+        for (unsigned v = 0; v < nv; ++v) mesh->mTextureCoords[0][v] = aiVector3D(em.uvs[2 * v], em.uvs[2 * v + 1], 0);
+      }
+      if (fmt.vertex_colors) {
+        const Vec3 d = mats[std::size_t(em.material)].diffuse;
+        mesh->mColors[0] = new aiColor4D[nv];
+        std::fill(mesh->mColors[0], mesh->mColors[0] + nv, aiColor4D(d.x(), d.y(), d.z(), 1.0f));
+      }
+      mesh->mNumFaces = unsigned(em.indices.size() / 3);
+      mesh->mFaces = new aiFace[mesh->mNumFaces];
+      for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+        mesh->mFaces[f].mNumIndices = 3;
+        mesh->mFaces[f].mIndices = new unsigned[3]{em.indices[3 * f], em.indices[3 * f + 1], em.indices[3 * f + 2]};
+      }
+    }
+    ai->mRootNode->mNumChildren = unsigned(nodes.size());
+    ai->mRootNode->mChildren = new aiNode*[nodes.size()];
+    for (std::size_t n = 0; n < nodes.size(); ++n) {
+      auto* node = new aiNode(nodes[n].name);
+      node->mParent = ai->mRootNode;
+      node->mNumMeshes = unsigned(nodes[n].meshes.size());
+      node->mMeshes = new unsigned[node->mNumMeshes];
+      std::copy(nodes[n].meshes.begin(), nodes[n].meshes.end(), node->mMeshes);
+      ai->mRootNode->mChildren[n] = node;
+    }
+  }
+
+  // Export into a private directory next to the target, then rename the files into place
+  // (side files first, the mesh last), so that readers never see a half-written mesh.
+  const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  AtomicPath staging(dir / ("." + path.filename().string() + ".export"));
+  std::error_code ec;
+  fs::create_directories(staging.tmp(), ec);
+  if (ec) throw Error(path.string(), "cannot create a temporary directory: " + ec.message());
+  const fs::path tmp_mesh = staging.tmp() / path.filename();
+  if (fmt.gltf) {
+    for (const auto& [name, bytes] : files) writeFileAtomic(staging.tmp() / name, bytes);
+  } else {
+    Assimp::Exporter exporter;
+    if (exporter.Export(ai.get(), fmt.assimp_id, tmp_mesh.string()) != aiReturn_SUCCESS)
+      throw Error(path.string(), std::string("cannot write: ") + exporter.GetErrorString());
+    for (std::size_t i = 1; i < files.size(); ++i) writeFileAtomic(staging.tmp() / files[i].first, files[i].second);
+  }
+  for (const auto& entry : fs::directory_iterator(staging.tmp())) {
+    if (entry.path().filename() == path.filename()) continue;
+    fs::rename(entry.path(), dir / entry.path().filename(), ec);
+    if (ec) throw Error((dir / entry.path().filename()).string(), "cannot write: " + ec.message());
+  }
+
+  if (opt.with_sidecar) {
+    // The sidecar describes the triangles in the order the file holds them.
+    Scene ordered;
+    ordered.source = path.filename().string();
+    ordered.objects = scene.objects;
+    ordered.categories = scene.categories;
+    ordered.regions = scene.regions;
+    ordered.positions = scene.positions;
+    ordered.triangles.reserve(ntri);
+    ordered.triangle_object.reserve(ntri);
+    for (std::uint32_t t : order) {
+      ordered.triangles.push_back(scene.triangles[t]);
+      ordered.triangle_object.push_back(scene.triangle_object[t] > 0 && scene.triangle_object[t] <= nobj
+                                            ? scene.triangle_object[t] : 0);
+    }
+    nlohmann::json j = semanticsToJson(ordered);
+    j["up"] = y_up ? "y" : "z";
+    writeJsonAtomic(sidecarPath(path), j);
+  }
+  fs::rename(tmp_mesh, path, ec);
+  if (ec) throw Error(path.string(), "cannot write: " + ec.message());
+}
+
+}  // namespace emnav::assets

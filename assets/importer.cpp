@@ -1,0 +1,372 @@
+#include "assets/importer.h"
+
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "assets/node_names.h"
+#include "assets/semantics.h"
+#include "assets/texture_io.h"
+#include "assets/validate.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
+
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <set>
+#include <unordered_map>
+
+namespace emnav::assets {
+namespace fs = std::filesystem;
+
+namespace {
+
+using Mat3 = Eigen::Matrix3f;
+
+std::string lowerExt(const fs::path& p) {
+  std::string e = p.extension().string();
+  for (auto& c : e) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::string oneLine(std::string s) {
+  for (auto& c : s)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+// Axis conventions, per format, of what assimp hands back (assimp already turns IFC, 3DS
+// and COLLADA (by its <up_axis>) into y-up; it leaves Blender, PLY, STL, 3MF and AMF in
+// their native z-up). Everything else (glTF by its spec, OBJ, FBX without axis metadata,
+// X, LWO, AC3D, ...) is treated as y-up.
+bool formatIsZUp(const std::string& ext) {
+  static const std::set<std::string> z_up = {".ply", ".stl", ".blend", ".3mf", ".amf"};
+  return z_up.count(ext) > 0;
+}
+
+const Mat3& yUpToZUp() {
+  static const Mat3 m = (Mat3() << 1, 0, 0, 0, 0, -1, 0, 1, 0).finished();  // (x, y, z) -> (x, -z, y)
+  return m;
+}
+
+bool metaNumber(const aiMetadata* md, const char* key, double& out) {
+  if (!md) return false;
+  for (unsigned i = 0; i < md->mNumProperties; ++i) {
+    if (std::string(md->mKeys[i].C_Str()) != key) continue;
+    const aiMetadataEntry& e = md->mValues[i];
+    switch (e.mType) {
+      case AI_INT32: out = *static_cast<const int32_t*>(e.mData); return true;
+      case AI_UINT64: out = double(*static_cast<const uint64_t*>(e.mData)); return true;
+      case AI_FLOAT: out = *static_cast<const float*>(e.mData); return true;
+      case AI_DOUBLE: out = *static_cast<const double*>(e.mData); return true;
+      default: return false;
+    }
+  }
+  return false;
+}
+
+// FBX records its axis system: up, front and coord (right) axes with signs. emnav wants
+// right -> +x, up -> +z, front (towards the viewer) -> -y.
+bool fbxAxes(const aiScene* s, Mat3& out) {
+  double up, up_s, front, front_s, coord, coord_s;
+  const aiMetadata* md = s->mMetaData;
+  if (!metaNumber(md, "UpAxis", up) || !metaNumber(md, "UpAxisSign", up_s) || !metaNumber(md, "FrontAxis", front) ||
+      !metaNumber(md, "FrontAxisSign", front_s) || !metaNumber(md, "CoordAxis", coord) ||
+      !metaNumber(md, "CoordAxisSign", coord_s))
+    return false;
+  const int u = int(up), f = int(front), c = int(coord);
+  if (u < 0 || u > 2 || f < 0 || f > 2 || c < 0 || c > 2 || u == f || u == c || f == c) return false;
+  out.setZero();
+  out(0, c) = coord_s < 0 ? -1.f : 1.f;
+  out(2, u) = up_s < 0 ? -1.f : 1.f;
+  out(1, f) = front_s < 0 ? 1.f : -1.f;
+  return true;
+}
+
+std::string percentDecode(const std::string& s) {
+  std::string out;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s[i] == '%' && i + 2 < s.size() && std::isxdigit(static_cast<unsigned char>(s[i + 1])) &&
+        std::isxdigit(static_cast<unsigned char>(s[i + 2]))) {
+      out += char(std::stoi(s.substr(i + 1, 2), nullptr, 16));
+      i += 2;
+    } else {
+      out += s[i];
+    }
+  }
+  return out;
+}
+
+class Loader {
+ public:
+  Loader(const aiScene* ai, const fs::path& path, const Mat3& axis, float scale, std::vector<std::string>& warnings)
+      : ai_(ai), path_(path), file_(path.string()), axis_(axis), scale_(scale), warnings_(warnings) {
+    out_.source = file_;
+    out_.categories.push_back("unknown");
+  }
+
+  void run() { visit(ai_->mRootNode, aiMatrix4x4(), nullptr); }
+  Scene& scene() { return out_; }
+  std::vector<std::string>& nodeOfTriangle() { return node_of_triangle_; }
+
+ private:
+  static bool hasTriangles(const aiMesh* m) { return (m->mPrimitiveTypes & aiPrimitiveType_TRIANGLE) && m->mNumFaces; }
+
+  // Nodes with a meaningful name own objects; generically named nodes (IfcMappedItem,
+  // "Mesh.003", ...) give their triangles to the nearest meaningful ancestor.
+  void visit(const aiNode* n, const aiMatrix4x4& parent, const aiNode* anchor) {
+    const aiMatrix4x4 t = parent * n->mTransformation;
+    const std::string name = n->mName.C_Str();
+    const std::string cat = categoryFromNodeName(name);
+    if (!cat.empty()) anchor = n;
+    bool any = false;
+    for (unsigned i = 0; i < n->mNumMeshes; ++i) any |= hasTriangles(ai_->mMeshes[n->mMeshes[i]]);
+    if (any) {
+      int obj = 0;
+      if (name != kUnassignedNode) {
+        const aiNode* owner = anchor ? anchor : n;
+        auto [it, fresh] = object_of_node_.emplace(owner, 0);
+        if (fresh) {
+          Object o;
+          o.id = int(out_.objects.size()) + 1;
+          o.name = owner->mName.length ? owner->mName.C_Str() : "object_" + std::to_string(o.id);
+          o.category = categoryIndex(anchor ? categoryFromNodeName(anchor->mName.C_Str()) : "unknown");
+          out_.objects.push_back(o);
+          it->second = o.id;
+        }
+        obj = it->second;
+      }
+      for (unsigned i = 0; i < n->mNumMeshes; ++i) addMesh(ai_->mMeshes[n->mMeshes[i]], t, obj, name);
+    }
+    for (unsigned i = 0; i < n->mNumChildren; ++i) visit(n->mChildren[i], t, anchor);
+  }
+
+  int categoryIndex(const std::string& c) {
+    const std::string name = c.empty() ? "unknown" : c;
+    const int id = out_.categoryId(name);
+    if (id >= 0) return id;
+    out_.categories.push_back(name);
+    return int(out_.categories.size()) - 1;
+  }
+
+  void addMesh(const aiMesh* m, const aiMatrix4x4& t, int obj, const std::string& node) {
+    if (!hasTriangles(m)) return;
+    Mat3 lin;
+    for (int r = 0; r < 3; ++r)
+      for (int c = 0; c < 3; ++c) lin(r, c) = t[r][c];
+    const Vec3 trans(t.a4, t.b4, t.c4);
+    const Mat3 to_world = axis_ * lin * scale_;
+    const Mat3 normal_m = axis_ * lin.inverse().transpose();
+    const bool flip = lin.determinant() * axis_.determinant() < 0.0f;
+    const int base = int(out_.positions.size());
+    for (unsigned v = 0; v < m->mNumVertices; ++v) {
+      const aiVector3D& p = m->mVertices[v];
+      out_.positions.push_back(to_world * Vec3(p.x, p.y, p.z) + axis_ * trans * scale_);
+      Vec3 nn(0, 0, 1);
+      if (m->mNormals) {
+        nn = normal_m * Vec3(m->mNormals[v].x, m->mNormals[v].y, m->mNormals[v].z);
+        const float len = nn.norm();
+        nn = len > 0 && std::isfinite(len) ? Vec3(nn / len) : Vec3(0, 0, 1);
+      }
+      out_.normals.push_back(nn);
+      out_.uvs.push_back(m->mTextureCoords[0] ? Vec2(m->mTextureCoords[0][v].x, m->mTextureCoords[0][v].y)
+                                              : Vec2(0, 0));
+    }
+    const int mat = material(m->mMaterialIndex, m);
+    const bool colours = m->HasVertexColors(0) && out_.materials[std::size_t(mat)].texture < 0;
+    for (unsigned f = 0; f < m->mNumFaces; ++f) {
+      const aiFace& face = m->mFaces[f];
+      if (face.mNumIndices != 3) continue;
+      Eigen::Vector3i tri(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+      if (flip) std::swap(tri[1], tri[2]);
+      out_.triangles.push_back(tri);
+      int tm = mat;
+      if (colours) {
+        aiColor4D c(0, 0, 0, 0);
+        for (int k = 0; k < 3; ++k) c = c + m->mColors[0][face.mIndices[k]];
+        tm = colourMaterial(m->mMaterialIndex, Vec3(c.r, c.g, c.b) / 3.0f);
+      }
+      out_.triangle_material.push_back(tm);
+      out_.triangle_object.push_back(obj);
+      node_of_triangle_.push_back(node);
+    }
+  }
+
+  // Vertex-coloured meshes (scans, PLY): one material per colour, quantised to 5 bits per
+  // channel so that the material count stays bounded (<= 32768 per source material).
+  int colourMaterial(unsigned ai_mat, const Vec3& c) {
+    auto q = [](float v) { return int(std::lround(std::clamp(v, 0.0f, 1.0f) * 31.0f)); };
+    const int key = (q(c.x()) << 10) | (q(c.y()) << 5) | q(c.z());
+    auto [it, fresh] = colour_materials_.emplace(std::make_pair(ai_mat, key), 0);
+    if (fresh) {
+      Material mm;
+      mm.name = "vertex_colour_" + std::to_string(key);
+      mm.diffuse = Vec3(float(key >> 10), float((key >> 5) & 31), float(key & 31)) / 31.0f;
+      out_.materials.push_back(mm);
+      it->second = int(out_.materials.size()) - 1;
+    }
+    return it->second;
+  }
+
+  int material(unsigned idx, const aiMesh* mesh) {
+    auto it = materials_.find(idx);
+    if (it != materials_.end()) return it->second;
+    Material mm;
+    if (idx < ai_->mNumMaterials) {
+      const aiMaterial* am = ai_->mMaterials[idx];
+      aiString name;
+      if (am->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS) mm.name = name.C_Str();
+      aiColor4D c;
+      if (am->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS)
+        mm.diffuse = Vec3(c.r, c.g, c.b).cwiseMax(0.0f).cwiseMin(1.0f);
+      aiString tex;
+      if (am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == aiReturn_SUCCESS ||
+          am->GetTexture(aiTextureType_BASE_COLOR, 0, &tex) == aiReturn_SUCCESS)
+        mm.texture = texture(tex.C_Str(), mm.name, mesh);
+    }
+    if (mm.name.empty()) mm.name = "material_" + std::to_string(idx);
+    out_.materials.push_back(mm);
+    const int id = int(out_.materials.size()) - 1;
+    materials_.emplace(idx, id);
+    return id;
+  }
+
+  int texture(const std::string& ref, const std::string& material, const aiMesh* mesh) {
+    if (ref.empty()) return -1;
+    auto cached = textures_.find(ref);
+    if (cached != textures_.end()) return cached->second;
+    Texture t;
+    std::string why;
+    bool ok = false;
+    const auto [emb, emb_index] = ai_->GetEmbeddedTextureAndIndex(ref.c_str());
+    if (emb) {
+      const std::string source = "embedded:" + std::to_string(emb_index);
+      if (emb->mHeight == 0) {
+        ok = decodeTexture(emb->pcData, emb->mWidth, source, t, &why);
+      } else {  // raw BGRA texels
+        t.source = source;
+        t.width = int(emb->mWidth);
+        t.height = int(emb->mHeight);
+        t.channels = 4;
+        t.texels.resize(std::size_t(t.width) * t.height * 4);
+        for (std::size_t i = 0; i < std::size_t(t.width) * t.height; ++i) {
+          const aiTexel& x = emb->pcData[i];
+          t.texels[4 * i] = x.r, t.texels[4 * i + 1] = x.g, t.texels[4 * i + 2] = x.b, t.texels[4 * i + 3] = x.a;
+        }
+        ok = t.width > 0 && t.height > 0;
+        if (!ok) why = "empty embedded texture";
+      }
+    } else if (!ref.empty() && ref[0] == '*') {
+      why = "no embedded texture " + ref + " in the file";
+    } else {
+      // Relative to the mesh; exporters also write Windows separators, URL escapes and
+      // absolute paths from the author's machine, so try the bare file name last.
+      std::string r = percentDecode(ref);
+      for (auto& c : r)
+        if (c == '\\') c = '/';
+      const fs::path dir = path_.parent_path();
+      std::vector<fs::path> candidates = {dir / r, fs::path(r), dir / fs::path(r).filename()};
+      why = "no such file (looked for " + (dir / r).string() + ")";
+      for (const auto& c : candidates) {
+        std::error_code ec;
+        if (!fs::is_regular_file(c, ec)) continue;
+        ok = loadTextureFile(c, t, &why);
+        break;
+      }
+      t.source = r;
+    }
+    int id = -1;
+    if (ok) {
+      out_.textures.push_back(std::move(t));
+      id = int(out_.textures.size()) - 1;
+    } else {
+      const std::string mesh_name = mesh && mesh->mName.length ? mesh->mName.C_Str() : "?";
+      warnings_.push_back(file_ + ": texture '" + ref + "' of material '" + material + "' (mesh '" + mesh_name +
+                          "') cannot be read: " + why + "; using the material colour");
+    }
+    textures_.emplace(ref, id);
+    return id;
+  }
+
+  const aiScene* ai_;
+  fs::path path_;
+  std::string file_;
+  Mat3 axis_;
+  float scale_;
+  std::vector<std::string>& warnings_;
+  Scene out_;
+  std::vector<std::string> node_of_triangle_;
+  std::map<const aiNode*, int> object_of_node_;
+  std::unordered_map<unsigned, int> materials_;
+  std::map<std::pair<unsigned, int>, int> colour_materials_;
+  std::unordered_map<std::string, int> textures_;
+};
+
+}  // namespace
+
+Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std::string>* warnings_out) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error(file, "no such file");
+  if (fs::is_directory(path, ec)) throw Error(file, "is a directory, expected a mesh file");
+  if (opt.up != "auto" && opt.up != "y" && opt.up != "z")
+    throw Error(file, "up must be auto, y or z, got '" + opt.up + "'");
+  if (!(opt.scale > 0.0f) || !std::isfinite(opt.scale))
+    throw Error(file, "scale must be a positive number, got " + std::to_string(opt.scale));
+  std::vector<std::string> warnings;
+
+  nlohmann::json sidecar;
+  const fs::path sc_path = sidecarPath(path);
+  const bool has_sidecar = opt.load_sidecar && fs::exists(sc_path, ec);
+  if (has_sidecar) sidecar = readJson(sc_path);
+
+  Assimp::Importer imp;
+  imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
+                         aiProcess_SortByPType;
+  const aiScene* ai = imp.ReadFile(file, flags);
+  if (!ai) throw Error(file, "cannot read: " + oneLine(imp.GetErrorString()));
+  if (!ai->mRootNode) throw Error(file, "cannot read: the file has no scene graph");
+
+  // Axis change into emnav's frame (z up) and units (metres).
+  const std::string ext = lowerExt(path);
+  std::string up = opt.up;
+  if (up == "auto" && has_sidecar && sidecar.is_object() && sidecar.contains("up")) {
+    const auto& u = sidecar["up"];
+    if (!u.is_string() || (u != "y" && u != "z"))
+      throw Error(sc_path.string(), "up: expected \"y\" or \"z\", got " + u.dump());
+    up = u.get<std::string>();
+  }
+  Mat3 axis = yUpToZUp();
+  float unit = 1.0f;
+  if (up == "z" || (up == "auto" && formatIsZUp(ext))) axis.setIdentity();
+  if (ext == ".fbx") {
+    Mat3 fbx;
+    if (up == "auto" && fbxAxes(ai, fbx)) axis = fbx;
+    // FBX positions are in the file's unit; UnitScaleFactor is that unit in centimetres.
+    double usf = 0.0;
+    if (metaNumber(ai->mMetaData, "UnitScaleFactor", usf) && usf > 0.0 && std::isfinite(usf)) unit = float(usf / 100.0);
+  }
+
+  Loader loader(ai, path, axis, unit * opt.scale, warnings);
+  loader.run();
+  Scene scene = std::move(loader.scene());
+  if (scene.materials.empty()) scene.materials.push_back(Material{"default", Vec3(0.8f, 0.8f, 0.8f), -1});
+  validateScene(scene, file, warnings);
+  if (has_sidecar) {
+    applySemantics(sidecar, sc_path.string(), loader.nodeOfTriangle(), scene);
+  } else {
+    computeObjectBounds(scene);
+    assignRegions(scene);
+  }
+  for (const auto& w : warnings) spdlog::warn("{}", w);
+  if (warnings_out) warnings_out->insert(warnings_out->end(), warnings.begin(), warnings.end());
+  return scene;
+}
+
+}  // namespace emnav::assets
