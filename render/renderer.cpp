@@ -2,6 +2,7 @@
 
 #include "assets/error.h"
 #include "render/embree_renderer.h"
+#include "render/osmesa_renderer.h"
 
 namespace emnav::render {
 
@@ -27,6 +28,7 @@ void resolveSemantics(const assets::Scene& scene, Frame& f) {
 
 std::unique_ptr<Renderer> makeRenderer(assets::ScenePtr scene, const RendererConfig& cfg) {
   if (cfg.backend == "embree") return makeEmbreeRenderer(std::move(scene), cfg.threads);
+  if (cfg.backend == "osmesa") return makeOsmesaRenderer(std::move(scene), cfg.threads);
   throw Error("--renderer " + cfg.backend, "unknown rendering backend (expected embree or osmesa)");
 }
 
