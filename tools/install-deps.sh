@@ -5,7 +5,7 @@
 set -euo pipefail
 
 pkgs=(
-  cmake g++ ninja-build pkg-config
+  cmake g++ ninja-build pkg-config ccache
   libassimp-dev libembree-dev libosmesa6-dev libbullet-dev libompl-dev libeigen3-dev
   libtorch-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libstb-dev
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev
