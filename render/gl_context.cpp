@@ -43,7 +43,7 @@ std::recursive_mutex& osmesaMutex() {
 void* glProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
 
 std::string osmesaFailure(const std::string& what) {
-  return "OSMesa cannot render: " + what + " (use --renderer embree)";
+  return what + "; use --renderer embree";
 }
 
 std::unique_ptr<GlContext> GlContext::create(const GlContextConfig& cfg_in, const GlContext* share) {
@@ -68,10 +68,10 @@ std::unique_ptr<GlContext> GlContext::create(const GlContextConfig& cfg_in, cons
   c->dummy_.assign(std::size_t(c->dummy_width_) * 4, 0);
   c->ctx_ = OSMesaCreateContextAttribs(attribs, share ? share->ctx_ : nullptr);
   if (!c->ctx_)
-    throw Error("osmesa", osmesaFailure("no OpenGL " + std::to_string(cfg.major) + "." + std::to_string(cfg.minor) +
+    throw Error("--renderer osmesa", osmesaFailure("no OpenGL " + std::to_string(cfg.major) + "." + std::to_string(cfg.minor) +
                                         " core-profile context from OSMesa/llvmpipe"));
   if (!OSMesaMakeCurrent(c->ctx_, c->dummy_.data(), GL_UNSIGNED_BYTE, c->dummy_width_, 1))
-    throw Error("osmesa", osmesaFailure("cannot make the OSMesa context current"));
+    throw Error("--renderer osmesa", osmesaFailure("cannot make the OSMesa context current"));
   const auto str = [](GLenum e) {
     const GLubyte* s = glGetString(e);
     return s ? std::string(reinterpret_cast<const char*>(s)) : std::string("?");
@@ -90,7 +90,7 @@ GlContext::~GlContext() {
 GlContext::Bind::Bind(GlContext& c) {
   std::lock_guard<std::recursive_mutex> lock(osmesaMutex());
   if (!OSMesaMakeCurrent(c.ctx_, c.dummy_.data(), GL_UNSIGNED_BYTE, c.dummy_width_, 1))
-    throw Error("osmesa", osmesaFailure("cannot make the OSMesa context current"));
+    throw Error("--renderer osmesa", osmesaFailure("cannot make the OSMesa context current"));
 }
 
 GlContext::Bind::~Bind() {

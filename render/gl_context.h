@@ -57,7 +57,7 @@ class GlContext {
 // An OpenGL entry point that libOSMesa does not export by name (e.g. glClipControl), or null.
 void* glProc(const char* name);
 
-// The one-line message for every "OSMesa cannot render" failure.
+// The problem part of every "OSMesa cannot render" error: "<what>; use --renderer embree".
 std::string osmesaFailure(const std::string& what);
 
 }  // namespace emnav::render

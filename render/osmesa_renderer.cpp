@@ -103,54 +103,65 @@ Layout buildLayout(const Scene& s, int cluster_size) {
   return L;
 }
 
-const char* kVertexShader = R"(#version 330 core
+// Two program variants: TEXTURED carries uv; the plain one has a single flat varying (the
+// triangle index), which keeps llvmpipe's per-vertex records small.
+const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_pos;
-layout(location = 1) in vec2 a_uv;
 layout(location = 2) in int a_tri;
+#if TEXTURED
+layout(location = 1) in vec2 a_uv;
+out vec2 v_uv;
+#endif
 uniform mat4 u_proj;  // camera-relative world -> clip
 uniform vec3 u_cam;
-out vec3 v_dir;
-out vec2 v_uv;
 flat out int v_tri;
 void main() {
-  v_dir = a_pos - u_cam;
-  v_uv = a_uv;
   v_tri = a_tri;
-  gl_Position = u_proj * vec4(v_dir, 1.0);
+#if TEXTURED
+  v_uv = a_uv;
+#endif
+  gl_Position = u_proj * vec4(a_pos - u_cam, 1.0);
 }
 )";
 
-// The light model of renderer.h, with the geometric face normal and the ray direction.
-const char* kFragmentShader = R"(#version 330 core
+// The light model of renderer.h, with the geometric face normal and the pixel centre's ray
+// (camera.h pixelRay: dir = base + x * dx + y * dy at gl_FragCoord, y already flipped).
+const char* kFragmentShader = R"(
 uniform samplerBuffer u_tris;  // 2 texels per triangle: normal, albedo
-uniform sampler2D u_tex;
-uniform int u_textured;
+uniform vec3 u_ray0, u_ray_dx, u_ray_dy;
 uniform float u_ambient;
-in vec3 v_dir;
+#if TEXTURED
+uniform sampler2D u_tex;
 in vec2 v_uv;
+#endif
 flat in int v_tri;
 layout(location = 0) out vec4 o_rgb;
 layout(location = 1) out int o_tri;
 void main() {
   vec3 n = texelFetch(u_tris, 2 * v_tri).xyz;
   vec3 albedo = texelFetch(u_tris, 2 * v_tri + 1).rgb;
-  if (u_textured != 0) albedo *= texture(u_tex, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
-  float lambert = abs(dot(n, normalize(v_dir)));
+#if TEXTURED
+  albedo *= texture(u_tex, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
+#endif
+  vec3 dir = u_ray0 + gl_FragCoord.x * u_ray_dx + gl_FragCoord.y * u_ray_dy;
+  float lambert = abs(dot(n, normalize(dir)));
   o_rgb = vec4(clamp(albedo * (u_ambient + (1.0 - u_ambient) * lambert), 0.0, 1.0), 1.0);
   o_tri = v_tri + 1;
 }
 )";
 
-GLuint compile(GLenum type, const char* src) {
+GLuint compile(GLenum type, const char* src, bool textured) {
   const GLuint s = glCreateShader(type);
-  glShaderSource(s, 1, &src, nullptr);
+  const char* parts[2] = {textured ? "#version 330 core\n#define TEXTURED 1\n" : "#version 330 core\n#define TEXTURED 0\n",
+                          src};
+  glShaderSource(s, 2, parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
   if (!ok) {
     char log[2048] = {};
     glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    throw Error("osmesa", osmesaFailure(std::string("shader does not compile: ") + log));
+    throw Error("--renderer osmesa", osmesaFailure(std::string("shader does not compile: ") + log));
   }
   return s;
 }
@@ -173,7 +184,7 @@ class OsmesaRenderer final : public Renderer {
  public:
   OsmesaRenderer(assets::ScenePtr scene, const OsmesaConfig& cfg) : scene_(std::move(scene)), cfg_(cfg) {
     if (cfg_.threads <= 0) cfg_.threads = int(std::max(1u, std::thread::hardware_concurrency()));
-    if (cfg_.cluster_size <= 0) cfg_.cluster_size = 256;
+    if (cfg_.cluster_size <= 0) cfg_.cluster_size = 64;
     layout_ = buildLayout(*scene_, cfg_.cluster_size);
     free_.push_back(newSlot());  // fail here, at construction, if OSMesa cannot work
   }
@@ -231,13 +242,42 @@ class OsmesaRenderer final : public Renderer {
 
  private:
   // One context and its unshared objects.
+  struct Program {
+    GLuint id = 0;
+    GLint u_proj = -1, u_cam = -1, u_ray0 = -1, u_ray_dx = -1, u_ray_dy = -1;
+  };
   struct Slot {
     std::unique_ptr<GlContext> ctx;
-    GLuint program = 0, vao = 0, fbo = 0;
+    Program prog[2];  // plain, textured
+    GLuint vao = 0, fbo = 0;
     GLuint rb[3] = {0, 0, 0};  // RGBA8, R32I, DEPTH32F
     int fb_w = 0, fb_h = 0;
-    GLint u_proj = -1, u_cam = -1, u_textured = -1;
   };
+
+  static Program makeProgram(bool textured) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, textured);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, textured);
+    Program p;
+    p.id = glCreateProgram();
+    glAttachShader(p.id, vs);
+    glAttachShader(p.id, fs);
+    glLinkProgram(p.id);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(p.id, GL_LINK_STATUS, &ok);
+    if (!ok) throw Error("--renderer osmesa", osmesaFailure("shader program does not link"));
+    glUseProgram(p.id);
+    p.u_proj = glGetUniformLocation(p.id, "u_proj");
+    p.u_cam = glGetUniformLocation(p.id, "u_cam");
+    p.u_ray0 = glGetUniformLocation(p.id, "u_ray0");
+    p.u_ray_dx = glGetUniformLocation(p.id, "u_ray_dx");
+    p.u_ray_dy = glGetUniformLocation(p.id, "u_ray_dy");
+    glUniform1i(glGetUniformLocation(p.id, "u_tris"), 1);
+    if (textured) glUniform1i(glGetUniformLocation(p.id, "u_tex"), 0);
+    glUniform1f(glGetUniformLocation(p.id, "u_ambient"), kAmbient);
+    return p;
+  }
 
   Slot* acquire() const {
     {
@@ -269,25 +309,9 @@ class OsmesaRenderer final : public Renderer {
     {
       GlContext::Bind bind(*slot->ctx);
       if (first) upload();
-      const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader);
-      const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader);
       Slot& s = *slot;
-      s.program = glCreateProgram();
-      glAttachShader(s.program, vs);
-      glAttachShader(s.program, fs);
-      glLinkProgram(s.program);
-      glDeleteShader(vs);
-      glDeleteShader(fs);
-      GLint ok = 0;
-      glGetProgramiv(s.program, GL_LINK_STATUS, &ok);
-      if (!ok) throw Error("osmesa", osmesaFailure("shader program does not link"));
-      glUseProgram(s.program);
-      s.u_proj = glGetUniformLocation(s.program, "u_proj");
-      s.u_cam = glGetUniformLocation(s.program, "u_cam");
-      s.u_textured = glGetUniformLocation(s.program, "u_textured");
-      glUniform1i(glGetUniformLocation(s.program, "u_tris"), 1);
-      glUniform1i(glGetUniformLocation(s.program, "u_tex"), 0);
-      glUniform1f(glGetUniformLocation(s.program, "u_ambient"), kAmbient);
+      s.prog[0] = makeProgram(false);
+      s.prog[1] = makeProgram(true);
       glGenVertexArrays(1, &s.vao);
       glBindVertexArray(s.vao);
       glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -302,7 +326,7 @@ class OsmesaRenderer final : public Renderer {
       glActiveTexture(GL_TEXTURE0);
       // Reversed z: window depth = near / z-depth, cleared to 0 (= nothing hit).
       auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(glProc("glClipControl"));
-      if (!clip_control) throw Error("osmesa", osmesaFailure("no glClipControl (OpenGL 4.5) in this OSMesa"));
+      if (!clip_control) throw Error("--renderer osmesa", osmesaFailure("no glClipControl (OpenGL 4.5) in this OSMesa"));
       clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
       glEnable(GL_DEPTH_TEST);
       glDepthFunc(GL_GREATER);
@@ -327,7 +351,7 @@ class OsmesaRenderer final : public Renderer {
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
     max_size_ = std::min({max_size_, vp[0], vp[1]});
     if (double(layout_.tri_data.size()) / 4.0 > double(max_tbo))
-      throw Error("osmesa", osmesaFailure("the scene's " + std::to_string(scene_->triangles.size()) +
+      throw Error("--renderer osmesa", osmesaFailure("the scene's " + std::to_string(scene_->triangles.size()) +
                                           " triangles exceed this OSMesa's buffer-texture limit"));
     glGenBuffers(1, &vbo_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -369,15 +393,27 @@ class OsmesaRenderer final : public Renderer {
 
   static void checkGl(const std::string& what) {
     const GLenum e = glGetError();
-    if (e == GL_OUT_OF_MEMORY) throw Error("osmesa", osmesaFailure("out of memory " + what));
-    if (e != GL_NO_ERROR) throw Error("osmesa", osmesaFailure("GL error " + std::to_string(e) + " " + what));
+    if (e == GL_OUT_OF_MEMORY) throw Error("--renderer osmesa", osmesaFailure("out of memory " + what));
+    if (e != GL_NO_ERROR) throw Error("--renderer osmesa", osmesaFailure("GL error " + std::to_string(e) + " " + what));
   }
 
   void checkSize(const Intrinsics& k) const {
     if (k.width <= 0 || k.height <= 0 || k.width > max_size_ || k.height > max_size_)
-      throw Error("osmesa", osmesaFailure("cannot render " + std::to_string(k.width) + "x" + std::to_string(k.height) +
-                                          " views, this OSMesa's limit is " + std::to_string(max_size_) + "x" +
-                                          std::to_string(max_size_)));
+      throw Error("--renderer osmesa",
+                  osmesaFailure("cannot rasterise " + std::to_string(k.width) + "x" + std::to_string(k.height) +
+                                " views (this OSMesa's limit is " + std::to_string(max_size_) + " pixels a side)"));
+  }
+
+  // Keeps an output image's buffer when its size already fits (renderViews callers pass the
+  // same frames again; fresh pages cost a fault each).
+  template <typename T>
+  static void reuse(Image<T>& img, const Intrinsics& k, int channels, bool wanted) {
+    if (!wanted) {
+      img = Image<T>();
+    } else if (img.width != k.width || img.height != k.height || img.channels != channels ||
+               img.data.size() != std::size_t(k.width) * k.height * channels) {
+      img = Image<T>(k.width, k.height, channels);
+    }
   }
 
   static void ensureFramebuffer(Slot& s, int w, int h) {
@@ -395,7 +431,7 @@ class OsmesaRenderer final : public Renderer {
     s.fb_w = s.fb_h = 0;
     checkGl("allocating a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("osmesa", osmesaFailure("incomplete " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer"));
+      throw Error("--renderer osmesa", osmesaFailure("incomplete " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer"));
     s.fb_w = w, s.fb_h = h;
   }
 
@@ -423,9 +459,18 @@ class OsmesaRenderer final : public Renderer {
       m[12 + c] = cf.forward[c];
     }
     m[11] = kNear;
-    glUseProgram(s.program);
-    glUniformMatrix4fv(s.u_proj, 1, GL_TRUE, m);
-    glUniform3f(s.u_cam, pose.position.x(), pose.position.y(), pose.position.z());
+    // Ray through window pixel (x, y): forward + sx right + sy up, sx = (2x/W - 1) tx,
+    // sy = (1 - 2y/H) ty, as pixelRay (window y is the image row: the projection flips y).
+    const Vec3 ray0 = cf.forward - float(tx) * cf.right + float(ty) * cf.up;
+    const Vec3 ray_dx = float(2.0 * tx / k.width) * cf.right, ray_dy = float(-2.0 * ty / k.height) * cf.up;
+    for (const Program& p : s.prog) {
+      glUseProgram(p.id);
+      glUniformMatrix4fv(p.u_proj, 1, GL_TRUE, m);
+      glUniform3f(p.u_cam, pose.position.x(), pose.position.y(), pose.position.z());
+      glUniform3f(p.u_ray0, ray0.x(), ray0.y(), ray0.z());
+      glUniform3f(p.u_ray_dx, ray_dx.x(), ray_dx.y(), ray_dx.z());
+      glUniform3f(p.u_ray_dy, ray_dy.x(), ray_dy.y(), ray_dy.z());
+    }
     glBindVertexArray(s.vao);
 
     Frustum fr;
@@ -437,39 +482,42 @@ class OsmesaRenderer final : public Renderer {
       fr.n[i] = planes[i];
       fr.d[i] = planes[i].dot(c) + (i == 4 ? kNear * 0.5f : 0.0f) - 1e-3f * planes[i].norm();
     }
+    // Visible clusters nearest first, so that llvmpipe's early depth test rejects most hidden
+    // fragments before shading. One sub-draw per cluster: llvmpipe's clipping path costs
+    // grow with the vertex count of a draw, so small draws are faster than merged ones.
+    std::vector<std::pair<float, const Cluster*>> visible;
     std::vector<GLint> firsts;
     std::vector<GLsizei> counts;
     for (const Group& g : layout_.groups) {
+      visible.clear();
+      for (const Cluster& cl : g.clusters)
+        if (fr.overlaps(cl.box)) visible.emplace_back((c.cwiseMax(cl.box.min).cwiseMin(cl.box.max) - c).squaredNorm(), &cl);
+      if (visible.empty()) continue;
+      std::sort(visible.begin(), visible.end(),
+                [](const auto& a, const auto& b) { return a.first < b.first; });
       firsts.clear();
       counts.clear();
-      for (const Cluster& cl : g.clusters) {
-        if (!fr.overlaps(cl.box)) continue;
-        if (!firsts.empty() && firsts.back() + counts.back() == cl.first)
-          counts.back() += cl.count;
-        else
-          firsts.push_back(cl.first), counts.push_back(cl.count);
-      }
-      if (firsts.empty()) continue;
+      for (const auto& v : visible) firsts.push_back(v.second->first), counts.push_back(v.second->count);
       const bool textured = opt.textures && g.texture >= 0;
-      glUniform1i(s.u_textured, textured ? 1 : 0);
+      glUseProgram(s.prog[textured ? 1 : 0].id);
       if (textured) glBindTexture(GL_TEXTURE_2D, textures_[std::size_t(g.texture)]);
       glMultiDrawArrays(GL_TRIANGLES, firsts.data(), counts.data(), GLsizei(firsts.size()));
     }
 
-    out = Frame();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    reuse(out.rgb, k, 3, opt.outputs & kRGB);
+    reuse(out.depth, k, 1, opt.outputs & kDepth);
+    reuse(out.triangle, k, 1, opt.outputs & kSemantic);
+    if (!(opt.outputs & kSemantic)) out.object = out.category = out.region = ImageI();
     if (opt.outputs & kRGB) {
-      out.rgb = ImageRGB(k.width, k.height, 3);
       glReadBuffer(GL_COLOR_ATTACHMENT0);
       glReadPixels(0, 0, k.width, k.height, GL_RGB, GL_UNSIGNED_BYTE, out.rgb.data.data());
     }
     if (opt.outputs & kSemantic) {
-      out.triangle = ImageI(k.width, k.height, 1);
       glReadBuffer(GL_COLOR_ATTACHMENT1);
       glReadPixels(0, 0, k.width, k.height, GL_RED_INTEGER, GL_INT, out.triangle.data.data());
     }
     if (opt.outputs & kDepth) {
-      out.depth = ImageF(k.width, k.height, 1);
       glReadPixels(0, 0, k.width, k.height, GL_DEPTH_COMPONENT, GL_FLOAT, out.depth.data.data());
       for (float& d : out.depth.data) d = d > 0.0f ? kNear / d : 0.0f;
     }

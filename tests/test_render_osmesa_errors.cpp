@@ -1,0 +1,71 @@
+// When OSMesa cannot render (no context of the needed GL version, a view larger than the
+// implementation allows), the error is one emnav::Error line that suggests the Embree backend.
+#include "assets/error.h"
+#include "assets/scene_builder.h"
+#include "render/osmesa_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace emnav;
+using assets::Vec3;
+
+namespace {
+
+assets::ScenePtr box() {
+  assets::SceneBuilder b;
+  b.box(Vec3(0, 0, 0), Vec3(2, 2, 2), b.addMaterial("w", Vec3(0.5f, 0.5f, 0.5f)), b.addObject("box", "wall"), true);
+  return std::make_shared<const assets::Scene>(b.build());
+}
+
+void expectOneLineSuggestingEmbree(const std::string& msg) {
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+  EXPECT_NE(msg.find("osmesa"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("--renderer embree"), std::string::npos) << msg;
+}
+
+}  // namespace
+
+TEST(OsmesaErrors, AbsurdViewSizeIsOneLine) {
+  auto r = render::makeOsmesaRenderer(box(), 1);
+  render::Frame f;
+  try {
+    r->render({Vec3(1, 1, 1), 0, 0}, {100000, 100000, 1.0f}, {}, f);
+    FAIL() << "a 100000x100000 view rendered";
+  } catch (const Error& e) {
+    expectOneLineSuggestingEmbree(e.what());
+    EXPECT_NE(std::string(e.what()).find("100000x100000"), std::string::npos) << e.what();
+  }
+  // The renderer still works afterwards.
+  r->render({Vec3(1, 1, 1), 0, 0}, {32, 24, 1.0f}, {}, f);
+  EXPECT_NEAR(f.depth.at(16, 12), 1.0f, 0.05f);
+}
+
+TEST(OsmesaErrors, UnsupportedGlVersionIsOneLine) {
+  // EMNAV_OSMESA_GL_VERSION asks OSMesa for a core profile no Mesa offers: context creation
+  // really fails (the same path as a Mesa without GL 4.5 core).
+  ASSERT_EQ(setenv("EMNAV_OSMESA_GL_VERSION", "9.9", 1), 0);
+  try {
+    auto r = render::makeOsmesaRenderer(box(), 1);
+    unsetenv("EMNAV_OSMESA_GL_VERSION");
+    FAIL() << "OSMesa made a GL 9.9 context";
+  } catch (const Error& e) {
+    unsetenv("EMNAV_OSMESA_GL_VERSION");
+    expectOneLineSuggestingEmbree(e.what());
+    EXPECT_NE(std::string(e.what()).find("9.9"), std::string::npos) << e.what();
+  }
+  // And with the default version it works in the same process.
+  EXPECT_EQ(render::makeOsmesaRenderer(box(), 1)->name(), "osmesa");
+}
+
+TEST(OsmesaErrors, MakeRendererSelectsOsmesa) {
+  render::RendererConfig cfg;
+  cfg.backend = "osmesa";
+  cfg.threads = 1;
+  auto r = render::makeRenderer(box(), cfg);
+  EXPECT_EQ(r->name(), "osmesa");
+  cfg.backend = "vulkan";
+  EXPECT_THROW(render::makeRenderer(box(), cfg), Error);
+}
