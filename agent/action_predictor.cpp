@@ -1,0 +1,30 @@
+#include "agent/action_predictor.h"
+
+#include <limits>
+
+namespace emnav::agent {
+
+ActionPredictorImpl::ActionPredictorImpl(int context_dim, int feature_dim, int attention_dim) {
+  context_proj_ = register_module(
+      "context_proj", torch::nn::Linear(torch::nn::LinearOptions(context_dim, attention_dim).bias(false)));
+  candidate_proj_ = register_module(
+      "candidate_proj", torch::nn::Linear(torch::nn::LinearOptions(feature_dim, attention_dim).bias(false)));
+  stop_ = register_parameter("stop_embedding", torch::randn({feature_dim}) * 0.1);
+}
+
+torch::Tensor ActionPredictorImpl::withStop(const torch::Tensor& candidates) const {
+  const auto K = candidates.size(1);
+  auto onehot = torch::zeros({1, K, 1}, candidates.options());
+  onehot.index_put_({0, 0, 0}, 1.0);
+  return candidates + onehot * stop_.view({1, 1, -1});
+}
+
+torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const torch::Tensor& candidates,
+                                           const torch::Tensor& mask) {
+  auto u = candidate_proj_->forward(withStop(candidates));     // [B, K, A]
+  auto q = context_proj_->forward(context).unsqueeze(2);       // [B, A, 1]
+  auto logits = torch::bmm(u, q).squeeze(2);                   // [B, K]
+  return logits.masked_fill(mask.logical_not(), -std::numeric_limits<float>::infinity());
+}
+
+}  // namespace emnav::agent

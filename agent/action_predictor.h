@@ -1,0 +1,26 @@
+// Action predictor (RCM): score_d = [h_t; c_text; c_visual] W_c . (u_d W_u) over the
+// candidates u_d, where candidate 0 is "stop" and carries a learned stop embedding added to
+// its feature. Candidates that are not navigable get -inf, i.e. probability exactly zero.
+#pragma once
+
+#include <torch/torch.h>
+
+namespace emnav::agent {
+
+class ActionPredictorImpl : public torch::nn::Module {
+ public:
+  ActionPredictorImpl(int context_dim, int feature_dim, int attention_dim);
+  // context [B, C], candidates [B, K, F], mask [B, K] bool (true = navigable).
+  // Returns masked logits [B, K].
+  torch::Tensor forward(const torch::Tensor& context, const torch::Tensor& candidates, const torch::Tensor& mask);
+  // Candidate features with the stop embedding added to candidate 0: what the chosen
+  // action feeds back to the trajectory encoder.
+  torch::Tensor withStop(const torch::Tensor& candidates) const;
+
+ private:
+  torch::nn::Linear context_proj_{nullptr}, candidate_proj_{nullptr};
+  torch::Tensor stop_;
+};
+TORCH_MODULE(ActionPredictor);
+
+}  // namespace emnav::agent

@@ -1,0 +1,32 @@
+// The actor of the actor-learner split (DESIGN.md): owns a copy of the policy, runs a batch of
+// episodes in lock-step against Environments (teacher-forced, sampled or greedy) and emits
+// plain Trajectories. It never touches the learner's parameters except through pull().
+#pragma once
+
+#include "agent/model.h"
+#include "agent/trajectory.h"
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace emnav::agent {
+
+class Actor {
+ public:
+  Actor(const ModelConfig& config, std::uint64_t seed);
+  // Copies the learner's parameters (in one process a memcpy; across processes a broadcast).
+  void pull(RcmModel& learner_model);
+  // envs[b] runs episodes[b] with modes[b]; at most max_steps decisions each.
+  std::vector<Trajectory> run(const std::vector<Environment*>& envs, const std::vector<Episode>& episodes,
+                              const std::vector<ActMode>& modes, int max_steps);
+  RcmModel& model() { return model_; }
+  std::string rngState() const;
+  void setRngState(const std::string& state);
+
+ private:
+  RcmModel model_;
+  std::mt19937_64 rng_;
+};
+
+}  // namespace emnav::agent

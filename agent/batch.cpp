@@ -1,0 +1,65 @@
+#include "agent/batch.h"
+
+#include "agent/vocabulary.h"
+
+#include <algorithm>
+#include <cstring>
+#include <stdexcept>
+
+namespace emnav::agent {
+
+TextBatch collateText(const std::vector<const Episode*>& episodes) {
+  const int64_t B = int64_t(episodes.size());
+  int64_t L = 1;
+  for (const auto* e : episodes) L = std::max<int64_t>(L, int64_t(e->tokens.size()));
+  TextBatch t;
+  t.tokens = torch::zeros({B, L}, torch::kLong);
+  t.lengths = torch::empty({B}, torch::kLong);
+  t.tasks = torch::empty({B}, torch::kLong);
+  t.houses = torch::empty({B}, torch::kLong);
+  auto tok = t.tokens.accessor<int64_t, 2>();
+  for (int64_t b = 0; b < B; ++b) {
+    const auto& e = *episodes[b];
+    for (size_t i = 0; i < e.tokens.size(); ++i) tok[b][i] = e.tokens[i];
+    if (e.tokens.empty()) tok[b][0] = Vocabulary::kUnk;
+    t.lengths[b] = std::max<int64_t>(1, int64_t(e.tokens.size()));
+    t.tasks[b] = int64_t(e.task);
+    t.houses[b] = int64_t(e.house);
+  }
+  return t;
+}
+
+ObservationBatch collateObservations(const std::vector<const Observation*>& obs, int F) {
+  const int64_t B = int64_t(obs.size());
+  int64_t K = 1;
+  for (const auto* o : obs)
+    if (o) K = std::max<int64_t>(K, o->num_candidates);
+  ObservationBatch r;
+  r.views = torch::zeros({B, kNumViews, F});
+  r.candidates = torch::zeros({B, K, F});
+  r.mask = torch::zeros({B, K}, torch::kBool);
+  r.teacher = torch::full({B}, -1, torch::kLong);
+  float* views = r.views.data_ptr<float>();
+  float* cands = r.candidates.data_ptr<float>();
+  bool* mask = r.mask.data_ptr<bool>();
+  int64_t* teacher = r.teacher.data_ptr<int64_t>();
+  for (int64_t b = 0; b < B; ++b) {
+    const Observation* o = obs[b];
+    if (!o) {
+      mask[b * K] = true;
+      continue;
+    }
+    if (o->feature_dim != F || !o->views || o->num_candidates < 1 ||
+        o->candidates.size() != size_t(o->num_candidates) * F ||
+        (!o->navigable.empty() && o->navigable.size() != size_t(o->num_candidates)))
+      throw std::invalid_argument("observation at '" + o->viewpoint + "': inconsistent feature or candidate sizes");
+    std::memcpy(views + b * kNumViews * F, o->views.get(), sizeof(float) * kNumViews * F);
+    std::memcpy(cands + b * K * F, o->candidates.data(), sizeof(float) * o->candidates.size());
+    for (int k = 0; k < o->num_candidates; ++k) mask[b * K + k] = o->navigable.empty() || o->navigable[k];
+    mask[b * K] = true;  // stop is always allowed
+    teacher[b] = o->teacher_action;
+  }
+  return r;
+}
+
+}  // namespace emnav::agent

@@ -1,0 +1,181 @@
+#include "agent/config.h"
+
+#include "agent/env_interface.h"
+#include "assets/error.h"
+
+#include <set>
+
+namespace emnav::agent {
+
+const char* envLossName(EnvLoss e) {
+  switch (e) {
+    case EnvLoss::kAgnostic: return "agnostic";
+    case EnvLoss::kAware: return "aware";
+    case EnvLoss::kNone: return "none";
+  }
+  return "?";
+}
+
+EnvLoss parseEnvLoss(const std::string& name) {
+  if (name == "agnostic") return EnvLoss::kAgnostic;
+  if (name == "aware") return EnvLoss::kAware;
+  if (name == "none") return EnvLoss::kNone;
+  throw Error("--env-loss", "expected agnostic, aware or none, got '" + name + "'");
+}
+
+const char* taskName(Task t) { return t == Task::kVln ? "vln" : "ndh"; }
+
+Task parseTask(const std::string& name) {
+  if (name == "vln") return Task::kVln;
+  if (name == "ndh") return Task::kNdh;
+  throw Error("task", "expected vln or ndh, got '" + name + "'");
+}
+
+ModelConfig ModelConfig::fromPreset(const std::string& name) {
+  ModelConfig c;
+  c.preset = name;
+  if (name == "small") return c;
+  if (name == "paper") {
+    c.feature_dim = 2048 + 4;
+    c.embedding_dim = 300;
+    c.encoder_hidden = 256;
+    c.decoder_hidden = 512;
+    c.attention_dim = 128;
+    return c;
+  }
+  throw Error("--preset", "expected small or paper, got '" + name + "'");
+}
+
+namespace {
+
+// Reads the keys of `j` into fields; rejects unknown keys so that typos do not pass silently.
+class Reader {
+ public:
+  Reader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {
+    if (!j_.is_object()) throw Error(where_, "expected a JSON object");
+  }
+  template <class T>
+  void get(const char* key, T& field) {
+    seen_.insert(key);
+    if (!j_.contains(key)) return;
+    try {
+      field = j_.at(key).get<T>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(where_, std::string("entry '") + key + "': " + e.what());
+    }
+  }
+  const nlohmann::json* sub(const char* key) {
+    seen_.insert(key);
+    return j_.contains(key) ? &j_.at(key) : nullptr;
+  }
+  void finish() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      if (!seen_.count(it.key())) throw Error(where_, "unknown entry '" + it.key() + "'");
+  }
+  const std::string& where() const { return where_; }
+
+ private:
+  const nlohmann::json& j_;
+  std::string where_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace
+
+nlohmann::json toJson(const ModelConfig& c) {
+  return {{"preset", c.preset},
+          {"vocab_size", c.vocab_size},
+          {"feature_dim", c.feature_dim},
+          {"embedding_dim", c.embedding_dim},
+          {"encoder_hidden", c.encoder_hidden},
+          {"decoder_hidden", c.decoder_hidden},
+          {"attention_dim", c.attention_dim},
+          {"classifier_hidden", c.classifier_hidden},
+          {"num_houses", c.num_houses},
+          {"separate_encoders", c.separate_encoders},
+          {"prev_action_input", c.prev_action_input},
+          {"env_loss", envLossName(c.env_loss)},
+          {"grl_lambda", c.grl_lambda},
+          {"dropout", c.dropout}};
+}
+
+nlohmann::json toJson(const LearnerConfig& c) {
+  return {{"learning_rate", c.learning_rate}, {"gamma", c.gamma},
+          {"bc_weight", c.bc_weight},         {"rl_weight", c.rl_weight},
+          {"value_weight", c.value_weight},   {"env_weight", c.env_weight},
+          {"entropy_weight", c.entropy_weight}, {"max_grad_norm", c.max_grad_norm},
+          {"max_importance", c.max_importance}};
+}
+
+nlohmann::json toJson(const TrainConfig& c) {
+  return {{"model", toJson(c.model)},           {"learner", toJson(c.learner)},
+          {"batch_size", c.batch_size},         {"teacher_fraction", c.teacher_fraction},
+          {"max_steps", c.max_steps},           {"seed", c.seed},
+          {"threads", c.threads}};
+}
+
+ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  ModelConfig c;
+  if (j.contains("preset") && j.at("preset").is_string()) c = ModelConfig::fromPreset(j.at("preset").get<std::string>());
+  Reader r(j, where);
+  std::string env_loss = envLossName(c.env_loss);
+  r.get("preset", c.preset);
+  r.get("vocab_size", c.vocab_size);
+  r.get("feature_dim", c.feature_dim);
+  r.get("embedding_dim", c.embedding_dim);
+  r.get("encoder_hidden", c.encoder_hidden);
+  r.get("decoder_hidden", c.decoder_hidden);
+  r.get("attention_dim", c.attention_dim);
+  r.get("classifier_hidden", c.classifier_hidden);
+  r.get("num_houses", c.num_houses);
+  r.get("separate_encoders", c.separate_encoders);
+  r.get("prev_action_input", c.prev_action_input);
+  r.get("env_loss", env_loss);
+  r.get("grl_lambda", c.grl_lambda);
+  r.get("dropout", c.dropout);
+  r.finish();
+  c.env_loss = parseEnvLoss(env_loss);
+  for (int v : {c.feature_dim, c.embedding_dim, c.encoder_hidden, c.decoder_hidden, c.attention_dim,
+                c.classifier_hidden, c.num_houses})
+    if (v <= 0) throw Error(where, "model sizes and num_houses must be positive");
+  if (c.dropout < 0 || c.dropout >= 1) throw Error(where, "dropout must be in [0, 1)");
+  return c;
+}
+
+LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  LearnerConfig c;
+  Reader r(j, where);
+  r.get("learning_rate", c.learning_rate);
+  r.get("gamma", c.gamma);
+  r.get("bc_weight", c.bc_weight);
+  r.get("rl_weight", c.rl_weight);
+  r.get("value_weight", c.value_weight);
+  r.get("env_weight", c.env_weight);
+  r.get("entropy_weight", c.entropy_weight);
+  r.get("max_grad_norm", c.max_grad_norm);
+  r.get("max_importance", c.max_importance);
+  r.finish();
+  if (c.learning_rate <= 0) throw Error(where, "learning_rate must be positive");
+  if (c.gamma < 0 || c.gamma > 1) throw Error(where, "gamma must be in [0, 1]");
+  return c;
+}
+
+TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  TrainConfig c;
+  Reader r(j, where);
+  if (auto* m = r.sub("model")) c.model = modelConfigFromJson(*m, where + ": model");
+  if (auto* l = r.sub("learner")) c.learner = learnerConfigFromJson(*l, where + ": learner");
+  r.get("batch_size", c.batch_size);
+  r.get("teacher_fraction", c.teacher_fraction);
+  r.get("max_steps", c.max_steps);
+  r.get("seed", c.seed);
+  r.get("threads", c.threads);
+  r.finish();
+  if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
+  if (c.teacher_fraction < 0 || c.teacher_fraction > 1) throw Error(where, "teacher_fraction must be in [0, 1]");
+  if (c.max_steps <= 0) throw Error(where, "max_steps must be positive");
+  if (c.threads <= 0) throw Error(where, "threads must be positive");
+  return c;
+}
+
+}  // namespace emnav::agent

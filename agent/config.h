@@ -1,0 +1,75 @@
+// Configuration of the agent as plain structs with defaults (DESIGN.md): filled from the
+// command line or a JSON file; the run writes what it used next to its outputs.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace emnav::agent {
+
+enum class EnvLoss : std::uint8_t {
+  kAgnostic,  // classifier behind a gradient reversal layer (EnvAg)
+  kAware,     // same classifier, gradient passed unchanged (the paper's ablation)
+  kNone,
+};
+const char* envLossName(EnvLoss e);
+EnvLoss parseEnvLoss(const std::string& name);  // throws emnav::Error
+
+struct ModelConfig {
+  std::string preset = "small";
+  int vocab_size = 0;          // including <pad> (0) and <unk> (1)
+  int feature_dim = 132;       // per view: CNN feature + 4 orientation values
+  int embedding_dim = 64;
+  int encoder_hidden = 64;     // per direction of the 2-layer biLSTM
+  int decoder_hidden = 128;    // 2-layer trajectory LSTM
+  int attention_dim = 64;      // cross-modal attention size
+  int classifier_hidden = 128; // environment classifier MLP
+  int num_houses = 1;          // environment classifier outputs
+  bool separate_encoders = false;
+  // RCM feeds the previous action's feature to the trajectory LSTM next to the attended
+  // view; without it the LSTM cannot tell which way it went.
+  bool prev_action_input = true;
+  EnvLoss env_loss = EnvLoss::kAgnostic;
+  double grl_lambda = 1.3;
+  double dropout = 0.0;
+
+  // "paper": embedding 300, biLSTM 256/dir, LSTM 512, attention 128, features 2048+4.
+  // "small" (CPU default): embedding 64, biLSTM 64, LSTM 128, attention 64, features 128+4.
+  static ModelConfig fromPreset(const std::string& name);  // throws emnav::Error on unknown names
+};
+
+struct LearnerConfig {
+  double learning_rate = 1e-3;
+  double gamma = 0.9;            // discount of the shaped rewards
+  double bc_weight = 1.0;        // behaviour cloning on teacher-forced trajectories
+  double rl_weight = 1.0;        // REINFORCE on sampled trajectories
+  double value_weight = 0.5;     // baseline (value head) regression
+  double env_weight = 1.0;       // environment classifier loss
+  double entropy_weight = 0.0;
+  double max_grad_norm = 40.0;   // 0 = no clipping
+  // Truncated importance weights min(1, pi/mu) on the policy gradient, so a learner that is
+  // ahead of its actors stays unbiased-ish (1 in one process: actor and learner agree).
+  double max_importance = 1.0;
+};
+
+struct TrainConfig {
+  ModelConfig model;
+  LearnerConfig learner;
+  int batch_size = 32;
+  double teacher_fraction = 0.5;  // part of each batch that is teacher-forced
+  int max_steps = 15;             // decoding cap per episode
+  std::uint64_t seed = 1;
+  int threads = 2;                // torch::set_num_threads
+};
+
+nlohmann::json toJson(const ModelConfig& c);
+nlohmann::json toJson(const LearnerConfig& c);
+nlohmann::json toJson(const TrainConfig& c);
+// Missing keys keep their defaults; unknown keys and bad values throw emnav::Error naming `where`.
+ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where);
+LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& where);
+TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where);
+
+}  // namespace emnav::agent

@@ -1,0 +1,113 @@
+#include "agent/learner.h"
+
+#include "agent/batch.h"
+
+#include <algorithm>
+
+namespace emnav::agent {
+
+Learner::Learner(RcmModel model, const LearnerConfig& config) : model_(std::move(model)), config_(config) {
+  optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(),
+                                                    torch::optim::AdamOptions(config.learning_rate));
+}
+
+torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* stats) {
+  model_->train();
+  const int B = int(batch.size());
+  const int F = model_->config().feature_dim;
+  int T = 0;
+  std::vector<const Episode*> eps;
+  for (const auto& tr : batch) {
+    T = std::max<int>(T, int(tr.steps.size()));
+    eps.push_back(&tr.episode);
+  }
+  // Discounted returns of the shaped rewards, per step.
+  std::vector<std::vector<float>> returns(B);
+  for (int b = 0; b < B; ++b) {
+    const auto& s = batch[b].steps;
+    returns[b].resize(s.size());
+    double g = 0;
+    for (int t = int(s.size()) - 1; t >= 0; --t) returns[b][t] = float(g = s[t].reward + config_.gamma * g);
+  }
+  auto text = collateText(eps);
+  auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
+  auto state = model_->initialState(enc);
+  auto prev = torch::zeros({B, F});
+
+  torch::Tensor bc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}), env = torch::zeros({}),
+                entropy = torch::zeros({});
+  double n_bc = 0, n_pg = 0, n_env = 0, env_correct = 0;
+  for (int t = 0; t < T; ++t) {
+    std::vector<const Observation*> ptrs(B, nullptr);
+    std::vector<int64_t> act(B, 0);
+    std::vector<float> tw(B, 0), sw(B, 0), vw(B, 0), rt(B, 0), mu(B, 0);
+    for (int b = 0; b < B; ++b) {
+      if (t >= int(batch[b].steps.size())) continue;
+      const auto& s = batch[b].steps[t];
+      ptrs[b] = &s.observation;
+      act[b] = s.action;
+      vw[b] = 1;
+      if (batch[b].mode == ActMode::kTeacher) {
+        tw[b] = 1, ++n_bc;
+      } else {
+        sw[b] = 1, ++n_pg;
+        rt[b] = returns[b][t];
+        mu[b] = s.behaviour_logp;
+      }
+    }
+    auto vec = [](std::vector<float>& v) { return torch::from_blob(v.data(), {int64_t(v.size())}).clone(); };
+    auto actions = torch::from_blob(act.data(), {B}, torch::kLong).clone();
+    auto teacher_w = vec(tw), sample_w = vec(sw), valid = vec(vw), ret = vec(rt), behaviour = vec(mu);
+    auto ob = collateObservations(ptrs, F);
+    auto out = model_->step(enc, state, prev, ob.views, ob.candidates, ob.mask);
+    auto logp_a = out.log_probs.gather(1, actions.unsqueeze(1)).squeeze(1);
+    bc = bc - (teacher_w * logp_a).sum();
+    if (n_pg > 0) {
+      auto adv = ret - out.value.detach();
+      auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
+      pg = pg - (sample_w * rho * adv * logp_a).sum();
+      value = value + (sample_w * (out.value - ret).pow(2)).sum();
+      auto p = out.log_probs.exp();
+      auto safe_logp = out.log_probs.masked_fill(ob.mask.logical_not(), 0.0);
+      entropy = entropy + (sample_w * -(p * safe_logp).sum(1)).sum();
+    }
+    if (out.env_logits.defined()) {
+      auto ce = torch::nn::functional::cross_entropy(
+          out.env_logits, text.houses, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
+      env = env + (valid * ce).sum();
+      env_correct += (valid * (out.env_logits.argmax(1) == text.houses).to(torch::kFloat)).sum().item<double>();
+      n_env += valid.sum().item<double>();
+    }
+    prev = model_->actionFeature(ob.candidates, actions);
+  }
+  bc = bc / std::max(1.0, n_bc);
+  pg = pg / std::max(1.0, n_pg);
+  value = value / std::max(1.0, n_pg);
+  entropy = entropy / std::max(1.0, n_pg);
+  env = env / std::max(1.0, n_env);
+  auto total = config_.bc_weight * bc + config_.rl_weight * (pg + config_.value_weight * value) -
+               config_.entropy_weight * entropy + config_.env_weight * env;
+  if (stats) {
+    stats->loss = total.item<double>();
+    stats->bc_loss = bc.item<double>();
+    stats->pg_loss = pg.item<double>();
+    stats->value_loss = value.item<double>();
+    stats->env_loss = env.item<double>();
+    stats->entropy = entropy.item<double>();
+    stats->env_accuracy = n_env > 0 ? env_correct / n_env : 0;
+    stats->steps = int(n_bc + n_pg);
+  }
+  return total;
+}
+
+LearnStats Learner::learn(const std::vector<Trajectory>& batch) {
+  LearnStats stats;
+  optimizer_->zero_grad();
+  auto total = loss(batch, &stats);
+  total.backward();
+  if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(model_->parameters(), config_.max_grad_norm);
+  optimizer_->step();
+  return stats;
+}
+
+}  // namespace emnav::agent

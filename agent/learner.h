@@ -1,0 +1,36 @@
+// The learner of the actor-learner split: recomputes the policy on a batch of trajectories and
+// minimises behaviour cloning (teacher-forced trajectories) + REINFORCE with a value baseline
+// (sampled trajectories, shaped rewards) + the environment classifier loss, with Adam.
+#pragma once
+
+#include "agent/model.h"
+#include "agent/trajectory.h"
+
+#include <memory>
+#include <vector>
+
+namespace emnav::agent {
+
+struct LearnStats {
+  double loss = 0, bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, entropy = 0;
+  double env_accuracy = 0;  // how often the classifier names the house (chance = 1 / houses)
+  int steps = 0;            // decisions in the batch
+};
+
+class Learner {
+ public:
+  Learner(RcmModel model, const LearnerConfig& config);
+  // Builds the loss graph without stepping (tests inspect gradients through it).
+  torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr);
+  LearnStats learn(const std::vector<Trajectory>& batch);  // one Adam step
+  RcmModel& model() { return model_; }
+  torch::optim::Adam& optimizer() { return *optimizer_; }
+  const LearnerConfig& config() const { return config_; }
+
+ private:
+  RcmModel model_;
+  LearnerConfig config_;
+  std::unique_ptr<torch::optim::Adam> optimizer_;
+};
+
+}  // namespace emnav::agent

@@ -1,0 +1,107 @@
+#include "agent/model.h"
+
+#include "agent/env_interface.h"
+
+namespace emnav::agent {
+
+RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
+  const int E2 = 2 * c.encoder_hidden, H = c.decoder_hidden, F = c.feature_dim, A = c.attention_dim;
+  if (c.vocab_size <= 2) throw std::invalid_argument("RcmModel: vocab_size must include real tokens");
+  if (c.separate_encoders) {
+    for (int t = 0; t < kNumTasks; ++t)
+      encoders_.push_back(register_module(std::string("encoder_") + taskName(Task(t)),
+                                          LanguageEncoder(c.vocab_size, c.embedding_dim, c.encoder_hidden, c.dropout)));
+  } else {
+    encoders_.push_back(
+        register_module("encoder", LanguageEncoder(c.vocab_size, c.embedding_dim, c.encoder_hidden, c.dropout)));
+  }
+  text_keys_ = register_module("text_keys", torch::nn::Linear(torch::nn::LinearOptions(E2, A).bias(false)));
+  view_keys_ = register_module("view_keys", torch::nn::Linear(torch::nn::LinearOptions(F, A).bias(false)));
+  init_ = register_module("decoder_init", torch::nn::Linear(E2, TrajectoryEncoderImpl::kLayers * H));
+  view_attention_ = register_module("view_attention", DotAttention(H, A));
+  text_attention_ = register_module("text_attention", DotAttention(H, A));
+  visual_attention_ = register_module("visual_attention", DotAttention(E2, A));
+  trajectory_ = register_module("trajectory", TrajectoryEncoder(c.prev_action_input ? 2 * F : F, H, c.dropout));
+  predictor_ = register_module("predictor", ActionPredictor(H + E2 + F, F, A));
+  value_ = register_module("value", torch::nn::Linear(H, 1));
+  if (c.env_loss != EnvLoss::kNone)
+    env_classifier_ = register_module("env_classifier",
+                                      EnvClassifier(H, c.classifier_hidden, c.num_houses, c.env_loss, c.grl_lambda));
+  feature_dropout_ = register_module("feature_dropout", torch::nn::Dropout(c.dropout));
+}
+
+EncodedInstructions RcmModelImpl::encode(const torch::Tensor& tokens, const torch::Tensor& lengths,
+                                         const torch::Tensor& tasks) {
+  EncodedText text;
+  if (encoders_.size() == 1) {
+    text = encoders_[0]->forward(tokens, lengths);
+  } else {
+    // Each task's episodes through its own encoder, scattered back into batch order.
+    const auto B = tokens.size(0), L = tokens.size(1);
+    const int D = encoders_[0]->outputDim();
+    text.states = torch::zeros({B, L, D});
+    text.summary = torch::zeros({B, D});
+    text.mask = torch::zeros({B, L}, torch::kBool);
+    for (int t = 0; t < kNumTasks; ++t) {
+      auto idx = (tasks == t).nonzero().squeeze(1);
+      if (idx.numel() == 0) continue;
+      auto part = encoders_[t]->forward(tokens.index_select(0, idx), lengths.index_select(0, idx));
+      text.states = text.states.index_copy(0, idx, part.states);
+      text.summary = text.summary.index_copy(0, idx, part.summary);
+      text.mask = text.mask.index_copy(0, idx, part.mask);
+    }
+  }
+  return {text.states, text_keys_->forward(text.states), text.mask, text.summary};
+}
+
+LstmState RcmModelImpl::initialState(const EncodedInstructions& text) {
+  LstmState s;
+  auto h0 = torch::tanh(init_->forward(text.summary)).chunk(TrajectoryEncoderImpl::kLayers, 1);
+  for (auto& h : h0) {
+    s.h.push_back(h);
+    s.c.push_back(torch::zeros_like(h));
+  }
+  return s;
+}
+
+StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
+                              const torch::Tensor& views_in, const torch::Tensor& candidates,
+                              const torch::Tensor& mask) {
+  auto views = feature_dropout_->forward(views_in);
+  auto keys = view_keys_->forward(views);  // [B, 36, A], shared by both visual attentions
+  auto attended = view_attention_->forward(state.top(), keys, views).context;
+  auto input = config_.prev_action_input ? torch::cat({attended, prev_action}, 1) : attended;
+  state = trajectory_->forward(input, state);
+  const auto& h = state.top();
+  auto c_text = text_attention_->forward(h, text.keys, text.states, text.mask).context;
+  auto c_visual = visual_attention_->forward(c_text, keys, views).context;
+  StepOutput out;
+  out.logits = predictor_->forward(torch::cat({h, c_text, c_visual}, 1), candidates, mask);
+  out.log_probs = torch::log_softmax(out.logits, 1);
+  out.h = h;
+  out.value = value_->forward(h.detach()).squeeze(1);
+  if (env_classifier_) out.env_logits = env_classifier_->forward(h);
+  return out;
+}
+
+torch::Tensor RcmModelImpl::actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const {
+  auto u = predictor_->withStop(candidates);  // [B, K, F]
+  auto idx = actions.view({-1, 1, 1}).expand({-1, 1, u.size(2)});
+  return u.gather(1, idx).squeeze(1);
+}
+
+double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
+  const double F = c.feature_dim, H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
+  const double in = c.prev_action_input ? 2 * F : F;
+  double m = 0;
+  m += kNumViews * F * A;                    // view keys
+  m += 2 * (H * A + kNumViews * (A + F));    // view attention (query, scores, context)
+  m += 4 * H * (in + H) + 4 * H * (H + H);   // two LSTM cells
+  m += H * A + L * (A + E2);                 // text attention
+  m += E2 * A + kNumViews * (A + F);         // visual attention
+  m += (H + E2 + F) * A + K * F * A + K * A; // action predictor
+  if (c.env_loss != EnvLoss::kNone) m += H * c.classifier_hidden + c.classifier_hidden * c.num_houses;
+  return m;
+}
+
+}  // namespace emnav::agent

@@ -1,0 +1,64 @@
+// The RCM agent of Wang et al. (ECCV 2020, section 4): language encoder(s), trajectory
+// encoder over attended views, cross-modal attention, action predictor, a value head for the
+// REINFORCE baseline, and the environment classifier (behind a GRL when environment-agnostic).
+// Environment-agnostic: nothing here knows about houses beyond the classifier's label count.
+#pragma once
+
+#include "agent/action_predictor.h"
+#include "agent/attention.h"
+#include "agent/config.h"
+#include "agent/env_classifier.h"
+#include "agent/language_encoder.h"
+#include "agent/trajectory_encoder.h"
+
+#include <torch/torch.h>
+
+namespace emnav::agent {
+
+struct EncodedInstructions {
+  torch::Tensor states;  // [B, L, 2E]
+  torch::Tensor keys;    // [B, L, A] states projected for attention, once per episode
+  torch::Tensor mask;    // [B, L] bool
+  torch::Tensor summary; // [B, 2E]
+};
+
+struct StepOutput {
+  torch::Tensor logits;      // [B, K], -inf where not navigable
+  torch::Tensor log_probs;   // [B, K]
+  torch::Tensor h;           // [B, H] z_t, the trajectory encoder's top state
+  torch::Tensor value;       // [B] baseline (computed on a detached h_t)
+  torch::Tensor env_logits;  // [B, houses]; undefined when env_loss == none
+};
+
+class RcmModelImpl : public torch::nn::Module {
+ public:
+  explicit RcmModelImpl(const ModelConfig& config);
+  const ModelConfig& config() const { return config_; }
+
+  // tokens [B, L] int64 (0-padded), lengths [B] int64, tasks [B] int64 (Task values).
+  EncodedInstructions encode(const torch::Tensor& tokens, const torch::Tensor& lengths, const torch::Tensor& tasks);
+  LstmState initialState(const EncodedInstructions& text);
+  // One decision. prev_action [B, F] (zeros at t = 0), views [B, 36, F], candidates [B, K, F],
+  // mask [B, K] bool. Advances `state`.
+  StepOutput step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
+                  const torch::Tensor& views, const torch::Tensor& candidates, const torch::Tensor& mask);
+  // The feature fed back after choosing `actions` [B] int64 (the stop embedding included).
+  torch::Tensor actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const;
+
+ private:
+  ModelConfig config_;
+  std::vector<LanguageEncoder> encoders_;  // one, or one per task when separate_encoders
+  torch::nn::Linear text_keys_{nullptr}, view_keys_{nullptr}, init_{nullptr};
+  DotAttention view_attention_{nullptr}, text_attention_{nullptr}, visual_attention_{nullptr};
+  TrajectoryEncoder trajectory_{nullptr};
+  ActionPredictor predictor_{nullptr};
+  torch::nn::Linear value_{nullptr};
+  EnvClassifier env_classifier_{nullptr};
+  torch::nn::Dropout feature_dropout_{nullptr};
+};
+TORCH_MODULE(RcmModel);
+
+// Multiply-adds of one decision step for one sample (the bench's FLOP accounting).
+double stepMultiplyAdds(const ModelConfig& c, int num_candidates, int text_length);
+
+}  // namespace emnav::agent

@@ -1,0 +1,119 @@
+#include "agent/train_bench.h"
+
+#include "agent/model.h"
+#include "agent/runtime.h"
+#include "agent/synthetic_world.h"
+#include "agent/trainer.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace emnav::agent {
+
+nlohmann::json TrainBenchResult::toJson() const {
+  return {{"preset", preset},
+          {"batch", batch},
+          {"iterations", iterations},
+          {"threads", threads},
+          {"ms_per_iteration", ms_per_iteration},
+          {"episodes_per_second", episodes_per_second},
+          {"actor_ms", actor_ms},
+          {"learner_ms", learner_ms},
+          {"steps_per_episode", steps_per_episode},
+          {"parameters", parameters},
+          {"largest_layer", largest_layer},
+          {"gemm", {{"m", gemm_m}, {"k", gemm_k}, {"n", gemm_n}, {"ms", gemm_ms}, {"gflops", gemm_gflops}}},
+          {"ideal_ms", ideal_ms},
+          {"blas", blas}};
+}
+
+namespace {
+
+double seconds(std::chrono::steady_clock::time_point a) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+}
+
+// Median time of C = A * B for [m x k] * [k x n] (what a Linear layer does), in seconds.
+double timeGemm(std::int64_t m, std::int64_t k, std::int64_t n) {
+  torch::NoGradGuard ng;
+  auto a = torch::randn({m, k}), b = torch::randn({k, n});
+  auto c = torch::mm(a, b);
+  std::vector<double> t;
+  for (int i = 0; i < 9; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    torch::mm_out(c, a, b);
+    t.push_back(seconds(t0));
+  }
+  std::nth_element(t.begin(), t.begin() + t.size() / 2, t.end());
+  return t[t.size() / 2];
+}
+
+}  // namespace
+
+TrainBenchResult benchTrain(const TrainBenchOptions& o) {
+  const auto blas = configureTorch(o.threads, true);
+  SyntheticWorldConfig wc;
+  wc.houses = 2;
+  wc.grid = 8;
+  wc.feature_dim = ModelConfig::fromPreset(o.preset).feature_dim;
+  wc.min_route = o.min_steps - 1;  // moves; the stop is the last step
+  wc.max_route = o.max_steps - 1;
+  wc.episodes_per_house = std::max(o.batch, 32);
+  wc.vln_length = o.vln_tokens;
+  wc.ndh_length = o.ndh_tokens;
+  wc.seed = o.seed;
+  auto world = SyntheticWorld::create(wc);
+
+  TrainConfig cfg;
+  cfg.model = ModelConfig::fromPreset(o.preset);
+  cfg.model.vocab_size = world->vocabulary().size();
+  cfg.model.num_houses = wc.houses;
+  cfg.batch_size = o.batch;
+  cfg.teacher_fraction = o.teacher_fraction;
+  cfg.max_steps = o.max_steps;
+  cfg.seed = o.seed;
+  cfg.threads = o.threads;
+  Trainer trainer(cfg, world->episodes(), [world] { return world->makeEnvironment(); });
+
+  TrainBenchResult r;
+  r.preset = o.preset, r.batch = o.batch, r.iterations = o.iterations, r.threads = o.threads;
+  r.parameters = trainer.numParameters();
+  r.blas = blas.kind + " (" + blas.library + ", " + std::to_string(int(blas.gflops)) + " GFLOP/s at 512^2)";
+  trainer.iterate();  // warm-up: first-touch of every buffer
+  double total = 0, actor = 0, learner = 0, steps = 0;
+  for (int i = 0; i < o.iterations; ++i) {
+    auto t0 = std::chrono::steady_clock::now();
+    auto s = trainer.iterate();
+    total += seconds(t0);
+    actor += s.actor_seconds, learner += s.learner_seconds;
+    steps += double(s.steps) / s.episodes;
+  }
+  r.ms_per_iteration = 1e3 * total / o.iterations;
+  r.actor_ms = 1e3 * actor / o.iterations;
+  r.learner_ms = 1e3 * learner / o.iterations;
+  r.episodes_per_second = o.batch * o.iterations / total;
+  r.steps_per_episode = steps / o.iterations;
+
+  // The largest layer by multiply-adds per step: the view key projection over 36 views, the
+  // trajectory LSTM's input weights, or the candidate projection.
+  const auto& m = cfg.model;
+  const std::int64_t B = o.batch, F = m.feature_dim, A = m.attention_dim, H = m.decoder_hidden;
+  const std::int64_t in = m.prev_action_input ? 2 * F : F;
+  struct Shape { const char* name; std::int64_t m, k, n; };
+  std::vector<Shape> shapes = {{"view_keys [B*36 x F] * [F x A]", B * kNumViews, F, A},
+                               {"trajectory LSTM input [B x in] * [in x 4H]", B, in, 4 * H},
+                               {"candidate projection [B*K x F] * [F x A]", B * 5, F, A}};
+  auto big = *std::max_element(shapes.begin(), shapes.end(),
+                               [](const Shape& a, const Shape& b) { return a.m * a.k * a.n < b.m * b.k * b.n; });
+  r.largest_layer = big.name;
+  r.gemm_m = big.m, r.gemm_k = big.k, r.gemm_n = big.n;
+  const double g = timeGemm(big.m, big.k, big.n);
+  r.gemm_ms = 1e3 * g;
+  r.gemm_gflops = 2.0 * big.m * big.k * big.n / g / 1e9;
+  // Per iteration: actor forward (1x) + learner forward (1x) + backward (~2x) over every step.
+  const double macs = 4.0 * stepMultiplyAdds(m, 5, (o.vln_tokens + o.ndh_tokens) / 2) * B * r.steps_per_episode;
+  r.ideal_ms = 1e3 * 2.0 * macs / (r.gemm_gflops * 1e9);
+  return r;
+}
+
+}  // namespace emnav::agent

@@ -1,0 +1,43 @@
+// `emnav bench train`: training throughput of the real actor + learner on synthetic inputs of
+// realistic shapes, next to the time of one dense matrix product of the model's largest layer
+// (the ceiling the step time is compared with). Plain header; the work is in train_bench.cpp.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace emnav::agent {
+
+struct TrainBenchOptions {
+  std::string preset = "small";
+  int batch = 32;
+  int iterations = 5;   // timed, after one warm-up
+  int threads = 2;
+  int vln_tokens = 30, ndh_tokens = 80;
+  int min_steps = 6, max_steps = 15;
+  double teacher_fraction = 0.5;
+  std::uint64_t seed = 1;
+};
+
+struct TrainBenchResult {
+  std::string preset;
+  int batch = 0, iterations = 0, threads = 0;
+  double ms_per_iteration = 0, episodes_per_second = 0;
+  double actor_ms = 0, learner_ms = 0;   // per iteration
+  double steps_per_episode = 0;
+  std::int64_t parameters = 0;
+  // The ceiling: the largest layer as one dense product [m x k] * [k x n].
+  std::string largest_layer;
+  std::int64_t gemm_m = 0, gemm_k = 0, gemm_n = 0;
+  double gemm_ms = 0, gemm_gflops = 0;
+  // Multiply-adds of one iteration (actor forward + learner forward and ~2x for backward) at
+  // the measured GEMM rate: what the iteration would cost if it were all dense products.
+  double ideal_ms = 0;
+  std::string blas;
+  nlohmann::json toJson() const;
+};
+
+TrainBenchResult benchTrain(const TrainBenchOptions& options);
+
+}  // namespace emnav::agent

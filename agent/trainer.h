@@ -1,0 +1,54 @@
+// The training loop in one process: an Actor fills a batch (part teacher-forced, part sampled),
+// the Learner updates, the actor pulls the new parameters. Plain header (pimpl) so that tools/
+// never compile torch headers.
+#pragma once
+
+#include "agent/config.h"
+#include "agent/trajectory.h"
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace emnav::agent {
+
+struct IterationStats {
+  std::int64_t iteration = 0;  // after this update
+  double loss = 0, bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, env_accuracy = 0, entropy = 0;
+  double mean_reward = 0;      // of the sampled trajectories
+  int episodes = 0, steps = 0;
+  double actor_seconds = 0, learner_seconds = 0;
+};
+
+class Trainer {
+ public:
+  using EnvFactory = std::function<std::unique_ptr<Environment>()>;
+  // Seeds torch and the samplers from config.seed, then builds the model. `train` is the pool
+  // episodes are drawn from (shuffled per epoch, so each batch mixes the tasks in the pool).
+  Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFactory make_env);
+  ~Trainer();
+  Trainer(const Trainer&) = delete;
+  Trainer& operator=(const Trainer&) = delete;
+
+  IterationStats iterate();
+  // Runs the current policy on `episodes` (in batches of batch_size).
+  std::vector<Trajectory> rollout(const std::vector<Episode>& episodes, ActMode mode);
+
+  void save(const std::filesystem::path& path);
+  void load(const std::filesystem::path& path);  // resumes exactly: parameters, Adam, RNGs, sampler
+  void loadParameters(const std::filesystem::path& path);  // evaluation only
+  std::int64_t iteration() const;
+
+  const TrainConfig& config() const;
+  std::int64_t numParameters() const;
+  // name -> flattened values, for tests and parameter dumps.
+  std::vector<std::pair<std::string, std::vector<float>>> parameters() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace emnav::agent

@@ -1,0 +1,24 @@
+#include "agent/trajectory_encoder.h"
+
+namespace emnav::agent {
+
+TrajectoryEncoderImpl::TrajectoryEncoderImpl(int input_dim, int hidden, double dropout) : hidden_(hidden) {
+  for (int l = 0; l < kLayers; ++l)
+    cells_.push_back(register_module("cell" + std::to_string(l),
+                                     torch::nn::LSTMCell(l == 0 ? input_dim : hidden, hidden)));
+  dropout_ = register_module("dropout", torch::nn::Dropout(dropout));
+}
+
+LstmState TrajectoryEncoderImpl::forward(const torch::Tensor& input, const LstmState& state) {
+  LstmState next;
+  torch::Tensor x = input;
+  for (int l = 0; l < kLayers; ++l) {
+    auto [h, c] = cells_[l]->forward(x, std::make_tuple(state.h[l], state.c[l]));
+    next.h.push_back(h);
+    next.c.push_back(c);
+    x = l + 1 < kLayers ? dropout_->forward(h) : h;
+  }
+  return next;
+}
+
+}  // namespace emnav::agent

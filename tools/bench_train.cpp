@@ -1,0 +1,88 @@
+// `emnav bench train`: training episodes/s and ms per iteration (actor rollout + learner
+// update) for the small and paper presets on synthetic inputs of realistic shapes (30-token
+// VLN / 80-token NDH instructions, 36 views, ~5 candidates, 6-15 steps), next to one dense
+// matrix product of the model's largest layer measured in the same run (the ceiling).
+#include "agent/runtime.h"
+#include "agent/train_bench.h"
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace emnav::tools {
+namespace {
+
+struct BenchTrainConfig {
+  std::string presets = "small,paper";
+  int batch = 32;
+  int iterations = 5;
+  int threads = 2;
+  std::string allocator = "keep-heap";
+  int seed = 1;
+  std::string out;
+};
+
+void runBenchTrain(const BenchTrainConfig& cfg) {
+  if (cfg.allocator != "keep-heap" && cfg.allocator != "default")
+    throw Error("--allocator", "expected keep-heap or default, got '" + cfg.allocator + "'");
+  if (cfg.batch < 1 || cfg.iterations < 1 || cfg.threads < 1)
+    throw Error("--batch/--iterations/--threads", "must be positive");
+  agent::tuneAllocator(cfg.allocator == "keep-heap" ? agent::AllocatorTuning::kKeepHeap : agent::AllocatorTuning::kNone);
+  std::vector<std::string> presets;
+  std::stringstream ss(cfg.presets);
+  for (std::string p; std::getline(ss, p, ',');) presets.push_back(p);
+  nlohmann::json results = nlohmann::json::array();
+  std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads, batch %d, %d timed iterations\n", cfg.allocator.c_str(),
+              agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
+  std::printf("%-6s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s\n", "preset", "params", "ms/iter", "ep/s", "actor ms",
+              "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s", "ideal ms");
+  for (const auto& p : presets) {
+    agent::TrainBenchOptions o;
+    o.preset = p;
+    o.batch = cfg.batch;
+    o.iterations = cfg.iterations;
+    o.threads = cfg.threads;
+    o.seed = std::uint64_t(cfg.seed);
+    auto r = agent::benchTrain(o);
+    std::ostringstream shape;
+    shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
+    std::printf("%-6s %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f\n", p.c_str(),
+                (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms, r.learner_ms,
+                r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms);
+    results.push_back(r.toJson());
+  }
+  if (!results.empty()) std::printf("BLAS: %s\n", results[0]["blas"].get<std::string>().c_str());
+  if (!cfg.out.empty()) {
+    const std::filesystem::path dir(cfg.out);
+    std::filesystem::create_directories(dir);
+    writeJsonAtomic(dir / "bench_train.json",
+                    {{"results", results}, {"allocator", cfg.allocator}, {"glibc_tunables", agent::glibcTunables()}});
+    writeConfig(dir, "bench train",
+                {{"presets", cfg.presets}, {"batch", cfg.batch}, {"iterations", cfg.iterations},
+                 {"threads", cfg.threads}, {"allocator", cfg.allocator}, {"seed", cfg.seed}, {"out", cfg.out}});
+    std::printf("wrote %s\n", (dir / "bench_train.json").c_str());
+  }
+}
+
+}  // namespace
+
+void addBenchTrain(CLI::App& bench) {
+  auto cfg = std::make_shared<BenchTrainConfig>();
+  CLI::App* c = bench.add_subcommand(
+      "train", "Training episodes/s and ms per iteration (actor + learner) per preset on synthetic inputs of "
+               "realistic shapes, next to one dense product of the model's largest layer");
+  c->add_option("--presets", cfg->presets, "model presets, comma separated (small, paper)")->capture_default_str();
+  c->add_option("--batch", cfg->batch, "episodes per iteration")->capture_default_str();
+  c->add_option("--iterations", cfg->iterations, "timed iterations (after one warm-up)")->capture_default_str();
+  c->add_option("--threads", cfg->threads, "torch threads")->capture_default_str();
+  c->add_option("--allocator", cfg->allocator, "keep-heap (mallopt: freed memory stays mapped) or default")
+      ->capture_default_str();
+  c->add_option("--seed", cfg->seed, "seed of the synthetic inputs and the model")->capture_default_str();
+  c->add_option("--out", cfg->out, "folder for bench_train.json and config.json (none: print only)");
+  c->callback([cfg] { runBenchTrain(*cfg); });
+}
+
+}  // namespace emnav::tools
