@@ -27,17 +27,36 @@ struct AnyPenetration : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// Sums the face normals of the triangles the capsule penetrates (not Bullet's contact
+// normals, which bend at triangle edges and would make a head-on hit slide sideways),
+// oriented towards the capsule and weighted by depth.
 struct NormalSum : btCollisionWorld::ContactResultCallback {
   const btCollisionObject* agent = nullptr;
+  const std::vector<float>* vertices = nullptr;
+  const std::vector<int>* indices = nullptr;
+  btVector3 centre{0, 0, 0};
   btVector3 sum{0, 0, 0};
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int, const btCollisionObjectWrapper*,
-                           int, int) override {
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
+                           const btCollisionObjectWrapper*, int, int index1) override {
     if (cp.getDistance() >= 0) return 0;
-    // m_normalWorldOnB points from B towards A.
-    btVector3 n = cp.m_normalWorldOnB;
-    if (w0->getCollisionObject() != agent) n = -n;
+    const bool agent_is_0 = w0->getCollisionObject() == agent;
+    const int tri = agent_is_0 ? index1 : index0;
+    btVector3 n;
+    if (tri >= 0 && std::size_t(3 * tri + 2) < indices->size()) {
+      auto v = [&](int k) {
+        const int i = (*indices)[3 * tri + k];
+        return btVector3((*vertices)[3 * i], (*vertices)[3 * i + 1], (*vertices)[3 * i + 2]);
+      };
+      n = (v(1) - v(0)).cross(v(2) - v(0));
+      const btVector3 on_mesh = agent_is_0 ? cp.getPositionWorldOnB() : cp.getPositionWorldOnA();
+      if (n.dot(centre - on_mesh) < 0) n = -n;
+    } else {
+      // m_normalWorldOnB points from B towards A.
+      n = agent_is_0 ? cp.m_normalWorldOnB : -cp.m_normalWorldOnB;
+    }
     n.setZ(0);
-    sum += n * (-cp.getDistance() + btScalar(1e-4));
+    if (n.length2() < 1e-12) return 0;
+    sum += n.normalized() * (-cp.getDistance() + btScalar(1e-4));
     return 0;
   }
 };
@@ -154,6 +173,9 @@ Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate) const {
   impl_->agent.setWorldTransform(t);
   NormalSum cb;
   cb.agent = &impl_->agent;
+  cb.vertices = &mesh_->impl().vertices;
+  cb.indices = &mesh_->impl().indices;
+  cb.centre = t.getOrigin();
   impl_->world.contactTest(&impl_->agent, cb);
   const Vec3 n = ev(cb.sum);
   return n.norm() > 1e-9f ? Vec3(n.normalized()) : Vec3::Zero();
@@ -178,22 +200,28 @@ std::optional<Vec3> PhysicsWorld::floorBelow(const Vec3& p, float max_drop) cons
   return h->point;
 }
 
+std::optional<Vec3> PhysicsWorld::step(const Vec3& from, float x, float y) const {
+  const Vec3 p(x, y, from.z());
+  // The capsule at the previous floor height: a step higher than max_step blocks it here.
+  if (!fits(p)) return std::nullopt;
+  // The floor within max_step up or down (the ray starts inside the free capsule).
+  const float probe = body_.max_step + 0.01f;
+  auto f = floorBelow(p + Vec3(0, 0, probe), 2.0f * probe);
+  if (!f) return std::nullopt;
+  if (std::abs(f->z() - from.z()) > 0.01f && !fits(*f)) return std::nullopt;
+  return f;
+}
+
 bool PhysicsWorld::canMoveStraight(const Vec3& a, const Vec3& b, float z_tolerance) const {
   const Eigen::Vector2f d(b.x() - a.x(), b.y() - a.y());
   const float len = d.norm();
   const int n = std::max(1, int(std::ceil(len / body_.sample_step)));
-  const float probe = body_.max_step + 0.01f;
   Vec3 cur = a;
   if (!fits(cur)) return false;
   for (int i = 1; i <= n; ++i) {
     const float t = float(i) / float(n);
-    const Vec3 p(a.x() + d.x() * t, a.y() + d.y() * t, cur.z());
-    // The capsule at the previous floor height: a step higher than max_step blocks it here.
-    if (!fits(p)) return false;
-    // The floor within max_step up or down (the ray starts inside the free capsule).
-    auto f = floorBelow(p + Vec3(0, 0, probe), 2.0f * probe);
+    auto f = step(cur, a.x() + d.x() * t, a.y() + d.y() * t);
     if (!f) return false;
-    if (std::abs(f->z() - cur.z()) > 0.01f && !fits(*f)) return false;
     cur = *f;
   }
   return std::abs(cur.z() - b.z()) <= z_tolerance;

@@ -77,6 +77,10 @@ class PhysicsWorld {
   // at most max_step (steps up and down), the floor is walkable, never missing (no gaps,
   // no falling off a ledge), and the walk ends on b's floor (within `z_tolerance`).
   bool canMoveStraight(const Vec3& a, const Vec3& b, float z_tolerance = 0.1f) const;
+  // One short move (at most ~sample_step) of the agent standing on `from` to (x, y): the
+  // capsule at the old floor height must fit there, the floor under it be walkable within
+  // max_step up or down, and the capsule fit on it. Returns the new floor point.
+  std::optional<Vec3> step(const Vec3& from, float x, float y) const;
 
   // First hit along the segment from -> to.
   std::optional<RayHit> ray(const Vec3& from, const Vec3& to) const;
