@@ -1,0 +1,2 @@
+emnav_library(emnav_scenes)
+target_link_libraries(emnav_scenes PUBLIC emnav_render emnav_assets)

@@ -1,0 +1,410 @@
+#include "scenes/floor_plan.h"
+
+#include "assets/error.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace emnav::scenes {
+
+const char* roomLabel(RoomType t) {
+  switch (t) {
+    case RoomType::kLivingRoom: return "living room";
+    case RoomType::kKitchen: return "kitchen";
+    case RoomType::kDiningRoom: return "dining room";
+    case RoomType::kBedroom: return "bedroom";
+    case RoomType::kBathroom: return "bathroom";
+    case RoomType::kToilet: return "toilet";
+    case RoomType::kOffice: return "office";
+    case RoomType::kHallway: return "hallway";
+    case RoomType::kLaundryRoom: return "laundry room";
+    case RoomType::kCloset: return "closet";
+    case RoomType::kEntryway: return "entryway";
+    case RoomType::kStairs: return "stairs";
+  }
+  return "room";
+}
+
+bool isLeafRoom(RoomType t) {
+  return t == RoomType::kBathroom || t == RoomType::kToilet || t == RoomType::kCloset || t == RoomType::kLaundryRoom;
+}
+
+float Rect::distanceTo(const Vec2& p) const {
+  const float dx = std::max({x0 - p.x(), 0.0f, p.x() - x1});
+  const float dy = std::max({y0 - p.y(), 0.0f, p.y() - y1});
+  return std::sqrt(dx * dx + dy * dy);
+}
+
+Rect Door::opening(float t) const {
+  return vertical ? Rect{line - 0.5f * t, lo, line + 0.5f * t, hi} : Rect{lo, line - 0.5f * t, hi, line + 0.5f * t};
+}
+
+Rect Door::clearZone(int room, float t, float depth, float margin) const {
+  const float face = 0.5f * t;
+  const bool below = room == room_a;  // room a lies at smaller x (vertical) or smaller y
+  if (vertical) {
+    return below ? Rect{line - face - depth, lo - margin, line - face, hi + margin}
+                 : Rect{line + face, lo - margin, line + face + depth, hi + margin};
+  }
+  return below ? Rect{lo - margin, line - face - depth, hi + margin, line - face}
+               : Rect{lo - margin, line + face, hi + margin, line + face + depth};
+}
+
+namespace {
+
+struct Want {
+  RoomType type;
+  float area;
+};
+
+float roundTo(float v, float step) { return std::round(v / step) * step; }
+
+std::vector<Want> makeProgram(int n, Rng& rng) {
+  auto areaOf = [&](RoomType t) {
+    switch (t) {
+      case RoomType::kLivingRoom: return rng.uniform(16.0f, 28.0f);
+      case RoomType::kKitchen: return rng.uniform(8.0f, 14.0f);
+      case RoomType::kDiningRoom: return rng.uniform(9.0f, 15.0f);
+      case RoomType::kBedroom: return rng.uniform(9.0f, 16.0f);
+      case RoomType::kBathroom: return rng.uniform(4.5f, 7.5f);
+      case RoomType::kToilet: return rng.uniform(3.0f, 4.0f);
+      case RoomType::kOffice: return rng.uniform(7.0f, 11.0f);
+      case RoomType::kLaundryRoom: return rng.uniform(3.5f, 6.0f);
+      case RoomType::kCloset: return rng.uniform(3.0f, 4.5f);
+      case RoomType::kEntryway: return rng.uniform(3.5f, 6.0f);
+      default: return 4.0f;
+    }
+  };
+  std::vector<RoomType> types = {RoomType::kLivingRoom, RoomType::kKitchen, RoomType::kBedroom, RoomType::kBathroom};
+  // A hallway when there are many rooms to connect; it is laid out as a strip, not from an area.
+  const bool hallway = n >= 8 || (n >= 6 && rng.chance(0.5));
+  const int want_rooms = n - (hallway ? 1 : 0);
+  struct Pool {
+    RoomType t;
+    double w;
+    int cap;
+  };
+  std::vector<Pool> pool = {{RoomType::kBedroom, 3.0, 3},  {RoomType::kDiningRoom, 2.0, 1},
+                            {RoomType::kOffice, 1.5, 1},   {RoomType::kToilet, 1.2, 1},
+                            {RoomType::kLaundryRoom, 1.0, 1}, {RoomType::kCloset, 1.0, 2},
+                            {RoomType::kEntryway, 1.0, 1}, {RoomType::kBathroom, 0.6, 1}};
+  while (int(types.size()) < want_rooms) {
+    std::vector<double> w;
+    for (const auto& p : pool) w.push_back(p.cap > 0 ? p.w : 0.0);
+    if (std::accumulate(w.begin(), w.end(), 0.0) <= 0) break;
+    const int i = rng.weighted(w);
+    types.push_back(pool[std::size_t(i)].t);
+    --pool[std::size_t(i)].cap;
+  }
+  std::vector<Want> out;
+  for (RoomType t : types) out.push_back({t, areaOf(t)});
+  if (hallway) out.push_back({RoomType::kHallway, 0.0f});
+  return out;
+}
+
+float minDimension(RoomType t) {
+  switch (t) {
+    case RoomType::kLivingRoom: return 3.2f;
+    case RoomType::kBedroom: return 2.6f;
+    case RoomType::kDiningRoom: return 2.8f;
+    case RoomType::kKitchen: return 2.4f;
+    case RoomType::kOffice: return 2.4f;
+    case RoomType::kHallway: return 1.3f;
+    case RoomType::kBathroom: return 1.8f;
+    default: return 1.6f;
+  }
+}
+
+// Recursive area-weighted split with a small search: every cut of the (shuffled) list into
+// two runs, in both directions, is scored; the three best (with noise, for variety) are
+// followed down and the split whose rooms end up squarest and wide enough wins. Returns the
+// summed cost of the rooms (aspect ratio, +20 per room narrower than its minimum).
+float splitRooms(const std::vector<int>& ids, const std::vector<Want>& rooms, const Rect& r, Rng& rng,
+                 std::vector<Rect>& cells) {
+  if (ids.size() == 1) {
+    cells[std::size_t(ids[0])] = r;
+    const float mn = std::min(r.width(), r.height()), mx = std::max(r.width(), r.height());
+    return mx / std::max(mn, 1e-3f) + (mn < minDimension(rooms[std::size_t(ids[0])].type) ? 20.0f : 0.0f);
+  }
+  float total = 0;
+  for (int i : ids) total += rooms[std::size_t(i)].area;
+  struct Cand {
+    float cost;
+    std::size_t k;
+    Rect a, b;
+  };
+  std::vector<Cand> cands;
+  float acc = 0;
+  for (std::size_t k = 1; k < ids.size(); ++k) {
+    acc += rooms[std::size_t(ids[k - 1])].area;
+    const float f = acc / total;
+    for (int o = 0; o < 2; ++o) {
+      Rect a = r, b = r;
+      if (o == 0) {
+        const float x = roundTo(r.x0 + f * r.width(), 0.05f);
+        a.x1 = x, b.x0 = x;
+      } else {
+        const float y = roundTo(r.y0 + f * r.height(), 0.05f);
+        a.y1 = y, b.y0 = y;
+      }
+      // Quick score: the thinner child's aspect, thin strips heavily penalised.
+      const float mn = std::min({a.width(), a.height(), b.width(), b.height()});
+      const float asp = std::max(std::max(a.width(), a.height()) / std::max(1e-3f, std::min(a.width(), a.height())),
+                                 std::max(b.width(), b.height()) / std::max(1e-3f, std::min(b.width(), b.height())));
+      cands.push_back({asp + (mn < 1.6f ? 20.0f : 0.0f) + rng.uniform(0.0f, 0.5f), k, a, b});
+    }
+  }
+  std::stable_sort(cands.begin(), cands.end(), [](const Cand& x, const Cand& y) { return x.cost < y.cost; });
+  const std::size_t tries = std::min<std::size_t>(cands.size(), ids.size() > 4 ? 2 : 3);
+  float best = 1e30f;
+  std::vector<Rect> best_cells;
+  for (std::size_t c = 0; c < tries; ++c) {
+    std::vector<Rect> tmp = cells;
+    const auto& cd = cands[c];
+    std::vector<int> ia(ids.begin(), ids.begin() + long(cd.k)), ib(ids.begin() + long(cd.k), ids.end());
+    const float cost = splitRooms(ia, rooms, cd.a, rng, tmp) + splitRooms(ib, rooms, cd.b, rng, tmp);
+    if (cost < best) best = cost, best_cells = std::move(tmp);
+  }
+  cells = std::move(best_cells);
+  return best;
+}
+
+struct Adjacency {
+  int a, b;          // a at smaller coordinate across the line
+  bool vertical;     // line x = c
+  float line, lo, hi;  // shared interval along the line
+};
+
+std::vector<Adjacency> adjacencies(const std::vector<Rect>& cells, float min_len) {
+  std::vector<Adjacency> out;
+  const float eps = 1e-3f;
+  for (int i = 0; i < int(cells.size()); ++i)
+    for (int j = 0; j < int(cells.size()); ++j) {
+      if (i == j) continue;
+      const Rect& a = cells[std::size_t(i)];
+      const Rect& b = cells[std::size_t(j)];
+      if (std::abs(a.x1 - b.x0) < eps) {
+        const float lo = std::max(a.y0, b.y0), hi = std::min(a.y1, b.y1);
+        if (hi - lo >= min_len) out.push_back({i, j, true, a.x1, lo, hi});
+      }
+      if (std::abs(a.y1 - b.y0) < eps) {
+        const float lo = std::max(a.x0, b.x0), hi = std::min(a.x1, b.x1);
+        if (hi - lo >= min_len) out.push_back({i, j, false, a.y1, lo, hi});
+      }
+    }
+  return out;
+}
+
+double hubScore(RoomType u, RoomType v) {
+  if (isLeafRoom(u)) return -1e9;
+  double s = 0;
+  switch (u) {
+    case RoomType::kHallway: s = 10; break;
+    case RoomType::kEntryway: s = 8; break;
+    case RoomType::kLivingRoom: s = 8; break;
+    case RoomType::kDiningRoom: s = 6; break;
+    case RoomType::kKitchen: s = 4; break;
+    case RoomType::kOffice: s = 1; break;
+    case RoomType::kBedroom: s = 0.5; break;
+    default: s = 2; break;
+  }
+  auto pair = [&](RoomType a, RoomType b) { return (u == a && v == b) || (u == b && v == a); };
+  if (u == RoomType::kBedroom && v == RoomType::kCloset) s += 12;
+  if (u == RoomType::kBedroom && v == RoomType::kBathroom) s += 2;
+  if (u == RoomType::kKitchen && v == RoomType::kLaundryRoom) s += 6;
+  if (u == RoomType::kKitchen && v == RoomType::kToilet) s -= 3;
+  if (pair(RoomType::kKitchen, RoomType::kDiningRoom)) s += 6;
+  if (pair(RoomType::kLivingRoom, RoomType::kDiningRoom)) s += 4;
+  if (pair(RoomType::kEntryway, RoomType::kLivingRoom) || pair(RoomType::kEntryway, RoomType::kHallway)) s += 3;
+  if (u == RoomType::kHallway && (v == RoomType::kBathroom || v == RoomType::kToilet)) s += 3;
+  return s;
+}
+
+bool isPublic(RoomType t) {
+  return t == RoomType::kLivingRoom || t == RoomType::kKitchen || t == RoomType::kDiningRoom ||
+         t == RoomType::kHallway || t == RoomType::kEntryway;
+}
+
+// One layout attempt; false when a rule is violated (the caller retries with new draws).
+bool tryLayout(const std::vector<Want>& program, FloorPlan& plan, Rng& rng) {
+  const float t = plan.wall_thickness;
+  std::vector<Want> rooms = program;
+  rng.shuffle(rooms);
+  const bool hallway = std::any_of(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; });
+  float S = 0;
+  for (const auto& w : rooms) S += w.area;
+  const float aspect = rng.uniform(1.05f, 1.6f);
+  const float hw = hallway ? roundTo(rng.uniform(1.35f, 1.7f), 0.05f) : 0.0f;
+  // Long side W along x: W * D = S + hw * W with W / D = aspect.
+  float W = 0.5f * (aspect * hw + std::sqrt(aspect * aspect * hw * hw + 4.0f * aspect * S));
+  float D = W / aspect;
+  // Keep the footprint within 60..200 m2 by scaling the rooms.
+  const float A = W * D;
+  const float target = std::clamp(A, 62.0f, 198.0f);
+  if (A != target) {
+    const float s = target / A;
+    for (auto& w : rooms) w.area *= s;
+    S *= s;
+    W = 0.5f * (aspect * hw + std::sqrt(aspect * aspect * hw * hw + 4.0f * aspect * S));
+    D = W / aspect;
+  }
+  W = roundTo(W, 0.1f), D = roundTo(D, 0.1f);
+  plan.footprint = Rect{0, 0, W, D};
+
+  std::vector<int> ids;
+  std::vector<float> area;
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    area.push_back(rooms[i].area);
+    if (rooms[i].type != RoomType::kHallway) ids.push_back(int(i));
+  }
+  std::vector<Rect> cells(rooms.size());
+  if (hallway) {
+    const int hall = int(std::find_if(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; }) -
+                         rooms.begin());
+    // Two bands either side of the strip, rooms dealt to the band with less area so far.
+    std::vector<int> sorted = ids;
+    std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return area[std::size_t(a)] > area[std::size_t(b)]; });
+    std::vector<int> lower, upper;
+    float al = 0, au = 0;
+    for (int i : sorted) {
+      const bool to_lower = al < au || (al == au && rng.chance(0.5));
+      (to_lower ? lower : upper).push_back(i);
+      (to_lower ? al : au) += area[std::size_t(i)];
+    }
+    if (lower.empty() || upper.empty()) return false;
+    // Shuffled for variety, or largest first so that the small rooms end up cut from one
+    // block together (a toilet next to a closet), which crowded plans need.
+    const bool sorted_bands = rng.chance(0.5);
+    if (!sorted_bands) {
+      rng.shuffle(lower);
+      rng.shuffle(upper);
+    }
+    const float ys = roundTo((D - hw) * al / (al + au), 0.05f);
+    if (ys < 2.4f || D - hw - ys < 2.4f) return false;
+    cells[std::size_t(hall)] = Rect{0, ys, W, ys + hw};
+    splitRooms(lower, rooms, Rect{0, 0, W, ys}, rng, cells);
+    splitRooms(upper, rooms, Rect{0, ys + hw, W, D}, rng, cells);
+  } else {
+    splitRooms(ids, rooms, plan.footprint, rng, cells);
+  }
+  for (std::size_t i = 0; i < rooms.size(); ++i) {
+    const Rect& c = cells[i];
+    const float mn = std::min(c.width(), c.height()), mx = std::max(c.width(), c.height());
+    if (mn < minDimension(rooms[i].type)) return false;
+    if (rooms[i].type != RoomType::kHallway && mx > 2.8f * mn) return false;
+  }
+
+  // Doors: Prim's spanning tree over long-enough shared walls, hubs first, leaves stay leaves.
+  const float margin = 0.5f * t + 0.3f;
+  const auto adj = adjacencies(cells, plan.door_width + 2.0f * margin);
+  const int n = int(rooms.size());
+  int root = 0;
+  for (RoomType pref : {RoomType::kHallway, RoomType::kEntryway, RoomType::kLivingRoom}) {
+    auto it = std::find_if(rooms.begin(), rooms.end(), [&](const Want& w) { return w.type == pref; });
+    if (it != rooms.end()) {
+      root = int(it - rooms.begin());
+      break;
+    }
+  }
+  std::vector<char> in_tree(std::size_t(n), 0);
+  in_tree[std::size_t(root)] = 1;
+  std::vector<int> chosen;  // indices into adj
+  for (int added = 1; added < n; ++added) {
+    int best = -1;
+    double best_score = -1e8;
+    for (int e = 0; e < int(adj.size()); ++e) {
+      const auto& ad = adj[std::size_t(e)];
+      int u = -1, v = -1;
+      if (in_tree[std::size_t(ad.a)] && !in_tree[std::size_t(ad.b)]) u = ad.a, v = ad.b;
+      else if (in_tree[std::size_t(ad.b)] && !in_tree[std::size_t(ad.a)]) u = ad.b, v = ad.a;
+      else continue;
+      const double s = hubScore(rooms[std::size_t(u)].type, rooms[std::size_t(v)].type) + rng.uniform(0.0f, 3.0f);
+      if (s > best_score) best_score = s, best = e;
+    }
+    if (best < 0) return false;  // disconnected, or reachable only through a bathroom
+    chosen.push_back(best);
+    in_tree[std::size_t(adj[std::size_t(best)].a)] = in_tree[std::size_t(adj[std::size_t(best)].b)] = 1;
+  }
+  // A few loops between public rooms, as real plans have.
+  int loops = 0;
+  for (int e = 0; e < int(adj.size()) && loops < 2; ++e) {
+    const auto& ad = adj[std::size_t(e)];
+    if (ad.a > ad.b) continue;
+    bool used = false;
+    for (int c : chosen) {
+      const auto& o = adj[std::size_t(c)];
+      if ((o.a == ad.a && o.b == ad.b) || (o.a == ad.b && o.b == ad.a)) used = true;
+    }
+    if (used || !isPublic(rooms[std::size_t(ad.a)].type) || !isPublic(rooms[std::size_t(ad.b)].type)) continue;
+    if (rng.chance(0.5)) {
+      chosen.push_back(e);
+      ++loops;
+    }
+  }
+
+  plan.rooms.clear();
+  plan.doors.clear();
+  std::vector<int> per_type(kRoomTypeCount, 0);
+  for (int i = 0; i < n; ++i) {
+    Room r;
+    r.index = i;
+    r.type = rooms[std::size_t(i)].type;
+    r.label = roomLabel(r.type);
+    std::string base = r.label;
+    std::replace(base.begin(), base.end(), ' ', '_');
+    r.name = base + "_" + std::to_string(per_type[std::size_t(r.type)]++);
+    r.cell = cells[std::size_t(i)];
+    r.interior = r.cell.shrunk(0.5f * t);
+    plan.rooms.push_back(std::move(r));
+  }
+  for (int e : chosen) {
+    const auto& ad = adj[std::size_t(e)];
+    Door d;
+    d.room_a = ad.a, d.room_b = ad.b;
+    d.vertical = ad.vertical;
+    d.line = ad.line;
+    const float lo = ad.lo + margin + 0.5f * plan.door_width, hi = ad.hi - margin - 0.5f * plan.door_width;
+    // Doors sit near a corner more often than not, which leaves whole walls for furniture.
+    const double u = rng.uniform();
+    const float pick = u < 0.35 ? lo : u < 0.7 ? hi : rng.uniform(lo, std::max(lo, hi));
+    const float c = roundTo(pick, 0.05f);
+    const float cc = std::clamp(c, lo, std::max(lo, hi));
+    d.lo = cc - 0.5f * plan.door_width, d.hi = cc + 0.5f * plan.door_width;
+    d.height = plan.door_height;
+    plan.rooms[std::size_t(d.room_a)].doors.push_back(int(plan.doors.size()));
+    plan.rooms[std::size_t(d.room_b)].doors.push_back(int(plan.doors.size()));
+    plan.doors.push_back(d);
+  }
+  return true;
+}
+
+}  // namespace
+
+FloorPlan generateFloorPlan(const FloorPlanParams& p, Rng& rng) {
+  if (p.min_rooms < 1 || p.max_rooms > 12 || p.min_rooms > p.max_rooms)
+    throw Error("--min-rooms/--max-rooms", "need 1 <= min <= max <= 12, got " + std::to_string(p.min_rooms) + ".." +
+                                               std::to_string(p.max_rooms));
+  if (p.floors != 1) throw Error("--floors", "only 1 floor is supported, got " + std::to_string(p.floors));
+  FloorPlan plan;
+  plan.wall_height = roundTo(rng.uniform(2.6f, 3.0f), 0.05f);
+  plan.wall_thickness = roundTo(rng.uniform(0.10f, 0.20f), 0.01f);
+  plan.door_width = 1.0f;
+  plan.door_height = roundTo(rng.uniform(2.0f, 2.1f), 0.01f);
+  int n = rng.uniformInt(std::max(p.min_rooms, 4), p.max_rooms);
+  if (p.max_rooms < 4) n = p.max_rooms;
+  for (int attempt = 0;; ++attempt) {
+    // After many failures the program gets a new draw (and every 1000, one room fewer):
+    // a plan always comes out, deterministically.
+    const int rooms = std::max(1, n - attempt / 1000);
+    Rng sub = rng.fork(std::uint64_t(attempt));
+    std::vector<Want> program = makeProgram(rooms, sub);
+    if (rooms < 4) program.resize(std::size_t(rooms));
+    if (tryLayout(program, plan, sub)) {
+      plan.attempts = attempt + 1;
+      return plan;
+    }
+  }
+}
+
+}  // namespace emnav::scenes

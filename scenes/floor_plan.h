@@ -1,0 +1,97 @@
+// Floor plans: a rectangular footprint split into rectangular rooms (an optional hallway
+// strip, then a recursive area-weighted split), typed rooms, and door openings between
+// adjacent rooms forming a spanning tree plus a few loops.
+//
+// Geometry: a room's `cell` runs to the wall centrelines, so the cells of one level tile the
+// footprint and every floor point belongs to exactly one room (the semantics polygon is
+// the cell). Walls are `wall_thickness` thick and centred on the cell edges; the walkable
+// `interior` is the cell shrunk by half a wall on every side. A door is a gap in one wall
+// line, `door_width` wide along it and `door_height` high.
+#pragma once
+
+#include "scenes/rng.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace emnav::scenes {
+
+using Vec2 = Eigen::Vector2f;
+
+enum class RoomType {
+  kLivingRoom, kKitchen, kDiningRoom, kBedroom, kBathroom, kToilet, kOffice, kHallway,
+  kLaundryRoom, kCloset, kEntryway, kStairs
+};
+constexpr int kRoomTypeCount = 12;
+// R2R / Matterport-style region label: "living room", "kitchen", ...
+const char* roomLabel(RoomType t);
+// Rooms reached through one door only (a bathroom is not a corridor).
+bool isLeafRoom(RoomType t);
+
+struct Rect {
+  float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+  float width() const { return x1 - x0; }
+  float height() const { return y1 - y0; }
+  float area() const { return width() * height(); }
+  Vec2 center() const { return {0.5f * (x0 + x1), 0.5f * (y0 + y1)}; }
+  Rect shrunk(float m) const { return {x0 + m, y0 + m, x1 - m, y1 - m}; }
+  bool contains(const Vec2& p) const { return p.x() >= x0 && p.x() <= x1 && p.y() >= y0 && p.y() <= y1; }
+  // Interiors intersect by more than eps in both axes (touching does not count).
+  bool overlaps(const Rect& o, float eps = 1e-4f) const {
+    return x0 < o.x1 - eps && o.x0 < x1 - eps && y0 < o.y1 - eps && o.y0 < y1 - eps;
+  }
+  float distanceTo(const Vec2& p) const;  // 0 inside
+};
+
+struct Door {
+  int room_a = -1, room_b = -1;  // room indices; a is left/below of the wall line
+  int level = 0;
+  bool vertical = false;  // the wall line is x = line (door spans y in [lo, hi]); else y = line
+  float line = 0;
+  float lo = 0, hi = 0;
+  float height = 2.05f;
+  Vec2 center() const { return vertical ? Vec2(line, 0.5f * (lo + hi)) : Vec2(0.5f * (lo + hi), line); }
+  // The opening through the wall band (thickness t), as a rectangle in plan.
+  Rect opening(float t) const;
+  // The zone that must stay clear in front of the door on room `room`'s side: `depth`
+  // metres deep from the wall face and `margin` wider than the opening on each side.
+  Rect clearZone(int room, float t, float depth = 1.0f, float margin = 0.1f) const;
+};
+
+struct Room {
+  int index = 0;
+  RoomType type = RoomType::kLivingRoom;
+  std::string label;  // roomLabel(type)
+  std::string name;   // unique: "bedroom_1"
+  int level = 0;
+  Rect cell;      // to the wall centrelines
+  Rect interior;  // walkable, inside the wall faces
+  float floor_z = 0.0f;
+  std::vector<int> doors;  // indices into FloorPlan::doors
+};
+
+struct FloorPlanParams {
+  int min_rooms = 5;
+  int max_rooms = 12;
+  int floors = 1;  // only 1 is supported by generateFloorPlan for now
+};
+
+struct FloorPlan {
+  Rect footprint;
+  float wall_height = 2.8f;     // floor to ceiling
+  float wall_thickness = 0.15f;
+  float door_width = 1.0f;
+  float door_height = 2.05f;
+  int levels = 1;
+  std::vector<Room> rooms;
+  std::vector<Door> doors;
+  int attempts = 0;  // layouts tried before one met every rule (for the record)
+};
+
+// Throws emnav::Error when the parameters are out of range (rooms outside 1..12 or
+// min > max). Always returns a valid plan for valid parameters.
+FloorPlan generateFloorPlan(const FloorPlanParams& params, Rng& rng);
+
+}  // namespace emnav::scenes

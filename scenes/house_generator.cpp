@@ -1,0 +1,346 @@
+#include "scenes/house_generator.h"
+
+#include "assets/atomic_file.h"
+#include "assets/exporter.h"
+#include "assets/scene_builder.h"
+#include "assets/semantics.h"
+#include "render/image_io.h"
+#include "scenes/plan_image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace emnav::scenes {
+
+using assets::Vec3;
+namespace fs = std::filesystem;
+
+std::uint64_t houseSeed(std::uint64_t seed, int index) {
+  return Rng::mix(Rng::mix(seed) ^ (0xD1B54A32D192ED03ull * std::uint64_t(index + 1)));
+}
+
+namespace {
+
+// A vertical quad from p to q (plan points) between heights z0 and z1, facing along n.
+void wallQuad(assets::SceneBuilder& b, Vec2 p, Vec2 q, float z0, float z1, const Vec2& n, int m, int obj) {
+  if ((q - p).norm() < 1e-5f || z1 - z0 < 1e-5f) return;
+  // (q - p) x up points to the right of p->q; we want it along n.
+  const Vec2 d = q - p;
+  const float cross_x = d.y(), cross_y = -d.x();  // (d, 0) x (0, 0, 1)
+  if (cross_x * n.x() + cross_y * n.y() < 0) std::swap(p, q);
+  b.quad(Vec3(p.x(), p.y(), z0), Vec3(q.x(), q.y(), z0), Vec3(q.x(), q.y(), z1), Vec3(p.x(), p.y(), z1), m, obj);
+}
+
+// A horizontal rectangle at height z facing up or down.
+void flatQuad(assets::SceneBuilder& b, const Rect& r, float z, bool up, int m, int obj, float uv) {
+  const Vec3 a(r.x0, r.y0, z), bb(r.x1, r.y0, z), c(r.x1, r.y1, z), d(r.x0, r.y1, z);
+  if (up) b.quad(a, bb, c, d, m, obj, uv);
+  else b.quad(a, d, c, bb, m, obj, uv);
+}
+
+struct SideDoor {
+  float lo, hi, height;
+};
+
+// The four wall faces of a room with their door gaps (lintels above the gaps).
+void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj) {
+  const Rect& I = room.interior;
+  const float H = plan.wall_height, z = room.floor_z;
+  for (int side = 0; side < 4; ++side) {
+    std::vector<SideDoor> gaps;
+    for (int di : room.doors) {
+      const Door& d = plan.doors[std::size_t(di)];
+      const bool vertical_side = side == 1 || side == 3;
+      if (d.vertical != vertical_side) continue;
+      const float edge = side == 0 ? room.cell.y0 : side == 1 ? room.cell.x1 : side == 2 ? room.cell.y1 : room.cell.x0;
+      if (std::abs(d.line - edge) > 1e-3f) continue;
+      gaps.push_back({d.lo, d.hi, d.height});
+    }
+    std::sort(gaps.begin(), gaps.end(), [](const SideDoor& a, const SideDoor& c) { return a.lo < c.lo; });
+    const bool along_x = side == 0 || side == 2;
+    const float fixed = side == 0 ? I.y0 : side == 1 ? I.x1 : side == 2 ? I.y1 : I.x0;
+    const Vec2 n = side == 0 ? Vec2(0, 1) : side == 1 ? Vec2(-1, 0) : side == 2 ? Vec2(0, -1) : Vec2(1, 0);
+    auto pt = [&](float s) { return along_x ? Vec2(s, fixed) : Vec2(fixed, s); };
+    float a = along_x ? I.x0 : I.y0;
+    const float end = along_x ? I.x1 : I.y1;
+    for (const auto& g : gaps) {
+      wallQuad(b, pt(a), pt(g.lo), z, z + H, n, m, obj);
+      wallQuad(b, pt(g.lo), pt(g.hi), z + g.height, z + H, n, m, obj);
+      a = g.hi;
+    }
+    wallQuad(b, pt(a), pt(end), z, z + H, n, m, obj);
+  }
+}
+
+// Jambs and lintel underside through the wall band, and a trim around the opening on both faces.
+void doorGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Door& d, float floor_z, int wall_m, int trim_m,
+                  int wall_obj, int door_obj) {
+  const float t = plan.wall_thickness, h = d.height, z = floor_z;
+  const Rect o = d.opening(t);
+  if (d.vertical) {
+    wallQuad(b, {o.x0, d.lo}, {o.x1, d.lo}, z, z + h, {0, 1}, wall_m, wall_obj);
+    wallQuad(b, {o.x0, d.hi}, {o.x1, d.hi}, z, z + h, {0, -1}, wall_m, wall_obj);
+  } else {
+    wallQuad(b, {d.lo, o.y0}, {d.lo, o.y1}, z, z + h, {1, 0}, wall_m, wall_obj);
+    wallQuad(b, {d.hi, o.y0}, {d.hi, o.y1}, z, z + h, {-1, 0}, wall_m, wall_obj);
+  }
+  flatQuad(b, o, z + h, false, wall_m, wall_obj, 1.0f);
+  const float tw = 0.07f, tp = 0.015f;
+  for (int s : {-1, 1}) {
+    const float face = d.line + s * 0.5f * t;
+    const float f0 = s < 0 ? face - tp : face, f1 = s < 0 ? face : face + tp;
+    auto box = [&](float a0, float a1, float z0, float z1) {
+      if (d.vertical) b.box(Vec3(f0, a0, z + z0), Vec3(f1, a1, z + z1), trim_m, door_obj);
+      else b.box(Vec3(a0, f0, z + z0), Vec3(a1, f1, z + z1), trim_m, door_obj);
+    };
+    box(d.lo - tw, d.lo, 0, h + tw);
+    box(d.hi, d.hi + tw, 0, h + tw);
+    box(d.lo, d.hi, h, h + tw);
+  }
+}
+
+std::string objName(const std::string& category, std::map<std::string, int>& counts) {
+  std::string base = category;
+  std::replace(base.begin(), base.end(), ' ', '_');
+  return base + "_" + std::to_string(counts[category]++);
+}
+
+// Free cell nearest the room centre that the door reaches, and the heading with the longest
+// clear line of sight at eye height.
+RoomView chooseView(const FloorPlan& plan, const Room& room, const std::vector<Item>& items) {
+  std::vector<Rect> obs, tall;
+  for (const Item& it : items) {
+    if (it.room != room.index) continue;
+    if (it.obstacle()) obs.push_back(it.footprint);
+    if (it.top() > kCameraHeight && it.z0 < kCameraHeight) tall.push_back(it.footprint);
+  }
+  const RoomGrid g = roomGrid(room.interior, obs, kPlacementRadius);
+  std::vector<std::uint8_t> reach;
+  if (!room.doors.empty()) reach = floodFrom(g, doorSeed(plan, plan.doors[std::size_t(room.doors[0])], room.index));
+  const Vec2 c = room.interior.center();
+  Vec2 best = c;
+  float bd = 1e30f;
+  for (int j = 0; j < g.ny; ++j)
+    for (int i = 0; i < g.nx; ++i) {
+      const std::size_t k = std::size_t(j) * g.nx + i;
+      if (!g.free[k] || (!reach.empty() && !reach[k])) continue;
+      const float dd = (g.center(i, j) - c).squaredNorm();
+      if (dd < bd - 1e-9f) bd = dd, best = g.center(i, j);
+    }
+  float best_len = -1, heading = 0;
+  const Rect lim = room.interior.shrunk(0.02f);
+  for (int k = 0; k < 12; ++k) {
+    const float hd = float(k) * float(M_PI) / 6.0f;
+    const Vec2 dir(std::sin(hd), std::cos(hd));
+    float s = 0;
+    while (s < 30.0f) {
+      const Vec2 p = best + dir * (s + 0.05f);
+      if (!lim.contains(p)) break;
+      bool hit = false;
+      for (const Rect& r : tall) hit = hit || r.contains(p);
+      if (hit) break;
+      s += 0.05f;
+    }
+    if (s > best_len + 1e-4f) best_len = s, heading = hd;
+  }
+  return RoomView{Vec3(best.x(), best.y(), room.floor_z + kCameraHeight), heading};
+}
+
+// MatterSim heading (clockwise from +y) of the direction a piece faces.
+float facingHeading(int quarter) {
+  static const float h[4] = {0.0f, 1.5f * float(M_PI), float(M_PI), 0.5f * float(M_PI)};
+  return h[quarter & 3];
+}
+
+bool hasEssentials(const Room& room, const std::vector<Item>& items) {
+  auto has = [&](const char* cat) {
+    return std::any_of(items.begin(), items.end(), [&](const Item& i) { return i.category == cat; });
+  };
+  switch (room.type) {
+    case RoomType::kLivingRoom: return has("sofa");
+    case RoomType::kKitchen: return has("fridge") && has("stove") && has("sink");
+    case RoomType::kBedroom: return has("bed");
+    case RoomType::kBathroom: case RoomType::kToilet: return has("toilet");
+    default: return true;
+  }
+}
+
+}  // namespace
+
+House generateHouse(const HouseParams& params) {
+  House h;
+  h.params = params;
+  Rng rng(Rng::mix(params.seed));
+  Rng plan_rng = rng.fork(1), style_rng = rng.fork(2), furn_rng = rng.fork(3);
+  h.style = makeHouseStyle(style_rng);
+  // A plan whose doors leave no wall for a room's defining piece (a bed, a stove) is drawn
+  // again; after 20 tries the last one is kept.
+  std::vector<std::vector<Item>> room_items;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    Rng pr = plan_rng.fork(std::uint64_t(attempt));
+    h.plan = generateFloorPlan(params.plan, pr);
+    room_items.clear();
+    bool complete = true;
+    for (const Room& room : h.plan.rooms) {
+      Rng rr = furn_rng.fork(std::uint64_t(attempt) * 1000 + std::uint64_t(room.index));
+      room_items.push_back(furnishRoom(h.plan, room.index, h.style, rr));
+      complete = complete && hasEssentials(room, room_items.back());
+    }
+    if (complete) break;
+  }
+  assignRoomPaints(h.style, h.plan, style_rng);
+  const FloorPlan& plan = h.plan;
+
+  assets::SceneBuilder b;
+  MaterialCache mats(b, h.style);
+  std::vector<int> object_region;  // per object, index id - 1
+  auto addObject = [&](const std::string& name, const std::string& cat, int region, const std::string& color) {
+    const int id = b.addObject(name, cat);
+    object_region.push_back(region);
+    h.object_color.push_back(color);
+    return id;
+  };
+  for (const Room& room : plan.rooms) {
+    assets::Region reg;
+    reg.label = room.label;
+    reg.name = room.name;
+    reg.level = room.level;
+    reg.floor_z = room.floor_z;
+    reg.height = plan.wall_height;
+    const Rect& c = room.cell;
+    reg.polygon = {{c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};  // counter-clockwise
+    b.addRegion(reg);
+  }
+  const int trim_m = mats.get(Paint{"white", Vec3::Constant(0.95f), -1, 1.0f});
+  std::vector<int> wall_obj(plan.rooms.size()), wall_mat(plan.rooms.size());
+  for (const Room& room : plan.rooms) {
+    const std::size_t r = std::size_t(room.index);
+    const Paint& fp = h.style.floorPaint(h.style.room_floors[r]);
+    const int fo = addObject("floor_" + room.name, "floor", room.index, fp.name);
+    flatQuad(b, room.cell, room.floor_z, true, mats.get(fp), fo, fp.uv_metres);
+    const int co = addObject("ceiling_" + room.name, "ceiling", room.index, h.style.ceiling.name);
+    flatQuad(b, room.cell, room.floor_z + plan.wall_height, false, mats.get(h.style.ceiling), co, 1.0f);
+    const Paint& wp = h.style.room_walls[r];
+    wall_mat[r] = mats.get(wp);
+    wall_obj[r] = addObject("wall_" + room.name, "wall", room.index, wp.name);
+    roomWalls(b, plan, room, wall_mat[r], wall_obj[r]);
+  }
+  for (std::size_t i = 0; i < plan.doors.size(); ++i) {
+    const Door& d = plan.doors[i];
+    const int a = d.room_a;
+    const int door_obj = addObject("door_" + std::to_string(i), "door", a, "white");
+    doorGeometry(b, plan, d, plan.rooms[std::size_t(a)].floor_z, wall_mat[std::size_t(a)], trim_m,
+                 wall_obj[std::size_t(a)], door_obj);
+  }
+  std::map<std::string, int> counts;
+  for (const Room& room : plan.rooms) {
+    for (Item it : room_items[std::size_t(room.index)]) {
+      it.z0 += room.floor_z;
+      const int id = addObject(objName(it.category, counts), it.category, room.index, "");
+      h.object_color[std::size_t(id - 1)] = buildItem(it, b, id, mats);
+      h.furniture.push_back(it);
+      h.furniture_object.push_back(id);
+    }
+  }
+  h.scene = b.build();
+  h.scene.source = "house_" + std::to_string(params.seed);
+  // Regions are known exactly: every object belongs to the room it was built for.
+  for (std::size_t i = 0; i < h.scene.objects.size(); ++i) h.scene.objects[i].region = object_region[i];
+  for (std::size_t t = 0; t < h.scene.triangles.size(); ++t) {
+    const int o = h.scene.triangle_object[t];
+    h.scene.triangle_region[t] = o > 0 ? object_region[std::size_t(o - 1)] : -1;
+  }
+  for (const Room& room : plan.rooms) h.views.push_back(chooseView(plan, room, h.furniture));
+  return h;
+}
+
+nlohmann::json houseSemantics(const House& h) {
+  nlohmann::json j = assets::semanticsToJson(h.scene);
+  for (auto& o : j["objects"]) {
+    const int id = o.value("id", 0);
+    if (id >= 1 && std::size_t(id) <= h.object_color.size()) o["color"] = h.object_color[std::size_t(id - 1)];
+  }
+  return j;
+}
+
+nlohmann::json houseInfo(const House& h) {
+  using nlohmann::json;
+  const FloorPlan& p = h.plan;
+  json j;
+  j["format"] = "emnav-house";
+  j["version"] = 1;
+  j["seed"] = h.params.seed;
+  j["params"] = {{"floors", h.params.plan.floors},
+                 {"min_rooms", h.params.plan.min_rooms},
+                 {"max_rooms", h.params.plan.max_rooms}};
+  j["rng"] = "mt19937_64 with emnav's own distributions (scenes/rng.h)";
+  j["footprint"] = {p.footprint.x0, p.footprint.y0, p.footprint.x1, p.footprint.y1};
+  j["area"] = p.footprint.area();
+  j["levels"] = p.levels;
+  j["wall_height"] = p.wall_height;
+  j["wall_thickness"] = p.wall_thickness;
+  j["door_width"] = p.door_width;
+  j["door_height"] = p.door_height;
+  j["layout_attempts"] = p.attempts;
+  json rooms = json::array();
+  for (const Room& r : p.rooms) {
+    const RoomView& v = h.views[std::size_t(r.index)];
+    rooms.push_back({{"region", r.index},
+                     {"label", r.label},
+                     {"name", r.name},
+                     {"level", r.level},
+                     {"cell", {r.cell.x0, r.cell.y0, r.cell.x1, r.cell.y1}},
+                     {"interior", {r.interior.x0, r.interior.y0, r.interior.x1, r.interior.y1}},
+                     {"doors", r.doors},
+                     {"wall_color", h.style.room_walls[std::size_t(r.index)].name},
+                     {"floor", h.style.room_floors[std::size_t(r.index)] == FloorKind::kWood   ? "wood"
+                               : h.style.room_floors[std::size_t(r.index)] == FloorKind::kTile ? "tile"
+                                                                                               : "carpet"},
+                     {"view", {{"position", {v.position.x(), v.position.y(), v.position.z()}}, {"heading", v.heading}}}});
+  }
+  j["rooms"] = rooms;
+  json doors = json::array();
+  for (const Door& d : p.doors)
+    doors.push_back({{"rooms", {d.room_a, d.room_b}},
+                     {"level", d.level},
+                     {"center", {d.center().x(), d.center().y()}},
+                     {"axis", d.vertical ? "x" : "y"},
+                     {"span", {d.lo, d.hi}},
+                     {"height", d.height}});
+  j["doors"] = doors;
+  json furn = json::array();
+  for (std::size_t i = 0; i < h.furniture.size(); ++i) {
+    const Item& it = h.furniture[i];
+    const int id = h.furniture_object[i];
+    furn.push_back({{"object", id},
+                    {"category", it.category},
+                    {"variant", it.variant},
+                    {"room", it.room},
+                    {"color", h.object_color[std::size_t(id - 1)]},
+                    {"footprint", {it.footprint.x0, it.footprint.y0, it.footprint.x1, it.footprint.y1}},
+                    {"z", {it.z0, it.top()}},
+                    {"facing", facingHeading(it.quarter)}});
+  }
+  j["furniture"] = furn;
+  j["style"] = {{"wall", h.style.wall_base.name},
+                {"wood", h.style.wood.name},
+                {"fabrics", {h.style.fabrics[0].name, h.style.fabrics[1].name, h.style.fabrics[2].name}},
+                {"appliance", h.style.appliance.name}};
+  j["triangles"] = h.scene.triangleCount();
+  return j;
+}
+
+void writeHouse(const House& h, const fs::path& dir, bool mesh) {
+  AtomicPath out(dir);
+  fs::create_directories(out.tmp());
+  if (mesh) {
+    assets::saveScene(h.scene, out.tmp() / "house.glb", /*with_sidecar=*/false);
+    writeJsonAtomic(assets::sidecarPath(out.tmp() / "house.glb"), houseSemantics(h));
+  }
+  render::writePngRGB(out.tmp() / "plan.png", drawPlan(h));
+  writeJsonAtomic(out.tmp() / "house.json", houseInfo(h));
+  out.commit();
+}
+
+}  // namespace emnav::scenes

@@ -1,0 +1,66 @@
+// A house's appearance, drawn from its seed: wall paint per room (a house colour plus one or
+// two accents, as people paint), floor materials as procedural textures (wood planks,
+// tiles, carpet) chosen by room type, and a furniture palette (a wood, fabrics, appliance
+// and counter colours). Every paint carries the plain colour name ("green", "white",
+// "brown") that instructions use for objects painted with it.
+#pragma once
+
+#include "assets/scene.h"
+#include "assets/scene_builder.h"
+#include "scenes/floor_plan.h"
+#include "scenes/rng.h"
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace emnav::scenes {
+
+struct Paint {
+  std::string name;                     // colour name: "white", "brown", ...
+  assets::Vec3 rgb{0.8f, 0.8f, 0.8f};   // albedo multiplier (sRGB 0..1, as the renderer uses it)
+  int texture = -1;                     // index into HouseStyle::textures, -1 for none
+  float uv_metres = 1.0f;               // one texture repeat spans this many metres
+};
+
+enum class FloorKind { kWood, kTile, kCarpet };
+
+struct HouseStyle {
+  std::vector<assets::Texture> textures;  // wood, tile, carpet (128x128, tileable)
+  Paint wall_base, wall_accent1, wall_accent2, ceiling;
+  Paint wood_floor, tile_floor, carpet_floor;
+  Paint wood, wood_dark;            // furniture woods
+  std::vector<Paint> fabrics;       // 3 upholstery / bedding colours
+  Paint appliance;                  // fridge, stove, washing machine
+  Paint counter_top;                // kitchen worktops
+  Paint cabinet;                    // kitchen / bathroom cabinet fronts
+  bool carpet_bedrooms = true;
+  bool tile_living = false;
+  std::vector<Paint> room_walls;    // per room index, filled by assignRoomPaints
+  std::vector<FloorKind> room_floors;
+
+  const Paint& floorPaint(FloorKind k) const;
+};
+
+HouseStyle makeHouseStyle(Rng& rng);
+// Chooses each room's wall paint and floor material.
+void assignRoomPaints(HouseStyle& style, const FloorPlan& plan, Rng& rng);
+
+// Named colour families for furniture details (books, art, clothes) and painted furniture.
+Paint namedPaint(const std::string& name, Rng& rng, float jitter = 0.04f);
+const std::vector<std::string>& furnitureColorNames();
+
+// Materials for a SceneBuilder, one per distinct paint (textures added on first use).
+class MaterialCache {
+ public:
+  MaterialCache(assets::SceneBuilder& b, const HouseStyle& style) : b_(b), style_(style) {}
+  int get(const Paint& p);
+
+ private:
+  assets::SceneBuilder& b_;
+  const HouseStyle& style_;
+  std::map<std::string, int> materials_;
+  std::map<int, int> textures_;
+};
+
+}  // namespace emnav::scenes
