@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "emnav 0.1");
   spdlog::set_pattern("%^%l%$: %v");
   // Subcommands, in the order of the pipeline.
+  emnav::tools::addEvalCommand(app);
+  emnav::tools::addGenTasksCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

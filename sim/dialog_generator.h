@@ -1,0 +1,38 @@
+// NDH (CVDN-style) dialogs on a TaskHouse. A game: a target object category in a goal room
+// (end_panos = the room's nodes), a navigator that starts far from it, asks a question, gets
+// a partial instruction from an oracle who sees the next steps of the shortest path
+// (planner_path, at most `planner_steps` edges as CVDN's), follows part of it and sometimes
+// wanders, and asks again, until it stands in the goal room. One NdhEntry per turn, with the
+// dialog history up to that turn, the navigator's path so far (nav_history, ending at the
+// current node), the oracle's planner_path and the navigator's next moves (player_path) from
+// the current node, as CVDN does.
+#pragma once
+
+#include "sim/instruction_generator.h"
+#include "sim/ndh.h"
+
+#include <random>
+#include <vector>
+
+namespace emnav::sim {
+
+struct DialogConfig {
+  int planner_steps = 5;      // edges of the oracle's view of the shortest path
+  int max_turns = 7;          // question/answer pairs before the oracle walks it home
+  double wander = 0.3;        // chance of 1-2 random steps after following an answer
+  float min_start_distance = 6.0f;  // metres from the start to the goal room
+};
+
+struct GeneratedDialog {
+  std::vector<NdhEntry> instances;                   // one per turn
+  std::vector<std::vector<NamedLandmark>> landmarks;  // per oracle answer (incl. the target)
+  std::vector<std::string> full_player_path;
+  int target_object = 0;
+};
+
+// Returns false when the house has no usable goal room/start pair. `game_idx` and the
+// first `inst_idx` number the entries (inst_idx increments per instance).
+bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const DialogConfig& cfg,
+                    std::mt19937_64& rng, long long game_idx, long long first_inst_idx, GeneratedDialog& out);
+
+}  // namespace emnav::sim

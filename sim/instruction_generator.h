@@ -1,0 +1,61 @@
+// A generative grammar for R2R-style instructions over a path on a TaskHouse: rooms passed
+// through ("leave the bedroom", "go through the hallway"), turns from the edge headings
+// ("turn left", "bear right", "turn around"), and landmarks from the objects rendered in the
+// node panoramas ("walk past the green sofa", "stop next to the white fridge"), with
+// synonyms and three styles (detailed, room-level, landmark-level) so that the three
+// instructions of a path differ. The same machinery gives the NDH oracle's partial
+// instructions. Every landmark named is returned with the node it is visible from.
+#pragma once
+
+#include "sim/task_house.h"
+
+#include <random>
+#include <string>
+#include <vector>
+
+namespace emnav::sim {
+
+struct NamedLandmark {
+  int object = 0;      // object id
+  int node = -1;       // path node the object is visible from (in TaskHouse::visible)
+  std::string phrase;  // as written: "the green sofa"
+};
+
+struct GeneratedText {
+  std::string text;
+  std::vector<NamedLandmark> landmarks;
+};
+
+// Turn classes from a heading change (radians, clockwise positive = right).
+enum class Turn { kStraight, kSlightLeft, kSlightRight, kLeft, kRight, kAround };
+Turn classifyTurn(double delta);
+
+class InstructionGrammar {
+ public:
+  explicit InstructionGrammar(const TaskHouse& house) : h_(house) {}
+
+  // A full instruction for `path` (node indices, >= 2 nodes) starting with heading
+  // `start_heading`; style 0 detailed, 1 room-level, 2 landmark-level.
+  GeneratedText instruction(const std::vector<int>& path, double start_heading, int style,
+                            std::mt19937_64& rng) const;
+  // The oracle's partial instruction for the next steps; ends with where the target is when
+  // the steps reach the goal room (`target_phrase` "the plant", `goal_room` its region).
+  GeneratedText partial(const std::vector<int>& path, double heading, int goal_room,
+                        const std::string& target_phrase, std::mt19937_64& rng) const;
+
+  // "left" / "right" / "ahead" / "behind you" of a heading relative to `facing`.
+  static std::string sideOf(double heading, double facing);
+
+ private:
+  struct Clauses;
+  void walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng, Clauses& out) const;
+  // The visible object nearest `node` (within `radius`), not yet named; 0 if none.
+  int landmarkAt(int node, float radius, const std::vector<NamedLandmark>& named) const;
+
+  const TaskHouse& h_;
+};
+
+// Joins clauses into sentences: capitalised, "and"/"then" connectors, final period.
+std::string joinClauses(const std::vector<std::string>& clauses, std::mt19937_64& rng);
+
+}  // namespace emnav::sim

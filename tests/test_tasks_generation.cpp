@@ -1,0 +1,262 @@
+// Generated VLN and NDH tasks on a few generated houses: formats, path validity, three
+// different instructions, landmarks that really are in sight (re-rendered here at another
+// resolution), CVDN-shaped dialogs, and the reference baselines.
+#include "render/embree_renderer.h"
+#include "scenes/house_generator.h"
+#include "sim/baseline.h"
+#include "sim/graph_builder.h"
+#include "sim/metrics_eval.h"
+#include "sim/task.h"
+#include "sim/task_generator.h"
+#include "sim/vocab.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <filesystem>
+#include <map>
+#include <set>
+
+using namespace emnav;
+using namespace emnav::sim;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string lower(std::string s) {
+  for (auto& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+struct World {
+  std::vector<TaskHouse> houses;
+  GraphMap graphs;
+  GeneratedTasks tasks;
+};
+
+// Three houses: train, val_unseen, test.
+const World& world() {
+  static const World w = [] {
+    World w;
+    const char* splits[] = {"train", "val_unseen", "test"};
+    for (int i = 0; i < 3; ++i) {
+      scenes::HouseParams p;
+      p.seed = scenes::houseSeed(7, i);
+      p.plan.min_rooms = 5;
+      p.plan.max_rooms = 7;
+      scenes::House house = scenes::generateHouse(p);
+      TaskHouse h;
+      h.scan = "house_" + std::to_string(i);
+      h.split = splits[i];
+      h.object_color = house.object_color;
+      auto scene = std::make_shared<const assets::Scene>(std::move(house.scene));
+      h.scene = scene;
+      GraphBuilderConfig gc;
+      gc.scan = h.scan;
+      h.graph = std::make_shared<const NavGraph>(buildNavGraph(*scene, gc));
+      computeVisibility(h);
+      w.graphs[h.scan] = h.graph;
+      w.houses.push_back(std::move(h));
+    }
+    TaskGenConfig cfg;
+    cfg.vln_per_house = 8;
+    cfg.ndh_per_house = 2;
+    cfg.min_vocab_count = 2;
+    w.tasks = generateTasks(w.houses, cfg);
+    return w;
+  }();
+  return w;
+}
+
+const TaskHouse& houseOf(const std::string& scan) {
+  for (const auto& h : world().houses)
+    if (h.scan == scan) return h;
+  throw std::runtime_error("no house " + scan);
+}
+
+// Checks one "landmarks" record against the house and the text it came from.
+void checkLandmarks(const TaskHouse& h, const nlohmann::json& list, const std::string& text,
+                    const std::vector<std::string>& path_nodes, int& checked) {
+  for (const auto& l : list) {
+    const int object = l["object"];
+    const std::string vp = l["viewpoint"];
+    const std::string phrase = l["phrase"];
+    EXPECT_NE(lower(text).find(lower(phrase)), std::string::npos) << phrase << " | " << text;
+    EXPECT_TRUE(std::find(path_nodes.begin(), path_nodes.end(), vp) != path_nodes.end()) << vp;
+    EXPECT_EQ(l["category"].get<std::string>(), h.category(object));
+    EXPECT_NE(phrase.find(h.category(object)), std::string::npos);
+    if (phrase.size() > h.category(object).size() + 4) {  // "the <colour> <category>"
+      EXPECT_EQ(phrase, "the " + h.color(object) + " " + h.category(object));
+    }
+    // Within sight: an independent render of the viewpoint's panorama shows the object.
+    static std::map<std::string, std::unique_ptr<render::Renderer>> renderers;
+    auto& r = renderers[h.scan];
+    if (!r) r = render::makeEmbreeRenderer(h.scene);
+    static std::map<std::string, std::vector<std::pair<int, int>>> cache;  // viewpoint -> objects
+    auto it = cache.find(h.scan + "/" + vp);
+    if (it == cache.end())
+      it = cache.emplace(h.scan + "/" + vp, renderVisibleObjects(*r, h.graph->node(h.graph->index(vp)).position, 64, 48)).first;
+    const auto& seen = it->second;
+    const bool visible = std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == object; });
+    EXPECT_TRUE(visible) << phrase << " (object " << object << ") not visible from " << vp;
+    ++checked;
+  }
+}
+
+}  // namespace
+
+TEST(TasksGeneration, VlnPathsAreValidWithThreeDifferentInstructions) {
+  const World& w = world();
+  std::size_t paths = 0;
+  for (const char* split : {"train", "val_seen", "val_unseen", "test"}) {
+    const auto& s = w.tasks.splits.at(split);
+    EXPECT_GT(s.r2r.size(), 0u) << split;
+    TaskFile tf;
+    tf.file = split;
+    tf.r2r = s.r2r;
+    EXPECT_NO_THROW(validateTaskFile(tf, w.graphs)) << split;
+    for (const auto& e : s.r2r) {
+      const NavGraph& g = *w.graphs.at(e.scan);
+      ASSERT_GE(e.path.size(), 5u);
+      ASSERT_LE(e.path.size(), 7u);
+      EXPECT_GE(*e.distance, 5.0 - 0.01);
+      EXPECT_LE(*e.distance, 20.0 + 0.01);
+      // It is the shortest path between its ends.
+      EXPECT_NEAR(g.distance(e.path.front(), e.path.back()), *e.distance, 0.01);
+      ASSERT_EQ(e.instructions.size(), 3u);
+      EXPECT_EQ(std::set<std::string>(e.instructions.begin(), e.instructions.end()).size(), 3u) << e.instructions[0];
+      for (const auto& i : e.instructions) EXPECT_GE(countWords(i), 4) << i;
+      ++paths;
+    }
+  }
+  // val_seen paths are new: no start-goal pair of train is reused.
+  std::set<std::pair<std::string, std::string>> train;
+  for (const auto& e : w.tasks.splits.at("train").r2r) train.insert({e.path.front(), e.path.back()});
+  for (const auto& e : w.tasks.splits.at("val_seen").r2r) EXPECT_FALSE(train.count({e.path.front(), e.path.back()}));
+  EXPECT_GT(paths, 10u);
+}
+
+TEST(TasksGeneration, EveryNamedLandmarkIsVisibleFromThePath) {
+  const World& w = world();
+  int checked = 0;
+  for (const auto& [split, s] : w.tasks.splits) {
+    for (const auto& e : s.r2r) {
+      const auto& lm = e.extra.at("landmarks");
+      ASSERT_EQ(lm.size(), 3u);
+      for (std::size_t k = 0; k < 3; ++k) checkLandmarks(houseOf(e.scan), lm[k], e.instructions[k], e.path, checked);
+    }
+    for (const auto& e : s.ndh) {
+      std::vector<std::string> nodes = e.planner_path;
+      nodes.insert(nodes.end(), e.end_panos.begin(), e.end_panos.end());
+      checkLandmarks(houseOf(e.scan), e.extra.at("landmarks"), e.dialog_history.back().message, nodes, checked);
+    }
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
+  const World& w = world();
+  std::map<long long, std::vector<const NdhEntry*>> games;
+  for (const auto& [split, s] : w.tasks.splits) {
+    TaskFile tf;
+    tf.file = split;
+    tf.ndh = s.ndh;
+    EXPECT_NO_THROW(validateTaskFile(tf, w.graphs)) << split;
+    for (const auto& e : s.ndh) games[e.extra.at("game_idx").get<long long>()].push_back(&e);
+  }
+  ASSERT_GT(games.size(), 3u);
+  for (const auto& [game, inst] : games) {
+    const TaskHouse& h = houseOf(inst.front()->scan);
+    const NavGraph& g = *h.graph;
+    for (std::size_t i = 0; i < inst.size(); ++i) {
+      const NdhEntry& e = *inst[i];
+      EXPECT_EQ(e.dialog_history.size(), 2 * (i + 1));  // Q1 A1 ... Qi Ai
+      EXPECT_EQ(e.dialog_history.front().role, "navigator");
+      EXPECT_EQ(e.dialog_history.back().role, "oracle");
+      EXPECT_EQ(e.start_pano.pano, e.planner_path.front());
+      EXPECT_EQ(e.player_path.front(), e.planner_path.front());
+      EXPECT_EQ(e.nav_history.back(), e.planner_path.front());
+      EXPECT_LE(e.planner_path.size(), 6u);
+      // The planner path is a prefix of a shortest path towards the goal room.
+      std::vector<int> p;
+      for (const auto& v : e.planner_path) p.push_back(g.index(v));
+      float to_goal = kUnreachable;
+      for (const auto& v : e.end_panos) to_goal = std::min(to_goal, g.distance(p.front(), g.index(v)));
+      float to_goal_end = kUnreachable;
+      for (const auto& v : e.end_panos) to_goal_end = std::min(to_goal_end, g.distance(p.back(), g.index(v)));
+      EXPECT_NEAR(to_goal - to_goal_end, geodesicPathLength(g, p), 1e-3);
+      if (i > 0) EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
+      // end_panos are exactly the nodes of the room holding the target category.
+      const int room = h.node_room[std::size_t(g.index(e.end_panos.front()))];
+      EXPECT_EQ(e.end_panos.size(), h.roomNodes(room).size());
+      bool has_target = false;
+      for (const auto& o : h.scene->objects)
+        has_target = has_target || (o.region == room && h.scene->categories[std::size_t(o.category)] == e.target);
+      EXPECT_TRUE(has_target) << e.target;
+    }
+    // The game ends in the goal room.
+    const auto& last = *inst.back();
+    EXPECT_TRUE(std::find(last.end_panos.begin(), last.end_panos.end(), last.player_path.back()) != last.end_panos.end());
+  }
+}
+
+TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
+  const World& w = world();
+  const auto& vu = w.tasks.splits.at("val_unseen");
+  const auto vln = tasksFromR2R(vu.r2r);
+  const auto ndh = tasksFromNdh(vu.ndh);
+  ASSERT_FALSE(vln.empty());
+  ASSERT_FALSE(ndh.empty());
+  auto score = [&](Baseline b, const std::vector<Task>& t) {
+    return evaluatePredictions(t, w.graphs, runBaseline(b, t, w.graphs), "baseline").mean;
+  };
+  const MetricsSummary sv = score(Baseline::kShortest, vln), xv = score(Baseline::kStop, vln),
+                       rv = score(Baseline::kRandom, vln);
+  EXPECT_DOUBLE_EQ(sv.sr, 1.0);
+  EXPECT_NEAR(sv.spl, 1.0, 1e-6);
+  EXPECT_DOUBLE_EQ(xv.sr, 0.0);  // every path is >= 5 m long
+  EXPECT_LT(rv.sr, 0.8);
+  const MetricsSummary sn = score(Baseline::kShortest, ndh), xn = score(Baseline::kStop, ndh);
+  EXPECT_GT(sn.progress, 3.0);
+  EXPECT_NEAR(xn.progress, 0.0, 1e-9);
+  std::printf("val_unseen VLN: shortest SR %.3f SPL %.3f | stop SR %.3f | random SR %.3f SPL %.3f\n", sv.sr, sv.spl,
+              xv.sr, rv.sr, rv.spl);
+  std::printf("val_unseen NDH progress: shortest %.2f m, stop %.2f m, random %.2f m\n", sn.progress, xn.progress,
+              score(Baseline::kRandom, ndh).progress);
+}
+
+TEST(TasksGeneration, FilesRoundTripAndVocabulary) {
+  const World& w = world();
+  const fs::path dir = fs::temp_directory_path() / ("emnav_tasks_gen_" + std::to_string(::getpid()));
+  writeGeneratedTasks(w.tasks, dir);
+  for (const char* split : {"train", "val_seen", "val_unseen", "test"}) {
+    const TaskFile r = loadTaskFile(dir / (std::string("R2R_") + split + ".json"));
+    EXPECT_EQ(r.r2r.size(), w.tasks.splits.at(split).r2r.size());
+    EXPECT_NO_THROW(validateTaskFile(r, w.graphs));
+    const TaskFile n = loadTaskFile(dir / (std::string("NDH_") + split + ".json"));
+    EXPECT_EQ(n.kind, TaskKind::kNDH);
+    EXPECT_EQ(n.ndh.size(), w.tasks.splits.at(split).ndh.size());
+  }
+  const auto joint = readVocab(dir / "vocab_joint.txt");
+  EXPECT_EQ(joint, w.tasks.vocab_joint);
+  EXPECT_EQ(joint.front(), "<PAD>");
+  // Joint = union: every VLN and NDH word is in it.
+  const std::set<std::string> js(joint.begin(), joint.end());
+  for (const auto& t : w.tasks.vocab_vln) EXPECT_TRUE(js.count(t)) << t;
+  for (const auto& t : w.tasks.vocab_ndh) EXPECT_TRUE(js.count(t)) << t;
+  EXPECT_TRUE(js.count("<ORA>"));
+  fs::remove_all(dir);
+}
+
+TEST(TasksVocab, TokenizeAsR2R) {
+  EXPECT_EQ(tokenize("Walk past the green sofa, then STOP."),
+            (std::vector<std::string>{"walk", "past", "the", "green", "sofa", ",", "then", "stop", "."}));
+  EXPECT_EQ(tokenize("<TAR> plant <NAV> where?"), (std::vector<std::string>{"<TAR>", "plant", "<NAV>", "where", "?"}));
+  EXPECT_EQ(countWords("Turn left, then stop."), 4);
+  Vocab v;
+  for (int i = 0; i < 5; ++i) v.add("go left");
+  v.add("go right");
+  EXPECT_EQ(v.words(5), (std::vector<std::string>{"<PAD>", "<UNK>", "<EOS>", "<BOS>", "go", "left"}));
+}
