@@ -66,7 +66,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
   }
   if (far.empty()) return false;
   std::sort(far.rbegin(), far.rend());
-  const int start = far[std::size_t(uniform(rng, 0, std::max(0, int(far.size()) / 3)))].second;
+  const int start = far[std::size_t(uniform(rng, 0, std::max(0, int(far.size()) / 4)))].second;
   auto nearestGoal = [&](int v) {
     int best = goal.nodes.front();
     for (int e : goal.nodes)
@@ -104,8 +104,8 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       const std::string gr = h.roomLabel(guess);
       if (chance(rng, 0.55)) {
         if (!gr.empty() && h.node_room[std::size_t(guess)] != h.node_room[std::size_t(cur)])
-          question = fill(pick(rng, {"Should I go into the {r}?", "Do I enter the {r}?", "Is it in the {r}?",
-                                     "Should I head to the {r}?"}),
+          question = fill(pick(rng, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
+                                     "Should I head to the {r}?", "Is the way through the {r}?"}),
                           "{r}", gr);
         else
           question = fill(pick(rng, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
@@ -116,11 +116,17 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
         yesno = right_guess ? pick(rng, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
                             : pick(rng, {"No, ", "No. ", "Not that way, ", "Nope, "});
       } else {
-        question = pick(rng, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
-                              "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?"});
+        question = fill(pick(rng, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
+                                   "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?",
+                                   "I am lost, which way?", "Is {t} near here?", "Which direction should I take?",
+                                   "Okay, what now?", "Where do I find {t} from here?"}),
+                        "{t}", target_phrase);
       }
     }
-    GeneratedText answer = grammar.partial(planner, heading, goal.room, target_phrase, rng);
+    // The oracle sees the planner path but describes only its first steps, tersely.
+    const int shown_edges = std::min<int>(int(planner.size()) - 1, uniform(rng, 2, 3));
+    const std::vector<int> shown(planner.begin(), planner.begin() + shown_edges + 1);
+    GeneratedText answer = grammar.partial(shown, heading, goal.room, target_phrase, rng);
     std::string a = answer.text;
     if (!yesno.empty() && !a.empty()) a = yesno + char(std::tolower(static_cast<unsigned char>(a[0]))) + a.substr(1);
     if (turn == 0 && chance(rng, 0.6)) {
@@ -144,10 +150,10 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       const auto home = g.shortestPath(cur, nearestGoal(cur));
       moves = home;
     } else {
-      const int follow = planner.size() > 1 ? uniform(rng, std::min<int>(2, int(planner.size()) - 1), int(planner.size()) - 1) : 0;
-      for (int k = 1; k <= follow; ++k) moves.push_back(planner[std::size_t(k)]);
+      const int follow = shown_edges > 0 ? uniform(rng, std::max(1, shown_edges - 1), shown_edges) : 0;
+      for (int k = 1; k <= follow; ++k) moves.push_back(shown[std::size_t(k)]);
       if (!inGoal(moves.back()) && chance(rng, cfg.wander)) {
-        const int steps = uniform(rng, 1, 2);
+        const int steps = uniform(rng, 1, 3);
         for (int s = 0; s < steps; ++s) {
           const auto& nb = g.neighbors(moves.back());
           int next = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;

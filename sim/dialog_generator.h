@@ -19,7 +19,7 @@ namespace emnav::sim {
 struct DialogConfig {
   int planner_steps = 5;      // edges of the oracle's view of the shortest path
   int max_turns = 7;          // question/answer pairs before the oracle walks it home
-  double wander = 0.3;        // chance of 1-2 random steps after following an answer
+  double wander = 0.4;        // chance of 1-3 random steps after following an answer
   float min_start_distance = 6.0f;  // metres from the start to the goal room
 };
 

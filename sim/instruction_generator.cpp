@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cmath>
 #include <initializer_list>
+#include <map>
 
 namespace emnav::sim {
 
@@ -28,32 +29,89 @@ std::string turnClause(Turn t, std::mt19937_64& rng) {
   switch (t) {
     case Turn::kAround:
       return pick(rng, {"turn around", "turn back", "turn all the way around", "turn to face the other way",
-                        "make a u-turn"});
+                        "make a u-turn", "spin around", "face the opposite direction"});
     case Turn::kLeft:
     case Turn::kRight: {
       const std::string d = isLeft(t) ? "left" : "right";
       return fill(pick(rng, {"turn {d}", "turn to your {d}", "make a {d}", "take a {d}", "go {d}", "hang a {d}",
-                             "make a {d} turn"}),
+                             "make a {d} turn", "swing {d}", "head {d}", "go to your {d}"}),
                   "{d}", d);
     }
     case Turn::kSlightLeft:
     case Turn::kSlightRight: {
       const std::string d = isLeft(t) ? "left" : "right";
-      return fill(pick(rng, {"bear {d}", "veer {d}", "turn slightly {d}", "go slightly {d}", "curve to the {d}"}),
+      return fill(pick(rng, {"bear {d}", "veer {d}", "turn slightly {d}", "go slightly {d}", "curve to the {d}",
+                             "angle {d}", "turn a little to the {d}"}),
                   "{d}", d);
     }
     case Turn::kStraight: break;
   }
   return pick(rng, {"walk forward", "go straight", "head straight ahead", "move forward", "walk straight ahead",
-                    "continue forward"});
+                    "continue forward", "proceed forward", "go ahead", "walk straight", "head forward"});
 }
 
-std::string moveClause(std::mt19937_64& rng) {
-  return pick(rng, {"walk forward", "go straight", "keep going", "continue straight", "walk ahead",
-                    "keep walking", "go forward a bit", "continue on"});
+
+}  // namespace
+
+const std::vector<std::string>& categoryNames(const std::string& c) {
+  static const std::map<std::string, std::vector<std::string>> syn = {
+      {"sofa", {"sofa", "couch"}},
+      {"tv", {"tv", "television"}},
+      {"fridge", {"fridge", "refrigerator"}},
+      {"painting", {"painting", "picture", "artwork"}},
+      {"plant", {"plant", "potted plant", "houseplant"}},
+      {"rug", {"rug", "carpet", "mat"}},
+      {"bookshelf", {"bookshelf", "bookcase", "shelves of books"}},
+      {"stove", {"stove", "oven", "cooker"}},
+      {"nightstand", {"nightstand", "bedside table"}},
+      {"counter", {"counter", "countertop"}},
+      {"dresser", {"dresser", "chest of drawers"}},
+      {"tv stand", {"tv stand", "tv cabinet"}},
+      {"bathtub", {"bathtub", "tub", "bath"}},
+      {"washing machine", {"washing machine", "washer"}},
+      {"cabinet", {"cabinet", "cupboard"}},
+      {"lamp", {"lamp", "floor lamp"}},
+      {"armchair", {"armchair", "easy chair"}},
+      {"dining table", {"dining table", "table"}},
+      {"coffee table", {"coffee table", "low table"}},
+      {"side table", {"side table", "end table"}},
+      {"desk", {"desk", "work desk"}},
+      {"mirror", {"mirror", "looking glass"}},
+      {"laundry basket", {"laundry basket", "hamper"}},
+      {"wardrobe", {"wardrobe", "armoire"}},
+  };
+  auto it = syn.find(c);
+  if (it != syn.end()) return it->second;
+  static const std::vector<std::string> none;
+  return none;  // callers fall back to the category itself
 }
 
-std::string room(const std::string& label) { return "the " + label; }
+const std::vector<std::string>& roomNames(const std::string& label) {
+  static const std::map<std::string, std::vector<std::string>> syn = {
+      {"hallway", {"hallway", "corridor", "hall", "passage"}},
+      {"living room", {"living room", "lounge", "sitting room"}},
+      {"office", {"office", "study"}},
+      {"toilet", {"toilet", "restroom", "washroom"}},
+      {"bathroom", {"bathroom", "washroom"}},
+      {"entryway", {"entryway", "entrance hall", "foyer"}},
+      {"dining room", {"dining room", "dining area"}},
+      {"laundry room", {"laundry room", "utility room"}},
+      {"closet", {"closet", "storage room"}},
+      {"bedroom", {"bedroom", "bed room"}},
+  };
+  auto it = syn.find(label);
+  static const std::vector<std::string> none;
+  return it == syn.end() ? none : it->second;
+}
+
+namespace {
+
+std::string synonym(const std::vector<std::string>& names, const std::string& fallback, std::mt19937_64& rng) {
+  if (names.empty() || chance(rng, 0.55)) return fallback;
+  return pick(rng, names);
+}
+
+std::string room(const std::string& label, std::mt19937_64& rng) { return "the " + synonym(roomNames(label), label, rng); }
 
 }  // namespace
 
@@ -79,18 +137,26 @@ std::string joinClauses(const std::vector<std::string>& clauses, std::mt19937_64
     std::string c = clauses[i];
     if (c.empty()) continue;
     const bool last = i + 1 == clauses.size();
+    auto opener = [&](bool first) {
+      if (first && chance(rng, 0.15)) return pick(rng, {"first, ", "to start, ", "starting out, ", "from here, "});
+      if (!first && last && chance(rng, 0.3)) return pick(rng, {"finally, ", "at last, ", "once there, ", "at the end, "});
+      if (!first && chance(rng, 0.2)) return pick(rng, {"next, ", "after that, ", "now ", "from there, ", "afterwards, "});
+      return std::string();
+    };
     if (in_sentence == 0) {
       if (!out.empty()) out += " ";
+      c = opener(true) + c;
       c[0] = char(std::toupper(static_cast<unsigned char>(c[0])));
       out += c;
       in_sentence = 1;
     } else if (in_sentence >= 2 || chance(rng, 0.3)) {
       out += ". ";
+      c = opener(false) + c;
       c[0] = char(std::toupper(static_cast<unsigned char>(c[0])));
       out += c;
       in_sentence = 1;
     } else {
-      out += pick(rng, {" and ", ", then ", " and then ", ", ", " then "}) + c;
+      out += pick(rng, {" and ", ", then ", " and then ", ", ", " then ", ", and ", "; "}) + c;
       ++in_sentence;
     }
     if (last) out += ".";
@@ -116,61 +182,102 @@ int InstructionGrammar::landmarkAt(int node, float radius, const std::vector<Nam
   return best;
 }
 
-void InstructionGrammar::walk(const std::vector<int>& path, double start_heading, int style,
-                              std::mt19937_64& rng, Clauses& out) const {
+namespace {
+
+const char* const kNumbers[] = {"one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"};
+
+std::string sharpTurn(bool left, std::mt19937_64& rng) {
+  const std::string d = left ? "left" : "right";
+  return fill(pick(rng, {"make a sharp {d}", "turn sharply {d}", "take a hard {d}", "double back to the {d}"}), "{d}", d);
+}
+
+}  // namespace
+
+void InstructionGrammar::walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng,
+                              Clauses& out) const {
   const NavGraph& g = *h_.graph;
   const std::size_t n = path.size() - 1;  // edges
   std::vector<double> head(n);
   for (std::size_t k = 0; k < n; ++k) head[k] = g.heading(path[k], path[k + 1]);
-  const double p_landmark = style == 0 ? 0.55 : style == 1 ? 0.15 : 0.85;
-  const bool rooms_first = style != 2;
+  const double p_landmark = style == 0 ? 0.35 : style == 1 ? 0.12 : 0.6;
   auto name = [&](int object, int node, bool color) {
-    NamedLandmark l{object, node, h_.objectPhrase(object, color)};
+    const std::string cat = h_.category(object), col = h_.color(object);
+    NamedLandmark l{object, node,
+                    "the " + (color && !col.empty() ? col + " " : "") + synonym(categoryNames(cat), cat, rng)};
     out.named.push_back(l);
     return l.phrase;
   };
+  // "the kitchen", or "the room with the fridge" (an object of that room seen from `node`).
+  auto roomPhrase = [&](int node) {
+    const int region = h_.node_room[std::size_t(node)];
+    const std::string label = h_.roomLabel(node);
+    if (chance(rng, style == 2 ? 0.45 : 0.2)) {
+      for (const auto& v : h_.visible[std::size_t(node)]) {
+        if (h_.scene->objects[std::size_t(v.object - 1)].region != region || v.distance > 4.0f) continue;
+        bool used = false;
+        for (const auto& l : out.named) used = used || h_.category(l.object) == h_.category(v.object);
+        if (used) continue;
+        return pick(rng, {"the room with ", "the room that has "}) + name(v.object, node, chance(rng, 0.6));
+      }
+    }
+    return room(label, rng);
+  };
   bool left_start = false;
+  double straight_run = 0.0;  // metres walked straight since the last clause
   for (std::size_t k = 0; k < n; ++k) {
     const int v = path[k], next = path[k + 1];
-    const Turn t = classifyTurn(wrapAngle(float(head[k] - (k == 0 ? start_heading : head[k - 1]))));
-    const bool turning = t != Turn::kStraight;
-    // A turn, optionally at a landmark near this node.
-    if (turning && (k == 0 || style != 1 || t == Turn::kAround || t == Turn::kLeft || t == Turn::kRight)) {
-      std::string c = turnClause(t, rng);
-      if (k > 0 && chance(rng, p_landmark * 0.6)) {
+    const double delta = wrapAngle(float(head[k] - (k == 0 ? start_heading : head[k - 1])));
+    Turn t = classifyTurn(delta);
+    std::string c;
+    if (k == 0) {
+      if (t != Turn::kStraight) c = turnClause(t, rng);
+      else if (chance(rng, 0.6)) c = turnClause(Turn::kStraight, rng);
+    } else if (t == Turn::kAround) {
+      c = sharpTurn(delta < 0, rng);
+    } else if (t == Turn::kLeft || t == Turn::kRight || (style == 0 && t != Turn::kStraight && chance(rng, 0.3))) {
+      c = turnClause(t, rng);
+      if (chance(rng, p_landmark * 0.5))
         if (int o = landmarkAt(v, 2.0f, out.named))
-          c += pick(rng, {" at ", " by ", " next to ", " when you reach "}) + name(o, v, chance(rng, 0.7));
-      }
-      out.text.push_back(c);
+          c += pick(rng, {" at ", " by ", " next to ", " when you reach ", " just past "}) + name(o, v, chance(rng, 0.7));
     }
     // Rooms: leaving the start room, passing through, entering the last.
-    const std::string ra = h_.roomLabel(v), rb = h_.roomLabel(next);
     const bool change = h_.node_room[std::size_t(v)] != h_.node_room[std::size_t(next)];
-    if (change && (rooms_first || chance(rng, 0.5))) {
+    std::string r;
+    if (change) {
       std::size_t run_end = k + 1;  // last path index in next's room
       while (run_end < n && h_.node_room[std::size_t(path[run_end + 1])] == h_.node_room[std::size_t(next)]) ++run_end;
       const bool final_room = run_end == n;
-      std::string c;
-      if (!left_start && !ra.empty() && h_.node_room[std::size_t(v)] == h_.node_room[std::size_t(path[0])]) {
-        c = fill(pick(rng, {"exit {r}", "leave {r}", "walk out of {r}", "go out of {r}", "step out of {r}"}), "{r}",
-                 room(ra));
+      const std::string ra = h_.roomLabel(v), rb = h_.roomLabel(next);
+      if (!left_start && !ra.empty() && h_.node_room[std::size_t(v)] == h_.node_room[std::size_t(path[0])] &&
+          (style != 2 || chance(rng, 0.5))) {
+        r = fill(pick(rng, {"exit {r}", "leave {r}", "walk out of {r}", "go out of {r}", "step out of {r}",
+                            "get out of {r}"}),
+                 "{r}", room(ra, rng));
         left_start = true;
-        if (!rb.empty() && chance(rng, 0.5))
-          c += fill(pick(rng, {" into {r}", " and enter {r}", " and go into {r}"}), "{r}", room(rb));
-      } else if (!rb.empty()) {
+        if (!rb.empty() && chance(rng, 0.35))
+          r += fill(pick(rng, {" into {r}", " and enter {r}", " through the doorway into {r}"}), "{r}", roomPhrase(next));
+      } else if (!rb.empty() && (style != 2 || final_room || chance(rng, 0.4))) {
         if (final_room)
-          c = fill(pick(rng, {"enter {r}", "walk into {r}", "go into {r}", "step into {r}", "head into {r}"}), "{r}",
-                   room(rb));
+          r = fill(pick(rng, {"enter {r}", "walk into {r}", "go into {r}", "step into {r}", "head into {r}",
+                              "go through the doorway into {r}", "walk through the door into {r}"}),
+                   "{r}", roomPhrase(next));
         else if (rb == "hallway" || rb == "entryway")
-          c = fill(pick(rng, {"walk down {r}", "go down {r}", "go through {r}", "follow {r}"}), "{r}", room(rb));
+          r = fill(pick(rng, {"walk down {r}", "go down {r}", "go through {r}", "follow {r}", "walk along {r}"}), "{r}",
+                   room(rb, rng));
         else
-          c = fill(pick(rng, {"go through {r}", "walk through {r}", "cross {r}", "walk across {r}", "pass through {r}"}),
-                   "{r}", room(rb));
+          r = fill(pick(rng, {"go through {r}", "walk through {r}", "cross {r}", "walk across {r}", "pass through {r}"}),
+                   "{r}", roomPhrase(next));
       }
-      if (!c.empty()) out.text.push_back(c);
+    }
+    if (!c.empty() && !r.empty()) c += pick(rng, {" and ", " to ", " then "}) + r;
+    else if (c.empty()) c = r;
+    if (!c.empty()) {
+      out.text.push_back(c);
+      straight_run = 0.0;
       continue;
     }
-    // Straight stretches: a landmark passed on the way, or a plain move.
+    // Straight stretches: a landmark passed on the way, a distance, or nothing.
+    straight_run += g.distance(v, next);
     if (k + 1 < n && chance(rng, p_landmark)) {
       if (int o = landmarkAt(next, 2.5f, out.named)) {
         double obj_heading = head[k];
@@ -180,18 +287,26 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
         const std::string ph = name(o, next, chance(rng, 0.8));
         if ((side == "left" || side == "right") && chance(rng, 0.4))
           out.text.push_back(fill(fill(pick(rng, {"walk past {o} on your {s}", "keep {o} on your {s}",
-                                                  "pass {o} on your {s}"}),
+                                                  "pass {o} on your {s}", "go by {o} on the {s}"}),
                                        "{o}", ph),
                                   "{s}", side));
         else
           out.text.push_back(fill(pick(rng, {"walk past {o}", "go past {o}", "pass {o}", "walk towards {o}",
-                                             "head towards {o}", "go by {o}"}),
+                                             "head towards {o}", "go by {o}", "walk along {o}", "continue past {o}",
+                                             "move towards {o}"}),
                                   "{o}", ph));
+        straight_run = 0.0;
         continue;
       }
     }
-    if (k == 0 && !turning) out.text.push_back(turnClause(Turn::kStraight, rng));
-    else if (!turning && style == 0 && chance(rng, 0.35)) out.text.push_back(moveClause(rng));
+    if (style != 1 && chance(rng, 0.2) && straight_run >= 1.5) {
+      const int m = std::clamp(int(std::lround(straight_run)), 1, 10);
+      out.text.push_back(fill(fill(pick(rng, {"walk forward about {n} {u}", "go straight for {n} {u}",
+                                              "continue ahead roughly {n} {u}", "walk {n} {u} forward"}),
+                                   "{n}", kNumbers[m - 1]),
+                              "{u}", m == 1 ? "meter" : "meters"));
+      straight_run = 0.0;
+    }
   }
 }
 
@@ -203,14 +318,20 @@ GeneratedText InstructionGrammar::instruction(const std::vector<int>& path, doub
   const std::string r = h_.roomLabel(last);
   std::string stop;
   if (int o = landmarkAt(last, 2.0f, c.named)) {
-    NamedLandmark l{o, last, h_.objectPhrase(o, style != 1 || chance(rng, 0.5))};
+    const std::string cat = h_.category(o), col = h_.color(o);
+    const bool with_color = (style != 1 || chance(rng, 0.5)) && !col.empty();
+    NamedLandmark l{o, last, "the " + (with_color ? col + " " : "") + synonym(categoryNames(cat), cat, rng)};
     c.named.push_back(l);
     stop = fill(pick(rng, {"stop next to {o}", "wait by {o}", "stop in front of {o}", "stop near {o}",
-                           "wait next to {o}", "stop when you reach {o}", "stand next to {o}"}),
+                           "wait next to {o}", "stop when you reach {o}", "stand next to {o}", "stop beside {o}",
+                           "wait beside {o}", "stop right by {o}", "come to a stop at {o}", "your goal is {o}",
+                           "finish at {o}", "halt near {o}", "wait in front of {o}", "stop once you get to {o}"}),
                 "{o}", l.phrase);
-    if (!r.empty() && chance(rng, style == 1 ? 0.6 : 0.25)) stop += " in " + room(r);
+    if (!r.empty() && chance(rng, style == 1 ? 0.6 : 0.25)) stop += " in " + room(r, rng);
   } else if (!r.empty()) {
-    stop = fill(pick(rng, {"stop in {r}", "wait in {r}", "stop once you are in {r}", "stop inside {r}"}), "{r}", room(r));
+    stop = fill(pick(rng, {"stop in {r}", "wait in {r}", "stop once you are in {r}", "stop inside {r}",
+                           "wait inside {r}", "stop as soon as you enter {r}", "that is your goal in {r}"}),
+                "{r}", room(r, rng));
   } else {
     stop = pick(rng, {"stop there", "wait there", "stop"});
   }
@@ -228,7 +349,7 @@ GeneratedText InstructionGrammar::partial(const std::vector<int>& path, double h
     c.text.push_back(fill(fill(pick(rng, {"{t} is in {r}", "you will find {t} in {r}", "{r} has {t}",
                                           "{t} should be right there in {r}"}),
                                "{t}", target_phrase),
-                          "{r}", room(r)));
+                          "{r}", room(r, rng)));
   else if (c.text.empty())
     c.text.push_back(pick(rng, {"keep going", "go straight", "continue that way"}));
   else if (chance(rng, 0.4))

@@ -55,6 +55,11 @@ class InstructionGrammar {
   const TaskHouse& h_;
 };
 
+// The words an instruction may use for an object category / a room label: the category
+// itself first, then synonyms ("sofa": "couch"; "hallway": "corridor", "hall").
+const std::vector<std::string>& categoryNames(const std::string& category);
+const std::vector<std::string>& roomNames(const std::string& label);
+
 // Joins clauses into sentences: capitalised, "and"/"then" connectors, final period.
 std::string joinClauses(const std::vector<std::string>& clauses, std::mt19937_64& rng);
 

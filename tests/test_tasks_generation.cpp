@@ -5,6 +5,7 @@
 #include "scenes/house_generator.h"
 #include "sim/baseline.h"
 #include "sim/graph_builder.h"
+#include "sim/instruction_generator.h"
 #include "sim/metrics_eval.h"
 #include "sim/task.h"
 #include "sim/task_generator.h"
@@ -86,10 +87,13 @@ void checkLandmarks(const TaskHouse& h, const nlohmann::json& list, const std::s
     EXPECT_NE(lower(text).find(lower(phrase)), std::string::npos) << phrase << " | " << text;
     EXPECT_TRUE(std::find(path_nodes.begin(), path_nodes.end(), vp) != path_nodes.end()) << vp;
     EXPECT_EQ(l["category"].get<std::string>(), h.category(object));
-    EXPECT_NE(phrase.find(h.category(object)), std::string::npos);
-    if (phrase.size() > h.category(object).size() + 4) {  // "the <colour> <category>"
-      EXPECT_EQ(phrase, "the " + h.color(object) + " " + h.category(object));
-    }
+    // "the [<colour> ]<category or a synonym of it>", with the colour the house gave the object.
+    std::vector<std::string> names = categoryNames(h.category(object));
+    names.push_back(h.category(object));
+    bool matches = false;
+    for (const auto& n : names)
+      matches = matches || phrase == "the " + n || phrase == "the " + h.color(object) + " " + n;
+    EXPECT_TRUE(matches) << phrase << " for a " << h.color(object) << " " << h.category(object);
     // Within sight: an independent render of the viewpoint's panorama shows the object.
     static std::map<std::string, std::unique_ptr<render::Renderer>> renderers;
     auto& r = renderers[h.scan];
