@@ -49,7 +49,9 @@ endfunction()
 
 add_subdirectory(assets)
 add_subdirectory(render)
-add_subdirectory(scenes/example)  # the program that makes the shipped example scene
+if(EXISTS ${PROJECT_SOURCE_DIR}/scenes/example/CMakeLists.txt)
+  add_subdirectory(scenes/example)
+endif()  # the program that makes the shipped example scene
 foreach(dir scenes sim)
   if(EXISTS ${PROJECT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
