@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "emnav 0.1");
   spdlog::set_pattern("%^%l%$: %v");
   // Subcommands, in the order of the pipeline.
+  emnav::tools::addRenderCommand(app);
+  emnav::tools::addBenchCommand(app);
   emnav::tools::addEvalCommand(app);
   emnav::tools::addGenTasksCommand(app);
   try {
