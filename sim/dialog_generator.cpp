@@ -52,10 +52,10 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
   const NavGraph& g = *h.graph;
   const std::vector<Goal> goals = goalCandidates(h);
   if (goals.empty()) return false;
-  const Goal& goal = goals[std::size_t(uniform(rng, 0, int(goals.size()) - 1))];
+  const Goal& goals_all_nodes = goals[std::size_t(uniform(rng, 0, int(goals.size()) - 1))];
   auto regionDist = [&](int v) {
     float best = kUnreachable;
-    for (int e : goal.nodes) best = std::min(best, g.distance(v, e));
+    for (int e : goals_all_nodes.nodes) best = std::min(best, g.distance(v, e));
     return best;
   };
   // Start: among the farthest third of the nodes that can reach the goal room.
@@ -67,6 +67,17 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
   if (far.empty()) return false;
   std::sort(far.rbegin(), far.rend());
   const int start = far[std::size_t(uniform(rng, 0, std::max(0, int(far.size()) / 4)))].second;
+  // The goal region is the room's nodes the start can reach (islands without edges are not
+  // nodes of a Matterport-format graph at all).
+  Goal goal = goals_all_nodes;
+  goal.nodes.clear();
+  for (int v : goals_all_nodes.nodes)
+    if (g.distance(start, v) != kUnreachable) goal.nodes.push_back(v);
+  int target_seen_at = -1;  // a reachable goal node the target is rendered from
+  for (int v : goal.nodes)
+    for (const auto& vo : h.visible[std::size_t(v)])
+      if (vo.object == goal.object) target_seen_at = v;
+  if (target_seen_at < 0) return false;
   auto nearestGoal = [&](int v) {
     int best = goal.nodes.front();
     for (int e : goal.nodes)
@@ -133,11 +144,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       a = fill(pick(rng, {"Go to the {r} with {t}. ", "Find the {r} with {t}. ", "{T} is in the {r}. "}), "{r}",
                goal_label) + a;
       a = fill(fill(a, "{T}", "The " + target), "{t}", target_phrase);
-      int seen_at = goal.nodes.front();
-      for (int v : goal.nodes)
-        for (const auto& vo : h.visible[std::size_t(v)])
-          if (vo.object == goal.object) seen_at = v;
-      answer.landmarks.push_back({goal.object, seen_at, target_phrase});
+      answer.landmarks.push_back({goal.object, target_seen_at, target_phrase});
     }
     history.push_back({nav_idx, "navigator", question});
     history.push_back({nav_idx, "oracle", a});

@@ -1,5 +1,5 @@
 // NDH (CVDN-style) dialogs on a TaskHouse. A game: a target object category in a goal room
-// (end_panos = the room's nodes), a navigator that starts far from it, asks a question, gets
+// (end_panos = the room's nodes reachable from the start), a navigator that starts far from it, asks a question, gets
 // a partial instruction from an oracle who sees the next steps of the shortest path
 // (planner_path, at most `planner_steps` edges as CVDN's), follows part of it and sometimes
 // wanders, and asks again, until it stands in the goal room. One NdhEntry per turn, with the

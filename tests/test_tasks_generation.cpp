@@ -194,7 +194,9 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
       if (i > 0) EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
       // end_panos are exactly the nodes of the room holding the target category.
       const int room = h.node_room[std::size_t(g.index(e.end_panos.front()))];
-      EXPECT_EQ(e.end_panos.size(), h.roomNodes(room).size());
+      std::size_t reachable = 0;
+      for (int v : h.roomNodes(room)) reachable += g.distance(p.front(), v) != kUnreachable;
+      EXPECT_EQ(e.end_panos.size(), reachable);
       bool has_target = false;
       for (const auto& o : h.scene->objects)
         has_target = has_target || (o.region == room && h.scene->categories[std::size_t(o.category)] == e.target);
