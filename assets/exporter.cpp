@@ -4,6 +4,7 @@
 #include "assets/error.h"
 #include "assets/gltf_writer.h"
 #include "assets/node_names.h"
+#include "assets/ply_writer.h"
 #include "assets/semantics.h"
 
 #include <assimp/Exporter.hpp>
@@ -58,7 +59,7 @@ struct VKeyHash {
 };
 
 struct Format {
-  const char* assimp_id;  // for assimp's exporter; glTF is written by gltf_writer
+  const char* assimp_id;  // for assimp's exporter; "" = our own writer (glTF, PLY)
   bool gltf;
   bool y_up;          // the format's own convention
   bool embed;         // textures inside the file
@@ -70,8 +71,7 @@ Format formatOf(const fs::path& path) {
   if (e == ".glb") return {"", true, true, true, false};
   if (e == ".gltf") return {"", true, true, false, false};
   if (e == ".obj") return {"obj", false, true, false, false};
-  // ASCII: assimp 5.2 cannot read back the binary PLY its own exporter writes.
-  if (e == ".ply") return {"ply", false, false, false, true};
+  if (e == ".ply") return {"", false, false, false, true};
   throw Error(path.string(), "cannot write '" + e + "' files (use .glb, .gltf, .obj or .ply)");
 }
 
@@ -174,14 +174,18 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
   std::vector<std::pair<std::string, std::string>> files;  // (name in the mesh's folder, bytes); [0] = mesh
   if (fmt.gltf) {
     files = writeGltf(path.filename().string(), stem, fmt.embed, nodes, meshes, mats, pngs);
+  } else if (fmt.vertex_colors) {
+    files.emplace_back(path.filename().string(),
+                       writePly(meshes, mats, "written by emnav; objects and rooms in " + path.filename().string() +
+                                                  ".semantics.json"));
   } else {
     files.emplace_back(path.filename().string(), std::string());
     for (std::size_t i = 0; i < pngs.size(); ++i) files.emplace_back(stem + "_texture_" + std::to_string(i) + ".png", pngs[i]);
   }
 
-  // OBJ and PLY go through assimp's exporters.
+  // OBJ goes through assimp's exporter.
   auto ai = std::make_unique<aiScene>();
-  if (!fmt.gltf) {
+  if (fmt.assimp_id[0]) {
     ai->mRootNode = new aiNode("emnav_scene");
     ai->mNumMaterials = unsigned(mats.size());
     ai->mMaterials = new aiMaterial*[ai->mNumMaterials];
@@ -252,7 +256,7 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
   fs::create_directories(staging.tmp(), ec);
   if (ec) throw Error(path.string(), "cannot create a temporary directory: " + ec.message());
   const fs::path tmp_mesh = staging.tmp() / path.filename();
-  if (fmt.gltf) {
+  if (!fmt.assimp_id[0]) {
     for (const auto& [name, bytes] : files) writeFileAtomic(staging.tmp() / name, bytes);
   } else {
     Assimp::Exporter exporter;

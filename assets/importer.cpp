@@ -364,7 +364,8 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
     computeObjectBounds(scene);
     assignRegions(scene);
   }
-  for (const auto& w : warnings) spdlog::warn("{}", w);
+  if (opt.log_warnings)
+    for (const auto& w : warnings) spdlog::warn("{}", w);
   if (warnings_out) warnings_out->insert(warnings_out->end(), warnings.begin(), warnings.end());
   return scene;
 }

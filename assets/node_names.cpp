@@ -91,9 +91,11 @@ std::string categoryFromNodeName(const std::string& node_name) {
   while (!words.empty() && (isDigits(words.back()) || looksLikeId(words.back()) ||
                             (words.size() > 1 && role.count(lower(words.back())))))
     words.pop_back();
-  std::string out;
+  std::string out, prev;
   for (const auto& w : words) {
     if (isDigits(w)) continue;  // "Chair_3_Leg" -> "chair_leg"
+    if (lower(w) == prev) continue;  // Blender's "<object>_<mesh>": "Cube_Cube.001" -> "cube"
+    prev = lower(w);
     if (!out.empty()) out += '_';
     out += lower(w);
   }

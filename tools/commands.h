@@ -7,6 +7,7 @@ namespace emnav::tools {
 
 // void addXCommand(CLI::App& app); one line per tools/cmd_x.cpp
 void addRenderCommand(CLI::App& app);  // tools/cmd_render.cpp
+void addInfoCommand(CLI::App& app);    // tools/cmd_info.cpp
 void addBenchCommand(CLI::App& app);   // tools/cmd_bench.cpp: `emnav bench`, hosts the hooks below
 void addEvalCommand(CLI::App& app);      // tools/cmd_eval.cpp
 void addGenTasksCommand(CLI::App& app);  // tools/cmd_gen_tasks.cpp

@@ -17,6 +17,7 @@ pkgs=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
+  pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
 fi
 
 missing=()

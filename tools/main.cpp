@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   // Subcommands, in the order of the pipeline.
   emnav::tools::addRenderCommand(app);
   emnav::tools::addBenchCommand(app);
+  emnav::tools::addInfoCommand(app);
   emnav::tools::addEvalCommand(app);
   emnav::tools::addGenTasksCommand(app);
   try {

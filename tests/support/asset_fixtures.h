@@ -1,0 +1,92 @@
+// Small scenes and files for the assets tests: a furnished two-room scene built in code, a
+// scratch directory, and running the emnav binary.
+#pragma once
+
+#include "assets/scene_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace emnav::testkit {
+
+// Two rooms [0,4]x[0,3] and [4,8]x[0,3], 2.5 m high, a bed, a table and two chairs, a
+// checker-textured floor; every object named "<category>_<n>".
+inline assets::Scene twoRoomScene() {
+  using assets::Vec3;
+  assets::SceneBuilder b;
+  assets::Texture t;
+  t.source = "checker";
+  t.width = t.height = 16;
+  t.channels = 3;
+  t.texels.resize(16 * 16 * 3);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c) t.texels[std::size_t((y * 16 + x) * 3 + c)] = ((x / 4 + y / 4) % 2) ? 220 : 40;
+  const int tex = b.addTexture(t);
+  const int floor_m = b.addMaterial("floor", Vec3(1.0f, 0.9f, 0.8f), tex);
+  const int wall_m = b.addMaterial("wall", Vec3(0.8f, 0.8f, 0.75f));
+  const int wood = b.addMaterial("wood", Vec3(0.6f, 0.4f, 0.2f));
+  const int red = b.addMaterial("fabric", Vec3(0.8f, 0.1f, 0.1f));
+  const int walls = b.addObject("wall_0", "wall");
+  b.box(Vec3(0, 0, 0), Vec3(8, 3, 2.5f), wall_m, walls, /*inward=*/true);
+  b.box(Vec3(3.95f, 0, 0), Vec3(4.05f, 2.0f, 2.5f), wall_m, b.addObject("wall_1", "wall"));
+  const int fl = b.addObject("floor_0", "floor");
+  b.quad(Vec3(0, 0, 0.001f), Vec3(8, 0, 0.001f), Vec3(8, 3, 0.001f), Vec3(0, 3, 0.001f), floor_m, fl, 0.5f);
+  b.box(Vec3(0.2f, 0.2f, 0), Vec3(1.8f, 2.2f, 0.5f), red, b.addObject("bed_0", "bed"));
+  b.box(Vec3(5.5f, 1.0f, 0), Vec3(6.7f, 1.8f, 0.75f), wood, b.addObject("table_0", "table"));
+  b.box(Vec3(5.0f, 1.2f, 0), Vec3(5.4f, 1.6f, 0.9f), wood, b.addObject("chair_0", "chair"));
+  b.cylinder(Vec3(7.1f, 1.4f, 0), 0.2f, 0.9f, red, b.addObject("chair_1", "chair"), 12);
+  assets::Region r0, r1;
+  r0.label = "bedroom";
+  r0.name = "bedroom_0";
+  r0.polygon = {{0, 0}, {4, 0}, {4, 3}, {0, 3}};
+  r1.label = "dining room";
+  r1.name = "dining_room_0";
+  r1.polygon = {{4, 0}, {8, 0}, {8, 3}, {4, 3}};
+  b.addRegion(r0);
+  b.addRegion(r1);
+  return b.build();
+}
+
+// A fresh directory under the build tree, removed first.
+inline std::filesystem::path scratchDir(const std::string& name) {
+  auto d = std::filesystem::temp_directory_path() / ("emnav_test_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
+inline void writeText(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream f(p, std::ios::binary);
+  f << text;
+}
+
+struct RunResult {
+  int code = -1;
+  std::string out, err;
+};
+
+// Runs `emnav ARGS` (args already shell-quoted), capturing stdout and stderr.
+inline RunResult runEmnav(const std::string& args, const std::filesystem::path& dir) {
+  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
+  const std::string cmd = std::string("'") + EMNAV_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
+                          err.string() + "'";
+  const int st = std::system(cmd.c_str());
+  RunResult r;
+  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  auto slurp = [](const std::filesystem::path& p) {
+    std::ifstream f(p);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  r.out = slurp(out);
+  r.err = slurp(err);
+  return r;
+}
+
+}  // namespace emnav::testkit

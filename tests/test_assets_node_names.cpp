@@ -1,0 +1,55 @@
+// Categories from node names, and the unique node names the exporter writes.
+#include "assets/node_names.h"
+#include "assets/scene_builder.h"
+
+#include <gtest/gtest.h>
+
+using emnav::assets::categoryFromNodeName;
+
+TEST(NodeNames, CommonExporterNames) {
+  EXPECT_EQ(categoryFromNodeName("Chair_03"), "chair");
+  EXPECT_EQ(categoryFromNodeName("chair.001"), "chair");
+  EXPECT_EQ(categoryFromNodeName("Chair 3"), "chair");
+  EXPECT_EQ(categoryFromNodeName("chair3"), "chair");
+  EXPECT_EQ(categoryFromNodeName("DiningTable-12"), "dining_table");
+  EXPECT_EQ(categoryFromNodeName("office_chair_2"), "office_chair");
+  EXPECT_EQ(categoryFromNodeName("Sofa_primitive0"), "sofa");
+  EXPECT_EQ(categoryFromNodeName("Lamp_mesh"), "lamp");
+  EXPECT_EQ(categoryFromNodeName("bed_0"), "bed");
+  EXPECT_EQ(categoryFromNodeName("TV"), "tv");
+}
+
+TEST(NodeNames, GenericNamesCarryNoCategory) {
+  for (const char* n : {"", "Mesh", "Mesh.003", "Object_12", "defaultobject", "RootNode", "Scene", "g0",
+                        "IfcMappedItem", "$RelAggregates", "<PLYRoot>", "Chair_$AssimpFbx$_Translation",
+                        "IfcBuildingStorey_Erdgeschoss_0Gb5ITmg97$OsGqw2Qtu2W"})
+    EXPECT_EQ(categoryFromNodeName(n), "") << n;
+}
+
+TEST(NodeNames, IfcClasses) {
+  EXPECT_EQ(categoryFromNodeName("IfcWallStandardCase_Wand-Ext-ERDG-1_3rPX_Juz59peXXY6wDJl18"), "wall");
+  EXPECT_EQ(categoryFromNodeName("IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B"), "slab");
+  EXPECT_EQ(categoryFromNodeName("IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0"), "door");
+  EXPECT_EQ(categoryFromNodeName("IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m"), "window");
+  EXPECT_EQ(categoryFromNodeName("IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX"), "furniture");
+  EXPECT_EQ(categoryFromNodeName("IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr"), "stairs");
+}
+
+TEST(NodeNames, ExportNamesAreUniqueAndStable) {
+  using namespace emnav::assets;
+  SceneBuilder b;
+  const int m = b.addMaterial("m", Vec3(1, 1, 1));
+  b.box(Vec3(0, 0, 0), Vec3(1, 1, 1), m, b.addObject("chair", "chair"));
+  b.box(Vec3(2, 0, 0), Vec3(3, 1, 1), m, b.addObject("chair", "chair"));
+  b.box(Vec3(4, 0, 0), Vec3(5, 1, 1), m, b.addObject("", "table"));
+  b.box(Vec3(6, 0, 0), Vec3(7, 1, 1), m, b.addObject("big sofa", "sofa"));
+  const auto names = exportNodeNames(b.build());
+  ASSERT_EQ(names.size(), 4u);
+  EXPECT_EQ(names[0], "chair");
+  EXPECT_EQ(names[1], "chair_2");
+  EXPECT_EQ(names[2], "table_3");
+  EXPECT_EQ(names[3], "big_sofa");
+  // And they map back to the categories.
+  EXPECT_EQ(categoryFromNodeName(names[1]), "chair");
+  EXPECT_EQ(categoryFromNodeName(names[2]), "table");
+}
