@@ -118,12 +118,14 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
           question = fill(pick(rng, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
                                      "Should I head to the {r}?", "Is the way through the {r}?"}),
                           "{r}", gr);
-        else
-          question = fill(pick(rng, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
-                          [&] {
-                            const std::string s = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
-                            return s == "ahead" ? std::string("straight") : s == "behind you" ? std::string("back") : s;
-                          }());
+        else {
+          const std::string side = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
+          if (side == "behind you")
+            question = pick(rng, {"Should I go back?", "Should I turn around?", "Do I go back the way I came?"});
+          else
+            question = fill(pick(rng, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
+                            side == "ahead" ? std::string("straight") : side);
+        }
         yesno = right_guess ? pick(rng, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
                             : pick(rng, {"No, ", "No. ", "Not that way, ", "Nope, "});
       } else {
@@ -139,7 +141,11 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     const std::vector<int> shown(planner.begin(), planner.begin() + shown_edges + 1);
     GeneratedText answer = grammar.partial(shown, heading, goal.room, target_phrase, rng);
     std::string a = answer.text;
-    if (!yesno.empty() && !a.empty()) a = yesno + char(std::tolower(static_cast<unsigned char>(a[0]))) + a.substr(1);
+    if (!yesno.empty() && !a.empty()) {
+      const bool sentence = yesno.back() == ' ' && yesno[yesno.size() - 2] == '.';  // "Yes. Turn ..."
+      if (!sentence) a[0] = char(std::tolower(static_cast<unsigned char>(a[0])));
+      a = yesno + a;
+    }
     if (turn == 0 && chance(rng, 0.6)) {
       a = fill(pick(rng, {"Go to the {r} with {t}. ", "Find the {r} with {t}. ", "{T} is in the {r}. "}), "{r}",
                goal_label) + a;

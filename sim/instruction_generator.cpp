@@ -353,7 +353,7 @@ GeneratedText InstructionGrammar::partial(const std::vector<int>& path, double h
   else if (c.text.empty())
     c.text.push_back(pick(rng, {"keep going", "go straight", "continue that way"}));
   else if (chance(rng, 0.4))
-    c.text.push_back(pick(rng, {"then ask me again", "and keep going", "then check with me"}));
+    c.text.push_back(pick(rng, {"ask me again from there", "keep going that way", "check with me there"}));
   return {joinClauses(c.text, rng), c.named};
 }
 
