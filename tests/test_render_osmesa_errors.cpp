@@ -1,13 +1,21 @@
 // When OSMesa cannot render (no context of the needed GL version, a view larger than the
-// implementation allows), the error is one emnav::Error line that suggests the Embree backend.
+// implementation allows), the error is one emnav::Error line that suggests the Embree backend;
+// `emnav render` prints it as one line and exits 1. And "auto" picks the backend by size.
 #include "assets/error.h"
 #include "assets/scene_builder.h"
+#include "render/backend_choice.h"
 #include "render/osmesa_renderer.h"
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace emnav;
 using assets::Vec3;
@@ -68,4 +76,33 @@ TEST(OsmesaErrors, MakeRendererSelectsOsmesa) {
   EXPECT_EQ(r->name(), "osmesa");
   cfg.backend = "vulkan";
   EXPECT_THROW(render::makeRenderer(box(), cfg), Error);
+}
+
+TEST(OsmesaErrors, AutoBackendResolvesBySize) {
+  EXPECT_EQ(render::resolveBackend("auto", 64, 48), "embree");
+  EXPECT_EQ(render::resolveBackend("auto", 320, 240), "embree");
+  EXPECT_EQ(render::resolveBackend("auto", 640, 480), "osmesa");
+  EXPECT_EQ(render::resolveBackend("embree", 640, 480), "embree");
+  EXPECT_EQ(render::resolveBackend("osmesa", 64, 48), "osmesa");
+}
+
+TEST(OsmesaErrors, CommandLineSaysOneLineAndExits1) {
+  if (!std::filesystem::exists(EMNAV_BINARY)) GTEST_SKIP() << "no emnav binary at " << EMNAV_BINARY;
+  const auto dir = std::filesystem::temp_directory_path() / ("emnav_osmesa_err_" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream obj(dir / "tri.obj");
+    obj << "v 0 2 0\nv 1 2 0\nv 0 2 1\nf 1 2 3\n";
+  }
+  const std::string cmd = "EMNAV_OSMESA_GL_VERSION=9.9 " + std::string(EMNAV_BINARY) + " render --scene " +
+                          (dir / "tri.obj").string() + " --up z --position 0,0,0.5 --size 64x48 --renderer osmesa --out " +
+                          (dir / "out").string() + " 2>" + (dir / "err.txt").string() + " >/dev/null";
+  const int rc = std::system(cmd.c_str());
+  std::ifstream in(dir / "err.txt");
+  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove_all(dir);
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 1) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("--renderer embree"), std::string::npos) << err;
 }
