@@ -18,7 +18,10 @@
 //   each); a single view is rendered in the calling thread. Neither leaves a GL context
 //   current in the calling thread.
 // - Process-wide, before the first context: mallopt thresholds raised (llvmpipe's per-draw
-//   buffers otherwise cost an mmap each) and LP_NUM_THREADS set (unless the user set it).
+//   buffers otherwise cost an mmap each) and LP_NUM_THREADS set to raster_threads, 0 by
+//   default (unless the user set it): each context then rasterises in the thread that uses
+//   it, so llvmpipe runs on exactly the `threads` threads emnav asked for (its geometry stage
+//   is single-threaded per context anyway; more contexts, not more raster threads, scale).
 // Failures to create a context or render a size throw emnav::Error with one line that
 // suggests --renderer embree.
 #pragma once
@@ -29,7 +32,7 @@ namespace emnav::render {
 
 struct OsmesaConfig {
   int threads = 0;          // contexts/threads renderViews() uses; 0 = all cores
-  int raster_threads = 0;   // llvmpipe's LP_NUM_THREADS (process-wide, first context only); 0 = none
+  int raster_threads = 0;   // llvmpipe's LP_NUM_THREADS (process-wide, first context only); 0 = in the caller
   int cluster_size = 64;    // triangles per culling cluster (and per sub-draw)
 };
 
