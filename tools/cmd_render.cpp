@@ -3,6 +3,7 @@
 #include "assets/error.h"
 #include "assets/importer.h"
 #include "assets/progress.h"
+#include "render/backend_choice.h"
 #include "render/contact_sheet.h"
 #include "render/embree_renderer.h"
 #include "render/image_io.h"
@@ -59,7 +60,7 @@ struct RenderConfig {
   std::string up = "auto";
   float scale = 1.0f;
   int threads = 0;
-  std::string renderer = "embree";
+  std::string renderer = "auto";
   bool labels = false;
 };
 
@@ -174,7 +175,7 @@ void runRender(const RenderConfig& cfg) {
   io.scale = cfg.scale;
   auto scene = std::make_shared<const assets::Scene>(assets::loadScene(cfg.scene, io));
   render::RendererConfig rc;
-  rc.backend = cfg.renderer;
+  rc.backend = cfg.equirect ? "embree" : render::resolveBackend(cfg.renderer, w, h);
   rc.threads = resolveThreads(cfg.threads);
   auto renderer = render::makeRenderer(scene, rc);
   const render::Intrinsics k{w, h, float(cfg.vfov * M_PI / 180.0)};
@@ -275,7 +276,8 @@ void addRenderCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--scale", cfg->scale, "multiplies positions after the axis change (0.01 for cm)")->capture_default_str();
   c->add_option("--threads", cfg->threads, "threads (0 = all cores)")->capture_default_str();
-  c->add_option("--renderer", cfg->renderer, "backend")->check(CLI::IsMember({"embree", "osmesa"}))->capture_default_str();
+  c->add_option("--renderer", cfg->renderer, "backend: embree, osmesa or " + render::autoBackendHelp())
+      ->check(CLI::IsMember({"auto", "embree", "osmesa"}))->capture_default_str();
   c->add_flag("--labels", cfg->labels, "print view indices on the contact sheets");
   c->callback([cfg] { runRender(*cfg); });
 }
