@@ -40,6 +40,7 @@ nlohmann::json GraphBuilderConfig::toJson() const {
           {"door_nodes", door_nodes},
           {"collinear_deg", collinear_deg},
           {"require_ceiling", require_ceiling},
+          {"passable", passable},
           {"agent",
            {{"radius", body.radius},
             {"height", body.height},
@@ -197,7 +198,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
   if (cfg.max_edge < cfg.spacing)
     throw Error("graph builder: max_edge (" + std::to_string(cfg.max_edge) + ") must be at least spacing (" +
                 std::to_string(cfg.spacing) + ")");
-  if (!mesh) mesh = std::make_shared<const CollisionMesh>(scene);
+  if (!mesh) mesh = std::make_shared<const CollisionMesh>(scene, cfg.passable);
   PhysicsWorld world(mesh, cfg.body);
   const AgentBody& body = cfg.body;
   const std::string scan =

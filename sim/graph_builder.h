@@ -47,6 +47,7 @@ struct GraphBuilderConfig {
   bool door_nodes = true;       // a node in each doorway between rooms
   float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this
   bool require_ceiling = true;  // indoor only: spots need a surface above them
+  std::vector<std::string> passable = {"door"};  // categories the agent walks through
   nlohmann::json toJson() const;
 };
 

@@ -70,7 +70,13 @@ struct CollisionMesh::Impl {
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
 
-CollisionMesh::CollisionMesh(const assets::Scene& scene) : impl_(std::make_unique<Impl>()) {
+CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable)
+    : impl_(std::make_unique<Impl>()) {
+  std::vector<bool> skip_category(scene.categories.size(), false);
+  for (const auto& name : passable) {
+    const int c = scene.categoryId(name);
+    if (c > 0) skip_category[std::size_t(c)] = true;
+  }
   if (scene.triangles.empty()) throw Error(scene.source, "scene has no triangles to collide with");
   impl_->vertices.reserve(scene.positions.size() * 3);
   for (const auto& p : scene.positions) {
@@ -78,7 +84,9 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene) : impl_(std::make_uniqu
     bounds_.extend(p);
   }
   impl_->indices.reserve(scene.triangles.size() * 3);
-  for (const auto& t : scene.triangles) {
+  for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
+    const auto& t = scene.triangles[i];
+    if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
     // Degenerate triangles upset the BVH's quantisation and never block anything.
     const Vec3 n = (scene.positions[t[1]] - scene.positions[t[0]]).cross(scene.positions[t[2]] - scene.positions[t[0]]);
     if (n.squaredNorm() < 1e-16f) continue;

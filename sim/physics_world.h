@@ -15,6 +15,8 @@
 
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace emnav::sim {
 
@@ -30,9 +32,11 @@ struct AgentBody {
 };
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.
+// Triangles of objects whose category is in `passable` are left out: doors are modelled
+// closed in most meshes (IFC, CAD exports) but the agent opens them.
 class CollisionMesh {
  public:
-  explicit CollisionMesh(const assets::Scene& scene);
+  explicit CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable = {"door"});
   ~CollisionMesh();
   CollisionMesh(const CollisionMesh&) = delete;
   CollisionMesh& operator=(const CollisionMesh&) = delete;

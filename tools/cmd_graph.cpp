@@ -1,0 +1,135 @@
+// `emnav graph --scene FILE`: extract a Matterport-like nav graph from a mesh and write
+// <scan>_connectivity.json, <scan>_graph.json (emnav's extras), <scan>_graph.png (top-down
+// image over the floor plan), <scan>_report.json and config.json under --out.
+// `emnav graph --stats FILE|DIR`: nodes, edges, mean edge length, mean degree, components
+// and rooms covered of a connectivity file (or of every one in a directory).
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "assets/importer.h"
+#include "render/image_io.h"
+#include "sim/connectivity.h"
+#include "sim/graph_builder.h"
+#include "sim/graph_image.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+namespace emnav::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct GraphOptions {
+  std::string scene, stats, out = "graphs", scan, up = "auto";
+  float scale = 1.0f;
+  sim::GraphBuilderConfig cfg;
+  bool image = true;
+};
+
+void printStats(const sim::NavGraph& g, const sim::GraphSidecar& side) {
+  std::set<int> rooms;
+  for (const auto& n : g.nodes())
+    if (n.room >= 0) rooms.insert(n.room);
+  std::printf("%-24s nodes %5d  edges %5zu  mean edge %.2f m  mean degree %.2f  components %d", g.scan().c_str(), g.size(),
+              g.edges().size(), g.meanEdgeLength(), g.meanDegree(), g.componentCount());
+  if (!side.rooms.empty())
+    std::printf("  rooms covered %zu/%zu", rooms.size(), side.rooms.size());
+  else if (!rooms.empty())
+    std::printf("  rooms with nodes %zu", rooms.size());
+  std::printf("\n");
+}
+
+void runStats(const GraphOptions& o) {
+  const fs::path p = o.stats;
+  if (fs::is_directory(p)) {
+    std::size_t nodes = 0, edges = 0, graphs = 0;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(p))
+      if (e.path().filename().string().size() > 18 &&
+          e.path().filename().string().find("_connectivity.json") != std::string::npos)
+        files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw Error(p.string(), "no *_connectivity.json files");
+    for (const auto& f : files) {
+      sim::GraphSidecar side;
+      const sim::NavGraph g = sim::readConnectivity(f, &side);
+      printStats(g, side);
+      nodes += std::size_t(g.size()), edges += g.edges().size(), ++graphs;
+    }
+    std::printf("total: %zu graphs, %zu nodes, %zu edges\n", graphs, nodes, edges);
+    return;
+  }
+  if (!fs::exists(p)) throw Error(p.string(), "no such file");
+  sim::GraphSidecar side;
+  printStats(sim::readConnectivity(p, &side), side);
+}
+
+void runBuild(GraphOptions& o) {
+  assets::ImportOptions io;
+  io.up = o.up;
+  io.scale = o.scale;
+  const assets::Scene scene = assets::loadScene(o.scene, io);
+  if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? fs::path(o.scene).stem().string() : o.scan;
+  sim::GraphBuildReport rep;
+  const sim::NavGraph g = sim::buildNavGraph(scene, o.cfg, &rep);
+  const fs::path out = o.out;
+  sim::writeGraph(g, out, sim::makeSidecar(scene, o.cfg));
+  writeJsonAtomic(out / (g.scan() + "_report.json"), rep.toJson());
+  if (o.image) render::writePngRGB(out / (g.scan() + "_graph.png"), sim::drawGraph(scene, g));
+  nlohmann::json cfg = o.cfg.toJson();
+  cfg["scene"] = o.scene;
+  cfg["up"] = o.up;
+  cfg["scale"] = o.scale;
+  cfg["out"] = o.out;
+  writeConfig(out, "graph", cfg);
+  std::printf("%s: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %d component(s), %zu level(s), "
+              "walkable %.1f m2, %.2f s\n",
+              g.scan().c_str(), g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), g.componentCount(),
+              rep.levels.size(), rep.walkable_area, rep.seconds_total);
+  if (!scene.regions.empty())
+    std::printf("rooms covered %zu/%zu\n", scene.regions.size() - rep.rooms_without_nodes.size(), scene.regions.size());
+  std::printf("wrote %s\n", sim::connectivityPath(out, g.scan()).string().c_str());
+}
+
+}  // namespace
+
+void addGraphCommand(CLI::App& app) {
+  auto o = std::make_shared<GraphOptions>();
+  CLI::App* cmd = app.add_subcommand("graph", "Extract a Matterport-like nav graph from a mesh (--scene), or print a "
+                                              "graph's statistics (--stats)");
+  auto* scene = cmd->add_option("--scene", o->scene, "mesh file to extract a graph from");
+  auto* stats = cmd->add_option("--stats", o->stats, "a <scan>_connectivity.json (or a directory of them) to describe");
+  scene->excludes(stats);
+  cmd->add_option("--out", o->out, "output directory")->capture_default_str();
+  cmd->add_option("--scan", o->scan, "scan name (default: the mesh file's stem)");
+  cmd->add_option("--spacing", o->cfg.spacing, "target distance between neighbouring nodes (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--max-edge", o->cfg.max_edge, "longest edge (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", o->cfg.seed, "random seed (same seed, same graph)")->capture_default_str();
+  cmd->add_option("--sample-spacing", o->cfg.sample_spacing, "grid cell of the roadmap samples (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--max-step", o->cfg.body.max_step, "highest step the agent climbs (m)")->capture_default_str();
+  cmd->add_option("--up", o->up, "up axis of the mesh: auto, y or z")
+      ->check(CLI::IsMember({"auto", "y", "z"}))
+      ->capture_default_str();
+  cmd->add_option("--scale", o->scale, "multiply positions (0.01 for centimetres)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("!--no-image", o->image, "do not draw <scan>_graph.png");
+  cmd->callback([o, cmd] {
+    if (o->stats.empty() && o->scene.empty()) throw CLI::RequiredError("--scene or --stats");
+    if (!o->stats.empty()) runStats(*o);
+    else runBuild(*o);
+  });
+}
+
+}  // namespace emnav::tools
