@@ -11,6 +11,7 @@ void addInfoCommand(CLI::App& app);    // tools/cmd_info.cpp
 void addBenchCommand(CLI::App& app);   // tools/cmd_bench.cpp: `emnav bench`, hosts the hooks below
 void addEvalCommand(CLI::App& app);      // tools/cmd_eval.cpp
 void addGenTasksCommand(CLI::App& app);  // tools/cmd_gen_tasks.cpp
+void addGraphCommand(CLI::App& app);     // tools/cmd_graph.cpp
 // `emnav bench X` hooks, one per tools/bench_X.cpp, each adding its subcommand to `bench`.
 // cmd_bench.cpp calls every one that is linked in (weak references), so adding a
 // bench_X.cpp with its definition is enough; no edit of cmd_bench.cpp is needed.

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   emnav::tools::addRenderCommand(app);
   emnav::tools::addBenchCommand(app);
   emnav::tools::addInfoCommand(app);
+  emnav::tools::addGraphCommand(app);
   emnav::tools::addEvalCommand(app);
   emnav::tools::addGenTasksCommand(app);
   try {
