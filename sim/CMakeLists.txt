@@ -4,3 +4,4 @@ emnav_library(emnav_sim)
 target_include_directories(emnav_sim SYSTEM PRIVATE ${BULLET_INCLUDE_DIRS} ${OMPL_INCLUDE_DIRS})
 target_link_libraries(emnav_sim PUBLIC emnav_render
                       PRIVATE ${BULLET_COLLISION_LIBRARY} ${BULLET_MATH_LIBRARY} ${OMPL_LIBRARIES})
+target_link_libraries(emnav_sim PRIVATE gif)  # giflib: rollout GIFs (sim/gif_writer.cpp)

@@ -9,6 +9,7 @@ pkgs=(
   libassimp-dev libembree-dev libosmesa6-dev libbullet-dev libompl-dev libeigen3-dev
   libtorch-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libstb-dev
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev
+  libgif-dev  # rollout GIFs (sim/gif_writer.cpp)
   # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
   # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
   libopenblas0-openmp
@@ -17,6 +18,7 @@ pkgs=(
 )
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
+  pkgs+=(chromium)  # tests/test_rollout_cli (RolloutHtml): rollout pages in a headless browser
   pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
 fi
 

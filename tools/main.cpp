@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   emnav::tools::addGraphCommand(app);
   emnav::tools::addEvalCommand(app);
   emnav::tools::addGenTasksCommand(app);
+  emnav::tools::addRolloutCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
