@@ -4,6 +4,7 @@
 #include "assets/exporter.h"
 #include "assets/scene_builder.h"
 #include "assets/semantics.h"
+#include "render/embree_renderer.h"
 #include "render/image_io.h"
 #include "scenes/plan_image.h"
 
@@ -166,6 +167,37 @@ bool hasEssentials(const Room& room, const std::vector<Item>& items) {
   }
 }
 
+// An object's colour name is the paint that covers most of its pixels when the room is
+// looked at from its view point (8 headings, level and 17 degrees down, 64x48), so that
+// "the green sofa" is the sofa that looks green; objects no view sees keep the name of
+// the paint with the largest surface. Materials are named "<colour>_<rgb>_t<texture>".
+void nameRenderedColours(House& h) {
+  auto scene = std::make_shared<const assets::Scene>(h.scene);
+  auto r = render::makeEmbreeRenderer(scene, 1);
+  const render::Intrinsics k{64, 48, float(M_PI) / 3.0f};
+  render::RenderOptions ro;
+  ro.outputs = render::kSemantic;
+  std::vector<std::map<std::string, int>> pixels(scene->objects.size());
+  for (const RoomView& v : h.views)
+    for (int i = 0; i < 8; ++i)
+      for (float el : {0.0f, -0.3f}) {
+        render::Frame f;
+        r->render({v.position, float(i) * float(M_PI) / 4.0f, el}, k, ro, f);
+        for (std::size_t p = 0; p < f.triangle.data.size(); ++p) {
+          const int tri = f.triangle.data[p] - 1, obj = f.object.data[p];
+          if (tri < 0 || obj <= 0) continue;
+          const std::string& m = scene->materials[std::size_t(scene->triangle_material[std::size_t(tri)])].name;
+          ++pixels[std::size_t(obj - 1)][m.substr(0, m.find('_'))];
+        }
+      }
+  for (int id : h.furniture_object) {
+    const auto& counts = pixels[std::size_t(id - 1)];
+    int best = 19;  // fewer pixels than this: keep the surface-area name
+    for (const auto& [name, n] : counts)
+      if (n > best) best = n, h.object_color[std::size_t(id - 1)] = name;
+  }
+}
+
 }  // namespace
 
 House generateHouse(const HouseParams& params) {
@@ -252,6 +284,7 @@ House generateHouse(const HouseParams& params) {
     h.scene.triangle_region[t] = o > 0 ? object_region[std::size_t(o - 1)] : -1;
   }
   for (const Room& room : plan.rooms) h.views.push_back(chooseView(plan, room, h.furniture));
+  if (params.render_colors) nameRenderedColours(h);
   return h;
 }
 

@@ -26,6 +26,9 @@ namespace emnav::scenes {
 struct HouseParams {
   std::uint64_t seed = 1;
   FloorPlanParams plan;
+  // Colour names from rendered views of each room (see house_generator.cpp); false keeps
+  // the largest-surface names and skips the renders (layout-only tests).
+  bool render_colors = true;
 };
 
 // The seed of house `index` of a run seeded with `seed`: independent of how many houses

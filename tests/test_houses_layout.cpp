@@ -124,6 +124,7 @@ class Houses : public ::testing::Test {
     for (int i = 0; i < 200; ++i) {
       scenes::HouseParams p;
       p.seed = scenes::houseSeed(12345, i);
+      p.render_colors = false;  // colours are tested in test_houses_output
       houses_->push_back(scenes::generateHouse(p));
     }
   }

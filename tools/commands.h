@@ -12,6 +12,7 @@ void addBenchCommand(CLI::App& app);   // tools/cmd_bench.cpp: `emnav bench`, ho
 void addEvalCommand(CLI::App& app);      // tools/cmd_eval.cpp
 void addGenTasksCommand(CLI::App& app);  // tools/cmd_gen_tasks.cpp
 void addRolloutCommand(CLI::App& app);   // tools/cmd_rollout.cpp
+void addGenHousesCommand(CLI::App& app);  // tools/cmd_gen_houses.cpp
 void addGraphCommand(CLI::App& app);     // tools/cmd_graph.cpp
 // `emnav bench X` hooks, one per tools/bench_X.cpp, each adding its subcommand to `bench`.
 // cmd_bench.cpp calls every one that is linked in (weak references), so adding a

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   emnav::tools::addEvalCommand(app);
   emnav::tools::addGenTasksCommand(app);
   emnav::tools::addRolloutCommand(app);
+  emnav::tools::addGenHousesCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
