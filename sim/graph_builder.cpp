@@ -246,12 +246,18 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     std::vector<float> zs;
     for (const auto& p : spots) zs.push_back(p.z());
     std::sort(zs.begin(), zs.end());
-    std::size_t s = 0;
+    // Clusters; a level also needs a quarter of the largest cluster's area, so that beds
+    // and tables of equal height across rooms do not add up to a floor.
+    std::vector<std::pair<float, std::size_t>> clusters;  // median z, spots
+    std::size_t s = 0, largest = 0;
     for (std::size_t k = 1; k <= zs.size(); ++k)
       if (k == zs.size() || zs[k] - zs[k - 1] > 0.05f) {
-        if (float(k - s) * cell_area >= cfg.min_level_area) rep.levels.push_back(zs[s + (k - s) / 2]);
+        clusters.push_back({zs[s + (k - s) / 2], k - s});
+        largest = std::max(largest, k - s);
         s = k;
       }
+    for (const auto& [z, count] : clusters)
+      if (float(count) * cell_area >= cfg.min_level_area && 4 * count >= largest) rep.levels.push_back(z);
   }
   auto levelOf = [&](float z) {
     int best = 0;

@@ -3,7 +3,8 @@
 // 1. Standing spots: a jittered grid of vertical columns over the scene; in each column,
 //    every upward walkable surface (slope <= max_slope) under a ceiling with the agent's
 //    headroom where the capsule fits (all storeys, stairs and landings at once).
-// 2. Levels: clusters of spot heights with at least `min_level_area` of floor.
+// 2. Levels: clusters of spot heights with at least `min_level_area` of floor and a quarter
+//    of the largest cluster's.
 // 3. Roadmap: OMPL PRM over R^3 whose valid-state sampler hands out the spots (shuffled with
 //    the seed, so the roadmap is deterministic), state validity = floor + fits, motion
 //    validity = PhysicsWorld::canMoveStraight (floor-following, so stairs connect levels).
