@@ -79,9 +79,10 @@ TEST(OsmesaErrors, MakeRendererSelectsOsmesa) {
 }
 
 TEST(OsmesaErrors, AutoBackendResolvesBySize) {
+  // From the bench table in backend_choice.h: Embree at every measured size.
   EXPECT_EQ(render::resolveBackend("auto", 64, 48), "embree");
   EXPECT_EQ(render::resolveBackend("auto", 320, 240), "embree");
-  EXPECT_EQ(render::resolveBackend("auto", 640, 480), "osmesa");
+  EXPECT_EQ(render::resolveBackend("auto", 640, 480), "embree");
   EXPECT_EQ(render::resolveBackend("embree", 640, 480), "embree");
   EXPECT_EQ(render::resolveBackend("osmesa", 64, 48), "osmesa");
 }
