@@ -47,7 +47,7 @@ BlasInfo inspectBlas() {
 BlasInfo configureTorch(int threads, bool warn) {
   torch::set_num_threads(threads > 0 ? threads : 1);
   auto info = inspectBlas();
-  if (warn && info.slow()) {
+  if (warn && info.reference()) {
     spdlog::warn("**************************************************************************");
     spdlog::warn("LibTorch is running on a slow BLAS ({}, {}, {:.1f} GFLOP/s on 512x512).", info.kind,
                  info.library.empty() ? "?" : info.library, info.gflops);
@@ -55,6 +55,9 @@ BlasInfo configureTorch(int threads, bool warn) {
     spdlog::warn("  apt-get install libopenblas0-openmp   (or tools/install-deps.sh)");
     spdlog::warn("  update-alternatives --display libblas.so.3-x86_64-linux-gnu");
     spdlog::warn("**************************************************************************");
+  } else if (warn && info.gflops < 15.0) {
+    // OpenBLAS measured ~100 GFLOP/s per thread here when idle; far less means contention.
+    spdlog::warn("BLAS ({}) measured only {:.1f} GFLOP/s on 512x512: is the machine busy?", info.kind, info.gflops);
   } else if (warn && info.kind == "openblas-pthread") {
     spdlog::warn("BLAS is the pthread OpenBLAS, which ignores the thread count; prefer libopenblas0-openmp");
   }

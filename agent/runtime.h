@@ -12,7 +12,7 @@ struct BlasInfo {
   std::string kind;     // "openblas-openmp", "openblas-pthread", "openblas-serial", "reference", "unknown"
   double gflops = 0;    // measured on a 512x512 float matmul
   int threads = 0;      // torch::get_num_threads()
-  bool slow() const { return kind == "reference" || gflops < 15.0; }
+  bool reference() const { return kind == "reference"; }
 };
 
 // Sets torch's intra-op threads (OpenBLAS-openmp follows them), inspects the BLAS and logs a

@@ -36,7 +36,8 @@ class Vocabulary {
   std::unordered_map<std::string, int> ids_;
 };
 
-// Lower-case words and punctuation marks as separate tokens ("Go left." -> go, left, .).
+// Lower-case words and punctuation marks as separate tokens ("Go left." -> go, left, .);
+// CVDN separators such as <TAR>, <NAV>, <ORA> are kept whole.
 std::vector<std::string> tokenize(std::string_view text);
 
 }  // namespace emnav::agent

@@ -1,0 +1,128 @@
+// Training on the synthetic world: a resumed run ends with exactly the parameters of an
+// uninterrupted one; a short run drives the loss down and beats a random policy's success.
+#include "agent/synthetic_world.h"
+#include "agent/trainer.h"
+#include "assets/error.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+using namespace emnav::agent;
+namespace fs = std::filesystem;
+
+namespace {
+
+TrainConfig tinyConfig(const SyntheticWorld& w) {
+  TrainConfig c;
+  c.model.vocab_size = w.vocabulary().size();
+  c.model.feature_dim = w.config().feature_dim;
+  c.model.embedding_dim = 32, c.model.encoder_hidden = 32, c.model.decoder_hidden = 64, c.model.attention_dim = 32;
+  c.model.num_houses = w.config().houses;
+  c.learner.learning_rate = 3e-3;
+  c.batch_size = 16;
+  c.teacher_fraction = 0.5;
+  c.max_steps = 8;
+  c.seed = 17;
+  c.threads = 1;  // tiny matrices: a second OpenMP thread only adds barriers
+  return c;
+}
+
+Trainer::EnvFactory factory(std::shared_ptr<const SyntheticWorld> w) {
+  return [w] { return w->makeEnvironment(); };
+}
+
+double successRate(const SyntheticWorld& w, const std::vector<Trajectory>& ts) {
+  int ok = 0;
+  for (const auto& t : ts) ok += w.succeeded(t);
+  return double(ok) / double(ts.size());
+}
+
+}  // namespace
+
+TEST(AgentTraining, ResumedRunMatchesUninterruptedRun) {
+  SyntheticWorldConfig wc;
+  wc.episodes_per_house = 20;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  cfg.model.dropout = 0.1;  // exercises the torch RNG state too
+  cfg.batch_size = 8;
+  const fs::path dir = fs::temp_directory_path() / ("emnav_agent_resume_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+
+  Trainer straight(cfg, world->episodes(), factory(world));
+  for (int i = 0; i < 6; ++i) straight.iterate();  // 6 x 8 = 48 > 40 episodes: crosses an epoch
+
+  {
+    Trainer first(cfg, world->episodes(), factory(world));
+    for (int i = 0; i < 3; ++i) first.iterate();
+    first.save(dir / "ckpt.pt");
+    first.iterate();  // work after the checkpoint is lost, as in a killed run
+  }
+  ASSERT_TRUE(fs::exists(dir / "ckpt.pt"));
+  Trainer resumed(cfg, world->episodes(), factory(world));
+  resumed.load(dir / "ckpt.pt");
+  EXPECT_EQ(resumed.iteration(), 3);
+  for (int i = 0; i < 3; ++i) resumed.iterate();
+  EXPECT_EQ(resumed.iteration(), 6);
+
+  auto a = straight.parameters(), b = resumed.parameters();
+  ASSERT_EQ(a.size(), b.size());
+  double max_diff = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a[i].first, b[i].first);
+    ASSERT_EQ(a[i].second.size(), b[i].second.size());
+    for (size_t j = 0; j < a[i].second.size(); ++j)
+      max_diff = std::max(max_diff, double(std::abs(a[i].second[j] - b[i].second[j])));
+  }
+  EXPECT_LE(max_diff, 1e-6);
+  // And training did move the parameters (the comparison is not vacuous).
+  Trainer fresh(cfg, world->episodes(), factory(world));
+  auto c = fresh.parameters();
+  double moved = 0;
+  for (size_t i = 0; i < a.size(); ++i)
+    for (size_t j = 0; j < a[i].second.size(); ++j) moved = std::max(moved, double(std::abs(a[i].second[j] - c[i].second[j])));
+  EXPECT_GT(moved, 1e-3);
+  fs::remove_all(dir);
+}
+
+TEST(AgentTraining, LoadRejectsMissingOrMismatchedCheckpoint) {
+  auto world = SyntheticWorld::create({});
+  auto cfg = tinyConfig(*world);
+  Trainer t(cfg, world->episodes(), factory(world));
+  EXPECT_THROW(t.load("/nonexistent/ckpt.pt"), emnav::Error);
+  const fs::path p = fs::temp_directory_path() / ("emnav_agent_mismatch_" + std::to_string(::getpid()) + ".pt");
+  t.save(p);
+  auto other = cfg;
+  other.model.decoder_hidden = 48;
+  Trainer u(other, world->episodes(), factory(world));
+  EXPECT_THROW(u.load(p), emnav::Error);
+  fs::remove(p);
+}
+
+TEST(AgentTraining, ShortRunLowersLossAndBeatsRandom) {
+  SyntheticWorldConfig wc;
+  wc.houses = 2;
+  wc.grid = 4;
+  wc.min_route = 2, wc.max_route = 3;
+  wc.episodes_per_house = 32;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  Trainer trainer(cfg, world->episodes(), factory(world));
+
+  const double random_sr = world->randomSuccessRate(cfg.max_steps, 20, 3);
+  const double initial_sr = successRate(*world, trainer.rollout(world->episodes(), ActMode::kGreedy));
+  double first = 0, last = 0;
+  const int iters = 90, window = 10;
+  for (int i = 0; i < iters; ++i) {
+    auto s = trainer.iterate();
+    if (i < window) first += s.bc_loss / window;
+    if (i >= iters - window) last += s.bc_loss / window;
+  }
+  const double trained_sr = successRate(*world, trainer.rollout(world->episodes(), ActMode::kGreedy));
+  std::printf("bc loss %.3f -> %.3f; success random %.3f, untrained %.3f, trained %.3f\n", first, last, random_sr,
+              initial_sr, trained_sr);
+  EXPECT_LT(last, 0.6 * first);
+  EXPECT_GT(trained_sr, 3 * random_sr);
+  EXPECT_GT(trained_sr, 0.3);
+}
