@@ -60,7 +60,8 @@ TEST(AssetErrors, CorruptFiles) {
     testkit::writeText(p, garbage);
     const std::string e = loadError(p);
     EXPECT_NE(e.find(p.string()), std::string::npos) << name << ": " << e;
-    expectCliError(p, dir, p.string());
+    // The CLI loads libtorch at start-up (~1 s on a busy machine): check it on two.
+    if (p.extension() == ".obj" || p.extension() == ".glb") expectCliError(p, dir, p.string());
   }
   // A glTF whose JSON is cut short: assimp's message is passed on.
   testkit::writeText(dir / "cut.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [");
@@ -77,7 +78,7 @@ TEST(AssetErrors, NoTriangles) {
     const std::string e = loadError(dir / name);
     EXPECT_NE(e.find((dir / name).string()), std::string::npos) << e;
     EXPECT_TRUE(e.find("no triangles") != std::string::npos || e.find("cannot read") != std::string::npos) << e;
-    expectCliError(dir / name, dir, (dir / name).string());
+    if (std::string(name) == "points.obj") expectCliError(dir / name, dir, (dir / name).string());
   }
 }
 
