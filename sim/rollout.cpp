@@ -167,7 +167,8 @@ void drawCandidates(render::Canvas& cv, const render::CameraPose& pose, const re
   // Caption.
   cv.fillRect(0, 0, float(k.width), 11.0f * scale, render::colors::kBlack, 0.6f);
   char cap[160];
-  std::snprintf(cap, sizeof cap, "step %d  %s%s%s  heading %.0f", s.step, s.action.c_str(),
+  // Viewpoint ids are long hashes: the caption shows their first 8 characters.
+  std::snprintf(cap, sizeof cap, "step %d  %s%s%.8s  heading %.0f", s.step, s.action.c_str(),
                 s.next_viewpoint.empty() ? "" : " -> ", s.next_viewpoint.c_str(), s.heading * 180.0 / M_PI);
   cv.text(Vec2(3, 2), cap, render::colors::kWhite, scale);
   if (s.action == "stop") {

@@ -17,8 +17,6 @@ using render::Vec2;
 
 namespace {
 
-int floorOf(const NavNode& n) { return std::max(n.floor, 0); }
-
 render::Rgb roomFill(const std::string& label) {
   return render::mix(render::idColor(1 + long(std::hash<std::string>{}(label) % 9973)), render::colors::kWhite, 0.65f);
 }
@@ -60,17 +58,23 @@ TopDownMap::TopDownMap(const assets::Scene& scene, NavGraphPtr graph, int width,
   hi += Vec2(0.5f, 0.5f);
   T_ = render::MapTransform::fit(lo, hi, width, height, 8.0f);
 
-  std::set<int> levels;
-  for (const auto& n : g.nodes()) levels.insert(floorOf(n));
-  if (levels.empty()) levels.insert(0);
+  // A node's level is its room's when it has one (graph builders may number floors
+  // differently, e.g. a node on a raised step), else its own floor.
   bool node_floors = false;
   for (const auto& n : g.nodes()) node_floors |= n.floor >= 0;
+  std::set<int> levels;
+  for (const auto& n : g.nodes()) {
+    const bool in_room = n.room >= 0 && std::size_t(n.room) < scene.regions.size();
+    node_level_.push_back(in_room ? scene.regions[std::size_t(n.room)].level : std::max(n.floor, 0));
+    levels.insert(node_level_.back());
+  }
+  if (levels.empty()) levels.insert(0);
 
   for (const auto& r : scene.regions) {
     std::vector<Vec2> poly;
     for (const auto& p : r.polygon) poly.push_back(T_.toPixel(p.x(), p.y()));
     region_polygon_.push_back(std::move(poly));
-    region_level_.push_back(node_floors ? r.level : 0);
+    region_level_.push_back(node_floors || levels.size() > 1 ? r.level : 0);
   }
 
   render::ImageRGB plan;
@@ -107,12 +111,13 @@ TopDownMap::TopDownMap(const assets::Scene& scene, NavGraphPtr graph, int width,
     }
     // The nav graph, faint.
     for (const auto& e : g.edges()) {
-      if (floorOf(g.node(e.a)) != level && floorOf(g.node(e.b)) != level) continue;
+      if (node_level_[std::size_t(e.a)] != level && node_level_[std::size_t(e.b)] != level) continue;
       cv.line(T_.toPixel(g.node(e.a).position.x(), g.node(e.a).position.y()),
               T_.toPixel(g.node(e.b).position.x(), g.node(e.b).position.y()), map_colors::kGraph, 1.0f, 0.45f);
     }
-    for (const auto& n : g.nodes())
-      if (floorOf(n) == level) cv.disc(T_.toPixel(n.position.x(), n.position.y()), 1.6f, map_colors::kGraph, 0.7f);
+    for (int i = 0; i < g.size(); ++i)
+      if (node_level_[std::size_t(i)] == level)
+        cv.disc(T_.toPixel(g.node(i).position.x(), g.node(i).position.y()), 1.6f, map_colors::kGraph, 0.7f);
     floors_.emplace(level, cv.take());
   }
 }
@@ -125,7 +130,8 @@ render::ImageRGB TopDownMap::background(int floor) const {
 render::ImageRGB TopDownMap::draw(const MapOverlay& o) const {
   const NavGraph& g = *graph_;
   int floor = o.floor;
-  if (floor < 0) floor = o.current >= 0 ? floorOf(g.node(o.current)) : o.start >= 0 ? floorOf(g.node(o.start)) : 0;
+  if (floor < 0)
+    floor = o.current >= 0 ? node_level_[std::size_t(o.current)] : o.start >= 0 ? node_level_[std::size_t(o.start)] : 0;
   render::Canvas cv(background(floor));
   auto px = [&](int n) { return T_.toPixel(g.node(n).position.x(), g.node(n).position.y()); };
   auto pxv = [&](const Vec3& p) { return T_.toPixel(p.x(), p.y()); };

@@ -65,6 +65,7 @@ class TopDownMap {
   std::map<int, render::ImageRGB> floors_;  // floor level -> background
   std::vector<std::vector<render::Vec2>> region_polygon_;  // per scene region (pixels), for shading goal rooms
   std::vector<int> region_level_;
+  std::vector<int> node_level_;  // per node: its room's level, else its floor
   bool plan_used_ = false;
 };
 

@@ -121,7 +121,7 @@ TEST(RolloutCli, StepFilesExistWithTheDeclaredSizes) {
 TEST(RolloutCli, MapMarkersAreAtTheNodesPixels) {
   const Fixture& f = fixture();
   const fs::path out = f.root / "markers";
-  ASSERT_EQ(runEmnav(rolloutArgs(out, "--baseline stop", "--ids 1_0"), f.root).code, 0);
+  { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline stop", "--ids 1_0"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
   // The same map the rollout drew: same scene (read back from the GLB), graph and size.
   const auto scene = assets::loadScene(f.houses / "h1" / "house.glb");
   const auto g = std::make_shared<const sim::NavGraph>(
@@ -141,7 +141,7 @@ TEST(RolloutCli, EpisodeMetricsEqualEval) {
   const Fixture& f = fixture();
   for (const std::string baseline : {"random", "shortest"}) {
     const fs::path out = f.root / ("metrics_" + baseline), eval = f.root / ("eval_" + baseline + ".json");
-    ASSERT_EQ(runEmnav(rolloutArgs(out, "--baseline " + baseline + " --seed 5"), f.root).code, 0);
+    { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline " + baseline + " --seed 5"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
     const auto e = runEmnav("eval --tasks " + q(f.tasks) + " --graphs " + q(f.houses / "h1") + " --baseline " +
                                 baseline + " --seed 5 --out " + q(eval),
                             f.root);
@@ -170,8 +170,8 @@ TEST(RolloutCli, EpisodeMetricsEqualEval) {
 TEST(RolloutCli, DeterministicForASeed) {
   const Fixture& f = fixture();
   const fs::path a = f.root / "det_a", b = f.root / "det_b";
-  ASSERT_EQ(runEmnav(rolloutArgs(a, "--baseline random --seed 9", "--threads 2"), f.root).code, 0);
-  ASSERT_EQ(runEmnav(rolloutArgs(b, "--baseline random --seed 9", "--threads 1"), f.root).code, 0);
+  { const auto rr_ = runEmnav(rolloutArgs(a, "--baseline random --seed 9", "--threads 2"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
+  { const auto rr_ = runEmnav(rolloutArgs(b, "--baseline random --seed 9", "--threads 1"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
   for (const char* ep : {"1_0", "1_1", "2_0"}) {
     EXPECT_EQ(readFile(a / "episodes" / ep / "episode.json"), readFile(b / "episodes" / ep / "episode.json")) << ep;
     EXPECT_EQ(readFile(a / "episodes" / ep / "rollout.gif"), readFile(b / "episodes" / ep / "rollout.gif")) << ep;
@@ -282,7 +282,7 @@ TEST(RolloutHtml, ChromiumShowsTheTableAndAnEpisodePage) {
   if (browser.empty()) GTEST_SKIP() << "chromium is not installed (tools/install-deps.sh --test installs it)";
   const Fixture& f = fixture();
   const fs::path out = f.root / "html";
-  ASSERT_EQ(runEmnav(rolloutArgs(out, "--baseline shortest"), f.root).code, 0);
+  { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline shortest"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
   const std::string index = dumpDom(browser, out / "index.html", f.root);
   ASSERT_FALSE(index.empty()) << "chromium --dump-dom failed";
   EXPECT_NE(index.find("data-ready=\"1\""), std::string::npos) << "the table's script ran";
