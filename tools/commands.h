@@ -5,18 +5,16 @@
 
 namespace emnav::tools {
 
-// void addXCommand(CLI::App& app); one line per tools/cmd_x.cpp
-void addRenderCommand(CLI::App& app);  // tools/cmd_render.cpp
-void addInfoCommand(CLI::App& app);    // tools/cmd_info.cpp
-void addBenchCommand(CLI::App& app);   // tools/cmd_bench.cpp: `emnav bench`, hosts the hooks below
-void addEvalCommand(CLI::App& app);      // tools/cmd_eval.cpp
-void addGenTasksCommand(CLI::App& app);  // tools/cmd_gen_tasks.cpp
-void addRolloutCommand(CLI::App& app);   // tools/cmd_rollout.cpp
-void addGenHousesCommand(CLI::App& app);  // tools/cmd_gen_houses.cpp
-void addGraphCommand(CLI::App& app);     // tools/cmd_graph.cpp
-// `emnav bench X` hooks, one per tools/bench_X.cpp, each adding its subcommand to `bench`.
-// cmd_bench.cpp calls every one that is linked in (weak references), so adding a
-// bench_X.cpp with its definition is enough; no edit of cmd_bench.cpp is needed.
+// One line per tools/cmd_<name>.cpp.
+void addInfoCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
+void addGenHousesCommand(CLI::App& app);
+void addGraphCommand(CLI::App& app);
+void addGenTasksCommand(CLI::App& app);
+void addEvalCommand(CLI::App& app);
+void addRolloutCommand(CLI::App& app);
+void addBenchCommand(CLI::App& app);  // `emnav bench`, which hosts the hooks below
+// `emnav bench X`, one per tools/bench_X.cpp, each adding its subcommand to `bench`.
 void addBenchRender(CLI::App& bench);  // tools/bench_render.cpp
 void addBenchHouses(CLI::App& bench);  // tools/bench_houses.cpp
 void addBenchGraph(CLI::App& bench);   // tools/bench_graph.cpp

@@ -13,14 +13,14 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "emnav 0.1");
   spdlog::set_pattern("%^%l%$: %v");
   // Subcommands, in the order of the pipeline.
-  emnav::tools::addRenderCommand(app);
-  emnav::tools::addBenchCommand(app);
   emnav::tools::addInfoCommand(app);
-  emnav::tools::addGraphCommand(app);
-  emnav::tools::addEvalCommand(app);
-  emnav::tools::addGenTasksCommand(app);
-  emnav::tools::addRolloutCommand(app);
+  emnav::tools::addRenderCommand(app);
   emnav::tools::addGenHousesCommand(app);
+  emnav::tools::addGraphCommand(app);
+  emnav::tools::addGenTasksCommand(app);
+  emnav::tools::addEvalCommand(app);
+  emnav::tools::addRolloutCommand(app);
+  emnav::tools::addBenchCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

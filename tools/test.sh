@@ -3,7 +3,7 @@
 #   tools/test.sh [extra ctest args]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-tools/install-deps.sh --test
+bash tools/install-deps.sh --test
 BUILD=${EMNAV_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD" -j "$(nproc)"
