@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/reference_dijkstra.h"
+
 #include <cmath>
 #include <queue>
 
@@ -15,23 +17,7 @@ using emnav::test::makeTestHouse;
 
 namespace {
 
-std::vector<double> dijkstra(int n, const std::vector<std::tuple<int, int, double>>& edges, int s) {
-  std::vector<std::vector<std::pair<int, double>>> adj(n);
-  for (auto [a, b, w] : edges) adj[a].push_back({b, w}), adj[b].push_back({a, w});
-  std::vector<double> d(n, INFINITY);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> pq;
-  d[s] = 0;
-  pq.push({0, s});
-  while (!pq.empty()) {
-    auto [du, u] = pq.top();
-    pq.pop();
-    if (du > d[u]) continue;
-    for (auto [v, w] : adj[u])
-      if (du + w < d[v]) d[v] = du + w, pq.push({d[v], v});
-  }
-  return d;
-}
+using emnav::test::dijkstra;
 
 }  // namespace
 
