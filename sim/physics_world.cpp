@@ -156,8 +156,8 @@ btCapsuleShapeZ* capsuleFor(std::map<int, std::unique_ptr<btCapsuleShapeZ>>& cac
 
 }  // namespace
 
-bool PhysicsWorld::fits(const Vec3& p, float inflate) const {
-  ++contact_tests_;
+// Puts the agent's capsule (raised by max_step above the floor point p) where contact tests see it.
+void PhysicsWorld::placeAgent(const Vec3& p, float inflate) const {
   auto* shape = capsuleFor(impl_->capsules, body_, inflate);
   const float centre = body_.max_step + 0.5f * (body_.height - body_.max_step);
   btTransform t;
@@ -165,6 +165,11 @@ bool PhysicsWorld::fits(const Vec3& p, float inflate) const {
   t.setOrigin(bt(p + Vec3(0, 0, centre)));
   impl_->agent.setCollisionShape(shape);
   impl_->agent.setWorldTransform(t);
+}
+
+bool PhysicsWorld::fits(const Vec3& p, float inflate) const {
+  ++contact_tests_;
+  placeAgent(p, inflate);
   AnyPenetration cb;
   impl_->world.contactTest(&impl_->agent, cb);
   return !cb.hit;
@@ -172,18 +177,12 @@ bool PhysicsWorld::fits(const Vec3& p, float inflate) const {
 
 Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate) const {
   ++contact_tests_;
-  auto* shape = capsuleFor(impl_->capsules, body_, inflate);
-  const float centre = body_.max_step + 0.5f * (body_.height - body_.max_step);
-  btTransform t;
-  t.setIdentity();
-  t.setOrigin(bt(p + Vec3(0, 0, centre)));
-  impl_->agent.setCollisionShape(shape);
-  impl_->agent.setWorldTransform(t);
+  placeAgent(p, inflate);
   NormalSum cb;
   cb.agent = &impl_->agent;
   cb.vertices = &mesh_->impl().vertices;
   cb.indices = &mesh_->impl().indices;
-  cb.centre = t.getOrigin();
+  cb.centre = impl_->agent.getWorldTransform().getOrigin();
   impl_->world.contactTest(&impl_->agent, cb);
   const Vec3 n = ev(cb.sum);
   return n.norm() > 1e-9f ? Vec3(n.normalized()) : Vec3::Zero();

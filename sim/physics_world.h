@@ -96,6 +96,7 @@ class PhysicsWorld {
   std::size_t contactTests() const { return contact_tests_; }
 
  private:
+  void placeAgent(const Vec3& floor_point, float inflate) const;
   struct Impl;
   CollisionMeshPtr mesh_;
   AgentBody body_;
