@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/nav_fixtures.h"
+
 #include "tests/support/reference_dijkstra.h"
 #include <nlohmann/json.hpp>
 
@@ -18,21 +20,14 @@
 
 using namespace emnav;
 using namespace emnav::sim;
+using emnav::test::testNode;
 namespace fs = std::filesystem;
 
 namespace {
 
-NavNode node(const std::string& id, float x, float y, float z = 1.5f) {
-  NavNode n;
-  n.id = id;
-  n.position = Vec3(x, y, z);
-  n.pose = cameraPose(n.position);
-  return n;
-}
-
 // A 3-4-5 triangle plus a detour and an isolated node.
 NavGraph smallGraph() {
-  std::vector<NavNode> nodes = {node("a", 0, 0), node("b", 3, 0), node("c", 3, 4), node("d", 0, 4), node("lone", 50, 50)};
+  std::vector<NavNode> nodes = {testNode("a", 0, 0), testNode("b", 3, 0), testNode("c", 3, 4), testNode("d", 0, 4), testNode("lone", 50, 50)};
   return NavGraph("small", nodes, {{0, 1}, {1, 2}, {2, 3}, {0, 3}, {3, 0}, {1, 1}});
 }
 
@@ -84,12 +79,12 @@ TEST(NavGraph, UnknownIdIsAClearError) {
     EXPECT_NE(std::string(e.what()).find("small"), std::string::npos);
     EXPECT_NE(std::string(e.what()).find("zzz"), std::string::npos);
   }
-  EXPECT_THROW(NavGraph("dup", {node("x", 0, 0), node("x", 1, 0)}, {}), Error);
-  EXPECT_THROW(NavGraph("bad", {node("x", 0, 0)}, {{0, 3}}), Error);
+  EXPECT_THROW(NavGraph("dup", {testNode("x", 0, 0), testNode("x", 1, 0)}, {}), Error);
+  EXPECT_THROW(NavGraph("bad", {testNode("x", 0, 0)}, {{0, 3}}), Error);
 }
 
 TEST(Connectivity, RoundTripWithSidecar) {
-  std::vector<NavNode> nodes = {node("a", 0, 0), node("b", 2, 0), node("c", 2, 2)};
+  std::vector<NavNode> nodes = {testNode("a", 0, 0), testNode("b", 2, 0), testNode("c", 2, 2)};
   nodes[0].room = 3, nodes[0].floor = 0;
   nodes[2].room = 1, nodes[2].floor = 1;
   NavGraph g("house_7", nodes, {{0, 1}, {1, 2}});

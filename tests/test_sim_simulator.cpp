@@ -9,28 +9,23 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/nav_fixtures.h"
+
 #include <cmath>
 #include <filesystem>
 
 using namespace emnav;
 using namespace emnav::sim;
+using emnav::test::testNode;
 
 namespace {
-
-NavNode at(const std::string& id, float x, float y, float z = 1.5f) {
-  NavNode n;
-  n.id = id;
-  n.position = Vec3(x, y, z);
-  n.pose = cameraPose(n.position);
-  return n;
-}
 
 // A star: "c" at the origin; "n" 2 m north (+y), "nne" at heading 20 deg, "e" east, "s"
 // south, "w" west 3 m and 1 m higher.
 NavGraphPtr star() {
   const float h20 = 20.0f * float(M_PI) / 180.0f;
-  std::vector<NavNode> nodes = {at("c", 0, 0), at("n", 0, 2), at("nne", 2 * std::sin(h20), 2 * std::cos(h20)),
-                                at("e", 2, 0), at("s", 0, -2), at("w", -3, 0, 2.5f)};
+  std::vector<NavNode> nodes = {testNode("c", 0, 0), testNode("n", 0, 2), testNode("nne", 2 * std::sin(h20), 2 * std::cos(h20)),
+                                testNode("e", 2, 0), testNode("s", 0, -2), testNode("w", -3, 0, 2.5f)};
   return std::make_shared<const NavGraph>("star", nodes,
                                           std::vector<std::pair<int, int>>{{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}, {1, 3}});
 }
@@ -123,7 +118,7 @@ TEST(Simulator, RendersTheCurrentView) {
   cfg.render = true;
   cfg.camera.width = 64, cfg.camera.height = 48;
   Simulator sim(cfg);
-  sim.addScan(std::make_shared<const NavGraph>("box", std::vector<NavNode>{at("o", 0, 0)}, std::vector<std::pair<int, int>>{}),
+  sim.addScan(std::make_shared<const NavGraph>("box", std::vector<NavNode>{testNode("o", 0, 0)}, std::vector<std::pair<int, int>>{}),
               render::makeRenderer(scene));
   sim.newEpisode({"box"}, {"o"}, {float(M_PI / 2)}, {0.0f});
   const SimState& s = sim.getState()[0];
