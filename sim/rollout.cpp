@@ -118,6 +118,19 @@ std::string episodeFolder(const std::string& id) {
 
 namespace {
 
+// The 12 horizon views of one single-channel image of each frame, side by side.
+template <typename T>
+render::Image<T> horizonStrip(const std::vector<render::Frame>& views, render::Image<T> render::Frame::*channel) {
+  const render::Image<T>& first = views[0].*channel;
+  render::Image<T> strip(first.width * render::kHeadings, first.height);
+  for (int v = 0; v < render::kHeadings; ++v) {
+    const render::Image<T>& img = views[std::size_t(v)].*channel;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) strip.at(v * img.width + x, y) = img.at(x, y);
+  }
+  return strip;
+}
+
 struct House {
   assets::ScenePtr scene;
   std::unique_ptr<render::Renderer> renderer;
@@ -297,20 +310,12 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
     s.panorama = stepName(name, sizeof name, "pano", t);
     render::writePngRGB(job.dir / s.panorama, strip.image());
     if (cfg.depth) {
-      render::ImageF d(pk.width * render::kHeadings, pk.height);
-      for (int v = 0; v < render::kHeadings; ++v)
-        for (int y = 0; y < pk.height; ++y)
-          for (int x = 0; x < pk.width; ++x) d.at(v * pk.width + x, y) = pano[std::size_t(v)].depth.at(x, y);
       s.depth = stepName(name, sizeof name, "depth", t);
-      render::writeDepthPng(job.dir / s.depth, d);
+      render::writeDepthPng(job.dir / s.depth, horizonStrip(pano, &render::Frame::depth));
     }
     if (cfg.semantic) {
-      render::ImageI ids(pk.width * render::kHeadings, pk.height);
-      for (int v = 0; v < render::kHeadings; ++v)
-        for (int y = 0; y < pk.height; ++y)
-          for (int x = 0; x < pk.width; ++x) ids.at(v * pk.width + x, y) = pano[std::size_t(v)].object.at(x, y);
       s.semantic = stepName(name, sizeof name, "semantic", t);
-      render::writeSemanticPng(job.dir / s.semantic, ids);
+      render::writeSemanticPng(job.dir / s.semantic, horizonStrip(pano, &render::Frame::object));
     }
 
     // Continuous mode: walk to the next viewpoint with collisions (turn to face it, then
