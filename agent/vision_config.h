@@ -1,0 +1,38 @@
+// Plain configuration of the view CNN and of its pre-training (no torch: tools/ reads it).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace emnav::agent {
+
+struct VisionNetConfig {
+  int width = 64, height = 48;  // input view size (pixels); views are rendered at this size
+  int feature_dim = 128;        // what the agent sees per view (plus 4 orientation values)
+  int num_room_types = 0;       // pre-training heads; room_types / categories name them
+  int num_categories = 0;
+  int depth_rows = 3, depth_cols = 4;  // coarse depth grid
+  std::vector<std::string> room_types, categories;
+};
+
+struct VisionTrainConfig {
+  VisionNetConfig net;
+  int epochs = 6;
+  int batch_size = 64;
+  double learning_rate = 1e-3;
+  double vfov_degrees = 60;     // of each of the 36 views (MatterSim's default)
+  std::uint64_t seed = 1;
+  int threads = 2;              // torch and render threads
+  bool progress = true;
+};
+
+nlohmann::json toJson(const VisionNetConfig& c);
+nlohmann::json toJson(const VisionTrainConfig& c);
+// Missing keys keep defaults; unknown keys or bad values throw emnav::Error naming `where`.
+VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where);
+VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::string& where);
+
+}  // namespace emnav::agent
