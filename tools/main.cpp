@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   emnav::tools::addGraphCommand(app);
   emnav::tools::addGenTasksCommand(app);
   emnav::tools::addEvalCommand(app);
+#ifdef EMNAV_WITH_AGENT
+  // agent commands: features, train, evaluate, demo
+#endif
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);
   try {
