@@ -53,8 +53,9 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
     for (int b = 0; b < B; ++b)
       if (active[b]) ptrs[b] = &obs[b], any = true;
     if (!any) break;
-    auto batch = collateObservations(ptrs, F);
-    auto step = model_->step(enc, state, prev, batch.views, batch.candidates, batch.mask);
+    auto batch = collateObservations(ptrs, F, model_->config().finetune_vision);
+    auto in = model_->viewInputs(batch);
+    auto step = model_->step(enc, state, prev, in.views, in.candidates, batch.mask);
     auto logp = step.log_probs.accessor<float, 2>();
     const int K = int(batch.mask.size(1));
     std::vector<int64_t> actions(B, 0);
@@ -96,7 +97,7 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
         obs[b] = std::move(r.observation);
       }
     }
-    prev = model_->actionFeature(batch.candidates, torch::from_blob(actions.data(), {B}, torch::kLong).clone());
+    prev = model_->actionFeature(in.candidates, torch::from_blob(actions.data(), {B}, torch::kLong).clone());
   }
   return out;
 }

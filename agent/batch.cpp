@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <map>
 #include <stdexcept>
 
 namespace emnav::agent {
@@ -29,7 +30,50 @@ TextBatch collateText(const std::vector<const Episode*>& episodes) {
   return t;
 }
 
-ObservationBatch collateObservations(const std::vector<const Observation*>& obs, int F) {
+namespace {
+
+void collateImages(const std::vector<const Observation*>& obs, int64_t K, ObservationBatch& r) {
+  const int64_t B = int64_t(obs.size());
+  std::vector<const Observation*> distinct;
+  std::map<const std::uint8_t*, int64_t> row_of;
+  r.image_rows = torch::empty({B}, torch::kLong);
+  r.candidate_views = torch::full({B, K}, -1, torch::kLong);
+  int64_t* rows = r.image_rows.data_ptr<int64_t>();
+  int64_t* cv = r.candidate_views.data_ptr<int64_t>();
+  int W = 0, H = 0;
+  for (int64_t b = 0; b < B; ++b) {
+    const Observation* o = obs[b];
+    if (!o) continue;
+    if (!o->images || o->image_width <= 0 || o->image_height <= 0)
+      throw std::invalid_argument("observation at '" + o->viewpoint +
+                                  "': no view images (finetune_vision needs GraphTaskSet::images)");
+    if (o->candidate_views.size() != size_t(o->num_candidates))
+      throw std::invalid_argument("observation at '" + o->viewpoint + "': candidate_views size differs from K");
+    if (distinct.empty()) W = o->image_width, H = o->image_height;
+    if (o->image_width != W || o->image_height != H)
+      throw std::invalid_argument("observation at '" + o->viewpoint + "': view images of different sizes");
+    auto [it, fresh] = row_of.emplace(o->images.get(), int64_t(distinct.size()));
+    if (fresh) distinct.push_back(o);
+    rows[b] = it->second;
+    for (int k = 0; k < o->num_candidates; ++k) {
+      const int v = o->candidate_views[k];
+      if (v < 0 || v >= kNumViews)
+        throw std::invalid_argument("observation at '" + o->viewpoint + "': candidate view out of range");
+      cv[b * K + k] = v;
+    }
+  }
+  const int64_t U = int64_t(distinct.size());
+  for (int64_t b = 0; b < B; ++b)
+    if (!obs[b]) rows[b] = U;
+  const size_t bytes = size_t(kNumViews) * H * W * 3;
+  r.images = torch::empty({U, kNumViews, H, W, 3}, torch::kUInt8);
+  std::uint8_t* dst = r.images.data_ptr<std::uint8_t>();
+  for (int64_t u = 0; u < U; ++u) std::memcpy(dst + u * bytes, distinct[u]->images.get(), bytes);
+}
+
+}  // namespace
+
+ObservationBatch collateObservations(const std::vector<const Observation*>& obs, int F, bool with_images) {
   const int64_t B = int64_t(obs.size());
   int64_t K = 1;
   for (const auto* o : obs)
@@ -59,6 +103,7 @@ ObservationBatch collateObservations(const std::vector<const Observation*>& obs,
     mask[b * K] = true;  // stop is always allowed
     teacher[b] = o->teacher_action;
   }
+  if (with_images) collateImages(obs, K, r);
   return r;
 }
 

@@ -23,9 +23,16 @@ struct ObservationBatch {
   torch::Tensor candidates;  // [B, K, F], K = the largest candidate count
   torch::Tensor mask;        // [B, K] bool
   torch::Tensor teacher;     // [B] int64, -1 where unknown
+  // Only with `with_images` (--finetune-vision): each distinct viewpoint's images once (the
+  // CNN then runs on them once per step, however many samples or candidates use them).
+  torch::Tensor images;           // [U, 36, H, W, 3] uint8
+  torch::Tensor image_rows;       // [B] int64: row of `images` per sample; U for a finished one
+  torch::Tensor candidate_views;  // [B, K] int64: the view each candidate's feature is from; -1 = padding
 };
 // nullptr entries (finished episodes) become zeros with only "stop" allowed, so every row of
-// the softmax stays finite. Throws std::invalid_argument on inconsistent feature sizes.
-ObservationBatch collateObservations(const std::vector<const Observation*>& obs, int feature_dim);
+// the softmax stays finite. Throws std::invalid_argument on inconsistent feature sizes (and,
+// with_images, on observations without images or candidate views).
+ObservationBatch collateObservations(const std::vector<const Observation*>& obs, int feature_dim,
+                                     bool with_images = false);
 
 }  // namespace emnav::agent

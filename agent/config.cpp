@@ -96,7 +96,9 @@ nlohmann::json toJson(const ModelConfig& c) {
           {"prev_action_input", c.prev_action_input},
           {"env_loss", envLossName(c.env_loss)},
           {"grl_lambda", c.grl_lambda},
-          {"dropout", c.dropout}};
+          {"dropout", c.dropout},
+          {"finetune_vision", c.finetune_vision},
+          {"vision_model", c.vision_model}};
 }
 
 nlohmann::json toJson(const LearnerConfig& c) {
@@ -133,12 +135,16 @@ ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& wher
   r.get("env_loss", env_loss);
   r.get("grl_lambda", c.grl_lambda);
   r.get("dropout", c.dropout);
+  r.get("finetune_vision", c.finetune_vision);
+  r.get("vision_model", c.vision_model);
   r.finish();
   c.env_loss = parseEnvLoss(env_loss);
   for (int v : {c.feature_dim, c.embedding_dim, c.encoder_hidden, c.decoder_hidden, c.attention_dim,
                 c.classifier_hidden, c.num_houses})
     if (v <= 0) throw Error(where, "model sizes and num_houses must be positive");
   if (c.dropout < 0 || c.dropout >= 1) throw Error(where, "dropout must be in [0, 1)");
+  if (c.finetune_vision && c.vision_model.empty())
+    throw Error(where, "finetune_vision needs vision_model (the CNN's vision.pt)");
   return c;
 }
 

@@ -34,6 +34,12 @@ struct ModelConfig {
   EnvLoss env_loss = EnvLoss::kAgnostic;
   double grl_lambda = 1.3;
   double dropout = 0.0;
+  // --finetune-vision: the model owns the view CNN, loaded from `vision_model` (vision.pt,
+  // vision_net.h), and computes the CNN part of every view and candidate feature from the
+  // observations' images in the forward pass, so the policy's loss trains it. feature_dim
+  // must then be the CNN's feature_dim + 4.
+  bool finetune_vision = false;
+  std::string vision_model;
 
   // "paper": embedding 300, biLSTM 256/dir, LSTM 512, attention 128, features 2048+4.
   // "small" (CPU default): embedding 64, biLSTM 64, LSTM 128, attention 64, features 128+4.

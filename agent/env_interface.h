@@ -41,6 +41,12 @@ struct Observation {
   int teacher_action = -1;        // the demonstrated / shortest-path action, -1 if unknown
   std::string viewpoint;          // for predictions (R2R leaderboard format)
   float heading = 0, elevation = 0;
+  // For --finetune-vision (the CNN trained with the policy): the 36 rendered views as uint8
+  // RGB [36 * H * W * 3] (view_images.h; may alias a mapping), and the view each candidate's
+  // feature came from [K]. Null / empty when the environment has no images.
+  std::shared_ptr<const std::uint8_t> images;
+  int image_width = 0, image_height = 0;
+  std::vector<int> candidate_views;
 };
 
 struct StepResult {

@@ -96,11 +96,18 @@ Observation GraphEnvironment::observe() {
   for (auto& [a, n] : order) candidates_.push_back(n);
   o.num_candidates = int(candidates_.size());
   o.candidates.resize(std::size_t(o.num_candidates) * F);
-  appendFeature(o.candidates.data(), raw + nearestView(heading_, 0) * D, D, 0, 0);
+  o.candidate_views.resize(std::size_t(o.num_candidates));
+  o.candidate_views[0] = nearestView(heading_, 0);
+  appendFeature(o.candidates.data(), raw + o.candidate_views[0] * D, D, 0, 0);
   for (int k = 1; k < o.num_candidates; ++k) {
     const float h = graph_->heading(node_, candidates_[k]), e = graph_->elevation(node_, candidates_[k]);
-    appendFeature(o.candidates.data() + std::size_t(k) * F, raw + nearestView(h, e) * D, D,
+    o.candidate_views[k] = nearestView(h, e);
+    appendFeature(o.candidates.data() + std::size_t(k) * F, raw + o.candidate_views[k] * D, D,
                   sim::wrapAngle(h - heading_), e);
+  }
+  if (set_->images) {
+    o.images = set_->images->views(task_->scan, o.viewpoint);
+    o.image_width = set_->images->width(), o.image_height = set_->images->height();
   }
 
   // Teacher: along the reference path while on it, else the shortest way to the goal.

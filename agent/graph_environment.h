@@ -1,5 +1,6 @@
 // The real environment adapter: discrete navigation on a sim::NavGraph (MatterSim style) for
-// sim::Task episodes (VLN or NDH), with view features from a FeatureFile. Fills the agent's
+// sim::Task episodes (VLN or NDH), with view features from a FeatureFile (and, optionally, the
+// views' images from a ViewImages file for --finetune-vision). Fills the agent's
 // plain Observation: 36 views (feature + orientation relative to the agent's heading), stop
 // (stay) + navigable neighbours sorted by angular distance, the teacher action and the
 // shaped reward (VLN: reduction of the distance to the goal, NDH: to the nearest goal-region
@@ -8,6 +9,7 @@
 
 #include "agent/env_interface.h"
 #include "agent/feature_file.h"
+#include "agent/view_images.h"
 #include "agent/vocabulary.h"
 #include "sim/nav_graph.h"
 #include "sim/task.h"
@@ -23,6 +25,8 @@ struct GraphTaskSet {
   std::map<std::string, std::shared_ptr<const sim::NavGraph>> graphs;  // by scan
   std::vector<sim::Task> tasks;                                        // Episode::key indexes these
   std::shared_ptr<const FeatureFile> features;
+  // Optional, for --finetune-vision: observations then also carry the viewpoint's 36 images.
+  std::shared_ptr<const ViewImages> images;
   double success_distance = 3.0;
   int featureDim() const { return features->dim() + 4; }
 };

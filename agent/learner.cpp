@@ -12,6 +12,11 @@ Learner::Learner(RcmModel model, const LearnerConfig& config) : model_(std::move
 }
 
 torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* stats) {
+  return lossWith(batch, stats, [this](const ObservationBatch& ob) { return model_->viewInputs(ob); });
+}
+
+torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats* stats,
+                                const ViewInputFn& view_inputs) {
   model_->train();
   const int B = int(batch.size());
   const int F = model_->config().feature_dim;
@@ -58,8 +63,9 @@ torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* st
     auto vec = [](std::vector<float>& v) { return torch::from_blob(v.data(), {int64_t(v.size())}).clone(); };
     auto actions = torch::from_blob(act.data(), {B}, torch::kLong).clone();
     auto teacher_w = vec(tw), sample_w = vec(sw), valid = vec(vw), ret = vec(rt), behaviour = vec(mu);
-    auto ob = collateObservations(ptrs, F);
-    auto out = model_->step(enc, state, prev, ob.views, ob.candidates, ob.mask);
+    auto ob = collateObservations(ptrs, F, model_->config().finetune_vision);
+    auto in = view_inputs(ob);
+    auto out = model_->step(enc, state, prev, in.views, in.candidates, ob.mask);
     auto logp_a = out.log_probs.gather(1, actions.unsqueeze(1)).squeeze(1);
     bc = bc - (teacher_w * logp_a).sum();
     if (n_pg > 0) {
@@ -78,7 +84,7 @@ torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* st
       env_correct += (valid * (out.env_logits.argmax(1) == text.houses).to(torch::kFloat)).sum().item<double>();
       n_env += valid.sum().item<double>();
     }
-    prev = model_->actionFeature(ob.candidates, actions);
+    prev = model_->actionFeature(in.candidates, actions);
   }
   bc = bc / std::max(1.0, n_bc);
   pg = pg / std::max(1.0, n_pg);
@@ -100,11 +106,37 @@ torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* st
   return total;
 }
 
-LearnStats Learner::learn(const std::vector<Trajectory>& batch) {
+LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
   LearnStats stats;
   optimizer_->zero_grad();
-  auto total = loss(batch, &stats);
+  if (!model_->config().finetune_vision) {
+    loss(batch, &stats).backward();
+    return stats;
+  }
+  // Gradient checkpointing of the CNN: the policy sees the CNN's features as leaves computed
+  // without a graph; after the policy's backward each step's CNN runs again with a graph and
+  // back-propagates the gradient its leaf received. The CNN is in inference mode, so the
+  // recomputation gives the same features; it costs one more CNN forward per step and keeps
+  // one step's activations (B * 36 views) in memory instead of every step's.
+  std::vector<std::pair<torch::Tensor, torch::Tensor>> steps;  // (images, feature leaf)
+  auto total = lossWith(batch, &stats, [&](const ObservationBatch& ob) {
+    torch::Tensor leaf;
+    {
+      torch::NoGradGuard no_grad;
+      leaf = model_->visionFeatures(ob.images);
+    }
+    leaf.requires_grad_(true);
+    steps.emplace_back(ob.images, leaf);
+    return model_->viewInputs(ob, leaf);
+  });
   total.backward();
+  for (auto& [images, leaf] : steps)
+    if (leaf.grad().defined() && leaf.numel() > 0) model_->visionFeatures(images).backward(leaf.grad());
+  return stats;
+}
+
+LearnStats Learner::learn(const std::vector<Trajectory>& batch) {
+  LearnStats stats = backward(batch);
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(model_->parameters(), config_.max_grad_norm);
   optimizer_->step();
   return stats;

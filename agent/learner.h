@@ -6,6 +6,7 @@
 #include "agent/model.h"
 #include "agent/trajectory.h"
 
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -23,11 +24,17 @@ class Learner {
   // Builds the loss graph without stepping (tests inspect gradients through it).
   torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr);
   LearnStats learn(const std::vector<Trajectory>& batch);  // one Adam step
+  // learn() without the step: zeroes and fills the gradients. With finetune_vision the CNN
+  // part is recomputed step by step (see learner.cpp), so memory holds one step's CNN
+  // activations instead of the whole trajectory's; the gradients equal loss().backward()'s.
+  LearnStats backward(const std::vector<Trajectory>& batch);
   RcmModel& model() { return model_; }
   torch::optim::Adam& optimizer() { return *optimizer_; }
   const LearnerConfig& config() const { return config_; }
 
  private:
+  using ViewInputFn = std::function<ViewInputs(const ObservationBatch&)>;
+  torch::Tensor lossWith(const std::vector<Trajectory>& batch, LearnStats* stats, const ViewInputFn& view_inputs);
   RcmModel model_;
   LearnerConfig config_;
   std::unique_ptr<torch::optim::Adam> optimizer_;

@@ -1,6 +1,7 @@
 #include "agent/model.h"
 
 #include "agent/env_interface.h"
+#include "assets/error.h"
 
 namespace emnav::agent {
 
@@ -28,6 +29,49 @@ RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
     env_classifier_ = register_module("env_classifier",
                                       EnvClassifier(H, c.classifier_hidden, c.num_houses, c.env_loss, c.grl_lambda));
   feature_dropout_ = register_module("feature_dropout", torch::nn::Dropout(c.dropout));
+  if (c.finetune_vision) {
+    if (c.vision_model.empty()) throw Error("model", "finetune_vision needs vision_model (the CNN's vision.pt)");
+    vision_ = register_module("vision", loadVisionNet(c.vision_model));
+    if (vision_->config().feature_dim + 4 != F)
+      throw Error(c.vision_model, "the CNN's feature_dim " + std::to_string(vision_->config().feature_dim) +
+                                      " + 4 differs from the model's feature_dim " + std::to_string(F));
+    vision_->eval();
+  }
+}
+
+void RcmModelImpl::train(bool on) {
+  torch::nn::Module::train(on);
+  if (vision_) vision_->eval();
+}
+
+torch::Tensor RcmModelImpl::visionFeatures(const torch::Tensor& images) {
+  if (!vision_) throw std::logic_error("visionFeatures: the model has no CNN (finetune_vision is off)");
+  const auto& vc = vision_->config();
+  const int64_t U = images.size(0), H = images.size(2), W = images.size(3);
+  if (U == 0) return torch::zeros({0, kNumViews, vc.feature_dim});
+  if (H != vc.height || W != vc.width)
+    throw std::invalid_argument("finetune_vision: view images are " + std::to_string(W) + "x" + std::to_string(H) +
+                                ", the CNN takes " + std::to_string(vc.width) + "x" + std::to_string(vc.height));
+  auto f = vision_->features(VisionNetImpl::toInput(images.reshape({U * kNumViews, H, W, 3})));
+  return f.reshape({U, kNumViews, vc.feature_dim});
+}
+
+ViewInputs RcmModelImpl::viewInputs(const ObservationBatch& batch) {
+  if (!vision_) return {batch.views, batch.candidates};
+  if (!batch.images.defined())
+    throw std::invalid_argument("finetune_vision: the observation batch has no images (collate with_images)");
+  return viewInputs(batch, visionFeatures(batch.images));
+}
+
+ViewInputs RcmModelImpl::viewInputs(const ObservationBatch& batch, const torch::Tensor& features) {
+  const int64_t B = batch.views.size(0), K = batch.candidates.size(1), D = features.size(2);
+  // Row U is all zeros: finished samples (image_rows == U) keep the cached path's zero views.
+  auto per_view = torch::cat({features, torch::zeros({1, kNumViews, D}, features.options())}, 0);
+  auto views = per_view.index_select(0, batch.image_rows);  // [B, 36, D]
+  auto valid = batch.candidate_views.ge(0).unsqueeze(2).to(views.dtype());
+  auto cand = views.gather(1, batch.candidate_views.clamp_min(0).unsqueeze(2).expand({B, K, D})) * valid;
+  return {torch::cat({views, batch.views.narrow(2, D, 4)}, 2),
+          torch::cat({cand, batch.candidates.narrow(2, D, 4)}, 2)};
 }
 
 EncodedInstructions RcmModelImpl::encode(const torch::Tensor& tokens, const torch::Tensor& lengths,

@@ -6,10 +6,12 @@
 
 #include "agent/action_predictor.h"
 #include "agent/attention.h"
+#include "agent/batch.h"
 #include "agent/config.h"
 #include "agent/env_classifier.h"
 #include "agent/language_encoder.h"
 #include "agent/trajectory_encoder.h"
+#include "agent/vision_net.h"
 
 #include <torch/torch.h>
 
@@ -30,6 +32,11 @@ struct StepOutput {
   torch::Tensor env_logits;  // [B, houses]; undefined when env_loss == none
 };
 
+struct ViewInputs {
+  torch::Tensor views;       // [B, 36, F]
+  torch::Tensor candidates;  // [B, K, F]
+};
+
 class RcmModelImpl : public torch::nn::Module {
  public:
   explicit RcmModelImpl(const ModelConfig& config);
@@ -45,6 +52,20 @@ class RcmModelImpl : public torch::nn::Module {
   // The feature fed back after choosing `actions` [B] int64 (the stop embedding included).
   torch::Tensor actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const;
 
+  // What step() gets as views and candidates. Cached features: the batch's tensors as they are.
+  // finetune_vision: the first D values of every view and candidate replaced by the CNN's
+  // features of the batch's images (collated with_images), computed here once per distinct
+  // viewpoint so that the loss reaches the CNN; the 4 orientation values stay the batch's.
+  ViewInputs viewInputs(const ObservationBatch& batch);
+  // The same from features already computed: `features` [U, 36, D] = visionFeatures(batch.images).
+  ViewInputs viewInputs(const ObservationBatch& batch, const torch::Tensor& features);
+  // The CNN on uint8 images [U, 36, H, W, 3] -> [U, 36, D] (finetune_vision only).
+  torch::Tensor visionFeatures(const torch::Tensor& images);
+  VisionNet vision() const { return vision_; }  // null unless finetune_vision
+  // The CNN always stays in inference mode (its normalisation statistics stay the pre-trained
+  // ones, so actor and learner see the same features); its parameters still learn.
+  void train(bool on = true) override;
+
  private:
   ModelConfig config_;
   std::vector<LanguageEncoder> encoders_;  // one, or one per task when separate_encoders
@@ -55,6 +76,7 @@ class RcmModelImpl : public torch::nn::Module {
   torch::nn::Linear value_{nullptr};
   EnvClassifier env_classifier_{nullptr};
   torch::nn::Dropout feature_dropout_{nullptr};
+  VisionNet vision_{nullptr};  // "vision.*", registered last so the other modules' init is unchanged
 };
 TORCH_MODULE(RcmModel);
 

@@ -32,6 +32,7 @@ class ViewImages {
   ViewImages() = default;  // use open()
 
  private:
+  std::string path_;
   int width_ = 0, height_ = 0;
   void* map_ = nullptr;
   std::size_t map_size_ = 0;
