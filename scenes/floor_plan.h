@@ -7,6 +7,12 @@
 // the cell). Walls are `wall_thickness` thick and centred on the cell edges; the walkable
 // `interior` is the cell shrunk by half a wall on every side. A door is a gap in one wall
 // line, `door_width` wide along it and `door_height` high.
+//
+// Two floors: the levels share the footprint and a hallway strip along x; the strip holds a
+// walled stairwell cell on both levels (a "stairs" room of level 0 whose region spans both
+// storeys), with the foot door on level 0 at one end and the top door on level 1 at the
+// other. The upper floor slab has no floor over the stairs cell: that is the stairwell
+// opening. The strip's two other parts are hallways on each level.
 #pragma once
 
 #include "scenes/rng.h"
@@ -47,7 +53,7 @@ struct Rect {
 
 struct Door {
   int room_a = -1, room_b = -1;  // room indices; a is left/below of the wall line
-  int level = 0;
+  int level = 0;  // the door's floor is at level * FloorPlan::storeyHeight()
   bool vertical = false;  // the wall line is x = line (door spans y in [lo, hi]); else y = line
   float line = 0;
   float lo = 0, hi = 0;
@@ -75,7 +81,26 @@ struct Room {
 struct FloorPlanParams {
   int min_rooms = 5;
   int max_rooms = 12;
-  int floors = 1;  // only 1 is supported by generateFloorPlan for now
+  int floors = 1;  // 1 or 2; with 2, min/max rooms count per floor (at least 5)
+};
+
+// A straight stair climbing along x inside the stairs room's interior: a bottom landing
+// at the foot door, then `risers` risers of `riser` metres; the treads between them are
+// `tread` deep and the last riser ends at the top door's threshold on the upper floor.
+struct Stair {
+  int room = -1;               // the stairs room (level 0)
+  int foot_room = -1, top_room = -1;  // hallway at the foot door (level 0), at the top door (level 1)
+  int foot_door = -1, top_door = -1;
+  int dir = 1;                 // +1 climbs towards +x, -1 towards -x
+  int risers = 0;
+  float riser = 0, tread = 0, width = 0;
+  float z0 = 0, z1 = 0;        // foot and top floor heights
+  float first_riser = 0;       // x of the first riser; riser k (1-based) at first_riser + dir (k-1) tread
+  float y0 = 0, y1 = 0;        // the treads' extent across
+  Rect opening;                // the stairwell opening in the upper floor slab
+  // Top of the walking surface at x: z0 before the first riser, z1 beyond the last.
+  float heightAt(float x) const;
+  Rect run() const;            // plan rectangle of the treads
 };
 
 struct FloorPlan {
@@ -85,13 +110,18 @@ struct FloorPlan {
   float door_width = 1.0f;
   float door_height = 2.05f;
   int levels = 1;
+  float slab_thickness = 0.2f;  // between a ceiling and the floor above
+  float storeyHeight() const { return wall_height + slab_thickness; }
+  // Floor to ceiling of a room: the stairs room spans both storeys.
+  float roomHeight(const Room& r) const { return r.type == RoomType::kStairs ? storeyHeight() + wall_height : wall_height; }
   std::vector<Room> rooms;
   std::vector<Door> doors;
+  std::vector<Stair> stairs;  // one per storey above the ground
   int attempts = 0;  // layouts tried before one met every rule (for the record)
 };
 
-// Throws emnav::Error when the parameters are out of range (rooms outside 1..12 or
-// min > max). Always returns a valid plan for valid parameters.
+// Throws emnav::Error when the parameters are out of range (rooms outside 1..12, min >
+// max, floors outside 1..2). Always returns a valid plan for valid parameters.
 FloorPlan generateFloorPlan(const FloorPlanParams& params, Rng& rng);
 
 }  // namespace emnav::scenes

@@ -41,13 +41,14 @@ void flatQuad(assets::SceneBuilder& b, const Rect& r, float z, bool up, int m, i
 }
 
 struct SideDoor {
-  float lo, hi, height;
+  float lo, hi, z0, z1;  // span along the wall, bottom and top of the gap
 };
 
-// The four wall faces of a room with their door gaps (lintels above the gaps).
+// The four wall faces of a room with their door gaps (wall below and above each gap: a
+// stairwell's walls run through both storeys and have a gap on each).
 void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj) {
   const Rect& I = room.interior;
-  const float H = plan.wall_height, z = room.floor_z;
+  const float z = room.floor_z, top = z + plan.roomHeight(room);
   for (int side = 0; side < 4; ++side) {
     std::vector<SideDoor> gaps;
     for (int di : room.doors) {
@@ -56,7 +57,8 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
       if (d.vertical != vertical_side) continue;
       const float edge = side == 0 ? room.cell.y0 : side == 1 ? room.cell.x1 : side == 2 ? room.cell.y1 : room.cell.x0;
       if (std::abs(d.line - edge) > 1e-3f) continue;
-      gaps.push_back({d.lo, d.hi, d.height});
+      const float dz = float(d.level) * plan.storeyHeight();
+      gaps.push_back({d.lo, d.hi, dz, dz + d.height});
     }
     std::sort(gaps.begin(), gaps.end(), [](const SideDoor& a, const SideDoor& c) { return a.lo < c.lo; });
     const bool along_x = side == 0 || side == 2;
@@ -66,11 +68,36 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
     float a = along_x ? I.x0 : I.y0;
     const float end = along_x ? I.x1 : I.y1;
     for (const auto& g : gaps) {
-      wallQuad(b, pt(a), pt(g.lo), z, z + H, n, m, obj);
-      wallQuad(b, pt(g.lo), pt(g.hi), z + g.height, z + H, n, m, obj);
+      wallQuad(b, pt(a), pt(g.lo), z, top, n, m, obj);
+      wallQuad(b, pt(g.lo), pt(g.hi), z, g.z0, n, m, obj);
+      wallQuad(b, pt(g.lo), pt(g.hi), g.z1, top, n, m, obj);
       a = g.hi;
     }
-    wallQuad(b, pt(a), pt(end), z, z + H, n, m, obj);
+    wallQuad(b, pt(a), pt(end), z, top, n, m, obj);
+  }
+}
+
+// The stair as solid steps (one box per tread, from the floor up), the threshold of the
+// top door over the wall band, and a handrail on the wall at 0.9 m above the nosings.
+void stairGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& st, int step_m, int rail_m, int obj) {
+  for (int k = 1; k < st.risers; ++k) {
+    const float xa = st.first_riser + float(st.dir) * float(k - 1) * st.tread, xb = xa + float(st.dir) * st.tread;
+    b.box(Vec3(std::min(xa, xb), st.y0, st.z0), Vec3(std::max(xa, xb), st.y1, st.z0 + float(k) * st.riser), step_m, obj);
+  }
+  // The top hallway's floor reaches the wall's centre line; the threshold covers the rest.
+  const Door& top = plan.doors[std::size_t(st.top_door)];
+  Rect sill = top.opening(plan.wall_thickness);
+  (st.dir > 0 ? sill.x1 : sill.x0) = top.line;
+  flatQuad(b, sill, st.z1, true, step_m, obj, 1.0f);
+  const Rect run = st.run();
+  const float rise = (st.z1 - st.riser - st.z0) / std::max(1e-3f, run.width());
+  const float y = st.y1 - 0.06f;
+  // Sloped rail as short boxes following the pitch (one per tread).
+  for (int k = 1; k < st.risers; ++k) {
+    const float xa = st.first_riser + float(st.dir) * float(k - 1) * st.tread, xb = xa + float(st.dir) * st.tread;
+    const float za = st.z0 + 0.9f + rise * std::abs(xa - st.first_riser), zb = za + rise * st.tread;
+    b.box(Vec3(std::min(xa, xb), y, std::min(za, zb)), Vec3(std::max(xa, xb), y + 0.05f, std::max(za, zb) + 0.05f),
+          rail_m, obj);
   }
 }
 
@@ -239,7 +266,7 @@ House generateHouse(const HouseParams& params) {
     reg.name = room.name;
     reg.level = room.level;
     reg.floor_z = room.floor_z;
-    reg.height = plan.wall_height;
+    reg.height = plan.roomHeight(room);
     const Rect& c = room.cell;
     reg.polygon = {{c.x0, c.y0}, {c.x1, c.y0}, {c.x1, c.y1}, {c.x0, c.y1}};  // counter-clockwise
     b.addRegion(reg);
@@ -252,7 +279,7 @@ House generateHouse(const HouseParams& params) {
     const int fo = addObject("floor_" + room.name, "floor", room.index, fp.name);
     flatQuad(b, room.cell, room.floor_z, true, mats.get(fp), fo, fp.uv_metres);
     const int co = addObject("ceiling_" + room.name, "ceiling", room.index, h.style.ceiling.name);
-    flatQuad(b, room.cell, room.floor_z + plan.wall_height, false, mats.get(h.style.ceiling), co, 1.0f);
+    flatQuad(b, room.cell, room.floor_z + plan.roomHeight(room), false, mats.get(h.style.ceiling), co, 1.0f);
     const Paint& wp = h.style.room_walls[r];
     wall_mat[r] = mats.get(wp);
     wall_obj[r] = addObject("wall_" + room.name, "wall", room.index, wp.name);
@@ -262,8 +289,12 @@ House generateHouse(const HouseParams& params) {
     const Door& d = plan.doors[i];
     const int a = d.room_a;
     const int door_obj = addObject("door_" + std::to_string(i), "door", a, "white");
-    doorGeometry(b, plan, d, plan.rooms[std::size_t(a)].floor_z, wall_mat[std::size_t(a)], trim_m,
+    doorGeometry(b, plan, d, float(d.level) * plan.storeyHeight(), wall_mat[std::size_t(a)], trim_m,
                  wall_obj[std::size_t(a)], door_obj);
+  }
+  for (const Stair& st : plan.stairs) {
+    const int so = addObject("stairs_" + std::to_string(&st - plan.stairs.data()), "stairs", st.room, h.style.wood.name);
+    stairGeometry(b, plan, st, mats.get(h.style.wood), trim_m, so);
   }
   std::map<std::string, int> counts;
   for (const Room& room : plan.rooms) {
@@ -284,6 +315,13 @@ House generateHouse(const HouseParams& params) {
     h.scene.triangle_region[t] = o > 0 ? object_region[std::size_t(o - 1)] : -1;
   }
   for (const Room& room : plan.rooms) h.views.push_back(chooseView(plan, room, h.furniture));
+  // On the stairs: the middle of the foot landing, looking up the flight.
+  for (const Stair& st : plan.stairs) {
+    const Rect& in = plan.rooms[std::size_t(st.room)].interior;
+    const float x = st.dir > 0 ? 0.5f * (in.x0 + st.first_riser) : 0.5f * (in.x1 + st.first_riser);
+    h.views[std::size_t(st.room)] = RoomView{Vec3(x, 0.5f * (in.y0 + in.y1), st.z0 + kCameraHeight),
+                                             st.dir > 0 ? 0.5f * float(M_PI) : 1.5f * float(M_PI)};
+  }
   if (params.render_colors) nameRenderedColours(h);
   return h;
 }
@@ -360,6 +398,27 @@ nlohmann::json houseInfo(const House& h) {
                 {"wood", h.style.wood.name},
                 {"fabrics", {h.style.fabrics[0].name, h.style.fabrics[1].name, h.style.fabrics[2].name}},
                 {"appliance", h.style.appliance.name}};
+  if (p.levels > 1) {
+    j["storey_height"] = p.storeyHeight();
+    j["slab_thickness"] = p.slab_thickness;
+    json stairs = json::array();
+    for (const Stair& st : p.stairs) {
+      const Rect run = st.run();
+      stairs.push_back({{"room", st.room},
+                        {"foot_room", st.foot_room},
+                        {"top_room", st.top_room},
+                        {"doors", {st.foot_door, st.top_door}},
+                        {"direction", st.dir > 0 ? "+x" : "-x"},
+                        {"risers", st.risers},
+                        {"riser", st.riser},
+                        {"tread", st.tread},
+                        {"width", st.width},
+                        {"z", {st.z0, st.z1}},
+                        {"run", {run.x0, run.y0, run.x1, run.y1}},
+                        {"opening", {st.opening.x0, st.opening.y0, st.opening.x1, st.opening.y1}}});
+    }
+    j["stairs"] = stairs;
+  }
   j["triangles"] = h.scene.triangleCount();
   return j;
 }

@@ -1,6 +1,7 @@
-// The top-down plan image of a house: rooms filled with a colour per room type and labelled
-// with their names, walls dark, door openings marked in red, furniture outlines, and the
-// camera view of each room as an arrow.
+// The top-down plan image of a house (one panel per floor, side by side): rooms filled with a
+// colour per room type and labelled with their names, walls dark, door openings marked in
+// red, furniture outlines, stair treads with the climbing direction, and the camera view of
+// each room as an arrow.
 #pragma once
 
 #include "render/image.h"

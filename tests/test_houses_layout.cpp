@@ -1,7 +1,11 @@
 // Generated houses, 200 seeds: every room reachable by the agent (a flood fill on a 5 cm
 // occupancy grid with the agent's 0.25 m radius, obstacles = walls and furniture footprints
 // from the built triangles), furniture not overlapping, doors not blocked, every room
-// labelled with a polygon that matches its floor triangles, and the plan rules.
+// labelled with a polygon that matches its floor triangles, and the plan rules. Two-floor
+// houses, 50 seeds: every room on both floors reachable over the stair (a flood fill across
+// the storeys' grids whose heights come from the stair's triangles and change by at most a
+// riser), the stair's risers, treads, width, stairwell opening and side walls measured on
+// the mesh, regions with levels, and furniture on its storey.
 #include "assets/error.h"
 #include "scenes/house_generator.h"
 
@@ -10,6 +14,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -304,4 +309,300 @@ TEST(HouseParams, RoomCountFollowsTheOptions) {
   EXPECT_THROW(scenes::generateHouse(bad), Error);
   bad.plan.min_rooms = 5, bad.plan.max_rooms = 13;
   EXPECT_THROW(scenes::generateHouse(bad), Error);
+}
+
+// ---- Two floors ------------------------------------------------------------------------
+
+namespace {
+
+bool upward(const assets::Scene& s, std::size_t t) { return s.faceNormal(t).z() > 0.9f; }
+
+bool inTriangle2d(const assets::Scene& s, std::size_t t, float x, float y) {
+  const auto& tri = s.triangles[t];
+  const assets::Vec3 &a = s.positions[tri[0]], &b = s.positions[tri[1]], &c = s.positions[tri[2]];
+  auto side = [&](const assets::Vec3& p, const assets::Vec3& q) { return (q.x() - p.x()) * (y - p.y()) - (q.y() - p.y()) * (x - p.x()); };
+  const float d1 = side(a, b), d2 = side(b, c), d3 = side(c, a);
+  const bool neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+  return !(neg && pos);
+}
+
+// Triangles of the built stair (category "stairs").
+std::vector<std::size_t> stairTriangles(const assets::Scene& s) {
+  std::vector<std::size_t> out;
+  const int cat = s.categoryId("stairs");
+  for (std::size_t t = 0; t < s.triangles.size(); ++t)
+    if (cat > 0 && s.categoryOfTriangle(t) == cat) out.push_back(t);
+  return out;
+}
+
+// Walking height over the stairwell from the built triangles: the lowest upward stair face
+// under (x, y) (the tread; the handrail lies above it), the floor when there is none.
+float stairHeight(const assets::Scene& s, const std::vector<std::size_t>& tris, float x, float y, float floor_z) {
+  float best = std::numeric_limits<float>::infinity();
+  for (std::size_t t : tris) {
+    if (!upward(s, t) || !inTriangle2d(s, t, x, y)) continue;
+    best = std::min(best, s.positions[s.triangles[t][0]].z());
+  }
+  return std::isfinite(best) ? best : floor_z;
+}
+
+// Flood fill over both storeys: one 5 cm grid per level (open = that level's room
+// interiors and door openings, plus the stairwell on both; blocked = the rest and that
+// level's furniture, dilated by the agent's radius), each cell with a walking height (the
+// level's floor, or the stair's tread from the triangles). Neighbouring free cells are
+// joined when their heights differ by at most a riser (0.19 m); a stairwell cell is the
+// same place on both grids. `flat_stairs` pretends the treads are missing (control).
+struct StoreyFlood {
+  HouseGrid g[2];
+  std::vector<float> height[2];
+  bool reachedAt(int level, float x, float y) const { return g[level].reachedAt(x, y); }
+};
+
+StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
+  const auto& plan = h.plan;
+  const auto& s = h.scene;
+  StoreyFlood f;
+  const auto tris = stairTriangles(s);
+  const Rect fp = plan.footprint;
+  const int rad = int(std::ceil(kAgentRadius / kCell));
+  for (int level = 0; level < 2; ++level) {
+    HouseGrid& g = f.g[level];
+    g.x0 = std::floor(fp.x0 / kCell) * kCell, g.y0 = std::floor(fp.y0 / kCell) * kCell;
+    g.nx = int(std::ceil((fp.x1 - g.x0) / kCell)) + 1, g.ny = int(std::ceil((fp.y1 - g.y0) / kCell)) + 1;
+    const std::size_t n = std::size_t(g.nx) * g.ny;
+    std::vector<Rect> open, obstacles, well;
+    for (const auto& r : plan.rooms) {
+      if (r.type == scenes::RoomType::kStairs) well.push_back(r.interior);
+      if (r.level == level || r.type == scenes::RoomType::kStairs) open.push_back(r.interior);
+    }
+    for (const auto& d : plan.doors)
+      if (d.level == level) open.push_back(d.opening(plan.wall_thickness));
+    for (std::size_t i = 0; i < h.furniture.size(); ++i)
+      if (h.furniture[i].category != "rug" && plan.rooms[std::size_t(h.furniture[i].room)].level == level)
+        obstacles.push_back(planBounds(s.objects[std::size_t(h.furniture_object[i] - 1)]));
+    std::vector<std::uint8_t> blocked(n, 1);
+    f.height[level].assign(n, float(level) * plan.storeyHeight());
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        const scenes::Vec2 p(g.x0 + i * kCell, g.y0 + j * kCell);
+        bool in = false, in_well = false, obs = false;
+        for (const Rect& r : open) in = in || r.contains(p);
+        for (const Rect& r : well) in_well = in_well || r.contains(p);
+        for (const Rect& r : obstacles) obs = obs || r.contains(p);
+        blocked[std::size_t(j) * g.nx + i] = !in || obs;
+        if (in_well) f.height[level][std::size_t(j) * g.nx + i] = flat_stairs ? 0.0f : stairHeight(s, tris, p.x(), p.y(), 0.0f);
+      }
+    g.free.assign(n, 1);
+    for (int j = 0; j < g.ny; ++j)
+      for (int i = 0; i < g.nx; ++i) {
+        if (!blocked[std::size_t(j) * g.nx + i]) continue;
+        for (int dj = -rad; dj <= rad; ++dj)
+          for (int di = -rad; di <= rad; ++di) {
+            const int a = i + di, b = j + dj;
+            if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
+            if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius) g.free[std::size_t(b) * g.nx + a] = 0;
+          }
+      }
+    g.reached.assign(n, 0);
+  }
+  // Flood from the first ground-floor room's view.
+  const auto& v0 = h.views.at(0).position;
+  int si, sj;
+  HouseGrid& g0 = f.g[0];
+  if (!g0.cell(v0.x(), v0.y(), si, sj) || !g0.free[std::size_t(sj) * g0.nx + si]) return f;
+  const int nx = g0.nx, ny = g0.ny;
+  std::vector<std::pair<int, int>> stack{{0, sj * nx + si}};
+  g0.reached[std::size_t(sj * nx + si)] = 1;
+  auto visit = [&](int level, int c, float from_z) {
+    HouseGrid& g = f.g[level];
+    if (!g.free[std::size_t(c)] || g.reached[std::size_t(c)]) return;
+    if (std::abs(f.height[level][std::size_t(c)] - from_z) > 0.19f + 1e-3f) return;
+    g.reached[std::size_t(c)] = 1;
+    stack.push_back({level, c});
+  };
+  while (!stack.empty()) {
+    const auto [level, c] = stack.back();
+    stack.pop_back();
+    const float z = f.height[level][std::size_t(c)];
+    const int i = c % nx, j = c / nx;
+    const int ni[4] = {i + 1, i - 1, i, i}, nj[4] = {j, j, j + 1, j - 1};
+    for (int k = 0; k < 4; ++k)
+      if (ni[k] >= 0 && nj[k] >= 0 && ni[k] < nx && nj[k] < ny) visit(level, nj[k] * nx + ni[k], z);
+    visit(1 - level, c, z);  // the same cell on the other storey (only the stairwell is open on both)
+  }
+  return f;
+}
+
+class TwoFloorHouses : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    houses_ = new std::vector<scenes::House>();
+    for (int i = 0; i < 50; ++i) {
+      scenes::HouseParams p;
+      p.seed = scenes::houseSeed(2024, i);
+      p.plan.floors = 2;
+      p.render_colors = false;
+      houses_->push_back(scenes::generateHouse(p));
+    }
+  }
+  static void TearDownTestSuite() {
+    delete houses_;
+    houses_ = nullptr;
+  }
+  static std::vector<scenes::House>* houses_;
+};
+std::vector<scenes::House>* TwoFloorHouses::houses_ = nullptr;
+
+}  // namespace
+
+TEST_F(TwoFloorHouses, EveryRoomOnBothFloorsIsReachableOverTheStairs) {
+  int upper_rooms = 0;
+  for (const auto& h : *houses_) {
+    ASSERT_EQ(h.plan.levels, 2);
+    const StoreyFlood f = floodStoreys(h);
+    const StoreyFlood flat = floodStoreys(h, /*flat_stairs=*/true);
+    for (const auto& r : h.plan.rooms) {
+      const auto& v = h.views[std::size_t(r.index)].position;
+      EXPECT_TRUE(f.reachedAt(r.level, v.x(), v.y())) << "seed " << h.params.seed << ": " << r.name << " not reachable";
+      EXPECT_NEAR(v.z(), r.floor_z + scenes::kCameraHeight, 1e-5f);
+      // Without the treads the upper floor is out of reach (the test can fail).
+      if (r.level == 1) {
+        ++upper_rooms;
+        EXPECT_FALSE(flat.reachedAt(1, v.x(), v.y())) << "seed " << h.params.seed << " " << r.name;
+      }
+    }
+    for (const auto& d : h.plan.doors)
+      EXPECT_TRUE(f.reachedAt(d.level, d.center().x(), d.center().y()))
+          << "seed " << h.params.seed << ": door between " << h.plan.rooms[std::size_t(d.room_a)].name << " and "
+          << h.plan.rooms[std::size_t(d.room_b)].name << " (level " << d.level << ") not passable";
+  }
+  EXPECT_GT(upper_rooms, 50 * 5);
+}
+
+TEST_F(TwoFloorHouses, StairHasCodeDimensionsFromItsTriangles) {
+  for (const auto& h : *houses_) {
+    const auto& s = h.scene;
+    const auto& plan = h.plan;
+    ASSERT_EQ(plan.stairs.size(), 1u);
+    const auto& st = plan.stairs[0];
+    EXPECT_LE(st.riser, 0.19f);
+    EXPECT_GE(st.tread, 0.26f);
+    EXPECT_GE(st.width, 1.0f);
+    EXPECT_NEAR(st.z1 - st.z0, plan.storeyHeight(), 1e-4f);
+    // Treads measured on the mesh: wide upward stair faces, grouped by height.
+    std::map<int, Rect> treads;  // height in mm -> plan extent
+    for (std::size_t t : stairTriangles(s)) {
+      if (!upward(s, t)) continue;
+      Rect r{1e9f, 1e9f, -1e9f, -1e9f};
+      for (int k = 0; k < 3; ++k) {
+        const auto& p = s.positions[s.triangles[t][k]];
+        r.x0 = std::min(r.x0, p.x()), r.y0 = std::min(r.y0, p.y()), r.x1 = std::max(r.x1, p.x()), r.y1 = std::max(r.y1, p.y());
+      }
+      if (r.height() < 0.5f) continue;  // the handrail
+      const int zmm = int(std::lround(s.positions[s.triangles[t][0]].z() * 1000));
+      auto [it, fresh] = treads.emplace(zmm, r);
+      if (!fresh) it->second = {std::min(it->second.x0, r.x0), std::min(it->second.y0, r.y0), std::max(it->second.x1, r.x1),
+                                std::max(it->second.y1, r.y1)};
+    }
+    // Every riser (floor -> first tread -> ... -> top threshold) is at most 0.19 m.
+    ASSERT_GE(treads.size(), 14u) << "seed " << h.params.seed;
+    int prev = int(std::lround(st.z0 * 1000));
+    for (const auto& [zmm, r] : treads) {
+      EXPECT_LE(zmm - prev, 190) << "seed " << h.params.seed;
+      EXPECT_GT(zmm - prev, 100) << "seed " << h.params.seed;
+      prev = zmm;
+      if (zmm == int(std::lround(st.z1 * 1000))) continue;  // the threshold under the top door
+      EXPECT_GE(r.width(), 0.26f - 1e-3f) << "seed " << h.params.seed << " tread at " << zmm << " mm";
+      EXPECT_GE(r.height(), 1.0f) << "seed " << h.params.seed;
+    }
+    EXPECT_EQ(prev, int(std::lround(st.z1 * 1000)));
+    EXPECT_EQ(int(treads.size()), st.risers);
+    // The stairwell opening: above each tread the next surface is the upper storey's
+    // ceiling (no slab), and walls close both long sides from floor to that ceiling.
+    const Rect run = st.run();
+    const float yc = 0.5f * (st.y0 + st.y1);
+    for (float x = run.x0 + 0.1f; x < run.x1; x += 0.5f) {
+      const float z = stairHeight(s, stairTriangles(s), x, yc, 0.0f);
+      float above = std::numeric_limits<float>::infinity();
+      for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        const float tz = s.positions[s.triangles[t][0]].z();
+        if (s.faceNormal(t).z() < -0.9f && tz > z + 0.01f && inTriangle2d(s, t, x, yc)) above = std::min(above, tz);
+      }
+      EXPECT_NEAR(above, plan.storeyHeight() + plan.wall_height, 1e-3f) << "seed " << h.params.seed << " x " << x;
+    }
+    const auto& well = plan.rooms[std::size_t(st.room)];
+    EXPECT_EQ(well.type, scenes::RoomType::kStairs);
+    const float top = plan.storeyHeight() + plan.wall_height;
+    for (float side : {well.interior.y0, well.interior.y1}) {
+      double area = 0;  // wall faces on this side over the run
+      for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+        const auto& tri = s.triangles[t];
+        const auto &a = s.positions[tri[0]], &b = s.positions[tri[1]], &c = s.positions[tri[2]];
+        if (std::abs(a.y() - side) > 1e-4f || std::abs(b.y() - side) > 1e-4f || std::abs(c.y() - side) > 1e-4f) continue;
+        const float x0 = std::max(run.x0, std::min({a.x(), b.x(), c.x()})), x1 = std::min(run.x1, std::max({a.x(), b.x(), c.x()}));
+        if (x1 > x0) area += triArea(s, t) * (x1 - x0) / std::max(1e-6f, std::max({a.x(), b.x(), c.x()}) - std::min({a.x(), b.x(), c.x()}));
+      }
+      EXPECT_NEAR(area, run.width() * top, 0.02 * run.width() * top) << "seed " << h.params.seed << " wall at y " << side;
+    }
+  }
+}
+
+TEST_F(TwoFloorHouses, RegionsCarryLevelsAndTileEachStorey) {
+  for (const auto& h : *houses_) {
+    const auto& s = h.scene;
+    double area[2] = {0, 0};
+    int stairs = 0;
+    std::set<std::string> names;
+    for (const auto& r : s.regions) {
+      ASSERT_TRUE(r.level == 0 || r.level == 1);
+      EXPECT_NEAR(r.floor_z, float(r.level) * h.plan.storeyHeight(), 1e-5f);
+      EXPECT_TRUE(names.insert(r.name).second) << r.name;
+      area[r.level] += r.area();
+      if (r.label == "stairs") {
+        ++stairs;
+        EXPECT_EQ(r.level, 0);
+        EXPECT_NEAR(r.height, h.plan.storeyHeight() + h.plan.wall_height, 1e-5f);  // through both storeys
+      }
+    }
+    EXPECT_EQ(stairs, 1);
+    const double fp = h.plan.footprint.area(), well = h.plan.stairs[0].opening.area();
+    EXPECT_NEAR(area[0], fp, 1e-3 * fp);
+    EXPECT_NEAR(area[1] + well, fp, 1e-3 * fp);  // the upper storey minus the stairwell
+    // A point on the middle tread is in the stairs region; a point over an upper room at
+    // the upper floor height is in that room, not in the room below.
+    const auto& st = h.plan.stairs[0];
+    const Rect run = st.run();
+    const float xm = 0.5f * (run.x0 + run.x1), ym = 0.5f * (st.y0 + st.y1);
+    EXPECT_EQ(s.regionAt({xm, ym, st.heightAt(xm) + 0.05f}), st.room);
+    for (const auto& r : h.plan.rooms) {
+      const auto c = r.interior.center();
+      EXPECT_EQ(s.regionAt({c.x(), c.y(), r.floor_z + 0.05f}), r.index) << r.name;
+    }
+    // Both storeys have rooms: bedrooms above.
+    int upper_bedrooms = 0;
+    for (const auto& r : h.plan.rooms) upper_bedrooms += r.level == 1 && r.type == scenes::RoomType::kBedroom;
+    EXPECT_GE(upper_bedrooms, 1);
+  }
+}
+
+TEST_F(TwoFloorHouses, FurnitureClearsDoorsOnBothStoreys) {
+  for (const auto& h : *houses_) {
+    const float t = h.plan.wall_thickness;
+    for (const auto& d : h.plan.doors)
+      for (int room : {d.room_a, d.room_b}) {
+        const Rect zone = d.clearZone(room, t, 1.0f, 0.1f);
+        for (std::size_t i = 0; i < h.furniture.size(); ++i) {
+          const auto& it = h.furniture[i];
+          if (it.category == "rug" || h.plan.rooms[std::size_t(it.room)].level != d.level) continue;
+          EXPECT_FALSE(zone.overlaps(it.footprint, 1e-3f)) << "seed " << h.params.seed << ": " << it.category << " in front of a door";
+        }
+      }
+    for (std::size_t i = 0; i < h.furniture.size(); ++i) {
+      const auto& it = h.furniture[i];
+      const auto& room = h.plan.rooms[std::size_t(it.room)];
+      EXPECT_GE(it.z0, room.floor_z - 1e-4f) << it.category;  // on its own storey (paintings hang higher)
+      EXPECT_LE(it.top(), room.floor_z + h.plan.wall_height + 1e-4f) << it.category;
+      EXPECT_NE(h.plan.rooms[std::size_t(it.room)].type, scenes::RoomType::kStairs);
+    }
+  }
 }

@@ -7,6 +7,7 @@
 #include "assets/importer.h"
 #include "assets/semantics.h"
 #include "render/embree_renderer.h"
+#include "render/image_io.h"
 #include "scenes/house_generator.h"
 
 #include <gtest/gtest.h>
@@ -208,4 +209,54 @@ TEST(GenHousesCommand, WritesHousesWithSplitsIndependentOfCount) {
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 2 --min-rooms 9 --max-rooms 6 --out " + c.string() + " 2> /dev/null").c_str())), 1);
   EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 0 --out " + c.string() + " 2> /dev/null").c_str())), 2);
   for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+TEST(HouseOutput, TwoFloorHouseIsDeterministicAndDescribesItsStairs) {
+  scenes::HouseParams p;
+  p.seed = scenes::houseSeed(99, 1);
+  p.plan.floors = 2;
+  const fs::path a = tempDir("two_a"), b = tempDir("two_b"), c = tempDir("two_c");
+  scenes::writeHouse(scenes::generateHouse(p), a);
+  scenes::writeHouse(scenes::generateHouse(p), b);
+  const auto fa = filesOf(a), fb = filesOf(b);
+  ASSERT_EQ(fa.size(), 4u);
+  for (const auto& [name, bytes] : fa) EXPECT_EQ(bytes, fb.at(name)) << name << " differs between two runs";
+  const auto info = nlohmann::json::parse(fa.at("house.json"));
+  EXPECT_EQ(info["levels"], 2);
+  ASSERT_EQ(info["stairs"].size(), 1u);
+  const auto& st = info["stairs"][0];
+  EXPECT_LE(st["riser"].get<float>(), 0.19f);
+  EXPECT_GE(st["tread"].get<float>(), 0.26f);
+  EXPECT_GE(st["width"].get<float>(), 1.0f);
+  EXPECT_NEAR(st["risers"].get<int>() * st["riser"].get<float>(), info["storey_height"].get<float>(), 1e-4f);
+  const auto sem = nlohmann::json::parse(fa.at("house.glb.semantics.json"));
+  std::set<int> levels;
+  int stairs = 0;
+  for (const auto& r : sem["regions"]) levels.insert(r["level"].get<int>()), stairs += r["label"] == "stairs";
+  EXPECT_EQ(levels, (std::set<int>{0, 1}));
+  EXPECT_EQ(stairs, 1);
+  // The plan shows both floors side by side: about twice as wide as a one-floor plan of
+  // the same footprint would be.
+  const auto img = render::readPngRGB(a / "plan.png");
+  const float w = info["footprint"][2], d = info["footprint"][3];
+  EXPECT_GT(float(img.width) / float(img.height), 1.6f * w / (d + 1.0f));
+  // A one-floor house of the same seed is a different house (and has no stairs entry).
+  p.plan.floors = 1;
+  scenes::writeHouse(scenes::generateHouse(p), c, /*mesh=*/false);
+  EXPECT_FALSE(readJson(c / "house.json").contains("stairs"));
+  for (const auto& dir : {a, b, c}) fs::remove_all(dir);
+}
+
+TEST(GenHousesCommand, TwoFloorsAndBadFloorCount) {
+  const fs::path a = tempDir("cli_two"), c = tempDir("cli_two_bad");
+  const std::string bin = EMNAV_BINARY;
+  ASSERT_EQ(std::system((bin + " gen-houses --count 2 --seed 3 --floors 2 --out " + a.string() + " > /dev/null").c_str()), 0);
+  for (const char* h : {"house_000", "house_001"}) {
+    const auto info = readJson(a / h / "house.json");
+    EXPECT_EQ(info["levels"], 2) << h;
+    EXPECT_EQ(info["params"]["floors"], 2) << h;
+  }
+  EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 1 --floors 3 --out " + c.string() + " 2> /dev/null").c_str())), 2);
+  EXPECT_FALSE(fs::exists(c / "house_000"));
+  for (const auto& d : {a, c}) fs::remove_all(d);
 }

@@ -60,8 +60,6 @@ std::vector<std::string> makeSplit(int n, double val_f, double test_f, std::uint
 
 void run(const GenHousesOptions& o) {
   if (o.out.empty()) throw Error("--out", "an output folder is required");
-  if (o.floors != 1)
-    throw Error("--floors", "only single-floor houses are implemented so far (got " + std::to_string(o.floors) + ")");
   if (o.val_fraction + o.test_fraction >= 1.0) throw Error("--val-fraction/--test-fraction", "must sum to less than 1");
   const fs::path out(o.out);
   fs::create_directories(out);
@@ -132,7 +130,7 @@ void addGenHousesCommand(CLI::App& app) {
   c->add_option("--count", o->count, "number of houses")->check(CLI::Range(1, 100000))->capture_default_str();
   c->add_option("--seed", o->seed, "random seed; house i is seeded from (seed, i)")->capture_default_str();
   c->add_option("--out", o->out, "output folder")->required();
-  c->add_option("--floors", o->floors, "floors per house (only 1 is implemented)")->check(CLI::Range(1, 2))->capture_default_str();
+  c->add_option("--floors", o->floors, "floors per house (2: a staircase in the hallway; room counts per floor)")->check(CLI::Range(1, 2))->capture_default_str();
   c->add_option("--min-rooms", o->min_rooms, "fewest rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--max-rooms", o->max_rooms, "most rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--val-fraction", o->val_fraction, "share of houses in val_unseen")->check(CLI::Range(0.0, 1.0))->capture_default_str();
