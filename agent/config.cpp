@@ -106,7 +106,7 @@ nlohmann::json toJson(const LearnerConfig& c) {
           {"bc_weight", c.bc_weight},         {"rl_weight", c.rl_weight},
           {"value_weight", c.value_weight},   {"env_weight", c.env_weight},
           {"entropy_weight", c.entropy_weight}, {"max_grad_norm", c.max_grad_norm},
-          {"max_importance", c.max_importance}};
+          {"max_importance", c.max_importance}, {"checkpoint_vision", c.checkpoint_vision}};
 }
 
 nlohmann::json toJson(const TrainConfig& c) {
@@ -160,6 +160,7 @@ LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& 
   r.get("entropy_weight", c.entropy_weight);
   r.get("max_grad_norm", c.max_grad_norm);
   r.get("max_importance", c.max_importance);
+  r.get("checkpoint_vision", c.checkpoint_vision);
   r.finish();
   if (c.learning_rate <= 0) throw Error(where, "learning_rate must be positive");
   if (c.gamma < 0 || c.gamma > 1) throw Error(where, "gamma must be in [0, 1]");

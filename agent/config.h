@@ -58,6 +58,10 @@ struct LearnerConfig {
   // Truncated importance weights min(1, pi/mu) on the policy gradient, so a learner that is
   // ahead of its actors stays unbiased-ish (1 in one process: actor and learner agree).
   double max_importance = 1.0;
+  // finetune_vision only: recompute each step's CNN in the backward pass instead of keeping
+  // every step's CNN activations (learner.cpp). Batch 32, 64x48 views: 0.94 vs 1.36 GB peak
+  // RSS, 8-40 % slower per iteration (README); worth it for long episodes or big batches.
+  bool checkpoint_vision = false;
 };
 
 struct TrainConfig {

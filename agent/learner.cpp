@@ -109,7 +109,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
 LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
   LearnStats stats;
   optimizer_->zero_grad();
-  if (!model_->config().finetune_vision) {
+  if (!model_->config().finetune_vision || !config_.checkpoint_vision) {
     loss(batch, &stats).backward();
     return stats;
   }

@@ -24,9 +24,10 @@ class Learner {
   // Builds the loss graph without stepping (tests inspect gradients through it).
   torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr);
   LearnStats learn(const std::vector<Trajectory>& batch);  // one Adam step
-  // learn() without the step: zeroes and fills the gradients. With finetune_vision the CNN
-  // part is recomputed step by step (see learner.cpp), so memory holds one step's CNN
-  // activations instead of the whole trajectory's; the gradients equal loss().backward()'s.
+  // learn() without the step: zeroes and fills the gradients. With finetune_vision and
+  // checkpoint_vision the CNN part is recomputed step by step (see learner.cpp), so memory
+  // holds one step's CNN activations instead of the whole trajectory's; the gradients equal
+  // loss().backward()'s.
   LearnStats backward(const std::vector<Trajectory>& batch);
   RcmModel& model() { return model_; }
   torch::optim::Adam& optimizer() { return *optimizer_; }

@@ -375,11 +375,13 @@ TEST(AgentFinetune, TrainingMovesTheCnnParameters) {
 
 TEST(AgentFinetune, CheckpointedBackwardGivesTheFullGraphsGradients) {
   Fixture f;
-  auto make = [&] {
+  auto make = [&](bool checkpoint) {
     torch::manual_seed(11);
-    return Learner(RcmModel(f.model(true)), f.train(true).learner);
+    auto lc = f.train(true).learner;
+    lc.checkpoint_vision = checkpoint;
+    return Learner(RcmModel(f.model(true)), lc);
   };
-  Learner full = make(), stepwise = make();
+  Learner full = make(false), stepwise = make(true);
   Actor actor(f.model(true), 2);
   actor.pull(full.model());
   std::vector<std::unique_ptr<Environment>> envs;
@@ -498,11 +500,13 @@ TEST(AgentFinetune, DISABLED_Timing) {
     for (std::string x; std::getline(ss, x, ',');) batches.push_back(std::stoi(x));
   }
   for (int batch : batches) {
-    for (bool finetune : {false, true}) {
+    for (int variant : {0, 1, 2}) {  // cached, finetune, finetune + checkpoint_vision
+      const bool finetune = variant > 0;
       TrainConfig cfg;
       cfg.model = ModelConfig::fromPreset("small");
       cfg.model.vocab_size = vocab.size();
       cfg.model.finetune_vision = finetune;
+      cfg.learner.checkpoint_vision = variant == 2;
       if (finetune) cfg.model.vision_model = (dir / "vision.pt").string();
       cfg.batch_size = batch;
       cfg.max_steps = 15;
@@ -518,7 +522,7 @@ TEST(AgentFinetune, DISABLED_Timing) {
         actor += s.actor_seconds, learner += s.learner_seconds, steps += s.steps;
       }
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-      std::cout << "batch " << batch << (finetune ? " finetune" : " cached  ") << ": " << ms << " ms/iter (actor "
+      std::cout << "batch " << batch << (variant == 0 ? " cached" : variant == 1 ? " finetune" : " finetune+checkpoint_vision") << ": " << ms << " ms/iter (actor "
                 << 1000 * actor / n << ", learner " << 1000 * learner / n << "), " << double(steps) / n
                 << " decisions/iter" << std::endl;
     }
