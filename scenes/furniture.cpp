@@ -842,6 +842,23 @@ bool walkable(Ctx& c, const std::vector<Rect>& obstacles, std::size_t* reached_o
   std::size_t n = 0;
   for (auto v : seen) n += v;
   if (reached_out) *reached_out = n;
+  // Pockets: cells the agent's own radius leaves free, away from everything reached.
+  const RoomGrid a = roomGrid(c.in, obstacles, kAgentRadius);
+  std::size_t pocket = 0;
+  const std::size_t max_pocket = std::size_t(kMaxPocketArea / (kGridCell * kGridCell));
+  for (int j = 0; j < a.ny; ++j)
+    for (int i = 0; i < a.nx; ++i) {
+      if (!a.free[std::size_t(j) * a.nx + i]) continue;
+      int gi, gj;
+      g.cellOf(a.center(i, j), gi, gj);
+      bool near = false;
+      for (int dj = -2; dj <= 2 && !near; ++dj)
+        for (int di = -2; di <= 2 && !near; ++di) {
+          const int x = gi + di, y = gj + dj;
+          near = x >= 0 && y >= 0 && x < g.nx && y < g.ny && seen[std::size_t(y) * g.nx + x];
+        }
+      if (!near && ++pocket > max_pocket) return false;
+    }
   return true;
 }
 

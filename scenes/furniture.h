@@ -3,7 +3,9 @@
 // chair has legs, a seat and a back), and the placement rules by room type: against walls,
 // nothing inside the clear zone in front of a door (1 m deep, both sides), no overlaps, and
 // every door of a room still reachable by the agent (a capsule of radius 0.25 m; placement
-// checks with 0.30 m on the same 5 cm grid the tests use, so it is conservative).
+// checks with 0.30 m on the same 5 cm grid the tests use, so it is conservative), and no
+// pocket of floor the agent fits on but cannot reach (behind a bed, between a wardrobe and
+// a corner).
 #pragma once
 
 #include "assets/scene_builder.h"
@@ -40,6 +42,11 @@ struct Item {
 constexpr float kDoorClearDepth = 1.0f;
 constexpr float kPlacementRadius = 0.30f;
 constexpr float kGridCell = 0.05f;
+// Pockets: floor where the agent (radius kAgentRadius) stands but that the doors do not
+// reach (more than two cells from the placement flood) may total at most kMaxPocketArea per
+// room; a nav graph would make an unreachable island of a larger one.
+constexpr float kAgentRadius = 0.25f;
+constexpr float kMaxPocketArea = 0.5f;
 
 // Places furniture in one room. Deterministic for the rng state.
 std::vector<Item> furnishRoom(const FloorPlan& plan, int room, const HouseStyle& style, Rng& rng);

@@ -190,7 +190,10 @@ void relax(const Roadmap& rm, int src, std::vector<float>& dist, float limit) {
 }  // namespace
 
 NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg, GraphBuildReport* report_out,
-                       CollisionMeshPtr mesh) {
+                       CollisionMeshPtr mesh, const GraphStageCallback& on_stage) {
+  auto stageDone = [&](int k) {
+    if (on_stage) on_stage(kGraphStages[k]);
+  };
   const auto t_start = Clock::now();
   GraphBuildReport rep;
   if (cfg.spacing <= 0 || cfg.max_edge <= 0 || cfg.sample_spacing <= 0)
@@ -271,6 +274,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     return false;
   };
   rep.seconds_spots = since(t_start);
+  stageDone(0);
 
   // 3. PRM roadmap over the spots.
   const auto t_roadmap = Clock::now();
@@ -352,6 +356,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
       if (!rep.levels.empty()) rep.level_area[levelOf(rm.p[v].z())] += cell_area;
     }
   rep.seconds_roadmap = since(t_roadmap);
+  stageDone(1);
 
   // 4. Nodes.
   const auto t_nodes = Clock::now();
@@ -429,6 +434,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     addNode(far);
   }
   rep.seconds_nodes = since(t_nodes);
+  stageDone(2);
 
   // 5. Edges.
   const auto t_edges = Clock::now();
@@ -555,6 +561,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     }
   }
   rep.seconds_edges = since(t_edges);
+  stageDone(3);
 
   // The graph.
   std::vector<NavNode> out;

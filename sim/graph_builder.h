@@ -26,6 +26,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -40,7 +41,9 @@ struct GraphBuilderConfig {
   // (Matterport: 2.27 m, 4.1).
   float cover_ratio = 0.7f;
   float max_edge = 3.5f;        // longest edge (m)
-  float sample_spacing = 0.3f;  // grid cell of the roadmap's samples (m)
+  // Grid cell of the roadmap's samples (m). 0.2: a 0.3 grid missed passages 0.6 m wide
+  // (0.1 m wider than the agent) in 2 of 24 generated houses, leaving rooms as islands.
+  float sample_spacing = 0.2f;
   unsigned neighbors = 12;      // PRM: k nearest neighbours tried per sample
   unsigned seed = 1;
   float min_level_area = 4.0f;  // m^2 of floor for a height to count as a level
@@ -66,9 +69,15 @@ struct GraphBuildReport {
   nlohmann::json toJson() const;
 };
 
+// The extraction stages, in order; `on_stage` is called with each one's name when it is done.
+inline constexpr const char* kGraphStages[] = {"spots", "roadmap", "nodes", "edges"};
+inline constexpr int kGraphStageCount = 4;
+using GraphStageCallback = std::function<void(const char* stage)>;
+
 // Throws emnav::Error for an empty scene or a bad configuration.
 NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg = {},
-                       GraphBuildReport* report = nullptr, CollisionMeshPtr mesh = nullptr);
+                       GraphBuildReport* report = nullptr, CollisionMeshPtr mesh = nullptr,
+                       const GraphStageCallback& on_stage = {});
 
 // The sidecar for a built graph: scene file, the configuration, the scene's rooms.
 GraphSidecar makeSidecar(const assets::Scene& scene, const GraphBuilderConfig& cfg);

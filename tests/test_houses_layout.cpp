@@ -606,3 +606,32 @@ TEST_F(TwoFloorHouses, FurnitureClearsDoorsOnBothStoreys) {
     }
   }
 }
+
+TEST_F(Houses, FurnitureLeavesNoPocketTheAgentCannotReach) {
+  // Floor the agent fits on (0.25 m radius) but does not reach from the first room's view
+  // (cells more than two cells away from every reached one), per room: under 1 m2, the nav
+  // graph builder's smallest island (the generator allows 0.5 m2 on its own grid; this
+  // grid dilates from cell centres, so it blocks slightly more).
+  int rooms = 0;
+  for (const auto& h : *houses_) {
+    const HouseGrid g = floodHouse(h);
+    for (const auto& r : h.plan.rooms) {
+      int pocket = 0;
+      for (int j = 0; j < g.ny; ++j)
+        for (int i = 0; i < g.nx; ++i) {
+          const std::size_t k = std::size_t(j) * g.nx + i;
+          if (!g.free[k] || !r.interior.contains({g.x0 + i * kCell, g.y0 + j * kCell})) continue;
+          bool near = false;
+          for (int dj = -2; dj <= 2 && !near; ++dj)
+            for (int di = -2; di <= 2 && !near; ++di) {
+              const int a = i + di, b = j + dj;
+              near = a >= 0 && b >= 0 && a < g.nx && b < g.ny && g.reached[std::size_t(b) * g.nx + a];
+            }
+          pocket += !near;
+        }
+      EXPECT_LT(pocket * kCell * kCell, 1.0f) << "seed " << h.params.seed << " " << r.name;
+      ++rooms;
+    }
+  }
+  EXPECT_GT(rooms, 1000);
+}

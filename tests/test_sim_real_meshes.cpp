@@ -96,3 +96,20 @@ TEST(RealMeshes, GeneratedHouse) {
   EXPECT_TRUE(rep.rooms_without_nodes.empty());
   for (const auto& n : g.nodes()) EXPECT_GE(n.room, 0) << n.id;
 }
+
+// Houses 2 and 14 of `emnav gen-houses --seed 1` had rooms left as islands: a pocket of floor
+// behind furniture (now kept out by placement) and 0.6 m passages the 0.3 m sample grid
+// missed (now 0.2 m).
+TEST(RealMeshes, GeneratedHousesWithoutIslands) {
+  for (int index : {2, 14}) {
+    scenes::HouseParams p;
+    p.seed = scenes::houseSeed(1, index);
+    p.render_colors = false;
+    const scenes::House house = scenes::generateHouse(p);
+    GraphBuildReport rep;
+    NavGraph g = buildNavGraph(house.scene, {}, &rep);
+    EXPECT_EQ(g.componentCount(), 1) << "house " << index;
+    EXPECT_TRUE(rep.rooms_without_nodes.empty()) << "house " << index;
+    for (const auto& w : rep.warnings) ADD_FAILURE() << "house " << index << ": " << w;
+  }
+}

@@ -6,6 +6,7 @@
 #include "assets/atomic_file.h"
 #include "assets/error.h"
 #include "assets/importer.h"
+#include "assets/progress.h"
 #include "render/image_io.h"
 #include "sim/connectivity.h"
 #include "sim/graph_builder.h"
@@ -14,6 +15,7 @@
 #include "tools/commands.h"
 
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -74,10 +76,20 @@ void runBuild(GraphOptions& o) {
   assets::ImportOptions io;
   io.up = o.up;
   io.scale = o.scale;
+  // Stages: import, the builder's (spots, roadmap, nodes, edges), writing.
+  Progress progress("graph", std::size_t(sim::kGraphStageCount + 2), isatty(2));
+  progress.setStatus("import");
   const assets::Scene scene = assets::loadScene(o.scene, io);
   if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? fs::path(o.scene).stem().string() : o.scan;
+  progress.tick();
+  progress.setStatus(sim::kGraphStages[0]);
   sim::GraphBuildReport rep;
-  const sim::NavGraph g = sim::buildNavGraph(scene, o.cfg, &rep);
+  int stage = 0;
+  const sim::NavGraph g = sim::buildNavGraph(scene, o.cfg, &rep, nullptr, [&](const char*) {
+    ++stage;
+    progress.setStatus(stage < sim::kGraphStageCount ? sim::kGraphStages[stage] : "write");
+    progress.tick();
+  });
   const fs::path out = o.out;
   sim::writeGraph(g, out, sim::makeSidecar(scene, o.cfg));
   writeJsonAtomic(out / (g.scan() + "_report.json"), rep.toJson());
@@ -88,6 +100,8 @@ void runBuild(GraphOptions& o) {
   cfg["scale"] = o.scale;
   cfg["out"] = o.out;
   writeConfig(out, "graph", cfg);
+  progress.tick();
+  progress.finish();
   std::printf("%s: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %d component(s), %zu level(s), "
               "walkable %.1f m2, %.2f s\n",
               g.scan().c_str(), g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), g.componentCount(),
@@ -115,6 +129,10 @@ void addGraphCommand(CLI::App& app) {
   cmd->add_option("--seed", o->cfg.seed, "random seed (same seed, same graph)")->capture_default_str();
   cmd->add_option("--sample-spacing", o->cfg.sample_spacing, "grid cell of the roadmap samples (m)")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--collinear-deg", o->cfg.collinear_deg,
+                  "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
+      ->check(CLI::Range(90.0f, 180.0f))
       ->capture_default_str();
   cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--max-step", o->cfg.body.max_step, "highest step the agent climbs (m)")->capture_default_str();
