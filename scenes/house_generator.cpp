@@ -89,16 +89,19 @@ void stairGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& 
   Rect sill = top.opening(plan.wall_thickness);
   (st.dir > 0 ? sill.x1 : sill.x0) = top.line;
   flatQuad(b, sill, st.z1, true, step_m, obj, 1.0f);
-  const Rect run = st.run();
-  const float rise = (st.z1 - st.riser - st.z0) / std::max(1e-3f, run.width());
-  const float y = st.y1 - 0.06f;
-  // Sloped rail as short boxes following the pitch (one per tread).
-  for (int k = 1; k < st.risers; ++k) {
-    const float xa = st.first_riser + float(st.dir) * float(k - 1) * st.tread, xb = xa + float(st.dir) * st.tread;
-    const float za = st.z0 + 0.9f + rise * std::abs(xa - st.first_riser), zb = za + rise * st.tread;
-    b.box(Vec3(std::min(xa, xb), y, std::min(za, zb)), Vec3(std::max(xa, xb), y + 0.05f, std::max(za, zb) + 0.05f),
-          rail_m, obj);
-  }
+  // The handrail: a 5 x 5 cm bar on the wall at 0.9 m above the nosings, following the pitch.
+  const float x0 = st.first_riser, x1 = st.first_riser + float(st.dir) * float(st.risers - 1) * st.tread;
+  const float za = st.z0 + 0.9f, zb = za + (st.z1 - st.riser - st.z0), h = 0.05f;
+  const float yi = st.y1 - 0.06f, yo = st.y1 - 0.01f;
+  auto face = [&](Vec3 p0, Vec3 p1, Vec3 p2, Vec3 p3, const Vec3& n) {
+    if ((p1 - p0).cross(p2 - p0).dot(n) < 0) std::swap(p1, p3);
+    b.quad(p0, p1, p2, p3, rail_m, obj);
+  };
+  face({x0, yi, za}, {x1, yi, zb}, {x1, yi, zb + h}, {x0, yi, za + h}, {0, -1, 0});
+  face({x0, yi, za + h}, {x1, yi, zb + h}, {x1, yo, zb + h}, {x0, yo, za + h}, {0, 0, 1});
+  face({x0, yi, za}, {x1, yi, zb}, {x1, yo, zb}, {x0, yo, za}, {0, 0, -1});
+  face({x0, yi, za}, {x0, yo, za}, {x0, yo, za + h}, {x0, yi, za + h}, {-float(st.dir), 0, 0});
+  face({x1, yi, zb}, {x1, yo, zb}, {x1, yo, zb + h}, {x1, yi, zb + h}, {float(st.dir), 0, 0});
 }
 
 // Jambs and lintel underside through the wall band, and a trim around the opening on both faces.
