@@ -130,7 +130,11 @@ void addGenHousesCommand(CLI::App& app) {
   c->add_option("--count", o->count, "number of houses")->check(CLI::Range(1, 100000))->capture_default_str();
   c->add_option("--seed", o->seed, "random seed; house i is seeded from (seed, i)")->capture_default_str();
   c->add_option("--out", o->out, "output folder")->required();
-  c->add_option("--floors", o->floors, "floors per house (2: a walled stair in the hallway strip; each floor has 4..7 rooms within --min/--max-rooms besides its hallways and the stairs)")->check(CLI::Range(1, 2))->capture_default_str();
+  c->add_option("--floors", o->floors,
+                "floors per house (2: a walled stair in the hallway strip; each floor has 4..7 rooms within "
+                "--min/--max-rooms besides its hallways and the stairs)")
+      ->check(CLI::Range(1, 2))
+      ->capture_default_str();
   c->add_option("--min-rooms", o->min_rooms, "fewest rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--max-rooms", o->max_rooms, "most rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--val-fraction", o->val_fraction, "share of houses in val_unseen")->check(CLI::Range(0.0, 1.0))->capture_default_str();
