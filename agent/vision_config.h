@@ -22,11 +22,16 @@ struct VisionTrainConfig {
   VisionNetConfig net;
   int epochs = 6;
   int batch_size = 64;
-  double learning_rate = 1e-3;
+  double learning_rate = 2e-3;
   double vfov_degrees = 60;     // of each of the 36 views (MatterSim's default)
   std::uint64_t seed = 1;
   int threads = 2;              // torch and render threads
   bool progress = true;
+  // Pre-training sees this many of each train node's 36 views per epoch (fresh random ones
+  // every epoch); 36 = all. Features are always computed for all 36.
+  int views_per_node = 8;
+  double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
+  double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0;  // pre-training loss mix
 };
 
 nlohmann::json toJson(const VisionNetConfig& c);

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   emnav::tools::addEvalCommand(app);
 #ifdef EMNAV_WITH_AGENT
   // agent commands: features, train, evaluate, demo
+  emnav::tools::addFeaturesCommand(app);
 #endif
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);

@@ -1,0 +1,127 @@
+#include "agent/vision_config.h"
+
+#include "assets/error.h"
+
+#include <set>
+
+namespace emnav::agent {
+
+namespace {
+
+// Reads the keys of `j` into fields; rejects unknown keys so that typos do not pass silently.
+class Reader {
+ public:
+  Reader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {
+    if (!j_.is_object()) throw Error(where_, "expected a JSON object");
+  }
+  template <class T>
+  void get(const char* key, T& field) {
+    seen_.insert(key);
+    if (!j_.contains(key)) return;
+    try {
+      field = j_.at(key).get<T>();
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(where_, std::string("entry '") + key + "': " + e.what());
+    }
+  }
+  const nlohmann::json* sub(const char* key) {
+    seen_.insert(key);
+    return j_.contains(key) ? &j_.at(key) : nullptr;
+  }
+  void finish() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it)
+      if (!seen_.count(it.key())) throw Error(where_, "unknown entry '" + it.key() + "'");
+  }
+
+ private:
+  const nlohmann::json& j_;
+  std::string where_;
+  std::set<std::string> seen_;
+};
+
+}  // namespace
+
+nlohmann::json toJson(const VisionNetConfig& c) {
+  return {{"width", c.width},
+          {"height", c.height},
+          {"feature_dim", c.feature_dim},
+          {"num_room_types", c.num_room_types},
+          {"num_categories", c.num_categories},
+          {"depth_rows", c.depth_rows},
+          {"depth_cols", c.depth_cols},
+          {"room_types", c.room_types},
+          {"categories", c.categories}};
+}
+
+nlohmann::json toJson(const VisionTrainConfig& c) {
+  return {{"net", toJson(c.net)},
+          {"epochs", c.epochs},
+          {"batch_size", c.batch_size},
+          {"learning_rate", c.learning_rate},
+          {"vfov_degrees", c.vfov_degrees},
+          {"seed", c.seed},
+          {"threads", c.threads},
+          {"progress", c.progress},
+          {"views_per_node", c.views_per_node},
+          {"object_min_fraction", c.object_min_fraction},
+          {"depth_weight", c.depth_weight},
+          {"object_weight", c.object_weight},
+          {"room_weight", c.room_weight}};
+}
+
+VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  VisionNetConfig c;
+  Reader r(j, where);
+  r.get("width", c.width);
+  r.get("height", c.height);
+  r.get("feature_dim", c.feature_dim);
+  r.get("num_room_types", c.num_room_types);
+  r.get("num_categories", c.num_categories);
+  r.get("depth_rows", c.depth_rows);
+  r.get("depth_cols", c.depth_cols);
+  r.get("room_types", c.room_types);
+  r.get("categories", c.categories);
+  r.finish();
+  if (c.width < 16 || c.height < 16 || c.width > 1024 || c.height > 1024)
+    throw Error(where, "width and height must be in [16, 1024]");
+  if (c.feature_dim <= 0) throw Error(where, "feature_dim must be positive");
+  if (c.depth_rows <= 0 || c.depth_cols <= 0) throw Error(where, "depth_rows and depth_cols must be positive");
+  if (c.num_room_types < 0 || c.num_categories < 0) throw Error(where, "head sizes must not be negative");
+  if (!c.room_types.empty() && int(c.room_types.size()) != c.num_room_types)
+    throw Error(where, "room_types has " + std::to_string(c.room_types.size()) + " names but num_room_types is " +
+                           std::to_string(c.num_room_types));
+  if (!c.categories.empty() && int(c.categories.size()) != c.num_categories)
+    throw Error(where, "categories has " + std::to_string(c.categories.size()) + " names but num_categories is " +
+                           std::to_string(c.num_categories));
+  return c;
+}
+
+VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::string& where) {
+  VisionTrainConfig c;
+  Reader r(j, where);
+  if (auto* n = r.sub("net")) c.net = visionNetConfigFromJson(*n, where + ": net");
+  r.get("epochs", c.epochs);
+  r.get("batch_size", c.batch_size);
+  r.get("learning_rate", c.learning_rate);
+  r.get("vfov_degrees", c.vfov_degrees);
+  r.get("seed", c.seed);
+  r.get("threads", c.threads);
+  r.get("progress", c.progress);
+  r.get("views_per_node", c.views_per_node);
+  r.get("object_min_fraction", c.object_min_fraction);
+  r.get("depth_weight", c.depth_weight);
+  r.get("object_weight", c.object_weight);
+  r.get("room_weight", c.room_weight);
+  r.finish();
+  if (c.epochs < 0) throw Error(where, "epochs must not be negative");
+  if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
+  if (!(c.learning_rate > 0)) throw Error(where, "learning_rate must be positive");
+  if (!(c.vfov_degrees > 1 && c.vfov_degrees < 179)) throw Error(where, "vfov_degrees must be in (1, 179)");
+  if (c.threads <= 0) throw Error(where, "threads must be positive");
+  if (c.views_per_node < 1 || c.views_per_node > 36) throw Error(where, "views_per_node must be in [1, 36]");
+  if (!(c.object_min_fraction > 0 && c.object_min_fraction < 1))
+    throw Error(where, "object_min_fraction must be in (0, 1)");
+  return c;
+}
+
+}  // namespace emnav::agent

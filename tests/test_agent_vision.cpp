@@ -1,0 +1,307 @@
+// The view CNN pipeline on three small generated houses (two train, one val_unseen) at tiny
+// view sizes: labels against independent renders, pre-training, the feature file, the
+// model archive, reuse and bad input.
+#include "agent/feature_file.h"
+#include "agent/vision_dataset.h"
+#include "agent/vision_features.h"
+#include "agent/vision_net.h"
+#include "agent/vision_pretrain.h"
+#include "assets/error.h"
+#include "render/embree_renderer.h"
+#include "render/panorama.h"
+#include "scenes/house_generator.h"
+#include "sim/connectivity.h"
+#include "sim/graph_builder.h"
+#include "support/asset_fixtures.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <map>
+
+namespace emnav {
+namespace {
+
+namespace fs = std::filesystem;
+using agent::ViewSet;
+
+agent::VisionTrainConfig tinyConfig() {
+  agent::VisionTrainConfig c;
+  c.net.width = 32;
+  c.net.height = 24;
+  c.net.feature_dim = 16;
+  c.epochs = 3;
+  c.batch_size = 32;
+  c.learning_rate = 3e-3;
+  c.views_per_node = 12;
+  c.threads = 1;  // CI runs tests side by side: OpenMP's spin-waiting makes 2 threads slower there
+  c.progress = false;
+  return c;
+}
+
+// Three houses written as `emnav gen-houses` + `emnav gen-tasks` would: DIR/houses.json,
+// DIR/house_k/house.glb (+ sidecar), DIR/graphs/house_k_connectivity.json (+ _graph.json).
+class VisionFixture : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new fs::path(testkit::scratchDir("agent_vision"));
+    const char* splits[] = {"train", "train", "val_unseen"};
+    nlohmann::json index = {{"houses", nlohmann::json::array()}};
+    for (int k = 0; k < 3; ++k) {
+      scenes::HouseParams p;
+      p.seed = scenes::houseSeed(7, k);
+      p.plan.min_rooms = p.plan.max_rooms = 5;
+      p.render_colors = false;
+      const scenes::House h = scenes::generateHouse(p);
+      const std::string scan = "house_" + std::to_string(k);
+      scenes::writeHouse(h, *dir_ / scan);
+      sim::GraphBuilderConfig gc;
+      gc.scan = scan;
+      gc.spacing = 3.0f;
+      const sim::NavGraph g = sim::buildNavGraph(h.scene, gc);
+      sim::writeGraph(g, *dir_ / "graphs", sim::makeSidecar(h.scene, gc));
+      index["houses"].push_back({{"name", scan}, {"split", splits[k]}, {"dir", scan}});
+    }
+    testkit::writeText(*dir_ / "houses.json", index.dump());
+    houses_ = new std::vector<agent::VisionHouse>(agent::listVisionHouses(*dir_, *dir_ / "graphs"));
+    agent::loadScenes(*houses_, 2);
+    labels_ = new agent::LabelSpace(agent::labelSpace(*houses_));
+    agent::ViewSetConfig vc;
+    vc.width = 32;
+    vc.height = 24;
+    vc.keep_scenes = true;
+    vc.progress = false;
+    views_ = new ViewSet(agent::renderViewSet(*houses_, *labels_, vc));
+  }
+  static void TearDownTestSuite() {
+    delete views_;
+    delete labels_;
+    delete houses_;
+    fs::remove_all(*dir_);
+    delete dir_;
+  }
+  static fs::path* dir_;
+  static std::vector<agent::VisionHouse>* houses_;
+  static agent::LabelSpace* labels_;
+  static ViewSet* views_;
+};
+fs::path* VisionFixture::dir_ = nullptr;
+std::vector<agent::VisionHouse>* VisionFixture::houses_ = nullptr;
+agent::LabelSpace* VisionFixture::labels_ = nullptr;
+ViewSet* VisionFixture::views_ = nullptr;
+
+TEST(VisionLabels, CoarseLogDepthIsTheMeanLogPerCell) {
+  render::ImageF d(8, 4, 1, 0.0f);
+  for (int y = 0; y < 4; ++y)
+    for (int x = 0; x < 8; ++x) d.at(x, y) = x < 4 ? 1.0f : (y < 2 ? float(M_E) : 0.0f);  // 0 = no hit
+  d.at(0, 0) = float(M_E * M_E);  // one pixel of the top-left cell at log 2
+  const auto g = agent::coarseLogDepth(d, 2, 2);
+  ASSERT_EQ(g.size(), 4u);
+  EXPECT_NEAR(g[0], 2.0 / 8.0, 1e-5);                      // 7 pixels at log 1 m = 0, one at 2
+  EXPECT_NEAR(g[1], 1.0, 1e-5);                            // e metres
+  EXPECT_NEAR(g[2], 0.0, 1e-5);                            // 1 metre
+  EXPECT_NEAR(g[3], std::log(agent::kFarDepth), 1e-5);     // no hit counts as far
+}
+
+TEST_F(VisionFixture, RoomLabelIsTheRegionUnderTheCamera) {
+  const ViewSet& vs = *views_;
+  ASSERT_EQ(vs.scans.size(), 3u);
+  std::size_t with_room = 0;
+  for (const auto& n : vs.nodes) {
+    const auto& h = (*houses_)[std::size_t(n.house)];
+    const sim::NavNode& node = h.graph->node(h.graph->index(n.viewpoint));
+    // Independently: the region whose polygon holds the floor point under the camera.
+    int expected = -1;
+    for (std::size_t r = 0; r < h.scene->regions.size(); ++r)
+      if (h.scene->regions[r].contains(node.floorPoint())) expected = int(r);
+    if (node.room >= 0) {
+      EXPECT_EQ(n.region, node.room);  // the graph's own room wins (door nodes sit on a boundary)
+    } else {
+      EXPECT_EQ(n.region, expected);
+    }
+    if (n.region >= 0) {
+      ++with_room;
+      ASSERT_GE(n.room, 0);
+      EXPECT_EQ(vs.labels.room_types[std::size_t(n.room)], h.scene->regions[std::size_t(n.region)].label);
+    } else {
+      EXPECT_EQ(n.room, -1);
+    }
+  }
+  EXPECT_GT(with_room, vs.nodes.size() / 2);
+  // Label names: sorted, and no structure among the categories.
+  EXPECT_TRUE(std::is_sorted(vs.labels.room_types.begin(), vs.labels.room_types.end()));
+  for (const auto& c : vs.labels.categories) {
+    EXPECT_NE(c, "wall");
+    EXPECT_NE(c, "floor");
+    EXPECT_NE(c, "ceiling");
+  }
+}
+
+TEST_F(VisionFixture, ViewsAndCategoriesMatchAnIndependentRender) {
+  const ViewSet& vs = *views_;
+  const std::size_t cats = vs.labels.categories.size();
+  ASSERT_GT(cats, 3u);
+  render::Intrinsics k;
+  k.width = 32;
+  k.height = 24;
+  std::size_t positives = 0, checked = 0;
+  for (std::size_t i = 0; i < vs.nodes.size(); i += 5) {
+    const auto& n = vs.nodes[i];
+    const auto& h = (*houses_)[std::size_t(n.house)];
+    auto r = render::makeEmbreeRenderer(h.scene, 1);
+    const auto poses = render::panoramaPoses(h.graph->node(h.graph->index(n.viewpoint)).position);
+    for (int v : {0, 13, 18, 30}) {
+      render::Frame f;
+      r->render(poses[std::size_t(v)], k, {}, f);
+      // The stored view is this render (MatterSim order: view 13 is elevation 0, heading 30 deg).
+      ASSERT_EQ(0, std::memcmp(vs.image(i, v), f.rgb.data.data(), vs.imageBytes())) << "node " << i << " view " << v;
+      std::map<std::string, int> pixels;
+      for (int c : f.category.data)
+        if (c > 0) ++pixels[h.scene->categories[std::size_t(c)]];
+      for (std::size_t c = 0; c < cats; ++c) {
+        const int p = pixels.count(vs.labels.categories[c]) ? pixels[vs.labels.categories[c]] : 0;
+        const bool expected = p >= 0.01 * 32 * 24;
+        EXPECT_EQ(bool(vs.objects[(i * 36 + std::size_t(v)) * cats + c]), expected)
+            << vs.labels.categories[c] << " node " << i << " view " << v << " pixels " << p;
+        positives += expected;
+        ++checked;
+      }
+      const auto d = agent::coarseLogDepth(f.depth, 3, 4);
+      for (std::size_t c = 0; c < 12; ++c) EXPECT_FLOAT_EQ(vs.depth[(i * 36 + std::size_t(v)) * 12 + c], d[c]);
+    }
+  }
+  EXPECT_GT(positives, 0u);
+  EXPECT_LT(positives, checked / 2);
+}
+
+TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
+  agent::VisionTrainConfig cfg = tinyConfig();
+  cfg.net.room_types = labels_->room_types;
+  cfg.net.categories = labels_->categories;
+  cfg.net.num_room_types = int(labels_->room_types.size());
+  cfg.net.num_categories = int(labels_->categories.size());
+  torch::manual_seed(1);
+  agent::VisionNet net(cfg.net);
+  const auto rep = agent::pretrainVisionNet(net, *views_, cfg);
+  const auto& e = rep["epochs"];
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_LT(e[2]["loss"].get<double>(), 0.8 * e[0]["loss"].get<double>());
+  EXPECT_LT(e[2]["depth"].get<double>(), e[0]["depth"].get<double>());
+  // Training views only count train houses' nodes x views_per_node.
+  std::size_t train_nodes = 0;
+  for (std::size_t i = 0; i < views_->nodes.size(); ++i) train_nodes += views_->isSplit(i, "train");
+  EXPECT_EQ(rep["train_nodes"].get<std::size_t>(), train_nodes);
+  EXPECT_EQ(e[0]["views"].get<std::size_t>(), train_nodes * 12);
+  const auto ev = agent::evaluateVisionNet(net, *views_, "val_unseen");
+  EXPECT_EQ(ev["views"].get<std::size_t>(), (views_->nodes.size() - train_nodes) * 36);
+  EXPECT_NEAR(ev["room"]["chance"].get<double>(), 1.0 / double(labels_->room_types.size()), 1e-12);
+  // The depth head learns something general after three epochs: better than no prediction.
+  EXPECT_LT(ev["depth"]["log_mae"].get<double>(), 1.0);
+}
+
+TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {
+  const fs::path out = *dir_ / "features";
+  const agent::VisionTrainConfig cfg = tinyConfig();
+  const auto r = agent::buildFeatures(*dir_, *dir_ / "graphs", out, cfg);
+  EXPECT_FALSE(r.reused);
+  EXPECT_EQ(r.features, out / "features.bin");
+  ASSERT_TRUE(fs::exists(out / "vision_report.json"));
+  auto ff = agent::FeatureFile::open(r.features);
+  ASSERT_EQ(ff->size(), views_->nodes.size());
+  EXPECT_EQ(ff->dim(), 16);
+  EXPECT_EQ(fs::file_size(r.features) % 4, 0u);
+  // The model round-trips: features recomputed from the loaded archive equal the file's.
+  agent::VisionNet net = agent::loadVisionNet(r.model);
+  EXPECT_EQ(net->config().room_types, labels_->room_types);
+  for (std::size_t i : {std::size_t(0), views_->nodes.size() - 1}) {
+    torch::NoGradGuard no_grad;
+    const auto& n = views_->nodes[i];
+    const float* row = ff->find(views_->scans[std::size_t(n.house)], n.viewpoint);
+    ASSERT_NE(row, nullptr);
+    std::vector<std::size_t> ids;
+    for (int v = 0; v < 36; ++v) ids.push_back(i * 36 + std::size_t(v));
+    const torch::Tensor f = net->features(agent::viewBatch(*views_, ids)).contiguous();
+    ASSERT_EQ(f.numel(), 36 * 16);
+    const torch::Tensor stored = torch::from_blob(const_cast<float*>(row), {36, 16}).clone();
+    EXPECT_LT((f - stored).abs().max().item<float>(), 1e-5f);
+    EXPECT_GT(stored.abs().sum().item<float>(), 0.0f);
+    // Views differ from one another (not a constant feature).
+    EXPECT_GT((stored[0] - stored[18]).abs().sum().item<float>(), 0.0f);
+  }
+  // Save / load / save again: identical features.
+  const fs::path again = *dir_ / "again.pt";
+  agent::saveVisionNet(net, again);
+  agent::VisionNet net2 = agent::loadVisionNet(again);
+  {
+    torch::NoGradGuard no_grad;
+    const torch::Tensor x = agent::viewBatch(*views_, {0, 1, 2, 40});
+    EXPECT_TRUE(torch::equal(net->features(x), net2->features(x)));
+  }
+
+  // Second call: same inputs and config -> reused, nothing rewritten.
+  const auto t = fs::last_write_time(r.features);
+  const auto r2 = agent::buildFeatures(*dir_, *dir_ / "graphs", out, cfg);
+  EXPECT_TRUE(r2.reused);
+  EXPECT_EQ(fs::last_write_time(r2.features), t);
+  EXPECT_EQ(r2.report["viewpoints"], r.report["viewpoints"]);
+  // Another seed is another result.
+  agent::VisionTrainConfig other = cfg;
+  other.seed = 2;
+  other.epochs = 1;
+  EXPECT_FALSE(agent::buildFeatures(*dir_, *dir_ / "graphs", out, other).reused);
+}
+
+TEST_F(VisionFixture, BadInputNamesTheFile) {
+  const fs::path empty = testkit::scratchDir("agent_vision_empty");
+  try {
+    agent::buildFeatures(empty, *dir_ / "graphs", empty / "out", tinyConfig());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find((empty / "houses.json").string()), std::string::npos) << e.what();
+  }
+  // A graph folder without house_1's file.
+  const fs::path graphs = empty / "graphs";
+  fs::create_directories(graphs);
+  for (const char* f : {"house_0_connectivity.json", "house_2_connectivity.json"})
+    fs::copy_file(*dir_ / "graphs" / f, graphs / f);
+  try {
+    agent::buildFeatures(*dir_, graphs, empty / "out", tinyConfig());
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("house_1_connectivity.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(empty / "out"));
+  // A corrupt model file.
+  testkit::writeText(empty / "bad.pt", "not a model");
+  try {
+    agent::loadVisionNet(empty / "bad.pt");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.pt"), std::string::npos) << e.what();
+  }
+  fs::remove_all(empty);
+}
+
+TEST(VisionCli, BadInputExitsOneWithOneLine) {
+  const fs::path d = testkit::scratchDir("agent_vision_cli");
+  const auto r = testkit::runEmnav("features --houses '" + (d / "nope").string() + "' --graphs '" +
+                                       (d / "g").string() + "' --out '" + (d / "out").string() + "' --no-progress",
+                                   d);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("houses.json"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  const auto u = testkit::runEmnav("features --houses x", d);
+  EXPECT_EQ(u.code, 2);
+  const auto h = testkit::runEmnav("features --help", d);
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.out.find("--views-per-node"), std::string::npos);
+  EXPECT_NE(h.out.find("64"), std::string::npos);  // defaults shown
+  fs::remove_all(d);
+}
+
+}  // namespace
+}  // namespace emnav

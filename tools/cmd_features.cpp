@@ -1,0 +1,107 @@
+// `emnav features`: render the 36 views of every nav-graph viewpoint, pre-train the view CNN
+// on the train houses and write the agent's view features (agent/vision_features.h).
+#include "agent/vision_features.h"
+#include "assets/error.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace emnav::tools {
+namespace {
+
+struct FeaturesOptions {
+  std::string houses, graphs, out;
+  agent::VisionTrainConfig cfg;
+  bool save_images = false;
+  bool no_progress = false;
+};
+
+double num(const nlohmann::json& j, const char* a, const char* b = nullptr, const char* c = nullptr) {
+  const nlohmann::json* p = &j;
+  for (const char* k : {a, b, c}) {
+    if (!k) break;
+    if (!p->is_object() || !p->contains(k)) return 0.0;
+    p = &p->at(k);
+  }
+  return p->is_number() ? p->get<double>() : 0.0;
+}
+
+void printSummary(const agent::FeatureBuildResult& r) {
+  const nlohmann::json& rep = r.report;
+  std::printf("%s: %d houses, %d viewpoints x 36 views\n", r.reused ? "reused" : "built",
+              int(num(rep, "houses")), int(num(rep, "viewpoints")));
+  if (rep.contains("pretraining") && rep["pretraining"].contains("epochs"))
+    for (const auto& e : rep["pretraining"]["epochs"])
+      std::printf("  epoch %d: loss %.4f (room %.4f, objects %.4f, depth %.4f) %.1f s\n", e["epoch"].get<int>(),
+                  e["loss"].get<double>(), e["room"].get<double>(), e["objects"].get<double>(),
+                  e["depth"].get<double>(), e["seconds"].get<double>());
+  const nlohmann::json& v = rep.contains("evaluation") ? rep["evaluation"].value("val_unseen", nlohmann::json()) : nlohmann::json();
+  if (num(v, "views") > 0) {
+    std::printf("held-out val_unseen (%d views):\n", int(num(v, "views")));
+    std::printf("  room type accuracy %.3f per view, %.3f per node (chance %.3f, train majority %.3f)\n",
+                num(v, "room", "accuracy"), num(v, "room", "node_accuracy"), num(v, "room", "chance"),
+                num(v, "room", "majority"));
+    std::printf("  object categories micro F1 %.3f (P %.3f R %.3f; all categories %.3f, train majority %.3f)\n",
+                num(v, "objects", "model", "f1"), num(v, "objects", "model", "precision"),
+                num(v, "objects", "model", "recall"), num(v, "objects", "all_categories", "f1"),
+                num(v, "objects", "train_majority", "f1"));
+    std::printf("  depth log MAE %.3f (train mean per elevation and cell %.3f)\n", num(v, "depth", "log_mae"),
+                num(v, "depth", "train_mean_log_mae"));
+  } else {
+    std::printf("no val_unseen house: no held-out evaluation\n");
+  }
+  if (!r.reused)
+    std::printf("time: load %.1f s, render %.1f s, pre-train %.1f s, evaluate %.1f s, features %.1f s, total %.1f s\n",
+                num(rep, "seconds", "load_scenes"), num(rep, "seconds", "render"), num(rep, "seconds", "pretrain"),
+                num(rep, "seconds", "evaluate"), num(rep, "seconds", "features"), num(rep, "seconds", "total"));
+  std::printf("features: %s\nmodel:    %s\n", r.features.string().c_str(), r.model.string().c_str());
+  if (!r.images.empty()) std::printf("images:   %s\n", r.images.string().c_str());
+}
+
+void runFeatures(FeaturesOptions o) {
+  o.cfg.threads = resolveThreads(o.cfg.threads);
+  o.cfg.progress = !o.no_progress;
+  // Same checks as a config file gets (names the option family on bad values).
+  o.cfg = agent::visionTrainConfigFromJson(agent::toJson(o.cfg), "emnav features options");
+  const agent::FeatureBuildResult r = agent::buildFeatures(o.houses, o.graphs, o.out, o.cfg, o.save_images);
+  nlohmann::json opts = {{"houses", o.houses}, {"graphs", o.graphs}, {"out", o.out},
+                         {"save_images", o.save_images}, {"vision", agent::toJson(o.cfg)}};
+  writeConfig(o.out, "features", opts);
+  printSummary(r);
+  std::printf("report:   %s\n", (std::filesystem::path(o.out) / "vision_report.json").string().c_str());
+}
+
+}  // namespace
+
+void addFeaturesCommand(CLI::App& app) {
+  auto o = std::make_shared<FeaturesOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "features", "Render the 36 views of every viewpoint, pre-train the view CNN on the train houses "
+                  "(room type, visible objects, coarse depth) and write OUT/features.bin, OUT/vision.pt, "
+                  "OUT/vision_report.json (reused when inputs and options are unchanged)");
+  cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)")->required();
+  cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
+      ->required();
+  cmd->add_option("--out", o->out, "output folder (replaced)")->required();
+  auto& c = o->cfg;
+  cmd->add_option("--width", c.net.width, "view width (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
+  cmd->add_option("--height", c.net.height, "view height (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
+  cmd->add_option("--feature-dim", c.net.feature_dim, "feature size per view")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_option("--epochs", c.epochs, "pre-training epochs")->check(CLI::NonNegativeNumber)->capture_default_str();
+  cmd->add_option("--views-per-node", c.views_per_node, "random views of each train node per epoch (36 = all)")
+      ->check(CLI::Range(1, 36))
+      ->capture_default_str();
+  cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--seed", c.seed, "random seed (initialisation, sampling)")->capture_default_str();
+  cmd->add_option("--threads", c.threads, "torch and render threads (0 = all cores)")->capture_default_str();
+  cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
+  cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
+  cmd->callback([o] { runFeatures(*o); });
+}
+
+}  // namespace emnav::tools
