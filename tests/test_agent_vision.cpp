@@ -2,6 +2,7 @@
 // view sizes: labels against independent renders, pre-training, the feature file, the
 // model archive, reuse and bad input.
 #include "agent/feature_file.h"
+#include "agent/view_images.h"
 #include "agent/vision_dataset.h"
 #include "agent/vision_features.h"
 #include "agent/vision_net.h"
@@ -248,11 +249,21 @@ TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {
   EXPECT_TRUE(r2.reused);
   EXPECT_EQ(fs::last_write_time(r2.features), t);
   EXPECT_EQ(r2.report["viewpoints"], r.report["viewpoints"]);
-  // Another seed is another result.
+  // Another seed is another result; with the view images for --finetune-vision.
   agent::VisionTrainConfig other = cfg;
   other.seed = 2;
   other.epochs = 1;
-  EXPECT_FALSE(agent::buildFeatures(*dir_, *dir_ / "graphs", out, other).reused);
+  const auto r3 = agent::buildFeatures(*dir_, *dir_ / "graphs", out, other, /*save_images=*/true);
+  EXPECT_FALSE(r3.reused);
+  ASSERT_EQ(r3.images, out / "views.bin");
+  auto vi = agent::ViewImages::open(r3.images);
+  ASSERT_EQ(vi->size(), views_->nodes.size());
+  EXPECT_EQ(vi->width(), 32);
+  EXPECT_EQ(vi->height(), 24);
+  const std::size_t last = views_->nodes.size() - 1;
+  const auto bytes = vi->views(views_->scans[std::size_t(views_->nodes[last].house)], views_->nodes[last].viewpoint);
+  EXPECT_EQ(0, std::memcmp(bytes.get(), views_->image(last, 0), 36 * views_->imageBytes()));
+  EXPECT_FALSE(agent::buildFeatures(*dir_, *dir_ / "graphs", out, other).reused);  // images not asked: other config
 }
 
 TEST_F(VisionFixture, BadInputNamesTheFile) {
