@@ -6,6 +6,13 @@
 //   RUN/metrics.jsonl           one line per evaluation: iteration, split, task, metrics
 //   RUN/train.jsonl             one line per logged iteration: losses, episodes/s
 //   RUN/predictions/<split>_<task>_<iteration>.json   R2R leaderboard format
+//   RUN/vocab.json              the vocabulary (union over the run's tasks, train text only)
+//   RUN/run_info.json           BLAS, GLIBC_TUNABLES, train houses, episode counts, parameters
+// Train NDH episodes use CVDN's trusted path (the navigator's path when it reached the goal,
+// else the planner's: mixed supervision); evaluation scores NDH against the planner path and
+// the goal region. Evaluations run every eval_every iterations and at the end, then last.pt is
+// written (every checkpoint_every and at the end); a resumed run drops log lines after its
+// checkpoint, so that the logs equal an uninterrupted run's.
 // Plain header: tools/ includes it.
 #pragma once
 
@@ -52,7 +59,11 @@ struct RunSummary {
 };
 
 // Trains into run_dir (created; with resume, continues from RUN/checkpoints/last.pt and the
-// RUN/config.json there, which must match `spec`'s inputs). Throws emnav::Error on bad input.
+// RUN/config.json there, which must match `spec` except iterations, eval_every,
+// checkpoint_every, log_every, progress and threads). Throws emnav::Error naming the file on
+// bad input, before anything is written; a run_dir that already holds a run without `resume`
+// is an error. Model sizes the data decide (vocab_size, feature_dim, num_houses) are filled in
+// and stored in RUN/config.json.
 RunSummary trainRun(const RunSpec& spec, const std::filesystem::path& run_dir, bool resume = false);
 
 struct RunEvaluation {
@@ -65,5 +76,21 @@ struct RunEvaluation {
 // metrics.json}.
 RunEvaluation evaluateRun(const std::filesystem::path& run_dir, const std::string& split = "val_unseen",
                           const std::string& checkpoint = "best", bool progress = true);
+
+// Greedy decoding of a checkpoint ("best" / "last" / FILE as in evaluateRun) on any R2R or
+// NDH task file whose scans are in the run's TASKS/graphs and feature file: leaderboard
+// predictions in task order (`emnav rollout --run RUN`). Writes nothing.
+std::vector<sim::Prediction> decodeTaskFile(const std::filesystem::path& run_dir, const std::filesystem::path& task_file,
+                                            const std::string& checkpoint = "best");
+
+// RUN/config.json (throws emnav::Error naming it when RUN is not a training run).
+RunSpec readRunSpec(const std::filesystem::path& run_dir);
+// The task file of a run's task ("vln" -> R2R_<split>.json, "ndh" -> NDH_<split>.json).
+std::filesystem::path runTaskFile(const RunSpec& spec, const std::string& task, const std::string& split);
+// The random (R2R's, seeded) and shortest-path reference agents on one split of the run's
+// tasks, scored as evaluateRun scores the agent: task -> {"random", "shortest"} -> report.
+std::map<std::string, std::map<std::string, sim::EvalReport>> evaluateBaselines(const RunSpec& spec,
+                                                                                const std::string& split,
+                                                                                std::uint64_t seed = 1);
 
 }  // namespace emnav::agent

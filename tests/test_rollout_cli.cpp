@@ -247,11 +247,11 @@ TEST(RolloutCli, BadPredictionsWriteNothing) {
   const nlohmann::json m = readJson(out / "metrics.json");
   ASSERT_EQ(m["per_episode"].size(), 1u);
   EXPECT_EQ(m["per_episode"][0]["instr_id"], "2_0");
-  // --run has nothing to call yet: a one-line error, nothing written.
+  // --run on a folder that is not a training run: a one-line error, nothing written.
   const fs::path run_out = dir / "out_run";
   const auto rr = runEmnav(rolloutArgs(run_out, "--run some_run"), dir);
   EXPECT_EQ(rr.code, 1);
-  EXPECT_NE(rr.err.find("not available yet"), std::string::npos) << rr.err;
+  EXPECT_NE(rr.err.find("some_run"), std::string::npos) << rr.err;  // no config.json (or: no agent in this build)
   expectNothingWritten(run_out);
 }
 

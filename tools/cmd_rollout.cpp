@@ -3,6 +3,9 @@
 // agent's view with the candidate directions next to a top-down map, the 12 horizon views,
 // episode.json with the metrics `emnav eval` computes, an animated GIF, and static HTML pages.
 #include "assets/error.h"
+#ifdef EMNAV_WITH_AGENT
+#include "agent/run_policy.h"
+#endif
 #include "sim/rollout.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -35,11 +38,11 @@ void runRollout(const RolloutOptions& o) {
   if (given != 1)
     throw CLI::ValidationError("rollout", "give exactly one of --run RUN, --baseline NAME or --predictions FILE");
   if (!o.ids.empty() && o.episodes > 0) throw CLI::ValidationError("rollout", "give --episodes N or --ids LIST, not both");
+#ifndef EMNAV_WITH_AGENT
   if (!o.run.empty())
-    // agent/ has training and checkpoints but no entry point yet that runs a trained policy on a
-    // house's nav graph (it needs the Simulator adapter); roll out its predictions instead.
     throw Error("--run " + o.run + ": rolling out trained checkpoints is not available yet; write the agent's "
                 "predictions (R2R leaderboard JSON) and pass them with --predictions FILE");
+#endif
 
   sim::RolloutConfig cfg;
   std::tie(cfg.width, cfg.height) = parseSize("--size", o.size);
@@ -67,6 +70,10 @@ void runRollout(const RolloutOptions& o) {
     sim::BaselineConfig bc;
     bc.seed = o.seed;
     policy = sim::makeBaselinePolicy(sim::parseBaseline(o.baseline), bc);
+#ifdef EMNAV_WITH_AGENT
+  } else if (!o.run.empty()) {
+    policy = agent::makeRunPolicy(o.run, o.tasks, "best");  // greedy decoding of best_<task>.pt
+#endif
   } else {
     policy = sim::makePredictionsPolicy(o.predictions, sim::loadTaskFile(o.tasks, in.ndh_path).tasks);
   }
@@ -99,7 +106,7 @@ void addRolloutCommand(CLI::App& app) {
   cmd->add_option("--tasks", o->tasks, "R2R or NDH task file")->required();
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (default: HOUSES/<scan>/, "
                                          "HOUSES/graphs/, then the task file's graphs/ folder)");
-  cmd->add_option("--run", o->run, "a training run's folder (trained checkpoint; not available yet)");
+  cmd->add_option("--run", o->run, "a training run's folder: its best checkpoint decodes the tasks (agent builds only)");
   cmd->add_option("--baseline", o->baseline, "a reference agent: shortest, random (R2R's) or stop")
       ->check(CLI::IsMember({"shortest", "random", "stop"}));
   cmd->add_option("--predictions", o->predictions, "predictions file (R2R leaderboard format)");

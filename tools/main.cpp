@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
 #ifdef EMNAV_WITH_AGENT
   // agent commands: features, train, evaluate, demo
   emnav::tools::addFeaturesCommand(app);
+  emnav::tools::addTrainCommand(app);
+  emnav::tools::addEvaluateCommand(app);
 #endif
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);

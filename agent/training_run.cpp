@@ -1,0 +1,719 @@
+#include "agent/training_run.h"
+
+#include "agent/graph_environment.h"
+#include "agent/runtime.h"
+#include "agent/task_episodes.h"
+#include "agent/trainer.h"
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "assets/progress.h"
+#include "sim/baseline.h"
+#include "sim/connectivity.h"
+#include "sim/nav_graph.h"
+#include "sim/task_house_io.h"
+#include "sim/task_predictions.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace emnav::agent {
+
+// ---------------------------------------------------------------------------------------------
+// RunSpec <-> JSON
+
+nlohmann::json toJson(const RunSpec& s) {
+  return {{"houses", s.houses.string()},
+          {"tasks", s.tasks.string()},
+          {"features", s.features.string()},
+          {"finetune_vision", s.finetune_vision},
+          {"vision_model", s.vision_model.string()},
+          {"view_images", s.view_images.string()},
+          {"train", toJson(s.train)},
+          {"task_names", s.task_names},
+          {"ndh_inputs", s.ndh_inputs},
+          {"vln_fraction", s.vln_fraction},
+          {"total_paths", s.total_paths},
+          {"iterations", s.iterations},
+          {"eval_every", s.eval_every},
+          {"checkpoint_every", s.checkpoint_every},
+          {"log_every", s.log_every},
+          {"eval_splits", s.eval_splits},
+          {"max_tokens", s.max_tokens},
+          {"vocab_min_count", s.vocab_min_count},
+          {"progress", s.progress}};
+}
+
+namespace {
+
+template <class T>
+void readField(const nlohmann::json& j, const char* key, T& field, const std::string& where, std::set<std::string>& seen) {
+  seen.insert(key);
+  if (!j.contains(key)) return;
+  try {
+    field = j.at(key).get<T>();
+  } catch (const nlohmann::json::exception& e) {
+    throw Error(where, std::string("entry '") + key + "': " + e.what());
+  }
+}
+
+void validate(const RunSpec& s, const std::string& where) {
+  if (s.task_names.empty()) throw Error(where, "task_names (--task) is empty: give vln, ndh or vln,ndh");
+  std::set<std::string> seen;
+  for (const auto& t : s.task_names) {
+    try {
+      parseTask(t);
+    } catch (const Error&) {
+      throw Error(where, "task_names (--task): expected vln or ndh, got '" + t + "'");
+    }
+    if (!seen.insert(t).second) throw Error(where, "task_names (--task): '" + t + "' given twice");
+  }
+  try {
+    parseNdhInputs(s.ndh_inputs);
+  } catch (const Error& e) {
+    throw Error(where, e.what());
+  }
+  if (s.iterations < 0) throw Error(where, "iterations must be >= 0");
+  if (s.eval_every < 0 || s.checkpoint_every < 0 || s.log_every < 0)
+    throw Error(where, "eval_every, checkpoint_every and log_every must be >= 0");
+  if (s.max_tokens < 0 || s.vocab_min_count < 1) throw Error(where, "max_tokens must be >= 0 and vocab_min_count >= 1");
+  if (s.total_paths < 0) throw Error(where, "total_paths (--total-paths) must be >= 0");
+  if (s.total_paths > 0 && !(s.vln_fraction >= 0 && s.vln_fraction <= 1))
+    throw Error(where, "total_paths (--total-paths) needs vln_fraction (--vln-fraction) in [0, 1]");
+  if (s.total_paths == 0 && s.vln_fraction >= 0)
+    throw Error(where, "vln_fraction (--vln-fraction) needs total_paths (--total-paths) > 0");
+  if (s.finetune_vision && (s.vision_model.empty() || s.view_images.empty()))
+    throw Error(where, "finetune_vision (--finetune-vision) needs vision_model (--vision) and view_images (--images)");
+}
+
+}  // namespace
+
+RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where) {
+  if (!j.is_object()) throw Error(where, "expected a JSON object (a RunSpec)");
+  RunSpec s;
+  std::set<std::string> seen;
+  std::string houses = s.houses.string(), tasks = s.tasks.string(), features = s.features.string();
+  std::string vision = s.vision_model.string(), images = s.view_images.string();
+  readField(j, "houses", houses, where, seen);
+  readField(j, "tasks", tasks, where, seen);
+  readField(j, "features", features, where, seen);
+  readField(j, "finetune_vision", s.finetune_vision, where, seen);
+  readField(j, "vision_model", vision, where, seen);
+  readField(j, "view_images", images, where, seen);
+  seen.insert("train");
+  if (j.contains("train")) s.train = trainConfigFromJson(j.at("train"), where + ": train");
+  readField(j, "task_names", s.task_names, where, seen);
+  readField(j, "ndh_inputs", s.ndh_inputs, where, seen);
+  readField(j, "vln_fraction", s.vln_fraction, where, seen);
+  readField(j, "total_paths", s.total_paths, where, seen);
+  readField(j, "iterations", s.iterations, where, seen);
+  readField(j, "eval_every", s.eval_every, where, seen);
+  readField(j, "checkpoint_every", s.checkpoint_every, where, seen);
+  readField(j, "log_every", s.log_every, where, seen);
+  readField(j, "eval_splits", s.eval_splits, where, seen);
+  readField(j, "max_tokens", s.max_tokens, where, seen);
+  readField(j, "vocab_min_count", s.vocab_min_count, where, seen);
+  readField(j, "progress", s.progress, where, seen);
+  for (auto it = j.begin(); it != j.end(); ++it)
+    if (!seen.count(it.key())) throw Error(where, "unknown entry '" + it.key() + "'");
+  s.houses = houses, s.tasks = tasks, s.features = features, s.vision_model = vision, s.view_images = images;
+  validate(s, where);
+  return s;
+}
+
+// ---------------------------------------------------------------------------------------------
+// What a run reads
+
+namespace {
+
+fs::path taskFilePath(const fs::path& dir, Task t, const std::string& split) {
+  return dir / ((t == Task::kVln ? "R2R_" : "NDH_") + split + ".json");
+}
+
+}  // namespace
+
+RunSpec readRunSpec(const fs::path& run_dir) {
+  const fs::path config_file = run_dir / "config.json";
+  std::error_code ec;
+  if (!fs::is_regular_file(config_file, ec)) throw Error(config_file.string(), "not a training run (no config.json)");
+  return runSpecFromJson(readJson(config_file), config_file.string());
+}
+
+fs::path runTaskFile(const RunSpec& spec, const std::string& task, const std::string& split) {
+  return taskFilePath(spec.tasks, parseTask(task), split);
+}
+
+std::map<std::string, std::map<std::string, sim::EvalReport>> evaluateBaselines(const RunSpec& spec,
+                                                                                const std::string& split,
+                                                                                std::uint64_t seed) {
+  std::map<std::string, std::map<std::string, sim::EvalReport>> out;
+  for (const auto& task : spec.task_names) {
+    const fs::path file = runTaskFile(spec, task, split);
+    const sim::TaskFile tf = sim::loadTaskFile(file, sim::NdhPath::kPlanner);
+    std::set<std::string> scans;
+    for (const auto& t : tf.tasks) scans.insert(t.scan);
+    const auto loaded = sim::loadGraphs(spec.tasks / "graphs", {scans.begin(), scans.end()});
+    const sim::GraphMap graphs(loaded.begin(), loaded.end());
+    sim::BaselineConfig bc;
+    bc.seed = seed;
+    for (auto b : {sim::Baseline::kRandom, sim::Baseline::kShortest}) {
+      auto rep = sim::evaluatePredictions(tf.tasks, graphs, sim::runBaseline(b, tf.tasks, graphs, bc),
+                                          std::string("baseline ") + sim::baselineName(b));
+      rep.split = split;
+      out[task][sim::baselineName(b)] = std::move(rep);
+    }
+  }
+  return out;
+}
+
+namespace {
+
+// One task file's tasks, stored at [offset, offset + tasks.size()) of the run's GraphTaskSet.
+struct Slice {
+  Task task = Task::kVln;
+  std::string split;
+  fs::path file;
+  std::vector<sim::Task> tasks;
+  std::int64_t offset = 0;
+  std::vector<Episode> episodes;
+};
+
+// The viewpoints each episode visits (what the leaderboard format needs), filled while
+// `enabled` by the environments the Trainer makes. One thread: actors run in lock-step.
+struct Recorder {
+  bool enabled = false;
+  std::map<std::int64_t, std::vector<sim::TrajectoryStep>> paths;  // by Episode::key
+};
+
+class RecordingEnvironment : public Environment {
+ public:
+  RecordingEnvironment(std::shared_ptr<const GraphTaskSet> set, std::shared_ptr<Recorder> rec)
+      : env_(std::move(set)), rec_(std::move(rec)) {}
+  Observation reset(const Episode& e) override {
+    Observation o = env_.reset(e);
+    key_ = e.key;
+    if (rec_->enabled) rec_->paths[key_] = {{o.viewpoint, double(o.heading), double(o.elevation)}};
+    return o;
+  }
+  StepResult step(int action) override {
+    StepResult r = env_.step(action);
+    if (rec_->enabled && !r.done)
+      rec_->paths[key_].push_back({r.observation.viewpoint, double(r.observation.heading), double(r.observation.elevation)});
+    return r;
+  }
+
+ private:
+  GraphEnvironment env_;
+  std::shared_ptr<Recorder> rec_;
+  std::int64_t key_ = 0;
+};
+
+struct RunWorld {
+  std::vector<std::string> train_houses;
+  std::map<std::string, int> house_ids;
+  std::vector<Slice> train;  // one per task of the run (train split)
+  std::vector<Slice> eval;   // split x task
+  std::shared_ptr<GraphTaskSet> set = std::make_shared<GraphTaskSet>();
+  sim::GraphMap graphs;
+  std::shared_ptr<Recorder> recorder = std::make_shared<Recorder>();
+
+  Trainer::EnvFactory factory() const {
+    std::shared_ptr<const GraphTaskSet> s = set;
+    auto r = recorder;
+    return [s, r] { return std::make_unique<RecordingEnvironment>(s, r); };
+  }
+};
+
+std::vector<Task> runTasks(const RunSpec& spec) {
+  std::vector<Task> out;
+  for (const auto& t : spec.task_names) out.push_back(parseTask(t));
+  return out;
+}
+
+// Loads houses, task files, graphs and features and checks them against each other; writes
+// nothing. Train NDH uses CVDN's trusted path (mixed supervision), evaluation the planner's.
+RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::string>& eval_splits,
+                   const std::vector<fs::path>& task_files = {}) {
+  RunWorld w;
+  for (const auto& h : sim::listHouses(spec.houses))
+    if (h.split == "train") w.train_houses.push_back(h.scan);
+  if (w.train_houses.empty())
+    throw Error((spec.houses / "houses.json").string(), "no house in split 'train' (the environment classifier's labels)");
+  for (std::size_t i = 0; i < w.train_houses.size(); ++i) w.house_ids[w.train_houses[i]] = int(i);
+
+  auto load = [&](Task t, const std::string& split, sim::NdhPath ref) {
+    Slice s;
+    s.task = t, s.split = split, s.file = taskFilePath(spec.tasks, t, split);
+    std::error_code ec;
+    if (!fs::is_regular_file(s.file, ec))
+      throw Error(s.file.string(), "missing task file (written by `emnav gen-tasks --out " + spec.tasks.string() + "`)");
+    sim::TaskFile tf = sim::loadTaskFile(s.file, ref);
+    if ((tf.kind == sim::TaskKind::kVLN) != (t == Task::kVln))
+      throw Error(s.file.string(), std::string("expected ") + (t == Task::kVln ? "R2R" : "NDH") + " entries");
+    s.tasks = std::move(tf.tasks);
+    return std::make_pair(std::move(s), std::move(tf));
+  };
+  std::vector<sim::TaskFile> files;
+  for (Task t : runTasks(spec)) {
+    if (with_train) {
+      auto [s, tf] = load(t, "train", sim::NdhPath::kTrusted);
+      if (s.tasks.empty()) throw Error(s.file.string(), "no training episodes");
+      w.train.push_back(std::move(s));
+      files.push_back(std::move(tf));
+    }
+    for (const auto& split : eval_splits) {
+      auto [s, tf] = load(t, split, sim::NdhPath::kPlanner);
+      w.eval.push_back(std::move(s));
+      files.push_back(std::move(tf));
+    }
+  }
+
+  // Any other task file (rollouts): its kind decides the task, its stem names the split.
+  for (const auto& file : task_files) {
+    Slice s;
+    s.file = file, s.split = file.stem().string();
+    sim::TaskFile tf = sim::loadTaskFile(file, sim::NdhPath::kPlanner);
+    s.task = tf.kind == sim::TaskKind::kVLN ? Task::kVln : Task::kNdh;
+    s.tasks = std::move(tf.tasks);
+    w.eval.push_back(std::move(s));
+    files.push_back(std::move(tf));
+  }
+
+  std::set<std::string> scans;
+  for (const auto* group : {&w.train, &w.eval})
+    for (const auto& s : *group)
+      for (const auto& t : s.tasks) scans.insert(t.scan);
+  const auto loaded = sim::loadGraphs(spec.tasks / "graphs", {scans.begin(), scans.end()});
+  w.graphs = sim::GraphMap(loaded.begin(), loaded.end());
+  // Player paths may skip nodes (CVDN records them with gaps): only R2R paths must be walks.
+  for (const auto& f : files) sim::validateTaskFile(f, w.graphs, f.kind == sim::TaskKind::kVLN);
+
+  auto features = FeatureFile::open(spec.features);
+  for (const auto& scan : scans) {
+    const auto& g = *w.graphs.at(scan);
+    for (int i = 0; i < g.size(); ++i)
+      if (!features->find(scan, g.node(i).id))
+        throw Error(spec.features.string(), "no features for viewpoint '" + g.node(i).id + "' of scan '" + scan +
+                                                "' (" + std::to_string(features->size()) + " viewpoints in the file)");
+  }
+  if (spec.finetune_vision) {
+    auto images = ViewImages::open(spec.view_images);
+    std::set<std::pair<std::string, std::string>> have(images->index().begin(), images->index().end());
+    for (const auto& scan : scans) {
+      const auto& g = *w.graphs.at(scan);
+      for (int i = 0; i < g.size(); ++i)
+        if (!have.count({scan, g.node(i).id}))
+          throw Error(spec.view_images.string(), "no images for viewpoint '" + g.node(i).id + "' of scan '" + scan +
+                                                     "' (`emnav features --save-images` writes them)");
+    }
+    w.set->images = images;
+  }
+  w.set->graphs = w.graphs;
+  w.set->features = features;
+  for (auto* group : {&w.train, &w.eval})
+    for (auto& s : *group) {
+      s.offset = std::int64_t(w.set->tasks.size());
+      w.set->tasks.insert(w.set->tasks.end(), s.tasks.begin(), s.tasks.end());
+    }
+  return w;
+}
+
+// Greedy decoding of one slice with the trainer's current parameters.
+struct Decoded {
+  sim::EvalReport report;
+  std::vector<sim::Prediction> predictions;
+};
+
+Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string& label) {
+  Decoded d;
+  if (s.episodes.empty()) {
+    d.report.split = s.split;
+    d.report.kind = s.task == Task::kVln ? sim::TaskKind::kVLN : sim::TaskKind::kNDH;
+    return d;
+  }
+  w.recorder->enabled = true;
+  w.recorder->paths.clear();
+  trainer.rollout(s.episodes, ActMode::kGreedy);
+  w.recorder->enabled = false;
+  for (std::size_t i = 0; i < s.tasks.size(); ++i)
+    d.predictions.push_back({s.tasks[i].id, w.recorder->paths.at(s.offset + std::int64_t(i))});
+  w.recorder->paths.clear();
+  d.report = sim::evaluatePredictions(s.tasks, w.graphs, d.predictions, label);
+  d.report.split = s.split;
+  return d;
+}
+
+sim::TaskKind kindOf(Task t) { return t == Task::kVln ? sim::TaskKind::kVLN : sim::TaskKind::kNDH; }
+
+// The value a best checkpoint is chosen by: SPL for VLN, goal progress for NDH.
+double selectionMetric(Task t, const nlohmann::json& metrics) {
+  return metrics.value(t == Task::kVln ? "spl" : "progress", 0.0);
+}
+
+std::vector<nlohmann::json> readJsonLines(const fs::path& file) {
+  std::vector<nlohmann::json> out;
+  std::error_code ec;
+  if (!fs::exists(file, ec)) return out;
+  std::istringstream is(readFile(file));
+  std::string line;
+  for (int n = 1; std::getline(is, line); ++n) {
+    if (line.empty()) continue;
+    try {
+      out.push_back(nlohmann::json::parse(line));
+    } catch (const nlohmann::json::exception& e) {
+      throw Error(file.string(), "line " + std::to_string(n) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+void writeJsonLines(const fs::path& file, const std::vector<nlohmann::json>& lines) {
+  std::string text;
+  for (const auto& l : lines) text += l.dump() + "\n";
+  writeFileAtomic(file, text);
+}
+
+fs::path absolutePath(const fs::path& p) { return p.empty() ? p : fs::absolute(p).lexically_normal(); }
+
+// Keys that may change when a run is resumed: they do not affect the parameters.
+nlohmann::json resumeComparable(const RunSpec& s) {
+  nlohmann::json j = toJson(s);
+  for (const char* k : {"iterations", "eval_every", "checkpoint_every", "log_every", "progress"}) j.erase(k);
+  j["train"].erase("threads");
+  return j.flatten();
+}
+
+void checkResumable(const RunSpec& stored, const RunSpec& now, const fs::path& config_file) {
+  const auto a = resumeComparable(stored), b = resumeComparable(now);
+  for (auto it = b.begin(); it != b.end(); ++it) {
+    auto o = a.find(it.key());
+    if (o == a.end() || *o != it.value())
+      throw Error(config_file.string(), "--resume: '" + it.key() + "' is " + (o == a.end() ? "absent" : o->dump()) +
+                                            " in the run but " + it.value().dump() + " now");
+  }
+  for (auto it = a.begin(); it != a.end(); ++it)
+    if (!b.contains(it.key())) throw Error(config_file.string(), "--resume: '" + it.key() + "' is absent now");
+}
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// trainRun
+
+RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume) {
+  const auto t_start = std::chrono::steady_clock::now();
+  validate(spec_in, "run spec");
+  RunSpec spec = spec_in;
+  spec.houses = absolutePath(spec.houses), spec.tasks = absolutePath(spec.tasks), spec.features = absolutePath(spec.features);
+  spec.vision_model = absolutePath(spec.vision_model), spec.view_images = absolutePath(spec.view_images);
+  const fs::path config_file = run_dir / "config.json", ckpt_dir = run_dir / "checkpoints";
+  const fs::path last = ckpt_dir / "last.pt";
+  std::error_code ec;
+  if (resume) {
+    if (!fs::is_regular_file(config_file, ec))
+      throw Error(config_file.string(), "--resume: not a training run (no config.json)");
+    if (!fs::is_regular_file(last, ec)) throw Error(last.string(), "--resume: no checkpoint to resume from");
+  } else if (fs::exists(config_file, ec)) {
+    throw Error(run_dir.string(), "already holds a training run (config.json): pass --resume to continue it, or "
+                                  "choose another --out");
+  }
+  if (spec.finetune_vision) {
+    // agent/README.md "Fine-tuning the CNN with the policy": the model loads the CNN from
+    // vision_model, the environment adds the views' images.
+    if (!fs::is_regular_file(spec.vision_model, ec))
+      throw Error(spec.vision_model.string(), "--vision: no such CNN file (`emnav features` OUT/vision.pt)");
+    spec.train.model.finetune_vision = true;
+    spec.train.model.vision_model = spec.vision_model.string();
+  }
+
+  const BlasInfo blas = configureTorch(spec.train.threads);
+  tuneAllocator(AllocatorTuning::kKeepHeap);
+
+  // Everything is read and checked before anything is written.
+  RunWorld w = loadWorld(spec, true, spec.eval_splits);
+  const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
+  std::vector<std::vector<std::string>> texts[kNumTasks];
+  for (const auto& s : w.train)
+    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, inputs, spec.max_tokens));
+  const Vocabulary vocab = buildRunVocabulary(texts[0], texts[1], spec.vocab_min_count);
+
+  spec.train.model.vocab_size = vocab.size();
+  spec.train.model.feature_dim = w.set->featureDim();
+  spec.train.model.num_houses = int(w.train_houses.size());
+
+  for (auto& s : w.train) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens);
+  for (auto& s : w.eval) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0);
+
+  std::vector<Episode> pool;
+  if (spec.total_paths > 0) {
+    const MixtureCounts counts = mixtureCounts(spec.vln_fraction, spec.total_paths);
+    for (Task t : {Task::kVln, Task::kNdh}) {
+      const int want = t == Task::kVln ? counts.vln : counts.ndh;
+      const Slice* s = nullptr;
+      for (const auto& x : w.train)
+        if (x.task == t) s = &x;
+      if (!s) {
+        if (want > 0)
+          throw Error("--vln-fraction", "the mixture asks for " + std::to_string(want) + " " + taskName(t) +
+                                            " episodes but --task does not include " + taskName(t));
+        continue;
+      }
+      for (std::size_t i : sampleWithoutReplacement(s->episodes.size(), want, spec.train.seed * 31 + int(t),
+                                                    s->file.string()))
+        pool.push_back(s->episodes[i]);
+    }
+  } else {
+    for (const auto& s : w.train) pool.insert(pool.end(), s.episodes.begin(), s.episodes.end());
+  }
+  if (pool.empty()) throw Error("run spec", "no training episodes selected");
+
+  std::vector<nlohmann::json> metrics_lines, train_lines;
+  if (resume) {
+    const RunSpec stored = runSpecFromJson(readJson(config_file), config_file.string());
+    checkResumable(stored, spec, config_file);
+    const fs::path vocab_file = run_dir / "vocab.json";
+    const Vocabulary saved = Vocabulary::fromJson(readJson(vocab_file), vocab_file.string());
+    if (saved.words() != vocab.words())
+      throw Error(vocab_file.string(), "--resume: the training text gives a different vocabulary (" +
+                                           std::to_string(vocab.size()) + " tokens vs " + std::to_string(saved.size()) +
+                                           " saved): the task files changed");
+  }
+
+  Trainer trainer(spec.train, pool, w.factory());
+  if (resume) {
+    trainer.load(last);
+    // Lines logged after the checkpoint belong to iterations that run again.
+    auto keep = [&](const fs::path& f) {
+      std::vector<nlohmann::json> out;
+      for (auto& l : readJsonLines(f))
+        if (l.value("iteration", std::int64_t(0)) <= trainer.iteration()) out.push_back(std::move(l));
+      return out;
+    };
+    metrics_lines = keep(run_dir / "metrics.jsonl");
+    train_lines = keep(run_dir / "train.jsonl");
+  }
+
+  fs::create_directories(ckpt_dir);
+  fs::create_directories(run_dir / "predictions");
+  writeJsonAtomic(config_file, toJson(spec));
+  writeJsonAtomic(run_dir / "vocab.json", vocab.toJson());
+  {
+    nlohmann::json counts = nlohmann::json::object();
+    for (const auto& s : w.train) counts[taskName(s.task)]["train"] = s.episodes.size();
+    for (const auto& s : w.eval) counts[taskName(s.task)][s.split] = s.episodes.size();
+    nlohmann::json pool_counts = {{"vln", 0}, {"ndh", 0}};
+    for (const auto& e : pool) pool_counts[taskName(e.task)] = pool_counts[taskName(e.task)].get<int>() + 1;
+    writeJsonAtomic(run_dir / "run_info.json",
+                    {{"blas", blas.library}, {"blas_kind", blas.kind}, {"blas_gflops", blas.gflops},
+                     {"threads", blas.threads}, {"glibc_tunables", glibcTunables()},
+                     {"train_houses", w.train_houses}, {"vocab_size", vocab.size()},
+                     {"parameters", trainer.numParameters()}, {"training_pool", pool_counts}, {"episodes", counts}});
+  }
+  writeJsonLines(run_dir / "metrics.jsonl", metrics_lines);
+  writeJsonLines(run_dir / "train.jsonl", train_lines);
+
+  // Best checkpoints are chosen on val_unseen (else the last evaluated split).
+  const std::string select_split =
+      std::find(spec.eval_splits.begin(), spec.eval_splits.end(), "val_unseen") != spec.eval_splits.end()
+          ? "val_unseen"
+          : spec.eval_splits.empty() ? "" : spec.eval_splits.back();
+  std::map<std::string, double> best_value;
+  RunSummary summary;
+  for (const auto& l : metrics_lines) {
+    if (l.value("split", "") != select_split) continue;
+    const std::string task = l.value("task", "");
+    const double v = selectionMetric(parseTask(task), l.at("metrics"));
+    if (!best_value.count(task) || v > best_value[task]) best_value[task] = v;
+    summary.last_metrics[l.value("split", "")][task] = l.at("metrics");
+  }
+  for (const auto& [task, v] : best_value) {
+    const fs::path p = ckpt_dir / ("best_" + task + ".pt");
+    if (fs::exists(p, ec)) summary.best[task] = p;
+  }
+
+  auto evaluate = [&](std::int64_t it) {
+    for (const auto& s : w.eval) {
+      const std::string task = taskName(s.task);
+      const fs::path pred_file = run_dir / "predictions" / (s.split + "_" + task + "_" + std::to_string(it) + ".json");
+      Decoded d = decode(trainer, w, s, pred_file.string());
+      sim::writePredictions(pred_file, d.predictions, kindOf(s.task));
+      nlohmann::json m = sim::reportToJson(d.report, false);
+      metrics_lines.push_back(
+          {{"iteration", it}, {"split", s.split}, {"task", task}, {"metrics", m}, {"predictions", pred_file.string()}});
+      summary.last_metrics[s.split][task] = m;
+      if (s.split == select_split) {
+        const double v = selectionMetric(s.task, m);
+        if (!best_value.count(task) || v > best_value[task]) {
+          best_value[task] = v;
+          const fs::path p = ckpt_dir / ("best_" + task + ".pt");
+          trainer.save(p);
+          summary.best[task] = p;
+        }
+      }
+    }
+    writeJsonLines(run_dir / "metrics.jsonl", metrics_lines);
+  };
+  auto status = [&](double loss, double eps) {
+    std::string st = "loss " + fmt("%.3f", loss) + ", " + fmt("%.1f", eps) + " ep/s";
+    if (summary.last_metrics.contains(select_split))
+      for (const auto& [task, m] : summary.last_metrics[select_split].items())
+        st += task == "vln" ? ", " + select_split + " SPL " + fmt("%.2f", m.value("spl", 0.0))
+                            : ", " + select_split + " progress " + fmt("%.2f", m.value("progress", 0.0));
+    return st;
+  };
+
+  const std::int64_t first = trainer.iteration();
+  Progress bar("train", std::size_t(std::max<std::int64_t>(0, spec.iterations - first)), spec.progress);
+  double loss_avg = NAN;
+  std::int64_t it = first;
+  while (it < spec.iterations) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const IterationStats s = trainer.iterate();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    it = s.iteration;
+    loss_avg = std::isnan(loss_avg) ? s.loss : 0.9 * loss_avg + 0.1 * s.loss;
+    const double eps = s.episodes / std::max(secs, 1e-9);
+    if (spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations)) {
+      train_lines.push_back({{"iteration", it},         {"loss", s.loss},
+                             {"bc_loss", s.bc_loss},    {"pg_loss", s.pg_loss},
+                             {"value_loss", s.value_loss}, {"env_loss", s.env_loss},
+                             {"env_accuracy", s.env_accuracy}, {"entropy", s.entropy},
+                             {"mean_reward", s.mean_reward}, {"episodes", s.episodes},
+                             {"steps", s.steps},        {"ms_per_iteration", 1000 * secs},
+                             {"actor_ms", 1000 * s.actor_seconds}, {"learner_ms", 1000 * s.learner_seconds},
+                             {"episodes_per_second", eps}});
+      writeJsonLines(run_dir / "train.jsonl", train_lines);
+    }
+    if (spec.eval_every > 0 && !w.eval.empty() && (it % spec.eval_every == 0 || it == spec.iterations)) evaluate(it);
+    // After the evaluation, so that a resumed run knows the best checkpoints up to here.
+    if ((spec.checkpoint_every > 0 && it % spec.checkpoint_every == 0) || it == spec.iterations) trainer.save(last);
+    bar.setStatus(status(loss_avg, eps));
+    bar.tick();
+  }
+  bar.finish();
+  if (!fs::exists(last, ec)) trainer.save(last);  // iterations == 0: the initial parameters
+  summary.iterations = trainer.iteration();
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  return summary;
+}
+
+// ---------------------------------------------------------------------------------------------
+// evaluateRun
+
+namespace {
+
+// A finished (or running) run opened for decoding: its spec, vocabulary and world.
+struct OpenedRun {
+  RunSpec spec;
+  RunWorld world;
+  std::vector<Episode> pool;
+};
+
+OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& splits,
+                  const std::vector<fs::path>& task_files) {
+  OpenedRun r;
+  r.spec = readRunSpec(run_dir);
+  const RunSpec& spec = r.spec;
+  const fs::path vocab_file = run_dir / "vocab.json";
+  const Vocabulary vocab = Vocabulary::fromJson(readJson(vocab_file), vocab_file.string());
+  if (vocab.size() != spec.train.model.vocab_size)
+    throw Error(vocab_file.string(), "has " + std::to_string(vocab.size()) + " tokens but the model was built for " +
+                                         std::to_string(spec.train.model.vocab_size));
+  configureTorch(spec.train.threads, false);
+  tuneAllocator(AllocatorTuning::kKeepHeap);
+
+  r.world = loadWorld(spec, false, splits, task_files);
+  RunWorld& w = r.world;
+  if (int(w.train_houses.size()) != spec.train.model.num_houses)
+    throw Error((spec.houses / "houses.json").string(),
+                "lists " + std::to_string(w.train_houses.size()) + " train houses but the run was trained on " +
+                    std::to_string(spec.train.model.num_houses));
+  if (w.set->featureDim() != spec.train.model.feature_dim)
+    throw Error(spec.features.string(), "features have " + std::to_string(w.set->featureDim() - 4) +
+                                            " dimensions but the run was trained on " +
+                                            std::to_string(spec.train.model.feature_dim - 4));
+  const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
+  for (auto& s : w.eval) {
+    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0);
+    r.pool.insert(r.pool.end(), s.episodes.begin(), s.episodes.end());
+  }
+  return r;
+}
+
+// "best" = best_<task>.pt (last.pt when no evaluation ran during training), "last", or a file.
+fs::path resolveCheckpoint(const fs::path& run_dir, const std::string& checkpoint, Task task) {
+  std::error_code ec;
+  const fs::path ckpt_dir = run_dir / "checkpoints";
+  fs::path f;
+  if (checkpoint == "best") {
+    f = ckpt_dir / (std::string("best_") + taskName(task) + ".pt");
+    if (!fs::exists(f, ec)) f = ckpt_dir / "last.pt";
+  } else if (checkpoint == "last") {
+    f = ckpt_dir / "last.pt";
+  } else {
+    f = checkpoint;
+  }
+  if (!fs::is_regular_file(f, ec)) throw Error(f.string(), "no such checkpoint");
+  return f;
+}
+
+}  // namespace
+
+RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, const std::string& checkpoint,
+                          bool progress) {
+  OpenedRun r = openRun(run_dir, {split}, {});
+  RunWorld& w = r.world;
+  if (r.pool.empty()) throw Error(run_dir.string(), "split '" + split + "' has no episodes");
+  // Checkpoint per task, checked before anything runs.
+  std::map<std::string, fs::path> files;
+  for (const auto& s : w.eval) files[taskName(s.task)] = resolveCheckpoint(run_dir, checkpoint, s.task);
+  const std::string name = checkpoint == "best" || checkpoint == "last" ? checkpoint : fs::path(checkpoint).stem().string();
+
+  Trainer trainer(r.spec.train, r.pool, w.factory());
+  RunEvaluation out;
+  AtomicPath dir(run_dir / "eval" / (split + "_" + name));
+  fs::create_directories(dir.tmp());
+  nlohmann::json metrics = nlohmann::json::object();
+  Progress bar("evaluate " + split, w.eval.size(), progress);
+  for (const auto& s : w.eval) {
+    const std::string task = taskName(s.task);
+    trainer.loadParameters(files[task]);
+    const fs::path pred = dir.target() / (task + "_predictions.json");
+    Decoded d = decode(trainer, w, s, pred.string());
+    sim::writePredictions(dir.tmp() / pred.filename(), d.predictions, kindOf(s.task));
+    metrics[task] = {{"checkpoint", files[task].string()},
+                     {"iteration", trainer.iteration()},
+                     {"tasks", s.file.string()},
+                     {"metrics", sim::reportToJson(d.report, true)}};
+    out.reports[task] = std::move(d.report);
+    out.predictions[task] = pred;
+    bar.tick();
+  }
+  bar.finish();
+  writeJsonAtomic(dir.tmp() / "metrics.json", metrics);
+  dir.commit();
+  return out;
+}
+
+std::vector<sim::Prediction> decodeTaskFile(const fs::path& run_dir, const fs::path& task_file,
+                                            const std::string& checkpoint) {
+  OpenedRun r = openRun(run_dir, {}, {task_file});
+  const Slice& s = r.world.eval.at(0);
+  if (r.pool.empty()) return {};
+  Trainer trainer(r.spec.train, r.pool, r.world.factory());
+  trainer.loadParameters(resolveCheckpoint(run_dir, checkpoint, s.task));
+  return decode(trainer, r.world, s, task_file.string()).predictions;
+}
+
+}  // namespace emnav::agent

@@ -1,0 +1,62 @@
+// `emnav evaluate`: greedy decoding of a trained run's checkpoint on one split, printed next to
+// the random and shortest-path reference agents on the same episodes; writes
+// RUN/eval/<split>_<checkpoint>/{<task>_predictions.json, metrics.json, baselines.json, config.json}.
+#include "agent/training_run.h"
+#include "assets/atomic_file.h"
+#include "sim/metrics_eval.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <cstdio>
+
+namespace emnav::tools {
+namespace {
+
+struct EvaluateOptions {
+  std::string run, split = "val_unseen", checkpoint = "best";
+  std::uint64_t seed = 1;
+};
+
+void runEvaluate(const EvaluateOptions& o) {
+  const agent::RunSpec spec = agent::readRunSpec(o.run);
+  // Baselines first: they check the task files and graphs cheaply before the model loads.
+  const auto baselines = agent::evaluateBaselines(spec, o.split, o.seed);
+  const agent::RunEvaluation ev = agent::evaluateRun(o.run, o.split, o.checkpoint, true);
+  nlohmann::json base = nlohmann::json::object();
+  std::filesystem::path dir;
+  for (const auto& [task, rep] : ev.reports) {
+    std::printf("%s %s (%s, checkpoint %s)\n", o.split.c_str(), task.c_str(),
+                agent::runTaskFile(spec, task, o.split).c_str(), o.checkpoint.c_str());
+    std::vector<std::pair<std::string, sim::EvalReport>> rows = {{"agent", rep}};
+    for (const auto& [name, b] : baselines.at(task)) {
+      rows.emplace_back(name, b);
+      base[task][name] = sim::reportToJson(b, false);
+    }
+    std::fputs(sim::formatTable(rows).c_str(), stdout);
+    dir = ev.predictions.at(task).parent_path();
+    std::printf("predictions: %s\n\n", ev.predictions.at(task).c_str());
+  }
+  if (!dir.empty()) {
+    writeJsonAtomic(dir / "baselines.json", base);
+    writeConfig(dir, "evaluate", {{"run", o.run}, {"split", o.split}, {"checkpoint", o.checkpoint}, {"seed", o.seed}});
+    std::printf("metrics: %s\n", (dir / "metrics.json").c_str());
+  }
+}
+
+}  // namespace
+
+void addEvaluateCommand(CLI::App& app) {
+  auto o = std::make_shared<EvaluateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "evaluate", "Greedy-decode a trained run (`emnav train --out RUN`) on one split and print PL, NE, SR, SPL, CLS, "
+                  "nDTW, NDH progress next to the random and shortest-path agents");
+  cmd->add_option("--run", o->run, "training run folder")->required();
+  cmd->add_option("--split", o->split, "split of the run's task folder (R2R_/NDH_<split>.json)")->capture_default_str();
+  cmd->add_option("--checkpoint", o->checkpoint,
+                  "best (best_<task>.pt, by val_unseen SPL / NDH progress; last.pt when none), last, or a file")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "seed of the random baseline")->capture_default_str();
+  cmd->callback([o] { runEvaluate(*o); });
+}
+
+}  // namespace emnav::tools
