@@ -13,8 +13,9 @@
 //    without one, then farthest-point selection in roadmap-geodesic distance until every
 //    spot is within cover_ratio * spacing of a node.
 // 5. Edges: node pairs within `max_edge` the agent can walk straight between (both ways),
-//    minus near-collinear shortcuts over a node in between; components that the roadmap
-//    connects are joined by inserting nodes along the roadmap's path.
+//    minus near-collinear shortcuts over a node in between (collinear_deg; 180 keeps them);
+//    components that the roadmap connects are joined by inserting nodes along the
+//    roadmap's path.
 // Rooms come from the scene's regions (Scene::regionAt); rooms without a node and
 // disconnected islands are logged (spdlog::warn) and listed in the report.
 #pragma once
@@ -37,8 +38,11 @@ struct GraphBuilderConfig {
   std::string scan;             // graph name; default: the scene file's stem
   float spacing = 2.25f;        // target distance between neighbouring nodes (m)
   // Farthest-point selection stops when every sample is within cover_ratio * spacing of a
-  // node; 0.7 gives a mean edge length close to `spacing` and a mean degree near 4
-  // (Matterport: 2.27 m, 4.1).
+  // node. Measured (`emnav graph`, 24 houses of `gen-houses --count 24 --seed 1`, and the
+  // FZK-Haus): 0.7 with pruning at 170 degrees gives degree 2.74 / mean edge 1.64 m on the
+  // houses and 3.42 / 2.21 m on the FZK-Haus; 0.5 without pruning 3.56 / 1.85 m on the
+  // houses but 5.90 / 2.15 m on the FZK-Haus (Matterport: 4.1, 2.27 m). Generated rooms
+  // are small and joined by doors, so their degree stays low at Matterport's density.
   float cover_ratio = 0.7f;
   float max_edge = 3.5f;        // longest edge (m)
   // Grid cell of the roadmap's samples (m). 0.2: a 0.3 grid missed passages 0.6 m wide
@@ -49,7 +53,7 @@ struct GraphBuilderConfig {
   float min_level_area = 4.0f;  // m^2 of floor for a height to count as a level
   float min_island_area = 1.0f; // m^2: smaller roadmap components are dropped
   bool door_nodes = true;       // a node in each doorway between rooms
-  float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this
+  float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
   bool require_ceiling = true;  // indoor only: spots need a surface above them
   std::vector<std::string> passable = {"door"};  // categories the agent walks through
   nlohmann::json toJson() const;

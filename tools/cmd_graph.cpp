@@ -130,6 +130,10 @@ void addGraphCommand(CLI::App& app) {
   cmd->add_option("--sample-spacing", o->cfg.sample_spacing, "grid cell of the roadmap samples (m)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--cover-ratio", o->cfg.cover_ratio,
+                  "nodes are added until every walkable spot is within cover-ratio * spacing of one")
+      ->check(CLI::Range(0.2f, 2.0f))
+      ->capture_default_str();
   cmd->add_option("--collinear-deg", o->cfg.collinear_deg,
                   "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
       ->check(CLI::Range(90.0f, 180.0f))
