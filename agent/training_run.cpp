@@ -437,9 +437,6 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
     spec.train.model.vision_model = spec.vision_model.string();
   }
 
-  const BlasInfo blas = configureTorch(spec.train.threads);
-  tuneAllocator(AllocatorTuning::kKeepHeap);
-
   // Everything is read and checked before anything is written.
   RunWorld w = loadWorld(spec, true, spec.eval_splits);
   const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
@@ -490,6 +487,9 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
                                            " saved): the task files changed");
   }
 
+  // After the input checks, so that a bad input gives one line (the BLAS check may warn).
+  const BlasInfo blas = configureTorch(spec.train.threads);
+  tuneAllocator(AllocatorTuning::kKeepHeap);
   Trainer trainer(spec.train, pool, w.factory());
   if (resume) {
     trainer.load(last);
