@@ -61,6 +61,7 @@ nlohmann::json toJson(const VisionTrainConfig& c) {
           {"vfov_degrees", c.vfov_degrees},
           {"seed", c.seed},
           {"threads", c.threads},
+          {"torch_threads", c.torch_threads},
           {"progress", c.progress},
           {"views_per_node", c.views_per_node},
           {"object_min_fraction", c.object_min_fraction},
@@ -106,6 +107,7 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   r.get("vfov_degrees", c.vfov_degrees);
   r.get("seed", c.seed);
   r.get("threads", c.threads);
+  r.get("torch_threads", c.torch_threads);
   r.get("progress", c.progress);
   r.get("views_per_node", c.views_per_node);
   r.get("object_min_fraction", c.object_min_fraction);
@@ -117,7 +119,7 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
   if (!(c.learning_rate > 0)) throw Error(where, "learning_rate must be positive");
   if (!(c.vfov_degrees > 1 && c.vfov_degrees < 179)) throw Error(where, "vfov_degrees must be in (1, 179)");
-  if (c.threads <= 0) throw Error(where, "threads must be positive");
+  if (c.threads <= 0 || c.torch_threads <= 0) throw Error(where, "threads and torch_threads must be positive");
   if (c.views_per_node < 1 || c.views_per_node > 36) throw Error(where, "views_per_node must be in [1, 36]");
   if (!(c.object_min_fraction > 0 && c.object_min_fraction < 1))
     throw Error(where, "object_min_fraction must be in (0, 1)");

@@ -25,7 +25,11 @@ struct VisionTrainConfig {
   double learning_rate = 2e-3;
   double vfov_degrees = 60;     // of each of the 36 views (MatterSim's default)
   std::uint64_t seed = 1;
-  int threads = 2;              // torch and render threads
+  int threads = 2;              // render threads (houses in parallel)
+  // Torch (OpenMP) threads. 1 by default: libgomp spin-waits at every barrier, so when the 2
+  // cores are shared with other work 2 threads ran an epoch in 24-64 s against 9.3 s for 1
+  // (24 houses, measured). On an idle machine, or with OMP_WAIT_POLICY=passive, 2 can pay.
+  int torch_threads = 1;
   bool progress = true;
   // Pre-training sees this many of each train node's 36 views per epoch (fresh random ones
   // every epoch); 36 = all. Features are always computed for all 36.

@@ -43,6 +43,7 @@ nlohmann::json fingerprint(const fs::path& houses_dir, const std::vector<VisionH
                            const VisionTrainConfig& cfg, bool save_images) {
   nlohmann::json config = toJson(cfg);
   config.erase("threads");
+  config.erase("torch_threads");
   config.erase("progress");
   nlohmann::json graphs = nlohmann::json::object();
   std::error_code ec;
@@ -130,7 +131,7 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
   }
 
   VisionTrainConfig cfg = cfg_in;
-  torch::set_num_threads(cfg.threads);
+  torch::set_num_threads(cfg.torch_threads);
   const auto t_load = Clock::now();
   loadScenes(houses, cfg.threads);
   const double load_s = since(t_load);

@@ -96,7 +96,7 @@ torch::Tensor viewBatch(const ViewSet& vs, const std::vector<std::size_t>& ids, 
 
 nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const VisionTrainConfig& cfg) {
   const ViewSet& vs = views;
-  torch::set_num_threads(cfg.threads);
+  torch::set_num_threads(cfg.torch_threads);
   torch::AutoGradMode grad(true);  // a caller's NoGradGuard must not silently stop training
   const auto t_start = Clock::now();
   const std::vector<std::size_t> train = nodesOf(vs, "train");

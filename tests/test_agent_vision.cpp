@@ -39,7 +39,7 @@ agent::VisionTrainConfig tinyConfig() {
   c.batch_size = 32;
   c.learning_rate = 3e-3;
   c.views_per_node = 12;
-  c.threads = 1;  // CI runs tests side by side: OpenMP's spin-waiting makes 2 threads slower there
+  c.threads = 2;  // render threads; torch_threads stays 1 (tests run side by side in CI)
   c.progress = false;
   return c;
 }

@@ -98,7 +98,12 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", c.seed, "random seed (initialisation, sampling)")->capture_default_str();
-  cmd->add_option("--threads", c.threads, "torch and render threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--threads", c.threads, "render threads (0 = all cores)")->capture_default_str();
+  cmd->add_option("--torch-threads", c.torch_threads,
+                  "CNN threads; 1 is fastest when the cores are shared (OpenMP spin-waits), 2 can pay on an idle "
+                  "machine or with OMP_WAIT_POLICY=passive")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
   cmd->callback([o] { runFeatures(*o); });
