@@ -3,6 +3,12 @@
 #include "assets/atomic_file.h"
 #include "assets/error.h"
 
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 #include <thread>
 #include <vector>
@@ -48,6 +54,32 @@ int resolveThreads(int requested) {
   if (requested > 0) return requested;
   const unsigned n = std::thread::hardware_concurrency();
   return n ? int(n) : 1;
+}
+
+// glibc's malloc with transparent huge pages for its heap (GLIBC_TUNABLES is read at process
+// start only, hence the re-exec), for the training commands: measured on this machine with the in-process keep-heap
+// tuning already on, small preset, batch 32, 6 generated houses: 7 % less CPU per run
+// (agent/README.md). Skipped when GLIBC_TUNABLES is set at all (`GLIBC_TUNABLES= emnav train`
+// opts out) or /proc/self is unavailable.
+void reexecWithHugePages() {
+  if (std::getenv("GLIBC_TUNABLES")) return;
+  std::ifstream f("/proc/self/cmdline", std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  std::vector<std::string> args;
+  for (std::size_t i = 0; i < all.size();) {
+    const std::size_t end = all.find('\0', i);
+    args.push_back(all.substr(i, end == std::string::npos ? std::string::npos : end - i));
+    if (end == std::string::npos) break;
+    i = end + 1;
+  }
+  if (args.empty()) return;
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  std::fflush(nullptr);
+  ::execv("/proc/self/exe", argv.data());
+  ::unsetenv("GLIBC_TUNABLES");  // exec failed: carry on with the default allocator
 }
 
 }  // namespace emnav::tools

@@ -18,5 +18,8 @@ std::pair<int, int> parseSize(const std::string& option, const std::string& text
 void writeConfig(const std::filesystem::path& dir, const std::string& command, const nlohmann::json& options);
 // Threads to use: 0 -> hardware concurrency.
 int resolveThreads(int requested);
+// Re-executes this process with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 unless the variable is
+// set (LibTorch training is faster with it; see cli_util.cpp). Returns only when it did not.
+void reexecWithHugePages();
 
 }  // namespace emnav::tools

@@ -20,7 +20,7 @@ int main(int argc, char** argv) {
   emnav::tools::addGenTasksCommand(app);
   emnav::tools::addEvalCommand(app);
 #ifdef EMNAV_WITH_AGENT
-  // agent commands: features, train, evaluate, demo
+  emnav::tools::addDemoCommand(app);  // the main job first
   emnav::tools::addFeaturesCommand(app);
   emnav::tools::addTrainCommand(app);
   emnav::tools::addEvaluateCommand(app);

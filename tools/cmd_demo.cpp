@@ -1,0 +1,287 @@
+// `emnav demo`: the main job, from nothing to a trained agent and a report in one command.
+// Stages (each reused on a second run when its inputs and options are unchanged):
+//   DIR/houses    `emnav gen-houses` (18 train, 3 val_unseen, 3 test by default)
+//   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
+//   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
+//   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
+//   DIR/summary.json  agent vs random vs shortest on val_seen and val_unseen, both tasks
+// The first two stages run the very subcommands a user would (same code, same outputs).
+#include "agent/training_run.h"
+#include "agent/vision_features.h"
+#include "assets/atomic_file.h"
+#include "assets/error.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace emnav::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct DemoOptions {
+  std::string out = "emnav-demo";
+  int houses = 24;
+  std::uint64_t seed = 1;
+  int iterations = 1500;
+  int eval_every = 250;
+  int batch_size = 32;
+  std::string preset = "small";
+  std::string view_size = "64x48";
+  int vision_epochs = -1;  // -1: the features stage's default
+  int threads = 2;        // rendering
+  int torch_threads = 1;  // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
+  int vln_per_house = 20, ndh_per_house = 4;
+  bool force = false;
+};
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// Runs one of emnav's own subcommands in this process, exactly as the command line would.
+void runSubcommand(const std::vector<std::string>& args, void (*add)(CLI::App&)) {
+  CLI::App app;
+  app.require_subcommand(1);
+  add(app);
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses a reversed vector
+  app.parse(reversed);
+}
+
+// A stage is reused when its output exists and it was made with the same arguments.
+class StageLog {
+ public:
+  explicit StageLog(fs::path file) : file_(std::move(file)) {
+    if (fs::exists(file_)) log_ = readJson(file_);
+  }
+  bool upToDate(const std::string& stage, const nlohmann::json& args, const fs::path& output) const {
+    return log_.contains(stage) && log_[stage] == args && fs::exists(output);
+  }
+  void record(const std::string& stage, const nlohmann::json& args) {
+    log_[stage] = args;
+    writeJsonAtomic(file_, log_);
+  }
+  void forget(const std::string& stage) {
+    if (log_.contains(stage)) log_.erase(stage), writeJsonAtomic(file_, log_);
+  }
+
+ private:
+  fs::path file_;
+  nlohmann::json log_ = nlohmann::json::object();
+};
+
+std::vector<std::string> toArgs(const nlohmann::json& args) {
+  std::vector<std::string> v;
+  for (const auto& a : args) v.push_back(a.get<std::string>());
+  return v;
+}
+
+struct StageTimer {
+  std::string name;
+  Clock::time_point t0 = Clock::now();
+  bool reused = false;
+};
+
+void banner(int k, const char* what) { std::printf("\n== %d/5 %s\n", k, what); std::fflush(stdout); }
+
+nlohmann::json metricsOnly(const sim::EvalReport& r) { return sim::reportToJson(r, false); }
+
+void runDemo(const DemoOptions& o) {
+  reexecWithHugePages();  // the training stage runs in this process
+  if (o.houses < 3) throw Error("--houses", "needs at least 3 houses (train, val_unseen and test)");
+  const fs::path dir(o.out);
+  if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
+  fs::create_directories(dir);
+  StageLog stages(dir / "stages.json");
+  nlohmann::json timings = nlohmann::json::object();
+  const std::string threads = std::to_string(o.threads);
+  bool upstream_changed = o.force;
+
+  // 1. Houses. 3 of 24 for val_unseen and 3 for test, as the 18/3/3.
+  banner(1, "houses");
+  auto t0 = Clock::now();
+  const fs::path houses = dir / "houses";
+  const double held_out = o.houses >= 24 ? 3.0 / o.houses : 0.15;
+  const nlohmann::json house_args = {"gen-houses",     "--count", std::to_string(o.houses),  "--seed",
+                                     std::to_string(o.seed),     "--out",   houses.string(), "--val-fraction",
+                                     std::to_string(held_out),   "--test-fraction", std::to_string(held_out),
+                                     "--threads",      threads};
+  if (!upstream_changed && stages.upToDate("houses", house_args, houses / "houses.json")) {
+    std::printf("reusing %s\n", houses.c_str());
+  } else {
+    stages.forget("houses");
+    runSubcommand(toArgs(house_args), addGenHousesCommand);
+    stages.record("houses", house_args);
+    upstream_changed = true;
+  }
+  timings["houses"] = secondsSince(t0);
+
+  // 2. Graphs and tasks.
+  banner(2, "nav graphs and VLN / NDH tasks");
+  t0 = Clock::now();
+  const fs::path tasks = dir / "tasks";
+  const nlohmann::json task_args = {"gen-tasks",        "--houses",        houses.string(),
+                                    "--out",            tasks.string(),    "--seed",
+                                    std::to_string(o.seed), "--vln-per-house", std::to_string(o.vln_per_house),
+                                    "--ndh-per-house",  std::to_string(o.ndh_per_house), "--threads", threads};
+  if (!upstream_changed && stages.upToDate("tasks", task_args, tasks / "config.json")) {
+    std::printf("reusing %s\n", tasks.c_str());
+  } else {
+    stages.forget("tasks");
+    runSubcommand(toArgs(task_args), addGenTasksCommand);
+    stages.record("tasks", task_args);
+    upstream_changed = true;
+  }
+  timings["tasks"] = secondsSince(t0);
+
+  // 3. Vision features (buildFeatures reuses its own output when inputs and config match).
+  banner(3, "renders, view CNN pre-training (train houses only), features");
+  t0 = Clock::now();
+  agent::VisionTrainConfig vc;
+  std::tie(vc.net.width, vc.net.height) = parseSize("--view-size", o.view_size);
+  if (o.vision_epochs >= 0) vc.epochs = o.vision_epochs;
+  vc.seed = o.seed;
+  vc.threads = o.threads;
+  vc.torch_threads = o.torch_threads;
+  const agent::FeatureBuildResult feats = agent::buildFeatures(houses, tasks / "graphs", dir / "features", vc);
+  std::printf("%s %s\n", feats.reused ? "reusing" : "wrote", feats.features.c_str());
+  if (!feats.reused) upstream_changed = true;
+  timings["features"] = secondsSince(t0);
+
+  // 4. Training.
+  banner(4, "training MT-RCM + EnvAg on VLN and NDH");
+  t0 = Clock::now();
+  agent::RunSpec spec;
+  spec.houses = houses;
+  spec.tasks = tasks;
+  spec.features = feats.features;
+  spec.train.model = agent::ModelConfig::fromPreset(o.preset);
+  spec.train.model.env_loss = agent::EnvLoss::kAgnostic;
+  spec.train.batch_size = o.batch_size;
+  spec.train.seed = o.seed;
+  spec.train.threads = o.torch_threads;
+  spec.iterations = o.iterations;
+  spec.eval_every = std::min(o.eval_every, o.iterations);
+  spec.checkpoint_every = std::max(1, std::min(100, o.iterations));
+  const fs::path run = dir / "run";
+  const nlohmann::json run_args = agent::toJson(spec);
+  const bool run_done = !upstream_changed && stages.upToDate("run", run_args, run / "config.json");
+  agent::RunSummary trained;
+  if (run_done) {
+    std::printf("reusing %s\n", run.c_str());
+  } else {
+    // Same inputs as a run that was interrupted: continue it; otherwise start afresh.
+    const bool resume = !upstream_changed && stages.upToDate("run_started", run_args, run / "checkpoints" / "last.pt");
+    if (!resume && fs::exists(run)) fs::remove_all(run);
+    stages.record("run_started", run_args);
+    trained = agent::trainRun(spec, run, resume);
+    stages.record("run", run_args);
+    std::printf("trained %lld iterations in %.0f s\n", static_cast<long long>(trained.iterations), trained.seconds);
+  }
+  timings["train"] = secondsSince(t0);
+
+  // 5. Evaluation: the agent's best checkpoints against the reference agents, same episodes.
+  banner(5, "evaluation on val_seen and val_unseen");
+  t0 = Clock::now();
+  nlohmann::json summary;
+  std::vector<std::pair<std::string, sim::EvalReport>> rows;
+  for (const std::string split : {"val_seen", "val_unseen"}) {
+    const agent::RunEvaluation ev = agent::evaluateRun(run, split, "best", true);
+    const auto baselines = agent::evaluateBaselines(spec, split, o.seed);
+    for (const auto& [task, report] : ev.reports) {
+      summary[split][task]["agent"] = metricsOnly(report);
+      rows.emplace_back(split + " " + task + " agent", report);
+      for (const auto& [name, rep] : baselines.at(task)) {
+        summary[split][task][name] = metricsOnly(rep);
+        rows.emplace_back(split + " " + task + " " + name, rep);
+      }
+      summary["predictions"][split][task] = ev.predictions.at(task).string();
+    }
+  }
+  timings["evaluate"] = secondsSince(t0);
+  double total = 0;
+  for (const auto& [k, v] : timings.items()) total += v.get<double>();
+  timings["total"] = total;
+
+  std::printf("\n");
+  std::fputs(sim::formatTable(rows).c_str(), stdout);
+
+  // The targets on generated val_unseen.
+  nlohmann::json targets;
+  const auto& vu = summary["val_unseen"];
+  if (vu.contains("vln")) {
+    const double a = vu["vln"]["agent"]["sr"], r = vu["vln"]["random"]["sr"];
+    targets["vln_sr_vs_random"] = {{"agent", a}, {"random", r}, {"ratio", r > 0 ? a / r : 0.0}, {"met", a > 0 && a >= 3 * r}};
+    std::printf("VLN val_unseen SR: agent %.3f, random %.3f (target: at least 3x random) %s\n", a, r,
+                a > 0 && a >= 3 * r ? "met" : "NOT met");
+  }
+  if (vu.contains("ndh")) {
+    const double a = vu["ndh"]["agent"]["progress"], s = vu["ndh"]["shortest"]["progress"];
+    targets["ndh_progress_vs_shortest"] = {
+        {"agent", a}, {"shortest", s}, {"ratio", s > 0 ? a / s : 0.0}, {"met", a >= 0.5 * s}};
+    std::printf("NDH val_unseen goal progress: agent %.2f m, shortest %.2f m (target: at least half) %s\n", a, s,
+                a >= 0.5 * s ? "met" : "NOT met");
+  }
+  summary["targets"] = targets;
+  summary["timings_s"] = timings;
+  summary["paths"] = {{"houses", houses.string()},
+                      {"plans", (houses / "house_*" / "plan.png").string()},
+                      {"tasks", tasks.string()},
+                      {"graphs", (tasks / "graphs").string()},
+                      {"features", feats.features.string()},
+                      {"vision_model", feats.model.string()},
+                      {"vision_report", (dir / "features" / "vision_report.json").string()},
+                      {"run", run.string()},
+                      {"metrics", (run / "metrics.jsonl").string()}};
+  summary["run"] = run_args;
+  writeJsonAtomic(dir / "summary.json", summary);
+  writeConfig(dir, "demo",
+              {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
+               {"eval_every", o.eval_every}, {"batch_size", o.batch_size}, {"preset", o.preset},
+               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads},
+               {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
+
+  std::printf("\ntime: houses %.0f s, tasks %.0f s, features %.0f s, training %.0f s, evaluation %.0f s, total %.0f s\n",
+              timings["houses"].get<double>(), timings["tasks"].get<double>(), timings["features"].get<double>(),
+              timings["train"].get<double>(), timings["evaluate"].get<double>(), total);
+  std::printf("wrote:\n");
+  for (const auto& [k, v] : summary["paths"].items()) std::printf("  %-14s %s\n", k.c_str(), v.get<std::string>().c_str());
+  std::printf("  %-14s %s\n", "summary", (dir / "summary.json").c_str());
+}
+
+}  // namespace
+
+void addDemoCommand(CLI::App& app) {
+  auto o = std::make_shared<DemoOptions>();
+  CLI::App* c = app.add_subcommand(
+      "demo", "The main job: generate houses, nav graphs, renders and view features, VLN and NDH tasks; train the "
+              "multitask environment-agnostic agent; evaluate it against the random and shortest-path agents; "
+              "print the table and write DIR/summary.json. Work already done is reused.");
+  c->add_option("--out", o->out, "output folder")->capture_default_str();
+  c->add_option("--houses", o->houses, "houses to generate (24: 18 train, 3 val_unseen, 3 test)")
+      ->check(CLI::Range(3, 10000))
+      ->capture_default_str();
+  c->add_option("--seed", o->seed, "seed of every stage")->capture_default_str();
+  c->add_option("--iterations", o->iterations, "training iterations")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--eval-every", o->eval_every, "evaluate (and keep the best checkpoint) every N iterations")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--batch-size", o->batch_size, "episodes per iteration")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--preset", o->preset, "model size")->check(CLI::IsMember({"small", "paper"}))->capture_default_str();
+  c->add_option("--view-size", o->view_size, "size of each of the 36 rendered views (WxH)")->capture_default_str();
+  c->add_option("--vision-epochs", o->vision_epochs, "view CNN pre-training epochs (-1: the default)")
+      ->capture_default_str();
+  c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--ndh-per-house", o->ndh_per_house, "NDH dialogs per house")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--threads", o->threads, "rendering threads")->check(CLI::PositiveNumber)->capture_default_str();
+  c->add_option("--torch-threads", o->torch_threads, "LibTorch threads (CNN pre-training, agent training)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_flag("--force", o->force, "redo every stage");
+  c->callback([o] { runDemo(*o); });
+}
+
+}  // namespace emnav::tools
