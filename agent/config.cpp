@@ -1,6 +1,7 @@
 #include "agent/config.h"
 
 #include "agent/env_interface.h"
+#include "agent/json_fields.h"
 #include "assets/error.h"
 
 #include <set>
@@ -46,42 +47,6 @@ ModelConfig ModelConfig::fromPreset(const std::string& name) {
   throw Error("--preset", "expected small or paper, got '" + name + "'");
 }
 
-namespace {
-
-// Reads the keys of `j` into fields; rejects unknown keys so that typos do not pass silently.
-class Reader {
- public:
-  Reader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {
-    if (!j_.is_object()) throw Error(where_, "expected a JSON object");
-  }
-  template <class T>
-  void get(const char* key, T& field) {
-    seen_.insert(key);
-    if (!j_.contains(key)) return;
-    try {
-      field = j_.at(key).get<T>();
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(where_, std::string("entry '") + key + "': " + e.what());
-    }
-  }
-  const nlohmann::json* sub(const char* key) {
-    seen_.insert(key);
-    return j_.contains(key) ? &j_.at(key) : nullptr;
-  }
-  void finish() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it)
-      if (!seen_.count(it.key())) throw Error(where_, "unknown entry '" + it.key() + "'");
-  }
-  const std::string& where() const { return where_; }
-
- private:
-  const nlohmann::json& j_;
-  std::string where_;
-  std::set<std::string> seen_;
-};
-
-}  // namespace
-
 nlohmann::json toJson(const ModelConfig& c) {
   return {{"preset", c.preset},
           {"vocab_size", c.vocab_size},
@@ -119,7 +84,7 @@ nlohmann::json toJson(const TrainConfig& c) {
 ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where) {
   ModelConfig c;
   if (j.contains("preset") && j.at("preset").is_string()) c = ModelConfig::fromPreset(j.at("preset").get<std::string>());
-  Reader r(j, where);
+  JsonFields r(j, where);
   std::string env_loss = envLossName(c.env_loss);
   r.get("preset", c.preset);
   r.get("vocab_size", c.vocab_size);
@@ -150,7 +115,7 @@ ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& wher
 
 LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& where) {
   LearnerConfig c;
-  Reader r(j, where);
+  JsonFields r(j, where);
   r.get("learning_rate", c.learning_rate);
   r.get("gamma", c.gamma);
   r.get("bc_weight", c.bc_weight);
@@ -169,7 +134,7 @@ LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& 
 
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where) {
   TrainConfig c;
-  Reader r(j, where);
+  JsonFields r(j, where);
   if (auto* m = r.sub("model")) c.model = modelConfigFromJson(*m, where + ": model");
   if (auto* l = r.sub("learner")) c.learner = learnerConfigFromJson(*l, where + ": learner");
   r.get("batch_size", c.batch_size);

@@ -1,6 +1,7 @@
 #include "agent/training_run.h"
 
 #include "agent/graph_environment.h"
+#include "agent/json_fields.h"
 #include "agent/runtime.h"
 #include "agent/task_episodes.h"
 #include "agent/trainer.h"
@@ -51,17 +52,6 @@ nlohmann::json toJson(const RunSpec& s) {
 
 namespace {
 
-template <class T>
-void readField(const nlohmann::json& j, const char* key, T& field, const std::string& where, std::set<std::string>& seen) {
-  seen.insert(key);
-  if (!j.contains(key)) return;
-  try {
-    field = j.at(key).get<T>();
-  } catch (const nlohmann::json::exception& e) {
-    throw Error(where, std::string("entry '") + key + "': " + e.what());
-  }
-}
-
 void validate(const RunSpec& s, const std::string& where) {
   if (s.task_names.empty()) throw Error(where, "task_names (--task) is empty: give vln, ndh or vln,ndh");
   std::set<std::string> seen;
@@ -96,31 +86,29 @@ void validate(const RunSpec& s, const std::string& where) {
 RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw Error(where, "expected a JSON object (a RunSpec)");
   RunSpec s;
-  std::set<std::string> seen;
+  JsonFields r(j, where);
   std::string houses = s.houses.string(), tasks = s.tasks.string(), features = s.features.string();
   std::string vision = s.vision_model.string(), images = s.view_images.string();
-  readField(j, "houses", houses, where, seen);
-  readField(j, "tasks", tasks, where, seen);
-  readField(j, "features", features, where, seen);
-  readField(j, "finetune_vision", s.finetune_vision, where, seen);
-  readField(j, "vision_model", vision, where, seen);
-  readField(j, "view_images", images, where, seen);
-  seen.insert("train");
-  if (j.contains("train")) s.train = trainConfigFromJson(j.at("train"), where + ": train");
-  readField(j, "task_names", s.task_names, where, seen);
-  readField(j, "ndh_inputs", s.ndh_inputs, where, seen);
-  readField(j, "vln_fraction", s.vln_fraction, where, seen);
-  readField(j, "total_paths", s.total_paths, where, seen);
-  readField(j, "iterations", s.iterations, where, seen);
-  readField(j, "eval_every", s.eval_every, where, seen);
-  readField(j, "checkpoint_every", s.checkpoint_every, where, seen);
-  readField(j, "log_every", s.log_every, where, seen);
-  readField(j, "eval_splits", s.eval_splits, where, seen);
-  readField(j, "max_tokens", s.max_tokens, where, seen);
-  readField(j, "vocab_min_count", s.vocab_min_count, where, seen);
-  readField(j, "progress", s.progress, where, seen);
-  for (auto it = j.begin(); it != j.end(); ++it)
-    if (!seen.count(it.key())) throw Error(where, "unknown entry '" + it.key() + "'");
+  r.get("houses", houses);
+  r.get("tasks", tasks);
+  r.get("features", features);
+  r.get("finetune_vision", s.finetune_vision);
+  r.get("vision_model", vision);
+  r.get("view_images", images);
+  if (const auto* train = r.sub("train")) s.train = trainConfigFromJson(*train, where + ": train");
+  r.get("task_names", s.task_names);
+  r.get("ndh_inputs", s.ndh_inputs);
+  r.get("vln_fraction", s.vln_fraction);
+  r.get("total_paths", s.total_paths);
+  r.get("iterations", s.iterations);
+  r.get("eval_every", s.eval_every);
+  r.get("checkpoint_every", s.checkpoint_every);
+  r.get("log_every", s.log_every);
+  r.get("eval_splits", s.eval_splits);
+  r.get("max_tokens", s.max_tokens);
+  r.get("vocab_min_count", s.vocab_min_count);
+  r.get("progress", s.progress);
+  r.finish();
   s.houses = houses, s.tasks = tasks, s.features = features, s.vision_model = vision, s.view_images = images;
   validate(s, where);
   return s;

@@ -1,45 +1,11 @@
 #include "agent/vision_config.h"
 
+#include "agent/json_fields.h"
 #include "assets/error.h"
 
 #include <set>
 
 namespace emnav::agent {
-
-namespace {
-
-// Reads the keys of `j` into fields; rejects unknown keys so that typos do not pass silently.
-class Reader {
- public:
-  Reader(const nlohmann::json& j, std::string where) : j_(j), where_(std::move(where)) {
-    if (!j_.is_object()) throw Error(where_, "expected a JSON object");
-  }
-  template <class T>
-  void get(const char* key, T& field) {
-    seen_.insert(key);
-    if (!j_.contains(key)) return;
-    try {
-      field = j_.at(key).get<T>();
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(where_, std::string("entry '") + key + "': " + e.what());
-    }
-  }
-  const nlohmann::json* sub(const char* key) {
-    seen_.insert(key);
-    return j_.contains(key) ? &j_.at(key) : nullptr;
-  }
-  void finish() const {
-    for (auto it = j_.begin(); it != j_.end(); ++it)
-      if (!seen_.count(it.key())) throw Error(where_, "unknown entry '" + it.key() + "'");
-  }
-
- private:
-  const nlohmann::json& j_;
-  std::string where_;
-  std::set<std::string> seen_;
-};
-
-}  // namespace
 
 nlohmann::json toJson(const VisionNetConfig& c) {
   return {{"width", c.width},
@@ -72,7 +38,7 @@ nlohmann::json toJson(const VisionTrainConfig& c) {
 
 VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where) {
   VisionNetConfig c;
-  Reader r(j, where);
+  JsonFields r(j, where);
   r.get("width", c.width);
   r.get("height", c.height);
   r.get("feature_dim", c.feature_dim);
@@ -99,7 +65,7 @@ VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::stri
 
 VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::string& where) {
   VisionTrainConfig c;
-  Reader r(j, where);
+  JsonFields r(j, where);
   if (auto* n = r.sub("net")) c.net = visionNetConfigFromJson(*n, where + ": net");
   r.get("epochs", c.epochs);
   r.get("batch_size", c.batch_size);
