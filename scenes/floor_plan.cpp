@@ -73,6 +73,23 @@ struct Want {
 
 float roundTo(float v, float step) { return std::round(v / step) * step; }
 
+// Room types drawn by weight until `types` holds n of them; each type at most `cap` more times.
+struct RoomTypeDraw {
+  RoomType t;
+  double w;
+  int cap;
+};
+void drawRoomTypes(std::vector<RoomTypeDraw>& pool, int n, Rng& rng, std::vector<RoomType>& types) {
+  while (int(types.size()) < n) {
+    std::vector<double> w;
+    for (const auto& p : pool) w.push_back(p.cap > 0 ? p.w : 0.0);
+    if (std::accumulate(w.begin(), w.end(), 0.0) <= 0) break;
+    const int i = rng.weighted(w);
+    types.push_back(pool[std::size_t(i)].t);
+    --pool[std::size_t(i)].cap;
+  }
+}
+
 float roomArea(RoomType t, Rng& rng) {
   switch (t) {
     case RoomType::kLivingRoom: return rng.uniform(16.0f, 28.0f);
@@ -95,23 +112,11 @@ std::vector<Want> makeProgram(int n, Rng& rng) {
   // A hallway when there are many rooms to connect; it is laid out as a strip, not from an area.
   const bool hallway = n >= 8 || (n >= 6 && rng.chance(0.5));
   const int want_rooms = n - (hallway ? 1 : 0);
-  struct Pool {
-    RoomType t;
-    double w;
-    int cap;
-  };
-  std::vector<Pool> pool = {{RoomType::kBedroom, 3.0, 3},  {RoomType::kDiningRoom, 2.0, 1},
+  std::vector<RoomTypeDraw> pool = {{RoomType::kBedroom, 3.0, 3},  {RoomType::kDiningRoom, 2.0, 1},
                             {RoomType::kOffice, 1.5, 1},   {RoomType::kToilet, 1.2, 1},
                             {RoomType::kLaundryRoom, 1.0, 1}, {RoomType::kCloset, 1.0, 2},
                             {RoomType::kEntryway, 1.0, 1}, {RoomType::kBathroom, 0.6, 1}};
-  while (int(types.size()) < want_rooms) {
-    std::vector<double> w;
-    for (const auto& p : pool) w.push_back(p.cap > 0 ? p.w : 0.0);
-    if (std::accumulate(w.begin(), w.end(), 0.0) <= 0) break;
-    const int i = rng.weighted(w);
-    types.push_back(pool[std::size_t(i)].t);
-    --pool[std::size_t(i)].cap;
-  }
+  drawRoomTypes(pool, want_rooms, rng, types);
   std::vector<Want> out;
   for (RoomType t : types) out.push_back({t, areaOf(t)});
   if (hallway) out.push_back({RoomType::kHallway, 0.0f});
@@ -425,13 +430,8 @@ bool tryLayout(const std::vector<Want>& program, FloorPlan& plan, Rng& rng) {
 
 // Band rooms of one storey of a two-floor house: living spaces below, bedrooms above.
 std::vector<Want> makeStoreyProgram(int level, int n, Rng& rng) {
-  struct Pool {
-    RoomType t;
-    double w;
-    int cap;
-  };
   std::vector<RoomType> types;
-  std::vector<Pool> pool;
+  std::vector<RoomTypeDraw> pool;
   if (level == 0) {
     types = {RoomType::kLivingRoom, RoomType::kKitchen};
     pool = {{RoomType::kDiningRoom, 2.0, 1}, {RoomType::kToilet, 1.5, 1},     {RoomType::kOffice, 1.0, 1},
@@ -442,14 +442,7 @@ std::vector<Want> makeStoreyProgram(int level, int n, Rng& rng) {
     pool = {{RoomType::kBedroom, 3.0, 2}, {RoomType::kOffice, 1.5, 1}, {RoomType::kCloset, 1.0, 2},
             {RoomType::kToilet, 0.8, 1},  {RoomType::kLaundryRoom, 0.5, 1}, {RoomType::kBathroom, 0.6, 1}};
   }
-  while (int(types.size()) < n) {
-    std::vector<double> w;
-    for (const auto& p : pool) w.push_back(p.cap > 0 ? p.w : 0.0);
-    if (std::accumulate(w.begin(), w.end(), 0.0) <= 0) break;
-    const int i = rng.weighted(w);
-    types.push_back(pool[std::size_t(i)].t);
-    --pool[std::size_t(i)].cap;
-  }
+  drawRoomTypes(pool, n, rng, types);
   types.resize(std::size_t(std::min<int>(n, int(types.size()))));
   std::vector<Want> out;
   // Small rooms at least 6 m2: a band is 3-4 m deep, so smaller ones come out too thin.
