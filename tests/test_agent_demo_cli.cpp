@@ -48,7 +48,9 @@ TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
         const auto& m = s[split][task][agent];
         for (const char* key : {"episodes", "pl", "ne", "sr", "spl", "cls", "ndtw"})
           EXPECT_TRUE(m.contains(key)) << split << " " << task << " " << agent << " " << key;
-        if (std::string(task) == "ndh") EXPECT_TRUE(m.contains("progress")) << split << " " << agent;
+        if (std::string(task) == "ndh") {
+          EXPECT_TRUE(m.contains("progress")) << split << " " << agent;
+        }
         EXPECT_FALSE(m.contains("per_episode"));
         EXPECT_GT(m["episodes"].get<int>(), 0);
         const double sr = m["sr"];
