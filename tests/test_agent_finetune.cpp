@@ -16,6 +16,7 @@
 
 #include "assets/atomic_file.h"
 #include "assets/error.h"
+#include "tests/support/nav_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -34,23 +35,6 @@ namespace {
 
 constexpr int kW = 24, kH = 16, kD = 8;  // tiny views and CNN feature
 constexpr std::size_t kViewBytes = std::size_t(kH) * kW * 3;
-
-//   C (0,4)
-//   |
-//   B (0,2) -- D (2,2)
-//   |
-//   A (0,0)
-std::shared_ptr<const sim::NavGraph> plusGraph() {
-  std::vector<sim::NavNode> nodes(4);
-  const char* ids[4] = {"A", "B", "C", "D"};
-  const float xy[4][2] = {{0, 0}, {0, 2}, {0, 4}, {2, 2}};
-  for (int i = 0; i < 4; ++i) {
-    nodes[i].id = ids[i];
-    nodes[i].position = sim::Vec3(xy[i][0], xy[i][1], 1.5f);
-  }
-  return std::make_shared<const sim::NavGraph>("house0", nodes,
-                                               std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {1, 3}});
-}
 
 std::uint8_t pixel(int node, int view, std::size_t i) { return std::uint8_t((node * 97 + view * 31 + i * 7) % 251); }
 
@@ -87,7 +71,7 @@ struct Fixture {
     writeViewImages(dir / "views.bin", kW, kH, keys, image_data, {{"renderer", "test"}});
     set->features = FeatureFile::open(dir / "features.bin");
     set->images = ViewImages::open(dir / "views.bin");
-    set->graphs["house0"] = plusGraph();
+    set->graphs["house0"] = emnav::test::plusGraph();
     using K = sim::TaskKind;
     set->tasks = {task("1_0", K::kVLN, "A", 0, {"A", "B", "D"}, "walk forward then turn right"),
                   task("2_0", K::kVLN, "C", float(M_PI), {"C", "B", "A"}, "walk forward twice"),

@@ -6,6 +6,7 @@
 
 #include "assets/atomic_file.h"
 #include "assets/error.h"
+#include "tests/support/nav_fixtures.h"
 
 #include <gtest/gtest.h>
 
@@ -18,22 +19,6 @@ using namespace emnav::agent;
 namespace fs = std::filesystem;
 
 namespace {
-
-//   C (0,4)
-//   |
-//   B (0,2) -- D (2,2)
-//   |
-//   A (0,0)
-std::shared_ptr<const sim::NavGraph> plusGraph() {
-  std::vector<sim::NavNode> nodes(4);
-  const char* ids[4] = {"A", "B", "C", "D"};
-  const float xy[4][2] = {{0, 0}, {0, 2}, {0, 4}, {2, 2}};
-  for (int i = 0; i < 4; ++i) {
-    nodes[i].id = ids[i];
-    nodes[i].position = sim::Vec3(xy[i][0], xy[i][1], 1.5f);
-  }
-  return std::make_shared<const sim::NavGraph>("house0", nodes, std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {1, 3}});
-}
 
 constexpr int kD = 3;
 float featureValue(int node, int view, int i) { return float(node * 1000 + view * 10 + i); }
@@ -52,7 +37,7 @@ struct Fixture {
     }
     writeFeatureFile(dir / "features.bin", kD, keys, data, {{"cnn", "test"}});
     set->features = FeatureFile::open(dir / "features.bin");
-    set->graphs["house0"] = plusGraph();
+    set->graphs["house0"] = emnav::test::plusGraph();
     sim::Task vln;
     vln.kind = sim::TaskKind::kVLN;
     vln.id = "1_0", vln.scan = "house0", vln.start = "A", vln.heading = 0;
