@@ -122,16 +122,23 @@ const std::vector<std::string>& allowedLabels() {
   return v;
 }
 
+// `count` houses seeded from (seed, i), without colours (those are tested in test_houses_output).
+std::vector<scenes::House>* generateHouses(std::uint64_t seed, int count, int floors) {
+  auto* houses = new std::vector<scenes::House>();
+  for (int i = 0; i < count; ++i) {
+    scenes::HouseParams p;
+    p.seed = scenes::houseSeed(seed, i);
+    p.plan.floors = floors;
+    p.render_colors = false;
+    houses->push_back(scenes::generateHouse(p));
+  }
+  return houses;
+}
+
 class Houses : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    houses_ = new std::vector<scenes::House>();
-    for (int i = 0; i < 200; ++i) {
-      scenes::HouseParams p;
-      p.seed = scenes::houseSeed(12345, i);
-      p.render_colors = false;  // colours are tested in test_houses_output
-      houses_->push_back(scenes::generateHouse(p));
-    }
+    houses_ = generateHouses(12345, 200, 1);
   }
   static void TearDownTestSuite() {
     delete houses_;
@@ -436,14 +443,7 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
 class TwoFloorHouses : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    houses_ = new std::vector<scenes::House>();
-    for (int i = 0; i < 50; ++i) {
-      scenes::HouseParams p;
-      p.seed = scenes::houseSeed(2024, i);
-      p.plan.floors = 2;
-      p.render_colors = false;
-      houses_->push_back(scenes::generateHouse(p));
-    }
+    houses_ = generateHouses(2024, 50, 2);
   }
   static void TearDownTestSuite() {
     delete houses_;
