@@ -68,7 +68,7 @@ nlohmann::json toJson(const ModelConfig& c) {
 
 nlohmann::json toJson(const LearnerConfig& c) {
   return {{"learning_rate", c.learning_rate}, {"gamma", c.gamma},
-          {"bc_weight", c.bc_weight},         {"rl_weight", c.rl_weight},
+          {"bc_weight", c.bc_weight},         {"sampled_bc_weight", c.sampled_bc_weight},         {"rl_weight", c.rl_weight},
           {"value_weight", c.value_weight},   {"env_weight", c.env_weight},
           {"entropy_weight", c.entropy_weight}, {"max_grad_norm", c.max_grad_norm},
           {"max_importance", c.max_importance}, {"checkpoint_vision", c.checkpoint_vision}};
@@ -119,6 +119,7 @@ LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& 
   r.get("learning_rate", c.learning_rate);
   r.get("gamma", c.gamma);
   r.get("bc_weight", c.bc_weight);
+  r.get("sampled_bc_weight", c.sampled_bc_weight);
   r.get("rl_weight", c.rl_weight);
   r.get("value_weight", c.value_weight);
   r.get("env_weight", c.env_weight);

@@ -50,6 +50,10 @@ struct LearnerConfig {
   double learning_rate = 1e-3;
   double gamma = 0.9;            // discount of the shaped rewards
   double bc_weight = 1.0;        // behaviour cloning on teacher-forced trajectories
+  // Behaviour cloning on the sampled trajectories too: at each state the policy reached, the
+  // demonstrated action (reference path while on it, else the shortest way to the goal), as in
+  // DAgger / R2R "student forcing". 0 = sampled trajectories learn from REINFORCE only.
+  double sampled_bc_weight = 0.0;
   double rl_weight = 1.0;        // REINFORCE on sampled trajectories
   double value_weight = 0.5;     // baseline (value head) regression
   double env_weight = 1.0;       // environment classifier loss

@@ -39,23 +39,25 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   auto state = model_->initialState(enc);
   auto prev = torch::zeros({B, F});
 
-  torch::Tensor bc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}), env = torch::zeros({}),
-                entropy = torch::zeros({});
-  double n_bc = 0, n_pg = 0, n_env = 0, env_correct = 0;
+  torch::Tensor bc = torch::zeros({}), sbc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}),
+                env = torch::zeros({}), entropy = torch::zeros({});
+  double n_bc = 0, n_sbc = 0, n_pg = 0, n_env = 0, env_correct = 0;
   for (int t = 0; t < T; ++t) {
     std::vector<const Observation*> ptrs(B, nullptr);
-    std::vector<int64_t> act(B, 0);
-    std::vector<float> tw(B, 0), sw(B, 0), vw(B, 0), rt(B, 0), mu(B, 0);
+    std::vector<int64_t> act(B, 0), demo(B, 0);
+    std::vector<float> tw(B, 0), sw(B, 0), dw(B, 0), vw(B, 0), rt(B, 0), mu(B, 0);
     for (int b = 0; b < B; ++b) {
       if (t >= int(batch[b].steps.size())) continue;
       const auto& s = batch[b].steps[t];
       ptrs[b] = &s.observation;
       act[b] = s.action;
+      demo[b] = std::max(0, s.observation.teacher_action);
       vw[b] = 1;
       if (batch[b].mode == ActMode::kTeacher) {
         tw[b] = 1, ++n_bc;
       } else {
         sw[b] = 1, ++n_pg;
+        if (s.observation.teacher_action >= 0) dw[b] = 1, ++n_sbc;
         rt[b] = returns[b][t];
         mu[b] = s.behaviour_logp;
       }
@@ -69,6 +71,10 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
     auto logp_a = out.log_probs.gather(1, actions.unsqueeze(1)).squeeze(1);
     bc = bc - (teacher_w * logp_a).sum();
     if (n_pg > 0) {
+      if (config_.sampled_bc_weight != 0) {
+        auto demos = torch::from_blob(demo.data(), {B}, torch::kLong).clone();
+        sbc = sbc - (vec(dw) * out.log_probs.gather(1, demos.unsqueeze(1)).squeeze(1)).sum();
+      }
       auto adv = ret - out.value.detach();
       auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
       pg = pg - (sample_w * rho * adv * logp_a).sum();
@@ -88,14 +94,16 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   }
   bc = bc / std::max(1.0, n_bc);
   pg = pg / std::max(1.0, n_pg);
+  sbc = sbc / std::max(1.0, n_sbc);
   value = value / std::max(1.0, n_pg);
   entropy = entropy / std::max(1.0, n_pg);
   env = env / std::max(1.0, n_env);
-  auto total = config_.bc_weight * bc + config_.rl_weight * (pg + config_.value_weight * value) -
+  auto total = config_.bc_weight * bc + config_.sampled_bc_weight * sbc + config_.rl_weight * (pg + config_.value_weight * value) -
                config_.entropy_weight * entropy + config_.env_weight * env;
   if (stats) {
     stats->loss = total.item<double>();
     stats->bc_loss = bc.item<double>();
+    stats->sampled_bc_loss = sbc.item<double>();
     stats->pg_loss = pg.item<double>();
     stats->value_loss = value.item<double>();
     stats->env_loss = env.item<double>();

@@ -13,7 +13,7 @@
 namespace emnav::agent {
 
 struct LearnStats {
-  double loss = 0, bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, entropy = 0;
+  double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, entropy = 0;
   double env_accuracy = 0;  // how often the classifier names the house (chance = 1 / houses)
   int steps = 0;            // decisions in the batch
 };

@@ -96,7 +96,7 @@ IterationStats Trainer::iterate() {
 
   IterationStats s;
   s.iteration = m.iteration;
-  s.loss = ls.loss, s.bc_loss = ls.bc_loss, s.pg_loss = ls.pg_loss, s.value_loss = ls.value_loss;
+  s.loss = ls.loss, s.bc_loss = ls.bc_loss, s.sampled_bc_loss = ls.sampled_bc_loss, s.pg_loss = ls.pg_loss, s.value_loss = ls.value_loss;
   s.env_loss = ls.env_loss, s.env_accuracy = ls.env_accuracy, s.entropy = ls.entropy;
   s.episodes = B, s.steps = ls.steps;
   int n_sampled = 0;

@@ -574,7 +574,7 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
     const double eps = s.episodes / std::max(secs, 1e-9);
     if (spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations)) {
       train_lines.push_back({{"iteration", it},         {"loss", s.loss},
-                             {"bc_loss", s.bc_loss},    {"pg_loss", s.pg_loss},
+                             {"bc_loss", s.bc_loss}, {"sampled_bc_loss", s.sampled_bc_loss},    {"pg_loss", s.pg_loss},
                              {"value_loss", s.value_loss}, {"env_loss", s.env_loss},
                              {"env_accuracy", s.env_accuracy}, {"entropy", s.entropy},
                              {"mean_reward", s.mean_reward}, {"episodes", s.episodes},

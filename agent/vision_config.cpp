@@ -30,6 +30,7 @@ nlohmann::json toJson(const VisionTrainConfig& c) {
           {"torch_threads", c.torch_threads},
           {"progress", c.progress},
           {"views_per_node", c.views_per_node},
+          {"color_jitter", c.color_jitter},
           {"object_min_fraction", c.object_min_fraction},
           {"depth_weight", c.depth_weight},
           {"object_weight", c.object_weight},
@@ -76,6 +77,7 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   r.get("torch_threads", c.torch_threads);
   r.get("progress", c.progress);
   r.get("views_per_node", c.views_per_node);
+  r.get("color_jitter", c.color_jitter);
   r.get("object_min_fraction", c.object_min_fraction);
   r.get("depth_weight", c.depth_weight);
   r.get("object_weight", c.object_weight);
@@ -87,6 +89,7 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   if (!(c.vfov_degrees > 1 && c.vfov_degrees < 179)) throw Error(where, "vfov_degrees must be in (1, 179)");
   if (c.threads <= 0 || c.torch_threads <= 0) throw Error(where, "threads and torch_threads must be positive");
   if (c.views_per_node < 1 || c.views_per_node > 36) throw Error(where, "views_per_node must be in [1, 36]");
+  if (!(c.color_jitter >= 0 && c.color_jitter < 1)) throw Error(where, "color_jitter must be in [0, 1)");
   if (!(c.object_min_fraction > 0 && c.object_min_fraction < 1))
     throw Error(where, "object_min_fraction must be in (0, 1)");
   return c;

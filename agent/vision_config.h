@@ -34,6 +34,11 @@ struct VisionTrainConfig {
   // Pre-training sees this many of each train node's 36 views per epoch (fresh random ones
   // every epoch); 36 = all. Features are always computed for all 36.
   int views_per_node = 8;
+  // Colour augmentation: each pre-training view's brightness and each of its channels are
+  // scaled by a random factor in [1 - j, 1 + j], so that the net cannot tell rooms apart by a
+  // house's palette alone (palettes are drawn per house, so they do not carry over to unseen
+  // houses). 0 = off.
+  double color_jitter = 0;
   double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
   double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0;  // pre-training loss mix
 };

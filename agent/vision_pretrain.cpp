@@ -76,6 +76,20 @@ Losses losses(const VisionOutput& out, const Targets& t, const VisionTrainConfig
   return l;
 }
 
+// Per view: brightness b and channel gains g_c, each uniform in [1 - j, 1 + j]; x * b * g_c,
+// clamped to [0, 1]. Drawn from the pre-training rng so that runs repeat.
+torch::Tensor jitterColours(const torch::Tensor& x, double j, std::mt19937_64& rng) {
+  std::uniform_real_distribution<float> u(float(1 - j), float(1 + j));
+  const std::int64_t n = x.size(0);
+  std::vector<float> gains(std::size_t(n) * 3);
+  for (std::int64_t i = 0; i < n; ++i) {
+    const float b = u(rng);
+    for (int c = 0; c < 3; ++c) gains[std::size_t(i) * 3 + std::size_t(c)] = b * u(rng);
+  }
+  const torch::Tensor g = torch::from_blob(gains.data(), {n, 3, 1, 1}).clone();
+  return (x * g).clamp_(0, 1);
+}
+
 }  // namespace
 
 torch::Tensor viewBatch(const ViewSet& vs, const std::vector<std::size_t>& ids, const std::vector<bool>& flip) {
@@ -140,7 +154,8 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
       std::vector<std::size_t> batch(ids.begin() + std::ptrdiff_t(lo), ids.begin() + std::ptrdiff_t(hi));
       std::vector<bool> flip(batch.size());
       for (std::size_t i = 0; i < flip.size(); ++i) flip[i] = coin(rng);
-      const torch::Tensor x = viewBatch(vs, batch, flip);
+      torch::Tensor x = viewBatch(vs, batch, flip);
+      if (cfg.color_jitter > 0) x = jitterColours(x, cfg.color_jitter, rng);
       const Targets t = targets(vs, batch, flip);
       opt.zero_grad();
       const Losses l = losses(net->forward(x), t, cfg, pos_weight);

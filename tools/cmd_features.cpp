@@ -95,6 +95,10 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("--views-per-node", c.views_per_node, "random views of each train node per epoch (36 = all)")
       ->check(CLI::Range(1, 36))
       ->capture_default_str();
+  cmd->add_option("--color-jitter", c.color_jitter,
+                  "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
+      ->check(CLI::Range(0.0, 0.95))
+      ->capture_default_str();
   cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--seed", c.seed, "random seed (initialisation, sampling)")->capture_default_str();

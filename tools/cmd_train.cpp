@@ -23,7 +23,7 @@ struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
   int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
   int max_steps = 15, max_tokens = 160, total_paths = 0;
-  double lr = 1e-3, teacher_fraction = 0.5, vln_fraction = -1;
+  double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
   std::uint64_t seed = 1;
   std::string task = "vln,ndh", ndh_inputs = "all", env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
   std::string vision, images;
@@ -65,6 +65,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--batch-size")) spec.train.batch_size = o.batch_size;
   if (given("--lr")) spec.train.learner.learning_rate = o.lr;
   if (given("--teacher-fraction")) spec.train.teacher_fraction = o.teacher_fraction;
+  if (given("--sampled-bc-weight")) spec.train.learner.sampled_bc_weight = o.sampled_bc_weight;
   if (given("--max-steps")) spec.train.max_steps = o.max_steps;
   if (given("--eval-every")) spec.eval_every = o.eval_every;
   if (given("--checkpoint-every")) spec.checkpoint_every = o.checkpoint_every;
@@ -119,6 +120,10 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--lr", o->lr, "Adam learning rate")->capture_default_str();
   cmd->add_option("--teacher-fraction", o->teacher_fraction,
                   "part of each batch teacher-forced on the demonstration (the rest sampled, REINFORCE)")
+      ->capture_default_str();
+  cmd->add_option("--sampled-bc-weight", o->sampled_bc_weight,
+                  "behaviour cloning on the sampled part too: the demonstrated action at each state the policy "
+                  "reached (0 = REINFORCE only)")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "decisions per episode at most")->capture_default_str();
   cmd->add_option("--eval-every", o->eval_every, "greedy evaluation on the eval splits every N iterations and at the end (0 = never)")

@@ -1,0 +1,70 @@
+// The learner's imitation terms: behaviour cloning on sampled trajectories scores the
+// demonstrated action at each state the policy reached, not the action it took.
+#include "agent/actor.h"
+#include "agent/learner.h"
+#include "agent/synthetic_world.h"
+
+#include <gtest/gtest.h>
+
+using namespace emnav::agent;
+
+namespace {
+
+struct Fixture {
+  std::shared_ptr<const SyntheticWorld> world;
+  ModelConfig mc;
+  std::vector<std::unique_ptr<Environment>> envs;
+  std::vector<Environment*> ptrs;
+
+  Fixture() {
+    SyntheticWorldConfig wc;
+    wc.episodes_per_house = 4;
+    world = SyntheticWorld::create(wc);
+    mc.vocab_size = world->vocabulary().size();
+    mc.feature_dim = wc.feature_dim;
+    mc.embedding_dim = 16, mc.encoder_hidden = 16, mc.decoder_hidden = 24, mc.attention_dim = 16;
+    mc.num_houses = wc.houses;
+    for (int i = 0; i < 8; ++i) envs.push_back(world->makeEnvironment()), ptrs.push_back(envs.back().get());
+  }
+  std::vector<Trajectory> run(ActMode mode) {
+    torch::manual_seed(4);
+    Actor actor(mc, 1);
+    return actor.run(ptrs, world->episodes(), std::vector<ActMode>(ptrs.size(), mode), 10);
+  }
+  double loss(const std::vector<Trajectory>& batch, double bc, double sampled_bc) {
+    LearnerConfig lc;
+    lc.bc_weight = bc, lc.sampled_bc_weight = sampled_bc, lc.rl_weight = 0, lc.env_weight = 0;
+    torch::manual_seed(21);
+    Learner learner(RcmModel(mc), lc);
+    return learner.loss(batch).item<double>();
+  }
+};
+
+}  // namespace
+
+TEST(AgentLearner, SampledBehaviourCloningScoresTheDemonstratedAction) {
+  Fixture f;
+  const auto teacher = f.run(ActMode::kTeacher);
+  // The same trajectories labelled as sampled: taken action == demonstrated action, so the
+  // sampled-BC term must equal the teacher-forced BC term of the same states.
+  auto relabelled = teacher;
+  for (auto& t : relabelled) t.mode = ActMode::kSample;
+  const double bc = f.loss(teacher, 1, 0);
+  EXPECT_GT(bc, 0.1);
+  EXPECT_NEAR(f.loss(relabelled, 0, 1), bc, 1e-5);
+  EXPECT_NEAR(f.loss(relabelled, 1, 0), 0.0, 1e-9);  // no teacher-forced trajectory left
+  EXPECT_NEAR(f.loss(teacher, 0, 1), 0.0, 1e-9);     // no sampled trajectory
+
+  // Genuinely sampled trajectories: where the policy left the demonstration the target is the
+  // demonstrated action, so the term changes when the demonstrations are replaced by the
+  // actions taken (which is what scoring the taken action would compute).
+  const auto sampled = f.run(ActMode::kSample);
+  int off = 0;
+  for (const auto& t : sampled)
+    for (const auto& s : t.steps) off += s.action != s.observation.teacher_action;
+  ASSERT_GT(off, 0) << "the untrained policy never left the demonstration";
+  auto demo_as_taken = sampled;
+  for (auto& t : demo_as_taken)
+    for (auto& s : t.steps) s.observation.teacher_action = s.action;
+  EXPECT_GT(std::abs(f.loss(demo_as_taken, 0, 1) - f.loss(sampled, 0, 1)), 1e-3);
+}
