@@ -20,7 +20,10 @@ struct VisionNetConfig {
 
 struct VisionTrainConfig {
   VisionNetConfig net;
-  int epochs = 6;
+  // 15 epochs with colour jitter 0.25, against 6 without, on 48 train houses: val_unseen room
+  // accuracy per view 0.314 -> 0.427, object F1 0.20 -> 0.39, depth log MAE 0.46 -> 0.32
+  // (15 epochs without jitter: 0.351, 0.27, 0.42).
+  int epochs = 15;
   int batch_size = 64;
   double learning_rate = 2e-3;
   double vfov_degrees = 60;     // of each of the 36 views (MatterSim's default)
@@ -38,7 +41,7 @@ struct VisionTrainConfig {
   // scaled by a random factor in [1 - j, 1 + j], so that the net cannot tell rooms apart by a
   // house's palette alone (palettes are drawn per house, so they do not carry over to unseen
   // houses). 0 = off.
-  double color_jitter = 0;
+  double color_jitter = 0.25;
   double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
   double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0;  // pre-training loss mix
 };

@@ -39,6 +39,7 @@ agent::VisionTrainConfig tinyConfig() {
   c.batch_size = 32;
   c.learning_rate = 3e-3;
   c.views_per_node = 12;
+  c.color_jitter = 0;  // three tiny epochs: the loss tests below want the plain signal
   c.threads = 2;  // render threads; torch_threads stays 1 (tests run side by side in CI)
   c.progress = false;
   return c;
@@ -202,6 +203,26 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   EXPECT_NEAR(ev["room"]["chance"].get<double>(), 1.0 / double(labels_->room_types.size()), 1e-12);
   // The depth head learns something general after three epochs: better than no prediction.
   EXPECT_LT(ev["depth"]["log_mae"].get<double>(), 1.0);
+}
+
+// Colour jitter is part of pre-training (it changes what the net learns) and is seeded (the
+// same config trains the same net).
+TEST_F(VisionFixture, ColourJitterChangesTrainingRepeatably) {
+  agent::VisionTrainConfig cfg = tinyConfig();
+  cfg.epochs = 1;
+  cfg.net.num_room_types = int(labels_->room_types.size());
+  cfg.net.num_categories = int(labels_->categories.size());
+  auto train = [&](double jitter) {
+    cfg.color_jitter = jitter;
+    torch::manual_seed(1);
+    agent::VisionNet net(cfg.net);
+    agent::pretrainVisionNet(net, *views_, cfg);
+    torch::NoGradGuard ng;
+    return net->features(agent::viewBatch(*views_, {0, 1, 2, 40})).clone();
+  };
+  const torch::Tensor plain = train(0), jittered = train(0.25), again = train(0.25);
+  EXPECT_TRUE(torch::equal(jittered, again));
+  EXPECT_GT((jittered - plain).abs().max().item<float>(), 1e-4);
 }
 
 TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {

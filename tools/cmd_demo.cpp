@@ -1,6 +1,6 @@
 // `emnav demo`: the main job, from nothing to a trained agent and a report in one command.
 // Stages (each reused on a second run when its inputs and options are unchanged):
-//   DIR/houses    `emnav gen-houses` (18 train, 3 val_unseen, 3 test by default)
+//   DIR/houses    `emnav gen-houses` (48 train, 6 val_unseen, 6 test by default)
 //   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
 //   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
 //   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -25,7 +26,11 @@ namespace fs = std::filesystem;
 
 struct DemoOptions {
   std::string out = "emnav-demo";
-  int houses = 24;
+  // 60 rather than the example of 24: with 18 train houses the agent and the view CNN
+  // learnt the houses rather than the task (val_unseen VLN SR 0.26 with 18 train houses, 0.31
+  // with 48, same features and training; notes in agent/README.md), and 6 val_unseen houses
+  // make the val_unseen figures less noisy than 3. Costs about 2 more minutes.
+  int houses = 60;
   std::uint64_t seed = 1;
   int iterations = 1500;
   int eval_every = 250;
@@ -100,11 +105,11 @@ void runDemo(const DemoOptions& o) {
   const std::string threads = std::to_string(o.threads);
   bool upstream_changed = o.force;
 
-  // 1. Houses. 3 of 24 for val_unseen and 3 for test, as the 18/3/3.
+  // 1. Houses. A tenth each for val_unseen and test, at least 3 (24 houses: the 18/3/3).
   banner(1, "houses");
   auto t0 = Clock::now();
   const fs::path houses = dir / "houses";
-  const double held_out = o.houses >= 24 ? 3.0 / o.houses : 0.15;
+  const double held_out = o.houses >= 24 ? std::max(3.0, std::round(0.1 * o.houses)) / o.houses : 0.15;
   const nlohmann::json house_args = {"gen-houses",     "--count", std::to_string(o.houses),  "--seed",
                                      std::to_string(o.seed),     "--out",   houses.string(), "--val-fraction",
                                      std::to_string(held_out),   "--test-fraction", std::to_string(held_out),
@@ -261,7 +266,7 @@ void addDemoCommand(CLI::App& app) {
               "multitask environment-agnostic agent; evaluate it against the random and shortest-path agents; "
               "print the table and write DIR/summary.json. Work already done is reused.");
   c->add_option("--out", o->out, "output folder")->capture_default_str();
-  c->add_option("--houses", o->houses, "houses to generate (24: 18 train, 3 val_unseen, 3 test)")
+  c->add_option("--houses", o->houses, "houses to generate (a tenth each, at least 3, for val_unseen and test; 60: 48/6/6)")
       ->check(CLI::Range(3, 10000))
       ->capture_default_str();
   c->add_option("--seed", o->seed, "seed of every stage")->capture_default_str();
