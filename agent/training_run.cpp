@@ -38,6 +38,7 @@ nlohmann::json toJson(const RunSpec& s) {
           {"train", toJson(s.train)},
           {"task_names", s.task_names},
           {"ndh_inputs", s.ndh_inputs},
+          {"ndh_supervision", s.ndh_supervision},
           {"vln_fraction", s.vln_fraction},
           {"total_paths", s.total_paths},
           {"iterations", s.iterations},
@@ -68,6 +69,8 @@ void validate(const RunSpec& s, const std::string& where) {
   } catch (const Error& e) {
     throw Error(where, e.what());
   }
+  if (s.ndh_supervision != "trusted" && s.ndh_supervision != "goal")
+    throw Error(where, "ndh_supervision (--ndh-supervision): expected trusted or goal, got '" + s.ndh_supervision + "'");
   if (s.iterations < 0) throw Error(where, "iterations must be >= 0");
   if (s.eval_every < 0 || s.checkpoint_every < 0 || s.log_every < 0)
     throw Error(where, "eval_every, checkpoint_every and log_every must be >= 0");
@@ -98,6 +101,7 @@ RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where) {
   if (const auto* train = r.sub("train")) s.train = trainConfigFromJson(*train, where + ": train");
   r.get("task_names", s.task_names);
   r.get("ndh_inputs", s.ndh_inputs);
+  r.get("ndh_supervision", s.ndh_supervision);
   r.get("vln_fraction", s.vln_fraction);
   r.get("total_paths", s.total_paths);
   r.get("iterations", s.iterations);
@@ -224,7 +228,7 @@ std::vector<Task> runTasks(const RunSpec& spec) {
 }
 
 // Loads houses, task files, graphs and features and checks them against each other; writes
-// nothing. Train NDH uses CVDN's trusted path (mixed supervision), evaluation the planner's.
+// nothing. Train NDH uses spec.ndh_supervision's paths, evaluation the planner's.
 RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::string>& eval_splits,
                    const std::vector<fs::path>& task_files = {}) {
   RunWorld w;
@@ -280,6 +284,9 @@ RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::
   w.graphs = sim::GraphMap(loaded.begin(), loaded.end());
   // Player paths may skip nodes (CVDN records them with gaps): only R2R paths must be walks.
   for (const auto& f : files) sim::validateTaskFile(f, w.graphs, f.kind == sim::TaskKind::kVLN);
+  if (spec.ndh_supervision == "goal")
+    for (auto& s : w.train)
+      if (s.task == Task::kNdh) sim::useGoalRoomPaths(s.tasks, w.graphs);
 
   auto features = FeatureFile::open(spec.features);
   for (const auto& scan : scans) {

@@ -39,6 +39,10 @@ struct RunSpec {
   TrainConfig train;
   std::vector<std::string> task_names = {"vln", "ndh"};  // --tasks
   std::string ndh_inputs = "all";  // t0 | t0,ai | t0,ai,qi | all
+  // Train NDH reference paths: "trusted" (CVDN's: the player path when it passed the end of the
+  // planner's 5-edge segment, else that segment) or "goal" (to the goal room, sim/task.h
+  // useGoalRoomPaths). Evaluation always scores against the planner path and the goal room.
+  std::string ndh_supervision = "trusted";
   double vln_fraction = -1;        // with total_paths > 0: the fixed-size mixture study
   int total_paths = 0;
   int iterations = 2000;

@@ -4,6 +4,8 @@
 #include "assets/error.h"
 #include "sim/nav_graph.h"
 
+#include <algorithm>
+
 namespace emnav::sim {
 
 const char* taskKindName(TaskKind k) { return k == TaskKind::kVLN ? "vln" : "ndh"; }
@@ -75,6 +77,29 @@ std::vector<Task> tasksFromNdh(const std::vector<NdhEntry>& entries, NdhPath ref
     out.push_back(std::move(t));
   }
   return out;
+}
+
+void useGoalRoomPaths(std::vector<Task>& tasks, const std::map<std::string, std::shared_ptr<const NavGraph>>& graphs) {
+  for (auto& t : tasks) {
+    if (t.kind != TaskKind::kNDH || t.goal_region.empty()) continue;
+    auto it = graphs.find(t.scan);
+    if (it == graphs.end()) throw Error("task " + t.id, "no nav graph for scan '" + t.scan + "'");
+    const NavGraph& g = *it->second;
+    const auto& region = t.goal_region;
+    const auto& player = t.player_path;
+    bool walk = !player.empty() && player.front() == t.start &&
+                std::find(region.begin(), region.end(), player.back()) != region.end();
+    for (std::size_t k = 1; walk && k < player.size(); ++k) walk = g.adjacent(g.index(player[k - 1]), g.index(player[k]));
+    if (walk) {
+      t.path = player;
+      continue;
+    }
+    const int start = g.index(t.start);
+    int best = g.index(region.front());
+    for (const auto& v : region)
+      if (g.distance(start, g.index(v)) < g.distance(start, best)) best = g.index(v);
+    t.path = g.shortestPath(t.start, g.node(best).id);
+  }
 }
 
 TaskFile loadTaskFile(const std::filesystem::path& file, NdhPath ref) {

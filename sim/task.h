@@ -48,6 +48,14 @@ std::vector<Task> tasksFromNdh(const std::vector<NdhEntry>& entries, NdhPath ref
 // separator tokens <TAR>, <NAV>, <ORA>.
 std::string ndhInstructionText(const std::string& target, const std::vector<DialogTurn>& dialog);
 
+// Supervision to the goal room instead of CVDN's planner segment (the issue's "mixed
+// supervision"): each NDH task's path becomes the navigator's path when that is a walk
+// ending in the goal region, else the shortest path from the start to the nearest node of
+// the goal region. CVDN's planner path covers at most 5 edges and often stops short of the
+// goal room, so an agent taught on it learns to stop short too. VLN tasks are left alone.
+// Throws emnav::Error naming the task when its scan has no graph.
+void useGoalRoomPaths(std::vector<Task>& tasks, const std::map<std::string, std::shared_ptr<const NavGraph>>& graphs);
+
 // A task file: R2R (entries have "path_id") or NDH (entries have "inst_idx").
 struct TaskFile {
   std::string file;

@@ -25,7 +25,7 @@ struct TrainOptions {
   int max_steps = 15, max_tokens = 160, total_paths = 0;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
   std::uint64_t seed = 1;
-  std::string task = "vln,ndh", ndh_inputs = "all", env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
+  std::string task = "vln,ndh", ndh_inputs = "all", ndh_supervision = agent::RunSpec{}.ndh_supervision, env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
   std::string vision, images;
   bool separate_encoders = false, finetune_vision = false, resume = false;
 };
@@ -76,6 +76,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--threads") || (o.config.empty() && !o.resume)) spec.train.threads = o.threads;
   if (given("--task")) spec.task_names = splitList(o.task);
   if (given("--ndh-inputs")) spec.ndh_inputs = o.ndh_inputs;
+  if (given("--ndh-supervision")) spec.ndh_supervision = o.ndh_supervision;
   if (given("--max-tokens")) spec.max_tokens = o.max_tokens;
   if (given("--separate-encoders")) spec.train.model.separate_encoders = true;
   if (given("--env-loss")) spec.train.model.env_loss = agent::parseEnvLoss(o.env_loss);
@@ -142,6 +143,12 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--ndh-inputs", o->ndh_inputs,
                   "dialog parts the agent reads: t0 (target), t0,ai (+ last answer), t0,ai,qi (+ last question), all")
       ->check(CLI::IsMember({"t0", "t0,ai", "t0,ai,qi", "all"}))
+      ->capture_default_str();
+  cmd->add_option("--ndh-supervision", o->ndh_supervision,
+                  "train NDH reference: trusted (CVDN: the planner's segment of at most 5 edges, or the player's "
+                  "path past it) or goal (the player's path when it ends in the goal room, else the shortest path "
+                  "there)")
+      ->check(CLI::IsMember({"trusted", "goal"}))
       ->capture_default_str();
   cmd->add_option("--max-tokens", o->max_tokens, "instruction / dialog tokens kept (NDH keeps the target and the newest turns)")
       ->capture_default_str();
