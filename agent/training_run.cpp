@@ -39,6 +39,7 @@ nlohmann::json toJson(const RunSpec& s) {
           {"task_names", s.task_names},
           {"ndh_inputs", s.ndh_inputs},
           {"ndh_supervision", s.ndh_supervision},
+          {"ndh_newest_first", s.ndh_newest_first},
           {"vln_fraction", s.vln_fraction},
           {"total_paths", s.total_paths},
           {"iterations", s.iterations},
@@ -102,6 +103,7 @@ RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where) {
   r.get("task_names", s.task_names);
   r.get("ndh_inputs", s.ndh_inputs);
   r.get("ndh_supervision", s.ndh_supervision);
+  r.get("ndh_newest_first", s.ndh_newest_first);
   r.get("vln_fraction", s.vln_fraction);
   r.get("total_paths", s.total_paths);
   r.get("iterations", s.iterations);
@@ -437,15 +439,17 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
   std::vector<std::vector<std::string>> texts[kNumTasks];
   for (const auto& s : w.train)
-    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, inputs, spec.max_tokens));
+    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, inputs, spec.max_tokens, spec.ndh_newest_first));
   const Vocabulary vocab = buildRunVocabulary(texts[0], texts[1], spec.vocab_min_count);
 
   spec.train.model.vocab_size = vocab.size();
   spec.train.model.feature_dim = w.set->featureDim();
   spec.train.model.num_houses = int(w.train_houses.size());
 
-  for (auto& s : w.train) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens);
-  for (auto& s : w.eval) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0);
+  for (auto& s : w.train)
+    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, -1, spec.ndh_newest_first);
+  for (auto& s : w.eval)
+    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0, spec.ndh_newest_first);
 
   std::vector<Episode> pool;
   if (spec.total_paths > 0) {
@@ -640,7 +644,7 @@ OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& split
                                             std::to_string(spec.train.model.feature_dim - 4));
   const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
   for (auto& s : w.eval) {
-    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0);
+    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0, spec.ndh_newest_first);
     r.pool.insert(r.pool.end(), s.episodes.begin(), s.episodes.end());
   }
   return r;

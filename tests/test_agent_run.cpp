@@ -196,6 +196,13 @@ TEST(AgentRun, NdhInputsSelectTheExpectedDialogParts) {
   // The cap keeps the target and the newest tokens.
   EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 6), (V{"<TAR>", "sofa", ",", "the", "kitchen", "."}));
   EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 1), (V{"<TAR>"}));
+  // Newest first: the latest answer right after the target; a cap drops the oldest turns.
+  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 0, true),
+            (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?", "<ORA>", "go",
+               "left", ".", "<NAV>", "where", "now", "?"}));
+  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 8, true), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, parseNdhInputs("t0,ai,qi"), 0, true),
+            (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?"}));
   // VLN ignores the NDH inputs and keeps the first tokens.
   sim::Task v;
   v.instruction = "Walk past the sofa. Stop.";

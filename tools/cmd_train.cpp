@@ -27,7 +27,7 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   std::string task = "vln,ndh", ndh_inputs = "all", ndh_supervision = agent::RunSpec{}.ndh_supervision, env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
   std::string vision, images;
-  bool separate_encoders = false, finetune_vision = false, resume = false;
+  bool ndh_newest_first = false, separate_encoders = false, finetune_vision = false, resume = false;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -77,6 +77,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--task")) spec.task_names = splitList(o.task);
   if (given("--ndh-inputs")) spec.ndh_inputs = o.ndh_inputs;
   if (given("--ndh-supervision")) spec.ndh_supervision = o.ndh_supervision;
+  if (given("--ndh-newest-first")) spec.ndh_newest_first = true;
   if (given("--max-tokens")) spec.max_tokens = o.max_tokens;
   if (given("--separate-encoders")) spec.train.model.separate_encoders = true;
   if (given("--env-loss")) spec.train.model.env_loss = agent::parseEnvLoss(o.env_loss);
@@ -150,6 +151,9 @@ void addTrainCommand(CLI::App& app) {
                   "there)")
       ->check(CLI::IsMember({"trusted", "goal"}))
       ->capture_default_str();
+  cmd->add_flag("--ndh-newest-first", o->ndh_newest_first,
+                "read the dialog turns newest first, so the latest answer follows the target whatever the dialog's "
+                "length");
   cmd->add_option("--max-tokens", o->max_tokens, "instruction / dialog tokens kept (NDH keeps the target and the newest turns)")
       ->capture_default_str();
   cmd->add_flag("--separate-encoders", o->separate_encoders, "one language encoder per task (ablation)");
