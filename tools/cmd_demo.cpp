@@ -84,11 +84,20 @@ std::vector<std::string> toArgs(const nlohmann::json& args) {
   return v;
 }
 
-struct StageTimer {
-  std::string name;
-  Clock::time_point t0 = Clock::now();
-  bool reused = false;
-};
+// One stage made by an emnav subcommand: reused when nothing upstream changed and the stage
+// log has the same arguments and `output` exists; otherwise run (and recorded once done), which
+// makes every later stage stale.
+void runStage(StageLog& stages, const std::string& name, const nlohmann::json& args, const fs::path& dir,
+              const fs::path& output, void (*add)(CLI::App&), bool& upstream_changed) {
+  if (!upstream_changed && stages.upToDate(name, args, output)) {
+    std::printf("reusing %s\n", dir.c_str());
+    return;
+  }
+  stages.forget(name);
+  runSubcommand(toArgs(args), add);
+  stages.record(name, args);
+  upstream_changed = true;
+}
 
 void banner(int k, const char* what) { std::printf("\n== %d/5 %s\n", k, what); std::fflush(stdout); }
 
@@ -114,14 +123,7 @@ void runDemo(const DemoOptions& o) {
                                      std::to_string(o.seed),     "--out",   houses.string(), "--val-fraction",
                                      std::to_string(held_out),   "--test-fraction", std::to_string(held_out),
                                      "--threads",      threads};
-  if (!upstream_changed && stages.upToDate("houses", house_args, houses / "houses.json")) {
-    std::printf("reusing %s\n", houses.c_str());
-  } else {
-    stages.forget("houses");
-    runSubcommand(toArgs(house_args), addGenHousesCommand);
-    stages.record("houses", house_args);
-    upstream_changed = true;
-  }
+  runStage(stages, "houses", house_args, houses, houses / "houses.json", addGenHousesCommand, upstream_changed);
   timings["houses"] = secondsSince(t0);
 
   // 2. Graphs and tasks.
@@ -132,14 +134,7 @@ void runDemo(const DemoOptions& o) {
                                     "--out",            tasks.string(),    "--seed",
                                     std::to_string(o.seed), "--vln-per-house", std::to_string(o.vln_per_house),
                                     "--ndh-per-house",  std::to_string(o.ndh_per_house), "--threads", threads};
-  if (!upstream_changed && stages.upToDate("tasks", task_args, tasks / "config.json")) {
-    std::printf("reusing %s\n", tasks.c_str());
-  } else {
-    stages.forget("tasks");
-    runSubcommand(toArgs(task_args), addGenTasksCommand);
-    stages.record("tasks", task_args);
-    upstream_changed = true;
-  }
+  runStage(stages, "tasks", task_args, tasks, tasks / "config.json", addGenTasksCommand, upstream_changed);
   timings["tasks"] = secondsSince(t0);
 
   // 3. Vision features (buildFeatures reuses its own output when inputs and config match).
