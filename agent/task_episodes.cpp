@@ -47,18 +47,19 @@ std::vector<sim::DialogTurn> selectDialog(const std::vector<sim::DialogTurn>& di
   return out;
 }
 
-std::vector<std::string> taskTokens(const sim::Task& task, NdhInputs inputs, int max_tokens, bool newest_first) {
+std::vector<std::string> taskTokens(const sim::Task& task, const TextOptions& text) {
+  const int max_tokens = text.max_tokens;
   if (task.kind == sim::TaskKind::kVLN) {
     auto t = tokenize(task.instruction);
     if (max_tokens > 0 && int(t.size()) > max_tokens) t.resize(max_tokens);
     return t;
   }
   auto target = tokenize(sim::ndhInstructionText(task.target, {}));
-  auto turns = selectDialog(task.dialog, inputs);
-  if (newest_first) std::reverse(turns.begin(), turns.end());
+  auto turns = selectDialog(task.dialog, text.ndh_inputs);
+  if (text.newest_first) std::reverse(turns.begin(), turns.end());
   auto all = tokenize(sim::ndhInstructionText(task.target, turns));
   if (max_tokens <= 0 || int(all.size()) <= max_tokens) return all;
-  if (newest_first) {
+  if (text.newest_first) {
     all.resize(std::size_t(max_tokens));
     return all;
   }
@@ -109,8 +110,8 @@ std::vector<std::size_t> sampleWithoutReplacement(std::size_t available, int cou
 }
 
 std::vector<Episode> makeEpisodes(const std::vector<sim::Task>& tasks, std::int64_t key_offset, const Vocabulary& vocab,
-                                  const std::map<std::string, int>& house_ids, NdhInputs inputs, int max_tokens,
-                                  int unknown_house, bool newest_first) {
+                                  const std::map<std::string, int>& house_ids, const TextOptions& text,
+                                  int unknown_house) {
   std::vector<Episode> out;
   out.reserve(tasks.size());
   for (std::size_t i = 0; i < tasks.size(); ++i) {
@@ -126,7 +127,7 @@ std::vector<Episode> makeEpisodes(const std::vector<sim::Task>& tasks, std::int6
     else
       throw Error("task " + t.id, "scan '" + t.scan + "' is not a training house");
     e.key = key_offset + std::int64_t(i);
-    e.tokens = vocab.encode(taskTokens(t, inputs, max_tokens, newest_first));
+    e.tokens = vocab.encode(taskTokens(t, text));
     out.push_back(std::move(e));
   }
   return out;

@@ -24,13 +24,19 @@ const char* ndhInputsName(NdhInputs n);
 // The dialog turns the agent reads, in dialog order.
 std::vector<sim::DialogTurn> selectDialog(const std::vector<sim::DialogTurn>& dialog, NdhInputs inputs);
 
+// How a task becomes the agent's text (a run's RunSpec fixes it once).
+struct TextOptions {
+  NdhInputs ndh_inputs = NdhInputs::kAll;
+  int max_tokens = 0;         // 0 = no cap
+  bool newest_first = false;  // NDH: the selected turns in reverse order
+};
+
 // Tokens of what the agent reads: VLN the instruction (first max_tokens), NDH
 // sim::ndhInstructionText of the selected turns; when longer than max_tokens the target part
 // ("<TAR> target") is kept and the oldest dialog tokens are dropped (the latest turns matter
-// most). max_tokens 0 = no cap. newest_first (NDH): the selected turns in reverse order, so that
-// the latest answer always sits right after the target whatever the dialog's length (then the
-// newest tokens are the first ones, and a cap drops the oldest from the end).
-std::vector<std::string> taskTokens(const sim::Task& task, NdhInputs inputs, int max_tokens, bool newest_first = false);
+// most). newest_first puts the latest answer right after the target whatever the dialog's
+// length (the newest tokens are then the first ones, and a cap drops the oldest from the end).
+std::vector<std::string> taskTokens(const sim::Task& task, const TextOptions& text);
 
 // Union over tasks (VLN, NDH) of the tokens seen at least min_count times in that task's
 // texts; VLN's words first, then NDH's new ones, each in Vocabulary::build order.
@@ -51,7 +57,7 @@ std::vector<std::size_t> sampleWithoutReplacement(std::size_t available, int cou
 // when the scan is not listed and unknown_house >= 0 (unseen houses at evaluation; the label
 // only matters for the training loss). Throws emnav::Error for an unknown scan otherwise.
 std::vector<Episode> makeEpisodes(const std::vector<sim::Task>& tasks, std::int64_t key_offset, const Vocabulary& vocab,
-                                  const std::map<std::string, int>& house_ids, NdhInputs inputs, int max_tokens,
-                                  int unknown_house = -1, bool newest_first = false);
+                                  const std::map<std::string, int>& house_ids, const TextOptions& text,
+                                  int unknown_house = -1);
 
 }  // namespace emnav::agent

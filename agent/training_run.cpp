@@ -229,6 +229,10 @@ std::vector<Task> runTasks(const RunSpec& spec) {
   return out;
 }
 
+TextOptions textOptions(const RunSpec& spec) {
+  return {parseNdhInputs(spec.ndh_inputs), spec.max_tokens, spec.ndh_newest_first};
+}
+
 // Loads houses, task files, graphs and features and checks them against each other; writes
 // nothing. Train NDH uses spec.ndh_supervision's paths, evaluation the planner's.
 RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::string>& eval_splits,
@@ -436,20 +440,18 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
 
   // Everything is read and checked before anything is written.
   RunWorld w = loadWorld(spec, true, spec.eval_splits);
-  const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
+  const TextOptions text = textOptions(spec);
   std::vector<std::vector<std::string>> texts[kNumTasks];
   for (const auto& s : w.train)
-    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, inputs, spec.max_tokens, spec.ndh_newest_first));
+    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, text));
   const Vocabulary vocab = buildRunVocabulary(texts[0], texts[1], spec.vocab_min_count);
 
   spec.train.model.vocab_size = vocab.size();
   spec.train.model.feature_dim = w.set->featureDim();
   spec.train.model.num_houses = int(w.train_houses.size());
 
-  for (auto& s : w.train)
-    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, -1, spec.ndh_newest_first);
-  for (auto& s : w.eval)
-    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0, spec.ndh_newest_first);
+  for (auto& s : w.train) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text);
+  for (auto& s : w.eval) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text, 0);
 
   std::vector<Episode> pool;
   if (spec.total_paths > 0) {
@@ -642,9 +644,9 @@ OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& split
     throw Error(spec.features.string(), "features have " + std::to_string(w.set->featureDim() - 4) +
                                             " dimensions but the run was trained on " +
                                             std::to_string(spec.train.model.feature_dim - 4));
-  const NdhInputs inputs = parseNdhInputs(spec.ndh_inputs);
+  const TextOptions text = textOptions(spec);
   for (auto& s : w.eval) {
-    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, inputs, spec.max_tokens, 0, spec.ndh_newest_first);
+    s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text, 0);
     r.pool.insert(r.pool.end(), s.episodes.begin(), s.episodes.end());
   }
   return r;

@@ -43,7 +43,7 @@ struct RunSpec {
   // planner's 5-edge segment, else that segment) or "goal" (to the goal room, sim/task.h
   // useGoalRoomPaths). Evaluation always scores against the planner path and the goal room.
   std::string ndh_supervision = "trusted";
-  // The agent reads the dialog turns newest first (agent/task_episodes.h taskTokens).
+  // The agent reads the dialog turns newest first (agent/task_episodes.h TextOptions).
   bool ndh_newest_first = false;
   double vln_fraction = -1;        // with total_paths > 0: the fixed-size mixture study
   int total_paths = 0;

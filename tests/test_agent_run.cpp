@@ -186,27 +186,27 @@ TEST(AgentRun, NdhInputsSelectTheExpectedDialogParts) {
               {1, "navigator", "Upstairs?"},
               {1, "oracle", "No, the kitchen."}};
   using V = std::vector<std::string>;
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("t0"), 0), (V{"<TAR>", "sofa"}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("t0,ai"), 0), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("t0,ai,qi"), 0),
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0"), 0}), (V{"<TAR>", "sofa"}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai"), 0}), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0}),
             (V{"<TAR>", "sofa", "<NAV>", "upstairs", "?", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 0),
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0}),
             (V{"<TAR>", "sofa", "<NAV>", "where", "now", "?", "<ORA>", "go", "left", ".", "<NAV>", "upstairs", "?",
                "<ORA>", "no", ",", "the", "kitchen", "."}));
   // The cap keeps the target and the newest tokens.
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 6), (V{"<TAR>", "sofa", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 1), (V{"<TAR>"}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 6}), (V{"<TAR>", "sofa", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 1}), (V{"<TAR>"}));
   // Newest first: the latest answer right after the target; a cap drops the oldest turns.
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 0, true),
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?", "<ORA>", "go",
                "left", ".", "<NAV>", "where", "now", "?"}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("all"), 8, true), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, parseNdhInputs("t0,ai,qi"), 0, true),
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 8, true}), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?"}));
   // VLN ignores the NDH inputs and keeps the first tokens.
   sim::Task v;
   v.instruction = "Walk past the sofa. Stop.";
-  EXPECT_EQ(taskTokens(v, parseNdhInputs("t0"), 4), (V{"walk", "past", "the", "sofa"}));
+  EXPECT_EQ(taskTokens(v, {parseNdhInputs("t0"), 4}), (V{"walk", "past", "the", "sofa"}));
   EXPECT_NE(errorOf([] { parseNdhInputs("qi"); }).find("--ndh-inputs"), std::string::npos);
 }
 
