@@ -193,6 +193,38 @@ std::string sharpTurn(bool left, std::mt19937_64& rng) {
 
 }  // namespace
 
+std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt19937_64& rng,
+                                         bool* names_room) const {
+  const NavGraph& g = *h_.graph;
+  if (names_room) *names_room = false;
+  const double d_next = wrapAngle(float(g.heading(v, next) - facing));
+  const Turn t = classifyTurn(d_next);
+  // Angles as seen after the turn: behind you, left and right swap.
+  auto afterTurn = [&](double d) { return t == Turn::kAround ? double(wrapAngle(float(d - M_PI))) : d; };
+  const double a_next = afterTurn(d_next);
+  std::vector<int> others;
+  for (const auto& nb : g.neighbors(v)) {
+    if (nb.node == next) continue;
+    const double d = wrapAngle(float(g.heading(v, nb.node) - facing));
+    if (classifyTurn(d) == t || std::abs(wrapAngle(float(d - d_next))) < 30 * kDeg) others.push_back(nb.node);
+  }
+  if (others.empty()) return "";
+  const int next_room = h_.node_room[std::size_t(next)];
+  bool room_unique = next_room >= 0 && next_room != h_.node_room[std::size_t(v)] && !h_.roomLabel(next).empty();
+  for (int o : others) room_unique = room_unique && h_.node_room[std::size_t(o)] != next_room;
+  if (room_unique && chance(rng, 0.5)) {
+    if (names_room) *names_room = true;
+    return pick(rng, {" into ", " towards ", " and go into "}) + room(h_.roomLabel(next), rng);
+  }
+  int left_of_next = 0, right_of_next = 0;  // other candidates on either side of next
+  for (int o : others)
+    (afterTurn(wrapAngle(float(g.heading(v, o) - facing))) < a_next ? left_of_next : right_of_next)++;
+  const std::string which = left_of_next == 0 ? "left" : right_of_next == 0 ? "right" : "middle";
+  if (which == "middle") return pick(rng, {" and take the middle one", " and take the middle way"});
+  return fill(pick(rng, {" and take the {w} one", ", keeping {w}", " and take the {w}most way", " and stay {w}"}), "{w}",
+              which);
+}
+
 void InstructionGrammar::walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng,
                               Clauses& out) const {
   const NavGraph& g = *h_.graph;
@@ -229,13 +261,16 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
     const double delta = wrapAngle(float(head[k] - (k == 0 ? start_heading : head[k - 1])));
     Turn t = classifyTurn(delta);
     std::string c;
+    const double facing = k == 0 ? start_heading : head[k - 1];
+    bool way_names_room = false;  // then the clause already says which room this step enters
     if (k == 0) {
-      if (t != Turn::kStraight) c = turnClause(t, rng);
-      else if (chance(rng, 0.6)) c = turnClause(Turn::kStraight, rng);
+      // The first step always says which way when another one reads the same.
+      const std::string way = whichWay(v, next, facing, rng, &way_names_room);
+      if (t != Turn::kStraight || !way.empty() || chance(rng, 0.6)) c = turnClause(t, rng) + way;
     } else if (t == Turn::kAround) {
-      c = sharpTurn(delta < 0, rng);
+      c = sharpTurn(delta < 0, rng) + whichWay(v, next, facing, rng, &way_names_room);
     } else if (t == Turn::kLeft || t == Turn::kRight || (style == 0 && t != Turn::kStraight && chance(rng, 0.3))) {
-      c = turnClause(t, rng);
+      c = turnClause(t, rng) + whichWay(v, next, facing, rng, &way_names_room);
       if (chance(rng, p_landmark * 0.5))
         if (int o = landmarkAt(v, 2.0f, out.named))
           c += pick(rng, {" at ", " by ", " next to ", " when you reach ", " just past "}) + name(o, v, chance(rng, 0.7));
@@ -243,7 +278,9 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
     // Rooms: leaving the start room, passing through, entering the last.
     const bool change = h_.node_room[std::size_t(v)] != h_.node_room[std::size_t(next)];
     std::string r;
-    if (change) {
+    if (change && way_names_room) {
+      left_start = true;
+    } else if (change) {
       std::size_t run_end = k + 1;  // last path index in next's room
       while (run_end < n && h_.node_room[std::size_t(path[run_end + 1])] == h_.node_room[std::size_t(next)]) ++run_end;
       const bool final_room = run_end == n;

@@ -46,6 +46,13 @@ class InstructionGrammar {
   // "left" / "right" / "ahead" / "behind you" of a heading relative to `facing`.
   static std::string sideOf(double heading, double facing);
 
+  // What tells the step v -> next apart from the other neighbours of v that a listener
+  // facing `facing` would read into the same turn words (same turn class, or within 30
+  // degrees): "" when none does; else " into the kitchen" when next alone leads to its room,
+  // or which of them to take, counted from the left after turning (" and take the left
+  // one", " and take the middle one"). `names_room` (if given) tells which of the two it is.
+  std::string whichWay(int v, int next, double facing, std::mt19937_64& rng, bool* names_room = nullptr) const;
+
  private:
   struct Clauses;
   void walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng, Clauses& out) const;

@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <filesystem>
 #include <map>
@@ -206,6 +207,65 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
     const auto& last = *inst.back();
     EXPECT_TRUE(std::find(last.end_panos.begin(), last.end_panos.end(), last.player_path.back()) != last.end_panos.end());
   }
+}
+
+// The oracle and the instructions say which way when two neighbours read the same ("turn
+// left" with two doors on the left): the room only that step enters, or the one to take
+// counted from the left after the turn; nothing when the step is the only one that way.
+TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
+  std::mt19937_64 rng(3);
+  int ambiguous = 0, by_room = 0, by_side = 0;
+  for (const auto& h : world().houses) {
+    const InstructionGrammar grammar(h);
+    const NavGraph& g = *h.graph;
+    for (int v = 0; v < g.size(); ++v)
+      for (const auto& step : g.neighbors(v))
+        for (int f = 0; f < 8; ++f) {
+          const double facing = f * M_PI / 4;
+          const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
+          std::vector<int> same;  // the other neighbours with the same turn words
+          for (const auto& o : g.neighbors(v))
+            if (o.node != step.node && classifyTurn(wrapAngle(float(g.heading(v, o.node) - facing))) == t)
+              same.push_back(o.node);
+          bool names_room = true;
+          const std::string way = grammar.whichWay(v, step.node, facing, rng, &names_room);
+          if (!same.empty()) {
+            ASSERT_FALSE(way.empty()) << h.scan << " node " << v;
+            ++ambiguous;
+          }
+          if (way.empty()) {
+            EXPECT_FALSE(names_room);
+            continue;
+          }
+          if (names_room) {
+            ++by_room;
+            for (int o : same) EXPECT_NE(h.node_room[std::size_t(o)], h.node_room[std::size_t(step.node)]) << way;
+            std::vector<std::string> names = roomNames(h.roomLabel(step.node));
+            names.push_back(h.roomLabel(step.node));
+            bool said = false;
+            for (const auto& n : names) said = said || way.find(" the " + n) != std::string::npos;
+            EXPECT_TRUE(said) << way << " for a step into the " << h.roomLabel(step.node);
+            continue;
+          }
+          ++by_side;
+          // Left and right as seen after the turn (behind you they swap).
+          auto seen = [&](int n) {
+            const double d = wrapAngle(float(g.heading(v, n) - facing));
+            return t == Turn::kAround ? double(wrapAngle(float(d - M_PI))) : d;
+          };
+          const bool left = way.find("left") != std::string::npos, right = way.find("right") != std::string::npos;
+          const bool middle = way.find("middle") != std::string::npos;
+          ASSERT_EQ(int(left) + int(right) + int(middle), 1) << way;
+          for (int o : same) {
+            if (left) EXPECT_LT(seen(step.node), seen(o)) << way;
+            if (right) EXPECT_GT(seen(step.node), seen(o)) << way;
+          }
+        }
+  }
+  std::printf("which way: %d ambiguous steps, %d told by room, %d by side\n", ambiguous, by_room, by_side);
+  EXPECT_GT(ambiguous, 50);
+  EXPECT_GT(by_room, 5);
+  EXPECT_GT(by_side, 20);
 }
 
 TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
