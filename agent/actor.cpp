@@ -44,7 +44,7 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
   auto text = collateText(eps);
   auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
   auto state = model_->initialState(enc);
-  auto prev = torch::zeros({B, F});
+  auto prev = model_->noAction(B);
   std::vector<bool> active(B, true);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (int t = 0; t < max_steps; ++t) {

@@ -59,6 +59,7 @@ nlohmann::json toJson(const ModelConfig& c) {
           {"num_houses", c.num_houses},
           {"separate_encoders", c.separate_encoders},
           {"prev_action_input", c.prev_action_input},
+          {"orientation_repeat", c.orientation_repeat},
           {"env_loss", envLossName(c.env_loss)},
           {"grl_lambda", c.grl_lambda},
           {"dropout", c.dropout},
@@ -97,6 +98,7 @@ ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& wher
   r.get("num_houses", c.num_houses);
   r.get("separate_encoders", c.separate_encoders);
   r.get("prev_action_input", c.prev_action_input);
+  r.get("orientation_repeat", c.orientation_repeat);
   r.get("env_loss", env_loss);
   r.get("grl_lambda", c.grl_lambda);
   r.get("dropout", c.dropout);
@@ -105,8 +107,9 @@ ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& wher
   r.finish();
   c.env_loss = parseEnvLoss(env_loss);
   for (int v : {c.feature_dim, c.embedding_dim, c.encoder_hidden, c.decoder_hidden, c.attention_dim,
-                c.classifier_hidden, c.num_houses})
-    if (v <= 0) throw Error(where, "model sizes and num_houses must be positive");
+                c.classifier_hidden, c.num_houses, c.orientation_repeat})
+    if (v <= 0) throw Error(where, "model sizes, num_houses and orientation_repeat must be positive");
+  if (c.feature_dim <= 4) throw Error(where, "feature_dim must exceed the 4 orientation values");
   if (c.dropout < 0 || c.dropout >= 1) throw Error(where, "dropout must be in [0, 1)");
   if (c.finetune_vision && c.vision_model.empty())
     throw Error(where, "finetune_vision needs vision_model (the CNN's vision.pt)");

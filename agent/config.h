@@ -31,6 +31,11 @@ struct ModelConfig {
   // RCM feeds the previous action's feature to the trajectory LSTM next to the attended
   // view; without it the LSTM cannot tell which way it went.
   bool prev_action_input = true;
+  // The 4 orientation values of every view and candidate are repeated this many times inside
+  // the model (R2R-EnvDrop's 128-d angle feature is [sin, cos, sin, cos] x 32). The information
+  // is the same; with Adam every copy's weights move at the full rate, so the orientation
+  // pathway, which "turn left" and "the left one" must use, learns that many times faster.
+  int orientation_repeat = 1;
   EnvLoss env_loss = EnvLoss::kAgnostic;
   double grl_lambda = 1.3;
   double dropout = 0.0;

@@ -37,7 +37,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   auto text = collateText(eps);
   auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
   auto state = model_->initialState(enc);
-  auto prev = torch::zeros({B, F});
+  auto prev = model_->noAction(B);
 
   torch::Tensor bc = torch::zeros({}), sbc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}),
                 env = torch::zeros({}), entropy = torch::zeros({});

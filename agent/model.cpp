@@ -6,7 +6,7 @@
 namespace emnav::agent {
 
 RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
-  const int E2 = 2 * c.encoder_hidden, H = c.decoder_hidden, F = c.feature_dim, A = c.attention_dim;
+  const int E2 = 2 * c.encoder_hidden, H = c.decoder_hidden, F = inputDim(), A = c.attention_dim;
   if (c.vocab_size <= 2) throw std::invalid_argument("RcmModel: vocab_size must include real tokens");
   if (c.separate_encoders) {
     for (int t = 0; t < kNumTasks; ++t)
@@ -32,9 +32,9 @@ RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
   if (c.finetune_vision) {
     if (c.vision_model.empty()) throw Error("model", "finetune_vision needs vision_model (the CNN's vision.pt)");
     vision_ = register_module("vision", loadVisionNet(c.vision_model));
-    if (vision_->config().feature_dim + 4 != F)
+    if (vision_->config().feature_dim + 4 != c.feature_dim)
       throw Error(c.vision_model, "the CNN's feature_dim " + std::to_string(vision_->config().feature_dim) +
-                                      " + 4 differs from the model's feature_dim " + std::to_string(F));
+                                      " + 4 differs from the model's feature_dim " + std::to_string(c.feature_dim));
     vision_->eval();
   }
 }
@@ -98,6 +98,17 @@ EncodedInstructions RcmModelImpl::encode(const torch::Tensor& tokens, const torc
   return {text.states, text_keys_->forward(text.states), text.mask, text.summary};
 }
 
+torch::Tensor RcmModelImpl::noAction(std::int64_t batch) const { return torch::zeros({batch, std::int64_t(inputDim())}); }
+
+torch::Tensor RcmModelImpl::repeatOrientation(const torch::Tensor& x) const {
+  const int k = config_.orientation_repeat;
+  if (k == 1) return x;
+  const int64_t last = x.dim() - 1, D = x.size(last) - 4;
+  std::vector<int64_t> times(std::size_t(x.dim()), 1);
+  times.back() = k;
+  return torch::cat({x.narrow(last, 0, D), x.narrow(last, D, 4).repeat(times)}, last);
+}
+
 LstmState RcmModelImpl::initialState(const EncodedInstructions& text) {
   LstmState s;
   auto h0 = torch::tanh(init_->forward(text.summary)).chunk(TrajectoryEncoderImpl::kLayers, 1);
@@ -109,9 +120,10 @@ LstmState RcmModelImpl::initialState(const EncodedInstructions& text) {
 }
 
 StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
-                              const torch::Tensor& views_in, const torch::Tensor& candidates,
+                              const torch::Tensor& views_in, const torch::Tensor& candidates_in,
                               const torch::Tensor& mask) {
-  auto views = feature_dropout_->forward(views_in);
+  auto views = feature_dropout_->forward(repeatOrientation(views_in));
+  auto candidates = repeatOrientation(candidates_in);
   auto keys = view_keys_->forward(views);  // [B, 36, A], shared by both visual attentions
   auto attended = view_attention_->forward(state.top(), keys, views).context;
   auto input = config_.prev_action_input ? torch::cat({attended, prev_action}, 1) : attended;
@@ -129,13 +141,13 @@ StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state,
 }
 
 torch::Tensor RcmModelImpl::actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const {
-  auto u = predictor_->withStop(candidates);  // [B, K, F]
+  auto u = predictor_->withStop(repeatOrientation(candidates));  // [B, K, inputDim()]
   auto idx = actions.view({-1, 1, 1}).expand({-1, 1, u.size(2)});
   return u.gather(1, idx).squeeze(1);
 }
 
 double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
-  const double F = c.feature_dim, H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
+  const double F = c.feature_dim + 4.0 * (c.orientation_repeat - 1), H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
   const double in = c.prev_action_input ? 2 * F : F;
   double m = 0;
   m += kNumViews * F * A;                    // view keys

@@ -41,12 +41,17 @@ class RcmModelImpl : public torch::nn::Module {
  public:
   explicit RcmModelImpl(const ModelConfig& config);
   const ModelConfig& config() const { return config_; }
+  // Width of a view / candidate / previous-action feature inside the model: feature_dim with
+  // the orientation repeated orientation_repeat times.
+  int inputDim() const { return config_.feature_dim + 4 * (config_.orientation_repeat - 1); }
+  // The previous action's feature before the first step: zeros [B, inputDim()].
+  torch::Tensor noAction(std::int64_t batch) const;
 
   // tokens [B, L] int64 (0-padded), lengths [B] int64, tasks [B] int64 (Task values).
   EncodedInstructions encode(const torch::Tensor& tokens, const torch::Tensor& lengths, const torch::Tensor& tasks);
   LstmState initialState(const EncodedInstructions& text);
-  // One decision. prev_action [B, F] (zeros at t = 0), views [B, 36, F], candidates [B, K, F],
-  // mask [B, K] bool. Advances `state`.
+  // One decision. prev_action [B, inputDim()] (noAction() at t = 0, then actionFeature()),
+  // views [B, 36, F], candidates [B, K, F], mask [B, K] bool. Advances `state`.
   StepOutput step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
                   const torch::Tensor& views, const torch::Tensor& candidates, const torch::Tensor& mask);
   // The feature fed back after choosing `actions` [B] int64 (the stop embedding included).
@@ -67,6 +72,9 @@ class RcmModelImpl : public torch::nn::Module {
   void train(bool on = true) override;
 
  private:
+  // [..., F] -> [..., inputDim()]: the orientation values repeated (identity when 1).
+  torch::Tensor repeatOrientation(const torch::Tensor& x) const;
+
   ModelConfig config_;
   std::vector<LanguageEncoder> encoders_;  // one, or one per task when separate_encoders
   torch::nn::Linear text_keys_{nullptr}, view_keys_{nullptr}, init_{nullptr};

@@ -1,6 +1,7 @@
 // The RCM model: masked candidates get probability exactly zero; shared vs separate language
 // encoders have the expected parameter sets and really route each task to its own encoder;
-// presets and configuration JSON.
+// presets and configuration JSON; repeating the orientation values changes the
+// parametrisation, not the function.
 #include "agent/model.h"
 #include "agent/vocabulary.h"
 
@@ -132,6 +133,62 @@ TEST(AgentModel, EnvLossNoneHasNoClassifier) {
   EXPECT_EQ(paramCounts(c).at("env_classifier.fc2.weight"), 3 * 128);
 }
 
+// With orientation_repeat k, a model whose weights on each orientation copy are 1/k of a
+// plain model's (the stop embedding's orientation part copied) computes exactly the plain
+// model's logits: the repeat only gives the orientation more weights to learn with.
+TEST(AgentModel, OrientationRepeatIsAReparametrisation) {
+  torch::manual_seed(4);
+  const int k = 3, F = 12, D = F - 4;
+  auto c = tiny();
+  RcmModel plain(c);
+  c.orientation_repeat = k;
+  RcmModel repeated(c);
+  EXPECT_EQ(repeated->inputDim(), F + 4 * (k - 1));
+  EXPECT_EQ(repeated->noAction(5).sizes(), (std::vector<int64_t>{5, F + 8}));
+  // An F block of `w` along `axis` at `offset` -> the repeated layout.
+  auto lift = [&](const torch::Tensor& w, int64_t axis, int64_t offset, bool share) {
+    auto before = w.narrow(axis, 0, offset + D);
+    auto orient = w.narrow(axis, offset + D, 4) / (share ? double(k) : 1.0);
+    std::vector<torch::Tensor> parts = {before};
+    for (int j = 0; j < k; ++j) parts.push_back(orient);
+    auto rest = w.narrow(axis, offset + F, w.size(axis) - offset - F);
+    parts.push_back(rest);
+    return torch::cat(parts, axis);
+  };
+  auto src = plain->named_parameters();
+  torch::NoGradGuard no_grad;
+  int lifted = 0;
+  for (auto& p : repeated->named_parameters()) {
+    auto w = src[p.key()];
+    if (p.value().sizes() != w.sizes()) {
+      const std::string& n = p.key();
+      const int64_t axis = w.dim() - 1;
+      if (n == "trajectory.cell0.weight_ih") w = lift(lift(w, axis, 0, true), axis, F + 4 * (k - 1), true);
+      else if (n == "predictor.stop_embedding") w = lift(w, 0, 0, false);
+      else if (n == "predictor.context_proj.weight") w = lift(w, axis, w.size(axis) - F, true);
+      else w = lift(w, axis, 0, true);
+      ++lifted;
+    }
+    ASSERT_EQ(p.value().sizes(), w.sizes()) << p.key();
+    p.value().copy_(w);
+  }
+  EXPECT_GE(lifted, 4);  // view keys, trajectory input, candidate and context projections, stop
+  auto in = inputs(4, 6);
+  auto e1 = plain->encode(in.tokens, in.lengths, in.tasks), e2 = repeated->encode(in.tokens, in.lengths, in.tasks);
+  auto s1 = plain->initialState(e1), s2 = repeated->initialState(e2);
+  auto p1 = torch::zeros({4, F}), p2 = repeated->noAction(4);
+  for (int t = 0; t < 3; ++t) {
+    auto o1 = plain->step(e1, s1, p1, in.views, in.cands, in.mask);
+    auto o2 = repeated->step(e2, s2, p2, in.views, in.cands, in.mask);
+    EXPECT_TRUE(torch::allclose(o1.logits, o2.logits, 1e-4, 1e-5)) << "step " << t;
+    auto a = torch::tensor({1, 2, 0, 3}, torch::kLong);
+    p1 = plain->actionFeature(in.cands, a), p2 = repeated->actionFeature(in.cands, a);
+    EXPECT_EQ(p2.size(1), F + 8);
+  }
+  // Zero or a non-number is a configuration error.
+  EXPECT_THROW(modelConfigFromJson({{"orientation_repeat", 0}}, "cfg.json"), emnav::Error);
+}
+
 TEST(AgentModel, PresetsAndConfigJson) {
   auto p = ModelConfig::fromPreset("paper");
   EXPECT_EQ(p.feature_dim, 2052);
@@ -142,6 +199,7 @@ TEST(AgentModel, PresetsAndConfigJson) {
   EXPECT_THROW(ModelConfig::fromPreset("huge"), emnav::Error);
   p.env_loss = EnvLoss::kAware;
   p.separate_encoders = true;
+  p.orientation_repeat = 32;
   auto back = modelConfigFromJson(toJson(p), "test");
   EXPECT_EQ(toJson(back), toJson(p));
   EXPECT_THROW(modelConfigFromJson({{"embeding_dim", 3}}, "cfg.json"), emnav::Error);

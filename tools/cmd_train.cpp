@@ -22,7 +22,7 @@ namespace {
 struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
   int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
-  int max_steps = 15, max_tokens = 160, total_paths = 0;
+  int max_steps = 15, max_tokens = 160, total_paths = 0, orientation_repeat = agent::ModelConfig{}.orientation_repeat;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
   std::uint64_t seed = 1;
   std::string task = "vln,ndh", ndh_inputs = "all", ndh_supervision = agent::RunSpec{}.ndh_supervision, env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
@@ -80,6 +80,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--ndh-newest-first")) spec.ndh_newest_first = true;
   if (given("--max-tokens")) spec.max_tokens = o.max_tokens;
   if (given("--separate-encoders")) spec.train.model.separate_encoders = true;
+  if (given("--orientation-repeat")) spec.train.model.orientation_repeat = o.orientation_repeat;
   if (given("--env-loss")) spec.train.model.env_loss = agent::parseEnvLoss(o.env_loss);
   if (given("--vln-fraction")) spec.vln_fraction = o.vln_fraction;
   if (given("--total-paths")) spec.total_paths = o.total_paths;
@@ -157,6 +158,10 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--max-tokens", o->max_tokens, "instruction / dialog tokens kept (NDH keeps the target and the newest turns)")
       ->capture_default_str();
   cmd->add_flag("--separate-encoders", o->separate_encoders, "one language encoder per task (ablation)");
+  cmd->add_option("--orientation-repeat", o->orientation_repeat,
+                  "copies of the 4 orientation values inside the model (R2R-EnvDrop: 32); same information, faster-learning turns")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--env-loss", o->env_loss, "environment classifier: agnostic (gradient reversal), aware, none")
       ->check(CLI::IsMember({"agnostic", "aware", "none"}))
       ->capture_default_str();
