@@ -32,7 +32,12 @@ struct DemoOptions {
   // make the val_unseen figures less noisy than 3. Costs about 2 more minutes.
   int houses = 60;
   std::uint64_t seed = 1;
-  int iterations = 1500;
+  int iterations = 2250;
+  // The last answer rather than the whole dialog: the oracle answers from where the navigator
+  // stands, so older answers describe routes from elsewhere, and with them the agent learnt
+  // to follow late answers badly (val_unseen NDH 2.07 m with `all`, 2.92 m with `t0,ai`,
+  // agent/README.md "Tuning"). Also 1.5x cheaper per iteration, which pays for 2250 iterations.
+  std::string ndh_inputs = "t0,ai";
   int eval_every = 250;
   int batch_size = 32;
   std::string preset = "small";
@@ -164,6 +169,7 @@ void runDemo(const DemoOptions& o) {
   spec.train.seed = o.seed;
   spec.train.threads = o.torch_threads;
   spec.iterations = o.iterations;
+  spec.ndh_inputs = o.ndh_inputs;
   spec.eval_every = std::min(o.eval_every, o.iterations);
   spec.checkpoint_every = std::max(1, std::min(100, o.iterations));
   const fs::path run = dir / "run";
@@ -240,7 +246,7 @@ void runDemo(const DemoOptions& o) {
   writeJsonAtomic(dir / "summary.json", summary);
   writeConfig(dir, "demo",
               {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
-               {"eval_every", o.eval_every}, {"batch_size", o.batch_size}, {"preset", o.preset},
+               {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"batch_size", o.batch_size}, {"preset", o.preset},
                {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads},
                {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
 
@@ -268,6 +274,9 @@ void addDemoCommand(CLI::App& app) {
   c->add_option("--iterations", o->iterations, "training iterations")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--eval-every", o->eval_every, "evaluate (and keep the best checkpoint) every N iterations")
       ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--ndh-inputs", o->ndh_inputs, "dialog parts the agent reads (`emnav train --ndh-inputs`)")
+      ->check(CLI::IsMember({"t0", "t0,ai", "t0,ai,qi", "all"}))
       ->capture_default_str();
   c->add_option("--batch-size", o->batch_size, "episodes per iteration")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--preset", o->preset, "model size")->check(CLI::IsMember({"small", "paper"}))->capture_default_str();
