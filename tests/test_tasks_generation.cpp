@@ -192,7 +192,9 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
       float to_goal_end = kUnreachable;
       for (const auto& v : e.end_panos) to_goal_end = std::min(to_goal_end, g.distance(p.back(), g.index(v)));
       EXPECT_NEAR(to_goal - to_goal_end, geodesicPathLength(g, p), 1e-3);
-      if (i > 0) EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
+      if (i > 0) {
+        EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
+      }
       // end_panos are exactly the nodes of the room holding the target category.
       const int room = h.node_room[std::size_t(g.index(e.end_panos.front()))];
       std::size_t reachable = 0;
@@ -257,8 +259,12 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
           const bool middle = way.find("middle") != std::string::npos;
           ASSERT_EQ(int(left) + int(right) + int(middle), 1) << way;
           for (int o : same) {
-            if (left) EXPECT_LT(seen(step.node), seen(o)) << way;
-            if (right) EXPECT_GT(seen(step.node), seen(o)) << way;
+            if (left) {
+              EXPECT_LT(seen(step.node), seen(o)) << way;
+            }
+            if (right) {
+              EXPECT_GT(seen(step.node), seen(o)) << way;
+            }
           }
         }
   }
