@@ -36,6 +36,8 @@ struct ModelConfig {
   // is the same; with Adam every copy's weights move at the full rate, so the orientation
   // pathway, which "turn left" and "the left one" must use, learns that many times faster.
   int orientation_repeat = 1;
+  // Width of a view / candidate / previous-action feature inside the model.
+  int inputDim() const { return feature_dim + 4 * (orientation_repeat - 1); }
   EnvLoss env_loss = EnvLoss::kAgnostic;
   double grl_lambda = 1.3;
   double dropout = 0.0;

@@ -147,7 +147,7 @@ torch::Tensor RcmModelImpl::actionFeature(const torch::Tensor& candidates, const
 }
 
 double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
-  const double F = c.feature_dim + 4.0 * (c.orientation_repeat - 1), H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
+  const double F = c.inputDim(), H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
   const double in = c.prev_action_input ? 2 * F : F;
   double m = 0;
   m += kNumViews * F * A;                    // view keys

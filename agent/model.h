@@ -43,7 +43,7 @@ class RcmModelImpl : public torch::nn::Module {
   const ModelConfig& config() const { return config_; }
   // Width of a view / candidate / previous-action feature inside the model: feature_dim with
   // the orientation repeated orientation_repeat times.
-  int inputDim() const { return config_.feature_dim + 4 * (config_.orientation_repeat - 1); }
+  int inputDim() const { return config_.inputDim(); }
   // The previous action's feature before the first step: zeros [B, inputDim()].
   torch::Tensor noAction(std::int64_t batch) const;
 

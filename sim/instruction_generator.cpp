@@ -258,10 +258,10 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
   double straight_run = 0.0;  // metres walked straight since the last clause
   for (std::size_t k = 0; k < n; ++k) {
     const int v = path[k], next = path[k + 1];
-    const double delta = wrapAngle(float(head[k] - (k == 0 ? start_heading : head[k - 1])));
+    const double facing = k == 0 ? start_heading : head[k - 1];
+    const double delta = wrapAngle(float(head[k] - facing));
     Turn t = classifyTurn(delta);
     std::string c;
-    const double facing = k == 0 ? start_heading : head[k - 1];
     bool way_names_room = false;  // then the clause already says which room this step enters
     if (k == 0) {
       // The first step always says which way when another one reads the same.
