@@ -72,13 +72,7 @@ Prediction runBaseline(Baseline b, const Task& task, const NavGraph& g, std::siz
     case Baseline::kStop: break;
     case Baseline::kShortest: {
       int goal = g.index(task.path.back());
-      if (task.kind == TaskKind::kNDH) {
-        double best = 1e30;
-        for (const auto& id : task.goal_region) {
-          const int e = g.index(id);
-          if (g.distance(v, e) < best) best = g.distance(v, e), goal = e;
-        }
-      }
+      if (task.kind == TaskKind::kNDH && !task.goal_region.empty()) goal = g.nearestAlongGraph(v, task.goal_region);
       for (int next : g.shortestPath(v, goal)) {
         if (next == v) continue;
         heading = g.heading(v, next);

@@ -146,6 +146,15 @@ int NavGraph::nearest(const Vec3& p) const {
   return best;
 }
 
+int NavGraph::nearestAlongGraph(int from, const std::vector<std::string>& ids) const {
+  int best = -1;
+  for (const auto& id : ids) {
+    const int v = index(id);
+    if (best < 0 || distance(from, v) < distance(from, best)) best = v;
+  }
+  return best;
+}
+
 double NavGraph::meanEdgeLength() const {
   if (edges_.empty()) return 0.0;
   double s = 0.0;

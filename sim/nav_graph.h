@@ -91,6 +91,9 @@ class NavGraph {
   int componentCount() const { return components_; }
   // The node nearest a point (euclidean, camera positions); -1 for an empty graph.
   int nearest(const Vec3& p) const;
+  // Of the viewpoints `ids`, the one nearest `from` along the graph (the first on ties);
+  // -1 for an empty list. A goal region's entry point (NDH's end_panos).
+  int nearestAlongGraph(int from, const std::vector<std::string>& ids) const;
 
   double meanEdgeLength() const;
   double meanDegree() const;

@@ -94,11 +94,7 @@ void useGoalRoomPaths(std::vector<Task>& tasks, const std::map<std::string, std:
       t.path = player;
       continue;
     }
-    const int start = g.index(t.start);
-    int best = g.index(region.front());
-    for (const auto& v : region)
-      if (g.distance(start, g.index(v)) < g.distance(start, best)) best = g.index(v);
-    t.path = g.shortestPath(t.start, g.node(best).id);
+    t.path = g.shortestPath(t.start, g.node(g.nearestAlongGraph(g.index(t.start), region)).id);
   }
 }
 

@@ -92,7 +92,9 @@ TEST(GraphFloors, GeneratedTwoFloorHousesAreJoinedThroughTheStairs) {
       ASSERT_GE(n.room, 0) << n.id;
       ++per_room[std::size_t(n.room)];
       // A node's floor is the storey of its room (stairs nodes: whichever end is nearer).
-      if (n.room != st.room) EXPECT_EQ(n.floor, plan.rooms[std::size_t(n.room)].level) << n.id;
+      if (n.room != st.room) {
+        EXPECT_EQ(n.floor, plan.rooms[std::size_t(n.room)].level) << n.id;
+      }
     }
     for (const auto& r : plan.rooms) EXPECT_GE(per_room[std::size_t(r.index)], 1) << seed << " " << r.name;
     EXPECT_GE(per_room[std::size_t(st.room)], 2) << "nodes on the stair";
@@ -189,7 +191,9 @@ TEST(GraphFloors, OpenStairIsClimbedButNeverLeftSideways) {
     if (std::abs(a.z() - b.z()) < 0.3f) continue;
     for (int i = 0; i <= 50; ++i) {
       const Vec3 p = a + (b - a) * (float(i) / 50.0f);
-      if (p.x() > 1.0f && p.x() < 3.7f) EXPECT_TRUE(p.y() >= 1.0f && p.y() <= 2.0f) << a.transpose() << " -> " << b.transpose();
+      if (p.x() > 1.0f && p.x() < 3.7f) {
+        EXPECT_TRUE(p.y() >= 1.0f && p.y() <= 2.0f) << a.transpose() << " -> " << b.transpose();
+      }
     }
   }
 }
