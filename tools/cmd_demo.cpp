@@ -35,8 +35,9 @@ struct DemoOptions {
   int iterations = 2250;
   // The last answer rather than the whole dialog: the oracle answers from where the navigator
   // stands, so older answers describe routes from elsewhere, and with them the agent learnt
-  // to follow late answers badly (val_unseen NDH 2.07 m with `all`, 2.92 m with `t0,ai`,
-  // agent/README.md "Tuning"). Also 1.5x cheaper per iteration, which pays for 2250 iterations.
+  // to follow late answers badly (val_unseen NDH after 1500 iterations: 1.45 m with `all`,
+  // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
+  // which pays for 2250 iterations.
   std::string ndh_inputs = "t0,ai";
   int eval_every = 250;
   int batch_size = 32;
