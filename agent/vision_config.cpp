@@ -32,9 +32,11 @@ nlohmann::json toJson(const VisionTrainConfig& c) {
           {"views_per_node", c.views_per_node},
           {"color_jitter", c.color_jitter},
           {"object_min_fraction", c.object_min_fraction},
+          {"room_view_min_fraction", c.room_view_min_fraction},
           {"depth_weight", c.depth_weight},
           {"object_weight", c.object_weight},
-          {"room_weight", c.room_weight}};
+          {"room_weight", c.room_weight},
+          {"view_room_weight", c.view_room_weight}};
 }
 
 VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where) {
@@ -82,6 +84,8 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   r.get("depth_weight", c.depth_weight);
   r.get("object_weight", c.object_weight);
   r.get("room_weight", c.room_weight);
+  r.get("room_view_min_fraction", c.room_view_min_fraction);
+  r.get("view_room_weight", c.view_room_weight);
   r.finish();
   if (c.epochs < 0) throw Error(where, "epochs must not be negative");
   if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
@@ -92,6 +96,10 @@ VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::
   if (!(c.color_jitter >= 0 && c.color_jitter < 1)) throw Error(where, "color_jitter must be in [0, 1)");
   if (!(c.object_min_fraction > 0 && c.object_min_fraction < 1))
     throw Error(where, "object_min_fraction must be in (0, 1)");
+  if (!(c.room_view_min_fraction > 0 && c.room_view_min_fraction < 1))
+    throw Error(where, "room_view_min_fraction must be in (0, 1)");
+  if (!(c.depth_weight >= 0 && c.object_weight >= 0 && c.room_weight >= 0 && c.view_room_weight >= 0))
+    throw Error(where, "loss weights must not be negative");
   return c;
 }
 

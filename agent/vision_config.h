@@ -43,7 +43,9 @@ struct VisionTrainConfig {
   // houses). 0 = off.
   double color_jitter = 0.25;
   double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
-  double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0;  // pre-training loss mix
+  double room_view_min_fraction = 0.05;  // a room type is "seen" from this share of the pixels
+  // Pre-training loss mix. view_room: the room types a view sees (vision_dataset.h).
+  double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0, view_room_weight = 1.0;
 };
 
 nlohmann::json toJson(const VisionNetConfig& c);

@@ -96,6 +96,23 @@ std::vector<std::uint8_t> visibleCategories(const render::ImageI& category_image
   return out;
 }
 
+std::vector<std::uint8_t> visibleRoomTypes(const render::ImageI& region_image, const assets::Scene& scene,
+                                           const std::vector<std::string>& room_types, double min_fraction) {
+  std::vector<int> count(room_types.size(), 0);
+  // Region index -> label index, once per image rather than a search per pixel.
+  std::vector<int> type_of(scene.regions.size(), -1);
+  for (std::size_t r = 0; r < scene.regions.size(); ++r) {
+    auto it = std::lower_bound(room_types.begin(), room_types.end(), scene.regions[r].label);
+    if (it != room_types.end() && *it == scene.regions[r].label) type_of[r] = int(it - room_types.begin());
+  }
+  for (int r : region_image.data)
+    if (r >= 0 && std::size_t(r) < type_of.size() && type_of[std::size_t(r)] >= 0) ++count[std::size_t(type_of[std::size_t(r)])];
+  std::vector<std::uint8_t> out(room_types.size(), 0);
+  const double need = min_fraction * double(region_image.data.size());
+  for (std::size_t t = 0; t < count.size(); ++t) out[t] = count[t] > 0 && double(count[t]) >= need;
+  return out;
+}
+
 std::vector<float> coarseLogDepth(const render::ImageF& depth, int rows, int cols) {
   std::vector<double> sum(std::size_t(rows * cols), 0.0);
   std::vector<int> n(sum.size(), 0);
@@ -130,9 +147,10 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
     for (int i = 0; i < g.size(); ++i) vs.nodes.push_back({int(h), g.node(i).id, -1, -1});
     first[h + 1] = vs.nodes.size();
   }
-  const std::size_t n = vs.nodes.size(), cats = labels.categories.size();
+  const std::size_t n = vs.nodes.size(), cats = labels.categories.size(), types = labels.room_types.size();
   vs.rgb.resize(n * 36 * vs.imageBytes());
   vs.objects.assign(n * 36 * cats, 0);
+  vs.view_rooms.assign(n * 36 * types, 0);
   vs.depth.resize(n * 36 * vs.depthCells());
 
   render::Intrinsics k;
@@ -176,6 +194,8 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
           std::copy(f.rgb.data.begin(), f.rgb.data.end(), vs.rgb.begin() + std::ptrdiff_t((node * 36 + v) * vs.imageBytes()));
           const auto vis = visibleCategories(f.category, *scene, labels.categories, cfg.object_min_fraction);
           std::copy(vis.begin(), vis.end(), vs.objects.begin() + std::ptrdiff_t((node * 36 + v) * cats));
+          const auto seen = visibleRoomTypes(f.region, *scene, labels.room_types, cfg.room_view_min_fraction);
+          std::copy(seen.begin(), seen.end(), vs.view_rooms.begin() + std::ptrdiff_t((node * 36 + v) * types));
           const auto d = coarseLogDepth(f.depth, cfg.depth_rows, cfg.depth_cols);
           std::copy(d.begin(), d.end(), vs.depth.begin() + std::ptrdiff_t((node * 36 + v) * vs.depthCells()));
         }

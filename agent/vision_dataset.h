@@ -11,6 +11,11 @@
 //               floors, ceilings, doors, windows, stairs, railings, unknown) covering at least
 //               `object_min_fraction` of the view's pixels, from the semantic image. Label
 //               space: the sorted union of the scene categories of all houses.
+//   rooms seen  per view, the room types whose regions (floors and walls) cover at least
+//               `room_view_min_fraction` of the view's pixels: the camera's own room and the
+//               rooms seen through its doors. The node's room type says where the agent is;
+//               this one says where a direction leads ("go into the kitchen"), which is what
+//               the agent reads off a candidate's view.
 //   depth       per view, a depth_rows x depth_cols grid of the mean log z-depth (metres) of
 //               each cell's pixels; no-hit pixels count as kFarDepth, depths are clamped to
 //               [kNearDepth, kFarDepth].
@@ -57,6 +62,7 @@ struct ViewSetConfig {
   double vfov_degrees = 60;
   int depth_rows = 3, depth_cols = 4;
   double object_min_fraction = 0.01;
+  double room_view_min_fraction = 0.05;
   int threads = 2;
   bool progress = true;
   bool keep_scenes = false;  // keep loaded scenes in the houses (tests); else freed after rendering
@@ -77,6 +83,7 @@ struct ViewSet {
   std::vector<ViewNode> nodes;
   std::vector<std::uint8_t> rgb;      // [nodes, 36, height, width, 3]
   std::vector<std::uint8_t> objects;  // [nodes, 36, categories] 0/1
+  std::vector<std::uint8_t> view_rooms;  // [nodes, 36, room_types] 0/1
   std::vector<float> depth;           // [nodes, 36, depth_rows * depth_cols] log metres
   double render_seconds = 0, load_seconds = 0;
 
@@ -100,6 +107,10 @@ int nodeRegion(const assets::Scene& scene, const sim::NavNode& node);
 // pixels of `category_image` (scene category ids).
 std::vector<std::uint8_t> visibleCategories(const render::ImageI& category_image, const assets::Scene& scene,
                                             const std::vector<std::string>& categories, double min_fraction);
+// 0/1 per entry of `room_types` (sorted labels): the regions of that label cover at least
+// min_fraction of the pixels of `region_image` (scene region indices, -1 for none).
+std::vector<std::uint8_t> visibleRoomTypes(const render::ImageI& region_image, const assets::Scene& scene,
+                                           const std::vector<std::string>& room_types, double min_fraction);
 // rows x cols mean log depth (see the header comment), row-major, top row first.
 std::vector<float> coarseLogDepth(const render::ImageF& depth, int rows, int cols);
 

@@ -68,7 +68,7 @@ std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std:
   const int dim = net->config().feature_dim;
   const std::size_t total = vs.nodes.size() * 36;
   std::vector<float> out(total * std::size_t(dim));
-  std::vector<torch::Tensor> room, objects, depth;
+  std::vector<torch::Tensor> room, objects, depth, seen;
   constexpr std::size_t kBatch = 36 * 8;
   Progress bar("features", vs.nodes.size(), progress && isatty(2));
   for (std::size_t lo = 0; lo < total; lo += kBatch) {
@@ -86,6 +86,7 @@ std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std:
       room.push_back(o.room_logits.index_select(0, idx));
       objects.push_back(o.object_logits.index_select(0, idx));
       depth.push_back(o.depth.index_select(0, idx));
+      seen.push_back(o.view_room_logits.index_select(0, idx));
     }
     bar.tick(ids.size() / 36);
   }
@@ -93,6 +94,7 @@ std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std:
     held_out.room_logits = torch::cat(room);
     held_out.object_logits = torch::cat(objects);
     held_out.depth = torch::cat(depth);
+    held_out.view_room_logits = torch::cat(seen);
   }
   return out;
 }
@@ -148,6 +150,7 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
   vc.depth_rows = cfg.net.depth_rows;
   vc.depth_cols = cfg.net.depth_cols;
   vc.object_min_fraction = cfg.object_min_fraction;
+  vc.room_view_min_fraction = cfg.room_view_min_fraction;
   vc.threads = cfg.threads;
   vc.progress = cfg.progress;
   const auto t_render = Clock::now();

@@ -40,6 +40,9 @@ VisionNetImpl::VisionNetImpl(const VisionNetConfig& config) : config_(config) {
       register_module("object_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_categories)));
   depth_head_ = register_module("depth_head",
                                 torch::nn::Linear(config_.feature_dim, config_.depth_rows * config_.depth_cols));
+  // Registered last so that the other layers start from the same draws as without it.
+  view_room_head_ =
+      register_module("view_room_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_room_types)));
 }
 
 torch::Tensor VisionNetImpl::features(const torch::Tensor& images) {
@@ -55,6 +58,7 @@ VisionOutput VisionNetImpl::forward(const torch::Tensor& images) {
   out.room_logits = room_head_->forward(out.features);
   out.object_logits = object_head_->forward(out.features);
   out.depth = depth_head_->forward(out.features);
+  out.view_room_logits = view_room_head_->forward(out.features);
   return out;
 }
 

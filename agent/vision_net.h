@@ -1,6 +1,6 @@
 // The view CNN (torch module) that replaces the paper's ImageNet ResNet: no weights can be
 // downloaded, so emnav pre-trains it on its own renders with labels the renderer gives for
-// free (vision_features.h). The trunk maps one RGB view to a feature vector; the three heads
+// free (vision_features.h). The trunk maps one RGB view to a feature vector; the four heads
 // exist only for pre-training. The same module runs inside the policy for --finetune-vision.
 #pragma once
 
@@ -14,6 +14,7 @@ struct VisionOutput {
   torch::Tensor features;     // [N, feature_dim]
   torch::Tensor room_logits;  // [N, num_room_types]
   torch::Tensor object_logits;  // [N, num_categories] (multi-label, sigmoid)
+  torch::Tensor view_room_logits;  // [N, num_room_types] room types seen (multi-label, sigmoid)
   torch::Tensor depth;        // [N, depth_rows * depth_cols] coarse log-depth
 };
 
@@ -32,7 +33,8 @@ class VisionNetImpl : public torch::nn::Module {
   VisionNetConfig config_;
   // implementation's layers (vision_net.cpp)
   torch::nn::Sequential trunk_{nullptr};
-  torch::nn::Linear project_{nullptr}, room_head_{nullptr}, object_head_{nullptr}, depth_head_{nullptr};
+  torch::nn::Linear project_{nullptr}, room_head_{nullptr}, object_head_{nullptr}, depth_head_{nullptr},
+      view_room_head_{nullptr};
 };
 TORCH_MODULE(VisionNet);
 

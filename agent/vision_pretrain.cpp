@@ -30,6 +30,7 @@ struct Targets {
   torch::Tensor room;     // [B] long, -1 = no room
   torch::Tensor objects;  // [B, C] float
   torch::Tensor depth;    // [B, cells] float
+  torch::Tensor view_rooms;  // [B, T] float
 };
 
 Targets targets(const ViewSet& vs, const std::vector<std::size_t>& ids, const std::vector<bool>& flip) {
@@ -40,6 +41,9 @@ Targets targets(const ViewSet& vs, const std::vector<std::size_t>& ids, const st
   t.room = torch::empty({b}, torch::kLong);
   t.objects = torch::zeros({b, std::max<std::int64_t>(1, cats)});
   t.depth = torch::empty({b, cells});
+  const auto types = std::int64_t(vs.labels.room_types.size());
+  t.view_rooms = torch::zeros({b, std::max<std::int64_t>(1, types)});
+  auto seen = t.view_rooms.accessor<float, 2>();
   auto room = t.room.accessor<std::int64_t, 1>();
   auto obj = t.objects.accessor<float, 2>();
   auto dep = t.depth.accessor<float, 2>();
@@ -47,6 +51,7 @@ Targets targets(const ViewSet& vs, const std::vector<std::size_t>& ids, const st
     const std::size_t id = ids[std::size_t(i)];
     room[i] = vs.nodes[id / 36].room;
     for (std::int64_t c = 0; c < cats; ++c) obj[i][c] = vs.objects[id * std::size_t(cats) + std::size_t(c)];
+    for (std::int64_t r = 0; r < types; ++r) seen[i][r] = vs.view_rooms[id * std::size_t(types) + std::size_t(r)];
     const float* d = vs.depth.data() + id * std::size_t(cells);
     const bool f = !flip.empty() && flip[std::size_t(i)];
     for (int r = 0; r < vs.depth_rows; ++r)
@@ -57,10 +62,14 @@ Targets targets(const ViewSet& vs, const std::vector<std::size_t>& ids, const st
 }
 
 struct Losses {
-  torch::Tensor total, room, objects, depth;
+  torch::Tensor total, room, objects, depth, view_rooms;
 };
 
-Losses losses(const VisionOutput& out, const Targets& t, const VisionTrainConfig& cfg, const torch::Tensor& pos_weight) {
+struct PosWeights {
+  torch::Tensor objects, view_rooms;
+};
+
+Losses losses(const VisionOutput& out, const Targets& t, const VisionTrainConfig& cfg, const PosWeights& pos_weight) {
   Losses l;
   const torch::Tensor has_room = t.room.ge(0);
   if (has_room.any().item<bool>()) {
@@ -70,9 +79,14 @@ Losses losses(const VisionOutput& out, const Targets& t, const VisionTrainConfig
     l.room = torch::zeros({});
   }
   l.objects = torch::nn::functional::binary_cross_entropy_with_logits(
-      out.object_logits, t.objects, torch::nn::functional::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(pos_weight));
+      out.object_logits, t.objects,
+      torch::nn::functional::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(pos_weight.objects));
+  l.view_rooms = torch::nn::functional::binary_cross_entropy_with_logits(
+      out.view_room_logits, t.view_rooms,
+      torch::nn::functional::BinaryCrossEntropyWithLogitsFuncOptions().pos_weight(pos_weight.view_rooms));
   l.depth = torch::nn::functional::l1_loss(out.depth, t.depth);
-  l.total = cfg.room_weight * l.room + cfg.object_weight * l.objects + cfg.depth_weight * l.depth;
+  l.total = cfg.room_weight * l.room + cfg.object_weight * l.objects + cfg.depth_weight * l.depth +
+            cfg.view_room_weight * l.view_rooms;
   return l;
 }
 
@@ -88,6 +102,21 @@ torch::Tensor jitterColours(const torch::Tensor& x, double j, std::mt19937_64& r
   }
   const torch::Tensor g = torch::from_blob(gains.data(), {n, 3, 1, 1}).clone();
   return (x * g).clamp_(0, 1);
+}
+
+// Positive weights of a multi-label BCE from the train views' label prevalence p:
+// sqrt((1 - p) / p), clamped to [1, 10], so that rare labels are not simply never predicted.
+torch::Tensor positiveWeights(const std::vector<std::uint8_t>& labels, std::size_t width,
+                              const std::vector<std::size_t>& train) {
+  std::vector<float> weight(std::max<std::size_t>(1, width), 1.0f);
+  for (std::size_t c = 0; c < width; ++c) {
+    double pos = 0;
+    for (std::size_t node : train)
+      for (int v = 0; v < 36; ++v) pos += labels[(node * 36 + std::size_t(v)) * width + c];
+    const double p = std::max(1e-3, pos / double(train.size() * 36));
+    weight[c] = float(std::clamp(std::sqrt((1 - p) / p), 1.0, 10.0));
+  }
+  return torch::tensor(weight);
 }
 
 }  // namespace
@@ -122,17 +151,8 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
   const std::size_t batches = (per_epoch + std::size_t(cfg.batch_size) - 1) / std::size_t(cfg.batch_size);
   nlohmann::json epochs = nlohmann::json::array();
   Progress bar("pre-train CNN", std::size_t(cfg.epochs) * batches, cfg.progress && isatty(2));
-  // Positive weights of the object BCE from the train views' label prevalence.
-  const std::size_t cats = views.labels.categories.size();
-  std::vector<float> weight(std::max<std::size_t>(1, cats), 1.0f);
-  for (std::size_t c = 0; c < cats; ++c) {
-    double pos = 0;
-    for (std::size_t node : train)
-      for (int v = 0; v < 36; ++v) pos += views.objects[(node * 36 + std::size_t(v)) * cats + c];
-    const double p = std::max(1e-3, pos / double(train.size() * 36));
-    weight[c] = float(std::clamp(std::sqrt((1 - p) / p), 1.0, 10.0));
-  }
-  const torch::Tensor pos_weight = torch::tensor(weight);
+  const PosWeights pos_weight{positiveWeights(views.objects, views.labels.categories.size(), train),
+                              positiveWeights(views.view_rooms, views.labels.room_types.size(), train)};
   std::vector<int> all_views(36);
   std::iota(all_views.begin(), all_views.end(), 0);
   for (int e = 0; e < cfg.epochs; ++e) {
@@ -145,7 +165,7 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
       for (int k = 0; k < per_node; ++k) ids.push_back(node * 36 + std::size_t(all_views[std::size_t(k)]));
     }
     std::shuffle(ids.begin(), ids.end(), rng);
-    double sum[4] = {0, 0, 0, 0};
+    double sum[5] = {0, 0, 0, 0, 0};
     std::size_t seen = 0;
     std::bernoulli_distribution coin(0.5);
     for (std::size_t b = 0; b < batches; ++b) {
@@ -166,6 +186,7 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
       sum[1] += l.room.item<double>() * n;
       sum[2] += l.objects.item<double>() * n;
       sum[3] += l.depth.item<double>() * n;
+      sum[4] += l.view_rooms.item<double>() * n;
       seen += batch.size();
       char status[96];
       std::snprintf(status, sizeof status, "epoch %d/%d loss %.3f", e + 1, cfg.epochs, sum[0] / double(seen));
@@ -178,6 +199,7 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
                       {"room", sum[1] / n},
                       {"objects", sum[2] / n},
                       {"depth", sum[3] / n},
+                      {"view_rooms", sum[4] / n},
                       {"views", seen},
                       {"seconds", since(t_epoch)}});
   }
@@ -197,7 +219,7 @@ nlohmann::json evaluateVisionNet(VisionNet& net, const ViewSet& vs, const std::s
   std::vector<std::size_t> ids;
   for (std::size_t node : nodes)
     for (int v = 0; v < 36; ++v) ids.push_back(node * 36 + std::size_t(v));
-  std::vector<torch::Tensor> room_logits, obj_logits, depth_pred;
+  std::vector<torch::Tensor> room_logits, obj_logits, depth_pred, seen_logits;
   for (std::size_t lo = 0; lo < ids.size(); lo += std::size_t(batch_size)) {
     std::vector<std::size_t> batch(ids.begin() + std::ptrdiff_t(lo),
                                    ids.begin() + std::ptrdiff_t(std::min(ids.size(), lo + std::size_t(batch_size))));
@@ -205,11 +227,13 @@ nlohmann::json evaluateVisionNet(VisionNet& net, const ViewSet& vs, const std::s
     room_logits.push_back(out.room_logits);
     obj_logits.push_back(out.object_logits);
     depth_pred.push_back(out.depth);
+    seen_logits.push_back(out.view_room_logits);
   }
   VisionOutput all;
   all.room_logits = torch::cat(room_logits);
   all.object_logits = torch::cat(obj_logits);
   all.depth = torch::cat(depth_pred);
+  all.view_room_logits = torch::cat(seen_logits);
   return evaluateVisionOutputs(vs, split, all);
 }
 
@@ -262,9 +286,8 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
   }
   auto ratio = [](double a, double b) { return b > 0 ? a / b : 0.0; };
 
-  // Objects: micro precision / recall / F1 at probability 0.5 (logit 0).
-  auto f1 = [&](const torch::Tensor& predicted) {
-    const auto truth = t.objects.narrow(1, 0, std::int64_t(cats)).gt(0.5);
+  // Multi-label heads: micro precision / recall / F1 at probability 0.5 (logit 0).
+  auto f1 = [&](const torch::Tensor& predicted, const torch::Tensor& truth) {
     const double tp = (predicted & truth).sum().item<double>();
     const double fp = (predicted & truth.logical_not()).sum().item<double>();
     const double fn = (predicted.logical_not() & truth).sum().item<double>();
@@ -278,10 +301,26 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
     for (std::size_t c = 0; c < cats; ++c) rule[c] = prevalence[c] > 0.5;
     const auto majority_rule =
         torch::tensor(std::vector<std::int64_t>(rule.begin(), rule.end())).gt(0).unsqueeze(0).expand_as(ones);
-    objects = {{"model", f1(obj.narrow(1, 0, std::int64_t(cats)).gt(0))},
-               {"all_categories", f1(ones)},
-               {"train_majority", f1(majority_rule.clone())},
+    const auto truth = t.objects.narrow(1, 0, std::int64_t(cats)).gt(0.5);
+    objects = {{"model", f1(obj.narrow(1, 0, std::int64_t(cats)).gt(0), truth)},
+               {"all_categories", f1(ones, truth)},
+               {"train_majority", f1(majority_rule.clone(), truth)},
                {"positives_per_view", t.objects.narrow(1, 0, std::int64_t(cats)).sum().item<double>() / double(ids.size())}};
+  }
+
+  // Room types seen, against the rule "the camera's own room only" (from the true node label):
+  // what the model adds to it is what it sees through doors.
+  nlohmann::json view_rooms;
+  if (types > 0 && outputs.view_room_logits.defined()) {
+    const auto truth = t.view_rooms.narrow(1, 0, types).gt(0.5);
+    torch::Tensor own = torch::zeros({std::int64_t(ids.size()), std::int64_t(types)}, torch::kBool);
+    for (std::size_t i = 0; i < ids.size(); ++i) {
+      const int label = vs.nodes[ids[i] / 36].room;
+      if (label >= 0) own[std::int64_t(i)][label] = true;
+    }
+    view_rooms = {{"model", f1(outputs.view_room_logits.narrow(1, 0, types).gt(0), truth)},
+                  {"camera_room_only", f1(own, truth)},
+                  {"positives_per_view", truth.sum().item<double>() / double(ids.size())}};
   }
 
   // Depth: mean absolute error of log depth (0.1 ~ 10 % relative error).
@@ -305,6 +344,7 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
                     {"majority_class", types > 0 ? vs.labels.room_types[std::size_t(majority)] : ""},
                     {"views", views_with_room}}},
           {"objects", objects},
+          {"view_rooms", view_rooms},
           {"depth", {{"log_mae", depth_mae}, {"train_mean_log_mae", depth_base}}}};
 }
 

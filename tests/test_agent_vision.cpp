@@ -180,6 +180,47 @@ TEST_F(VisionFixture, ViewsAndCategoriesMatchAnIndependentRender) {
   EXPECT_LT(positives, checked / 2);
 }
 
+// Rooms seen: the room types covering >= 5 % of a view's pixels in an independent render's
+// region image. Doors let views see other rooms; a camera in a room sees its own room in
+// most of its views.
+TEST_F(VisionFixture, RoomsSeenAreTheRegionsOfAnIndependentRender) {
+  const ViewSet& vs = *views_;
+  const std::size_t types = vs.labels.room_types.size();
+  ASSERT_EQ(vs.view_rooms.size(), vs.nodes.size() * 36 * types);
+  render::Intrinsics k;
+  k.width = 32;
+  k.height = 24;
+  std::size_t other_room_views = 0, own_room_views = 0, in_room_views = 0;
+  for (std::size_t i = 0; i < vs.nodes.size(); i += 3) {
+    const auto& n = vs.nodes[i];
+    const auto& h = (*houses_)[std::size_t(n.house)];
+    auto r = render::makeEmbreeRenderer(h.scene, 1);
+    const auto poses = render::panoramaPoses(h.graph->node(h.graph->index(n.viewpoint)).position);
+    for (int v = 12; v < 24; ++v) {  // the horizon views
+      render::Frame f;
+      r->render(poses[std::size_t(v)], k, {}, f);
+      std::map<std::string, int> pixels;
+      for (int reg : f.region.data)
+        if (reg >= 0) ++pixels[h.scene->regions[std::size_t(reg)].label];
+      bool other = false;
+      for (std::size_t t = 0; t < types; ++t) {
+        const std::string& label = vs.labels.room_types[t];
+        const bool expected = pixels.count(label) && pixels[label] >= 0.05 * 32 * 24;
+        const bool stored = vs.view_rooms[(i * 36 + std::size_t(v)) * types + t];
+        EXPECT_EQ(stored, expected) << label << " node " << i << " view " << v;
+        if (stored && int(t) != n.room) other = true;
+      }
+      if (n.room >= 0) {
+        ++in_room_views;
+        own_room_views += vs.view_rooms[(i * 36 + std::size_t(v)) * types + std::size_t(n.room)];
+      }
+      other_room_views += other;
+    }
+  }
+  EXPECT_GT(other_room_views, 0u);
+  EXPECT_GT(own_room_views, in_room_views / 2);
+}
+
 TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   agent::VisionTrainConfig cfg = tinyConfig();
   cfg.net.room_types = labels_->room_types;
@@ -193,6 +234,7 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   ASSERT_EQ(e.size(), 3u);
   EXPECT_LT(e[2]["loss"].get<double>(), 0.8 * e[0]["loss"].get<double>());
   EXPECT_LT(e[2]["depth"].get<double>(), e[0]["depth"].get<double>());
+  EXPECT_LT(e[2]["view_rooms"].get<double>(), e[0]["view_rooms"].get<double>());
   // Training views only count train houses' nodes x views_per_node.
   std::size_t train_nodes = 0;
   for (std::size_t i = 0; i < views_->nodes.size(); ++i) train_nodes += views_->isSplit(i, "train");
@@ -201,6 +243,12 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   const auto ev = agent::evaluateVisionNet(net, *views_, "val_unseen");
   EXPECT_EQ(ev["views"].get<std::size_t>(), (views_->nodes.size() - train_nodes) * 36);
   EXPECT_NEAR(ev["room"]["chance"].get<double>(), 1.0 / double(labels_->room_types.size()), 1e-12);
+  // The "camera's own room only" rule finds the own room in most views but misses the rooms
+  // seen through doors, so its recall is high but below 1.
+  const double own_recall = ev["view_rooms"]["camera_room_only"]["recall"].get<double>();
+  EXPECT_GT(own_recall, 0.4);
+  EXPECT_LT(own_recall, 1.0);
+  EXPECT_GT(ev["view_rooms"]["positives_per_view"].get<double>(), 1.0);
   // The depth head learns something general after three epochs: better than no prediction.
   EXPECT_LT(ev["depth"]["log_mae"].get<double>(), 1.0);
 }

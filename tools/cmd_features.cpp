@@ -34,9 +34,10 @@ void printSummary(const agent::FeatureBuildResult& r) {
               int(num(rep, "houses")), int(num(rep, "viewpoints")));
   if (rep.contains("pretraining") && rep["pretraining"].contains("epochs"))
     for (const auto& e : rep["pretraining"]["epochs"])
-      std::printf("  epoch %d: loss %.4f (room %.4f, objects %.4f, depth %.4f) %.1f s\n", e["epoch"].get<int>(),
-                  e["loss"].get<double>(), e["room"].get<double>(), e["objects"].get<double>(),
-                  e["depth"].get<double>(), e["seconds"].get<double>());
+      std::printf("  epoch %d: loss %.4f (room %.4f, objects %.4f, depth %.4f, rooms seen %.4f) %.1f s\n",
+                  e["epoch"].get<int>(), e["loss"].get<double>(), e["room"].get<double>(),
+                  e["objects"].get<double>(), e["depth"].get<double>(), e.value("view_rooms", 0.0),
+                  e["seconds"].get<double>());
   const nlohmann::json& v = rep.contains("evaluation") ? rep["evaluation"].value("val_unseen", nlohmann::json()) : nlohmann::json();
   if (num(v, "views") > 0) {
     std::printf("held-out val_unseen (%d views):\n", int(num(v, "views")));
@@ -47,6 +48,9 @@ void printSummary(const agent::FeatureBuildResult& r) {
                 num(v, "objects", "model", "f1"), num(v, "objects", "model", "precision"),
                 num(v, "objects", "model", "recall"), num(v, "objects", "all_categories", "f1"),
                 num(v, "objects", "train_majority", "f1"));
+    std::printf("  room types seen micro F1 %.3f (P %.3f R %.3f; camera's own room only %.3f)\n",
+                num(v, "view_rooms", "model", "f1"), num(v, "view_rooms", "model", "precision"),
+                num(v, "view_rooms", "model", "recall"), num(v, "view_rooms", "camera_room_only", "f1"));
     std::printf("  depth log MAE %.3f (train mean per elevation and cell %.3f)\n", num(v, "depth", "log_mae"),
                 num(v, "depth", "train_mean_log_mae"));
   } else {
@@ -79,7 +83,7 @@ void addFeaturesCommand(CLI::App& app) {
   auto o = std::make_shared<FeaturesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "features", "Render the 36 views of every viewpoint, pre-train the view CNN on the train houses "
-                  "(room type, visible objects, coarse depth) and write OUT/features.bin, OUT/vision.pt, "
+                  "(room type, visible objects, room types seen, coarse depth) and write OUT/features.bin, OUT/vision.pt, "
                   "OUT/vision_report.json (reused when inputs and options are unchanged)");
   cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)")->required();
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
@@ -98,6 +102,10 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("--color-jitter", c.color_jitter,
                   "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
       ->check(CLI::Range(0.0, 0.95))
+      ->capture_default_str();
+  cmd->add_option("--view-room-weight", c.view_room_weight,
+                  "pre-training weight of the room types a view sees (0 = off)")
+      ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
