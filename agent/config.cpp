@@ -4,6 +4,7 @@
 #include "agent/json_fields.h"
 #include "assets/error.h"
 
+#include <algorithm>
 #include <set>
 
 namespace emnav::agent {
@@ -67,8 +68,15 @@ nlohmann::json toJson(const ModelConfig& c) {
           {"vision_model", c.vision_model}};
 }
 
+double LearnerConfig::learningRateAt(std::int64_t iteration) const {
+  if (lr_decay_iterations <= 0) return learning_rate;
+  const double t = std::min(1.0, double(std::max<std::int64_t>(0, iteration)) / double(lr_decay_iterations));
+  return learning_rate * (1.0 - t * (1.0 - lr_final_fraction));
+}
+
 nlohmann::json toJson(const LearnerConfig& c) {
-  return {{"learning_rate", c.learning_rate}, {"gamma", c.gamma},
+  return {{"learning_rate", c.learning_rate}, {"lr_decay_iterations", c.lr_decay_iterations},
+          {"lr_final_fraction", c.lr_final_fraction}, {"gamma", c.gamma},
           {"bc_weight", c.bc_weight},         {"sampled_bc_weight", c.sampled_bc_weight},         {"rl_weight", c.rl_weight},
           {"value_weight", c.value_weight},   {"env_weight", c.env_weight},
           {"entropy_weight", c.entropy_weight}, {"max_grad_norm", c.max_grad_norm},
@@ -120,6 +128,8 @@ LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& 
   LearnerConfig c;
   JsonFields r(j, where);
   r.get("learning_rate", c.learning_rate);
+  r.get("lr_decay_iterations", c.lr_decay_iterations);
+  r.get("lr_final_fraction", c.lr_final_fraction);
   r.get("gamma", c.gamma);
   r.get("bc_weight", c.bc_weight);
   r.get("sampled_bc_weight", c.sampled_bc_weight);
@@ -132,6 +142,8 @@ LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& 
   r.get("checkpoint_vision", c.checkpoint_vision);
   r.finish();
   if (c.learning_rate <= 0) throw Error(where, "learning_rate must be positive");
+  if (c.lr_decay_iterations < 0) throw Error(where, "lr_decay_iterations must not be negative");
+  if (!(c.lr_final_fraction > 0 && c.lr_final_fraction <= 1)) throw Error(where, "lr_final_fraction must be in (0, 1]");
   if (c.gamma < 0 || c.gamma > 1) throw Error(where, "gamma must be in [0, 1]");
   return c;
 }

@@ -55,6 +55,12 @@ struct ModelConfig {
 
 struct LearnerConfig {
   double learning_rate = 1e-3;
+  // Linear decay from learning_rate at iteration 0 to lr_final_fraction x learning_rate at
+  // iteration lr_decay_iterations, constant after; 0 iterations = a constant rate. A function
+  // of the iteration only, so a resumed run follows the same schedule.
+  int lr_decay_iterations = 0;
+  double lr_final_fraction = 1.0;
+  double learningRateAt(std::int64_t iteration) const;
   double gamma = 0.9;            // discount of the shaped rewards
   double bc_weight = 1.0;        // behaviour cloning on teacher-forced trajectories
   // Behaviour cloning on the sampled trajectories too: at each state the policy reached, the

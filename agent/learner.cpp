@@ -11,6 +11,11 @@ Learner::Learner(RcmModel model, const LearnerConfig& config) : model_(std::move
                                                     torch::optim::AdamOptions(config.learning_rate));
 }
 
+void Learner::setIteration(std::int64_t iteration) {
+  const double lr = config_.learningRateAt(iteration);
+  for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
 torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* stats) {
   return lossWith(batch, stats, [this](const ObservationBatch& ob) { return model_->viewInputs(ob); });
 }

@@ -24,6 +24,8 @@ class Learner {
   // Builds the loss graph without stepping (tests inspect gradients through it).
   torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr);
   LearnStats learn(const std::vector<Trajectory>& batch);  // one Adam step
+  // The learning rate of the steps from now on: config().learningRateAt(iteration).
+  void setIteration(std::int64_t iteration);
   // learn() without the step: zeroes and fills the gradients. With finetune_vision and
   // checkpoint_vision the CNN part is recomputed step by step (see learner.cpp), so memory
   // holds one step's CNN activations instead of the whole trajectory's; the gradients equal

@@ -89,6 +89,7 @@ IterationStats Trainer::iterate() {
   auto t0 = std::chrono::steady_clock::now();
   auto trajectories = m.actor->run(m.environments(B), batch, modes, m.config.max_steps);
   auto t1 = std::chrono::steady_clock::now();
+  m.learner->setIteration(m.iteration);
   auto ls = m.learner->learn(trajectories);
   m.actor->pull(m.learner->model());
   auto t2 = std::chrono::steady_clock::now();

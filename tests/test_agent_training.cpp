@@ -47,6 +47,8 @@ TEST(AgentTraining, ResumedRunMatchesUninterruptedRun) {
   auto cfg = tinyConfig(*world);
   cfg.model.dropout = 0.1;  // exercises the torch RNG state too
   cfg.batch_size = 8;
+  cfg.learner.lr_decay_iterations = 6;  // and the schedule: a function of the iteration
+  cfg.learner.lr_final_fraction = 0.1;
   const fs::path dir = fs::temp_directory_path() / ("emnav_agent_resume_" + std::to_string(::getpid()));
   fs::create_directories(dir);
 
@@ -84,6 +86,35 @@ TEST(AgentTraining, ResumedRunMatchesUninterruptedRun) {
     for (size_t j = 0; j < a[i].second.size(); ++j) moved = std::max(moved, double(std::abs(a[i].second[j] - c[i].second[j])));
   EXPECT_GT(moved, 1e-3);
   fs::remove_all(dir);
+}
+
+TEST(AgentTraining, LearningRateDecaysLinearlyAndIsApplied) {
+  LearnerConfig l;
+  l.learning_rate = 2e-3;
+  EXPECT_DOUBLE_EQ(l.learningRateAt(1000), 2e-3);  // no schedule: constant
+  l.lr_decay_iterations = 10;
+  l.lr_final_fraction = 0.1;
+  EXPECT_DOUBLE_EQ(l.learningRateAt(0), 2e-3);
+  EXPECT_NEAR(l.learningRateAt(5), 2e-3 * 0.55, 1e-15);
+  EXPECT_NEAR(l.learningRateAt(10), 2e-4, 1e-15);
+  EXPECT_NEAR(l.learningRateAt(25), 2e-4, 1e-15);  // constant after the decay
+
+  // The trainer applies it: the same run with a schedule ends elsewhere.
+  SyntheticWorldConfig wc;
+  wc.episodes_per_house = 10;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  cfg.batch_size = 8;
+  auto decayed = cfg;
+  decayed.learner.lr_decay_iterations = 2;
+  decayed.learner.lr_final_fraction = 0.01;
+  Trainer a(cfg, world->episodes(), factory(world)), b(decayed, world->episodes(), factory(world));
+  for (int i = 0; i < 4; ++i) a.iterate(), b.iterate();
+  double diff = 0;
+  const auto pa = a.parameters(), pb = b.parameters();
+  for (size_t i = 0; i < pa.size(); ++i)
+    for (size_t j = 0; j < pa[i].second.size(); ++j) diff = std::max(diff, double(std::abs(pa[i].second[j] - pb[i].second[j])));
+  EXPECT_GT(diff, 1e-5);
 }
 
 TEST(AgentTraining, LoadRejectsMissingOrMismatchedCheckpoint) {

@@ -21,6 +21,8 @@ namespace {
 
 struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
+  int lr_decay_iterations = 0;
+  double lr_final = 1.0;
   int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
   int max_steps = 15, max_tokens = 160, total_paths = 0, orientation_repeat = agent::ModelConfig{}.orientation_repeat;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
@@ -64,6 +66,12 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--iterations")) spec.iterations = o.iterations;
   if (given("--batch-size")) spec.train.batch_size = o.batch_size;
   if (given("--lr")) spec.train.learner.learning_rate = o.lr;
+  if (given("--lr-final")) {
+    spec.train.learner.lr_final_fraction = o.lr_final;
+    spec.train.learner.lr_decay_iterations = given("--lr-decay-iterations") ? o.lr_decay_iterations : spec.iterations;
+  } else if (given("--lr-decay-iterations")) {
+    spec.train.learner.lr_decay_iterations = o.lr_decay_iterations;
+  }
   if (given("--teacher-fraction")) spec.train.teacher_fraction = o.teacher_fraction;
   if (given("--sampled-bc-weight")) spec.train.learner.sampled_bc_weight = o.sampled_bc_weight;
   if (given("--max-steps")) spec.train.max_steps = o.max_steps;
@@ -121,6 +129,13 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--iterations", o->iterations, "training iterations (batches)")->capture_default_str();
   cmd->add_option("--batch-size", o->batch_size, "episodes per iteration")->capture_default_str();
   cmd->add_option("--lr", o->lr, "Adam learning rate")->capture_default_str();
+  cmd->add_option("--lr-final", o->lr_final,
+                  "decay the learning rate linearly to this fraction of --lr at the last iteration (1 = constant)")
+      ->check(CLI::Range(1e-6, 1.0))
+      ->capture_default_str();
+  cmd->add_option("--lr-decay-iterations", o->lr_decay_iterations,
+                  "iterations over which --lr-final is reached (default: --iterations)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--teacher-fraction", o->teacher_fraction,
                   "part of each batch teacher-forced on the demonstration (the rest sampled, REINFORCE)")
       ->capture_default_str();
