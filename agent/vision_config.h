@@ -44,8 +44,11 @@ struct VisionTrainConfig {
   double color_jitter = 0.25;
   double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
   double room_view_min_fraction = 0.05;  // a room type is "seen" from this share of the pixels
-  // Pre-training loss mix. view_room: the room types a view sees (vision_dataset.h).
-  double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0, view_room_weight = 1.0;
+  // Pre-training loss mix. view_room: the room types a view sees (vision_dataset.h). Off by
+  // default: at weight 1 on 60 houses the agent's val_seen NDH progress rose (best 4.45 m
+  // against 3.80) but val_unseen did not (best 2.88 and 2.83 m over two seeds, against 3.10
+  // and 2.60), and val_unseen VLN SR fell (0.325 / 0.353 against 0.381 / 0.347).
+  double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0, view_room_weight = 0.0;
 };
 
 nlohmann::json toJson(const VisionNetConfig& c);

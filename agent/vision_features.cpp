@@ -164,6 +164,7 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
   VisionOutput held_out;
   const std::vector<float> features = computeFeatures(net, vs, "val_unseen", held_out, cfg.progress);
   const double feat_s = since(t_feat);
+  if (!(cfg.view_room_weight > 0)) held_out.view_room_logits = torch::Tensor();  // an untrained head
   const auto t_eval = Clock::now();
   nlohmann::json eval = {{"val_unseen", held_out.room_logits.defined()
                                             ? evaluateVisionOutputs(vs, "val_unseen", held_out)

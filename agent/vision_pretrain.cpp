@@ -308,8 +308,9 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
                {"positives_per_view", t.objects.narrow(1, 0, std::int64_t(cats)).sum().item<double>() / double(ids.size())}};
   }
 
-  // Room types seen, against the rule "the camera's own room only" (from the true node label):
-  // what the model adds to it is what it sees through doors.
+  // Room types seen, against the rule "the camera's true room alone" (an oracle for the own
+  // room, blind to doors): per view the model must also tell its own room, which it gets
+  // right in only about half the views (room accuracy above).
   nlohmann::json view_rooms;
   if (types > 0 && outputs.view_room_logits.defined()) {
     const auto truth = t.view_rooms.narrow(1, 0, types).gt(0.5);
@@ -319,7 +320,7 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
       if (label >= 0) own[std::int64_t(i)][label] = true;
     }
     view_rooms = {{"model", f1(outputs.view_room_logits.narrow(1, 0, types).gt(0), truth)},
-                  {"camera_room_only", f1(own, truth)},
+                  {"true_camera_room", f1(own, truth)},
                   {"positives_per_view", truth.sum().item<double>() / double(ids.size())}};
   }
 

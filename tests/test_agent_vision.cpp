@@ -227,6 +227,7 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   cfg.net.categories = labels_->categories;
   cfg.net.num_room_types = int(labels_->room_types.size());
   cfg.net.num_categories = int(labels_->categories.size());
+  cfg.view_room_weight = 1.0;  // off by default; this test checks that the head learns
   torch::manual_seed(1);
   agent::VisionNet net(cfg.net);
   const auto rep = agent::pretrainVisionNet(net, *views_, cfg);
@@ -243,9 +244,9 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   const auto ev = agent::evaluateVisionNet(net, *views_, "val_unseen");
   EXPECT_EQ(ev["views"].get<std::size_t>(), (views_->nodes.size() - train_nodes) * 36);
   EXPECT_NEAR(ev["room"]["chance"].get<double>(), 1.0 / double(labels_->room_types.size()), 1e-12);
-  // The "camera's own room only" rule finds the own room in most views but misses the rooms
+  // The rule "the true camera room alone" finds the own room in most views but misses the rooms
   // seen through doors, so its recall is high but below 1.
-  const double own_recall = ev["view_rooms"]["camera_room_only"]["recall"].get<double>();
+  const double own_recall = ev["view_rooms"]["true_camera_room"]["recall"].get<double>();
   EXPECT_GT(own_recall, 0.4);
   EXPECT_LT(own_recall, 1.0);
   EXPECT_GT(ev["view_rooms"]["positives_per_view"].get<double>(), 1.0);

@@ -39,6 +39,9 @@ struct DemoOptions {
   // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
   // which pays for 2250 iterations.
   std::string ndh_inputs = "t0,ai";
+  // The learning rate decays linearly to this fraction of its start over the run, so that the
+  // last evaluations do not swing as much (agent/README.md "Tuning, round 3").
+  double lr_final = 0.1;
   int eval_every = 250;
   int batch_size = 32;
   std::string preset = "small";
@@ -46,7 +49,10 @@ struct DemoOptions {
   int vision_epochs = -1;  // -1: the features stage's default
   int threads = 2;        // rendering
   int torch_threads = 1;  // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
-  int vln_per_house = 20, ndh_per_house = 4;
+  // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
+  // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
+  // 0.367; agent/README.md "Tuning, round 3").
+  int vln_per_house = 20, ndh_per_house = 8;
   bool force = false;
 };
 
@@ -170,6 +176,8 @@ void runDemo(const DemoOptions& o) {
   spec.train.seed = o.seed;
   spec.train.threads = o.torch_threads;
   spec.iterations = o.iterations;
+  spec.train.learner.lr_final_fraction = o.lr_final;
+  spec.train.learner.lr_decay_iterations = o.lr_final < 1 ? o.iterations : 0;
   spec.ndh_inputs = o.ndh_inputs;
   spec.eval_every = std::min(o.eval_every, o.iterations);
   spec.checkpoint_every = std::max(1, std::min(100, o.iterations));
@@ -247,7 +255,7 @@ void runDemo(const DemoOptions& o) {
   writeJsonAtomic(dir / "summary.json", summary);
   writeConfig(dir, "demo",
               {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
-               {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"batch_size", o.batch_size}, {"preset", o.preset},
+               {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"lr_final", o.lr_final}, {"batch_size", o.batch_size}, {"preset", o.preset},
                {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads},
                {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
 
@@ -278,6 +286,9 @@ void addDemoCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--ndh-inputs", o->ndh_inputs, "dialog parts the agent reads (`emnav train --ndh-inputs`)")
       ->check(CLI::IsMember({"t0", "t0,ai", "t0,ai,qi", "all"}))
+      ->capture_default_str();
+  c->add_option("--lr-final", o->lr_final, "learning rate at the last iteration, as a fraction of the first (1 = constant)")
+      ->check(CLI::Range(1e-6, 1.0))
       ->capture_default_str();
   c->add_option("--batch-size", o->batch_size, "episodes per iteration")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--preset", o->preset, "model size")->check(CLI::IsMember({"small", "paper"}))->capture_default_str();

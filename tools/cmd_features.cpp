@@ -48,9 +48,10 @@ void printSummary(const agent::FeatureBuildResult& r) {
                 num(v, "objects", "model", "f1"), num(v, "objects", "model", "precision"),
                 num(v, "objects", "model", "recall"), num(v, "objects", "all_categories", "f1"),
                 num(v, "objects", "train_majority", "f1"));
-    std::printf("  room types seen micro F1 %.3f (P %.3f R %.3f; camera's own room only %.3f)\n",
-                num(v, "view_rooms", "model", "f1"), num(v, "view_rooms", "model", "precision"),
-                num(v, "view_rooms", "model", "recall"), num(v, "view_rooms", "camera_room_only", "f1"));
+    if (v.contains("view_rooms") && !v["view_rooms"].empty())
+      std::printf("  room types seen micro F1 %.3f (P %.3f R %.3f; the true camera room alone %.3f)\n",
+                  num(v, "view_rooms", "model", "f1"), num(v, "view_rooms", "model", "precision"),
+                  num(v, "view_rooms", "model", "recall"), num(v, "view_rooms", "true_camera_room", "f1"));
     std::printf("  depth log MAE %.3f (train mean per elevation and cell %.3f)\n", num(v, "depth", "log_mae"),
                 num(v, "depth", "train_mean_log_mae"));
   } else {
@@ -83,7 +84,7 @@ void addFeaturesCommand(CLI::App& app) {
   auto o = std::make_shared<FeaturesOptions>();
   CLI::App* cmd = app.add_subcommand(
       "features", "Render the 36 views of every viewpoint, pre-train the view CNN on the train houses "
-                  "(room type, visible objects, room types seen, coarse depth) and write OUT/features.bin, OUT/vision.pt, "
+                  "(room type, visible objects, coarse depth; optionally the room types each view sees) and write OUT/features.bin, OUT/vision.pt, "
                   "OUT/vision_report.json (reused when inputs and options are unchanged)");
   cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)")->required();
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
@@ -104,7 +105,7 @@ void addFeaturesCommand(CLI::App& app) {
       ->check(CLI::Range(0.0, 0.95))
       ->capture_default_str();
   cmd->add_option("--view-room-weight", c.view_room_weight,
-                  "pre-training weight of the room types a view sees (0 = off)")
+                  "pre-training weight of the room types each view sees, through doors too (0 = off; agent/README.md)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
   cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();

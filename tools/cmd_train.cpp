@@ -22,7 +22,7 @@ namespace {
 struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
   int lr_decay_iterations = 0;
-  double lr_final = 1.0;
+  double lr_final = 1.0, dropout = agent::ModelConfig{}.dropout;
   int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
   int max_steps = 15, max_tokens = 160, total_paths = 0, orientation_repeat = agent::ModelConfig{}.orientation_repeat;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
@@ -88,6 +88,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--ndh-newest-first")) spec.ndh_newest_first = true;
   if (given("--max-tokens")) spec.max_tokens = o.max_tokens;
   if (given("--separate-encoders")) spec.train.model.separate_encoders = true;
+  if (given("--dropout")) spec.train.model.dropout = o.dropout;
   if (given("--orientation-repeat")) spec.train.model.orientation_repeat = o.orientation_repeat;
   if (given("--env-loss")) spec.train.model.env_loss = agent::parseEnvLoss(o.env_loss);
   if (given("--vln-fraction")) spec.vln_fraction = o.vln_fraction;
@@ -136,6 +137,10 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--lr-decay-iterations", o->lr_decay_iterations,
                   "iterations over which --lr-final is reached (default: --iterations)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--dropout", o->dropout,
+                  "dropout on the word embeddings, the view features and between LSTM layers (training only)")
+      ->check(CLI::Range(0.0, 0.95))
+      ->capture_default_str();
   cmd->add_option("--teacher-fraction", o->teacher_fraction,
                   "part of each batch teacher-forced on the demonstration (the rest sampled, REINFORCE)")
       ->capture_default_str();
