@@ -47,7 +47,7 @@ struct VisionTrainConfig {
   // Pre-training loss mix. view_room: the room types a view sees (vision_dataset.h). Off by
   // default: at weight 1 on 60 houses the agent's val_seen NDH progress rose (best 4.45 m
   // against 3.80) but val_unseen did not (best 2.88 and 2.83 m over two seeds, against 3.10
-  // and 2.60), and val_unseen VLN SR fell (0.325 / 0.353 against 0.381 / 0.347).
+  // and 2.60), nor did val_unseen VLN SR (0.325 / 0.353 against 0.381 / 0.347).
   double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0, view_room_weight = 0.0;
 };
 
