@@ -21,8 +21,8 @@ namespace {
 
 struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
-  int lr_decay_iterations = 0;
-  double lr_final = 1.0, dropout = agent::ModelConfig{}.dropout;
+  int lr_decay_iterations = agent::LearnerConfig{}.lr_decay_iterations;
+  double lr_final = agent::LearnerConfig{}.lr_final_fraction, dropout = agent::ModelConfig{}.dropout;
   int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
   int max_steps = 15, max_tokens = 160, total_paths = 0, orientation_repeat = agent::ModelConfig{}.orientation_repeat;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
