@@ -1,6 +1,7 @@
 #include "agent/actor.h"
 
 #include "agent/batch.h"
+#include "agent/replicas.h"
 
 #include <sstream>
 
@@ -8,12 +9,7 @@ namespace emnav::agent {
 
 Actor::Actor(const ModelConfig& config, std::uint64_t seed) : model_(config), rng_(seed) { model_->eval(); }
 
-void Actor::pull(RcmModel& learner_model) {
-  torch::NoGradGuard no_grad;
-  auto src = learner_model->named_parameters();
-  auto dst = model_->named_parameters();
-  for (auto& p : dst) p.value().copy_(src[p.key()]);
-}
+void Actor::pull(RcmModel& learner_model) { copyParameters(learner_model, model_); }
 
 std::string Actor::rngState() const {
   std::ostringstream os;

@@ -87,7 +87,7 @@ nlohmann::json toJson(const TrainConfig& c) {
   return {{"model", toJson(c.model)},           {"learner", toJson(c.learner)},
           {"batch_size", c.batch_size},         {"teacher_fraction", c.teacher_fraction},
           {"max_steps", c.max_steps},           {"seed", c.seed},
-          {"threads", c.threads}};
+          {"threads", c.threads},               {"workers", c.workers}};
 }
 
 ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where) {
@@ -158,11 +158,13 @@ TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& wher
   r.get("max_steps", c.max_steps);
   r.get("seed", c.seed);
   r.get("threads", c.threads);
+  r.get("workers", c.workers);
   r.finish();
   if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
   if (c.teacher_fraction < 0 || c.teacher_fraction > 1) throw Error(where, "teacher_fraction must be in [0, 1]");
   if (c.max_steps <= 0) throw Error(where, "max_steps must be positive");
   if (c.threads <= 0) throw Error(where, "threads must be positive");
+  if (c.workers <= 0 || c.workers > c.batch_size) throw Error(where, "workers must be between 1 and batch_size");
   return c;
 }
 

@@ -88,7 +88,11 @@ struct TrainConfig {
   double teacher_fraction = 0.5;  // part of each batch that is teacher-forced
   int max_steps = 15;             // decoding cap per episode
   std::uint64_t seed = 1;
-  int threads = 2;                // torch::set_num_threads
+  int threads = 2;                // torch::set_num_threads (per worker)
+  // Data-parallel workers (threads), each running its contiguous shard of the batch on its
+  // own actor and model replica; gradients are averaged before one Adam step. 1 is the
+  // single-threaded loop; different counts give different (equally valid) runs.
+  int workers = 1;
 };
 
 nlohmann::json toJson(const ModelConfig& c);

@@ -148,10 +148,14 @@ LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
   return stats;
 }
 
-LearnStats Learner::learn(const std::vector<Trajectory>& batch) {
-  LearnStats stats = backward(batch);
+void Learner::step() {
   if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(model_->parameters(), config_.max_grad_norm);
   optimizer_->step();
+}
+
+LearnStats Learner::learn(const std::vector<Trajectory>& batch) {
+  LearnStats stats = backward(batch);
+  step();
   return stats;
 }
 

@@ -31,6 +31,8 @@ class Learner {
   // holds one step's CNN activations instead of the whole trajectory's; the gradients equal
   // loss().backward()'s.
   LearnStats backward(const std::vector<Trajectory>& batch);
+  // learn() after backward(): clips the gradient norm and takes the Adam step.
+  void step();
   RcmModel& model() { return model_; }
   torch::optim::Adam& optimizer() { return *optimizer_; }
   const LearnerConfig& config() const { return config_; }

@@ -15,6 +15,7 @@ nlohmann::json TrainBenchResult::toJson() const {
           {"batch", batch},
           {"iterations", iterations},
           {"threads", threads},
+          {"workers", workers},
           {"ms_per_iteration", ms_per_iteration},
           {"episodes_per_second", episodes_per_second},
           {"actor_ms", actor_ms},
@@ -73,10 +74,11 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   cfg.max_steps = o.max_steps;
   cfg.seed = o.seed;
   cfg.threads = o.threads;
+  cfg.workers = o.workers;
   Trainer trainer(cfg, world->episodes(), [world] { return world->makeEnvironment(); });
 
   TrainBenchResult r;
-  r.preset = o.preset, r.batch = o.batch, r.iterations = o.iterations, r.threads = o.threads;
+  r.preset = o.preset, r.batch = o.batch, r.iterations = o.iterations, r.threads = o.threads, r.workers = o.workers;
   r.parameters = trainer.numParameters();
   r.blas = blas.kind + " (" + blas.library + ", " + std::to_string(int(blas.gflops)) + " GFLOP/s at 512^2)";
   trainer.iterate();  // warm-up: first-touch of every buffer

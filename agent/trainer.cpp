@@ -3,7 +3,9 @@
 #include "agent/actor.h"
 #include "agent/checkpoint.h"
 #include "agent/learner.h"
+#include "agent/replicas.h"
 #include "agent/runtime.h"
+#include "agent/worker_threads.h"
 #include "assets/error.h"
 
 #include <algorithm>
@@ -13,13 +15,20 @@
 
 namespace emnav::agent {
 
+// One data-parallel worker: an actor with its own RNG and environments, and (except worker 0,
+// which uses the trainer's learner) a learner replica that only computes gradients.
+struct Worker {
+  std::unique_ptr<Actor> actor;
+  std::unique_ptr<Learner> replica;
+  std::vector<std::unique_ptr<Environment>> envs;
+};
+
 struct Trainer::Impl {
   TrainConfig config;
   std::vector<Episode> pool;
   EnvFactory make_env;
-  std::vector<std::unique_ptr<Environment>> envs;
   std::unique_ptr<Learner> learner;
-  std::unique_ptr<Actor> actor;
+  std::vector<Worker> workers;
   std::int64_t iteration = 0;
   // Sampler: epoch e visits the pool in the order shuffled by (seed, e); state = (e, cursor).
   std::int64_t epoch = 0, cursor = 0;
@@ -45,17 +54,30 @@ struct Trainer::Impl {
     return batch;
   }
 
-  std::vector<Environment*> environments(std::size_t n) {
+  Learner& learnerOf(std::size_t w) { return w == 0 ? *learner : *workers[w].replica; }
+
+  // Environments are made here, on the calling thread, before any worker runs.
+  std::vector<Environment*> environments(std::size_t w, std::size_t n) {
+    auto& envs = workers[w].envs;
     while (envs.size() < n) envs.push_back(make_env());
     std::vector<Environment*> out;
     for (std::size_t i = 0; i < n; ++i) out.push_back(envs[i].get());
     return out;
   }
 
+  void pullAll() {
+    for (auto& wk : workers) {
+      wk.actor->pull(learner->model());
+      if (wk.replica) copyParameters(learner->model(), wk.replica->model());
+    }
+  }
+
+  static std::string rngKey(std::size_t w) { return w == 0 ? "actor_rng" : "actor_rng_" + std::to_string(w); }
+
   CheckpointMeta meta() const {
     CheckpointMeta m;
     m.iteration = iteration;
-    m.strings["actor_rng"] = actor->rngState();
+    for (std::size_t w = 0; w < workers.size(); ++w) m.strings[rngKey(w)] = workers[w].actor->rngState();
     m.strings["sampler"] = std::to_string(epoch) + " " + std::to_string(cursor);
     m.strings["config"] = toJson(config).dump();
     return m;
@@ -69,11 +91,20 @@ Trainer::Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFacto
   m.pool = std::move(train);
   m.make_env = std::move(make_env);
   if (m.pool.empty()) throw Error("train", "no training episodes");
+  if (config.workers < 1 || config.workers > config.batch_size)
+    throw Error("train", "workers must be between 1 and the batch size");
   torch::set_num_threads(std::max(1, config.threads));
   torch::manual_seed(config.seed);
+  // Construction order fixes torch's RNG draws: the learner, then worker 0's actor, as with
+  // one worker, then the other workers.
   m.learner = std::make_unique<Learner>(RcmModel(config.model), config.learner);
-  m.actor = std::make_unique<Actor>(config.model, config.seed ^ 0xA5A5A5A5ull);
-  m.actor->pull(m.learner->model());
+  m.workers.resize(std::size_t(config.workers));
+  const std::uint64_t actor_seed = config.seed ^ 0xA5A5A5A5ull;
+  for (std::size_t w = 0; w < m.workers.size(); ++w) {
+    m.workers[w].actor = std::make_unique<Actor>(config.model, actor_seed + w * 0x9E3779B97F4A7C15ull);
+    if (w > 0) m.workers[w].replica = std::make_unique<Learner>(RcmModel(config.model), config.learner);
+  }
+  m.pullAll();
   m.shuffle();
 }
 
@@ -83,41 +114,83 @@ IterationStats Trainer::iterate() {
   auto& m = *impl_;
   auto batch = m.nextBatch();
   const int B = int(batch.size());
-  const int n_teacher = int(std::lround(m.config.teacher_fraction * B));
-  std::vector<ActMode> modes(B, ActMode::kSample);
-  std::fill(modes.begin(), modes.begin() + n_teacher, ActMode::kTeacher);
-  auto t0 = std::chrono::steady_clock::now();
-  auto trajectories = m.actor->run(m.environments(B), batch, modes, m.config.max_steps);
-  auto t1 = std::chrono::steady_clock::now();
+  const std::size_t W = m.workers.size();
+  // Worker w takes a contiguous shard, each with its own teacher-forced part, so every shard
+  // weighs BC and REINFORCE as the whole batch does.
+  std::vector<std::vector<Episode>> shards(W);
+  std::vector<std::vector<ActMode>> modes(W);
+  std::vector<std::vector<Environment*>> envs(W);
+  for (std::size_t w = 0; w < W; ++w) {
+    const int lo = int(B * w / W), hi = int(B * (w + 1) / W);
+    shards[w].assign(batch.begin() + lo, batch.begin() + hi);
+    const int n_teacher = int(std::lround(m.config.teacher_fraction * (hi - lo)));
+    modes[w].assign(std::size_t(hi - lo), ActMode::kSample);
+    std::fill(modes[w].begin(), modes[w].begin() + n_teacher, ActMode::kTeacher);
+    envs[w] = m.environments(w, shards[w].size());
+  }
+  std::vector<std::vector<Trajectory>> trajectories(W);
+  std::vector<LearnStats> ls(W);
+  double actor_seconds = 0, learner_seconds = 0;  // worker 0's
   m.learner->setIteration(m.iteration);
-  auto ls = m.learner->learn(trajectories);
-  m.actor->pull(m.learner->model());
+  runOnWorkers(int(W), std::max(1, m.config.threads), [&](int w) {
+    auto t0 = std::chrono::steady_clock::now();
+    trajectories[w] = m.workers[w].actor->run(envs[w], shards[w], modes[w], m.config.max_steps);
+    auto t1 = std::chrono::steady_clock::now();
+    ls[w] = m.learnerOf(std::size_t(w)).backward(trajectories[w]);
+    if (w == 0) {
+      actor_seconds = std::chrono::duration<double>(t1 - t0).count();
+      learner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
+    }
+  });
   auto t2 = std::chrono::steady_clock::now();
+  if (W > 1) {
+    std::vector<RcmModel*> replicas;
+    for (std::size_t w = 1; w < W; ++w) replicas.push_back(&m.workers[w].replica->model());
+    averageGradients(m.learner->model(), replicas);
+  }
+  m.learner->step();
+  m.pullAll();
+  learner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   ++m.iteration;
 
   IterationStats s;
   s.iteration = m.iteration;
-  s.loss = ls.loss, s.bc_loss = ls.bc_loss, s.sampled_bc_loss = ls.sampled_bc_loss, s.pg_loss = ls.pg_loss, s.value_loss = ls.value_loss;
-  s.env_loss = ls.env_loss, s.env_accuracy = ls.env_accuracy, s.entropy = ls.entropy;
-  s.episodes = B, s.steps = ls.steps;
+  for (const auto& l : ls) {
+    s.loss += l.loss / W, s.bc_loss += l.bc_loss / W, s.sampled_bc_loss += l.sampled_bc_loss / W;
+    s.pg_loss += l.pg_loss / W, s.value_loss += l.value_loss / W, s.env_loss += l.env_loss / W;
+    s.env_accuracy += l.env_accuracy / W, s.entropy += l.entropy / W, s.steps += l.steps;
+  }
+  s.episodes = B;
   int n_sampled = 0;
-  for (const auto& tr : trajectories)
-    if (tr.mode == ActMode::kSample) s.mean_reward += tr.total_reward, ++n_sampled;
+  for (const auto& shard : trajectories)
+    for (const auto& tr : shard)
+      if (tr.mode == ActMode::kSample) s.mean_reward += tr.total_reward, ++n_sampled;
   if (n_sampled) s.mean_reward /= n_sampled;
-  s.actor_seconds = std::chrono::duration<double>(t1 - t0).count();
-  s.learner_seconds = std::chrono::duration<double>(t2 - t1).count();
+  s.actor_seconds = actor_seconds;
+  s.learner_seconds = learner_seconds;
   return s;
 }
 
 std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, ActMode mode) {
   auto& m = *impl_;
+  const std::size_t W = m.workers.size(), chunk = std::size_t(m.config.batch_size);
+  const std::size_t n_chunks = (episodes.size() + chunk - 1) / chunk;
+  std::vector<std::vector<Environment*>> envs(W);
+  for (std::size_t w = 0; w < W; ++w) envs[w] = m.environments(w, std::min(chunk, episodes.size()));
+  // Chunk c runs on worker c mod W, so a run's rollouts do not depend on thread timing.
+  std::vector<std::vector<Trajectory>> parts(n_chunks);
+  runOnWorkers(int(std::min(W, n_chunks)), std::max(1, m.config.threads), [&](int w) {
+    for (std::size_t c = std::size_t(w); c < n_chunks; c += W) {
+      const std::size_t i = c * chunk, n = std::min(chunk, episodes.size() - i);
+      std::vector<Episode> part(episodes.begin() + i, episodes.begin() + i + n);
+      envs[w].resize(n);
+      parts[c] = m.workers[w].actor->run(envs[w], part, std::vector<ActMode>(n, mode), m.config.max_steps);
+    }
+  });
   std::vector<Trajectory> out;
-  for (std::size_t i = 0; i < episodes.size(); i += m.config.batch_size) {
-    const std::size_t n = std::min<std::size_t>(m.config.batch_size, episodes.size() - i);
-    std::vector<Episode> part(episodes.begin() + i, episodes.begin() + i + n);
-    auto tr = m.actor->run(m.environments(n), part, std::vector<ActMode>(n, mode), m.config.max_steps);
-    for (auto& t : tr) out.push_back(std::move(t));
-  }
+  out.reserve(episodes.size());
+  for (auto& p : parts)
+    for (auto& t : p) out.push_back(std::move(t));
   return out;
 }
 
@@ -129,10 +202,10 @@ void Trainer::save(const std::filesystem::path& path) {
 void Trainer::load(const std::filesystem::path& path) {
   auto& m = *impl_;
   auto meta = loadCheckpoint(path, m.learner->model(), m.learner->optimizer());
-  m.actor->pull(m.learner->model());
+  m.pullAll();
   m.iteration = meta.iteration;
   try {
-    m.actor->setRngState(meta.strings.at("actor_rng"));
+    for (std::size_t w = 0; w < m.workers.size(); ++w) m.workers[w].actor->setRngState(meta.strings.at(Impl::rngKey(w)));
     std::istringstream is(meta.strings.at("sampler"));
     if (!(is >> m.epoch >> m.cursor)) throw std::invalid_argument("sampler");
   } catch (const std::exception& e) {
@@ -144,7 +217,7 @@ void Trainer::load(const std::filesystem::path& path) {
 void Trainer::loadParameters(const std::filesystem::path& path) {
   auto& m = *impl_;
   m.iteration = loadCheckpointParameters(path, m.learner->model()).iteration;
-  m.actor->pull(m.learner->model());
+  m.pullAll();
 }
 
 std::int64_t Trainer::iteration() const { return impl_->iteration; }

@@ -18,6 +18,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <set>
 #include <sstream>
 
@@ -178,9 +179,10 @@ struct Slice {
 };
 
 // The viewpoints each episode visits (what the leaderboard format needs), filled while
-// `enabled` by the environments the Trainer makes. One thread: actors run in lock-step.
+// `enabled` by the environments the Trainer makes, from one thread per worker.
 struct Recorder {
   bool enabled = false;
+  std::mutex mutex;
   std::map<std::int64_t, std::vector<sim::TrajectoryStep>> paths;  // by Episode::key
 };
 
@@ -191,13 +193,18 @@ class RecordingEnvironment : public Environment {
   Observation reset(const Episode& e) override {
     Observation o = env_.reset(e);
     key_ = e.key;
-    if (rec_->enabled) rec_->paths[key_] = {{o.viewpoint, double(o.heading), double(o.elevation)}};
+    if (rec_->enabled) {
+      std::lock_guard lock(rec_->mutex);
+      rec_->paths[key_] = {{o.viewpoint, double(o.heading), double(o.elevation)}};
+    }
     return o;
   }
   StepResult step(int action) override {
     StepResult r = env_.step(action);
-    if (rec_->enabled && !r.done)
+    if (rec_->enabled && !r.done) {
+      std::lock_guard lock(rec_->mutex);
       rec_->paths[key_].push_back({r.observation.viewpoint, double(r.observation.heading), double(r.observation.elevation)});
+    }
     return r;
   }
 

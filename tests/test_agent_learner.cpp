@@ -1,7 +1,9 @@
 // The learner's imitation terms: behaviour cloning on sampled trajectories scores the
-// demonstrated action at each state the policy reached, not the action it took.
+// demonstrated action at each state the policy reached, not the action it took. And the
+// data-parallel workers' gradient averaging: the gradient of the mean of the shard losses.
 #include "agent/actor.h"
 #include "agent/learner.h"
+#include "agent/replicas.h"
 #include "agent/synthetic_world.h"
 
 #include <gtest/gtest.h>
@@ -67,4 +69,47 @@ TEST(AgentLearner, SampledBehaviourCloningScoresTheDemonstratedAction) {
   for (auto& t : demo_as_taken)
     for (auto& s : t.steps) s.observation.teacher_action = s.action;
   EXPECT_GT(std::abs(f.loss(demo_as_taken, 0, 1) - f.loss(sampled, 0, 1)), 1e-3);
+}
+
+TEST(AgentLearner, AveragedReplicaGradientsAreTheMeanShardLossGradient) {
+  Fixture f;
+  const auto teacher = f.run(ActMode::kTeacher), sampled = f.run(ActMode::kSample);
+  // Two shards, each half teacher-forced and half sampled, as the trainer splits a batch.
+  std::vector<Trajectory> a(teacher.begin(), teacher.begin() + 4), b(teacher.begin() + 4, teacher.end());
+  a.insert(a.end(), sampled.begin(), sampled.begin() + 4);
+  b.insert(b.end(), sampled.begin() + 4, sampled.end());
+  const LearnerConfig lc;  // every term: BC, REINFORCE, value, environment classifier
+  torch::manual_seed(21);
+  Learner master(RcmModel(f.mc), lc);
+  auto replica_of = [&] {
+    torch::manual_seed(99);  // other initial values, overwritten: the copy must be complete
+    auto l = std::make_unique<Learner>(RcmModel(f.mc), lc);
+    copyParameters(master.model(), l->model());
+    return l;
+  };
+  auto replica = replica_of(), reference = replica_of(), untouched = replica_of();
+
+  master.backward(a);
+  replica->backward(b);
+  std::vector<torch::Tensor> shard_a;
+  for (const auto& p : master.model()->parameters()) shard_a.push_back(p.grad().clone());
+  averageGradients(master.model(), {&replica->model()});
+  ((reference->loss(a) + reference->loss(b)) / 2).backward();
+
+  const auto got = master.model()->parameters(), want = reference->model()->parameters();
+  double max_diff = 0, max_grad = 0, moved = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) {
+    ASSERT_TRUE(want[i].grad().defined());
+    max_diff = std::max(max_diff, (got[i].grad() - want[i].grad()).abs().max().item<double>());
+    max_grad = std::max(max_grad, want[i].grad().abs().max().item<double>());
+    moved = std::max(moved, (got[i].grad() - shard_a[i]).abs().max().item<double>());
+  }
+  EXPECT_GT(max_grad, 1e-3);
+  EXPECT_LE(max_diff, 1e-5 * max_grad);
+  EXPECT_GT(moved, 1e-4 * max_grad);  // the other shard did change the gradient
+
+  // A replica that computed nothing counts as a zero gradient: the mean halves.
+  averageGradients(master.model(), {&untouched->model()});
+  for (std::size_t i = 0; i < got.size(); ++i)
+    EXPECT_LE((got[i].grad() * 2 - want[i].grad()).abs().max().item<double>(), 1e-5 * max_grad);
 }

@@ -1,5 +1,7 @@
 // Training on the synthetic world: a resumed run ends with exactly the parameters of an
-// uninterrupted one; a short run drives the loss down and beats a random policy's success.
+// uninterrupted one; a short run drives the loss down and beats a random policy's success;
+// with two data-parallel workers, runs are repeatable and resumable, and rollouts match one
+// worker's.
 #include "agent/synthetic_world.h"
 #include "agent/trainer.h"
 #include "assets/error.h"
@@ -30,6 +32,15 @@ TrainConfig tinyConfig(const SyntheticWorld& w) {
 
 Trainer::EnvFactory factory(std::shared_ptr<const SyntheticWorld> w) {
   return [w] { return w->makeEnvironment(); };
+}
+
+double maxDifference(const Trainer& x, const Trainer& y) {
+  auto a = x.parameters(), b = y.parameters();
+  EXPECT_EQ(a.size(), b.size());
+  double d = 0;
+  for (size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    for (size_t j = 0; j < a[i].second.size(); ++j) d = std::max(d, double(std::abs(a[i].second[j] - b[i].second[j])));
+  return d;
 }
 
 double successRate(const SyntheticWorld& w, const std::vector<Trajectory>& ts) {
@@ -156,4 +167,53 @@ TEST(AgentTraining, ShortRunLowersLossAndBeatsRandom) {
   EXPECT_LT(last, 0.6 * first);
   EXPECT_GT(trained_sr, 3 * random_sr);
   EXPECT_GT(trained_sr, 0.3);
+}
+
+TEST(AgentTraining, TwoWorkersAreRepeatableResumableAndRollOutLikeOne) {
+  SyntheticWorldConfig wc;
+  wc.episodes_per_house = 20;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  cfg.batch_size = 8;
+  cfg.workers = 2;
+  const fs::path dir = fs::temp_directory_path() / ("emnav_agent_workers_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+
+  // Threads must not make runs depend on timing: two runs agree exactly.
+  Trainer straight(cfg, world->episodes(), factory(world)), again(cfg, world->episodes(), factory(world));
+  for (int i = 0; i < 6; ++i) straight.iterate(), again.iterate();
+  EXPECT_EQ(maxDifference(straight, again), 0.0);
+  // Both workers' actor RNGs are checkpointed: a resumed run equals the uninterrupted one.
+  {
+    Trainer first(cfg, world->episodes(), factory(world));
+    for (int i = 0; i < 3; ++i) first.iterate();
+    first.save(dir / "ckpt.pt");
+  }
+  Trainer resumed(cfg, world->episodes(), factory(world));
+  resumed.load(dir / "ckpt.pt");
+  for (int i = 0; i < 3; ++i) resumed.iterate();
+  EXPECT_LE(maxDifference(straight, resumed), 1e-6);
+  // Not vacuous: one worker (whole-batch normalisation, one actor RNG) ends elsewhere.
+  auto one = cfg;
+  one.workers = 1;
+  Trainer single(one, world->episodes(), factory(world));
+  for (int i = 0; i < 6; ++i) single.iterate();
+  EXPECT_GT(maxDifference(straight, single), 1e-5);
+
+  // Rollouts: chunks spread over the workers come back in order, equal to one worker's.
+  straight.save(dir / "trained.pt");
+  Trainer reader(one, world->episodes(), factory(world));
+  reader.loadParameters(dir / "trained.pt");
+  const auto eps = world->episodes();
+  const auto p = straight.rollout(eps, ActMode::kGreedy), q = reader.rollout(eps, ActMode::kGreedy);
+  ASSERT_EQ(p.size(), eps.size());
+  ASSERT_EQ(q.size(), eps.size());
+  int steps = 0;
+  for (size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p[i].episode.key, eps[i].key);
+    ASSERT_EQ(p[i].steps.size(), q[i].steps.size()) << i;
+    for (size_t t = 0; t < p[i].steps.size(); ++t, ++steps) EXPECT_EQ(p[i].steps[t].action, q[i].steps[t].action);
+  }
+  EXPECT_GT(steps, int(eps.size()));
+  fs::remove_all(dir);
 }

@@ -10,6 +10,7 @@
 #include "tools/commands.h"
 
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace emnav::tools {
@@ -20,6 +21,7 @@ struct BenchTrainConfig {
   int batch = 32;
   int iterations = 5;
   int threads = 2;
+  std::string workers = "1";
   std::string allocator = "keep-heap";
   int seed = 1;
   std::string out;
@@ -35,24 +37,42 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
   std::stringstream ss(cfg.presets);
   for (std::string p; std::getline(ss, p, ',');) presets.push_back(p);
   nlohmann::json results = nlohmann::json::array();
-  std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads, batch %d, %d timed iterations\n", cfg.allocator.c_str(),
-              agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
-  std::printf("%-6s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s\n", "preset", "params", "ms/iter", "ep/s", "actor ms",
-              "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s", "ideal ms");
+  std::vector<int> workers;
+  {
+    std::stringstream ws(cfg.workers);
+    for (std::string w; std::getline(ws, w, ',');) {
+      char* end = nullptr;
+      const long n = std::strtol(w.c_str(), &end, 10);
+      if (w.empty() || *end != '\0' || n < 1 || n > cfg.batch)
+        throw Error("--workers", "expected counts between 1 and the batch size, got '" + cfg.workers + "'");
+      workers.push_back(int(n));
+    }
+  }
+  std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads per worker, batch %d, %d timed iterations\n",
+              cfg.allocator.c_str(), agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
+  std::printf("%-6s %7s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s\n", "preset", "workers", "params", "ms/iter", "ep/s",
+              "actor ms", "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s", "ideal ms");
   for (const auto& p : presets) {
-    agent::TrainBenchOptions o;
-    o.preset = p;
-    o.batch = cfg.batch;
-    o.iterations = cfg.iterations;
-    o.threads = cfg.threads;
-    o.seed = std::uint64_t(cfg.seed);
-    auto r = agent::benchTrain(o);
-    std::ostringstream shape;
-    shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
-    std::printf("%-6s %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f\n", p.c_str(),
-                (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms, r.learner_ms,
-                r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms);
-    results.push_back(r.toJson());
+    double first_ms = 0;
+    for (int nw : workers) {
+      agent::TrainBenchOptions o;
+      o.preset = p;
+      o.batch = cfg.batch;
+      o.iterations = cfg.iterations;
+      o.threads = cfg.threads;
+      o.workers = nw;
+      o.seed = std::uint64_t(cfg.seed);
+      auto r = agent::benchTrain(o);
+      std::ostringstream shape;
+      shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
+      std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f", p.c_str(), nw,
+                  (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms, r.learner_ms,
+                  r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms);
+      if (first_ms > 0) std::printf("  %.2fx faster than %d worker(s)", first_ms / r.ms_per_iteration, workers[0]);
+      std::printf("\n");
+      if (first_ms == 0) first_ms = r.ms_per_iteration;
+      results.push_back(r.toJson());
+    }
   }
   if (!results.empty()) std::printf("BLAS: %s\n", results[0]["blas"].get<std::string>().c_str());
   if (!cfg.out.empty()) {
@@ -62,7 +82,7 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
                     {{"results", results}, {"allocator", cfg.allocator}, {"glibc_tunables", agent::glibcTunables()}});
     writeConfig(dir, "bench train",
                 {{"presets", cfg.presets}, {"batch", cfg.batch}, {"iterations", cfg.iterations},
-                 {"threads", cfg.threads}, {"allocator", cfg.allocator}, {"seed", cfg.seed}, {"out", cfg.out}});
+                 {"threads", cfg.threads}, {"workers", cfg.workers}, {"allocator", cfg.allocator}, {"seed", cfg.seed}, {"out", cfg.out}});
     std::printf("wrote %s\n", (dir / "bench_train.json").c_str());
   }
 }
@@ -77,7 +97,10 @@ void addBenchTrain(CLI::App& bench) {
   c->add_option("--presets", cfg->presets, "model presets, comma separated (small, paper)")->capture_default_str();
   c->add_option("--batch", cfg->batch, "episodes per iteration")->capture_default_str();
   c->add_option("--iterations", cfg->iterations, "timed iterations (after one warm-up)")->capture_default_str();
-  c->add_option("--threads", cfg->threads, "torch threads")->capture_default_str();
+  c->add_option("--threads", cfg->threads, "torch threads per worker")->capture_default_str();
+  c->add_option("--workers", cfg->workers,
+                "data-parallel worker counts, comma separated, each timed in turn (e.g. 1,2: the ratio is printed)")
+      ->capture_default_str();
   c->add_option("--allocator", cfg->allocator, "keep-heap (mallopt: freed memory stays mapped) or default")
       ->capture_default_str();
   c->add_option("--seed", cfg->seed, "seed of the synthetic inputs and the model")->capture_default_str();

@@ -49,6 +49,7 @@ struct DemoOptions {
   int vision_epochs = -1;  // -1: the features stage's default
   int threads = 2;        // rendering
   int torch_threads = 1;  // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
+  int workers = 1;        // agent training: data-parallel worker threads (TrainConfig::workers)
   // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
   // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
   // 0.367; agent/README.md "Tuning, round 3").
@@ -175,6 +176,7 @@ void runDemo(const DemoOptions& o) {
   spec.train.batch_size = o.batch_size;
   spec.train.seed = o.seed;
   spec.train.threads = o.torch_threads;
+  spec.train.workers = o.workers;
   spec.iterations = o.iterations;
   spec.train.learner.lr_final_fraction = o.lr_final;
   spec.train.learner.lr_decay_iterations = o.lr_final < 1 ? o.iterations : 0;
@@ -256,7 +258,7 @@ void runDemo(const DemoOptions& o) {
   writeConfig(dir, "demo",
               {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
                {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"lr_final", o.lr_final}, {"batch_size", o.batch_size}, {"preset", o.preset},
-               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads},
+               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads}, {"workers", o.workers},
                {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
 
   std::printf("\ntime: houses %.0f s, tasks %.0f s, features %.0f s, training %.0f s, evaluation %.0f s, total %.0f s\n",
@@ -299,6 +301,9 @@ void addDemoCommand(CLI::App& app) {
   c->add_option("--ndh-per-house", o->ndh_per_house, "NDH dialogs per house")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--threads", o->threads, "rendering threads")->check(CLI::PositiveNumber)->capture_default_str();
   c->add_option("--torch-threads", o->torch_threads, "LibTorch threads (CNN pre-training, agent training)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  c->add_option("--workers", o->workers, "agent training: data-parallel worker threads (each a model replica)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   c->add_flag("--force", o->force, "redo every stage");

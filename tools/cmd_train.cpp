@@ -23,7 +23,8 @@ struct TrainOptions {
   std::string houses, tasks, features, out, config, preset = "small";
   int lr_decay_iterations = agent::LearnerConfig{}.lr_decay_iterations;
   double lr_final = agent::LearnerConfig{}.lr_final_fraction, dropout = agent::ModelConfig{}.dropout;
-  int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1;
+  int iterations = 2000, batch_size = 32, eval_every = 200, checkpoint_every = 100, log_every = 10, threads = 1,
+      workers = agent::TrainConfig{}.workers;
   int max_steps = 15, max_tokens = 160, total_paths = 0, orientation_repeat = agent::ModelConfig{}.orientation_repeat;
   double lr = 1e-3, teacher_fraction = 0.5, sampled_bc_weight = agent::LearnerConfig{}.sampled_bc_weight, vln_fraction = -1;
   std::uint64_t seed = 1;
@@ -82,6 +83,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--seed")) spec.train.seed = o.seed;
   // 1 thread unless asked: under load 2 OpenMP threads were 5-12x slower here (agent/README.md).
   if (given("--threads") || (o.config.empty() && !o.resume)) spec.train.threads = o.threads;
+  if (given("--workers")) spec.train.workers = o.workers;
   if (given("--task")) spec.task_names = splitList(o.task);
   if (given("--ndh-inputs")) spec.ndh_inputs = o.ndh_inputs;
   if (given("--ndh-supervision")) spec.ndh_supervision = o.ndh_supervision;
@@ -157,7 +159,12 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--eval-splits", o->eval_splits, "splits evaluated during training (best checkpoints: val_unseen)")
       ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the parameters, samplers and mixture")->capture_default_str();
-  cmd->add_option("--threads", o->threads, "LibTorch threads")->capture_default_str();
+  cmd->add_option("--threads", o->threads, "LibTorch threads (per worker)")->capture_default_str();
+  cmd->add_option("--workers", o->workers,
+                  "data-parallel worker threads, each with its shard of the batch and a model replica (2 uses both "
+                  "cores of a 2-core machine; a different count gives a different run)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--task", o->task, "tasks trained on: vln, ndh or vln,ndh (the issue's --tasks; renamed because "
                                      "--tasks is the task folder)")
       ->check(CLI::IsMember({"vln", "ndh", "vln,ndh", "ndh,vln"}))
