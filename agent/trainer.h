@@ -1,6 +1,8 @@
 // The training loop in one process: an Actor fills a batch (part teacher-forced, part sampled),
-// the Learner updates, the actor pulls the new parameters. Plain header (pimpl) so that tools/
-// never compile torch headers.
+// the Learner updates, the actor pulls the new parameters. With TrainConfig::workers > 1 each
+// worker thread runs a shard of the batch on its own actor and learner replica, and the
+// learner steps on the mean of their gradients. Plain header (pimpl) so that tools/ never
+// compile torch headers.
 #pragma once
 
 #include "agent/config.h"
