@@ -61,6 +61,7 @@ nlohmann::json toJson(const ModelConfig& c) {
           {"separate_encoders", c.separate_encoders},
           {"prev_action_input", c.prev_action_input},
           {"orientation_repeat", c.orientation_repeat},
+          {"candidate_context", c.candidate_context},
           {"env_loss", envLossName(c.env_loss)},
           {"grl_lambda", c.grl_lambda},
           {"dropout", c.dropout},
@@ -107,6 +108,7 @@ ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& wher
   r.get("separate_encoders", c.separate_encoders);
   r.get("prev_action_input", c.prev_action_input);
   r.get("orientation_repeat", c.orientation_repeat);
+  r.get("candidate_context", c.candidate_context);
   r.get("env_loss", env_loss);
   r.get("grl_lambda", c.grl_lambda);
   r.get("dropout", c.dropout);

@@ -36,6 +36,9 @@ struct ModelConfig {
   // is the same; with Adam every copy's weights move at the full rate, so the orientation
   // pathway, which "turn left" and "the left one" must use, learns that many times faster.
   int orientation_repeat = 1;
+  // Not in the paper: the action predictor also sees where each candidate lies among the
+  // others (candidate_arrangement.h), for "take the leftmost way". Off = the paper's scores.
+  bool candidate_context = false;
   // Width of a view / candidate / previous-action feature inside the model.
   int inputDim() const { return feature_dim + 4 * (orientation_repeat - 1); }
   EnvLoss env_loss = EnvLoss::kAgnostic;

@@ -1,5 +1,6 @@
 #include "agent/model.h"
 
+#include "agent/candidate_arrangement.h"
 #include "agent/env_interface.h"
 #include "assets/error.h"
 
@@ -23,7 +24,7 @@ RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
   text_attention_ = register_module("text_attention", DotAttention(H, A));
   visual_attention_ = register_module("visual_attention", DotAttention(E2, A));
   trajectory_ = register_module("trajectory", TrajectoryEncoder(c.prev_action_input ? 2 * F : F, H, c.dropout));
-  predictor_ = register_module("predictor", ActionPredictor(H + E2 + F, F, A));
+  predictor_ = register_module("predictor", ActionPredictor(H + E2 + F, F, A, c.candidate_context ? 4 : 0));
   value_ = register_module("value", torch::nn::Linear(H, 1));
   if (c.env_loss != EnvLoss::kNone)
     env_classifier_ = register_module("env_classifier",
@@ -132,7 +133,10 @@ StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state,
   auto c_text = text_attention_->forward(h, text.keys, text.states, text.mask).context;
   auto c_visual = visual_attention_->forward(c_text, keys, views).context;
   StepOutput out;
-  out.logits = predictor_->forward(torch::cat({h, c_text, c_visual}, 1), candidates, mask);
+  torch::Tensor arrangement;
+  if (config_.candidate_context)
+    arrangement = candidateArrangement(candidates_in.narrow(2, candidates_in.size(2) - 4, 2), mask);
+  out.logits = predictor_->forward(torch::cat({h, c_text, c_visual}, 1), candidates, mask, arrangement);
   out.log_probs = torch::log_softmax(out.logits, 1);
   out.h = h;
   out.value = value_->forward(h.detach()).squeeze(1);
@@ -156,6 +160,7 @@ double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
   m += H * A + L * (A + E2);                 // text attention
   m += E2 * A + kNumViews * (A + F);         // visual attention
   m += (H + E2 + F) * A + K * F * A + K * A; // action predictor
+  if (c.candidate_context) m += K * 4 * A;
   if (c.env_loss != EnvLoss::kNone) m += H * c.classifier_hidden + c.classifier_hidden * c.num_houses;
   return m;
 }

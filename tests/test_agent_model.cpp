@@ -1,7 +1,9 @@
 // The RCM model: masked candidates get probability exactly zero; shared vs separate language
 // encoders have the expected parameter sets and really route each task to its own encoder;
 // presets and configuration JSON; repeating the orientation values changes the
-// parametrisation, not the function.
+// parametrisation, not the function; the candidates' arrangement (left/right neighbours) is
+// counted as the instructions mean it and reaches the scores only when asked for.
+#include "agent/candidate_arrangement.h"
 #include "agent/model.h"
 #include "agent/vocabulary.h"
 
@@ -220,4 +222,80 @@ TEST(AgentModel, VocabularyIds) {
   auto back = Vocabulary::fromJson(v.toJson(), "vocab.json");
   EXPECT_EQ(back.words(), v.words());
   EXPECT_THROW(Vocabulary({"a", "a"}), emnav::Error);
+}
+
+TEST(AgentModel, CandidateArrangementCountsNeighboursOnEachSide) {
+  // Headings (degrees, positive = right): stop, -100, -60, 10, 50, -170 and a masked +30.
+  const std::vector<double> deg = {0, -100, -60, 10, 50, -170, 30};
+  const int64_t K = int64_t(deg.size());
+  auto orient = torch::zeros({1, K, 4});
+  for (int64_t k = 0; k < K; ++k) {
+    orient[0][k][0] = std::sin(deg[size_t(k)] * M_PI / 180);
+    orient[0][k][1] = std::cos(deg[size_t(k)] * M_PI / 180);
+  }
+  auto mask = torch::ones({1, K}, torch::kBool);
+  mask[0][6] = false;
+  auto a = candidateArrangement(orient, mask);
+  ASSERT_EQ(a.sizes(), (std::vector<int64_t>{1, K, 4}));
+  // (left within 45, right within 45, left within 90, right within 90), counts / 2.
+  const std::vector<std::vector<float>> want = {
+      {0, 0, 0, 0},          // stop: not a direction
+      {0, 0.5, 0.5, 0.5},    // -100: -60 is 40 to its right, -170 is 70 to its left
+      {0.5, 0, 0.5, 0.5},    // -60: -100 40 left; 10 is 70 right
+      {0, 0.5, 0.5, 0.5},    // 10: 50 40 right, -60 70 left; the masked 30 does not count
+      {0.5, 0, 0.5, 0},      // 50: 10 40 left
+      {0, 0, 0, 0.5},        // -170: -100 is 70 to its right
+      {0, 0, 0, 0}};         // masked
+  for (int64_t k = 0; k < K; ++k)
+    for (int64_t j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(a[0][k][j].item<float>(), want[size_t(k)][size_t(j)]) << k << "," << j;
+
+  // Behind the agent the order is the listener's after turning around: facing back, +170 is
+  // the left one and -170 (190) the right one, across the wrap at 180.
+  auto back = torch::zeros({1, 3, 4});
+  for (auto [k, d] : {std::pair{1, 170.0}, {2, -170.0}}) {
+    back[0][k][0] = std::sin(d * M_PI / 180);
+    back[0][k][1] = std::cos(d * M_PI / 180);
+  }
+  auto b = candidateArrangement(back, torch::ones({1, 3}, torch::kBool));
+  EXPECT_FLOAT_EQ(b[0][1][1].item<float>(), 0.5f);  // +170 has -170 on its right
+  EXPECT_FLOAT_EQ(b[0][1][0].item<float>(), 0.0f);
+  EXPECT_FLOAT_EQ(b[0][2][0].item<float>(), 0.5f);  // -170 has +170 on its left
+  EXPECT_FLOAT_EQ(b[0][2][1].item<float>(), 0.0f);
+}
+
+TEST(AgentModel, CandidateContextReachesOnlyTheScores) {
+  auto with = tiny();
+  with.candidate_context = true;
+  auto plain = paramCounts(tiny()), extra = paramCounts(with);
+  EXPECT_EQ(plain.count("predictor.arrangement_proj.weight"), 0u);
+  ASSERT_EQ(extra.count("predictor.arrangement_proj.weight"), 1u);
+  EXPECT_EQ(extra["predictor.arrangement_proj.weight"], 4 * with.attention_dim);
+  EXPECT_EQ(extra.size(), plain.size() + 1);
+
+  // Two candidates with the same features score differently once their neighbours differ.
+  torch::manual_seed(3);
+  RcmModel m(with);
+  auto in = inputs(2, 4);
+  in.cands[0][2] = in.cands[0][1];  // the same feature as candidate 1, and 3 too but turned
+  in.cands[0][3] = in.cands[0][1];  // 20 degrees to the right
+  const double h = std::atan2(in.cands[0][1][8].item<float>(), in.cands[0][1][9].item<float>()) + 20 * M_PI / 180;
+  in.cands[0][3][8] = std::sin(h), in.cands[0][3][9] = std::cos(h);
+  in.mask[0][2] = false;  // and 2 is masked: 1 has a neighbour on its right, 3 on its left
+  auto enc = m->encode(in.tokens, in.lengths, in.tasks);
+  auto state = m->initialState(enc);
+  auto out = m->step(enc, state, torch::zeros({2, 12}), in.views, in.cands, in.mask);
+  EXPECT_TRUE(std::isinf(out.logits[0][2].item<float>()));
+  auto arrangement = candidateArrangement(in.cands.narrow(2, 8, 2), in.mask);
+  EXPECT_FLOAT_EQ(arrangement[0][1][1].item<float>(), 0.5f);
+  EXPECT_FLOAT_EQ(arrangement[0][3][0].item<float>(), 0.5f);
+  // Zeroing the arrangement weights gives the plain model's scores back.
+  auto scores = out.logits.clone();
+  {
+    torch::NoGradGuard ng;
+    m->named_parameters()["predictor.arrangement_proj.weight"].zero_();
+  }
+  auto state2 = m->initialState(enc);
+  auto out2 = m->step(enc, state2, torch::zeros({2, 12}), in.views, in.cands, in.mask);
+  EXPECT_GT((scores[0][1] - out2.logits[0][1]).abs().item<float>(), 1e-6);
+  EXPECT_FLOAT_EQ(scores[0][0].item<float>(), out2.logits[0][0].item<float>());  // stop: no arrangement
 }

@@ -30,7 +30,7 @@ struct TrainOptions {
   std::uint64_t seed = 1;
   std::string task = "vln,ndh", ndh_inputs = "all", ndh_supervision = agent::RunSpec{}.ndh_supervision, env_loss = "agnostic", eval_splits = "val_seen,val_unseen";
   std::string vision, images;
-  bool ndh_newest_first = false, separate_encoders = false, finetune_vision = false, resume = false;
+  bool ndh_newest_first = false, separate_encoders = false, candidate_context = false, finetune_vision = false, resume = false;
 };
 
 std::vector<std::string> splitList(const std::string& s) {
@@ -92,6 +92,7 @@ void runTrain(const TrainOptions& o, const CLI::App& cmd) {
   if (given("--separate-encoders")) spec.train.model.separate_encoders = true;
   if (given("--dropout")) spec.train.model.dropout = o.dropout;
   if (given("--orientation-repeat")) spec.train.model.orientation_repeat = o.orientation_repeat;
+  if (given("--candidate-context")) spec.train.model.candidate_context = true;
   if (given("--env-loss")) spec.train.model.env_loss = agent::parseEnvLoss(o.env_loss);
   if (given("--vln-fraction")) spec.vln_fraction = o.vln_fraction;
   if (given("--total-paths")) spec.total_paths = o.total_paths;
@@ -185,6 +186,9 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--max-tokens", o->max_tokens, "instruction / dialog tokens kept (NDH keeps the target and the newest turns)")
       ->capture_default_str();
   cmd->add_flag("--separate-encoders", o->separate_encoders, "one language encoder per task (ablation)");
+  cmd->add_flag("--candidate-context", o->candidate_context,
+                "not in the paper: the action scores also see where each direction lies among the others "
+                "(for \"take the leftmost way\"; agent/candidate_arrangement.h)");
   cmd->add_option("--orientation-repeat", o->orientation_repeat,
                   "copies of the 4 orientation values inside the model (R2R-EnvDrop: 32); same information, faster-learning turns")
       ->check(CLI::PositiveNumber)
