@@ -49,7 +49,15 @@ struct DemoOptions {
   int vision_epochs = -1;  // -1: the features stage's default
   int threads = 2;        // rendering
   int torch_threads = 1;  // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
-  int workers = 1;        // agent training: data-parallel worker threads (TrainConfig::workers)
+  // Agent training on both cores: one model replica per core, 1.42x the iterations per second
+  // of one worker on this idle machine (`emnav bench train --workers 1,2`, agent/README.md).
+  int workers = 2;
+  // Not in the paper: the action scores also see where each direction lies among the others,
+  // for "take the leftmost way" (agent/candidate_arrangement.h). First moves right when the
+  // answer tells neighbours apart by side: 57-69 % -> 71-80 %, and 35-41 % -> 76-82 % after
+  // "turn around"; NDH progress best 3.62 / 3.65 m (seeds 1 / 2) against 3.65 / 3.04
+  // (agent/README.md "Tuning, round 4").
+  bool candidate_context = true;
   // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
   // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
   // 0.367; agent/README.md "Tuning, round 3").
@@ -173,6 +181,7 @@ void runDemo(const DemoOptions& o) {
   spec.features = feats.features;
   spec.train.model = agent::ModelConfig::fromPreset(o.preset);
   spec.train.model.env_loss = agent::EnvLoss::kAgnostic;
+  spec.train.model.candidate_context = o.candidate_context;
   spec.train.batch_size = o.batch_size;
   spec.train.seed = o.seed;
   spec.train.threads = o.torch_threads;
@@ -258,7 +267,7 @@ void runDemo(const DemoOptions& o) {
   writeConfig(dir, "demo",
               {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
                {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"lr_final", o.lr_final}, {"batch_size", o.batch_size}, {"preset", o.preset},
-               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads}, {"workers", o.workers},
+               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads}, {"workers", o.workers}, {"candidate_context", o.candidate_context},
                {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
 
   std::printf("\ntime: houses %.0f s, tasks %.0f s, features %.0f s, training %.0f s, evaluation %.0f s, total %.0f s\n",
@@ -306,6 +315,9 @@ void addDemoCommand(CLI::App& app) {
   c->add_option("--workers", o->workers, "agent training: data-parallel worker threads (each a model replica)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  c->add_flag("--candidate-context,!--no-candidate-context", o->candidate_context,
+              "on by default: action scores see each direction's left/right neighbours (not in the paper; "
+              "--no-candidate-context gives the paper's scores)");
   c->add_flag("--force", o->force, "redo every stage");
   c->callback([o] { runDemo(*o); });
 }
