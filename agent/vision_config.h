@@ -40,7 +40,8 @@ struct VisionTrainConfig {
   // Colour augmentation: each pre-training view's brightness and each of its channels are
   // scaled by a random factor in [1 - j, 1 + j], so that the net cannot tell rooms apart by a
   // house's palette alone (palettes are drawn per house, so they do not carry over to unseen
-  // houses). 0 = off.
+  // houses). 0 = off. 0.5 recognised unseen rooms better (per node 0.644 against 0.488) but
+  // the agent trained on those features did worse (agent/README.md "Tuning, round 4").
   double color_jitter = 0.25;
   double object_min_fraction = 0.01;  // a category is "visible" from this share of the pixels
   double room_view_min_fraction = 0.05;  // a room type is "seen" from this share of the pixels
