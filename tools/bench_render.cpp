@@ -111,23 +111,6 @@ assets::Scene benchScene(int seed, std::vector<Vec3>& cameras) {
   return b.build();
 }
 
-std::vector<int> parseIntList(const std::string& opt, const std::string& s) {
-  std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stoi(item, &used));
-      if (used != item.size() || v.back() <= 0) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw Error(opt, "expected positive integers separated by commas, got '" + s + "'");
-    }
-  }
-  if (v.empty()) throw Error(opt, "empty list");
-  return v;
-}
-
 // Runs fn repeatedly for `seconds`; returns calls per second (best of `rounds`).
 template <typename Fn>
 double rate(double seconds, int rounds, Fn&& fn) {

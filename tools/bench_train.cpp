@@ -10,7 +10,6 @@
 #include "tools/commands.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <sstream>
 
 namespace emnav::tools {
@@ -37,17 +36,9 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
   std::stringstream ss(cfg.presets);
   for (std::string p; std::getline(ss, p, ',');) presets.push_back(p);
   nlohmann::json results = nlohmann::json::array();
-  std::vector<int> workers;
-  {
-    std::stringstream ws(cfg.workers);
-    for (std::string w; std::getline(ws, w, ',');) {
-      char* end = nullptr;
-      const long n = std::strtol(w.c_str(), &end, 10);
-      if (w.empty() || *end != '\0' || n < 1 || n > cfg.batch)
-        throw Error("--workers", "expected counts between 1 and the batch size, got '" + cfg.workers + "'");
-      workers.push_back(int(n));
-    }
-  }
+  const std::vector<int> workers = parseIntList("--workers", cfg.workers);
+  for (int w : workers)
+    if (w > cfg.batch) throw Error("--workers", "a worker count exceeds the batch size " + std::to_string(cfg.batch));
   std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads per worker, batch %d, %d timed iterations\n",
               cfg.allocator.c_str(), agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
   std::printf("%-6s %7s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s\n", "preset", "workers", "params", "ms/iter", "ep/s",
@@ -68,7 +59,7 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
       std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f", p.c_str(), nw,
                   (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms, r.learner_ms,
                   r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms);
-      if (first_ms > 0) std::printf("  %.2fx faster than %d worker(s)", first_ms / r.ms_per_iteration, workers[0]);
+      if (first_ms > 0) std::printf("  speed-up %.2fx over %d worker(s)", first_ms / r.ms_per_iteration, workers[0]);
       std::printf("\n");
       if (first_ms == 0) first_ms = r.ms_per_iteration;
       results.push_back(r.toJson());

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace emnav::tools {
 
@@ -14,6 +15,8 @@ namespace emnav::tools {
 Eigen::Vector3f parseVec3(const std::string& option, const std::string& text);
 // "WxH" -> (w, h); throws emnav::Error naming the option.
 std::pair<int, int> parseSize(const std::string& option, const std::string& text);
+// "1,2,4" -> {1, 2, 4}: positive integers; throws emnav::Error naming the option.
+std::vector<int> parseIntList(const std::string& option, const std::string& text);
 // Writes DIR/config.json (atomically) with the command name and its options.
 void writeConfig(const std::filesystem::path& dir, const std::string& command, const nlohmann::json& options);
 // Threads to use: 0 -> hardware concurrency.
