@@ -81,6 +81,8 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
       TrajectoryStep s;
       s.action = a;
       s.behaviour_logp = logp[b][a];
+      if (modes[b] == ActMode::kGreedy)
+        for (int k = 0; k < o.num_candidates; ++k) s.probabilities.push_back(std::exp(logp[b][k]));
       StepResult r = envs[b]->step(a);
       s.reward = r.reward;
       s.observation = std::move(obs[b]);

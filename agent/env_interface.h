@@ -40,6 +40,8 @@ struct Observation {
   std::vector<std::uint8_t> navigable;  // [K] 1 = can be chosen; empty = all can
   int teacher_action = -1;        // the demonstrated / shortest-path action, -1 if unknown
   std::string viewpoint;          // for predictions (R2R leaderboard format)
+  // [K] the viewpoint each candidate leads to (0: this one), for logs; empty = not given.
+  std::vector<std::string> candidate_viewpoints;
   float heading = 0, elevation = 0;
   // For --finetune-vision (the CNN trained with the policy): the 36 rendered views as uint8
   // RGB [36 * H * W * 3] (view_images.h; may alias a mapping), and the view each candidate's

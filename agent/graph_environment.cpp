@@ -95,6 +95,7 @@ Observation GraphEnvironment::observe() {
   std::sort(order.begin(), order.end());
   for (auto& [a, n] : order) candidates_.push_back(n);
   o.num_candidates = int(candidates_.size());
+  for (int n : candidates_) o.candidate_viewpoints.push_back(graph_->node(n).id);
   o.candidates.resize(std::size_t(o.num_candidates) * F);
   o.candidate_views.resize(std::size_t(o.num_candidates));
   o.candidate_views[0] = nearestView(heading_, 0);

@@ -10,22 +10,20 @@ namespace {
 
 class RunPolicy : public sim::RolloutPolicy {
  public:
-  RunPolicy(std::string name, const std::vector<sim::Prediction>& preds) : name_(std::move(name)) {
-    for (const auto& p : preds) by_id_[p.instr_id] = p;
+  RunPolicy(std::string name, std::vector<sim::PolicyEpisode> decoded) : name_(std::move(name)) {
+    for (auto& e : decoded) by_id_[e.prediction.instr_id] = std::move(e);
   }
   std::string name() const override { return name_; }
   sim::PolicyEpisode act(const sim::Task& task, const sim::NavGraph&, std::size_t) const override {
     auto it = by_id_.find(task.id);
     if (it == by_id_.end()) throw Error(name_, "no decoded episode '" + task.id + "'");
-    sim::PolicyEpisode e;
-    e.prediction = it->second;
-    return e;
+    return it->second;
   }
   bool covers(const sim::Task& task) const override { return by_id_.count(task.id) > 0; }
 
  private:
   std::string name_;
-  std::map<std::string, sim::Prediction> by_id_;
+  std::map<std::string, sim::PolicyEpisode> by_id_;
 };
 
 }  // namespace
@@ -33,9 +31,9 @@ class RunPolicy : public sim::RolloutPolicy {
 std::unique_ptr<sim::RolloutPolicy> makeRunPolicy(const std::filesystem::path& run_dir,
                                                   const std::filesystem::path& task_file,
                                                   const std::string& checkpoint) {
-  const auto preds = decodeTaskFile(run_dir, task_file, checkpoint);
+  auto decoded = decodeTaskFile(run_dir, task_file, checkpoint);
   const auto name = run_dir.filename().empty() ? run_dir.parent_path().filename() : run_dir.filename();
-  return std::make_unique<RunPolicy>("agent " + name.string() + " (" + checkpoint + ")", preds);
+  return std::make_unique<RunPolicy>("agent " + name.string() + " (" + checkpoint + ")", std::move(decoded));
 }
 
 }  // namespace emnav::agent

@@ -335,7 +335,24 @@ RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::
 struct Decoded {
   sim::EvalReport report;
   std::vector<sim::Prediction> predictions;
+  std::vector<std::vector<sim::ActionProbabilities>> probabilities;  // per prediction, per step
 };
+
+// The greedy policy's distribution at each step, keyed by where each move leads.
+std::vector<sim::ActionProbabilities> stepProbabilities(const Trajectory& t) {
+  std::vector<sim::ActionProbabilities> out;
+  for (const TrajectoryStep& s : t.steps) {
+    const Observation& o = s.observation;
+    if (s.probabilities.size() != std::size_t(o.num_candidates) ||
+        o.candidate_viewpoints.size() != std::size_t(o.num_candidates))
+      break;
+    sim::ActionProbabilities p;
+    p.stop = s.probabilities[0];
+    for (int k = 1; k < o.num_candidates; ++k) p.moves[o.candidate_viewpoints[std::size_t(k)]] = s.probabilities[std::size_t(k)];
+    out.push_back(std::move(p));
+  }
+  return out;
+}
 
 Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string& label) {
   Decoded d;
@@ -346,10 +363,12 @@ Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string&
   }
   w.recorder->enabled = true;
   w.recorder->paths.clear();
-  trainer.rollout(s.episodes, ActMode::kGreedy);
+  const std::vector<Trajectory> trajectories = trainer.rollout(s.episodes, ActMode::kGreedy);
   w.recorder->enabled = false;
-  for (std::size_t i = 0; i < s.tasks.size(); ++i)
+  for (std::size_t i = 0; i < s.tasks.size(); ++i) {
     d.predictions.push_back({s.tasks[i].id, w.recorder->paths.at(s.offset + std::int64_t(i))});
+    d.probabilities.push_back(stepProbabilities(trajectories.at(i)));
+  }
   w.recorder->paths.clear();
   d.report = sim::evaluatePredictions(s.tasks, w.graphs, d.predictions, label);
   d.report.split = s.split;
@@ -714,14 +733,20 @@ RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, con
   return out;
 }
 
-std::vector<sim::Prediction> decodeTaskFile(const fs::path& run_dir, const fs::path& task_file,
-                                            const std::string& checkpoint) {
+std::vector<sim::PolicyEpisode> decodeTaskFile(const fs::path& run_dir, const fs::path& task_file,
+                                               const std::string& checkpoint) {
   OpenedRun r = openRun(run_dir, {}, {task_file});
   const Slice& s = r.world.eval.at(0);
   if (r.pool.empty()) return {};
   Trainer trainer(r.spec.train, r.pool, r.world.factory());
   trainer.loadParameters(resolveCheckpoint(run_dir, checkpoint, s.task));
-  return decode(trainer, r.world, s, task_file.string()).predictions;
+  Decoded d = decode(trainer, r.world, s, task_file.string());
+  std::vector<sim::PolicyEpisode> out(d.predictions.size());
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    out[i].prediction = std::move(d.predictions[i]);
+    out[i].probabilities = std::move(d.probabilities[i]);
+  }
+  return out;
 }
 
 }  // namespace emnav::agent

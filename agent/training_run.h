@@ -18,6 +18,7 @@
 
 #include "agent/config.h"
 #include "sim/metrics_eval.h"
+#include "sim/rollout.h"
 
 #include <nlohmann/json.hpp>
 
@@ -85,9 +86,11 @@ RunEvaluation evaluateRun(const std::filesystem::path& run_dir, const std::strin
 
 // Greedy decoding of a checkpoint ("best" / "last" / FILE as in evaluateRun) on any R2R or
 // NDH task file whose scans are in the run's TASKS/graphs and feature file: leaderboard
-// predictions in task order (`emnav rollout --run RUN`). Writes nothing.
-std::vector<sim::Prediction> decodeTaskFile(const std::filesystem::path& run_dir, const std::filesystem::path& task_file,
-                                            const std::string& checkpoint = "best");
+// predictions in task order, each with the policy's action probabilities at every step
+// (`emnav rollout --run RUN`). Writes nothing.
+std::vector<sim::PolicyEpisode> decodeTaskFile(const std::filesystem::path& run_dir,
+                                               const std::filesystem::path& task_file,
+                                               const std::string& checkpoint = "best");
 
 // RUN/config.json (throws emnav::Error naming it when RUN is not a training run).
 RunSpec readRunSpec(const std::filesystem::path& run_dir);

@@ -23,6 +23,7 @@
 #include <atomic>
 #include <cctype>
 #include <cstdio>
+#include <cstring>
 #include <chrono>
 #include <cmath>
 #include <exception>
@@ -183,6 +184,8 @@ void drawCandidates(render::Canvas& cv, const render::CameraPose& pose, const re
   // Viewpoint ids are long hashes: the caption shows their first 8 characters.
   std::snprintf(cap, sizeof cap, "step %d  %s%s%.8s  heading %.0f", s.step, s.action.c_str(),
                 s.next_viewpoint.empty() ? "" : " -> ", s.next_viewpoint.c_str(), s.heading * 180.0 / M_PI);
+  if (!s.probabilities.empty())
+    std::snprintf(cap + std::strlen(cap), sizeof cap - std::strlen(cap), "  p(stop)=%.2f", s.probabilities[0]);
   cv.text(Vec2(3, 2), cap, render::colors::kWhite, scale);
   if (s.action == "stop") {
     const Vec2 sz = render::Canvas::textSize("STOP", 3.0f * scale);
@@ -253,7 +256,6 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
     s.heading = traj[std::size_t(t)].heading;
     s.elevation = traj[std::size_t(t)].elevation;
     s.position = cfg.continuous ? agent->camera() : g.node(s.node).position;
-    if (t < int(job.policy.probabilities.size())) s.probabilities = job.policy.probabilities[std::size_t(t)];
     for (const auto& nb : g.neighbors(s.node)) {
       const Vec3& q = g.node(nb.node).position;
       Candidate c;
@@ -267,6 +269,14 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
     std::stable_sort(s.candidates.begin(), s.candidates.end(), [](const Candidate& a, const Candidate& b) {
       return std::abs(a.rel_heading) < std::abs(b.rel_heading);
     });
+    if (t < int(job.policy.probabilities.size())) {
+      const ActionProbabilities& p = job.policy.probabilities[std::size_t(t)];
+      s.probabilities.push_back(p.stop);
+      for (const Candidate& c : s.candidates) {
+        auto it = p.moves.find(c.viewpoint);
+        s.probabilities.push_back(it == p.moves.end() ? 0.0f : it->second);  // not offered: masked
+      }
+    }
     if (t + 1 == int(traj.size())) {
       s.action = "stop";
       s.chosen = 0;

@@ -28,18 +28,25 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace emnav::sim {
 
+// A policy's action distribution at one step: stop, and each neighbour it could move to,
+// keyed by viewpoint id so that a policy need not know the order a rollout lists them in.
+struct ActionProbabilities {
+  float stop = 0;
+  std::map<std::string, float> moves;
+};
+
 // What a policy produced for one episode.
 struct PolicyEpisode {
   Prediction prediction;
-  // Optional, per trajectory step: the probability of each candidate (index 0 = stop, then the
-  // graph neighbours in the order RolloutStep::candidates lists them). Empty: none given.
-  std::vector<std::vector<float>> probabilities;
+  // Optional, one per trajectory step (the last one: the decision to stop). Empty: none given.
+  std::vector<ActionProbabilities> probabilities;
 };
 
 // The seam between rollouts and whatever decides the actions: a baseline, a predictions file,

@@ -18,6 +18,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <cstdlib>
@@ -394,6 +395,27 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
   for (int i = 0; i < 2; ++i)  // the same decoding as `emnav evaluate`
     EXPECT_DOUBLE_EQ(rm["per_episode"][i]["pl"].get<double>(),
                      ev["ndh"]["metrics"]["per_episode"][i]["pl"].get<double>());
+  // Every step logs the policy's distribution over stop and the candidates in the log's order:
+  // it sums to 1, and each move the greedy agent made is the most probable one.
+  int moves = 0;
+  for (const auto& e : fs::directory_iterator(roll / "episodes")) {
+    const auto ep = readJson(e.path() / "episode.json");
+    for (const auto& st : ep["steps"]) {
+      ASSERT_TRUE(st.contains("probabilities")) << e.path();
+      const auto p = st["probabilities"].get<std::vector<float>>();
+      ASSERT_EQ(p.size(), st["candidates"].size() + 1) << e.path();
+      double sum = 0;
+      for (float x : p) sum += x;
+      EXPECT_NEAR(sum, 1.0, 1e-4) << e.path();
+      if (st["action"] == "forward") {
+        const int chosen = st["chosen"].get<int>();
+        ASSERT_GE(chosen, 1);
+        EXPECT_EQ(std::max_element(p.begin(), p.end()) - p.begin(), chosen) << e.path() << " step " << st["step"];
+        ++moves;
+      }
+    }
+  }
+  EXPECT_GT(moves, 0);
   EXPECT_EQ(run("evaluate --run " + (world().root / "nothing").string(), &err), 1);
   EXPECT_NE(err.find("config.json"), std::string::npos) << err;
 }
