@@ -33,8 +33,8 @@ RcmModelImpl::RcmModelImpl(const ModelConfig& c) : config_(c) {
   if (c.finetune_vision) {
     if (c.vision_model.empty()) throw Error("model", "finetune_vision needs vision_model (the CNN's vision.pt)");
     vision_ = register_module("vision", loadVisionNet(c.vision_model));
-    if (vision_->config().outputDim() + 4 != c.feature_dim)
-      throw Error(c.vision_model, "the CNN's feature size " + std::to_string(vision_->config().outputDim()) +
+    if (vision_->config().feature_dim + 4 != c.feature_dim)
+      throw Error(c.vision_model, "the CNN's feature_dim " + std::to_string(vision_->config().feature_dim) +
                                       " + 4 differs from the model's feature_dim " + std::to_string(c.feature_dim));
     vision_->eval();
   }
@@ -49,12 +49,12 @@ torch::Tensor RcmModelImpl::visionFeatures(const torch::Tensor& images) {
   if (!vision_) throw std::logic_error("visionFeatures: the model has no CNN (finetune_vision is off)");
   const auto& vc = vision_->config();
   const int64_t U = images.size(0), H = images.size(2), W = images.size(3);
-  if (U == 0) return torch::zeros({0, kNumViews, vc.outputDim()});
+  if (U == 0) return torch::zeros({0, kNumViews, vc.feature_dim});
   if (H != vc.height || W != vc.width)
     throw std::invalid_argument("finetune_vision: view images are " + std::to_string(W) + "x" + std::to_string(H) +
                                 ", the CNN takes " + std::to_string(vc.width) + "x" + std::to_string(vc.height));
   auto f = vision_->features(VisionNetImpl::toInput(images.reshape({U * kNumViews, H, W, 3})));
-  return f.reshape({U, kNumViews, vc.outputDim()});
+  return f.reshape({U, kNumViews, vc.feature_dim});
 }
 
 ViewInputs RcmModelImpl::viewInputs(const ObservationBatch& batch) {

@@ -15,8 +15,6 @@ nlohmann::json toJson(const VisionNetConfig& c) {
           {"num_categories", c.num_categories},
           {"depth_rows", c.depth_rows},
           {"depth_cols", c.depth_cols},
-          {"color_rows", c.color_rows},
-          {"color_cols", c.color_cols},
           {"room_types", c.room_types},
           {"categories", c.categories}};
 }
@@ -51,8 +49,6 @@ VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::stri
   r.get("num_categories", c.num_categories);
   r.get("depth_rows", c.depth_rows);
   r.get("depth_cols", c.depth_cols);
-  r.get("color_rows", c.color_rows);
-  r.get("color_cols", c.color_cols);
   r.get("room_types", c.room_types);
   r.get("categories", c.categories);
   r.finish();
@@ -60,9 +56,6 @@ VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::stri
     throw Error(where, "width and height must be in [16, 1024]");
   if (c.feature_dim <= 0) throw Error(where, "feature_dim must be positive");
   if (c.depth_rows <= 0 || c.depth_cols <= 0) throw Error(where, "depth_rows and depth_cols must be positive");
-  if (c.color_rows < 0 || c.color_cols < 0 || (c.color_rows == 0) != (c.color_cols == 0) ||
-      c.color_rows > c.height || c.color_cols > c.width)
-    throw Error(where, "color_rows and color_cols must both be 0 or both in [1, the view's size]");
   if (c.num_room_types < 0 || c.num_categories < 0) throw Error(where, "head sizes must not be negative");
   if (!c.room_types.empty() && int(c.room_types.size()) != c.num_room_types)
     throw Error(where, "room_types has " + std::to_string(c.room_types.size()) + " names but num_room_types is " +

@@ -11,20 +11,11 @@ namespace emnav::agent {
 
 struct VisionNetConfig {
   int width = 64, height = 48;  // input view size (pixels); views are rendered at this size
-  int feature_dim = 128;        // the CNN's embedding: what the pre-training heads read
+  int feature_dim = 128;        // what the agent sees per view (plus 4 orientation values)
   int num_room_types = 0;       // pre-training heads; room_types / categories name them
   int num_categories = 0;
   int depth_rows = 3, depth_cols = 4;  // coarse depth grid
-  // The mean colour of each cell of a color_rows x color_cols grid of the view, appended to
-  // the CNN's feature (0 = none). The CNN is trained colour-blind on purpose (colour jitter),
-  // so its feature keeps little of the colours that instructions name and that change where
-  // one room's paint and floor meet the next one's.
-  int color_rows = 0, color_cols = 0;
   std::vector<std::string> room_types, categories;
-
-  int colorDim() const { return 3 * color_rows * color_cols; }
-  // The size of a view's feature as the agent gets it (without the 4 orientation values).
-  int outputDim() const { return feature_dim + colorDim(); }
 };
 
 struct VisionTrainConfig {

@@ -59,13 +59,13 @@ nlohmann::json fingerprint(const fs::path& houses_dir, const std::vector<VisionH
           {"graphs", graphs}};
 }
 
-// Features of every view, in the view set's order: [nodes * 36 * outputDim]; the heads'
+// Features of every view, in the view set's order: [nodes * 36 * feature_dim]; the heads'
 // outputs of the views of `split`'s nodes go to `held_out` (one pass for both).
 std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std::string& split, VisionOutput& held_out,
                                    bool progress) {
   torch::NoGradGuard no_grad;
   net->eval();
-  const int dim = net->config().outputDim();
+  const int dim = net->config().feature_dim;
   const std::size_t total = vs.nodes.size() * 36;
   std::vector<float> out(total * std::size_t(dim));
   std::vector<torch::Tensor> room, objects, depth, seen;
@@ -185,7 +185,7 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
                                 {"trained_on", "train split houses only"}};
   AtomicPath out(out_dir);
   fs::create_directories(out.tmp());
-  writeFeatureFile(out.tmp() / "features.bin", cfg.net.outputDim(), keys, features, extra);
+  writeFeatureFile(out.tmp() / "features.bin", cfg.net.feature_dim, keys, features, extra);
   saveVisionNet(net, out.tmp() / "vision.pt");
   if (save_images) writeViewImages(out.tmp() / "views.bin", vs.width, vs.height, keys, vs.rgb, extra);
 

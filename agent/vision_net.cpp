@@ -20,8 +20,7 @@ int halved(int n) { return (n - 1) / 2 + 1; }
 // (the depth head and the agent's attention both care), then a linear projection + ReLU.
 VisionNetImpl::VisionNetImpl(const VisionNetConfig& config) : config_(config) {
   if (config_.width < 16 || config_.height < 16 || config_.feature_dim <= 0 || config_.depth_rows <= 0 ||
-      config_.depth_cols <= 0 || config_.color_rows < 0 || config_.color_cols < 0 ||
-      (config_.color_rows == 0) != (config_.color_cols == 0))
+      config_.depth_cols <= 0)
     throw Error("vision net", "bad config " + toJson(config_).dump());
   trunk_ = torch::nn::Sequential();
   int in = 3, w = config_.width, h = config_.height;
@@ -46,33 +45,20 @@ VisionNetImpl::VisionNetImpl(const VisionNetConfig& config) : config_(config) {
       register_module("view_room_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_room_types)));
 }
 
-torch::Tensor VisionNetImpl::embedding(const torch::Tensor& images) {
+torch::Tensor VisionNetImpl::features(const torch::Tensor& images) {
   TORCH_CHECK(images.dim() == 4 && images.size(1) == 3 && images.size(2) == config_.height &&
                   images.size(3) == config_.width,
               "VisionNet expects [N, 3, ", config_.height, ", ", config_.width, "], got ", images.sizes());
   return torch::relu(project_->forward(trunk_->forward(images).flatten(1)));
 }
 
-// Centred on 0 like a zero-mean input; channel-major (all red cells, then green, then blue).
-// Cells that do not divide the view evenly overlap, as adaptive pooling makes them.
-torch::Tensor VisionNetImpl::withColorCells(const torch::Tensor& images, const torch::Tensor& embedding) const {
-  if (config_.colorDim() == 0) return embedding;
-  const auto cells = torch::adaptive_avg_pool2d(images, {config_.color_rows, config_.color_cols}).flatten(1) - 0.5;
-  return torch::cat({embedding, cells}, 1);
-}
-
-torch::Tensor VisionNetImpl::features(const torch::Tensor& images) {
-  return withColorCells(images, embedding(images));
-}
-
 VisionOutput VisionNetImpl::forward(const torch::Tensor& images) {
   VisionOutput out;
-  const torch::Tensor e = embedding(images);
-  out.features = withColorCells(images, e);
-  out.room_logits = room_head_->forward(e);
-  out.object_logits = object_head_->forward(e);
-  out.depth = depth_head_->forward(e);
-  out.view_room_logits = view_room_head_->forward(e);
+  out.features = features(images);
+  out.room_logits = room_head_->forward(out.features);
+  out.object_logits = object_head_->forward(out.features);
+  out.depth = depth_head_->forward(out.features);
+  out.view_room_logits = view_room_head_->forward(out.features);
   return out;
 }
 

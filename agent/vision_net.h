@@ -11,7 +11,7 @@
 namespace emnav::agent {
 
 struct VisionOutput {
-  torch::Tensor features;     // [N, config.outputDim()]: the embedding, then the colour cells
+  torch::Tensor features;     // [N, feature_dim]
   torch::Tensor room_logits;  // [N, num_room_types]
   torch::Tensor object_logits;  // [N, num_categories] (multi-label, sigmoid)
   torch::Tensor view_room_logits;  // [N, num_room_types] room types seen (multi-label, sigmoid)
@@ -22,19 +22,14 @@ class VisionNetImpl : public torch::nn::Module {
  public:
   explicit VisionNetImpl(const VisionNetConfig& config);
   const VisionNetConfig& config() const { return config_; }
-  // images: [N, 3, height, width] float in [0, 1]. The feature the agent sees:
-  // [N, outputDim()], the embedding followed by the colour cells.
+  // images: [N, 3, height, width] float in [0, 1]. The feature the agent sees.
   torch::Tensor features(const torch::Tensor& images);
-  // The trunk and projection alone ([N, feature_dim]): what the heads read.
-  torch::Tensor embedding(const torch::Tensor& images);
   // Trunk and heads, for pre-training.
   VisionOutput forward(const torch::Tensor& images);
   // uint8 HWC views ([N, H, W, 3], as rendered) to the float NCHW input of features().
   static torch::Tensor toInput(const torch::Tensor& bytes_nhwc);
 
  private:
-  torch::Tensor withColorCells(const torch::Tensor& images, const torch::Tensor& embedding) const;
-
   VisionNetConfig config_;
   // implementation's layers (vision_net.cpp)
   torch::nn::Sequential trunk_{nullptr};

@@ -323,7 +323,6 @@ TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {
   agent::VisionTrainConfig other = cfg;
   other.seed = 2;
   other.epochs = 1;
-  other.net.color_rows = 3, other.net.color_cols = 4;  // 8x8-pixel cells of the 32x24 views
   const auto r3 = agent::buildFeatures(*dir_, *dir_ / "graphs", out, other, /*save_images=*/true);
   EXPECT_FALSE(r3.reused);
   ASSERT_EQ(r3.images, out / "views.bin");
@@ -334,26 +333,6 @@ TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {
   const std::size_t last = views_->nodes.size() - 1;
   const auto bytes = vi->views(views_->scans[std::size_t(views_->nodes[last].house)], views_->nodes[last].viewpoint);
   EXPECT_EQ(0, std::memcmp(bytes.get(), views_->image(last, 0), 36 * views_->imageBytes()));
-  // The colour cells in the file are the means of the rendered pixels, each channel's 12
-  // cells (row-major) after the 16 embedding values.
-  auto ff3 = agent::FeatureFile::open(r3.features);
-  ASSERT_EQ(ff3->dim(), 16 + 36);
-  const float* row3 = ff3->find(views_->scans[std::size_t(views_->nodes[last].house)], views_->nodes[last].viewpoint);
-  ASSERT_NE(row3, nullptr);
-  double spread = 0;
-  for (int v : {0, 13, 35})
-    for (int ch = 0; ch < 3; ++ch)
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 4; ++c) {
-          double sum = 0;
-          for (int y = 8 * r; y < 8 * r + 8; ++y)
-            for (int x = 8 * c; x < 8 * c + 8; ++x) sum += bytes.get()[std::size_t(v) * views_->imageBytes() + std::size_t((y * 32 + x) * 3 + ch)];
-          const double want = sum / 64 / 255 - 0.5;
-          const float got = row3[std::size_t(v) * (16 + 36) + 16 + std::size_t(ch * 12 + r * 4 + c)];
-          EXPECT_NEAR(got, want, 1e-5) << "view " << v << " channel " << ch << " cell " << r << "," << c;
-          spread += std::abs(got - row3[16 + std::size_t(ch * 12)]);
-        }
-  EXPECT_GT(spread, 0.5);  // the cells differ across views and cells (not a constant)
   EXPECT_FALSE(agent::buildFeatures(*dir_, *dir_ / "graphs", out, other).reused);  // images not asked: other config
 }
 
@@ -388,42 +367,6 @@ TEST_F(VisionFixture, BadInputNamesTheFile) {
   fs::remove_all(empty);
 }
 
-// The colour cells are appended after the embedding, channel-major, centred on 0, and change
-// nothing the heads read: pre-training is the same with and without them.
-TEST(VisionNetColour, CellsAreTheCellMeansAfterTheEmbedding) {
-  torch::NoGradGuard no_grad;
-  agent::VisionNetConfig plain;
-  plain.width = 32, plain.height = 24, plain.feature_dim = 8, plain.num_room_types = 3, plain.num_categories = 2;
-  agent::VisionNetConfig coloured = plain;
-  coloured.color_rows = 1, coloured.color_cols = 2;
-  EXPECT_EQ(coloured.outputDim(), 8 + 6);
-  torch::manual_seed(3);
-  agent::VisionNet a(plain);
-  torch::manual_seed(3);
-  agent::VisionNet b(coloured);
-  a->eval(), b->eval();
-  // Two views: left half pure red and right half blue; then a uniform grey 0.25.
-  torch::Tensor x = torch::zeros({2, 3, 24, 32});
-  x.index_put_({0, 0, torch::indexing::Slice(), torch::indexing::Slice(0, 16)}, 1.0f);
-  x.index_put_({0, 2, torch::indexing::Slice(), torch::indexing::Slice(16, 32)}, 1.0f);
-  x[1].fill_(0.25f);
-  const torch::Tensor f = b->features(x);
-  ASSERT_EQ(f.sizes(), (std::vector<std::int64_t>{2, 14}));
-  EXPECT_TRUE(torch::allclose(f.slice(1, 0, 8), a->features(x)));
-  const torch::Tensor want = torch::tensor({{0.5f, -0.5f, -0.5f, -0.5f, -0.5f, 0.5f},  // R l/r, G l/r, B l/r
-                                            {-0.25f, -0.25f, -0.25f, -0.25f, -0.25f, -0.25f}});
-  EXPECT_TRUE(torch::allclose(f.slice(1, 8, 14), want)) << f.slice(1, 8, 14);
-  const agent::VisionOutput oa = a->forward(x), ob = b->forward(x);
-  EXPECT_TRUE(torch::equal(oa.room_logits, ob.room_logits));
-  EXPECT_TRUE(torch::equal(oa.depth, ob.depth));
-  EXPECT_TRUE(torch::equal(ob.features, f));
-  // The config round-trips and rejects half a grid.
-  EXPECT_EQ(agent::visionNetConfigFromJson(agent::toJson(coloured), "t").outputDim(), 14);
-  nlohmann::json bad = agent::toJson(coloured);
-  bad["color_cols"] = 0;
-  EXPECT_THROW(agent::visionNetConfigFromJson(bad, "t"), Error);
-}
-
 TEST(VisionCli, BadInputExitsOneWithOneLine) {
   const fs::path d = testkit::scratchDir("agent_vision_cli");
   const auto r = testkit::runEmnav("features --houses '" + (d / "nope").string() + "' --graphs '" +
@@ -432,10 +375,6 @@ TEST(VisionCli, BadInputExitsOneWithOneLine) {
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("houses.json"), std::string::npos) << r.err;
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
-  const auto c = testkit::runEmnav("features --houses '" + (d / "nope").string() + "' --graphs g --out o --color-cells 4y3", d);
-  EXPECT_EQ(c.code, 1) << c.err;
-  EXPECT_NE(c.err.find("--color-cells: expected COLSxROWS"), std::string::npos) << c.err;
-  EXPECT_FALSE(fs::exists(d / "o"));
   const auto u = testkit::runEmnav("features --houses x", d);
   EXPECT_EQ(u.code, 2);
   const auto h = testkit::runEmnav("features --help", d);

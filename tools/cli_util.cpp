@@ -43,15 +43,6 @@ std::pair<int, int> parseSize(const std::string& option, const std::string& text
   return {w, h};
 }
 
-std::pair<int, int> parseColorCells(const std::string& option, const std::string& text) {
-  if (text == "0" || text == "none") return {0, 0};
-  try {
-    return parseSize(option, text);
-  } catch (const Error&) {
-    throw Error(option, "expected COLSxROWS (e.g. 4x3) or 0 for none, got '" + text + "'");
-  }
-}
-
 void writeConfig(const std::filesystem::path& dir, const std::string& command, const nlohmann::json& options) {
   nlohmann::json j;
   j["command"] = command;

@@ -15,8 +15,6 @@ namespace emnav::tools {
 Eigen::Vector3f parseVec3(const std::string& option, const std::string& text);
 // "WxH" -> (w, h); throws emnav::Error naming the option.
 std::pair<int, int> parseSize(const std::string& option, const std::string& text);
-// "COLSxROWS" as parseSize, or "0" for none: {0, 0}.
-std::pair<int, int> parseColorCells(const std::string& option, const std::string& text);
 // "1,2,4" -> {1, 2, 4}: positive integers; throws emnav::Error naming the option.
 std::vector<int> parseIntList(const std::string& option, const std::string& text);
 // Writes DIR/config.json (atomically) with the command name and its options.

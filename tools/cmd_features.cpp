@@ -7,7 +7,6 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <tuple>
 
 namespace emnav::tools {
 namespace {
@@ -15,7 +14,6 @@ namespace {
 struct FeaturesOptions {
   std::string houses, graphs, out;
   agent::VisionTrainConfig cfg;
-  std::string color_cells = "0";
   bool save_images = false;
   bool no_progress = false;
 };
@@ -70,7 +68,6 @@ void printSummary(const agent::FeatureBuildResult& r) {
 void runFeatures(FeaturesOptions o) {
   o.cfg.threads = resolveThreads(o.cfg.threads);
   o.cfg.progress = !o.no_progress;
-  std::tie(o.cfg.net.color_cols, o.cfg.net.color_rows) = parseColorCells("--color-cells", o.color_cells);
   // Same checks as a config file gets (names the option family on bad values).
   o.cfg = agent::visionTrainConfigFromJson(agent::toJson(o.cfg), "emnav features options");
   const agent::FeatureBuildResult r = agent::buildFeatures(o.houses, o.graphs, o.out, o.cfg, o.save_images);
@@ -98,10 +95,6 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("--height", c.net.height, "view height (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
   cmd->add_option("--feature-dim", c.net.feature_dim, "feature size per view")
       ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--color-cells", o->color_cells,
-                  "append each view's mean colour over a COLSxROWS grid to its feature (e.g. 4x3; 0 = none): "
-                  "the CNN learns to ignore colour, which instructions name and which changes between rooms")
       ->capture_default_str();
   cmd->add_option("--epochs", c.epochs, "pre-training epochs")->check(CLI::NonNegativeNumber)->capture_default_str();
   cmd->add_option("--views-per-node", c.views_per_node, "random views of each train node per epoch (36 = all)")
