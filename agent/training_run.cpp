@@ -348,7 +348,7 @@ std::vector<sim::ActionProbabilities> stepProbabilities(const Trajectory& t) {
       break;
     sim::ActionProbabilities p;
     p.stop = s.probabilities[0];
-    for (int k = 1; k < o.num_candidates; ++k) p.moves[o.candidate_viewpoints[std::size_t(k)]] = s.probabilities[std::size_t(k)];
+    for (std::size_t k = 1; k < s.probabilities.size(); ++k) p.moves[o.candidate_viewpoints[k]] = s.probabilities[k];
     out.push_back(std::move(p));
   }
   return out;
