@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,19 +16,32 @@
 
 namespace emnav::tools {
 
-Eigen::Vector3f parseVec3(const std::string& option, const std::string& text) {
-  std::vector<float> v;
+namespace {
+
+// "a,b,c" converted item by item (convert is std::stof, std::stoi, ...); false when an item
+// is not a whole number of that kind.
+template <class T, class Convert>
+bool parseCommaSeparated(const std::string& text, Convert convert, std::vector<T>& out) {
   std::stringstream ss(text);
   std::string item;
   while (std::getline(ss, item, ',')) {
     try {
       std::size_t used = 0;
-      v.push_back(std::stof(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
+      out.push_back(convert(item, &used));
+      if (used != item.size()) return false;
     } catch (const std::exception&) {
-      throw Error(option, "expected three numbers x,y,z, got '" + text + "'");
+      return false;
     }
   }
+  return true;
+}
+
+}  // namespace
+
+Eigen::Vector3f parseVec3(const std::string& option, const std::string& text) {
+  std::vector<float> v;
+  if (!parseCommaSeparated(text, [](const std::string& t, std::size_t* used) { return std::stof(t, used); }, v))
+    throw Error(option, "expected three numbers x,y,z, got '" + text + "'");
   if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
     throw Error(option, "expected three finite numbers x,y,z, got '" + text + "'");
   return {v[0], v[1], v[2]};
@@ -84,17 +98,9 @@ void reexecWithHugePages() {
 
 std::vector<int> parseIntList(const std::string& opt, const std::string& s) {
   std::vector<int> v;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      v.push_back(std::stoi(item, &used));
-      if (used != item.size() || v.back() <= 0) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw Error(opt, "expected positive integers separated by commas, got '" + s + "'");
-    }
-  }
+  if (!parseCommaSeparated(s, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, v) ||
+      std::any_of(v.begin(), v.end(), [](int x) { return x <= 0; }))
+    throw Error(opt, "expected positive integers separated by commas, got '" + s + "'");
   if (v.empty()) throw Error(opt, "empty list");
   return v;
 }
