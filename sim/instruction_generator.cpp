@@ -225,6 +225,15 @@ std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt
               which);
 }
 
+bool InstructionGrammar::goesOn(int v, int next, double facing) const {
+  const NavGraph& g = *h_.graph;
+  const double off_next = std::abs(wrapAngle(float(g.heading(v, next) - facing)));
+  for (const auto& nb : g.neighbors(v))
+    if (nb.node != next && std::abs(wrapAngle(float(g.heading(v, nb.node) - facing))) < off_next + 15 * kDeg)
+      return false;
+  return true;
+}
+
 void InstructionGrammar::walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng,
                               Clauses& out) const {
   const NavGraph& g = *h_.graph;
@@ -266,10 +275,12 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
     if (k == 0) {
       // The first step always says which way when another one reads the same.
       const std::string way = whichWay(v, next, facing, rng, &way_names_room);
-      if (t != Turn::kStraight || !way.empty() || chance(rng, 0.6)) c = turnClause(t, rng) + way;
+      if (t != Turn::kStraight || !way.empty() || chance(rng, 0.6) || !goesOn(v, next, facing))
+        c = turnClause(t, rng) + way;
     } else if (t == Turn::kAround) {
       c = sharpTurn(delta < 0, rng) + whichWay(v, next, facing, rng, &way_names_room);
-    } else if (t == Turn::kLeft || t == Turn::kRight || (style == 0 && t != Turn::kStraight && chance(rng, 0.3))) {
+    } else if (t == Turn::kLeft || t == Turn::kRight || (style == 0 && t != Turn::kStraight && chance(rng, 0.3)) ||
+               !goesOn(v, next, facing)) {
       c = turnClause(t, rng) + whichWay(v, next, facing, rng, &way_names_room);
       if (chance(rng, p_landmark * 0.5))
         if (int o = landmarkAt(v, 2.0f, out.named))

@@ -53,6 +53,12 @@ class InstructionGrammar {
   // one", " and take the middle one"). `names_room` (if given) tells which of the two it is.
   std::string whichWay(int v, int next, double facing, std::mt19937_64& rng, bool* names_room = nullptr) const;
 
+  // Whether a listener at v facing `facing` who is told nothing about this step takes next:
+  // next is the straightest way on, by a margin of 15 degrees over every other neighbour.
+  // Steps for which this is false always get turn words, even slight turns and straight steps
+  // that another neighbour lies straighter than; unsaid, they are guesses for any listener.
+  bool goesOn(int v, int next, double facing) const;
+
  private:
   struct Clauses;
   void walk(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng, Clauses& out) const;

@@ -274,6 +274,47 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
   EXPECT_GT(by_side, 20);
 }
 
+// A step that is not the straightest way on is always said: after a straight first step, a
+// slight turn where another neighbour lies straighter gets its side ("bear right") in every
+// style, where before it was left unsaid two times in three and no listener could follow it.
+TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
+  std::mt19937_64 rng(5);
+  int checked = 0;
+  for (const auto& h : world().houses) {
+    const InstructionGrammar grammar(h);
+    const NavGraph& g = *h.graph;
+    for (int v = 0; v < g.size(); ++v)
+      for (const auto& from : g.neighbors(v)) {
+        const double facing = g.heading(from.node, v);
+        int going_on = 0;
+        for (const auto& step : g.neighbors(v)) {
+          if (!grammar.goesOn(v, step.node, facing)) continue;
+          ++going_on;  // then it is the straightest, by 15 degrees
+          for (const auto& o : g.neighbors(v))
+            if (o.node != step.node) {
+              EXPECT_GT(std::abs(wrapAngle(float(g.heading(v, o.node) - facing))),
+                        std::abs(wrapAngle(float(g.heading(v, step.node) - facing))) + 0.26);
+            }
+        }
+        EXPECT_LE(going_on, 1);
+        for (const auto& step : g.neighbors(v)) {
+          const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
+          if (step.node == from.node || grammar.goesOn(v, step.node, facing) ||
+              (t != Turn::kSlightLeft && t != Turn::kSlightRight))
+            continue;
+          const std::string side = t == Turn::kSlightLeft ? "left" : "right";
+          for (int style = 0; style < 3; ++style) {
+            const std::string text = grammar.instruction({from.node, v, step.node}, facing, style, rng).text;
+            EXPECT_NE(text.find(side), std::string::npos) << h.scan << ": " << text;
+            ++checked;
+          }
+        }
+      }
+  }
+  std::printf("slight turns off the straightest way: %d instructions\n", checked);
+  EXPECT_GT(checked, 30);
+}
+
 TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
   const World& w = world();
   const auto& vu = w.tasks.splits.at("val_unseen");
