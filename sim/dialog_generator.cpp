@@ -137,9 +137,12 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       }
     }
     // The oracle sees the planner path but describes only its first steps, tersely.
-    const int shown_edges = std::min<int>(int(planner.size()) - 1, uniform(rng, 2, 3));
-    const std::vector<int> shown(planner.begin(), planner.begin() + shown_edges + 1);
-    GeneratedText answer = grammar.partial(shown, heading, goal.room, target_phrase, rng);
+    // The oracle describes all of the planner path it was shown (the NDH target and its trusted
+    // supervision are that path; steps left unsaid would have to be guessed); the navigator
+    // takes only the first 1-3 of them before asking again.
+    const int planned_edges = int(planner.size()) - 1;
+    const int heeded_edges = std::min<int>(planned_edges, uniform(rng, 2, 3));  // what the navigator heeds
+    GeneratedText answer = grammar.partial(planner, heading, goal.room, target_phrase, rng);
     std::string a = answer.text;
     if (!yesno.empty() && !a.empty()) {
       const bool sentence = yesno.back() == ' ' && yesno[yesno.size() - 2] == '.';  // "Yes. Turn ..."
@@ -163,8 +166,8 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       const auto home = g.shortestPath(cur, nearestGoal(cur));
       moves = home;
     } else {
-      const int follow = shown_edges > 0 ? uniform(rng, std::max(1, shown_edges - 1), shown_edges) : 0;
-      for (int k = 1; k <= follow; ++k) moves.push_back(shown[std::size_t(k)]);
+      const int follow = heeded_edges > 0 ? uniform(rng, std::max(1, heeded_edges - 1), heeded_edges) : 0;
+      for (int k = 1; k <= follow; ++k) moves.push_back(planner[std::size_t(k)]);
       if (!inGoal(moves.back()) && chance(rng, cfg.wander)) {
         const int steps = uniform(rng, 1, 3);
         for (int s = 0; s < steps; ++s) {

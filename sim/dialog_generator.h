@@ -1,7 +1,7 @@
 // NDH (CVDN-style) dialogs on a TaskHouse. A game: a target object category in a goal room
 // (end_panos = the room's nodes reachable from the start), a navigator that starts far from it, asks a question, gets
-// a partial instruction from an oracle who sees the next steps of the shortest path
-// (planner_path, at most `planner_steps` edges as CVDN's), follows part of it and sometimes
+// an instruction from an oracle who sees and describes the next steps of the shortest path
+// (planner_path, at most `planner_steps` edges as CVDN's), follows 1-3 steps of it and sometimes
 // wanders, and asks again, until it stands in the goal room. One NdhEntry per turn, with the
 // dialog history up to that turn, the navigator's path so far (nav_history, ending at the
 // current node), the oracle's planner_path and the navigator's next moves (player_path) from

@@ -172,6 +172,7 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
     for (const auto& e : s.ndh) games[e.extra.at("game_idx").get<long long>()].push_back(&e);
   }
   ASSERT_GT(games.size(), 3u);
+  int long_answers_reaching = 0;  // planner paths of 4-5 edges into the goal room
   for (const auto& [game, inst] : games) {
     const TaskHouse& h = houseOf(inst.front()->scan);
     const NavGraph& g = *h.graph;
@@ -194,6 +195,13 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
       EXPECT_NEAR(to_goal - to_goal_end, geodesicPathLength(g, p), 1e-3);
       if (i > 0) {
         EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
+        // The answer describes the whole planner path: when that path ends in the goal room,
+        // however long it is, the answer says the target is there.
+        const bool reaches = std::find(e.end_panos.begin(), e.end_panos.end(), e.planner_path.back()) != e.end_panos.end();
+        if (reaches) {
+          EXPECT_NE(e.dialog_history.back().message.find(e.target), std::string::npos) << e.dialog_history.back().message;
+          long_answers_reaching += e.planner_path.size() > 4;
+        }
       }
       // end_panos are exactly the nodes of the room holding the target category.
       const int room = h.node_room[std::size_t(g.index(e.end_panos.front()))];
@@ -209,6 +217,7 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
     const auto& last = *inst.back();
     EXPECT_TRUE(std::find(last.end_panos.begin(), last.end_panos.end(), last.player_path.back()) != last.end_panos.end());
   }
+  EXPECT_GE(long_answers_reaching, 3);
 }
 
 // The oracle and the instructions say which way when two neighbours read the same ("turn
