@@ -48,7 +48,8 @@ std::vector<Goal> goalCandidates(const TaskHouse& h) {
 }  // namespace
 
 bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const DialogConfig& cfg,
-                    std::mt19937_64& rng, long long game_idx, long long first_inst_idx, GeneratedDialog& out) {
+                    std::mt19937_64& rng, std::mt19937_64& words, long long game_idx, long long first_inst_idx,
+                    GeneratedDialog& out) {
   const NavGraph& g = *h.graph;
   const std::vector<Goal> goals = goalCandidates(h);
   if (goals.empty()) return false;
@@ -104,53 +105,52 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     // The navigator's question: open, or a yes/no guess about a neighbour.
     std::string question, yesno;
     if (turn == 0) {
-      question = fill(pick(rng, {"Hi, where should I go?", "Hello, which way do I go to find {t}?",
+      question = fill(pick(words, {"Hi, where should I go?", "Hello, which way do I go to find {t}?",
                                  "Where is {t}?", "Which room should I go to?", "Hi, where do I start?",
                                  "Which way to {t}?"}),
                       "{t}", target_phrase);
     } else {
       const auto& nb = g.neighbors(cur);
-      const int guess = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;
+      const int guess = nb[std::size_t(uniform(words, 0, int(nb.size()) - 1))].node;
       const bool right_guess = planner.size() > 1 && guess == planner[1];
       const std::string gr = h.roomLabel(guess);
-      if (chance(rng, 0.55)) {
+      if (chance(words, 0.55)) {
         if (!gr.empty() && h.node_room[std::size_t(guess)] != h.node_room[std::size_t(cur)])
-          question = fill(pick(rng, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
+          question = fill(pick(words, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
                                      "Should I head to the {r}?", "Is the way through the {r}?"}),
                           "{r}", gr);
         else {
           const std::string side = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
           if (side == "behind you")
-            question = pick(rng, {"Should I go back?", "Should I turn around?", "Do I go back the way I came?"});
+            question = pick(words, {"Should I go back?", "Should I turn around?", "Do I go back the way I came?"});
           else
-            question = fill(pick(rng, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
+            question = fill(pick(words, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
                             side == "ahead" ? std::string("straight") : side);
         }
-        yesno = right_guess ? pick(rng, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
-                            : pick(rng, {"No, ", "No. ", "Not that way, ", "Nope, "});
+        yesno = right_guess ? pick(words, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
+                            : pick(words, {"No, ", "No. ", "Not that way, ", "Nope, "});
       } else {
-        question = fill(pick(rng, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
+        question = fill(pick(words, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
                                    "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?",
                                    "I am lost, which way?", "Is {t} near here?", "Which direction should I take?",
                                    "Okay, what now?", "Where do I find {t} from here?"}),
                         "{t}", target_phrase);
       }
     }
-    // The oracle sees the planner path but describes only its first steps, tersely.
     // The oracle describes all of the planner path it was shown (the NDH target and its trusted
     // supervision are that path; steps left unsaid would have to be guessed); the navigator
     // takes only the first 1-3 of them before asking again.
     const int planned_edges = int(planner.size()) - 1;
     const int heeded_edges = std::min<int>(planned_edges, uniform(rng, 2, 3));  // what the navigator heeds
-    GeneratedText answer = grammar.partial(planner, heading, goal.room, target_phrase, rng);
+    GeneratedText answer = grammar.partial(planner, heading, goal.room, target_phrase, words);
     std::string a = answer.text;
     if (!yesno.empty() && !a.empty()) {
       const bool sentence = yesno.back() == ' ' && yesno[yesno.size() - 2] == '.';  // "Yes. Turn ..."
       if (!sentence) a[0] = char(std::tolower(static_cast<unsigned char>(a[0])));
       a = yesno + a;
     }
-    if (turn == 0 && chance(rng, 0.6)) {
-      a = fill(pick(rng, {"Go to the {r} with {t}. ", "Find the {r} with {t}. ", "{T} is in the {r}. "}), "{r}",
+    if (turn == 0 && chance(words, 0.6)) {
+      a = fill(pick(words, {"Go to the {r} with {t}. ", "Find the {r} with {t}. ", "{T} is in the {r}. "}), "{r}",
                goal_label) + a;
       a = fill(fill(a, "{T}", "The " + target), "{t}", target_phrase);
       answer.landmarks.push_back({goal.object, target_seen_at, target_phrase});

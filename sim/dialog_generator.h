@@ -31,8 +31,11 @@ struct GeneratedDialog {
 };
 
 // Returns false when the house has no usable goal room/start pair. `game_idx` and the
-// first `inst_idx` number the entries (inst_idx increments per instance).
+// first `inst_idx` number the entries (inst_idx increments per instance). `rng` draws the
+// game (goal, start, heading, the navigator's moves) and `words` everything said, so that a
+// change to the wording leaves the games as they were.
 bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const DialogConfig& cfg,
-                    std::mt19937_64& rng, long long game_idx, long long first_inst_idx, GeneratedDialog& out);
+                    std::mt19937_64& rng, std::mt19937_64& words, long long game_idx, long long first_inst_idx,
+                    GeneratedDialog& out);
 
 }  // namespace emnav::sim

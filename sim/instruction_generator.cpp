@@ -193,8 +193,8 @@ std::string sharpTurn(bool left, std::mt19937_64& rng) {
 
 }  // namespace
 
-std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt19937_64& rng,
-                                         bool* names_room) const {
+std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt19937_64& rng, bool* names_room,
+                                         int came_from) const {
   const NavGraph& g = *h_.graph;
   if (names_room) *names_room = false;
   const double d_next = wrapAngle(float(g.heading(v, next) - facing));
@@ -206,7 +206,8 @@ std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt
   for (const auto& nb : g.neighbors(v)) {
     if (nb.node == next) continue;
     const double d = wrapAngle(float(g.heading(v, nb.node) - facing));
-    if (classifyTurn(d) == t || std::abs(wrapAngle(float(d - d_next))) < 30 * kDeg) others.push_back(nb.node);
+    const bool close = std::abs(wrapAngle(float(d - d_next))) < 30 * kDeg;
+    if ((classifyTurn(d) == t && nb.node != came_from) || close) others.push_back(nb.node);
   }
   if (others.empty()) return "";
   const int next_room = h_.node_room[std::size_t(next)];
@@ -278,10 +279,10 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
       if (t != Turn::kStraight || !way.empty() || chance(rng, 0.6) || !goesOn(v, next, facing))
         c = turnClause(t, rng) + way;
     } else if (t == Turn::kAround) {
-      c = sharpTurn(delta < 0, rng) + whichWay(v, next, facing, rng, &way_names_room);
+      c = sharpTurn(delta < 0, rng) + whichWay(v, next, facing, rng, &way_names_room, path[k - 1]);
     } else if (t == Turn::kLeft || t == Turn::kRight || (style == 0 && t != Turn::kStraight && chance(rng, 0.3)) ||
                !goesOn(v, next, facing)) {
-      c = turnClause(t, rng) + whichWay(v, next, facing, rng, &way_names_room);
+      c = turnClause(t, rng) + whichWay(v, next, facing, rng, &way_names_room, path[k - 1]);
       if (chance(rng, p_landmark * 0.5))
         if (int o = landmarkAt(v, 2.0f, out.named))
           c += pick(rng, {" at ", " by ", " next to ", " when you reach ", " just past "}) + name(o, v, chance(rng, 0.7));

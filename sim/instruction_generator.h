@@ -51,7 +51,10 @@ class InstructionGrammar {
   // degrees): "" when none does; else " into the kitchen" when next alone leads to its room,
   // or which of them to take, counted from the left after turning (" and take the left
   // one", " and take the middle one"). `names_room` (if given) tells which of the two it is.
-  std::string whichWay(int v, int next, double facing, std::mt19937_64& rng, bool* names_room = nullptr) const;
+  // `came_from` (the node the listener just left, if any) does not count unless it lies
+  // within 30 degrees of next: nobody reads "make a sharp right" as "go back".
+  std::string whichWay(int v, int next, double facing, std::mt19937_64& rng, bool* names_room = nullptr,
+                       int came_from = -1) const;
 
   // Whether a listener at v facing `facing` who is told nothing about this step takes next:
   // next is the straightest way on, by a margin of 15 degrees over every other neighbour.

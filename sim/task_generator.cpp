@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
+#include <string>
 
 namespace emnav::sim {
 
@@ -19,6 +20,13 @@ std::uint64_t mix(std::uint64_t a, std::uint64_t b) {
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
   z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
   return z ^ (z >> 31);
+}
+
+// FNV-1a: a hash of the scan name that is the same with every standard library.
+std::uint64_t fnv1a(const std::string& s) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : s) h = (h ^ c) * 0x100000001b3ull;
+  return h;
 }
 
 double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
@@ -33,7 +41,7 @@ nlohmann::json landmarksJson(const TaskHouse& h, const std::vector<NamedLandmark
 
 // Samples up to `count` paths not in `used` (start-goal pairs), appending R2R entries.
 void samplePaths(const TaskHouse& h, const InstructionGrammar& grammar, const TaskGenConfig& cfg, int count,
-                 std::mt19937_64& rng, std::set<std::pair<int, int>>& used, long long& next_path_id,
+                 std::mt19937_64& rng, std::mt19937_64& words, std::set<std::pair<int, int>>& used, long long& next_path_id,
                  std::vector<R2REntry>& out) {
   const NavGraph& g = *h.graph;
   if (g.size() < 2) return;
@@ -59,7 +67,7 @@ void samplePaths(const TaskHouse& h, const InstructionGrammar& grammar, const Ta
     for (int style = 0; style < 3; ++style) {
       GeneratedText txt;
       for (int tries = 0; tries < 5; ++tries) {
-        txt = grammar.instruction(p, e.heading, style, rng);
+        txt = grammar.instruction(p, e.heading, style, words);
         if (!seen.count(txt.text)) break;
       }
       seen.insert(txt.text);
@@ -73,10 +81,10 @@ void samplePaths(const TaskHouse& h, const InstructionGrammar& grammar, const Ta
 }
 
 void sampleDialogs(const TaskHouse& h, const InstructionGrammar& grammar, const TaskGenConfig& cfg, int count,
-                   std::mt19937_64& rng, long long& next_game, long long& next_inst, SplitTasks& out) {
+                   std::mt19937_64& rng, std::mt19937_64& words, long long& next_game, long long& next_inst, SplitTasks& out) {
   for (int attempt = 0, made = 0; attempt < 5 * count && made < count; ++attempt) {
     GeneratedDialog d;
-    if (!generateDialog(h, grammar, cfg.dialog, rng, next_game, next_inst, d)) continue;
+    if (!generateDialog(h, grammar, cfg.dialog, rng, words, next_game, next_inst, d)) continue;
     for (std::size_t i = 0; i < d.instances.size(); ++i) {
       d.instances[i].extra["landmarks"] = landmarksJson(h, d.landmarks[i]);
       out.ndh.push_back(std::move(d.instances[i]));
@@ -115,17 +123,20 @@ GeneratedTasks generateTasks(const std::vector<TaskHouse>& houses, const TaskGen
   for (std::size_t i = 0; i < houses.size(); ++i) {
     const TaskHouse& h = houses[i];
     graphs[h.scan] = h.graph;
-    std::mt19937_64 rng(mix(cfg.seed, i));
+    // Seeded by the scan's name, not its place in the list, so that adding houses leaves the
+    // others' episodes as they were; paths and games draw from `rng`, their words from `words`.
+    const std::uint64_t house_seed = mix(cfg.seed, fnv1a(h.scan));
+    std::mt19937_64 rng(house_seed), words(mix(house_seed, 1));
     const InstructionGrammar grammar(h);
     std::set<std::pair<int, int>> used;
     const std::string split = h.split == "train" || h.split == "val_unseen" || h.split == "test" ? h.split : "train";
     SplitTasks& main = out.splits[split];
-    samplePaths(h, grammar, cfg, cfg.vln_per_house, rng, used, path_id, main.r2r);
-    sampleDialogs(h, grammar, cfg, cfg.ndh_per_house, rng, game, inst, main);
+    samplePaths(h, grammar, cfg, cfg.vln_per_house, rng, words, used, path_id, main.r2r);
+    sampleDialogs(h, grammar, cfg, cfg.ndh_per_house, rng, words, game, inst, main);
     if (split == "train") {
       SplitTasks& vs = out.splits["val_seen"];
-      samplePaths(h, grammar, cfg, val_seen_vln, rng, used, path_id, vs.r2r);
-      sampleDialogs(h, grammar, cfg, val_seen_ndh, rng, game, inst, vs);
+      samplePaths(h, grammar, cfg, val_seen_vln, rng, words, used, path_id, vs.r2r);
+      sampleDialogs(h, grammar, cfg, val_seen_ndh, rng, words, game, inst, vs);
     }
   }
   // Vocabularies from the training text.

@@ -288,7 +288,7 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
 // style, where before it was left unsaid two times in three and no listener could follow it.
 TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
   std::mt19937_64 rng(5);
-  int checked = 0;
+  int checked = 0, sharp_turns = 0, sharp_back = 0;
   for (const auto& h : world().houses) {
     const InstructionGrammar grammar(h);
     const NavGraph& g = *h.graph;
@@ -306,6 +306,20 @@ TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
             }
         }
         EXPECT_LE(going_on, 1);
+        // A sharp turn back is told apart from the other ways back, not from where one came.
+        for (const auto& step : g.neighbors(v)) {
+          const double d = wrapAngle(float(g.heading(v, step.node) - facing));
+          if (step.node == from.node || classifyTurn(d) != Turn::kAround) continue;
+          bool same = false;
+          for (const auto& o : g.neighbors(v)) {
+            const double od = wrapAngle(float(g.heading(v, o.node) - facing));
+            same = same || (o.node != step.node && o.node != from.node && classifyTurn(od) == Turn::kAround) ||
+                   (o.node != step.node && std::abs(wrapAngle(float(od - d))) < 30 * M_PI / 180);
+          }
+          EXPECT_EQ(grammar.whichWay(v, step.node, facing, rng, nullptr, from.node).empty(), !same) << h.scan;
+          sharp_back += !same;
+          ++sharp_turns;
+        }
         for (const auto& step : g.neighbors(v)) {
           const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
           if (step.node == from.node || grammar.goesOn(v, step.node, facing) ||
@@ -320,8 +334,39 @@ TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
         }
       }
   }
-  std::printf("slight turns off the straightest way: %d instructions\n", checked);
+  std::printf("slight turns off the straightest way: %d instructions; %d of %d sharp turns said plainly\n", checked,
+              sharp_back, sharp_turns);
   EXPECT_GT(checked, 30);
+  EXPECT_GT(sharp_turns, 10);
+  EXPECT_GE(sharp_back, 1);
+}
+
+// A house's episodes are seeded by its scan name: generated alone, the val_unseen house gets
+// the same paths, dialogs and words as among the three (adding train houses to a set used to
+// change every episode of the houses after them).
+TEST(TasksGeneration, AHousesEpisodesDoNotDependOnTheOtherHouses) {
+  const World& w = world();
+  TaskGenConfig cfg;
+  cfg.vln_per_house = 8;
+  cfg.ndh_per_house = 2;
+  cfg.min_vocab_count = 2;
+  const GeneratedTasks alone = generateTasks({w.houses[1]}, cfg);
+  const auto& a = alone.splits.at("val_unseen");
+  const auto& b = w.tasks.splits.at("val_unseen");
+  ASSERT_EQ(a.r2r.size(), b.r2r.size());
+  ASSERT_GT(a.r2r.size(), 0u);
+  for (std::size_t i = 0; i < a.r2r.size(); ++i) {
+    EXPECT_EQ(a.r2r[i].path, b.r2r[i].path);
+    EXPECT_EQ(a.r2r[i].heading, b.r2r[i].heading);
+    EXPECT_EQ(a.r2r[i].instructions, b.r2r[i].instructions);
+  }
+  ASSERT_EQ(a.ndh.size(), b.ndh.size());
+  ASSERT_GT(a.ndh.size(), 0u);
+  for (std::size_t i = 0; i < a.ndh.size(); ++i) {
+    EXPECT_EQ(a.ndh[i].planner_path, b.ndh[i].planner_path);
+    EXPECT_EQ(a.ndh[i].player_path, b.ndh[i].player_path);
+    EXPECT_EQ(a.ndh[i].dialog_history.back().message, b.ndh[i].dialog_history.back().message);
+  }
 }
 
 TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
