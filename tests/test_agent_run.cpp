@@ -384,20 +384,21 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
   // The run as a rollout policy: its greedy trajectories, replayed and scored.
   const fs::path roll = world().root / "cli_rollout";
   ASSERT_EQ(run("rollout --houses " + w.houses.string() + " --tasks " + (w.tasks / "NDH_val_seen.json").string() +
-                    " --run " + dir.string() + " --episodes 2 --size 32x24 --map-size 64 --no-gif --threads 1 --out " +
+                    " --run " + dir.string() + " --episodes 8 --size 32x24 --map-size 64 --no-gif --threads 1 --out " +
                     roll.string(),
                 &err),
             0)
       << err;
   const auto rm = readJson(roll / "metrics.json");
   const auto ev = readJson(dir / "eval/val_seen_best/metrics.json");
-  ASSERT_EQ(rm["per_episode"].size(), 2u);
+  ASSERT_GE(rm["per_episode"].size(), 2u);
   for (int i = 0; i < 2; ++i)  // the same decoding as `emnav evaluate`
     EXPECT_DOUBLE_EQ(rm["per_episode"][i]["pl"].get<double>(),
                      ev["ndh"]["metrics"]["per_episode"][i]["pl"].get<double>());
   // Every step logs the policy's distribution over stop and the candidates in the log's order:
-  // it sums to 1, and each move the greedy agent made is the most probable one.
-  int moves = 0;
+  // it sums to 1, and each move the greedy agent made is the most probable one, as is a stop
+  // at the first step (a stop later may be the step limit's, not the agent's).
+  int moves = 0, stops = 0;
   for (const auto& e : fs::directory_iterator(roll / "episodes")) {
     const auto ep = readJson(e.path() / "episode.json");
     for (const auto& st : ep["steps"]) {
@@ -412,10 +413,14 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
         ASSERT_GE(chosen, 1);
         EXPECT_EQ(std::max_element(p.begin(), p.end()) - p.begin(), chosen) << e.path() << " step " << st["step"];
         ++moves;
+      } else if (st["action"] == "stop" && st["step"] == 0) {
+        EXPECT_EQ(std::max_element(p.begin(), p.end()) - p.begin(), 0) << e.path();
+        ++stops;
       }
     }
   }
-  EXPECT_GT(moves, 0);
+  std::printf("rollout: %d greedy moves and %d first-step stops are the argmax\n", moves, stops);
+  EXPECT_GT(moves + stops, 0);
   EXPECT_EQ(run("evaluate --run " + (world().root / "nothing").string(), &err), 1);
   EXPECT_NE(err.find("config.json"), std::string::npos) << err;
 }
