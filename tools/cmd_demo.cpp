@@ -32,12 +32,15 @@ struct DemoOptions {
   // make the val_unseen figures less noisy than 3. Costs about 2 more minutes.
   int houses = 60;
   std::uint64_t seed = 1;
-  int iterations = 2250;
+  // 3000 rather than 2250: with the texts of round 6 the NDH figure still rose at 2250
+  // (best val_unseen progress 4.25 / 4.22 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
+  // "Tuning, round 6"). Costs about 3 more minutes.
+  int iterations = 3000;
   // The last answer rather than the whole dialog: the oracle answers from where the navigator
   // stands, so older answers describe routes from elsewhere, and with them the agent learnt
   // to follow late answers badly (val_unseen NDH after 1500 iterations: 1.45 m with `all`,
   // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
-  // which pays for 2250 iterations.
+  // which pays for the longer run.
   std::string ndh_inputs = "t0,ai";
   // The learning rate decays linearly to this fraction of its start over the run, so that the
   // last evaluations do not swing as much (agent/README.md "Tuning, round 3").
