@@ -41,8 +41,8 @@ nlohmann::json landmarksJson(const TaskHouse& h, const std::vector<NamedLandmark
 
 // Samples up to `count` paths not in `used` (start-goal pairs), appending R2R entries.
 void samplePaths(const TaskHouse& h, const InstructionGrammar& grammar, const TaskGenConfig& cfg, int count,
-                 std::mt19937_64& rng, std::mt19937_64& words, std::set<std::pair<int, int>>& used, long long& next_path_id,
-                 std::vector<R2REntry>& out) {
+                 std::mt19937_64& rng, std::mt19937_64& words, std::set<std::pair<int, int>>& used,
+                 long long& next_path_id, std::vector<R2REntry>& out) {
   const NavGraph& g = *h.graph;
   if (g.size() < 2) return;
   std::uniform_int_distribution<int> node(0, g.size() - 1);
@@ -81,7 +81,8 @@ void samplePaths(const TaskHouse& h, const InstructionGrammar& grammar, const Ta
 }
 
 void sampleDialogs(const TaskHouse& h, const InstructionGrammar& grammar, const TaskGenConfig& cfg, int count,
-                   std::mt19937_64& rng, std::mt19937_64& words, long long& next_game, long long& next_inst, SplitTasks& out) {
+                   std::mt19937_64& rng, std::mt19937_64& words, long long& next_game, long long& next_inst,
+                   SplitTasks& out) {
   for (int attempt = 0, made = 0; attempt < 5 * count && made < count; ++attempt) {
     GeneratedDialog d;
     if (!generateDialog(h, grammar, cfg.dialog, rng, words, next_game, next_inst, d)) continue;
