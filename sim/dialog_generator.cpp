@@ -138,10 +138,12 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       }
     }
     // The oracle describes all of the planner path it was shown (the NDH target and its trusted
-    // supervision are that path; steps left unsaid would have to be guessed); the navigator
-    // takes only the first 1-3 of them before asking again.
+    // supervision are that path; steps left unsaid would have to be guessed), unless terse; the
+    // navigator takes only the first 1-3 of them before asking again.
     const int heeded_edges = std::min<int>(int(planner.size()) - 1, uniform(rng, 2, 3));  // what the navigator heeds
-    GeneratedText answer = grammar.partial(planner, heading, goal.room, target_phrase, words);
+    const std::vector<int> described =
+        cfg.terse_oracle ? std::vector<int>(planner.begin(), planner.begin() + heeded_edges + 1) : planner;
+    GeneratedText answer = grammar.partial(described, heading, goal.room, target_phrase, words);
     std::string a = answer.text;
     if (!yesno.empty() && !a.empty()) {
       const bool sentence = yesno.back() == ' ' && yesno[yesno.size() - 2] == '.';  // "Yes. Turn ..."

@@ -21,6 +21,10 @@ struct DialogConfig {
   int max_turns = 7;          // question/answer pairs before the oracle walks it home
   double wander = 0.4;        // chance of 1-3 random steps after following an answer
   float min_start_distance = 6.0f;  // metres from the start to the goal room
+  // The oracle describes only the 2-3 steps the navigator will heed, as CVDN's terse human
+  // answers often do, instead of the whole planner path (the trusted supervision still walks
+  // all of it, so the rest must be guessed).
+  bool terse_oracle = false;
 };
 
 struct GeneratedDialog {

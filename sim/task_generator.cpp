@@ -111,7 +111,7 @@ nlohmann::json TaskGenConfig::toJson() const {
           {"max_edges", max_edges}, {"min_length", min_length}, {"max_length", max_length},
           {"min_vocab_count", min_vocab_count}, {"planner_steps", dialog.planner_steps},
           {"max_turns", dialog.max_turns}, {"wander", dialog.wander},
-          {"min_start_distance", dialog.min_start_distance}};
+          {"min_start_distance", dialog.min_start_distance}, {"terse_oracle", dialog.terse_oracle}};
 }
 
 GeneratedTasks generateTasks(const std::vector<TaskHouse>& houses, const TaskGenConfig& cfg) {

@@ -369,6 +369,34 @@ TEST(TasksGeneration, AHousesEpisodesDoNotDependOnTheOtherHouses) {
   }
 }
 
+// The terse oracle (`--terse-oracle`) says only the steps the navigator heeds. The games are
+// the same (the words have their own random generator), and the answers are shorter.
+TEST(TasksGeneration, TerseOracleKeepsTheGamesAndShortensTheAnswers) {
+  const World& w = world();
+  TaskGenConfig cfg;
+  cfg.vln_per_house = 8;
+  cfg.ndh_per_house = 2;
+  cfg.min_vocab_count = 2;
+  cfg.dialog.terse_oracle = true;
+  const GeneratedTasks terse = generateTasks(w.houses, cfg);
+  int shorter = 0, longer = 0;
+  for (const char* split : {"train", "val_seen", "val_unseen", "test"}) {
+    const auto& a = terse.splits.at(split).ndh;
+    const auto& b = w.tasks.splits.at(split).ndh;
+    ASSERT_EQ(a.size(), b.size()) << split;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].planner_path, b[i].planner_path);
+      EXPECT_EQ(a[i].player_path, b[i].player_path);
+      const std::size_t ta = a[i].dialog_history.back().message.size(), tb = b[i].dialog_history.back().message.size();
+      shorter += ta < tb;
+      longer += ta > tb;
+    }
+  }
+  std::printf("terse oracle: %d answers shorter, %d longer\n", shorter, longer);
+  EXPECT_GT(shorter, 5);
+  EXPECT_LT(longer, shorter / 4);
+}
+
 TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
   const World& w = world();
   const auto& vu = w.tasks.splits.at("val_unseen");

@@ -99,6 +99,9 @@ void addGenTasksCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--val-seen-fraction", o->gen.val_seen_fraction, "val_seen paths per train house, as a fraction")
       ->capture_default_str();
+  cmd->add_flag("--terse-oracle", o->gen.dialog.terse_oracle,
+               "NDH answers describe only the 2-3 steps the navigator heeds, not the whole planner path "
+               "(CVDN-like terse answers; the planner path's last steps are then never said)");
   cmd->add_option("--seed", o->gen.seed, "random seed")->capture_default_str();
   cmd->add_option("--min-count", o->gen.min_vocab_count, "vocabulary: minimum count in the training text")
       ->capture_default_str();
