@@ -32,6 +32,15 @@ std::string lower(std::string s) {
   return s;
 }
 
+// The fixture's task settings: few episodes per house, a small vocabulary threshold.
+TaskGenConfig fixtureConfig() {
+  TaskGenConfig cfg;
+  cfg.vln_per_house = 8;
+  cfg.ndh_per_house = 2;
+  cfg.min_vocab_count = 2;
+  return cfg;
+}
+
 struct World {
   std::vector<TaskHouse> houses;
   GraphMap graphs;
@@ -62,11 +71,7 @@ const World& world() {
       w.graphs[h.scan] = h.graph;
       w.houses.push_back(std::move(h));
     }
-    TaskGenConfig cfg;
-    cfg.vln_per_house = 8;
-    cfg.ndh_per_house = 2;
-    cfg.min_vocab_count = 2;
-    w.tasks = generateTasks(w.houses, cfg);
+    w.tasks = generateTasks(w.houses, fixtureConfig());
     return w;
   }();
   return w;
@@ -346,11 +351,7 @@ TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
 // change every episode of the houses after them).
 TEST(TasksGeneration, AHousesEpisodesDoNotDependOnTheOtherHouses) {
   const World& w = world();
-  TaskGenConfig cfg;
-  cfg.vln_per_house = 8;
-  cfg.ndh_per_house = 2;
-  cfg.min_vocab_count = 2;
-  const GeneratedTasks alone = generateTasks({w.houses[1]}, cfg);
+  const GeneratedTasks alone = generateTasks({w.houses[1]}, fixtureConfig());
   const auto& a = alone.splits.at("val_unseen");
   const auto& b = w.tasks.splits.at("val_unseen");
   ASSERT_EQ(a.r2r.size(), b.r2r.size());
@@ -373,10 +374,7 @@ TEST(TasksGeneration, AHousesEpisodesDoNotDependOnTheOtherHouses) {
 // the same (the words have their own random generator), and the answers are shorter.
 TEST(TasksGeneration, TerseOracleKeepsTheGamesAndShortensTheAnswers) {
   const World& w = world();
-  TaskGenConfig cfg;
-  cfg.vln_per_house = 8;
-  cfg.ndh_per_house = 2;
-  cfg.min_vocab_count = 2;
+  TaskGenConfig cfg = fixtureConfig();
   cfg.dialog.terse_oracle = true;
   const GeneratedTasks terse = generateTasks(w.houses, cfg);
   int shorter = 0, longer = 0;
