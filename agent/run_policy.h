@@ -1,6 +1,7 @@
 // A trained run as a rollout policy (`emnav rollout --run RUN`): the run's checkpoint greedily
 // decodes every episode of the task file once, when the policy is made; act() then replays
-// that trajectory, with the policy's action probabilities at every step. Plain header (no torch): tools/ includes it.
+// that trajectory, with the policy's action probabilities at every step. Plain header (no
+// torch): tools/ includes it.
 #pragma once
 
 #include "sim/rollout.h"

@@ -335,7 +335,7 @@ RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::
 struct Decoded {
   sim::EvalReport report;
   std::vector<sim::Prediction> predictions;
-  std::vector<std::vector<sim::ActionProbabilities>> probabilities;  // per prediction, per step
+  std::vector<std::vector<sim::ActionProbabilities>> probabilities;  // per prediction, per step; if asked
 };
 
 // The greedy policy's distribution at each step, keyed by where each move leads.
@@ -354,7 +354,10 @@ std::vector<sim::ActionProbabilities> stepProbabilities(const Trajectory& t) {
   return out;
 }
 
-Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string& label) {
+// `with_probabilities`: also keep the policy's distribution at every step (rollout logs; the
+// evaluations during training do not need it).
+Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string& label,
+               bool with_probabilities = false) {
   Decoded d;
   if (s.episodes.empty()) {
     d.report.split = s.split;
@@ -367,7 +370,7 @@ Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string&
   w.recorder->enabled = false;
   for (std::size_t i = 0; i < s.tasks.size(); ++i) {
     d.predictions.push_back({s.tasks[i].id, w.recorder->paths.at(s.offset + std::int64_t(i))});
-    d.probabilities.push_back(stepProbabilities(trajectories.at(i)));
+    if (with_probabilities) d.probabilities.push_back(stepProbabilities(trajectories.at(i)));
   }
   w.recorder->paths.clear();
   d.report = sim::evaluatePredictions(s.tasks, w.graphs, d.predictions, label);
@@ -740,7 +743,7 @@ std::vector<sim::PolicyEpisode> decodeTaskFile(const fs::path& run_dir, const fs
   if (r.pool.empty()) return {};
   Trainer trainer(r.spec.train, r.pool, r.world.factory());
   trainer.loadParameters(resolveCheckpoint(run_dir, checkpoint, s.task));
-  Decoded d = decode(trainer, r.world, s, task_file.string());
+  Decoded d = decode(trainer, r.world, s, task_file.string(), /*with_probabilities=*/true);
   std::vector<sim::PolicyEpisode> out(d.predictions.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
     out[i].prediction = std::move(d.predictions[i]);

@@ -5,8 +5,8 @@
 //    "action": "forward"|"turn"|"jump"|"stop", "next_viewpoint", "chosen" (index into
 //    ["stop"] + candidates; -1 for turn/jump), "candidates": [{"viewpoint", "rel_heading",
 //    "rel_elevation", "distance"}], ["probabilities": [p(stop), then one per candidate in
-//    that order]], ["collided", "blocked",
-//    "swept": [[x,y,z], ...]], "image", "panorama", ["depth", "semantic"]}],
+//    that order]], ["collided", "blocked", "swept": [[x,y,z], ...]], "image", "panorama",
+//    ["depth", "semantic"]}],
 //    "metrics": {the per-episode entry of `emnav eval`'s report}}
 #pragma once
 

@@ -33,7 +33,7 @@ struct DemoOptions {
   int houses = 60;
   std::uint64_t seed = 1;
   // 3000 rather than 2250: with the texts of round 6 the NDH figure still rose at 2250
-  // (best val_unseen progress 4.25 / 4.22 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
+  // (best val_unseen progress 4.25 / 4.23 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
   // "Tuning, round 6"). Costs about 3 more minutes.
   int iterations = 3000;
   // The last answer rather than the whole dialog: the oracle answers from where the navigator
