@@ -39,8 +39,10 @@ if(EMNAV_WITH_AGENT)
   find_package(Torch REQUIRED)
 endif()
 
-# Every folder is one library target, emnav_<folder>; lower layers never include higher ones:
-# assets <- render <- scenes, sim <- agent <- tools.
+# Every folder is one library target of its own .cpp files (assets/core: emnav_core, sim/nav:
+# emnav_sim_nav, ...); lower layers never include higher ones, which tools/check-tree.sh checks
+# (a test): assets/core <- assets <- render <- scenes, sim/{nav <- tasks <- eval <- episodes <-
+# rollout} <- agent <- tools.
 function(emnav_library name)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
   add_library(${name} STATIC ${_src})

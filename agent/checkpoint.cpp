@@ -1,7 +1,7 @@
 #include "agent/checkpoint.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 
 #include <ATen/CPUGeneratorImpl.h>
 

@@ -1,8 +1,8 @@
 #include "agent/config.h"
 
 #include "agent/env_interface.h"
-#include "agent/json_fields.h"
-#include "assets/error.h"
+#include "assets/core/json_fields.h"
+#include "assets/core/error.h"
 
 #include <algorithm>
 #include <set>

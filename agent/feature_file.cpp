@@ -2,7 +2,7 @@
 
 #include "agent/env_interface.h"
 #include "agent/tensor_file.h"
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <sys/mman.h>
 

@@ -1,6 +1,6 @@
 #include "agent/graph_environment.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -11,8 +11,8 @@
 #include "agent/feature_file.h"
 #include "agent/view_images.h"
 #include "agent/vocabulary.h"
-#include "sim/nav_graph.h"
-#include "sim/task.h"
+#include "sim/nav/nav_graph.h"
+#include "sim/tasks/task.h"
 
 #include <map>
 #include <memory>

@@ -2,7 +2,7 @@
 
 #include "agent/candidate_arrangement.h"
 #include "agent/env_interface.h"
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 namespace emnav::agent {
 

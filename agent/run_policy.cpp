@@ -1,7 +1,7 @@
 #include "agent/run_policy.h"
 
 #include "agent/training_run.h"
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <map>
 

@@ -4,7 +4,7 @@
 // torch): tools/ includes it.
 #pragma once
 
-#include "sim/rollout.h"
+#include "sim/rollout/rollout.h"
 
 #include <filesystem>
 #include <memory>

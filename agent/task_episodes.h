@@ -6,7 +6,7 @@
 
 #include "agent/env_interface.h"
 #include "agent/vocabulary.h"
-#include "sim/task.h"
+#include "sim/tasks/task.h"
 
 #include <cstdint>
 #include <map>

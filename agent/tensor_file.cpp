@@ -1,7 +1,7 @@
 #include "agent/tensor_file.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>

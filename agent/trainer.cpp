@@ -6,7 +6,7 @@
 #include "agent/replicas.h"
 #include "agent/runtime.h"
 #include "agent/worker_threads.h"
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,18 +1,18 @@
 #include "agent/training_run.h"
 
 #include "agent/graph_environment.h"
-#include "agent/json_fields.h"
+#include "assets/core/json_fields.h"
 #include "agent/runtime.h"
 #include "agent/task_episodes.h"
 #include "agent/trainer.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
-#include "assets/progress.h"
-#include "sim/baseline.h"
-#include "sim/connectivity.h"
-#include "sim/nav_graph.h"
-#include "sim/task_house_io.h"
-#include "sim/task_predictions.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "assets/core/progress.h"
+#include "sim/eval/baseline.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/nav_graph.h"
+#include "sim/episodes/task_house_io.h"
+#include "sim/tasks/task_predictions.h"
 
 #include <algorithm>
 #include <chrono>

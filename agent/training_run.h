@@ -17,8 +17,8 @@
 #pragma once
 
 #include "agent/config.h"
-#include "sim/metrics_eval.h"
-#include "sim/rollout.h"
+#include "sim/eval/metrics_eval.h"
+#include "sim/rollout/rollout.h"
 
 #include <nlohmann/json.hpp>
 

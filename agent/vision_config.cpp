@@ -1,7 +1,7 @@
 #include "agent/vision_config.h"
 
-#include "agent/json_fields.h"
-#include "assets/error.h"
+#include "assets/core/json_fields.h"
+#include "assets/core/error.h"
 
 #include <set>
 

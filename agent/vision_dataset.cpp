@@ -1,14 +1,14 @@
 #include "agent/vision_dataset.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/importer.h"
-#include "assets/progress.h"
-#include "render/embree_renderer.h"
+#include "assets/core/progress.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 #include "render/parallel.h"
-#include "sim/connectivity.h"
-#include "sim/task_house.h"
-#include "sim/task_house_io.h"
+#include "sim/nav/connectivity.h"
+#include "sim/episodes/task_house.h"
+#include "sim/episodes/task_house_io.h"
 
 #include <unistd.h>
 
@@ -176,7 +176,7 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
         scene = std::make_shared<const assets::Scene>(assets::loadScene(house.mesh, io));
       }
       const auto t1 = clock::now();
-      auto renderer = render::makeEmbreeRenderer(scene, 1);
+      auto renderer = render::makeRenderer(scene, {"embree", 1});
       std::vector<render::Frame> frames;
       const auto& g = *house.graph;
       for (int i = 0; i < g.size(); ++i) {

@@ -24,7 +24,7 @@
 
 #include "assets/scene.h"
 #include "render/image.h"
-#include "sim/nav_graph.h"
+#include "sim/nav/nav_graph.h"
 
 #include <cstdint>
 #include <filesystem>

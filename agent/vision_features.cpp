@@ -5,9 +5,9 @@
 #include "agent/vision_dataset.h"
 #include "agent/vision_net.h"
 #include "agent/vision_pretrain.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
-#include "assets/progress.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "assets/core/progress.h"
 
 #include <unistd.h>
 

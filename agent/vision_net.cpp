@@ -1,6 +1,6 @@
 #include "agent/vision_net.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <filesystem>
 

@@ -1,7 +1,7 @@
 #include "agent/vision_pretrain.h"
 
-#include "assets/error.h"
-#include "assets/progress.h"
+#include "assets/core/error.h"
+#include "assets/core/progress.h"
 
 #include <unistd.h>
 

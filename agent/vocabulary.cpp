@@ -1,6 +1,6 @@
 #include "agent/vocabulary.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <nlohmann/json.hpp>
 
@@ -67,36 +67,6 @@ Vocabulary Vocabulary::fromJson(const nlohmann::json& j, const std::string& wher
   } catch (const Error& e) {
     throw Error(where, e.what());
   }
-}
-
-std::vector<std::string> tokenize(std::string_view text) {
-  std::vector<std::string> out;
-  std::string cur;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const unsigned char c = text[i];
-    // CVDN's separators <TAR>, <NAV>, <ORA> stay one token each.
-    if (c == '<') {
-      const auto close = text.find('>', i);
-      if (close != std::string_view::npos && close - i <= 8 && close > i + 1) {
-        bool word = true;
-        for (std::size_t j = i + 1; j < close; ++j) word = word && std::isalpha((unsigned char)text[j]);
-        if (word) {
-          if (!cur.empty()) out.push_back(std::move(cur)), cur.clear();
-          out.emplace_back(text.substr(i, close - i + 1));
-          i = close;
-          continue;
-        }
-      }
-    }
-    if (std::isalnum(c) || c == '\'' || c >= 0x80) {
-      cur += char(std::tolower(c));
-    } else {
-      if (!cur.empty()) out.push_back(std::move(cur)), cur.clear();
-      if (!std::isspace(c)) out.emplace_back(1, char(c));
-    }
-  }
-  if (!cur.empty()) out.push_back(cur);
-  return out;
 }
 
 }  // namespace emnav::agent

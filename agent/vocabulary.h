@@ -2,6 +2,8 @@
 // Built from the training instructions of all tasks (tokens seen at least min_count times).
 #pragma once
 
+#include "sim/tasks/tokenizer.h"
+
 #include <nlohmann/json_fwd.hpp>
 
 #include <string>
@@ -36,8 +38,9 @@ class Vocabulary {
   std::unordered_map<std::string, int> ids_;
 };
 
-// Lower-case words and punctuation marks as separate tokens ("Go left." -> go, left, .);
-// CVDN separators such as <TAR>, <NAV>, <ORA> are kept whole.
-std::vector<std::string> tokenize(std::string_view text);
+// The language encoder's tokens: lower-case words and punctuation marks as separate tokens
+// ("Go left." -> go, left, .), CVDN separators such as <TAR>, <NAV>, <ORA> kept whole
+// (sim/tasks/tokenizer.h, the agent's rules).
+inline std::vector<std::string> tokenize(std::string_view text) { return sim::tokenize(text, sim::kAgentTokens); }
 
 }  // namespace emnav::agent

@@ -1,7 +1,7 @@
 #include "assets/exporter.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "assets/gltf_writer.h"
 #include "assets/node_names.h"
 #include "assets/ply_writer.h"

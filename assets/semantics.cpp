@@ -1,7 +1,7 @@
 #include "assets/semantics.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "assets/node_names.h"
 
 #include <nlohmann/json.hpp>

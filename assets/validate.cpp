@@ -1,6 +1,6 @@
 #include "assets/validate.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <cmath>
 #include <sstream>

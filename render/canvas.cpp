@@ -1,6 +1,6 @@
 #include "render/canvas.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"

@@ -1,6 +1,6 @@
 #include "render/contact_sheet.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "render/canvas.h"
 
 #include <algorithm>

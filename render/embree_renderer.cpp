@@ -1,6 +1,7 @@
 #include "render/embree_renderer.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
+#include "render/ray_tracer.h"
 #include "render/thread_pool.h"
 
 #include <embree3/rtcore.h>
@@ -147,7 +148,7 @@ int fillPacket(const Gen& gen, int x0, int y0, int w, int h, RTCRayHit16& rh, in
   return n;
 }
 
-class EmbreeRenderer final : public Renderer {
+class EmbreeRenderer final : public Renderer, public RayTracer {
  public:
   EmbreeRenderer(assets::ScenePtr scene, int threads) : scene_(std::move(scene)) {
     if (threads <= 0) threads = int(std::max(1u, std::thread::hardware_concurrency()));
@@ -190,6 +191,7 @@ class EmbreeRenderer final : public Renderer {
 
   std::string name() const override { return "embree"; }
   const Scene& scene() const override { return *scene_; }
+  const RayTracer* rayTracer() const override { return this; }
   RTCScene rtcScene() const { return rtc_; }
 
   void render(const CameraPose& pose, const Intrinsics& k, const RenderOptions& opt, Frame& out) const override {
@@ -217,6 +219,22 @@ class EmbreeRenderer final : public Renderer {
       const std::size_t v = job / per_view, b = job % per_view;
       traceBlock(gens[v], int(b % bx) * kBlock, int(b / bx) * kBlock, k.width, k.height, opt, out[v]);
     });
+  }
+
+  void renderRays(const RayImage& rays, const RenderOptions& opt, Frame& out) const override {
+    const std::size_t n = std::size_t(std::max(0, rays.width)) * std::max(0, rays.height);
+    if (rays.width <= 0 || rays.height <= 0 || rays.directions.size() != n ||
+        (rays.origins.size() != 1 && rays.origins.size() != n))
+      throw Error("renderRays", "a " + std::to_string(rays.width) + "x" + std::to_string(rays.height) +
+                                    " ray image needs that many directions and one or that many origins");
+    traceImage(ArrayRays{&rays}, rays.width, rays.height, opt, out);
+  }
+
+  Frame renderEquirect(const Vec3& position, int width, int height, const RenderOptions& opt) const override {
+    if (width <= 0 || height <= 0) throw Error("renderEquirect", "size must be positive");
+    Frame f;
+    traceImage(EquirectRays{position, width, height}, width, height, opt, f);
+    return f;
   }
 
   template <typename Gen>
@@ -322,31 +340,11 @@ std::unique_ptr<Renderer> makeEmbreeRenderer(assets::ScenePtr scene, int threads
   return std::make_unique<EmbreeRenderer>(std::move(scene), threads);
 }
 
-bool isEmbreeRenderer(const Renderer& r) { return dynamic_cast<const EmbreeRenderer*>(&r) != nullptr; }
-
-void renderRays(const Renderer& r, const RayImage& rays, const RenderOptions& opt, Frame& out) {
-  const auto& e = asEmbree(r, "renderRays");
-  const std::size_t n = std::size_t(std::max(0, rays.width)) * std::max(0, rays.height);
-  if (rays.width <= 0 || rays.height <= 0 || rays.directions.size() != n ||
-      (rays.origins.size() != 1 && rays.origins.size() != n))
-    throw Error("renderRays", "a " + std::to_string(rays.width) + "x" + std::to_string(rays.height) +
-                                  " ray image needs that many directions and one or that many origins");
-  e.traceImage(ArrayRays{&rays}, rays.width, rays.height, opt, out);
-}
-
 Vec3 equirectDirection(int width, int height, float px, float py) {
   const float heading = (px / float(width) - 0.5f) * 2.0f * float(M_PI);
   const float elevation = (0.5f - py / float(height)) * float(M_PI);
   const float ce = std::cos(elevation);
   return Vec3(std::sin(heading) * ce, std::cos(heading) * ce, std::sin(elevation));
-}
-
-Frame renderEquirect(const Renderer& r, const Vec3& position, int width, int height, const RenderOptions& opt) {
-  const auto& e = asEmbree(r, "renderEquirect");
-  if (width <= 0 || height <= 0) throw Error("renderEquirect", "size must be positive");
-  Frame f;
-  e.traceImage(EquirectRays{position, width, height}, width, height, opt, f);
-  return f;
 }
 
 struct RawTraceBench::Impl {

@@ -5,9 +5,10 @@
 // in their own thread). renderViews() reuses the buffers of `out` when the sizes match, so
 // pass the same vector again in loops (first touch of fresh memory is slow on small VMs).
 //
-// Besides the Renderer interface it can trace arbitrary rays, which a rasteriser cannot:
-// renderRays() and renderEquirect() below. They take a Renderer made by makeEmbreeRenderer
-// and throw emnav::Error for any other backend.
+// It is also the RayTracer (ray_tracer.h): rayTracer() returns itself.
+//
+// Made by makeRenderer(scene, {"embree", threads}) (renderer.h); this header is for that
+// factory and for the benchmark's raw ceiling below.
 #pragma once
 
 #include "render/renderer.h"
@@ -18,31 +19,6 @@
 namespace emnav::render {
 
 std::unique_ptr<Renderer> makeEmbreeRenderer(assets::ScenePtr scene, int threads = 0);
-
-bool isEmbreeRenderer(const Renderer& r);
-
-// A width x height image of rays, row-major (ray i is pixel (i % width, i / width)); one
-// shared origin when `origins` has one element. Neighbouring pixels should have similar
-// directions (rays are traced in 4x4 pixel packets).
-struct RayImage {
-  int width = 0;
-  int height = 0;
-  std::vector<Vec3> origins;
-  std::vector<Vec3> directions;
-};
-
-// Traces and shades `rays` like a view (same light model and semantics). depth holds the ray
-// parameter t of the hit: the distance in metres for unit directions (an equirect's range),
-// the z-depth for directions with a unit forward component (a pinhole view).
-void renderRays(const Renderer& r, const RayImage& rays, const RenderOptions& opt, Frame& out);
-
-// The equirectangular direction of pixel centre (px, py) in a width x height panorama:
-// the centre column looks along heading 0 (+y), heading grows to the right (clockwise seen
-// from above, as MatterSim's), the top row looks straight up; unit length.
-Vec3 equirectDirection(int width, int height, float px, float py);
-// An equirectangular panorama (2:1, e.g. 2048x1024) traced directly from rays; depth is the
-// range (distance from the camera centre), not a z-depth.
-Frame renderEquirect(const Renderer& r, const Vec3& position, int width, int height, const RenderOptions& opt = {});
 
 // For benchmarks: the bare Embree ceiling. trace() runs rtcIntersect16 over exactly the
 // 16-ray packets that renderViews() traces for these poses, in the same 16x16-pixel work

@@ -1,6 +1,6 @@
 #include "render/gl_context.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/osmesa.h>

@@ -1,7 +1,7 @@
 #include "render/image_io.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "render/color.h"
 
 #include <png.h>

@@ -1,6 +1,6 @@
 #include "render/osmesa_renderer.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "render/gl_context.h"
 #include "render/parallel.h"
 

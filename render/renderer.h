@@ -1,5 +1,6 @@
 // The one rendering interface. Backends: Embree ray casting (embree_renderer.h) and OSMesa
-// rasterisation (osmesa_renderer.h); callers only see this header and makeRenderer().
+// rasterisation (osmesa_renderer.h); callers only see this header and makeRenderer(), plus
+// ray_tracer.h for what only a ray tracer can do (arbitrary rays, equirect panoramas).
 //
 // Light model, identical in every backend so that their images agree:
 //   albedo = material.diffuse * texture(uv)  (bilinear, texture optional)
@@ -37,6 +38,8 @@ struct Frame {
   ImageI region;      // region index or -1, when kSemantic
 };
 
+class RayTracer;  // ray_tracer.h
+
 class Renderer {
  public:
   virtual ~Renderer() = default;
@@ -48,6 +51,9 @@ class Renderer {
   // Renders many views (a panorama); backends may parallelise across views.
   virtual void renderViews(const std::vector<CameraPose>& poses, const Intrinsics& k, const RenderOptions& opt,
                            std::vector<Frame>& out) const;
+  // The backend's ray-tracing extras (ray_tracer.h), or nullptr when it cannot trace
+  // arbitrary rays (a rasteriser).
+  virtual const RayTracer* rayTracer() const { return nullptr; }
 };
 
 struct RendererConfig {

@@ -1,6 +1,6 @@
 #include "scenes/floor_plan.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,10 +1,10 @@
 #include "scenes/house_generator.h"
 
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/exporter.h"
 #include "assets/scene_builder.h"
 #include "assets/semantics.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/image_io.h"
 #include "scenes/plan_image.h"
 
@@ -203,7 +203,7 @@ bool hasEssentials(const Room& room, const std::vector<Item>& items) {
 // the paint with the largest surface. Materials are named "<colour>_<rgb>_t<texture>".
 void nameRenderedColours(House& h) {
   auto scene = std::make_shared<const assets::Scene>(h.scene);
-  auto r = render::makeEmbreeRenderer(scene, 1);
+  auto r = render::makeRenderer(scene, {"embree", 1});
   const render::Intrinsics k{64, 48, float(M_PI) / 3.0f};
   render::RenderOptions ro;
   ro.outputs = render::kSemantic;

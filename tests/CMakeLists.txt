@@ -29,3 +29,9 @@ foreach(src ${_tests})
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+
+# The tree's structure (layering, file sizes, LibTorch only in agent/), and that the check
+# catches an upward include in a tree made for the purpose.
+add_test(NAME tree_layering COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-tree.sh ${PROJECT_SOURCE_DIR})
+add_test(NAME tree_check_catches_upward_include
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_selftest.sh ${PROJECT_SOURCE_DIR}/tools/check-tree.sh)

@@ -1,7 +1,9 @@
 // `emnav demo` end to end at toy size: every stage runs, summary.json has each split x task
 // x agent with the metric keys of `emnav eval --out`, the reference agents score as they
 // must (shortest: SR 1, random below it), and a second run reuses every stage.
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
+
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -15,12 +17,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// stdout then stderr in `out`.
 int run(const std::string& args, std::string* out = nullptr) {
-  const fs::path o = fs::temp_directory_path() / ("emnav_demo_cli_out_" + std::to_string(::getpid()));
-  const int rc = std::system((std::string(EMNAV_BINARY) + " " + args + " > " + o.string() + " 2>&1").c_str());
-  if (out) *out = emnav::readFile(o);
-  fs::remove(o);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const emnav::testkit::RunResult r = emnav::testkit::runEmnav(args);
+  if (out) *out = r.out + r.err;
+  return r.code;
 }
 
 int count(const std::string& text, const std::string& what) {

@@ -14,8 +14,8 @@
 #include "agent/view_images.h"
 #include "agent/vision_net.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "tests/support/nav_fixtures.h"
 
 #include <gtest/gtest.h>

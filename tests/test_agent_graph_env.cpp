@@ -4,8 +4,8 @@
 #include "agent/feature_file.h"
 #include "agent/graph_environment.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "tests/support/nav_fixtures.h"
 
 #include <gtest/gtest.h>

@@ -7,7 +7,7 @@
 #include "agent/model.h"
 #include "agent/vocabulary.h"
 
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <gtest/gtest.h>
 

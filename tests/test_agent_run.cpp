@@ -11,10 +11,10 @@
 #include "agent/training_run.h"
 #include "agent/view_images.h"
 #include "agent/vision_net.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
-#include "sim/connectivity.h"
-#include "sim/nav_graph.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/nav_graph.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // worker's.
 #include "agent/synthetic_world.h"
 #include "agent/trainer.h"
-#include "assets/error.h"
+#include "assets/core/error.h"
 
 #include <gtest/gtest.h>
 

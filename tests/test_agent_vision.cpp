@@ -7,12 +7,12 @@
 #include "agent/vision_features.h"
 #include "agent/vision_net.h"
 #include "agent/vision_pretrain.h"
-#include "assets/error.h"
-#include "render/embree_renderer.h"
+#include "assets/core/error.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 #include "scenes/house_generator.h"
-#include "sim/connectivity.h"
-#include "sim/graph_builder.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/graph_builder.h"
 #include "support/asset_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -154,7 +154,7 @@ TEST_F(VisionFixture, ViewsAndCategoriesMatchAnIndependentRender) {
   for (std::size_t i = 0; i < vs.nodes.size(); i += 5) {
     const auto& n = vs.nodes[i];
     const auto& h = (*houses_)[std::size_t(n.house)];
-    auto r = render::makeEmbreeRenderer(h.scene, 1);
+    auto r = render::makeRenderer(h.scene, {"embree", 1});
     const auto poses = render::panoramaPoses(h.graph->node(h.graph->index(n.viewpoint)).position);
     for (int v : {0, 13, 18, 30}) {
       render::Frame f;
@@ -194,7 +194,7 @@ TEST_F(VisionFixture, RoomsSeenAreTheRegionsOfAnIndependentRender) {
   for (std::size_t i = 0; i < vs.nodes.size(); i += 3) {
     const auto& n = vs.nodes[i];
     const auto& h = (*houses_)[std::size_t(n.house)];
-    auto r = render::makeEmbreeRenderer(h.scene, 1);
+    auto r = render::makeRenderer(h.scene, {"embree", 1});
     const auto poses = render::panoramaPoses(h.graph->node(h.graph->index(n.viewpoint)).position);
     for (int v = 12; v < 24; ++v) {  // the horizon views
       render::Frame f;

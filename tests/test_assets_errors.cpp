@@ -1,6 +1,6 @@
 // Every kind of bad input gives an emnav::Error naming the file (and `emnav info` exits 1
 // with one line on stderr); recoverable problems give warnings that say how to fix them.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/importer.h"
 #include "tests/support/asset_fixtures.h"
 

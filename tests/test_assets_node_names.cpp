@@ -6,17 +6,27 @@
 
 using emnav::assets::categoryFromNodeName;
 
+namespace {
+
+// Each node name and the category it must give.
+void expectCategories(std::initializer_list<std::pair<const char*, const char*>> cases) {
+  for (const auto& [name, category] : cases) EXPECT_EQ(categoryFromNodeName(name), category) << name;
+}
+
+}  // namespace
+
 TEST(NodeNames, CommonExporterNames) {
-  EXPECT_EQ(categoryFromNodeName("Chair_03"), "chair");
-  EXPECT_EQ(categoryFromNodeName("chair.001"), "chair");
-  EXPECT_EQ(categoryFromNodeName("Chair 3"), "chair");
-  EXPECT_EQ(categoryFromNodeName("chair3"), "chair");
-  EXPECT_EQ(categoryFromNodeName("DiningTable-12"), "dining_table");
-  EXPECT_EQ(categoryFromNodeName("office_chair_2"), "office_chair");
-  EXPECT_EQ(categoryFromNodeName("Sofa_primitive0"), "sofa");
-  EXPECT_EQ(categoryFromNodeName("Lamp_mesh"), "lamp");
-  EXPECT_EQ(categoryFromNodeName("bed_0"), "bed");
-  EXPECT_EQ(categoryFromNodeName("TV"), "tv");
+  expectCategories({
+                     {"Chair_03", "chair"},
+                     {"chair.001", "chair"},
+                     {"Chair 3", "chair"},
+                     {"chair3", "chair"},
+                     {"DiningTable-12", "dining_table"},
+                     {"office_chair_2", "office_chair"},
+                     {"Sofa_primitive0", "sofa"},
+                     {"Lamp_mesh", "lamp"},
+                     {"bed_0", "bed"},
+                     {"TV", "tv"}});
 }
 
 TEST(NodeNames, GenericNamesCarryNoCategory) {
@@ -27,12 +37,13 @@ TEST(NodeNames, GenericNamesCarryNoCategory) {
 }
 
 TEST(NodeNames, IfcClasses) {
-  EXPECT_EQ(categoryFromNodeName("IfcWallStandardCase_Wand-Ext-ERDG-1_3rPX_Juz59peXXY6wDJl18"), "wall");
-  EXPECT_EQ(categoryFromNodeName("IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B"), "slab");
-  EXPECT_EQ(categoryFromNodeName("IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0"), "door");
-  EXPECT_EQ(categoryFromNodeName("IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m"), "window");
-  EXPECT_EQ(categoryFromNodeName("IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX"), "furniture");
-  EXPECT_EQ(categoryFromNodeName("IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr"), "stairs");
+  expectCategories({
+                     {"IfcWallStandardCase_Wand-Ext-ERDG-1_3rPX_Juz59peXXY6wDJl18", "wall"},
+                     {"IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B", "slab"},
+                     {"IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0", "door"},
+                     {"IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m", "window"},
+                     {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "furniture"},
+                     {"IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr", "stairs"}});
 }
 
 TEST(NodeNames, ExportNamesAreUniqueAndStable) {

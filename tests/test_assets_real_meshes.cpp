@@ -2,7 +2,7 @@
 // assimp-testmodels), Sweet Home 3D furniture (sweethome3d-furniture, OBJ+MTL), and assimp's
 // glTF/FBX/COLLADA samples. Skipped with a message when the packages are not installed
 // (tools/install-deps.sh --test installs them).
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/importer.h"
 #include "tests/support/asset_fixtures.h"
 

@@ -1,11 +1,11 @@
 // Saving a scene and loading it back keeps geometry, materials, textures, objects and
 // regions, in every format emnav writes; a y-up GLB and a z-up OBJ of one scene render the
 // same depth image.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/exporter.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 #include "tests/support/asset_fixtures.h"
 
@@ -78,7 +78,7 @@ void expectSameScene(const assets::Scene& a, const assets::Scene& b, float colou
 }
 
 render::Frame renderView(const assets::Scene& s, const render::CameraPose& pose, unsigned outputs) {
-  auto r = render::makeEmbreeRenderer(std::make_shared<const assets::Scene>(s), 1);
+  auto r = render::makeRenderer(std::make_shared<const assets::Scene>(s), {"embree", 1});
   render::Frame f;
   render::RenderOptions o;
   o.outputs = outputs;

@@ -1,7 +1,7 @@
 // The semantics sidecar: objects matched by node name or triangle ranges, regions, partial
 // sidecars, and errors that name the sidecar file, the entry and the field.
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "assets/exporter.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"

@@ -6,7 +6,7 @@
 // the storeys' grids whose heights come from the stair's triangles and change by at most a
 // riser), the stair's risers, treads, width, stairwell opening and side walls measured on
 // the mesh, regions with levels, and furniture on its storey.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "scenes/house_generator.h"
 
 #include <gtest/gtest.h>

@@ -3,12 +3,14 @@
 // the camera is in (from the sidecar JSON and from a rendered nadir view), colour names match
 // what the renderer shows, and the `emnav gen-houses` command (splits, independence of
 // --count, errors).
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/image_io.h"
 #include "scenes/house_generator.h"
+
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -123,7 +125,7 @@ TEST(HouseOutput, RegionUnderTheCameraIsTheRoomItIsIn) {
     scenes::House h = house(i);
     const nlohmann::json sem = scenes::houseSemantics(h);
     auto scene = std::make_shared<const assets::Scene>(h.scene);
-    auto r = render::makeEmbreeRenderer(scene, 1);
+    auto r = render::makeRenderer(scene, {"embree", 1});
     const render::Intrinsics k{9, 9, float(M_PI) / 6.0f};
     for (const auto& room : h.plan.rooms) {
       // The view point, and points spread over the room's free floor (inside the interior).
@@ -153,7 +155,7 @@ TEST(HouseOutput, ColourNamesMatchTheRenderedMaterials) {
   for (int i = 0; i < 8; ++i) {
     scenes::House h = house(i);
     auto scene = std::make_shared<const assets::Scene>(h.scene);
-    auto r = render::makeEmbreeRenderer(scene, 1);
+    auto r = render::makeRenderer(scene, {"embree", 1});
     const render::Intrinsics k{160, 120, float(M_PI) / 3.0f};
     std::map<int, std::map<std::string, int>> pixels;
     for (const auto& v : h.views)
@@ -188,9 +190,8 @@ TEST(HouseOutput, ColourNamesMatchTheRenderedMaterials) {
 
 TEST(GenHousesCommand, WritesHousesWithSplitsIndependentOfCount) {
   const fs::path a = tempDir("cli_a"), b = tempDir("cli_b");
-  const std::string bin = EMNAV_BINARY;
-  ASSERT_EQ(std::system((bin + " gen-houses --count 3 --seed 5 --threads 2 --out " + a.string() + " > /dev/null").c_str()), 0);
-  ASSERT_EQ(std::system((bin + " gen-houses --count 4 --seed 5 --threads 1 --out " + b.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(testkit::runEmnav("gen-houses --count 3 --seed 5 --threads 2 --out " + a.string()).code, 0);
+  ASSERT_EQ(testkit::runEmnav("gen-houses --count 4 --seed 5 --threads 1 --out " + b.string()).code, 0);
   const auto index = readJson(a / "houses.json");
   ASSERT_EQ(index["houses"].size(), 3u);
   for (const char* s : {"train", "val_unseen", "test"}) EXPECT_EQ(index["splits"][s].size(), 1u) << s;
@@ -206,8 +207,8 @@ TEST(GenHousesCommand, WritesHousesWithSplitsIndependentOfCount) {
   EXPECT_EQ(big["splits"]["train"].size() + big["splits"]["val_unseen"].size() + big["splits"]["test"].size(), 4u);
   // Bad input: exit 1 with a message; bad usage: exit 2.
   const fs::path c = tempDir("cli_c");
-  EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 2 --min-rooms 9 --max-rooms 6 --out " + c.string() + " 2> /dev/null").c_str())), 1);
-  EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 0 --out " + c.string() + " 2> /dev/null").c_str())), 2);
+  EXPECT_EQ(testkit::runEmnav("gen-houses --count 2 --min-rooms 9 --max-rooms 6 --out " + c.string()).code, 1);
+  EXPECT_EQ(testkit::runEmnav("gen-houses --count 0 --out " + c.string()).code, 2);
   for (const auto& d : {a, b, c}) fs::remove_all(d);
 }
 
@@ -249,14 +250,13 @@ TEST(HouseOutput, TwoFloorHouseIsDeterministicAndDescribesItsStairs) {
 
 TEST(GenHousesCommand, TwoFloorsAndBadFloorCount) {
   const fs::path a = tempDir("cli_two"), c = tempDir("cli_two_bad");
-  const std::string bin = EMNAV_BINARY;
-  ASSERT_EQ(std::system((bin + " gen-houses --count 2 --seed 3 --floors 2 --out " + a.string() + " > /dev/null").c_str()), 0);
+  ASSERT_EQ(testkit::runEmnav("gen-houses --count 2 --seed 3 --floors 2 --out " + a.string()).code, 0);
   for (const char* h : {"house_000", "house_001"}) {
     const auto info = readJson(a / h / "house.json");
     EXPECT_EQ(info["levels"], 2) << h;
     EXPECT_EQ(info["params"]["floors"], 2) << h;
   }
-  EXPECT_EQ(WEXITSTATUS(std::system((bin + " gen-houses --count 1 --floors 3 --out " + c.string() + " 2> /dev/null").c_str())), 2);
+  EXPECT_EQ(testkit::runEmnav("gen-houses --count 1 --floors 3 --out " + c.string()).code, 2);
   EXPECT_FALSE(fs::exists(c / "house_000"));
   for (const auto& d : {a, c}) fs::remove_all(d);
 }

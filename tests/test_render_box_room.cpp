@@ -1,6 +1,6 @@
 // A camera inside an axis-aligned box room: the rendered z-depth equals the analytic one.
 #include "assets/scene_builder.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 
 #include <gtest/gtest.h>
@@ -38,7 +38,7 @@ float analyticDepth(const render::CameraPose& pose, const render::Intrinsics& k,
 
 TEST(BoxRoom, DepthAtCentreAndCornersIsAnalytic) {
   auto scene = boxRoom();
-  auto r = render::makeEmbreeRenderer(scene, 2);
+  auto r = render::makeRenderer(scene, {"embree", 2});
   const render::Intrinsics k{160, 120, float(M_PI) / 3.0f};
   const render::Vec3 cam(2.0f, 1.5f, 1.5f);
   for (int view = 0; view < render::kViews; ++view) {
@@ -55,7 +55,7 @@ TEST(BoxRoom, DepthAtCentreAndCornersIsAnalytic) {
 }
 
 TEST(BoxRoom, CentreDepthFacingEachWall) {
-  auto r = render::makeEmbreeRenderer(boxRoom(), 1);
+  auto r = render::makeRenderer(boxRoom(), {"embree", 1});
   const render::Intrinsics k{64, 48, float(M_PI) / 3.0f};
   render::Frame f;
   // Heading 0 looks along +y: the wall y=4 is 2.5 m away from y=1.5.

@@ -2,7 +2,7 @@
 // (Debian's assimp-testmodels, IFC, metres, y-up) has plausible depth in every view and sees
 // walls, slabs (floor/ceiling) and more.
 #include "assets/importer.h"
-#include "render/embree_renderer.h"
+#include "render/ray_tracer.h"
 #include "render/panorama.h"
 
 #include <gtest/gtest.h>
@@ -63,7 +63,7 @@ TEST(FzkHaus, PanoramaInsideTheGroundFloorHasPlausibleDepthEverywhere) {
   ASSERT_GT(bb.size().z(), 4.0f);
   ASSERT_LT(bb.size().z(), 15.0f);
   ASSERT_LT(bb.size().x(), 40.0f);
-  auto r = render::makeEmbreeRenderer(scene, 2);
+  auto r = render::makeRenderer(scene, {"embree", 2});
 
   // Search the ground floor for an enclosed spot: floor 1.2-1.8 m below, a ceiling above,
   // walls all around within 15 m; the spot farthest from its nearest wall wins.

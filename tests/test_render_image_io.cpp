@@ -1,8 +1,8 @@
 // PNG writers round-trip: RGB exactly, depth within 0.25 mm, ids exactly.
 #include "render/color.h"
 #include "render/image_io.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,12 @@
 // When OSMesa cannot render (no context of the needed GL version, a view larger than the
 // implementation allows), the error is one emnav::Error line that suggests the Embree backend;
 // `emnav render` prints it as one line and exits 1. And "auto" picks the backend by size.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/backend_choice.h"
 #include "render/osmesa_renderer.h"
+
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -95,15 +97,14 @@ TEST(OsmesaErrors, CommandLineSaysOneLineAndExits1) {
     std::ofstream obj(dir / "tri.obj");
     obj << "v 0 2 0\nv 1 2 0\nv 0 2 1\nf 1 2 3\n";
   }
-  const std::string cmd = "EMNAV_OSMESA_GL_VERSION=9.9 " + std::string(EMNAV_BINARY) + " render --scene " +
-                          (dir / "tri.obj").string() + " --up z --position 0,0,0.5 --size 64x48 --renderer osmesa --out " +
-                          (dir / "out").string() + " 2>" + (dir / "err.txt").string() + " >/dev/null";
-  const int rc = std::system(cmd.c_str());
-  std::ifstream in(dir / "err.txt");
-  const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const testkit::RunResult r = testkit::runEmnav("render --scene " + (dir / "tri.obj").string() +
+                                                     " --up z --position 0,0,0.5 --size 64x48 --renderer osmesa --out " +
+                                                     (dir / "out").string(),
+                                                 dir, "EMNAV_OSMESA_GL_VERSION=9.9 ");
+  const std::string& err = r.err;
   std::filesystem::remove_all(dir);
-  ASSERT_TRUE(WIFEXITED(rc));
-  EXPECT_EQ(WEXITSTATUS(rc), 1) << err;
+  ASSERT_NE(r.code, -1);
+  EXPECT_EQ(r.code, 1) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find("--renderer embree"), std::string::npos) << err;
 }

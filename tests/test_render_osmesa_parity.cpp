@@ -5,7 +5,7 @@
 // neighbour on another triangle or across a depth jump) or, in meshes with overlapping
 // faces, show the other of two coincident triangles.
 #include "assets/scene_builder.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/osmesa_renderer.h"
 #include "render/panorama.h"
 
@@ -160,7 +160,7 @@ Stats checkPanorama(const render::Renderer& embree, const render::Renderer& gl, 
 
 TEST(OsmesaParity, FurnishedRoomAllViews) {
   auto scene = furnishedRoom();
-  auto embree = render::makeEmbreeRenderer(scene, 2);
+  auto embree = render::makeRenderer(scene, {"embree", 2});
   auto gl = render::makeOsmesaRenderer(scene, 1);
   const render::Intrinsics k{160, 120, float(M_PI) / 3.0f};
   for (const Vec3& cam : {Vec3(3, 3, 1.5f), Vec3(6.2f, 2.2f, 1.2f), Vec3(1.6f, 3.4f, 1.7f)}) {
@@ -176,7 +176,7 @@ TEST(OsmesaParity, OutsideTheRoomBackFacesAndEmptySky) {
   // From outside, the shell's walls are back faces (they face inwards): both backends must
   // draw them, and the sky above and below is "no hit" (depth 0, object 0, region -1).
   auto scene = furnishedRoom();
-  auto embree = render::makeEmbreeRenderer(scene, 2);
+  auto embree = render::makeRenderer(scene, {"embree", 2});
   auto gl = render::makeOsmesaRenderer(scene, 1);
   const render::Intrinsics k{128, 96, float(M_PI) / 3.0f};
   checkPanorama(*embree, *gl, Vec3(-4, 3, 1.5f), k, "outside");
@@ -237,7 +237,7 @@ TEST(OsmesaParity, TexturedWallMatchesWhenMagnified) {
   // Wall in the plane y = 1.5 facing -y, uv 0..1 over 2 m.
   b.quad(Vec3(1, 1.5f, 0), Vec3(-1, 1.5f, 0), Vec3(-1, 1.5f, 2), Vec3(1, 1.5f, 2), m, b.addObject("wall", "wall"), 2.0f);
   auto scene = std::make_shared<const assets::Scene>(b.build());
-  auto embree = render::makeEmbreeRenderer(scene, 1);
+  auto embree = render::makeRenderer(scene, {"embree", 1});
   auto gl = render::makeOsmesaRenderer(scene, 1);
   const render::Intrinsics k{80, 60, float(M_PI) / 3.0f};
   const render::CameraPose pose{Vec3(0, 0, 1), 0.0f, 0.0f};
@@ -264,7 +264,7 @@ TEST(OsmesaParity, GeneratedHouseAllViews) {
   const scenes::House house = scenes::generateHouse(params);
   ASSERT_FALSE(house.views.empty());
   auto scene = std::make_shared<const assets::Scene>(house.scene);
-  auto embree = render::makeEmbreeRenderer(scene, 2);
+  auto embree = render::makeRenderer(scene, {"embree", 2});
   auto gl = render::makeOsmesaRenderer(scene, 1);
   const render::Intrinsics k{128, 96, float(M_PI) / 3.0f};
   const std::size_t rooms = std::min<std::size_t>(house.views.size(), 2);

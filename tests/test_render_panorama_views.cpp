@@ -2,10 +2,10 @@
 // centre pixel of view v (heading v % 12, elevation v / 12) must see band v, with the light
 // model's colour, the right object id and the analytic depth. The contact sheet and the
 // equirectangular panorama must show the same bands where their layouts say.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/contact_sheet.h"
-#include "render/embree_renderer.h"
+#include "render/ray_tracer.h"
 #include "render/panorama.h"
 
 #include <gtest/gtest.h>
@@ -64,7 +64,7 @@ Vec3 expectedRgb(int view) {
 
 TEST(PanoramaViews, EveryHeadingAndElevationSeesItsWallBand) {
   const Room room = bandedRoom();
-  auto r = render::makeEmbreeRenderer(room.scene, 2);
+  auto r = render::makeRenderer(room.scene, {"embree", 2});
   const render::Intrinsics k{33, 25, float(M_PI) / 3.0f};  // odd sizes: the centre pixel is on the axis
   const render::Vec3 cam(0, 0, kCamZ);
   const render::Panorama pano = render::renderPanorama(*r, cam, k);
@@ -87,7 +87,7 @@ TEST(PanoramaViews, EveryHeadingAndElevationSeesItsWallBand) {
 
 TEST(PanoramaViews, ContactSheetPutsUpOnTopAndHeadingsLeftToRight) {
   const Room room = bandedRoom();
-  auto r = render::makeEmbreeRenderer(room.scene, 2);
+  auto r = render::makeRenderer(room.scene, {"embree", 2});
   const render::Intrinsics k{21, 15, float(M_PI) / 3.0f};
   const render::Panorama pano = render::renderPanorama(*r, render::Vec3(0, 0, kCamZ), k);
   const int gap = 3;
@@ -105,7 +105,7 @@ TEST(PanoramaViews, ContactSheetPutsUpOnTopAndHeadingsLeftToRight) {
 
 TEST(PanoramaViews, EquirectangularSeesTheBandsAtTheirHeadingAndElevation) {
   const Room room = bandedRoom();
-  auto r = render::makeEmbreeRenderer(room.scene, 2);
+  auto r = render::makeRenderer(room.scene, {"embree", 2});
   const int W = 720, H = 360;  // half a degree per pixel
   const render::Frame eq = render::renderEquirect(*r, render::Vec3(0, 0, kCamZ), W, H);
   ASSERT_EQ(eq.depth.width, W);
@@ -129,7 +129,7 @@ TEST(PanoramaViews, EquirectangularSeesTheBandsAtTheirHeadingAndElevation) {
 
 TEST(PanoramaViews, RenderRaysMatchesViewsForTheSameRays) {
   const Room room = bandedRoom();
-  auto r = render::makeEmbreeRenderer(room.scene, 1);
+  auto r = render::makeRenderer(room.scene, {"embree", 1});
   const render::Intrinsics k{40, 30, float(M_PI) / 3.0f};
   const render::CameraPose pose{render::Vec3(0.3f, -0.2f, kCamZ), 1.1f, 0.2f};
   render::Frame view;

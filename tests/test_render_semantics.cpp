@@ -2,7 +2,7 @@
 // in a room; for every pixel of every view, the point reconstructed from the depth lies on
 // the object whose id is at that pixel, and the boxes appear where they were put.
 #include "assets/scene_builder.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 
 #include <gtest/gtest.h>
@@ -48,7 +48,7 @@ TEST(Semantics, IdAtEveryPixelIsTheObjectAtTheDepth) {
     placed.push_back({id, float(i) * float(M_PI) / 2.0f, d});
   }
   auto scene = std::make_shared<const assets::Scene>(b.build());
-  auto r = render::makeEmbreeRenderer(scene, 2);
+  auto r = render::makeRenderer(scene, {"embree", 2});
   const render::Intrinsics k{64, 48, float(M_PI) / 3.0f};
   const render::Vec3 cam(0, 0, 1.5f);
   const render::Panorama pano = render::renderPanorama(*r, cam, k);
@@ -94,7 +94,7 @@ TEST(Semantics, OutputsCanBeSkippedAndMissesAreEmpty) {
   assets::SceneBuilder b;
   const int m = b.addMaterial("m", Vec3(0.5f, 0.5f, 0.5f));
   b.box(Vec3(-1, 2, -1), Vec3(1, 3, 1), m, b.addObject("box", "box"));
-  auto r = render::makeEmbreeRenderer(std::make_shared<const assets::Scene>(b.build()), 1);
+  auto r = render::makeRenderer(std::make_shared<const assets::Scene>(b.build()), {"embree", 1});
   const render::Intrinsics k{32, 32, float(M_PI) / 3.0f};
   render::Frame f;
   render::RenderOptions depth_only;

@@ -1,7 +1,7 @@
 // The persistent pool covers every index exactly once, survives many small loops, and lets
 // several threads render with one Embree renderer at once with the same results as alone.
 #include "assets/scene_builder.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/panorama.h"
 #include "render/thread_pool.h"
 
@@ -51,7 +51,7 @@ TEST(ThreadPool, ConcurrentPanoramasMatchSerialOnes) {
   for (int i = 0; i < 10; ++i)
     b.cylinder(assets::Vec3(-2.5f + 0.6f * i, 2.0f - 0.4f * i, 0), 0.15f, 1.0f + 0.1f * i, m,
                b.addObject("post" + std::to_string(i), "column"));
-  auto r = render::makeEmbreeRenderer(std::make_shared<const assets::Scene>(b.build()), 2);
+  auto r = render::makeRenderer(std::make_shared<const assets::Scene>(b.build()), {"embree", 2});
   const render::Intrinsics k{40, 30, float(M_PI) / 3.0f};
   const render::Vec3 p1(0, 0, 1.5f), p2(1, -1, 1.2f);
   const auto s1 = render::renderPanorama(*r, p1, k), s2 = render::renderPanorama(*r, p2, k);

@@ -3,12 +3,12 @@
 // step exist with the declared sizes, the map's start/goal markers sit at the nodes' pixels,
 // episode.json metrics equal `emnav eval`, continuous mode marks the collision of a move
 // through a wall, bad predictions write nothing, and the HTML works in headless chromium.
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/exporter.h"
 #include "assets/importer.h"
 #include "render/image_io.h"
-#include "sim/connectivity.h"
-#include "sim/topdown_map.h"
+#include "sim/nav/connectivity.h"
+#include "sim/rollout/topdown_map.h"
 #include "support/asset_fixtures.h"
 
 #include <gtest/gtest.h>

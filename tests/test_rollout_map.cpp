@@ -1,8 +1,8 @@
 // The rollout's top-down map (world <-> pixel transform, markers where the nodes are, rooms
 // filled, NDH goal rooms shaded) and the GIF encoder (read back with giflib's decoder).
-#include "assets/error.h"
-#include "sim/gif_writer.h"
-#include "sim/topdown_map.h"
+#include "assets/core/error.h"
+#include "sim/rollout/gif_writer.h"
+#include "sim/rollout/topdown_map.h"
 #include "support/asset_fixtures.h"
 
 #include <gif_lib.h>

@@ -1,7 +1,7 @@
 // Nav-graph extraction in a test house with known walls, doors and furniture: edges never
 // cross walls, nodes keep the agent's clearance, every room is covered, the graph is
 // connected through the doors and only through them, and results are deterministic.
-#include "sim/graph_builder.h"
+#include "sim/nav/graph_builder.h"
 #include "tests/support/sim_test_house.h"
 
 #include <gtest/gtest.h>

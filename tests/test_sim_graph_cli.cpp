@@ -3,7 +3,9 @@
 // recomputes from the written JSON (nodes, unobstructed pairs, mean edge over the poses,
 // degree, components by union-find, rooms covered from the sidecar); bad input exits 1 with
 // one line on stderr and writes nothing; a usage error exits 2.
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
+
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -32,11 +34,10 @@ fs::path tempDir(const std::string& name) {
 
 // Runs emnav with `args`; stdout and stderr into the given strings.
 int run(const std::string& args, std::string* out, std::string* err, const fs::path& tmp) {
-  const fs::path o = tmp / "stdout.txt", e = tmp / "stderr.txt";
-  const int rc = std::system((std::string(EMNAV_BINARY) + " " + args + " > " + o.string() + " 2> " + e.string()).c_str());
-  if (out) *out = readFile(o);
-  if (err) *err = readFile(e);
-  return WEXITSTATUS(rc);
+  const testkit::RunResult r = testkit::runEmnav(args, tmp);
+  if (out) *out = r.out;
+  if (err) *err = r.err;
+  return r.code;
 }
 
 int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }

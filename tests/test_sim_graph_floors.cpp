@@ -7,7 +7,7 @@
 // does.
 #include "assets/scene_builder.h"
 #include "scenes/house_generator.h"
-#include "sim/graph_builder.h"
+#include "sim/nav/graph_builder.h"
 
 #include <gtest/gtest.h>
 

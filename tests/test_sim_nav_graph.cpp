@@ -1,9 +1,9 @@
 // NavGraph and the Matterport connectivity format: hand-built graphs with known distances,
 // the 90 real Matterport graphs (node/edge counts of the official rule) and an independent
 // Dijkstra over one real scan.
-#include "assets/error.h"
-#include "sim/connectivity.h"
-#include "sim/nav_graph.h"
+#include "assets/core/error.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/nav_graph.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The physics world and continuous motion against analytic geometry: a wall, steps of 0.2 m
 // and 0.4 m, a ledge, a steep ramp.
 #include "assets/scene_builder.h"
-#include "sim/continuous_agent.h"
-#include "sim/physics_world.h"
+#include "sim/nav/continuous_agent.h"
+#include "sim/nav/physics_world.h"
 
 #include <gtest/gtest.h>
 

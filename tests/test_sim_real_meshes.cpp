@@ -2,10 +2,10 @@
 // generated house. The IFC has no rooms, so coverage is checked by floor area: every spot
 // of the ground floor where the agent fits lies near a node, and the ground floor's nodes
 // are one component (its rooms are joined through their doors).
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/importer.h"
 #include "scenes/house_generator.h"
-#include "sim/graph_builder.h"
+#include "sim/nav/graph_builder.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The MatterSim-like Simulator: navigable locations (field of view, sorting, relative
 // angles), discretized turning, moving, panoramic candidates, rendering the current view,
 // and the real Matterport graphs.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/renderer.h"
-#include "sim/connectivity.h"
-#include "sim/simulator.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/simulator.h"
 
 #include <gtest/gtest.h>
 

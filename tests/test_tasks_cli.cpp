@@ -1,6 +1,8 @@
 // `emnav eval` end to end on the real R2R val_unseen data: the shortest-agent fixture and
 // the stop baseline, and a bad prediction file (exit 1, one line, nothing written).
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
+
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -20,11 +22,9 @@ namespace {
 const fs::path kData = fs::path(EMNAV_SHARED_DATA) / "mp3d";
 
 int run(const std::string& args, std::string* err = nullptr) {
-  const fs::path e = fs::temp_directory_path() / ("emnav_tasks_cli_err_" + std::to_string(::getpid()));
-  const int rc = std::system((std::string(EMNAV_BINARY) + " " + args + " > /dev/null 2> " + e.string()).c_str());
-  if (err) *err = emnav::readFile(e);
-  fs::remove(e);
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  const emnav::testkit::RunResult r = emnav::testkit::runEmnav(args);
+  if (err) *err = r.err;
+  return r.code;
 }
 
 }  // namespace

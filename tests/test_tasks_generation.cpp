@@ -1,15 +1,15 @@
 // Generated VLN and NDH tasks on a few generated houses: formats, path validity, three
 // different instructions, landmarks that really are in sight (re-rendered here at another
 // resolution), CVDN-shaped dialogs, and the reference baselines.
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "scenes/house_generator.h"
-#include "sim/baseline.h"
-#include "sim/graph_builder.h"
-#include "sim/instruction_generator.h"
-#include "sim/metrics_eval.h"
-#include "sim/task.h"
-#include "sim/task_generator.h"
-#include "sim/vocab.h"
+#include "sim/eval/baseline.h"
+#include "sim/nav/graph_builder.h"
+#include "sim/episodes/instruction_generator.h"
+#include "sim/eval/metrics_eval.h"
+#include "sim/tasks/task.h"
+#include "sim/episodes/task_generator.h"
+#include "sim/tasks/vocab.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -103,7 +103,7 @@ void checkLandmarks(const TaskHouse& h, const nlohmann::json& list, const std::s
     // Within sight: an independent render of the viewpoint's panorama shows the object.
     static std::map<std::string, std::unique_ptr<render::Renderer>> renderers;
     auto& r = renderers[h.scan];
-    if (!r) r = render::makeEmbreeRenderer(h.scene);
+    if (!r) r = render::makeRenderer(h.scene, {"embree", 0});
     static std::map<std::string, std::vector<std::pair<int, int>>> cache;  // viewpoint -> objects
     auto it = cache.find(h.scan + "/" + vp);
     if (it == cache.end())
@@ -225,17 +225,25 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
   EXPECT_GE(long_answers_reaching, 3);
 }
 
+// Calls visit(house, grammar, graph, v, edge) for every edge v -> edge.node of every fixture
+// house's nav graph.
+template <class Visit>
+void forEachEdge(Visit&& visit) {
+  for (const auto& h : world().houses) {
+    const InstructionGrammar grammar(h);
+    const NavGraph& g = *h.graph;
+    for (int v = 0; v < g.size(); ++v)
+      for (const auto& edge : g.neighbors(v)) visit(h, grammar, g, v, edge);
+  }
+}
+
 // The oracle and the instructions say which way when two neighbours read the same ("turn
 // left" with two doors on the left): the room only that step enters, or the one to take
 // counted from the left after the turn; nothing when the step is the only one that way.
 TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
   std::mt19937_64 rng(3);
   int ambiguous = 0, by_room = 0, by_side = 0;
-  for (const auto& h : world().houses) {
-    const InstructionGrammar grammar(h);
-    const NavGraph& g = *h.graph;
-    for (int v = 0; v < g.size(); ++v)
-      for (const auto& step : g.neighbors(v))
+  forEachEdge([&](const TaskHouse& h, const InstructionGrammar& grammar, const NavGraph& g, int v, const auto& step) {
         for (int f = 0; f < 8; ++f) {
           const double facing = f * M_PI / 4;
           const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
@@ -281,7 +289,7 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
             }
           }
         }
-  }
+  });
   std::printf("which way: %d ambiguous steps, %d told by room, %d by side\n", ambiguous, by_room, by_side);
   EXPECT_GT(ambiguous, 50);
   EXPECT_GT(by_room, 5);
@@ -294,11 +302,7 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
 TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
   std::mt19937_64 rng(5);
   int checked = 0, sharp_turns = 0, sharp_back = 0;
-  for (const auto& h : world().houses) {
-    const InstructionGrammar grammar(h);
-    const NavGraph& g = *h.graph;
-    for (int v = 0; v < g.size(); ++v)
-      for (const auto& from : g.neighbors(v)) {
+  forEachEdge([&](const TaskHouse& h, const InstructionGrammar& grammar, const NavGraph& g, int v, const auto& from) {
         const double facing = g.heading(from.node, v);
         int going_on = 0;
         for (const auto& step : g.neighbors(v)) {
@@ -337,8 +341,7 @@ TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
             ++checked;
           }
         }
-      }
-  }
+  });
   std::printf("slight turns off the straightest way: %d instructions; %d of %d sharp turns said plainly\n", checked,
               sharp_back, sharp_turns);
   EXPECT_GT(checked, 30);
@@ -443,10 +446,22 @@ TEST(TasksGeneration, FilesRoundTripAndVocabulary) {
   fs::remove_all(dir);
 }
 
+// The episode statistics and the agent keep the rules they were built with (tokenizer.h).
+TEST(TasksVocab, TheTwoRuleSetsDifferOnlyInJoinersAndSeparators) {
+  const std::string text = "Don't pass the night_stand <ORA> <x1> <> <LONGTAG>.";
+  EXPECT_EQ(tokenize(text, kEpisodeTokens),
+            (std::vector<std::string>{"don", "'", "t", "pass", "the", "night_stand", "<ORA>", "<x1>", "<>", "<", "longtag",
+                                      ">", "."}));
+  EXPECT_EQ(tokenize(text, kAgentTokens),
+            (std::vector<std::string>{"don't", "pass", "the", "night", "_", "stand", "<ORA>", "<", "x1", ">", "<", ">",
+                                      "<LONGTAG>", "."}));
+}
+
 TEST(TasksVocab, TokenizeAsR2R) {
-  EXPECT_EQ(tokenize("Walk past the green sofa, then STOP."),
+  EXPECT_EQ(tokenize("Walk past the green sofa, then STOP.", kEpisodeTokens),
             (std::vector<std::string>{"walk", "past", "the", "green", "sofa", ",", "then", "stop", "."}));
-  EXPECT_EQ(tokenize("<TAR> plant <NAV> where?"), (std::vector<std::string>{"<TAR>", "plant", "<NAV>", "where", "?"}));
+  EXPECT_EQ(tokenize("<TAR> plant <NAV> where?", kEpisodeTokens),
+            (std::vector<std::string>{"<TAR>", "plant", "<NAV>", "where", "?"}));
   EXPECT_EQ(countWords("Turn left, then stop."), 4);
   Vocab v;
   for (int i = 0; i < 5; ++i) v.add("go left");

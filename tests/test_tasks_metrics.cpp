@@ -5,8 +5,8 @@
 //   s at (5, 2), joined to n1 only (5 m): a dead-end side branch for detours.
 // Geodesic distance between chain nodes = |dy|; d(s, chain y) = 5 + |2 - y|.
 // Reference R = [n0, n1, n2, n3]: |R| = 4, PL(R) = 6, goal n3, shortest start-goal 6.
-#include "sim/metrics.h"
-#include "sim/nav_graph.h"
+#include "sim/eval/metrics.h"
+#include "sim/nav/nav_graph.h"
 
 #include <gtest/gtest.h>
 
@@ -37,6 +37,23 @@ NavGraph lineGraph() {
 
 const std::vector<int> kRef = {n0, n1, n2, n3};
 constexpr double kTol = 1e-5;
+
+// Every metric of one episode against its hand-computed value: exact for SR and OSR, and
+// for an SPL or SDTW of 0 (a failed episode scores exactly 0); within kTol otherwise.
+struct Scores {
+  double pl, ne, sr, osr, spl, dtw, ndtw, sdtw, cls;
+};
+void expectScores(const EpisodeScore& e, const Scores& want) {
+  EXPECT_NEAR(e.pl, want.pl, kTol);
+  EXPECT_NEAR(e.ne, want.ne, kTol);
+  EXPECT_EQ(e.sr, want.sr);
+  EXPECT_EQ(e.osr, want.osr);
+  EXPECT_NEAR(e.spl, want.spl, want.spl == 0.0 ? 0.0 : kTol);
+  EXPECT_NEAR(e.dtw, want.dtw, kTol);
+  EXPECT_NEAR(e.ndtw, want.ndtw, kTol);
+  EXPECT_NEAR(e.sdtw, want.sdtw, want.sdtw == 0.0 ? 0.0 : kTol);
+  EXPECT_NEAR(e.cls, want.cls, kTol);
+}
 
 }  // namespace
 
@@ -82,15 +99,7 @@ TEST(TaskMetrics, StopAtStart) {
   // coverage = (1 + e^(-2/3) + e^(-4/3) + e^(-2)) / 4 = 0.478087; expected = 2.868524;
   // LS = 2.868524 / (2.868524 + |2.868524 - 0|) = 0.5 -> CLS = 0.239044.
   const EpisodeScore e = scoreEpisode(g, {n0}, kRef);
-  EXPECT_NEAR(e.pl, 0.0, kTol);
-  EXPECT_NEAR(e.ne, 6.0, kTol);
-  EXPECT_EQ(e.sr, 0.0);
-  EXPECT_EQ(e.osr, 0.0);
-  EXPECT_EQ(e.spl, 0.0);
-  EXPECT_NEAR(e.dtw, 12.0, kTol);
-  EXPECT_NEAR(e.ndtw, 0.367879, 1e-5);
-  EXPECT_EQ(e.sdtw, 0.0);
-  EXPECT_NEAR(e.cls, 0.239044, 1e-5);
+  expectScores(e, {0.0, 6.0, 0.0, 0.0, 0.0, 12.0, 0.367879, 0.0, 0.239044});
 }
 
 TEST(TaskMetrics, Ending2Point9MetresFromGoalSucceeds) {
@@ -105,15 +114,7 @@ TEST(TaskMetrics, Ending2Point9MetresFromGoalSucceeds) {
   // coverage = (1 + 1 + e^(-0.9/3) + e^(-2.9/3)) / 4 = 0.780292, expected = 4.681750,
   // LS = 4.681750 / (4.681750 + 1.581750) = 0.747465 -> CLS = 0.583241.
   const EpisodeScore e = scoreEpisode(g, {n0, n1, q, m}, kRef);
-  EXPECT_NEAR(e.pl, 3.1, kTol);
-  EXPECT_NEAR(e.ne, 2.9, kTol);
-  EXPECT_EQ(e.sr, 1.0);
-  EXPECT_EQ(e.osr, 1.0);
-  EXPECT_NEAR(e.spl, 1.0, kTol);
-  EXPECT_NEAR(e.dtw, 4.0, kTol);
-  EXPECT_NEAR(e.ndtw, 0.716531, 1e-5);
-  EXPECT_NEAR(e.sdtw, 0.716531, 1e-5);
-  EXPECT_NEAR(e.cls, 0.583241, 1e-5);
+  expectScores(e, {3.1, 2.9, 1.0, 1.0, 1.0, 4.0, 0.716531, 0.716531, 0.583241});
 }
 
 TEST(TaskMetrics, Ending3Point1MetresFromGoalFails) {
@@ -123,14 +124,7 @@ TEST(TaskMetrics, Ending3Point1MetresFromGoalFails) {
   // coverage = (2 + e^(-1.1/3) + e^(-3.1/3)) / 4 = 0.762215, expected 4.573289,
   // LS = 4.573289 / (4.573289 + 1.673289) = 0.732127 -> CLS = 0.558038.
   const EpisodeScore e = scoreEpisode(g, {n0, n1, q}, kRef);
-  EXPECT_NEAR(e.pl, 2.9, kTol);
-  EXPECT_NEAR(e.ne, 3.1, kTol);
-  EXPECT_EQ(e.sr, 0.0);
-  EXPECT_EQ(e.osr, 0.0);
-  EXPECT_EQ(e.spl, 0.0);
-  EXPECT_NEAR(e.ndtw, 0.704688, 1e-5);
-  EXPECT_EQ(e.sdtw, 0.0);
-  EXPECT_NEAR(e.cls, 0.558038, 1e-5);
+  expectScores(e, {2.9, 3.1, 0.0, 0.0, 0.0, 4.2, 0.704688, 0.0, 0.558038});
 }
 
 TEST(TaskMetrics, LongDetour) {
@@ -141,14 +135,7 @@ TEST(TaskMetrics, LongDetour) {
   // -> DTW 5, nDTW = exp(-5/12) = 0.659241 = SDTW. coverage 1, expected 6,
   // LS = 6 / (6 + 10) = 0.375 -> CLS 0.375.
   const EpisodeScore e = scoreEpisode(g, {n0, n1, s, n1, n2, n3}, kRef);
-  EXPECT_NEAR(e.pl, 16.0, kTol);
-  EXPECT_NEAR(e.ne, 0.0, kTol);
-  EXPECT_EQ(e.sr, 1.0);
-  EXPECT_NEAR(e.spl, 0.375, kTol);
-  EXPECT_NEAR(e.dtw, 5.0, kTol);
-  EXPECT_NEAR(e.ndtw, 0.659241, 1e-5);
-  EXPECT_NEAR(e.sdtw, 0.659241, 1e-5);
-  EXPECT_NEAR(e.cls, 0.375, kTol);
+  expectScores(e, {16.0, 0.0, 1.0, 1.0, 0.375, 5.0, 0.659241, 0.659241, 0.375});
 }
 
 TEST(TaskMetrics, OracleSuccessWhenPassingTheGoal) {

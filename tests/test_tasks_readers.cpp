@@ -1,8 +1,8 @@
 // R2R / NDH / prediction readers: round trips, and errors that name file, entry and field.
-#include "assets/error.h"
-#include "sim/metrics_eval.h"
-#include "sim/nav_graph.h"
-#include "sim/task.h"
+#include "assets/core/error.h"
+#include "sim/eval/metrics_eval.h"
+#include "sim/nav/nav_graph.h"
+#include "sim/tasks/task.h"
 
 #include <gtest/gtest.h>
 

@@ -1,10 +1,10 @@
 // The released R2R and CVDN NDH files in ../shared/data/mp3d: every file loads, every path is a
 // walk on its real Matterport graph, and the shortest-path agent shipped with MatterSim scores
 // SR = SPL = 1 on R2R val_unseen (as the official eval.py does).
-#include "sim/connectivity.h"
-#include "sim/metrics_eval.h"
-#include "sim/nav_graph.h"
-#include "sim/task.h"
+#include "sim/nav/connectivity.h"
+#include "sim/eval/metrics_eval.h"
+#include "sim/nav/nav_graph.h"
+#include "sim/tasks/task.h"
 
 #include <gtest/gtest.h>
 

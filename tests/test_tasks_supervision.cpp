@@ -4,8 +4,8 @@
 //   B (0,2) -- D (2,2)
 //   |
 //   A (0,0)
-#include "assets/error.h"
-#include "sim/task.h"
+#include "assets/core/error.h"
+#include "sim/tasks/task.h"
 #include "support/nav_fixtures.h"
 
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // `emnav bench graph`: nav-graph extraction time per house and per 1000 m^2 of floor
 // (generated houses, plus the FZK-Haus IFC model when installed), and Simulator steps per
 // second without and with rendering.
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/importer.h"
 #include "render/renderer.h"
 #include "scenes/house_generator.h"
-#include "sim/graph_builder.h"
-#include "sim/simulator.h"
+#include "sim/nav/graph_builder.h"
+#include "sim/nav/simulator.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

@@ -6,10 +6,10 @@
 // type; chance levels are those of guessing the label of a random other view. The same is
 // repeated with each camera turned to the heading that shows the most furniture, which is
 // also what the contact sheet of the first house shows (one labelled view per room).
-#include "assets/atomic_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/exporter.h"
 #include "render/canvas.h"
-#include "render/embree_renderer.h"
+#include "render/renderer.h"
 #include "render/image_io.h"
 #include "scenes/house_generator.h"
 #include "scenes/plan_image.h"
@@ -132,7 +132,7 @@ void run(const BenchHousesOptions& o) {
     rooms_total += house.plan.rooms.size();
 
     auto scene = std::make_shared<const assets::Scene>(std::move(house.scene));
-    auto renderer = render::makeEmbreeRenderer(scene, resolveThreads(o.threads));
+    auto renderer = render::makeRenderer(scene, {"embree", resolveThreads(o.threads)});
     render::RenderOptions ro;
     ro.outputs = render::kRGB;
     std::vector<float> best_heading;

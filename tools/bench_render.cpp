@@ -1,8 +1,8 @@
 // `emnav bench render`: panoramas per second of the Embree renderer on a generated ~100k
 // triangle scene (four furnished rooms), next to the raw Embree ceiling measured in the same
 // run on the same rays (a bare rtcIntersect16 loop, no shading, no image writes).
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/embree_renderer.h"
 #include "render/osmesa_renderer.h"
@@ -157,7 +157,7 @@ void runBenchRender(const BenchRenderConfig& cfg) {
     const double rays_per_pano = double(render::kViews) * w * h;
     for (int t : threads) {
       const auto t0 = Clock::now();
-      auto r = render::makeEmbreeRenderer(scene, t);
+      auto r = render::makeRenderer(scene, {"embree", t});
       const double build_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
       std::vector<std::vector<render::CameraPose>> poses;
       std::vector<render::CameraPose> all;

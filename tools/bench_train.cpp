@@ -4,8 +4,8 @@
 // matrix product of the model's largest layer measured in the same run (the ceiling).
 #include "agent/runtime.h"
 #include "agent/train_bench.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

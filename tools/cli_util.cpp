@@ -1,7 +1,7 @@
 #include "tools/cli_util.h"
 
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 
 #include <unistd.h>
 

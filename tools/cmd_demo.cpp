@@ -8,8 +8,8 @@
 // The first two stages run the very subcommands a user would (same code, same outputs).
 #include "agent/training_run.h"
 #include "agent/vision_features.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

@@ -1,11 +1,11 @@
 // `emnav eval`: scores R2R-leaderboard predictions (or a reference agent's) on an R2R or NDH
 // task file with the official metrics, prints a table and writes the means and per-episode
 // values as JSON.
-#include "assets/atomic_file.h"
-#include "assets/error.h"
-#include "sim/baseline.h"
-#include "sim/connectivity.h"
-#include "sim/metrics_eval.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "sim/eval/baseline.h"
+#include "sim/nav/connectivity.h"
+#include "sim/eval/metrics_eval.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

@@ -2,8 +2,8 @@
 // the random and shortest-path reference agents on the same episodes; writes
 // RUN/eval/<split>_<checkpoint>/{<task>_predictions.json, metrics.json, baselines.json, config.json}.
 #include "agent/training_run.h"
-#include "assets/atomic_file.h"
-#include "sim/metrics_eval.h"
+#include "assets/core/atomic_file.h"
+#include "sim/eval/metrics_eval.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

@@ -2,9 +2,9 @@
 // sidecar with object colours, plan.png, house.json), and DIR/houses.json listing them with a
 // train / val_unseen / test split. House i is seeded from (--seed, i) only, so a house does
 // not depend on --count; the output is byte-identical for the same options.
-#include "assets/atomic_file.h"
-#include "assets/error.h"
-#include "assets/progress.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "assets/core/progress.h"
 #include "render/parallel.h"
 #include "scenes/house_generator.h"
 #include "tools/cli_util.h"

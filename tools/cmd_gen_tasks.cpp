@@ -2,11 +2,11 @@
 // split, with vocabularies and statistics. Graphs are read from `emnav graph` outputs when
 // present and built otherwise (sim/task_house_io.h); the graphs used are written to
 // OUT/graphs so that `emnav eval --graphs OUT/graphs` scores the tasks.
-#include "assets/atomic_file.h"
-#include "assets/progress.h"
-#include "sim/connectivity.h"
-#include "sim/task_generator.h"
-#include "sim/task_house_io.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/progress.h"
+#include "sim/nav/connectivity.h"
+#include "sim/episodes/task_generator.h"
+#include "sim/episodes/task_house_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

@@ -3,14 +3,14 @@
 // image over the floor plan), <scan>_report.json and config.json under --out.
 // `emnav graph --stats FILE|DIR`: nodes, edges, mean edge length, mean degree, components
 // and rooms covered of a connectivity file (or of every one in a directory).
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "assets/importer.h"
-#include "assets/progress.h"
+#include "assets/core/progress.h"
 #include "render/image_io.h"
-#include "sim/connectivity.h"
-#include "sim/graph_builder.h"
-#include "sim/graph_image.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/graph_builder.h"
+#include "sim/rollout/graph_image.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

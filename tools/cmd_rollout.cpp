@@ -2,11 +2,11 @@
 // trained checkpoints once agent/ can run one on a house) that leave image logs: per step the
 // agent's view with the candidate directions next to a top-down map, the 12 horizon views,
 // episode.json with the metrics `emnav eval` computes, an animated GIF, and static HTML pages.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #ifdef EMNAV_WITH_AGENT
 #include "agent/run_policy.h"
 #endif
-#include "sim/rollout.h"
+#include "sim/rollout/rollout.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

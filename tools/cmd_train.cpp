@@ -5,8 +5,8 @@
 // clash with `--tasks DIR` (the task folder), so the task list is singular.
 #include "agent/config.h"
 #include "agent/training_run.h"
-#include "assets/atomic_file.h"
-#include "assets/error.h"
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

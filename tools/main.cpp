@@ -1,5 +1,5 @@
 // emnav: one executable, git-style subcommands. Exit codes: 0 ok, 1 bad input, 2 bad usage.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "tools/commands.h"
 
 #include <spdlog/spdlog.h>

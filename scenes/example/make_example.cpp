@@ -6,7 +6,7 @@
 // Layout (metres, z up): bedroom [0,4] x [0,4], living room [4.1,9] x [0,4], both 2.6 m
 // high; the partition wall at x = 4..4.1 has a door at y = 1.5..2.4. The quickstart's camera
 // (2, 2, 1.5) stands in the middle of the bedroom.
-#include "assets/error.h"
+#include "assets/core/error.h"
 #include "assets/exporter.h"
 #include "assets/scene_builder.h"
 

@@ -1,8 +1,9 @@
 // Small scenes and files for the assets tests: a furnished two-room scene built in code, a
-// scratch directory, and running the emnav binary.
+// scratch directory, and running the emnav binary (cli_runner.h).
 #pragma once
 
 #include "assets/scene_builder.h"
+#include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
 
@@ -65,28 +66,6 @@ inline std::filesystem::path scratchDir(const std::string& name) {
 inline void writeText(const std::filesystem::path& p, const std::string& text) {
   std::ofstream f(p, std::ios::binary);
   f << text;
-}
-
-struct RunResult {
-  int code = -1;
-  std::string out, err;
-};
-
-// Runs `emnav ARGS` (args already shell-quoted), capturing stdout and stderr.
-inline RunResult runEmnav(const std::string& args, const std::filesystem::path& dir) {
-  const auto out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = std::string("'") + EMNAV_BINARY + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "'";
-  const int st = std::system(cmd.c_str());
-  RunResult r;
-  r.code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-  auto slurp = [](const std::filesystem::path& p) {
-    std::ifstream f(p);
-    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
-  };
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
 }
 
 }  // namespace emnav::testkit

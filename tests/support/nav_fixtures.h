@@ -1,8 +1,8 @@
 // Small nav-graph fixtures shared by the sim tests.
 #pragma once
 
-#include "sim/connectivity.h"
-#include "sim/nav_graph.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/nav_graph.h"
 
 #include <memory>
 #include <string>

@@ -1,0 +1,2 @@
+emnav_library(emnav_sim_episodes)
+target_link_libraries(emnav_sim_episodes PUBLIC emnav_sim_eval emnav_sim_tasks emnav_sim_nav emnav_render emnav_assets)

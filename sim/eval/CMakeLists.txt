@@ -1,0 +1,2 @@
+emnav_library(emnav_sim_eval)
+target_link_libraries(emnav_sim_eval PUBLIC emnav_sim_tasks emnav_sim_nav emnav_core)

@@ -1,0 +1,89 @@
+// Nav-graph extraction from any mesh (OMPL roadmap + Bullet collision), Matterport-like.
+//
+// 1. Standing spots: a jittered grid of vertical columns over the scene; in each column,
+//    every upward walkable surface (slope <= max_slope) under a ceiling with the agent's
+//    headroom where the capsule fits (all storeys, stairs and landings at once).
+// 2. Levels: clusters of spot heights with at least `min_level_area` of floor and a quarter
+//    of the largest cluster's.
+// 3. Roadmap: OMPL PRM over R^3 whose valid-state sampler hands out the spots (shuffled with
+//    the seed, so the roadmap is deterministic), state validity = floor + fits, motion
+//    validity = PhysicsWorld::canMoveStraight (floor-following, so stairs connect levels).
+//    Components that are small or not on a level (table tops, beds) are dropped.
+// 4. Nodes: doorway nodes (where roadmap edges cross between rooms), one node per room
+//    without one, then farthest-point selection in roadmap-geodesic distance until every
+//    spot is within cover_ratio * spacing of a node.
+// 5. Edges: node pairs within `max_edge` the agent can walk straight between (both ways),
+//    minus near-collinear shortcuts over a node in between (collinear_deg; 180 keeps them);
+//    components that the roadmap connects are joined by inserting nodes along the
+//    roadmap's path.
+// Rooms come from the scene's regions (Scene::regionAt); rooms without a node and
+// disconnected islands are logged (spdlog::warn) and listed in the report.
+#pragma once
+
+#include "assets/scene.h"
+#include "sim/nav/connectivity.h"
+#include "sim/nav/nav_graph.h"
+#include "sim/nav/physics_world.h"
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace emnav::sim {
+
+struct GraphBuilderConfig {
+  AgentBody body;
+  std::string scan;             // graph name; default: the scene file's stem
+  float spacing = 2.25f;        // target distance between neighbouring nodes (m)
+  // Farthest-point selection stops when every sample is within cover_ratio * spacing of a
+  // node. Measured (`emnav graph`, 24 houses of `gen-houses --count 24 --seed 1`, and the
+  // FZK-Haus): 0.7 with pruning at 170 degrees gives degree 2.74 / mean edge 1.64 m on the
+  // houses and 3.42 / 2.21 m on the FZK-Haus; 0.5 without pruning 3.56 / 1.85 m on the
+  // houses but 5.90 / 2.15 m on the FZK-Haus (Matterport: 4.1, 2.27 m). Generated rooms
+  // are small and joined by doors, so their degree stays low at Matterport's density.
+  float cover_ratio = 0.7f;
+  float max_edge = 3.5f;        // longest edge (m)
+  // Grid cell of the roadmap's samples (m). 0.2: a 0.3 grid missed passages 0.6 m wide
+  // (0.1 m wider than the agent) in 2 of 24 generated houses, leaving rooms as islands.
+  float sample_spacing = 0.2f;
+  unsigned neighbors = 12;      // PRM: k nearest neighbours tried per sample
+  unsigned seed = 1;
+  float min_level_area = 4.0f;  // m^2 of floor for a height to count as a level
+  float min_island_area = 1.0f; // m^2: smaller roadmap components are dropped
+  bool door_nodes = true;       // a node in each doorway between rooms
+  float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
+  bool require_ceiling = true;  // indoor only: spots need a surface above them
+  std::vector<std::string> passable = {"door"};  // categories the agent walks through
+  nlohmann::json toJson() const;
+};
+
+struct GraphBuildReport {
+  std::size_t spots = 0, roadmap_vertices = 0, roadmap_edges = 0, dropped_vertices = 0;
+  std::vector<float> levels;            // floor heights, ascending
+  std::vector<double> level_area;       // walkable m^2 per level (kept roadmap)
+  double walkable_area = 0.0;           // m^2 (kept roadmap)
+  int nodes = 0, edges = 0, components = 0;
+  int door_nodes = 0, room_seed_nodes = 0, repair_nodes = 0;
+  std::vector<int> rooms_without_nodes; // region indices
+  std::vector<std::string> warnings;
+  double seconds_spots = 0, seconds_roadmap = 0, seconds_nodes = 0, seconds_edges = 0, seconds_total = 0;
+  std::size_t contact_tests = 0;
+  nlohmann::json toJson() const;
+};
+
+// The extraction stages, in order; `on_stage` is called with each one's name when it is done.
+inline constexpr const char* kGraphStages[] = {"spots", "roadmap", "nodes", "edges"};
+inline constexpr int kGraphStageCount = 4;
+using GraphStageCallback = std::function<void(const char* stage)>;
+
+// Throws emnav::Error for an empty scene or a bad configuration.
+NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg = {},
+                       GraphBuildReport* report = nullptr, CollisionMeshPtr mesh = nullptr,
+                       const GraphStageCallback& on_stage = {});
+
+// The sidecar for a built graph: scene file, the configuration, the scene's rooms.
+GraphSidecar makeSidecar(const assets::Scene& scene, const GraphBuilderConfig& cfg);
+
+}  // namespace emnav::sim

@@ -1,0 +1,2 @@
+emnav_library(emnav_sim_tasks)
+target_link_libraries(emnav_sim_tasks PUBLIC emnav_sim_nav emnav_core)
