@@ -1,0 +1,15 @@
+// The furniture categories emnav knows ("bed", "coffee table", ...): the plain names, no
+// geometry, in the assets layer so that importers can map a mesh's furniture names onto them
+// ("Chair_03" -> "chair") as well as the procedural generator (scenes/furniture_kinds.h),
+// whose table of kinds is checked against this list.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace emnav::assets {
+
+// Every furniture category, lower case with spaces ("washing machine"), in a fixed order.
+const std::vector<std::string>& furnitureCategoryNames();
+
+}  // namespace emnav::assets
