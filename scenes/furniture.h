@@ -6,12 +6,17 @@
 // checks with 0.30 m on the same 5 cm grid the tests use, so it is conservative), and no
 // pocket of floor the agent fits on but cannot reach (behind a bed, between a wardrobe and
 // a corner).
+//
+// The kinds (names, variants, sizes, paints, geometry) are one table in
+// scenes/furniture_kinds.h; placement is scenes/furniture_placement.cpp; the occupancy grid
+// it checks with is scenes/room_grid.h.
 #pragma once
 
 #include "assets/scene_builder.h"
 #include "scenes/floor_plan.h"
 #include "scenes/house_style.h"
 #include "scenes/rng.h"
+#include "scenes/room_grid.h"
 
 #include <cstdint>
 #include <string>
@@ -38,10 +43,20 @@ struct Item {
   float top() const { return z0 + h; }
 };
 
-// Door zone depth and clearance radius used by placement.
-constexpr float kDoorClearDepth = 1.0f;
+// The frame of an item turned by `quarter`: the world direction its front faces, the
+// direction of its local +x, and its plan rectangle when centred at `c`.
+inline Vec2 frontDir(int quarter) {
+  static const Vec2 f[4] = {{0, 1}, {-1, 0}, {0, -1}, {1, 0}};
+  return f[quarter & 3];
+}
+inline Vec2 rightDir(int quarter) { return frontDir((quarter + 3) & 3); }
+inline Rect footprintAt(const Vec2& c, int quarter, float w, float d) {
+  const float hx = (quarter & 1) ? 0.5f * d : 0.5f * w, hy = (quarter & 1) ? 0.5f * w : 0.5f * d;
+  return {c.x() - hx, c.y() - hy, c.x() + hx, c.y() + hy};
+}
+
+// Clearance radius used by placement.
 constexpr float kPlacementRadius = 0.30f;
-constexpr float kGridCell = 0.05f;
 // Pockets: floor where the agent (radius kAgentRadius) stands but that the doors do not
 // reach (more than two cells from the placement flood) may total at most kMaxPocketArea per
 // room; a nav graph would make an unreachable island of a larger one.
@@ -54,23 +69,5 @@ std::vector<Item> furnishRoom(const FloorPlan& plan, int room, const HouseStyle&
 // Emits the item's triangles as object `object` and returns its dominant colour name (the
 // paint covering the most surface).
 std::string buildItem(const Item& item, assets::SceneBuilder& b, int object, MaterialCache& materials);
-
-// The free cells (5 cm grid aligned to world multiples of kGridCell) of a room's interior
-// for a disc of radius `radius` given the obstacle footprints: a helper shared by
-// placement, view selection and the tests.
-struct RoomGrid {
-  float x0 = 0, y0 = 0;  // world position of cell (0, 0)'s centre
-  int nx = 0, ny = 0;
-  std::vector<std::uint8_t> free;
-  bool at(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny && free[std::size_t(j) * nx + i]; }
-  Vec2 center(int i, int j) const { return {x0 + kGridCell * i, y0 + kGridCell * j}; }
-  bool cellOf(const Vec2& p, int& i, int& j) const;
-};
-RoomGrid roomGrid(const Rect& interior, const std::vector<Rect>& obstacles, float radius);
-// Cells reachable (4-neighbour) from the cell nearest `seed`; empty when that cell is blocked.
-std::vector<std::uint8_t> floodFrom(const RoomGrid& g, const Vec2& seed);
-
-// A point 0.55 m in front of a door on the room's side (for connectivity checks).
-Vec2 doorSeed(const FloorPlan& plan, const Door& d, int room);
 
 }  // namespace emnav::scenes
