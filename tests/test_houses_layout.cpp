@@ -23,7 +23,7 @@ using scenes::Rect;
 
 namespace {
 
-constexpr float kCell = 0.05f;
+constexpr float kCell = scenes::kGridCell;
 constexpr float kAgentRadius = 0.25f;
 
 bool isStructure(const std::string& cat) { return cat == "floor" || cat == "wall" || cat == "ceiling" || cat == "door"; }
@@ -31,17 +31,13 @@ bool isStructure(const std::string& cat) { return cat == "floor" || cat == "wall
 // Plan rectangle of an object's built triangles.
 Rect planBounds(const assets::Object& o) { return {o.bounds.min.x(), o.bounds.min.y(), o.bounds.max.x(), o.bounds.max.y()}; }
 
-struct HouseGrid {
-  int nx = 0, ny = 0;
-  float x0 = 0, y0 = 0;
-  std::vector<std::uint8_t> free, reached;
-  bool cell(float x, float y, int& i, int& j) const {
-    i = int(std::lround((x - x0) / kCell)), j = int(std::lround((y - y0) / kCell));
-    return i >= 0 && j >= 0 && i < nx && j < ny;
-  }
+// A grid over the whole footprint (the scenes' RoomGrid layout: cell centres at world
+// multiples of kCell) with the cells reached by a flood fill.
+struct HouseGrid : scenes::RoomGrid {
+  std::vector<std::uint8_t> reached;
   bool reachedAt(float x, float y) const {
     int i, j;
-    return cell(x, y, i, j) && reached[std::size_t(j) * nx + i];
+    return cellOf({x, y}, i, j) && reached[std::size_t(j) * nx + i];
   }
 };
 
@@ -91,23 +87,10 @@ HouseGrid floodHouse(const scenes::House& h) {
           if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius) g.free[std::size_t(b) * g.nx + a] = 0;
         }
     }
-  g.reached.assign(n, 0);
-  int si, sj;
+  // Reached from the first room's view (nothing when its cell is blocked).
   const auto& v0 = h.views.at(0).position;
-  if (!g.cell(v0.x(), v0.y(), si, sj) || !g.free[std::size_t(sj) * g.nx + si]) return g;
-  std::vector<int> stack{sj * g.nx + si};
-  g.reached[std::size_t(stack[0])] = 1;
-  while (!stack.empty()) {
-    const int c = stack.back();
-    stack.pop_back();
-    const int i = c % g.nx, j = c / g.nx;
-    const int ni[4] = {i + 1, i - 1, i, i}, nj[4] = {j, j, j + 1, j - 1};
-    for (int k = 0; k < 4; ++k) {
-      if (ni[k] < 0 || nj[k] < 0 || ni[k] >= g.nx || nj[k] >= g.ny) continue;
-      const std::size_t m = std::size_t(nj[k]) * g.nx + ni[k];
-      if (g.free[m] && !g.reached[m]) g.reached[m] = 1, stack.push_back(int(m));
-    }
-  }
+  g.reached = scenes::floodFrom(g, {v0.x(), v0.y()});
+  if (g.reached.empty()) g.reached.assign(n, 0);
   return g;
 }
 
@@ -135,18 +118,22 @@ std::vector<scenes::House>* generateHouses(std::uint64_t seed, int count, int fl
   return houses;
 }
 
-class Houses : public ::testing::Test {
+// A suite sharing `Count` houses of `Floors` floors seeded from `Seed`, generated once.
+template <std::uint64_t Seed, int Count, int Floors>
+class GeneratedHouses : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() {
-    houses_ = generateHouses(12345, 200, 1);
-  }
+  static void SetUpTestSuite() { houses_ = generateHouses(Seed, Count, Floors); }
   static void TearDownTestSuite() {
     delete houses_;
     houses_ = nullptr;
   }
   static std::vector<scenes::House>* houses_;
 };
-std::vector<scenes::House>* Houses::houses_ = nullptr;
+template <std::uint64_t Seed, int Count, int Floors>
+std::vector<scenes::House>* GeneratedHouses<Seed, Count, Floors>::houses_ = nullptr;
+
+using Houses = GeneratedHouses<12345, 200, 1>;
+using TwoFloorHouses = GeneratedHouses<2024, 50, 2>;
 
 }  // namespace
 
@@ -416,7 +403,7 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
   const auto& v0 = h.views.at(0).position;
   int si, sj;
   HouseGrid& g0 = f.g[0];
-  if (!g0.cell(v0.x(), v0.y(), si, sj) || !g0.free[std::size_t(sj) * g0.nx + si]) return f;
+  if (!g0.cellOf({v0.x(), v0.y()}, si, sj) || !g0.free[std::size_t(sj) * g0.nx + si]) return f;
   const int nx = g0.nx, ny = g0.ny;
   std::vector<std::pair<int, int>> stack{{0, sj * nx + si}};
   g0.reached[std::size_t(sj * nx + si)] = 1;
@@ -439,19 +426,6 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
   }
   return f;
 }
-
-class TwoFloorHouses : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    houses_ = generateHouses(2024, 50, 2);
-  }
-  static void TearDownTestSuite() {
-    delete houses_;
-    houses_ = nullptr;
-  }
-  static std::vector<scenes::House>* houses_;
-};
-std::vector<scenes::House>* TwoFloorHouses::houses_ = nullptr;
 
 }  // namespace
 
