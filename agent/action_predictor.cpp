@@ -1,5 +1,7 @@
 #include "agent/action_predictor.h"
 
+#include "assets/core/check.h"
+
 #include <limits>
 
 namespace emnav::agent {
@@ -26,7 +28,7 @@ torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const t
                                            const torch::Tensor& mask, const torch::Tensor& arrangement) {
   auto u = candidate_proj_->forward(withStop(candidates));     // [B, K, A]
   if (arrangement_proj_) {
-    if (!arrangement.defined()) throw std::invalid_argument("ActionPredictor: arrangement expected");
+    EMNAV_CHECK(arrangement.defined(), "ActionPredictor: the model has candidate_context but got no arrangement");
     u = u + arrangement_proj_->forward(arrangement);
   }
   auto q = context_proj_->forward(context).unsqueeze(2);       // [B, A, 1]

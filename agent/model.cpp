@@ -2,6 +2,7 @@
 
 #include "agent/candidate_arrangement.h"
 #include "agent/env_interface.h"
+#include "assets/core/check.h"
 #include "assets/core/error.h"
 
 namespace emnav::agent {
@@ -46,7 +47,7 @@ void RcmModelImpl::train(bool on) {
 }
 
 torch::Tensor RcmModelImpl::visionFeatures(const torch::Tensor& images) {
-  if (!vision_) throw std::logic_error("visionFeatures: the model has no CNN (finetune_vision is off)");
+  EMNAV_CHECK(vision_, "visionFeatures: the model has no CNN (finetune_vision is off)");
   const auto& vc = vision_->config();
   const int64_t U = images.size(0), H = images.size(2), W = images.size(3);
   if (U == 0) return torch::zeros({0, kNumViews, vc.feature_dim});
