@@ -2,6 +2,8 @@
 
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "assets/ifc_text.h"
+#include "assets/named_regions.h"
 #include "assets/node_names.h"
 #include "assets/semantics.h"
 #include "assets/texture_io.h"
@@ -112,6 +114,8 @@ class Loader {
 
   void run() { visit(ai_->mRootNode, aiMatrix4x4(), nullptr); }
   Scene& scene() { return out_; }
+  // IFC spaces: volumes that say where a room is, not geometry to render (named_regions.h).
+  std::vector<RegionShape>& spaces() { return spaces_; }
   std::vector<std::string>& nodeOfTriangle() { return node_of_triangle_; }
 
  private:
@@ -122,6 +126,10 @@ class Loader {
   void visit(const aiNode* n, const aiMatrix4x4& parent, const aiNode* anchor) {
     const aiMatrix4x4 t = parent * n->mTransformation;
     const std::string name = n->mName.C_Str();
+    if (name.rfind("IfcSpace_", 0) == 0) {
+      addSpace(n, t, name);
+      return;
+    }
     const std::string cat = categoryFromNodeName(name);
     if (!cat.empty()) anchor = n;
     bool any = false;
@@ -152,6 +160,29 @@ class Loader {
     if (id >= 0) return id;
     out_.categories.push_back(name);
     return int(out_.categories.size()) - 1;
+  }
+
+  void addSpace(const aiNode* n, const aiMatrix4x4& t, const std::string& name) {
+    RegionShape shape;
+    shape.name = name;  // named from the IFC text once the file is read (regionShapes)
+    shape.volume = true;
+    for (unsigned i = 0; i < n->mNumMeshes; ++i) {
+      const aiMesh* m = ai_->mMeshes[n->mMeshes[i]];
+      if (!hasTriangles(m)) continue;
+      for (unsigned f = 0; f < m->mNumFaces; ++f) {
+        const aiFace& face = m->mFaces[f];
+        if (face.mNumIndices != 3) continue;
+        std::array<Vec3, 3> tri;
+        for (int k = 0; k < 3; ++k) tri[std::size_t(k)] = worldPoint(t, m->mVertices[face.mIndices[k]]);
+        shape.triangles.push_back(tri);
+      }
+    }
+    spaces_.push_back(std::move(shape));
+  }
+
+  Vec3 worldPoint(const aiMatrix4x4& t, const aiVector3D& p) const {
+    const aiVector3D q = t * p;
+    return axis_ * Vec3(q.x, q.y, q.z) * scale_;
   }
 
   void addMesh(const aiMesh* m, const aiMatrix4x4& t, int obj, const std::string& node) {
@@ -301,11 +332,50 @@ class Loader {
   std::vector<std::string>& warnings_;
   Scene out_;
   std::vector<std::string> node_of_triangle_;
+  std::vector<RegionShape> spaces_;
   std::map<const aiNode*, int> object_of_node_;
   std::unordered_map<unsigned, int> materials_;
   std::map<std::pair<unsigned, int>, int> colour_materials_;
   std::unordered_map<std::string, int> textures_;
 };
+
+// The rooms a mesh names itself (named_regions.h): IFC spaces, named by their LongName in
+// the IFC text, and room_<Name> / floor_<Name> objects.
+std::vector<RegionShape> regionShapes(const fs::path& path, const std::string& ext, const Scene& scene,
+                                      std::vector<RegionShape> spaces) {
+  if (!spaces.empty()) {
+    const auto info = ext == ".ifc" ? readIfcSpaces(path) : std::map<std::string, IfcSpace>{};
+    for (RegionShape& s : spaces) {
+      // assimp's node name: IfcSpace_<Name>_<GlobalId>; a GlobalId has 22 characters.
+      const std::string node = s.name;
+      const auto it = node.size() > 22 ? info.find(node.substr(node.size() - 22)) : info.end();
+      if (it != info.end()) {
+        s.name = !it->second.long_name.empty() ? it->second.long_name : it->second.name;
+        s.external = it->second.external;
+      } else {
+        s.name = node.size() > 32 ? node.substr(9, node.size() - 32) : node.substr(9);
+      }
+    }
+  }
+  std::map<int, std::size_t> shape_of_object;
+  for (const Object& o : scene.objects) {
+    const std::string room = roomNameOfNode(o.name);
+    if (room.empty()) continue;
+    shape_of_object[o.id] = spaces.size();
+    RegionShape s;
+    s.name = room;
+    spaces.push_back(std::move(s));
+  }
+  if (!shape_of_object.empty())
+    for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+      const auto it = shape_of_object.find(scene.triangle_object[t]);
+      if (it == shape_of_object.end()) continue;
+      const auto& v = scene.triangles[t];
+      spaces[it->second].triangles.push_back(
+          {scene.positions[std::size_t(v[0])], scene.positions[std::size_t(v[1])], scene.positions[std::size_t(v[2])]});
+    }
+  return spaces;
+}
 
 }  // namespace
 
@@ -325,8 +395,11 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   const bool has_sidecar = opt.load_sidecar && fs::exists(sc_path, ec);
   if (has_sidecar) sidecar = readJson(sc_path);
 
+  const std::string ext = lowerExt(path);
   Assimp::Importer imp;
   imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+  // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
+  if (ext == ".ifc") imp.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
   const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
                          aiProcess_SortByPType;
   const aiScene* ai = imp.ReadFile(file, flags);
@@ -334,7 +407,6 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   if (!ai->mRootNode) throw Error(file, "cannot read: the file has no scene graph");
 
   // Axis change into emnav's frame (z up) and units (metres).
-  const std::string ext = lowerExt(path);
   std::string up = opt.up;
   if (up == "auto" && has_sidecar && sidecar.is_object() && sidecar.contains("up")) {
     const auto& u = sidecar["up"];
@@ -362,6 +434,7 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
     applySemantics(sidecar, sc_path.string(), loader.nodeOfTriangle(), scene);
   } else {
     computeObjectBounds(scene);
+    addNamedRegions(scene, regionShapes(path, ext, scene, std::move(loader.spaces())), &warnings);
     assignRegions(scene);
   }
   if (opt.log_warnings)

@@ -1,6 +1,8 @@
 #include "scenes/floor_plan.h"
 
+#include "assets/core/check.h"
 #include "assets/core/error.h"
+#include "assets/room_types.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,21 +11,9 @@
 namespace emnav::scenes {
 
 const char* roomLabel(RoomType t) {
-  switch (t) {
-    case RoomType::kLivingRoom: return "living room";
-    case RoomType::kKitchen: return "kitchen";
-    case RoomType::kDiningRoom: return "dining room";
-    case RoomType::kBedroom: return "bedroom";
-    case RoomType::kBathroom: return "bathroom";
-    case RoomType::kToilet: return "toilet";
-    case RoomType::kOffice: return "office";
-    case RoomType::kHallway: return "hallway";
-    case RoomType::kLaundryRoom: return "laundry room";
-    case RoomType::kCloset: return "closet";
-    case RoomType::kEntryway: return "entryway";
-    case RoomType::kStairs: return "stairs";
-  }
-  return "room";
+  // The generator's types are the first rows of the one room-type table.
+  EMNAV_CHECK(int(t) >= 0 && int(t) < kRoomTypeCount, "room type " + std::to_string(int(t)));
+  return assets::roomTypes()[std::size_t(t)].label;
 }
 
 bool isLeafRoom(RoomType t) {

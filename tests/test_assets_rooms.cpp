@@ -1,0 +1,146 @@
+// Rooms a mesh names itself: the room-type table (English and German names), IFC's string
+// escapes, and regions from room_<Name> floors and IFC spaces, on a mesh written here and on
+// the FZK-Haus (Debian's assimp-testmodels).
+#include "assets/ifc_text.h"
+#include "assets/importer.h"
+#include "assets/named_regions.h"
+#include "assets/room_types.h"
+#include "tests/support/asset_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+using namespace emnav;
+using namespace emnav::assets;
+namespace fs = std::filesystem;
+
+TEST(RoomTypes, NamesInEnglishAndGermanGiveTheirType) {
+  const std::pair<const char*, const char*> cases[] = {
+      {"Küche", "kitchen"},          {"KÜCHE", "kitchen"},           {"Bad", "bathroom"},
+      {"Schlafzimmer", "bedroom"},   {"Wohnen", "living room"},      {"Flur", "hallway"},
+      {"Buero", "office"},           {"Galerie", "landing"},         {"Master Bedroom 2", "bedroom"},
+      {"Living Room", "living room"}, {"WC-1", "toilet"},            {"Kinderschlafzimmer", "bedroom"},
+      {"Wohnküche", "kitchen"},      {"Garage", "garage"},           {"Terrasse", "terrace"},
+      {"Balkon", "balcony"},         {"Eingang", "entryway"},        {"Abstellraum", "storage"},
+      {"dining_room", "dining room"}, {"Atelier", ""},               {"", ""}};
+  for (const auto& [name, label] : cases) EXPECT_EQ(roomLabelFromName(name), label) << name;
+}
+
+TEST(RoomTypes, OutdoorRoomsAreMarkedAndTheGeneratorsTypesComeFirst) {
+  for (const char* l : {"terrace", "balcony", "garden", "roof", "outdoor"}) {
+    ASSERT_NE(roomTypeOfLabel(l), nullptr) << l;
+    EXPECT_TRUE(roomTypeOfLabel(l)->outdoor) << l;
+  }
+  for (const char* l : {"kitchen", "garage", "landing", "stairs"}) EXPECT_FALSE(roomTypeOfLabel(l)->outdoor) << l;
+  EXPECT_EQ(roomTypeOfLabel("ballroom"), nullptr);
+  const std::vector<std::string> first = {"living room", "kitchen", "dining room", "bedroom", "bathroom", "toilet",
+                                          "office", "hallway", "laundry room", "closet", "entryway", "stairs"};
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(roomTypes()[i].label, first[i]);
+}
+
+TEST(IfcText, StepStringEscapesDecodeToUtf8) {
+  EXPECT_EQ(decodeIfcString("K\\S\\|che"), "Küche");
+  EXPECT_EQ(decodeIfcString("Stra\\X\\DFe"), "Straße");
+  EXPECT_EQ(decodeIfcString("\\X2\\00FC00E4\\X0\\"), "üä");
+  EXPECT_EQ(decodeIfcString("\\X2\\D83DDE00\\X0\\"), "\xF0\x9F\x98\x80");  // a surrogate pair
+  EXPECT_EQ(decodeIfcString("It''s a \\\\ path"), "It's a \\ path");
+  EXPECT_EQ(decodeIfcString("broken \\X2\\00F"), "broken \\X2\\00F");  // kept as written
+}
+
+TEST(NamedRegions, RoomFloorNodesBecomeLabelledRegions) {
+  const fs::path dir = testkit::scratchDir("named_regions");
+  // OBJ is y-up: floors at y = 0 and y = 3 (a second storey); an L-shaped bedroom of
+  // 4x4 minus 2x2 = 12 m^2 made of four triangles; a wall that is no room.
+  testkit::writeText(dir / "rooms.obj", R"(o room_Kitchen
+v 0 0 0
+v 4 0 0
+v 4 0 -3
+v 0 0 -3
+f 1 2 3
+f 1 3 4
+o Room-Schlafzimmer
+v 5 0 0
+v 9 0 0
+v 9 0 -2
+v 7 0 -2
+v 7 0 -4
+v 5 0 -4
+f 5 6 7
+f 5 7 8
+f 5 8 9
+f 5 9 10
+o floor_Galerie
+v 0 3 0
+v 3 3 0
+v 3 3 -2
+f 11 12 13
+o wall_1
+v 0 0 0
+v 4 0 0
+v 4 2.5 0
+f 14 15 16
+)");
+  std::vector<std::string> warnings;
+  ImportOptions io;
+  io.log_warnings = false;
+  const Scene s = loadScene(dir / "rooms.obj", io, &warnings);
+  ASSERT_EQ(s.regions.size(), 3u);
+  std::map<std::string, const Region*> by_name;
+  for (const auto& r : s.regions) by_name[r.name] = &r;
+  ASSERT_TRUE(by_name.count("Kitchen") && by_name.count("Schlafzimmer") && by_name.count("Galerie"));
+  EXPECT_EQ(by_name["Kitchen"]->label, "kitchen");
+  EXPECT_NEAR(by_name["Kitchen"]->area(), 12.0f, 1e-4f);
+  EXPECT_EQ(by_name["Kitchen"]->polygon.size(), 4u);
+  EXPECT_EQ(by_name["Schlafzimmer"]->label, "bedroom");
+  EXPECT_NEAR(by_name["Schlafzimmer"]->area(), 12.0f, 1e-4f);
+  EXPECT_EQ(by_name["Schlafzimmer"]->polygon.size(), 6u);  // the L's corners, no collinear points
+  EXPECT_EQ(by_name["Kitchen"]->level, 0);
+  EXPECT_EQ(by_name["Galerie"]->level, 1);
+  EXPECT_NEAR(by_name["Galerie"]->floor_z, 3.0f, 1e-5f);
+  // In emnav's frame (z up, OBJ's -z is +y) the kitchen spans y in [0, 3]: a point inside it
+  // lies in the region, and its floor triangles belong to it.
+  EXPECT_EQ(s.regionAt(Vec3(2, 1.5f, 1.0f)), by_name["Kitchen"]->id);
+  EXPECT_EQ(s.regionAt(Vec3(8, 3.0f, 1.0f)), -1);  // the L's missing corner
+  EXPECT_EQ(s.regionAt(Vec3(6, 3.0f, 1.0f)), by_name["Schlafzimmer"]->id);
+  EXPECT_EQ(s.triangle_region[0], by_name["Kitchen"]->id);
+  fs::remove_all(dir);
+}
+
+TEST(NamedRegions, OutlineOfADegenerateFloorIsNoRegion) {
+  Scene s;
+  s.source = "x.obj";
+  RegionShape sliver;
+  sliver.name = "Bad";
+  sliver.triangles.push_back({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 0.001f, 0)});
+  std::vector<std::string> warnings;
+  addNamedRegions(s, {sliver}, &warnings);
+  EXPECT_TRUE(s.regions.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("room 'Bad'"), std::string::npos) << warnings[0];
+}
+
+TEST(NamedRegions, FzkHausSpacesAreItsSevenRoomsOnTwoFloors) {
+  const fs::path fzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
+  if (!fs::exists(fzk)) GTEST_SKIP() << "no " << fzk << " (Debian's assimp-testmodels)";
+  const auto spaces = readIfcSpaces(fzk);
+  ASSERT_EQ(spaces.size(), 7u);
+  EXPECT_EQ(spaces.at("3XKNTrXCz5g9BsmhXXKfBm").long_name, "Küche");
+  ImportOptions io;
+  io.log_warnings = false;
+  const Scene s = loadScene(fzk, io);
+  std::multiset<std::string> labels;
+  std::set<int> levels;
+  for (const auto& r : s.regions) {
+    labels.insert(r.label);
+    levels.insert(r.level);
+    EXPECT_GT(r.area(), 2.0f) << r.name;
+    EXPECT_GT(r.height, 2.0f) << r.name;  // from the space's volume
+  }
+  EXPECT_EQ(labels, (std::multiset<std::string>{"bathroom", "bedroom", "hallway", "kitchen", "landing", "living room",
+                                                "office"}));
+  EXPECT_EQ(levels, (std::set<int>{0, 1}));
+  // The spaces' volumes are not rendered geometry: no object is a space.
+  for (const auto& o : s.objects) EXPECT_EQ(o.name.rfind("IfcSpace", 0), std::string::npos) << o.name;
+}
