@@ -4,6 +4,7 @@
 // degree, components by union-find, rooms covered from the sidecar); bad input exits 1 with
 // one line on stderr and writes nothing; a usage error exits 2.
 #include "assets/core/atomic_file.h"
+#include "sim/episodes/task_house_io.h"
 
 #include "tests/support/cli_runner.h"
 
@@ -43,6 +44,13 @@ int run(const std::string& args, std::string* out, std::string* err, const fs::p
 int lines(const std::string& s) { return int(std::count(s.begin(), s.end(), '\n')); }
 
 }  // namespace
+
+TEST(GraphCli, AHouseFoldersMeshIsNamedAfterItsFolder) {
+  EXPECT_EQ(sim::scanNameOfMesh("/data/houses/house_007/house.glb"), "house_007");
+  EXPECT_EQ(sim::scanNameOfMesh("houses/Maison Blanche/house.obj"), "Maison Blanche");
+  EXPECT_EQ(sim::scanNameOfMesh("/data/scans/kitchen.obj"), "kitchen");
+  EXPECT_EQ(sim::scanNameOfMesh("/data/scans/house_glb.glb"), "house_glb");
+}
 
 TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   const fs::path tmp = tempDir("work");

@@ -9,6 +9,7 @@
 #include "assets/core/progress.h"
 #include "render/image_io.h"
 #include "sim/nav/connectivity.h"
+#include "sim/episodes/task_house_io.h"
 #include "sim/nav/graph_builder.h"
 #include "sim/rollout/graph_image.h"
 #include "tools/cli_util.h"
@@ -80,7 +81,7 @@ void runBuild(GraphOptions& o) {
   Progress progress("graph", std::size_t(sim::kGraphStageCount + 2), isatty(2));
   progress.setStatus("import");
   const assets::Scene scene = assets::loadScene(o.scene, io);
-  if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? fs::path(o.scene).stem().string() : o.scan;
+  if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? sim::scanNameOfMesh(o.scene) : o.scan;
   progress.tick();
   progress.setStatus(sim::kGraphStages[0]);
   sim::GraphBuildReport rep;
@@ -121,7 +122,7 @@ void addGraphCommand(CLI::App& app) {
   auto* stats = cmd->add_option("--stats", o->stats, "a <scan>_connectivity.json (or a directory of them) to describe");
   scene->excludes(stats);
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_option("--scan", o->scan, "scan name (default: the mesh file's stem)");
+  cmd->add_option("--scan", o->scan, "scan name (default: the house folder's name for DIR/NAME/house.glb, else the mesh file's stem)");
   cmd->add_option("--spacing", o->cfg.spacing, "target distance between neighbouring nodes (m)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();

@@ -13,6 +13,13 @@ namespace emnav::sim {
 
 namespace fs = std::filesystem;
 
+std::string scanNameOfMesh(const std::filesystem::path& mesh) {
+  const std::filesystem::path abs = std::filesystem::absolute(mesh).lexically_normal();
+  if (abs.stem() == "house" && abs.has_parent_path() && !abs.parent_path().filename().empty())
+    return abs.parent_path().filename().string();
+  return mesh.stem().string();
+}
+
 std::vector<HouseRef> listHouses(const fs::path& dir) {
   std::vector<HouseRef> out;
   const fs::path index = dir / "houses.json";
