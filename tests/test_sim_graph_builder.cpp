@@ -8,6 +8,9 @@
 
 #include "tests/support/reference_dijkstra.h"
 
+#include "assets/core/error.h"
+
+#include <algorithm>
 #include <cmath>
 #include <queue>
 
@@ -105,4 +108,64 @@ TEST(GraphBuilder, DeterministicForASeed) {
     EXPECT_EQ(a.node(i).position, b.node(i).position);
   }
   for (std::size_t e = 0; e < a.edges().size(); ++e) EXPECT_EQ(a.edges()[e].a, b.edges()[e].a);
+}
+
+// Meshes exported without ceilings (Sweet Home 3D's OBJ): indoors is what the building
+// encloses, the ground around it is not; "ceiling" says why it finds nothing; "any" takes
+// the garden too.
+TEST(GraphBuilder, AHouseWithoutCeilingsIsIndoorsByItsWalls) {
+  test::TestHouseOptions o;
+  o.ceiling = false;
+  o.regions = false;
+  o.ground = 4.0f;
+  const auto house = test::makeTestHouse(o);
+  auto inside = [](const NavGraph& g) {
+    int in = 0;
+    for (const auto& n : g.nodes()) {
+      const auto p = n.floorPoint();
+      in += p.x() > 0 && p.x() < 10 && p.y() > 0 && p.y() < 8;
+    }
+    return in;
+  };
+  GraphBuildReport rep;
+  const NavGraph g = buildNavGraph(house.scene, {}, &rep);
+  EXPECT_EQ(rep.indoor, "building");
+  ASSERT_GT(g.size(), 5);
+  EXPECT_EQ(inside(g), g.size()) << "nodes on the ground outside";
+  EXPECT_EQ(g.componentCount(), 1);
+  const auto made = makeTestHouse();  // the same house with its ceiling: about as many nodes
+  EXPECT_NEAR(double(g.size()), double(buildNavGraph(made.scene).size()), 0.25 * g.size());
+
+  GraphBuilderConfig any;
+  any.indoor = "any";
+  const NavGraph all = buildNavGraph(house.scene, any);
+  EXPECT_GT(all.size() - inside(all), 5) << "the ground around the house has no nodes with --indoor any";
+
+  GraphBuilderConfig ceiling;
+  ceiling.indoor = "ceiling";
+  try {
+    buildNavGraph(house.scene, ceiling);
+    FAIL() << "a graph without ceilings under indoor=ceiling";
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("no walkable floor"), std::string::npos) << m;
+    EXPECT_NE(m.find("under a ceiling"), std::string::npos) << m;  // only under the door lintels
+    EXPECT_NE(m.find("try --indoor building"), std::string::npos) << m;
+    EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 0) << m;
+  }
+  ceiling.indoor = "sometimes";
+  EXPECT_THROW(buildNavGraph(house.scene, ceiling), Error);
+}
+
+TEST(GraphBuilder, RoomRegionsAreIndoorsAndCeilingsWinWhereThereAreSome) {
+  test::TestHouseOptions o;
+  o.ceiling = false;
+  o.ground = 4.0f;
+  GraphBuildReport rep;
+  const NavGraph g = buildNavGraph(test::makeTestHouse(o).scene, {}, &rep);
+  EXPECT_EQ(rep.indoor, "building");
+  for (const auto& n : g.nodes()) EXPECT_GE(n.room, 0) << n.id << " outside every room";
+  GraphBuildReport with;
+  buildNavGraph(makeTestHouse().scene, {}, &with);
+  EXPECT_EQ(with.indoor, "ceiling");
 }

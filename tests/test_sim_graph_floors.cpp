@@ -176,7 +176,7 @@ TEST(GraphFloors, OpenStairIsClimbedButNeverLeftSideways) {
 
   GraphBuildReport rep;
   GraphBuilderConfig cfg;
-  cfg.require_ceiling = true;
+  cfg.indoor = "ceiling";
   NavGraph g = buildNavGraph(scene, cfg, &rep, mesh);
   ASSERT_EQ(rep.levels.size(), 2u);
   EXPECT_EQ(g.componentCount(), 1);

@@ -141,6 +141,12 @@ void addGraphCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")->check(CLI::PositiveNumber)->capture_default_str();
   cmd->add_option("--max-step", o->cfg.body.max_step, "highest step the agent climbs (m)")->capture_default_str();
+  cmd->add_option("--indoor", o->cfg.indoor,
+                  "which spots are indoors: ceiling (a surface above), building (a ceiling, a room region or "
+                  "enclosed by walls: meshes without ceilings), any, or auto (ceiling unless most indoor spots have "
+                  "none)")
+      ->check(CLI::IsMember({"auto", "ceiling", "building", "any"}))
+      ->capture_default_str();
   cmd->add_option("--up", o->up, "up axis of the mesh: auto, y or z")
       ->check(CLI::IsMember({"auto", "y", "z"}))
       ->capture_default_str();

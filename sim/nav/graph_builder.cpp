@@ -1,6 +1,7 @@
 #include "sim/nav/graph_builder.h"
 
 #include "assets/core/error.h"
+#include "assets/room_types.h"
 
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/PlannerData.h>
@@ -39,7 +40,7 @@ nlohmann::json GraphBuilderConfig::toJson() const {
           {"min_island_area", min_island_area},
           {"door_nodes", door_nodes},
           {"collinear_deg", collinear_deg},
-          {"require_ceiling", require_ceiling},
+          {"indoor", indoor},
           {"passable", passable},
           {"agent",
            {{"radius", body.radius},
@@ -52,6 +53,7 @@ nlohmann::json GraphBuilderConfig::toJson() const {
 
 nlohmann::json GraphBuildReport::toJson() const {
   return {{"spots", spots},
+          {"indoor", indoor},
           {"roadmap_vertices", roadmap_vertices},
           {"roadmap_edges", roadmap_edges},
           {"dropped_vertices", dropped_vertices},
@@ -218,7 +220,30 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
   const float min_nz = std::cos(body.max_slope_deg * float(M_PI) / 180.0f);
   std::mt19937 rng(cfg.seed);
   std::uniform_real_distribution<float> jitter(0.0f, 1.0f);
-  std::vector<Vec3> spots;
+  if (cfg.indoor != "auto" && cfg.indoor != "ceiling" && cfg.indoor != "building" && cfg.indoor != "any")
+    throw Error("graph builder: indoor must be auto, ceiling, building or any, got '" + cfg.indoor + "'");
+  // Every spot where the agent stands and fits, with what makes it indoors; the rule then
+  // picks among them (in scan order, so that the roadmap's sampling is the same).
+  struct Candidate {
+    Vec3 p;
+    bool ceiling, building;
+  };
+  std::vector<Candidate> candidates;
+  std::size_t upward = 0, low_headroom = 0, no_fit = 0;
+  auto enclosed = [&](const Vec3& p) {
+    const int region = scene.regionAt(p + Vec3(0, 0, 0.5f));
+    if (region >= 0) {
+      const assets::RoomType* t = assets::roomTypeOfLabel(scene.regions[std::size_t(region)].label);
+      return !(t && t->outdoor);
+    }
+    int hits = 0;
+    const Vec3 eye = p + Vec3(0, 0, 1.0f);
+    for (int k = 0; k < 16; ++k) {
+      const float a = float(k) * float(M_PI) / 8.0f;
+      hits += world.ray(eye, eye + 50.0f * Vec3(std::cos(a), std::sin(a), 0)).has_value();
+    }
+    return hits >= 12;
+  };
   const int nx = std::max(1, int(std::ceil((box.max.x() - box.min.x()) / cs)));
   const int ny = std::max(1, int(std::ceil((box.max.y() - box.min.y()) / cs)));
   const float top = box.max.z() + 0.5f, bottom = box.min.z() - 0.5f;
@@ -232,17 +257,49 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
         if (!h) break;
         z = h->point.z() - 0.02f;
         if (h->normal.z() < min_nz) continue;
+        ++upward;
         const Vec3 p = h->point;
         auto up = world.ray(p + Vec3(0, 0, 0.02f), p + Vec3(0, 0, 30.0f));
-        if (cfg.require_ceiling && !up) continue;
-        if (up && up->point.z() - p.z() < body.height) continue;
-        if (world.fits(p)) spots.push_back(p);
+        if (up && up->point.z() - p.z() < body.height) {
+          ++low_headroom;
+          continue;
+        }
+        if (!world.fits(p)) {
+          ++no_fit;
+          continue;
+        }
+        const bool ceiling = up.has_value();
+        candidates.push_back({p, ceiling, ceiling || enclosed(p)});
       }
     }
+  std::size_t with_ceiling = 0, in_building = 0;
+  for (const auto& c : candidates) with_ceiling += c.ceiling, in_building += c.building;
+  rep.indoor = cfg.indoor != "auto" ? cfg.indoor : (2 * with_ceiling >= in_building ? "ceiling" : "building");
+  if (cfg.indoor == "auto" && rep.indoor == "building")
+    warn("only " + std::to_string(with_ceiling) + " of " + std::to_string(in_building) +
+         " indoor spots have a ceiling above them (a mesh without ceilings?): indoors is what the building encloses");
+  std::vector<Vec3> spots;
+  for (const auto& c : candidates)
+    if (rep.indoor == "any" || (rep.indoor == "ceiling" ? c.ceiling : c.building)) spots.push_back(c.p);
   rep.spots = spots.size();
-  if (spots.empty()) throw Error(scene.source, "no walkable floor found for the agent (radius " +
-                                                   std::to_string(body.radius) + " m, height " +
-                                                   std::to_string(body.height) + " m)");
+  if (spots.empty()) {
+    // Say why, with the figures, and what to try.
+    std::string why = std::to_string(nx * ny) + " columns: ";
+    if (upward == 0) {
+      why += "no upward surface at all (is the mesh's up axis right? try --up y or --up z)";
+    } else {
+      why += std::to_string(upward) + " upward surfaces, " + std::to_string(low_headroom) + " with less than " +
+             std::to_string(body.height).substr(0, 4) + " m headroom, " + std::to_string(no_fit) +
+             " where the agent does not fit";
+      if (no_fit > upward / 2) why += " (a narrower agent: --radius)";
+      if (!candidates.empty())
+        why += ", " + std::to_string(candidates.size()) + " standing spots of which none is indoors by the '" +
+               rep.indoor + "' rule (" + std::to_string(with_ceiling) + " under a ceiling; try --indoor " +
+               (rep.indoor == "ceiling" ? "building" : "any") + ")";
+    }
+    throw Error(scene.source, "no walkable floor found for the agent (radius " + std::to_string(body.radius) +
+                                  " m, height " + std::to_string(body.height) + " m): " + why);
+  }
   // 2. Levels: clusters of spot heights (gaps < 5 cm), large enough in area.
   const float cell_area = cs * cs;
   {
@@ -355,6 +412,19 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
       rep.walkable_area += cell_area;
       if (!rep.levels.empty()) rep.level_area[levelOf(rm.p[v].z())] += cell_area;
     }
+  if (rep.walkable_area <= 0) {
+    // Spots, but only scattered ones (under door lintels of a mesh without ceilings, on
+    // furniture): an empty graph would hide why.
+    std::string hint = "";
+    if (rep.indoor == "ceiling" && in_building > 2 * with_ceiling)
+      hint = "; " + std::to_string(in_building) + " spots lie inside the building without a ceiling: try --indoor building";
+    throw Error(scene.source, "no walkable floor found for the agent (radius " + std::to_string(body.radius) +
+                                  " m): " + std::to_string(spots.size()) + " standing spots by the '" + rep.indoor +
+                                  "' rule (" + std::to_string(with_ceiling) +
+                                  " under a ceiling), but no connected floor of " +
+                                  std::to_string(cfg.min_island_area).substr(0, 4) + " m² on a level of " +
+                                  std::to_string(cfg.min_level_area).substr(0, 4) + " m²" + hint);
+  }
   rep.seconds_roadmap = since(t_roadmap);
   stageDone(1);
 

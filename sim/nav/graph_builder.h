@@ -54,7 +54,15 @@ struct GraphBuilderConfig {
   float min_island_area = 1.0f; // m^2: smaller roadmap components are dropped
   bool door_nodes = true;       // a node in each doorway between rooms
   float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
-  bool require_ceiling = true;  // indoor only: spots need a surface above them
+  // Which spots are indoors (the graph covers the inside of the building only):
+  //   "ceiling"  a surface above the spot (a ceiling, a roof or the storey above);
+  //   "building" a ceiling, or inside a room region that is not outdoor, or enclosed by the
+  //              building: 12 of 16 level rays 1 m above the floor hit something within 50 m
+  //              (meshes exported without ceilings, e.g. Sweet Home 3D's);
+  //   "any"      every spot (a courtyard, a mesh that is all outdoors);
+  //   "auto"     "ceiling" when at least half of the "building" spots have a ceiling above
+  //              them, else "building" (the report says which it chose).
+  std::string indoor = "auto";
   std::vector<std::string> passable = {"door"};  // categories the agent walks through
   nlohmann::json toJson() const;
 };
@@ -67,6 +75,7 @@ struct GraphBuildReport {
   int nodes = 0, edges = 0, components = 0;
   int door_nodes = 0, room_seed_nodes = 0, repair_nodes = 0;
   std::vector<int> rooms_without_nodes; // region indices
+  std::string indoor;                   // the rule the spots were chosen by ("ceiling", "building", "any")
   std::vector<std::string> warnings;
   double seconds_spots = 0, seconds_roadmap = 0, seconds_nodes = 0, seconds_edges = 0, seconds_total = 0;
   std::size_t contact_tests = 0;

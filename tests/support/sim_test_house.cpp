@@ -10,7 +10,8 @@ namespace emnav::test {
 using assets::Vec2;
 using assets::Vec3;
 
-TestHouse makeTestHouse(bool closed_door) {
+TestHouse makeTestHouse(const TestHouseOptions& o) {
+  const bool closed_door = o.closed_door;
   assets::SceneBuilder b;
   const int wall = b.addMaterial("wall", Vec3(0.8f, 0.8f, 0.75f));
   const int floor = b.addMaterial("floor", Vec3(0.5f, 0.35f, 0.2f));
@@ -24,7 +25,9 @@ TestHouse makeTestHouse(bool closed_door) {
   };
   // Floor slab and ceiling slab.
   solid("floor", "floor", -0.2f, -0.2f, 10.2f, 8.2f, -0.1f, 0.0f, floor);
-  solid("ceiling", "ceiling", -0.2f, -0.2f, 10.2f, 8.2f, H, H + 0.1f, wall);
+  if (o.ceiling) solid("ceiling", "ceiling", -0.2f, -0.2f, 10.2f, 8.2f, H, H + 0.1f, wall);
+  if (o.ground > 0)
+    solid("ground", "ground", -0.2f - o.ground, -0.2f - o.ground, 10.2f + o.ground, 8.2f + o.ground, -0.2f, -0.1f, floor);
   // Outer walls.
   solid("wall_s", "wall", -0.2f, -0.2f, 10.2f, 0.0f, 0.0f, H, wall);
   solid("wall_n", "wall", -0.2f, 8.0f, 10.2f, 8.2f, 0.0f, H, wall);
@@ -53,9 +56,11 @@ TestHouse makeTestHouse(bool closed_door) {
     r.polygon = std::move(poly);
     b.addRegion(r);
   };
-  room("living room", "living_room_0", {{0, 0}, {5, 0}, {5, 8}, {0, 8}});
-  room("bedroom", "bedroom_0", {{5, 0}, {10, 0}, {10, 4}, {5, 4}});
-  room("kitchen", "kitchen_0", {{5, 4}, {10, 4}, {10, 8}, {5, 8}});
+  if (o.regions) {
+    room("living room", "living_room_0", {{0, 0}, {5, 0}, {5, 8}, {0, 8}});
+    room("bedroom", "bedroom_0", {{5, 0}, {10, 0}, {10, 4}, {5, 4}});
+    room("kitchen", "kitchen_0", {{5, 4}, {10, 4}, {10, 8}, {5, 8}});
+  }
   h.scene = b.build();
   h.scene.source = closed_door ? "test_house_closed" : "test_house";
   return h;

@@ -25,8 +25,18 @@ struct TestHouse {
   std::vector<Rect> solids;  // walls (below the lintels) and furniture, all taller than 0.5 m
 };
 
-// closed_door: the A|B door in the x=5 wall is walled up (A is cut off from B and C).
-TestHouse makeTestHouse(bool closed_door = false);
+struct TestHouseOptions {
+  bool closed_door = false;  // the A|B door in the x=5 wall is walled up (A cut off from B and C)
+  bool ceiling = true;       // the ceiling slab (meshes exported without ceilings have none)
+  bool regions = true;       // the three rooms as regions
+  float ground = 0.0f;       // a ground slab reaching this far (m) beyond the outer walls
+};
+TestHouse makeTestHouse(const TestHouseOptions& options);
+inline TestHouse makeTestHouse(bool closed_door = false) {
+  TestHouseOptions o;
+  o.closed_door = closed_door;
+  return makeTestHouse(o);
+}
 
 // Distance from point (x, y) to a rectangle in xy (0 inside).
 float distanceToRect(float x, float y, const Rect& r);
