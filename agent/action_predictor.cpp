@@ -7,8 +7,8 @@
 namespace emnav::agent {
 
 ActionPredictorImpl::ActionPredictorImpl(int context_dim, int feature_dim, int attention_dim, int arrangement_dim) {
-  context_proj_ = register_module(
-      "context_proj", torch::nn::Linear(torch::nn::LinearOptions(context_dim, attention_dim).bias(false)));
+  context_proj_ = register_module("context_proj",
+                                  torch::nn::Linear(torch::nn::LinearOptions(context_dim, attention_dim).bias(false)));
   candidate_proj_ = register_module(
       "candidate_proj", torch::nn::Linear(torch::nn::LinearOptions(feature_dim, attention_dim).bias(false)));
   stop_ = register_parameter("stop_embedding", torch::randn({feature_dim}) * 0.1);
@@ -26,13 +26,13 @@ torch::Tensor ActionPredictorImpl::withStop(const torch::Tensor& candidates) con
 
 torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const torch::Tensor& candidates,
                                            const torch::Tensor& mask, const torch::Tensor& arrangement) {
-  auto u = candidate_proj_->forward(withStop(candidates));     // [B, K, A]
+  auto u = candidate_proj_->forward(withStop(candidates));  // [B, K, A]
   if (arrangement_proj_) {
     EMNAV_CHECK(arrangement.defined(), "ActionPredictor: the model has candidate_context but got no arrangement");
     u = u + arrangement_proj_->forward(arrangement);
   }
-  auto q = context_proj_->forward(context).unsqueeze(2);       // [B, A, 1]
-  auto logits = torch::bmm(u, q).squeeze(2);                   // [B, K]
+  auto q = context_proj_->forward(context).unsqueeze(2);  // [B, A, 1]
+  auto logits = torch::bmm(u, q).squeeze(2);              // [B, K]
   return logits.masked_fill(mask.logical_not(), -std::numeric_limits<float>::infinity());
 }
 

@@ -68,7 +68,10 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
         a = -1;
         for (int k = 0; k < o.num_candidates; ++k) {
           acc += std::exp(double(logp[b][k]));
-          if (u < acc) { a = k; break; }
+          if (u < acc) {
+            a = k;
+            break;
+          }
         }
         if (a < 0)  // rounding left u above the sum: take the last allowed candidate
           for (int k = o.num_candidates - 1; k >= 0 && a < 0; --k)

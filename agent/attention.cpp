@@ -5,7 +5,8 @@
 namespace emnav::agent {
 
 DotAttentionImpl::DotAttentionImpl(int query_dim, int attention_dim)
-    : query_(register_module("query", torch::nn::Linear(torch::nn::LinearOptions(query_dim, attention_dim).bias(false)))),
+    : query_(
+          register_module("query", torch::nn::Linear(torch::nn::LinearOptions(query_dim, attention_dim).bias(false)))),
       scale_(1.0 / std::sqrt(double(attention_dim))) {}
 
 AttentionResult DotAttentionImpl::forward(const torch::Tensor& query, const torch::Tensor& keys,

@@ -69,8 +69,7 @@ void saveCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::o
   writeFileAtomic(path, bytes.str());
 }
 
-CheckpointMeta loadCheckpoint(const std::filesystem::path& path, RcmModel& model,
-                              torch::optim::Optimizer& optimizer) {
+CheckpointMeta loadCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::optim::Optimizer& optimizer) {
   torch::serialize::InputArchive in;
   try {
     in.load_from(path.string());

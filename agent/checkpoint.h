@@ -21,8 +21,7 @@ void saveCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::o
                     const CheckpointMeta& meta);
 // Restores model and optimizer in place and the torch RNG; throws emnav::Error naming the file
 // when it is unreadable or does not match the model.
-CheckpointMeta loadCheckpoint(const std::filesystem::path& path, RcmModel& model,
-                              torch::optim::Optimizer& optimizer);
+CheckpointMeta loadCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::optim::Optimizer& optimizer);
 // Parameters only (evaluation).
 CheckpointMeta loadCheckpointParameters(const std::filesystem::path& path, RcmModel& model);
 

@@ -22,7 +22,7 @@ struct Episode {
   std::string id;           // instr_id for predictions
   std::vector<int> tokens;  // instruction / dialog history, already in vocabulary ids
   Task task = Task::kVln;
-  int house = 0;            // house index, the environment classifier's label
+  int house = 0;  // house index, the environment classifier's label
   std::int64_t key = 0;
 };
 
@@ -35,11 +35,11 @@ struct Observation {
   // [36 * F]; shared because the same viewpoint's features are seen by many steps (an
   // environment may alias memory-mapped storage with a no-op deleter).
   std::shared_ptr<const float> views;
-  std::vector<float> candidates;  // [K * F]
-  int num_candidates = 0;         // K >= 1
+  std::vector<float> candidates;        // [K * F]
+  int num_candidates = 0;               // K >= 1
   std::vector<std::uint8_t> navigable;  // [K] 1 = can be chosen; empty = all can
-  int teacher_action = -1;        // the demonstrated / shortest-path action, -1 if unknown
-  std::string viewpoint;          // for predictions (R2R leaderboard format)
+  int teacher_action = -1;              // the demonstrated / shortest-path action, -1 if unknown
+  std::string viewpoint;                // for predictions (R2R leaderboard format)
   // [K] the viewpoint each candidate leads to (0: this one), for logs; empty = not given.
   std::vector<std::string> candidate_viewpoints;
   float heading = 0, elevation = 0;

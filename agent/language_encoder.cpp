@@ -9,7 +9,8 @@ namespace rnn = torch::nn::utils::rnn;
 LanguageEncoderImpl::LanguageEncoderImpl(int vocab_size, int embedding_dim, int hidden, double dropout)
     : hidden_(hidden) {
   embedding_ = register_module(
-      "embedding", torch::nn::Embedding(torch::nn::EmbeddingOptions(vocab_size, embedding_dim).padding_idx(Vocabulary::kPad)));
+      "embedding",
+      torch::nn::Embedding(torch::nn::EmbeddingOptions(vocab_size, embedding_dim).padding_idx(Vocabulary::kPad)));
   lstm_ = register_module("lstm", torch::nn::LSTM(torch::nn::LSTMOptions(embedding_dim, hidden)
                                                       .num_layers(2)
                                                       .bidirectional(true)

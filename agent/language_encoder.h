@@ -7,9 +7,9 @@
 namespace emnav::agent {
 
 struct EncodedText {
-  torch::Tensor states;  // [B, L, 2H]; zero at padded positions
-  torch::Tensor mask;    // [B, L] bool, true at real tokens
-  torch::Tensor summary; // [B, 2H]: last forward state and first backward state of layer 2
+  torch::Tensor states;   // [B, L, 2H]; zero at padded positions
+  torch::Tensor mask;     // [B, L] bool, true at real tokens
+  torch::Tensor summary;  // [B, 2H]: last forward state and first backward state of layer 2
 };
 
 class LanguageEncoderImpl : public torch::nn::Module {

@@ -7,8 +7,8 @@
 namespace emnav::agent {
 
 Learner::Learner(RcmModel model, const LearnerConfig& config) : model_(std::move(model)), config_(config) {
-  optimizer_ = std::make_unique<torch::optim::Adam>(model_->parameters(),
-                                                    torch::optim::AdamOptions(config.learning_rate));
+  optimizer_ =
+      std::make_unique<torch::optim::Adam>(model_->parameters(), torch::optim::AdamOptions(config.learning_rate));
 }
 
 void Learner::setIteration(std::int64_t iteration) {
@@ -103,8 +103,9 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   value = value / std::max(1.0, n_pg);
   entropy = entropy / std::max(1.0, n_pg);
   env = env / std::max(1.0, n_env);
-  auto total = config_.bc_weight * bc + config_.sampled_bc_weight * sbc + config_.rl_weight * (pg + config_.value_weight * value) -
-               config_.entropy_weight * entropy + config_.env_weight * env;
+  auto total = config_.bc_weight * bc + config_.sampled_bc_weight * sbc +
+               config_.rl_weight * (pg + config_.value_weight * value) - config_.entropy_weight * entropy +
+               config_.env_weight * env;
   if (stats) {
     stats->loss = total.item<double>();
     stats->bc_loss = bc.item<double>();

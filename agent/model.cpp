@@ -72,8 +72,7 @@ ViewInputs RcmModelImpl::viewInputs(const ObservationBatch& batch, const torch::
   auto views = per_view.index_select(0, batch.image_rows);  // [B, 36, D]
   auto valid = batch.candidate_views.ge(0).unsqueeze(2).to(views.dtype());
   auto cand = views.gather(1, batch.candidate_views.clamp_min(0).unsqueeze(2).expand({B, K, D})) * valid;
-  return {torch::cat({views, batch.views.narrow(2, D, 4)}, 2),
-          torch::cat({cand, batch.candidates.narrow(2, D, 4)}, 2)};
+  return {torch::cat({views, batch.views.narrow(2, D, 4)}, 2), torch::cat({cand, batch.candidates.narrow(2, D, 4)}, 2)};
 }
 
 EncodedInstructions RcmModelImpl::encode(const torch::Tensor& tokens, const torch::Tensor& lengths,
@@ -100,7 +99,9 @@ EncodedInstructions RcmModelImpl::encode(const torch::Tensor& tokens, const torc
   return {text.states, text_keys_->forward(text.states), text.mask, text.summary};
 }
 
-torch::Tensor RcmModelImpl::noAction(std::int64_t batch) const { return torch::zeros({batch, std::int64_t(inputDim())}); }
+torch::Tensor RcmModelImpl::noAction(std::int64_t batch) const {
+  return torch::zeros({batch, std::int64_t(inputDim())});
+}
 
 torch::Tensor RcmModelImpl::repeatOrientation(const torch::Tensor& x) const {
   const int k = config_.orientation_repeat;
@@ -155,12 +156,12 @@ double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
   const double F = c.inputDim(), H = c.decoder_hidden, A = c.attention_dim, E2 = 2.0 * c.encoder_hidden;
   const double in = c.prev_action_input ? 2 * F : F;
   double m = 0;
-  m += kNumViews * F * A;                    // view keys
-  m += 2 * (H * A + kNumViews * (A + F));    // view attention (query, scores, context)
-  m += 4 * H * (in + H) + 4 * H * (H + H);   // two LSTM cells
-  m += H * A + L * (A + E2);                 // text attention
-  m += E2 * A + kNumViews * (A + F);         // visual attention
-  m += (H + E2 + F) * A + K * F * A + K * A; // action predictor
+  m += kNumViews * F * A;                     // view keys
+  m += 2 * (H * A + kNumViews * (A + F));     // view attention (query, scores, context)
+  m += 4 * H * (in + H) + 4 * H * (H + H);    // two LSTM cells
+  m += H * A + L * (A + E2);                  // text attention
+  m += E2 * A + kNumViews * (A + F);          // visual attention
+  m += (H + E2 + F) * A + K * F * A + K * A;  // action predictor
   if (c.candidate_context) m += K * 4 * A;
   if (c.env_loss != EnvLoss::kNone) m += H * c.classifier_hidden + c.classifier_hidden * c.num_houses;
   return m;

@@ -18,10 +18,10 @@
 namespace emnav::agent {
 
 struct EncodedInstructions {
-  torch::Tensor states;  // [B, L, 2E]
-  torch::Tensor keys;    // [B, L, A] states projected for attention, once per episode
-  torch::Tensor mask;    // [B, L] bool
-  torch::Tensor summary; // [B, 2E]
+  torch::Tensor states;   // [B, L, 2E]
+  torch::Tensor keys;     // [B, L, A] states projected for attention, once per episode
+  torch::Tensor mask;     // [B, L] bool
+  torch::Tensor summary;  // [B, 2E]
 };
 
 struct StepOutput {

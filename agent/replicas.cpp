@@ -16,8 +16,10 @@ void averageGradients(RcmModel& master, const std::vector<RcmModel*>& replicas) 
       const auto& g = other[i].grad();
       if (!g.defined()) continue;
       auto& mg = params[i].mutable_grad();
-      if (mg.defined()) mg.add_(g);
-      else mg = g.clone();
+      if (mg.defined())
+        mg.add_(g);
+      else
+        mg = g.clone();
     }
   }
   const double n = double(1 + replicas.size());

@@ -10,8 +10,8 @@ namespace emnav::agent {
 namespace {
 
 const char* kDirWords[4] = {"north", "east", "south", "west"};
-const std::vector<std::string> kChatter = {"hello", "where", "should", "i", "go", "?", "the", "goal",
-                                           "is", "near", "you", "ok", "thanks", "head", "room"};
+const std::vector<std::string> kChatter = {"hello", "where", "should", "i",  "go",     "?",    "the", "goal",
+                                           "is",    "near",  "you",    "ok", "thanks", "head", "room"};
 
 int gridDistance(int a, int b, int g) { return std::abs(a % g - b % g) + std::abs(a / g - b / g); }
 

@@ -16,8 +16,8 @@ namespace emnav::agent {
 
 struct SyntheticWorldConfig {
   int houses = 2;
-  int grid = 4;             // grid x grid nodes per house
-  int feature_dim = 20;     // including the 4 orientation values
+  int grid = 4;                      // grid x grid nodes per house
+  int feature_dim = 20;              // including the 4 orientation values
   int min_route = 2, max_route = 4;  // moves per route
   int episodes_per_house = 64;
   double ndh_fraction = 0.5;

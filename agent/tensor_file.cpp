@@ -14,8 +14,8 @@
 namespace emnav::agent {
 
 void writeTensorFile(const std::filesystem::path& path, const std::string& format, const std::string& dtype,
-                     const std::vector<std::size_t>& shape, const std::vector<ViewpointKey>& keys,
-                     const void* data, std::size_t bytes, const nlohmann::json& extra) {
+                     const std::vector<std::size_t>& shape, const std::vector<ViewpointKey>& keys, const void* data,
+                     std::size_t bytes, const nlohmann::json& extra) {
   if (shape.empty() || shape[0] != keys.size()) throw Error(path.string(), "shape and keys disagree");
   nlohmann::json h;
   h["format"] = format;
@@ -41,8 +41,13 @@ void writeTensorFile(const std::filesystem::path& path, const std::string& forma
 }
 
 MappedTensorFile::MappedTensorFile(MappedTensorFile&& o) noexcept
-    : map(o.map), map_size(o.map_size), data(o.data), shape(std::move(o.shape)), keys(std::move(o.keys)),
-      index(std::move(o.index)), extra(std::move(o.extra)) {
+    : map(o.map),
+      map_size(o.map_size),
+      data(o.data),
+      shape(std::move(o.shape)),
+      keys(std::move(o.keys)),
+      index(std::move(o.index)),
+      extra(std::move(o.extra)) {
   o.map = nullptr;
 }
 
@@ -50,8 +55,8 @@ MappedTensorFile::~MappedTensorFile() {
   if (map) ::munmap(map, map_size);
 }
 
-MappedTensorFile mapTensorFile(const std::filesystem::path& path, const std::string& format,
-                               const std::string& dtype, std::size_t element_size, const std::string& what) {
+MappedTensorFile mapTensorFile(const std::filesystem::path& path, const std::string& format, const std::string& dtype,
+                               std::size_t element_size, const std::string& what) {
   const std::string file = path.string();
   MappedTensorFile f;
   const int fd = ::open(path.c_str(), O_RDONLY);
@@ -87,8 +92,7 @@ MappedTensorFile mapTensorFile(const std::filesystem::path& path, const std::str
     if (!index.is_array() || index.size() != f.shape[0]) throw Error(file, "header: index and shape disagree");
     for (std::size_t i = 0; i < index.size(); ++i) {
       ViewpointKey key(index[i].at(0).get<std::string>(), index[i].at(1).get<std::string>());
-      if (!f.index.emplace(key, i).second)
-        throw Error(file, "header: duplicate entry " + key.first + "/" + key.second);
+      if (!f.index.emplace(key, i).second) throw Error(file, "header: duplicate entry " + key.first + "/" + key.second);
       f.keys.push_back(std::move(key));
     }
     if (h.contains("extra")) f.extra = h["extra"];

@@ -23,8 +23,8 @@ using ViewpointKey = std::pair<std::string, std::string>;  // (scan, viewpoint)
 
 // Writes header + `bytes` bytes of data atomically; shape[0] must be keys.size().
 void writeTensorFile(const std::filesystem::path& path, const std::string& format, const std::string& dtype,
-                     const std::vector<std::size_t>& shape, const std::vector<ViewpointKey>& keys,
-                     const void* data, std::size_t bytes, const nlohmann::json& extra);
+                     const std::vector<std::size_t>& shape, const std::vector<ViewpointKey>& keys, const void* data,
+                     std::size_t bytes, const nlohmann::json& extra);
 
 // A mapped file whose header has been checked (format, dtype, size = offset + prod(shape) *
 // element_size, index length = shape[0], no duplicate keys). Move-only; unmaps on destruction
@@ -47,7 +47,7 @@ struct MappedTensorFile {
 };
 
 // Throws emnav::Error naming the file ("not an emnav <what>", "file size does not match ...").
-MappedTensorFile mapTensorFile(const std::filesystem::path& path, const std::string& format,
-                               const std::string& dtype, std::size_t element_size, const std::string& what);
+MappedTensorFile mapTensorFile(const std::filesystem::path& path, const std::string& format, const std::string& dtype,
+                               std::size_t element_size, const std::string& what);
 
 }  // namespace emnav::agent

@@ -101,7 +101,10 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   const auto& m = cfg.model;
   const std::int64_t B = o.batch, F = m.feature_dim, A = m.attention_dim, H = m.decoder_hidden;
   const std::int64_t in = m.prev_action_input ? 2 * F : F;
-  struct Shape { const char* name; std::int64_t m, k, n; };
+  struct Shape {
+    const char* name;
+    std::int64_t m, k, n;
+  };
   std::vector<Shape> shapes = {{"view_keys [B*36 x F] * [F x A]", B * kNumViews, F, A},
                                {"trajectory LSTM input [B x in] * [in x 4H]", B, in, 4 * H},
                                {"candidate projection [B*K x F] * [F x A]", B * 5, F, A}};

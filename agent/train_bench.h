@@ -12,9 +12,9 @@ namespace emnav::agent {
 struct TrainBenchOptions {
   std::string preset = "small";
   int batch = 32;
-  int iterations = 5;   // timed, after one warm-up
+  int iterations = 5;  // timed, after one warm-up
   int threads = 2;
-  int workers = 1;      // TrainConfig::workers (data-parallel threads)
+  int workers = 1;  // TrainConfig::workers (data-parallel threads)
   int vln_tokens = 30, ndh_tokens = 80;
   int min_steps = 6, max_steps = 15;
   double teacher_fraction = 0.5;
@@ -25,7 +25,7 @@ struct TrainBenchResult {
   std::string preset;
   int batch = 0, iterations = 0, threads = 0, workers = 1;
   double ms_per_iteration = 0, episodes_per_second = 0;
-  double actor_ms = 0, learner_ms = 0;   // per iteration
+  double actor_ms = 0, learner_ms = 0;  // per iteration
   double steps_per_episode = 0;
   std::int64_t parameters = 0;
   // The ceiling: the largest layer as one dense product [m x k] * [k x n].

@@ -205,7 +205,8 @@ void Trainer::load(const std::filesystem::path& path) {
   m.pullAll();
   m.iteration = meta.iteration;
   try {
-    for (std::size_t w = 0; w < m.workers.size(); ++w) m.workers[w].actor->setRngState(meta.strings.at(Impl::rngKey(w)));
+    for (std::size_t w = 0; w < m.workers.size(); ++w)
+      m.workers[w].actor->setRngState(meta.strings.at(Impl::rngKey(w)));
     std::istringstream is(meta.strings.at("sampler"));
     if (!(is >> m.epoch >> m.cursor)) throw std::invalid_argument("sampler");
   } catch (const std::exception& e) {

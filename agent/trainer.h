@@ -18,8 +18,9 @@ namespace emnav::agent {
 
 struct IterationStats {
   std::int64_t iteration = 0;  // after this update
-  double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, env_accuracy = 0, entropy = 0;
-  double mean_reward = 0;      // of the sampled trajectories
+  double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, env_accuracy = 0,
+         entropy = 0;
+  double mean_reward = 0;  // of the sampled trajectories
   int episodes = 0, steps = 0;
   double actor_seconds = 0, learner_seconds = 0;
 };
@@ -39,7 +40,7 @@ class Trainer {
   std::vector<Trajectory> rollout(const std::vector<Episode>& episodes, ActMode mode);
 
   void save(const std::filesystem::path& path);
-  void load(const std::filesystem::path& path);  // resumes exactly: parameters, Adam, RNGs, sampler
+  void load(const std::filesystem::path& path);            // resumes exactly: parameters, Adam, RNGs, sampler
   void loadParameters(const std::filesystem::path& path);  // evaluation only
   std::int64_t iteration() const;
 

@@ -16,8 +16,8 @@ enum class ActMode : std::uint8_t {
 
 struct TrajectoryStep {
   Observation observation;
-  int action = 0;             // the action taken
-  float behaviour_logp = 0;   // log-probability of `action` under the actor's policy
+  int action = 0;            // the action taken
+  float behaviour_logp = 0;  // log-probability of `action` under the actor's policy
   float reward = 0;
   // Greedy steps only: the policy's probability of each of the observation's candidates.
   std::vector<float> probabilities;

@@ -4,8 +4,8 @@ namespace emnav::agent {
 
 TrajectoryEncoderImpl::TrajectoryEncoderImpl(int input_dim, int hidden, double dropout) : hidden_(hidden) {
   for (int l = 0; l < kLayers; ++l)
-    cells_.push_back(register_module("cell" + std::to_string(l),
-                                     torch::nn::LSTMCell(l == 0 ? input_dim : hidden, hidden)));
+    cells_.push_back(
+        register_module("cell" + std::to_string(l), torch::nn::LSTMCell(l == 0 ? input_dim : hidden, hidden)));
   dropout_ = register_module("dropout", torch::nn::Dropout(dropout));
 }
 

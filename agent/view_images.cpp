@@ -19,8 +19,8 @@ void writeViewImages(const std::filesystem::path& path, int width, int height,
   if (data.size() != keys.size() * per_row)
     throw Error(path.string(), "view image data size does not match keys x 36 x height x width x 3");
   writeTensorFile(path, kFormat, "uint8",
-                  {keys.size(), std::size_t(kNumViews), std::size_t(height), std::size_t(width), 3}, keys,
-                  data.data(), data.size(), extra);
+                  {keys.size(), std::size_t(kNumViews), std::size_t(height), std::size_t(width), 3}, keys, data.data(),
+                  data.size(), extra);
 }
 
 std::shared_ptr<const ViewImages> ViewImages::open(const std::filesystem::path& path) {
@@ -46,8 +46,7 @@ ViewImages::~ViewImages() {
 
 std::shared_ptr<const std::uint8_t> ViewImages::views(const std::string& scan, const std::string& viewpoint) const {
   auto it = index_.find({scan, viewpoint});
-  if (it == index_.end())
-    throw Error(path_, "no view images for viewpoint '" + viewpoint + "' of scan '" + scan + "'");
+  if (it == index_.end()) throw Error(path_, "no view images for viewpoint '" + viewpoint + "' of scan '" + scan + "'");
   const std::size_t per_row = std::size_t(kNumViews) * std::size_t(height_) * std::size_t(width_) * 3;
   return std::shared_ptr<const std::uint8_t>(self_.lock(), data_ + it->second * per_row);
 }

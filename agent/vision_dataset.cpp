@@ -1,14 +1,14 @@
 #include "agent/vision_dataset.h"
 
 #include "assets/core/error.h"
-#include "assets/importer.h"
 #include "assets/core/progress.h"
-#include "render/renderer.h"
+#include "assets/importer.h"
 #include "render/panorama.h"
 #include "render/parallel.h"
-#include "sim/nav/connectivity.h"
+#include "render/renderer.h"
 #include "sim/episodes/task_house.h"
 #include "sim/episodes/task_house_io.h"
+#include "sim/nav/connectivity.h"
 
 #include <unistd.h>
 
@@ -35,8 +35,8 @@ std::vector<VisionHouse> listVisionHouses(const fs::path& houses_dir, const fs::
     h.scan = ref.scan;
     h.split = ref.split;
     h.mesh = ref.dir / "house.glb";
-    if (!fs::exists(h.mesh, ec)) throw Error(h.mesh.string(), "no such file (house '" + ref.scan + "' of " +
-                                                                  index.string() + ")");
+    if (!fs::exists(h.mesh, ec))
+      throw Error(h.mesh.string(), "no such file (house '" + ref.scan + "' of " + index.string() + ")");
     h.connectivity = sim::connectivityPath(graphs_dir, ref.scan);
     if (!fs::exists(h.connectivity, ec))
       throw Error(h.connectivity.string(), "no such file (graph of house '" + ref.scan + "')");
@@ -106,7 +106,8 @@ std::vector<std::uint8_t> visibleRoomTypes(const render::ImageI& region_image, c
     if (it != room_types.end() && *it == scene.regions[r].label) type_of[r] = int(it - room_types.begin());
   }
   for (int r : region_image.data)
-    if (r >= 0 && std::size_t(r) < type_of.size() && type_of[std::size_t(r)] >= 0) ++count[std::size_t(type_of[std::size_t(r)])];
+    if (r >= 0 && std::size_t(r) < type_of.size() && type_of[std::size_t(r)] >= 0)
+      ++count[std::size_t(type_of[std::size_t(r)])];
   std::vector<std::uint8_t> out(room_types.size(), 0);
   const double need = min_fraction * double(region_image.data.size());
   for (std::size_t t = 0; t < count.size(); ++t) out[t] = count[t] > 0 && double(count[t]) >= need;
@@ -191,7 +192,8 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
         renderer->renderViews(render::panoramaPoses(g.node(i).position), k, opt, frames);
         for (int v = 0; v < 36; ++v) {
           const render::Frame& f = frames[std::size_t(v)];
-          std::copy(f.rgb.data.begin(), f.rgb.data.end(), vs.rgb.begin() + std::ptrdiff_t((node * 36 + v) * vs.imageBytes()));
+          std::copy(f.rgb.data.begin(), f.rgb.data.end(),
+                    vs.rgb.begin() + std::ptrdiff_t((node * 36 + v) * vs.imageBytes()));
           const auto vis = visibleCategories(f.category, *scene, labels.categories, cfg.object_min_fraction);
           std::copy(vis.begin(), vis.end(), vs.objects.begin() + std::ptrdiff_t((node * 36 + v) * cats));
           const auto seen = visibleRoomTypes(f.region, *scene, labels.room_types, cfg.room_view_min_fraction);

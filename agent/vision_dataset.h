@@ -38,7 +38,7 @@ constexpr float kNearDepth = 0.1f, kFarDepth = 20.0f;
 struct VisionHouse {
   std::string scan, split;  // split: train | val_unseen | test (houses.json)
   std::filesystem::path mesh, connectivity;
-  assets::ScenePtr scene;   // null until loaded (renderViewSet loads it when null)
+  assets::ScenePtr scene;  // null until loaded (renderViewSet loads it when null)
   sim::NavGraphPtr graph;
 };
 
@@ -69,10 +69,10 @@ struct ViewSetConfig {
 };
 
 struct ViewNode {
-  int house = 0;           // index into ViewSet::scans
-  std::string viewpoint;   // nav-graph node id
-  int room = -1;           // index into room_types, -1 outside rooms
-  int region = -1;         // scene region index, -1 outside rooms
+  int house = 0;          // index into ViewSet::scans
+  std::string viewpoint;  // nav-graph node id
+  int room = -1;          // index into room_types, -1 outside rooms
+  int region = -1;        // scene region index, -1 outside rooms
 };
 
 // Every view of every node, in house order then graph node order then viewIndex order.
@@ -81,10 +81,10 @@ struct ViewSet {
   LabelSpace labels;
   std::vector<std::string> scans, splits;  // per house
   std::vector<ViewNode> nodes;
-  std::vector<std::uint8_t> rgb;      // [nodes, 36, height, width, 3]
-  std::vector<std::uint8_t> objects;  // [nodes, 36, categories] 0/1
+  std::vector<std::uint8_t> rgb;         // [nodes, 36, height, width, 3]
+  std::vector<std::uint8_t> objects;     // [nodes, 36, categories] 0/1
   std::vector<std::uint8_t> view_rooms;  // [nodes, 36, room_types] 0/1
-  std::vector<float> depth;           // [nodes, 36, depth_rows * depth_cols] log metres
+  std::vector<float> depth;              // [nodes, 36, depth_rows * depth_cols] log metres
   double render_seconds = 0, load_seconds = 0;
 
   std::size_t imageBytes() const { return std::size_t(width) * std::size_t(height) * 3; }
@@ -92,7 +92,9 @@ struct ViewSet {
   const std::uint8_t* image(std::size_t node, int view) const {
     return rgb.data() + (node * 36 + std::size_t(view)) * imageBytes();
   }
-  bool isSplit(std::size_t node, const std::string& split) const { return splits[std::size_t(nodes[node].house)] == split; }
+  bool isSplit(std::size_t node, const std::string& split) const {
+    return splits[std::size_t(nodes[node].house)] == split;
+  }
 };
 
 // Renders and labels every view (houses in parallel on cfg.threads threads, one Embree

@@ -197,12 +197,8 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
   report["views"] = {{"train", views_per_split[0]}, {"val_unseen", views_per_split[1]}, {"test", views_per_split[2]}};
   report["pretraining"] = training;
   report["evaluation"] = eval;
-  report["seconds"] = {{"load_scenes", load_s},
-                       {"render", render_s},
-                       {"pretrain", training["seconds"]},
-                       {"evaluate", eval_s},
-                       {"features", feat_s},
-                       {"total", since(t_start)}};
+  report["seconds"] = {{"load_scenes", load_s}, {"render", render_s}, {"pretrain", training["seconds"]},
+                       {"evaluate", eval_s},    {"features", feat_s}, {"total", since(t_start)}};
   report["files"] = {{"features", "features.bin"}, {"model", "vision.pt"}};
   if (save_images) report["files"]["images"] = "views.bin";
   writeJsonAtomic(out.tmp() / "vision_report.json", report);

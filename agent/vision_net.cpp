@@ -35,20 +35,21 @@ VisionNetImpl::VisionNetImpl(const VisionNetConfig& config) : config_(config) {
   register_module("trunk", trunk_);
   project_ = register_module("project", torch::nn::Linear(in * w * h, config_.feature_dim));
   // Heads of size >= 1 so that an untrained config (no label names yet) still builds.
-  room_head_ = register_module("room_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_room_types)));
+  room_head_ =
+      register_module("room_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_room_types)));
   object_head_ =
       register_module("object_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_categories)));
-  depth_head_ = register_module("depth_head",
-                                torch::nn::Linear(config_.feature_dim, config_.depth_rows * config_.depth_cols));
+  depth_head_ =
+      register_module("depth_head", torch::nn::Linear(config_.feature_dim, config_.depth_rows * config_.depth_cols));
   // Registered last so that the other layers start from the same draws as without it.
   view_room_head_ =
       register_module("view_room_head", torch::nn::Linear(config_.feature_dim, std::max(1, config_.num_room_types)));
 }
 
 torch::Tensor VisionNetImpl::features(const torch::Tensor& images) {
-  TORCH_CHECK(images.dim() == 4 && images.size(1) == 3 && images.size(2) == config_.height &&
-                  images.size(3) == config_.width,
-              "VisionNet expects [N, 3, ", config_.height, ", ", config_.width, "], got ", images.sizes());
+  TORCH_CHECK(
+      images.dim() == 4 && images.size(1) == 3 && images.size(2) == config_.height && images.size(3) == config_.width,
+      "VisionNet expects [N, 3, ", config_.height, ", ", config_.width, "], got ", images.sizes());
   return torch::relu(project_->forward(trunk_->forward(images).flatten(1)));
 }
 

@@ -11,11 +11,11 @@
 namespace emnav::agent {
 
 struct VisionOutput {
-  torch::Tensor features;     // [N, feature_dim]
-  torch::Tensor room_logits;  // [N, num_room_types]
-  torch::Tensor object_logits;  // [N, num_categories] (multi-label, sigmoid)
+  torch::Tensor features;          // [N, feature_dim]
+  torch::Tensor room_logits;       // [N, num_room_types]
+  torch::Tensor object_logits;     // [N, num_categories] (multi-label, sigmoid)
   torch::Tensor view_room_logits;  // [N, num_room_types] room types seen (multi-label, sigmoid)
-  torch::Tensor depth;        // [N, depth_rows * depth_cols] coarse log-depth
+  torch::Tensor depth;             // [N, depth_rows * depth_cols] coarse log-depth
 };
 
 class VisionNetImpl : public torch::nn::Module {

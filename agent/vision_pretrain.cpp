@@ -27,9 +27,9 @@ std::vector<std::size_t> nodesOf(const ViewSet& vs, const std::string& split) {
 }
 
 struct Targets {
-  torch::Tensor room;     // [B] long, -1 = no room
-  torch::Tensor objects;  // [B, C] float
-  torch::Tensor depth;    // [B, cells] float
+  torch::Tensor room;        // [B] long, -1 = no room
+  torch::Tensor objects;     // [B, C] float
+  torch::Tensor depth;       // [B, cells] float
   torch::Tensor view_rooms;  // [B, T] float
 };
 
@@ -169,7 +169,8 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
     std::size_t seen = 0;
     std::bernoulli_distribution coin(0.5);
     for (std::size_t b = 0; b < batches; ++b) {
-      const std::size_t lo = b * std::size_t(cfg.batch_size), hi = std::min(ids.size(), lo + std::size_t(cfg.batch_size));
+      const std::size_t lo = b * std::size_t(cfg.batch_size),
+                        hi = std::min(ids.size(), lo + std::size_t(cfg.batch_size));
       if (hi - lo < 2) continue;  // batch norm needs two samples
       std::vector<std::size_t> batch(ids.begin() + std::ptrdiff_t(lo), ids.begin() + std::ptrdiff_t(hi));
       std::vector<bool> flip(batch.size());
@@ -302,10 +303,11 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
     const auto majority_rule =
         torch::tensor(std::vector<std::int64_t>(rule.begin(), rule.end())).gt(0).unsqueeze(0).expand_as(ones);
     const auto truth = t.objects.narrow(1, 0, std::int64_t(cats)).gt(0.5);
-    objects = {{"model", f1(obj.narrow(1, 0, std::int64_t(cats)).gt(0), truth)},
-               {"all_categories", f1(ones, truth)},
-               {"train_majority", f1(majority_rule.clone(), truth)},
-               {"positives_per_view", t.objects.narrow(1, 0, std::int64_t(cats)).sum().item<double>() / double(ids.size())}};
+    objects = {
+        {"model", f1(obj.narrow(1, 0, std::int64_t(cats)).gt(0), truth)},
+        {"all_categories", f1(ones, truth)},
+        {"train_majority", f1(majority_rule.clone(), truth)},
+        {"positives_per_view", t.objects.narrow(1, 0, std::int64_t(cats)).sum().item<double>() / double(ids.size())}};
   }
 
   // Room types seen, against the rule "the camera's true room alone" (an oracle for the own
@@ -338,12 +340,13 @@ nlohmann::json evaluateVisionOutputs(const ViewSet& vs, const std::string& split
   return {{"split", split},
           {"nodes", nodes.size()},
           {"views", ids.size()},
-          {"room", {{"accuracy", ratio(correct_view, views_with_room)},
-                    {"node_accuracy", ratio(correct_node, nodes_with_room)},
-                    {"chance", types > 0 ? 1.0 / types : 0.0},
-                    {"majority", ratio(correct_majority, views_with_room)},
-                    {"majority_class", types > 0 ? vs.labels.room_types[std::size_t(majority)] : ""},
-                    {"views", views_with_room}}},
+          {"room",
+           {{"accuracy", ratio(correct_view, views_with_room)},
+            {"node_accuracy", ratio(correct_node, nodes_with_room)},
+            {"chance", types > 0 ? 1.0 / types : 0.0},
+            {"majority", ratio(correct_majority, views_with_room)},
+            {"majority_class", types > 0 ? vs.labels.room_types[std::size_t(majority)] : ""},
+            {"views", views_with_room}}},
           {"objects", objects},
           {"view_rooms", view_rooms},
           {"depth", {{"log_mae", depth_mae}, {"train_mean_log_mae", depth_base}}}};

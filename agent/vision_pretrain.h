@@ -37,7 +37,6 @@ nlohmann::json evaluateVisionNet(VisionNet& net, const ViewSet& views, const std
 nlohmann::json evaluateVisionOutputs(const ViewSet& views, const std::string& split, const VisionOutput& outputs);
 
 // Views (node * 36 + view) to float NCHW input; `flip` mirrors the listed ones (same length).
-torch::Tensor viewBatch(const ViewSet& views, const std::vector<std::size_t>& ids,
-                        const std::vector<bool>& flip = {});
+torch::Tensor viewBatch(const ViewSet& views, const std::vector<std::size_t>& ids, const std::vector<bool>& flip = {});
 
 }  // namespace emnav::agent

@@ -51,9 +51,7 @@ std::vector<int> Vocabulary::encode(const std::vector<std::string>& tokens, int 
   return ids;
 }
 
-nlohmann::json Vocabulary::toJson() const {
-  return std::vector<std::string>(words_.begin() + 2, words_.end());
-}
+nlohmann::json Vocabulary::toJson() const { return std::vector<std::string>(words_.begin() + 2, words_.end()); }
 
 Vocabulary Vocabulary::fromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_array()) throw Error(where, "vocabulary: expected a list of tokens");

@@ -7,9 +7,9 @@
 #include "assets/ply_writer.h"
 #include "assets/semantics.h"
 
-#include <assimp/Exporter.hpp>
 #include <assimp/material.h>
 #include <assimp/scene.h>
+#include <assimp/Exporter.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -37,7 +37,8 @@ std::string lowerExt(const fs::path& p) {
 
 std::string encodePng(const Texture& t) {
   int len = 0;
-  unsigned char* png = stbi_write_png_to_mem(t.texels.data(), t.width * t.channels, t.width, t.height, t.channels, &len);
+  unsigned char* png =
+      stbi_write_png_to_mem(t.texels.data(), t.width * t.channels, t.width, t.height, t.channels, &len);
   if (!png) throw Error(t.source, "cannot encode texture as PNG");
   std::string out(reinterpret_cast<const char*>(png), std::size_t(len));
   std::free(png);
@@ -61,9 +62,9 @@ struct VKeyHash {
 struct Format {
   const char* assimp_id;  // for assimp's exporter; "" = our own writer (glTF, PLY)
   bool gltf;
-  bool y_up;          // the format's own convention
-  bool embed;         // textures inside the file
-  bool vertex_colors; // materials do not survive: carry colours per vertex
+  bool y_up;           // the format's own convention
+  bool embed;          // textures inside the file
+  bool vertex_colors;  // materials do not survive: carry colours per vertex
 };
 
 Format formatOf(const fs::path& path) {
@@ -175,12 +176,13 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
   if (fmt.gltf) {
     files = writeGltf(path.filename().string(), stem, fmt.embed, nodes, meshes, mats, pngs);
   } else if (fmt.vertex_colors) {
-    files.emplace_back(path.filename().string(),
-                       writePly(meshes, mats, "written by emnav; objects and rooms in " + path.filename().string() +
-                                                  ".semantics.json"));
+    files.emplace_back(path.filename().string(), writePly(meshes, mats,
+                                                          "written by emnav; objects and rooms in " +
+                                                              path.filename().string() + ".semantics.json"));
   } else {
     files.emplace_back(path.filename().string(), std::string());
-    for (std::size_t i = 0; i < pngs.size(); ++i) files.emplace_back(stem + "_texture_" + std::to_string(i) + ".png", pngs[i]);
+    for (std::size_t i = 0; i < pngs.size(); ++i)
+      files.emplace_back(stem + "_texture_" + std::to_string(i) + ".png", pngs[i]);
   }
 
   // OBJ goes through assimp's exporter.
@@ -282,8 +284,8 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
     ordered.triangle_object.reserve(ntri);
     for (std::uint32_t t : order) {
       ordered.triangles.push_back(scene.triangles[t]);
-      ordered.triangle_object.push_back(scene.triangle_object[t] > 0 && scene.triangle_object[t] <= nobj
-                                            ? scene.triangle_object[t] : 0);
+      ordered.triangle_object.push_back(
+          scene.triangle_object[t] > 0 && scene.triangle_object[t] <= nobj ? scene.triangle_object[t] : 0);
     }
     nlohmann::json j = semanticsToJson(ordered);
     j["up"] = y_up ? "y" : "z";

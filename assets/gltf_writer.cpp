@@ -61,15 +61,21 @@ std::vector<std::pair<std::string, std::string>> writeGltf(const std::string& fi
       std::fill(lo, lo + 3, std::numeric_limits<float>::infinity());
       std::fill(hi, hi + 3, -std::numeric_limits<float>::infinity());
       for (std::size_t v = 0; v < nv; ++v)
-        for (int k = 0; k < 3; ++k) lo[k] = std::min(lo[k], m.positions[3 * v + k]), hi[k] = std::max(hi[k], m.positions[3 * v + k]);
+        for (int k = 0; k < 3; ++k)
+          lo[k] = std::min(lo[k], m.positions[3 * v + k]), hi[k] = std::max(hi[k], m.positions[3 * v + k]);
       json attrs;
       accessors.push_back({{"bufferView", bin.view(m.positions.data(), m.positions.size() * 4, kArrayBuffer, views)},
-                           {"componentType", kFloat}, {"count", nv}, {"type", "VEC3"},
-                           {"min", {lo[0], lo[1], lo[2]}}, {"max", {hi[0], hi[1], hi[2]}}});
+                           {"componentType", kFloat},
+                           {"count", nv},
+                           {"type", "VEC3"},
+                           {"min", {lo[0], lo[1], lo[2]}},
+                           {"max", {hi[0], hi[1], hi[2]}}});
       attrs["POSITION"] = accessors.size() - 1;
       if (m.normals.size() == m.positions.size()) {
         accessors.push_back({{"bufferView", bin.view(m.normals.data(), m.normals.size() * 4, kArrayBuffer, views)},
-                             {"componentType", kFloat}, {"count", nv}, {"type", "VEC3"}});
+                             {"componentType", kFloat},
+                             {"count", nv},
+                             {"type", "VEC3"}});
         attrs["NORMAL"] = accessors.size() - 1;
       }
       if (m.uvs.size() == 2 * nv) {
@@ -77,12 +83,17 @@ std::vector<std::pair<std::string, std::string>> writeGltf(const std::string& fi
         std::vector<float> uv(m.uvs);
         for (std::size_t v = 0; v < nv; ++v) uv[2 * v + 1] = 1.0f - uv[2 * v + 1];
         accessors.push_back({{"bufferView", bin.view(uv.data(), uv.size() * 4, kArrayBuffer, views)},
-                             {"componentType", kFloat}, {"count", nv}, {"type", "VEC2"}});
+                             {"componentType", kFloat},
+                             {"count", nv},
+                             {"type", "VEC2"}});
         attrs["TEXCOORD_0"] = accessors.size() - 1;
       }
       accessors.push_back({{"bufferView", bin.view(m.indices.data(), m.indices.size() * 4, kElementArrayBuffer, views)},
-                           {"componentType", kUint}, {"count", m.indices.size()}, {"type", "SCALAR"}});
-      prims.push_back({{"attributes", attrs}, {"indices", accessors.size() - 1}, {"material", m.material}, {"mode", 4}});
+                           {"componentType", kUint},
+                           {"count", m.indices.size()},
+                           {"type", "SCALAR"}});
+      prims.push_back(
+          {{"attributes", attrs}, {"indices", accessors.size() - 1}, {"material", m.material}, {"mode", 4}});
     }
     if (prims.empty()) continue;
     gmeshes.push_back({{"name", nodes[n].name}, {"primitives", std::move(prims)}});

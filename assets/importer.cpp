@@ -9,12 +9,12 @@
 #include "assets/texture_io.h"
 #include "assets/validate.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <assimp/Importer.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cctype>
 #include <cmath>
@@ -253,7 +253,8 @@ class Loader {
       aiString name;
       if (am->Get(AI_MATKEY_NAME, name) == aiReturn_SUCCESS) mm.name = name.C_Str();
       aiColor4D c;
-      if (am->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS || am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS)
+      if (am->Get(AI_MATKEY_BASE_COLOR, c) == aiReturn_SUCCESS ||
+          am->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS)
         mm.diffuse = Vec3(c.r, c.g, c.b).cwiseMax(0.0f).cwiseMin(1.0f);
       aiString tex;
       if (am->GetTexture(aiTextureType_DIFFUSE, 0, &tex) == aiReturn_SUCCESS ||
@@ -400,8 +401,8 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
   // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
   if (ext == ".ifc") imp.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
-  const unsigned flags = aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals |
-                         aiProcess_SortByPType;
+  const unsigned flags =
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
   const aiScene* ai = imp.ReadFile(file, flags);
   if (!ai) throw Error(file, "cannot read: " + oneLine(imp.GetErrorString()));
   if (!ai->mRootNode) throw Error(file, "cannot read: the file has no scene graph");

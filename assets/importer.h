@@ -26,10 +26,10 @@
 namespace emnav::assets {
 
 struct ImportOptions {
-  std::string up = "auto";  // "auto" (from the format: glTF/OBJ/IFC... are y-up), "y" or "z"
-  float scale = 1.0f;       // multiplies positions after the axis change (e.g. 0.01 for cm)
-  bool load_sidecar = true; // read <mesh>.semantics.json if it exists
-  bool log_warnings = true; // also log warnings with spdlog (off when the caller reports them)
+  std::string up = "auto";   // "auto" (from the format: glTF/OBJ/IFC... are y-up), "y" or "z"
+  float scale = 1.0f;        // multiplies positions after the axis change (e.g. 0.01 for cm)
+  bool load_sidecar = true;  // read <mesh>.semantics.json if it exists
+  bool log_warnings = true;  // also log warnings with spdlog (off when the caller reports them)
 };
 
 // Throws emnav::Error("FILE: problem") for a missing, unreadable or corrupt file, no

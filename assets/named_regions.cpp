@@ -46,7 +46,8 @@ std::string roomNameOfNode(const std::string& node_name) {
   for (char c : node_name) lower += char(std::tolower(static_cast<unsigned char>(c)));
   for (const char* prefix : {"room", "floor"}) {
     const std::size_t n = std::char_traits<char>::length(prefix);
-    if (lower.size() > n + 1 && lower.compare(0, n, prefix) == 0 && (lower[n] == '_' || lower[n] == '-' || lower[n] == ' ')) {
+    if (lower.size() > n + 1 && lower.compare(0, n, prefix) == 0 &&
+        (lower[n] == '_' || lower[n] == '-' || lower[n] == ' ')) {
       // "floor_0" (an object named by its category) and "Floor_Mesh" name no room.
       const std::string rest = node_name.substr(n + 1);
       return categoryFromNodeName(rest).empty() ? "" : rest;
@@ -122,7 +123,8 @@ void addNamedRegions(Scene& scene, const std::vector<RegionShape>& shapes, std::
     probe.polygon = f.outline;
     if (f.outline.size() < 3 || probe.area() < 0.25f) {
       if (warnings)
-        warnings->push_back(scene.source + ": room '" + s.name + "': no floor outline of 0.25 m² or more; not a region");
+        warnings->push_back(scene.source + ": room '" + s.name +
+                            "': no floor outline of 0.25 m² or more; not a region");
       continue;
     }
     found.push_back(std::move(f));

@@ -28,16 +28,38 @@ std::string lower(std::string s) {
 
 // IFC entity (without the "Ifc" prefix, lower case) -> category.
 std::string ifcCategory(const std::string& entity) {
-  static const std::pair<const char*, const char*> table[] = {
-      {"wallstandardcase", "wall"}, {"wallelementedcase", "wall"}, {"curtainwall", "wall"},
-      {"wall", "wall"}, {"slab", "slab"}, {"roof", "roof"}, {"door", "door"}, {"window", "window"},
-      {"stairflight", "stairs"}, {"stair", "stairs"}, {"ramp", "ramp"}, {"rampflight", "ramp"},
-      {"railing", "railing"}, {"column", "column"}, {"beam", "beam"}, {"covering", "covering"},
-      {"plate", "plate"}, {"member", "member"}, {"footing", "footing"}, {"pile", "pile"},
-      {"furnishingelement", "furniture"}, {"furniture", "furniture"}, {"site", "terrain"},
-      {"space", "space"}, {"opening", "opening"}, {"openingelement", "opening"},
-      {"flowterminal", "fixture"}, {"sanitaryterminal", "fixture"}, {"lightfixture", "light"},
-      {"buildingelementproxy", "object"}, {"chimney", "chimney"}, {"shadingdevice", "shading"}};
+  static const std::pair<const char*, const char*> table[] = {{"wallstandardcase", "wall"},
+                                                              {"wallelementedcase", "wall"},
+                                                              {"curtainwall", "wall"},
+                                                              {"wall", "wall"},
+                                                              {"slab", "slab"},
+                                                              {"roof", "roof"},
+                                                              {"door", "door"},
+                                                              {"window", "window"},
+                                                              {"stairflight", "stairs"},
+                                                              {"stair", "stairs"},
+                                                              {"ramp", "ramp"},
+                                                              {"rampflight", "ramp"},
+                                                              {"railing", "railing"},
+                                                              {"column", "column"},
+                                                              {"beam", "beam"},
+                                                              {"covering", "covering"},
+                                                              {"plate", "plate"},
+                                                              {"member", "member"},
+                                                              {"footing", "footing"},
+                                                              {"pile", "pile"},
+                                                              {"furnishingelement", "furniture"},
+                                                              {"furniture", "furniture"},
+                                                              {"site", "terrain"},
+                                                              {"space", "space"},
+                                                              {"opening", "opening"},
+                                                              {"openingelement", "opening"},
+                                                              {"flowterminal", "fixture"},
+                                                              {"sanitaryterminal", "fixture"},
+                                                              {"lightfixture", "light"},
+                                                              {"buildingelementproxy", "object"},
+                                                              {"chimney", "chimney"},
+                                                              {"shadingdevice", "shading"}};
   for (const auto& [k, v] : table)
     if (entity == k) return v;
   return entity;
@@ -45,11 +67,40 @@ std::string ifcCategory(const std::string& entity) {
 
 // Node names that say nothing about what the geometry is.
 bool isGeneric(const std::string& cat) {
-  static const std::unordered_set<std::string> generic = {
-      "", "mesh", "meshes", "object", "objects", "node", "nodes", "root", "rootnode", "root_node", "scene",
-      "defaultobject", "default", "group", "model", "geometry", "primitive", "primitives", "polygon",
-      "polysurface", "g", "o", "obj", "shape", "sketchup", "untitled", "unnamed", "noname", "null",
-      "emnav_scene", "mappeditem", "ifcmappeditem", "relaggregates", "relcontainedinspatialstructure"};
+  static const std::unordered_set<std::string> generic = {"",
+                                                          "mesh",
+                                                          "meshes",
+                                                          "object",
+                                                          "objects",
+                                                          "node",
+                                                          "nodes",
+                                                          "root",
+                                                          "rootnode",
+                                                          "root_node",
+                                                          "scene",
+                                                          "defaultobject",
+                                                          "default",
+                                                          "group",
+                                                          "model",
+                                                          "geometry",
+                                                          "primitive",
+                                                          "primitives",
+                                                          "polygon",
+                                                          "polysurface",
+                                                          "g",
+                                                          "o",
+                                                          "obj",
+                                                          "shape",
+                                                          "sketchup",
+                                                          "untitled",
+                                                          "unnamed",
+                                                          "noname",
+                                                          "null",
+                                                          "emnav_scene",
+                                                          "mappeditem",
+                                                          "ifcmappeditem",
+                                                          "relaggregates",
+                                                          "relcontainedinspatialstructure"};
   return generic.count(cat) > 0;
 }
 
@@ -61,10 +112,9 @@ std::string categoryFromNodeName(const std::string& node_name) {
   if (auto p = name.find("_$AssimpFbx$"); p != std::string::npos) return "";
   if (!name.empty() && (name[0] == '$' || name[0] == '<')) return "";  // "$RelAggregates", "<PLYRoot>"
   if (name.size() > 3 && name.compare(0, 3, "Ifc") == 0 && std::isupper(static_cast<unsigned char>(name[3]))) {
-    const std::string entity = lower(name.substr(3, name.find('_') == std::string::npos ? std::string::npos
-                                                                                         : name.find('_') - 3));
-    if (entity == "mappeditem" || entity == "building" || entity == "buildingstorey" || entity == "project")
-      return "";
+    const std::string entity =
+        lower(name.substr(3, name.find('_') == std::string::npos ? std::string::npos : name.find('_') - 3));
+    if (entity == "mappeditem" || entity == "building" || entity == "buildingstorey" || entity == "project") return "";
     return ifcCategory(entity);
   }
   // Split into words at separators and lower->upper camelCase boundaries.
@@ -86,14 +136,14 @@ std::string categoryFromNodeName(const std::string& node_name) {
   if (!cur.empty()) words.push_back(cur);
   // Drop trailing numbers, ids and words that name the node's role rather than the thing
   // ("chair_01_02", "Chair_primitive0", "Table_mesh", "Lamp-geo").
-  static const std::unordered_set<std::string> role = {"primitive", "prim", "mesh", "geo", "geom", "geometry",
-                                                       "shape", "obj", "node", "group", "grp", "lod", "part"};
-  while (!words.empty() && (isDigits(words.back()) || looksLikeId(words.back()) ||
-                            (words.size() > 1 && role.count(lower(words.back())))))
+  static const std::unordered_set<std::string> role = {"primitive", "prim", "mesh",  "geo", "geom", "geometry", "shape",
+                                                       "obj",       "node", "group", "grp", "lod",  "part"};
+  while (!words.empty() &&
+         (isDigits(words.back()) || looksLikeId(words.back()) || (words.size() > 1 && role.count(lower(words.back())))))
     words.pop_back();
   std::string out, prev;
   for (const auto& w : words) {
-    if (isDigits(w)) continue;  // "Chair_3_Leg" -> "chair_leg"
+    if (isDigits(w)) continue;       // "Chair_3_Leg" -> "chair_leg"
     if (lower(w) == prev) continue;  // Blender's "<object>_<mesh>": "Cube_Cube.001" -> "cube"
     prev = lower(w);
     if (!out.empty()) out += '_';

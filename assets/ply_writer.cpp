@@ -10,14 +10,14 @@ std::string writePly(const std::vector<ExportMesh>& meshes, const std::vector<Ex
                      const std::string& comment) {
   std::size_t nv = 0, nf = 0;
   for (const auto& m : meshes) nv += m.positions.size() / 3, nf += m.indices.size() / 3;
-  std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment +
-                    "\nelement vertex " + std::to_string(nv) +
+  std::string out = "ply\nformat binary_little_endian 1.0\ncomment " + comment + "\nelement vertex " +
+                    std::to_string(nv) +
                     "\nproperty float x\nproperty float y\nproperty float z"
                     "\nproperty float nx\nproperty float ny\nproperty float nz"
                     "\nproperty float s\nproperty float t"
                     "\nproperty uchar red\nproperty uchar green\nproperty uchar blue"
-                    "\nelement face " + std::to_string(nf) +
-                    "\nproperty list uchar int vertex_indices\nend_header\n";
+                    "\nelement face " +
+                    std::to_string(nf) + "\nproperty list uchar int vertex_indices\nend_header\n";
   const std::size_t header = out.size();
   out.resize(header + nv * 35 + nf * 13);
   char* p = out.data() + header;

@@ -11,7 +11,7 @@
 namespace emnav::assets {
 
 struct RoomType {
-  const char* label;               // the region label emnav writes
+  const char* label;  // the region label emnav writes
   bool outdoor;
   std::vector<const char*> names;  // lower-case names and name endings that mean this type
 };

@@ -53,23 +53,23 @@ struct Material {
 // Id 0 is reserved for "nothing" in id images, so object ids start at 1 (= index + 1).
 struct Object {
   int id = 0;
-  std::string name;      // node name in the mesh file, or the sidecar's name
-  int category = 0;      // index into Scene::categories; 0 = "unknown"
-  int region = -1;       // index into Scene::regions, -1 if outside every room
+  std::string name;  // node name in the mesh file, or the sidecar's name
+  int category = 0;  // index into Scene::categories; 0 = "unknown"
+  int region = -1;   // index into Scene::regions, -1 if outside every room
   Aabb bounds;
 };
 
 // A room. Its floor polygon is in the xy plane at height floor_z (counter-clockwise).
 struct Region {
-  int id = 0;             // index into Scene::regions
-  std::string label;      // room type: "kitchen", "bedroom", ... (R2R/Matterport region labels)
-  std::string name;       // unique name, e.g. "bedroom_2"
-  int level = 0;          // floor level, 0 = ground floor
+  int id = 0;         // index into Scene::regions
+  std::string label;  // room type: "kitchen", "bedroom", ... (R2R/Matterport region labels)
+  std::string name;   // unique name, e.g. "bedroom_2"
+  int level = 0;      // floor level, 0 = ground floor
   float floor_z = 0.0f;
-  float height = 2.7f;    // floor to ceiling
+  float height = 2.7f;  // floor to ceiling
   std::vector<Vec2> polygon;
-  bool contains(const Vec2& p) const;         // point in polygon (even-odd)
-  bool contains(const Vec3& p) const;         // ... and between floor_z - 0.5 and the ceiling
+  bool contains(const Vec2& p) const;  // point in polygon (even-odd)
+  bool contains(const Vec3& p) const;  // ... and between floor_z - 0.5 and the ceiling
   float area() const;
 };
 
@@ -89,8 +89,8 @@ struct Scene {
 
   std::vector<Material> materials;
   std::vector<Texture> textures;
-  std::vector<Object> objects;           // objects[i].id == i + 1
-  std::vector<std::string> categories;   // categories[0] == "unknown"
+  std::vector<Object> objects;          // objects[i].id == i + 1
+  std::vector<std::string> categories;  // categories[0] == "unknown"
   std::vector<Region> regions;
 
   std::size_t triangleCount() const { return triangles.size(); }

@@ -38,8 +38,8 @@ int SceneBuilder::addRegion(Region r) {
   return scene_.regions.back().id;
 }
 
-void SceneBuilder::triangle(const Vec3& a, const Vec3& b, const Vec3& c, int material, int object,
-                            const Vec2& ua, const Vec2& ub, const Vec2& uc) {
+void SceneBuilder::triangle(const Vec3& a, const Vec3& b, const Vec3& c, int material, int object, const Vec2& ua,
+                            const Vec2& ub, const Vec2& uc) {
   Vec3 n = (b - a).cross(c - a);
   const float len = n.norm();
   if (!(len > 1e-12f)) return;  // degenerate: contributes nothing visible

@@ -20,8 +20,8 @@ class SceneBuilder {
   int addRegion(Region r);  // sets r.id; returns it
 
   // uv per corner; the normal is the face's.
-  void triangle(const Vec3& a, const Vec3& b, const Vec3& c, int material, int object,
-                const Vec2& ua = Vec2(0, 0), const Vec2& ub = Vec2(1, 0), const Vec2& uc = Vec2(1, 1));
+  void triangle(const Vec3& a, const Vec3& b, const Vec3& c, int material, int object, const Vec2& ua = Vec2(0, 0),
+                const Vec2& ub = Vec2(1, 0), const Vec2& uc = Vec2(1, 1));
   // A planar quad a-b-c-d (counter-clockwise seen from the front); uv in metres / uv_scale.
   void quad(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, int material, int object,
             float uv_scale = 1.0f);

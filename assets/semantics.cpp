@@ -90,7 +90,7 @@ json semanticsToJson(const Scene& scene) {
     e["id"] = o.id;
     e["name"] = o.name.empty() ? nodes[i] : o.name;
     e["category"] = std::size_t(o.category) < scene.categories.size() ? scene.categories[std::size_t(o.category)]
-                                                                       : std::string("unknown");
+                                                                      : std::string("unknown");
     e["region"] = o.region;
     e["node"] = nodes[i];
     json tr = json::array();
@@ -124,8 +124,7 @@ void writeSemantics(const Scene& scene, const fs::path& path) { writeJsonAtomic(
 void applySemantics(const json& sidecar, const std::string& file, const std::vector<std::string>& node_of_triangle,
                     Scene& scene) {
   if (!sidecar.is_object()) throw Error(file, "expected a JSON object with \"objects\" and \"regions\"");
-  if (sidecar.contains("version") &&
-      !(sidecar["version"].is_number_integer() && sidecar["version"].get<int>() == 1))
+  if (sidecar.contains("version") && !(sidecar["version"].is_number_integer() && sidecar["version"].get<int>() == 1))
     throw Error(file, "version: unsupported sidecar version " + sidecar["version"].dump() + " (expected 1)");
   const std::size_t ntri = scene.triangles.size();
 
@@ -207,8 +206,8 @@ void applySemantics(const json& sidecar, const std::string& file, const std::vec
               r[0].get<std::size_t>() > r[1].get<std::size_t>())
             e.fail("triangles[" + std::to_string(k) + "]", "expected [first, last_exclusive], got " + r.dump());
           if (r[1].get<std::size_t>() > ntri)
-            e.fail("triangles[" + std::to_string(k) + "]", "range " + r.dump() + " beyond the mesh's " +
-                                                               std::to_string(ntri) + " triangles");
+            e.fail("triangles[" + std::to_string(k) + "]",
+                   "range " + r.dump() + " beyond the mesh's " + std::to_string(ntri) + " triangles");
           runs.emplace_back(r[0].get<std::size_t>(), r[1].get<std::size_t>());
         }
       } else if (!node.empty()) {

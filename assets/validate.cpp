@@ -51,11 +51,11 @@ void validateScene(const Scene& scene, const std::string& file, std::vector<std:
   if (!(size <= kMaxSceneSize))
     throw Error(file, "scene is " + fmt(size) + " m across, larger than 10 km: " + scaleHint(size));
   if (size > kSuspectLarge)
-    warnings.push_back(file + ": scene is " + fmt(size) + " m across, too large for a house in metres: " +
-                       scaleHint(size));
+    warnings.push_back(file + ": scene is " + fmt(size) +
+                       " m across, too large for a house in metres: " + scaleHint(size));
   else if (size < kSuspectSmall)
-    warnings.push_back(file + ": scene is only " + fmt(size) + " m across, too small for a house in metres: " +
-                       scaleHint(size));
+    warnings.push_back(file + ": scene is only " + fmt(size) +
+                       " m across, too small for a house in metres: " + scaleHint(size));
 }
 
 }  // namespace emnav::assets

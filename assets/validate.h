@@ -8,9 +8,9 @@
 
 namespace emnav::assets {
 
-constexpr float kMaxSceneSize = 10000.0f;   // metres; larger is an error (wrong units or garbage)
-constexpr float kSuspectLarge = 300.0f;     // metres; larger warns (centimetres? millimetres?)
-constexpr float kSuspectSmall = 0.5f;       // metres; smaller warns (kilometres? a normalised model?)
+constexpr float kMaxSceneSize = 10000.0f;  // metres; larger is an error (wrong units or garbage)
+constexpr float kSuspectLarge = 300.0f;    // metres; larger warns (centimetres? millimetres?)
+constexpr float kSuspectSmall = 0.5f;      // metres; smaller warns (kilometres? a normalised model?)
 
 // Throws emnav::Error("FILE: ...") for no triangles, non-finite vertices or a scene larger
 // than kMaxSceneSize (the message suggests the --scale that would fix it). Appends

@@ -151,8 +151,8 @@ void Canvas::arrow(const Vec2& a, const Vec2& b, Rgb c, float width, float head,
 void Canvas::fillPolygon(const std::vector<Vec2>& pts, Rgb c, float alpha, bool antialias) {
   if (pts.size() < 3 || img_.empty()) return;
   float ylo = pts[0].y(), yhi = pts[0].y(), xlo = pts[0].x(), xhi = pts[0].x();
-  for (const auto& p : pts) ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y()), xlo = std::min(xlo, p.x()),
-                            xhi = std::max(xhi, p.x());
+  for (const auto& p : pts)
+    ylo = std::min(ylo, p.y()), yhi = std::max(yhi, p.y()), xlo = std::min(xlo, p.x()), xhi = std::max(xhi, p.x());
   const int y0 = std::max(0, int(std::floor(ylo))), y1 = std::min(img_.height, int(std::ceil(yhi)));
   const int x0 = std::max(0, int(std::floor(xlo))), x1 = std::min(img_.width, int(std::ceil(xhi)));
   if (y0 >= y1 || x0 >= x1) return;

@@ -37,7 +37,7 @@ class MapTransform {
   Vec2 toPixel(float x, float y) const { return toPixel(Vec2(x, y)); }
   Vec2 toWorld(const Vec2& pixel) const { return {(pixel.x() - ox_) / scale_, (oy_ - pixel.y()) / scale_}; }
   float toPixels(float metres) const { return metres * scale_; }  // lengths
-  float scale() const { return scale_; }                            // pixels per metre
+  float scale() const { return scale_; }                          // pixels per metre
   float offsetX() const { return ox_; }
   float offsetY() const { return oy_; }
   int width() const { return width_; }

@@ -24,7 +24,8 @@ ImageRGB contactSheet(const std::vector<const ImageRGB*>& views, int gap, bool l
       const float scale = std::max(1.0f, float(h) / 96.0f);
       const std::string t = std::to_string(v);
       const Vec2 size = Canvas::textSize(t, scale);
-      sheet.fillRect(float(x), float(y), float(x) + size.x() + 4 * scale, float(y) + size.y() + 2 * scale, colors::kBlack, 0.6f);
+      sheet.fillRect(float(x), float(y), float(x) + size.x() + 4 * scale, float(y) + size.y() + 2 * scale,
+                     colors::kBlack, 0.6f);
       sheet.text(Vec2(float(x) + 2 * scale, float(y) + 2 * scale), t, colors::kWhite, scale);
     }
   }

@@ -180,8 +180,8 @@ class EmbreeRenderer final : public Renderer, public RayTracer {
     tri_.resize(s.triangles.size());
     for (std::size_t i = 0; i < s.triangles.size(); ++i) {
       const auto& m = s.materials[std::size_t(s.triangle_material[i])];
-      tri_[i] = TriInfo{s.faceNormal(i), m.diffuse, m.texture, s.triangle_object[i], s.categoryOfTriangle(i),
-                        s.triangle_region[i]};
+      tri_[i] = TriInfo{s.faceNormal(i),         m.diffuse,           m.texture, s.triangle_object[i],
+                        s.categoryOfTriangle(i), s.triangle_region[i]};
     }
   }
   ~EmbreeRenderer() override {
@@ -289,7 +289,8 @@ class EmbreeRenderer final : public Renderer, public RayTracer {
       const bool hit = rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID;
       if (!hit) {
         if (depth) out.depth.data[px] = 0.0f;
-        if (sem) out.triangle.data[px] = 0, out.object.data[px] = 0, out.category.data[px] = 0, out.region.data[px] = -1;
+        if (sem)
+          out.triangle.data[px] = 0, out.object.data[px] = 0, out.category.data[px] = 0, out.region.data[px] = -1;
         if (rgb) std::memset(out.rgb.data.data() + 3 * px, 0, 3);
         continue;
       }
@@ -309,8 +310,8 @@ class EmbreeRenderer final : public Renderer, public RayTracer {
         if (opt.textures && t.texture >= 0) {
           const auto& tv = scene_->triangles[tri];
           const float u = rh.hit.u[i], v = rh.hit.v[i];
-          const assets::Vec2 uv = (1 - u - v) * scene_->uvs[std::size_t(tv[0])] +
-                                  u * scene_->uvs[std::size_t(tv[1])] + v * scene_->uvs[std::size_t(tv[2])];
+          const assets::Vec2 uv = (1 - u - v) * scene_->uvs[std::size_t(tv[0])] + u * scene_->uvs[std::size_t(tv[1])] +
+                                  v * scene_->uvs[std::size_t(tv[2])];
           albedo = albedo.cwiseProduct(sampleTexture(scene_->textures[std::size_t(t.texture)], uv.x(), uv.y()));
         }
         const float shade = (kAmbient + (1.0f - kAmbient) * lambert) * 255.0f;

@@ -3,15 +3,15 @@
 #include "assets/core/error.h"
 
 #define GL_GLEXT_PROTOTYPES 1
-#include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <GL/glext.h>
+#include <GL/osmesa.h>
 
 #include <malloc.h>
 
+#include <atomic>
 #include <cstdio>
 #include <cstdlib>
-#include <atomic>
 #include <mutex>
 
 namespace emnav::render {
@@ -42,9 +42,7 @@ std::recursive_mutex& osmesaMutex() {
 
 void* glProc(const char* name) { return reinterpret_cast<void*>(OSMesaGetProcAddress(name)); }
 
-std::string osmesaFailure(const std::string& what) {
-  return what + "; use --renderer embree";
-}
+std::string osmesaFailure(const std::string& what) { return what + "; use --renderer embree"; }
 
 std::unique_ptr<GlContext> GlContext::create(const GlContextConfig& cfg_in, const GlContext* share) {
   GlContextConfig cfg = cfg_in;
@@ -54,13 +52,20 @@ std::unique_ptr<GlContext> GlContext::create(const GlContextConfig& cfg_in, cons
   }
   setupProcessOnce(cfg.raster_threads);
   std::lock_guard<std::recursive_mutex> lock(osmesaMutex());
-  const int attribs[] = {OSMESA_FORMAT,        OSMESA_RGBA,
-                         OSMESA_DEPTH_BITS,    0,
-                         OSMESA_STENCIL_BITS,  0,
-                         OSMESA_ACCUM_BITS,    0,
-                         OSMESA_PROFILE,       OSMESA_CORE_PROFILE,
-                         OSMESA_CONTEXT_MAJOR_VERSION, cfg.major,
-                         OSMESA_CONTEXT_MINOR_VERSION, cfg.minor,
+  const int attribs[] = {OSMESA_FORMAT,
+                         OSMESA_RGBA,
+                         OSMESA_DEPTH_BITS,
+                         0,
+                         OSMESA_STENCIL_BITS,
+                         0,
+                         OSMESA_ACCUM_BITS,
+                         0,
+                         OSMESA_PROFILE,
+                         OSMESA_CORE_PROFILE,
+                         OSMESA_CONTEXT_MAJOR_VERSION,
+                         cfg.major,
+                         OSMESA_CONTEXT_MINOR_VERSION,
+                         cfg.minor,
                          0};
   static std::atomic<int> serial{0};  // distinct default-buffer widths, see the header
   std::unique_ptr<GlContext> c(new GlContext());
@@ -68,8 +73,9 @@ std::unique_ptr<GlContext> GlContext::create(const GlContextConfig& cfg_in, cons
   c->dummy_.assign(std::size_t(c->dummy_width_) * 4, 0);
   c->ctx_ = OSMesaCreateContextAttribs(attribs, share ? share->ctx_ : nullptr);
   if (!c->ctx_)
-    throw Error("--renderer osmesa", osmesaFailure("no OpenGL " + std::to_string(cfg.major) + "." + std::to_string(cfg.minor) +
-                                        " core-profile context from OSMesa/llvmpipe"));
+    throw Error("--renderer osmesa",
+                osmesaFailure("no OpenGL " + std::to_string(cfg.major) + "." + std::to_string(cfg.minor) +
+                              " core-profile context from OSMesa/llvmpipe"));
   if (!OSMesaMakeCurrent(c->ctx_, c->dummy_.data(), GL_UNSIGNED_BYTE, c->dummy_width_, 1))
     throw Error("--renderer osmesa", osmesaFailure("cannot make the OSMesa context current"));
   const auto str = [](GLenum e) {

@@ -42,7 +42,7 @@ class GlContext {
   };
 
   const std::string& version() const { return version_; }  // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
-  const std::string& gpu() const { return renderer_; }       // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  const std::string& gpu() const { return renderer_; }     // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
 
  private:
   GlContext() = default;

@@ -22,9 +22,9 @@ struct Image {
   bool empty() const { return data.empty(); }
 };
 
-using ImageRGB = Image<std::uint8_t>;  // 3 channels, sRGB
-using ImageF = Image<float>;           // 1 channel
-using ImageI = Image<std::int32_t>;    // 1 channel
-using ImageU16 = Image<std::uint16_t>; // 1 channel (16-bit PNGs: depth, raw ids)
+using ImageRGB = Image<std::uint8_t>;   // 3 channels, sRGB
+using ImageF = Image<float>;            // 1 channel
+using ImageI = Image<std::int32_t>;     // 1 channel
+using ImageU16 = Image<std::uint16_t>;  // 1 channel (16-bit PNGs: depth, raw ids)
 
 }  // namespace emnav::render

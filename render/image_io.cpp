@@ -100,7 +100,9 @@ void writePngGray16(const std::filesystem::path& path, const ImageU16& img) {
   }
 }
 
-void writeDepthPng(const std::filesystem::path& path, const ImageF& depth_m) { writePngGray16(path, encodeDepth(depth_m)); }
+void writeDepthPng(const std::filesystem::path& path, const ImageF& depth_m) {
+  writePngGray16(path, encodeDepth(depth_m));
+}
 
 ImageRGB colorizeIds(const ImageI& ids) {
   ImageRGB out(ids.width, ids.height, 3, 0);

@@ -77,8 +77,8 @@ Layout buildLayout(const Scene& s, int cluster_size) {
     const auto& t = s.triangles[i];
     const assets::Vec3 c = (s.positions[t[0]] + s.positions[t[1]] + s.positions[t[2]]) / 3.0f;
     const assets::Vec3 q = ((c - b.min).cwiseQuotient(ext) * 1023.0f).cwiseMax(assets::Vec3::Zero());
-    morton[i] = spread10(std::uint32_t(q.x())) | (spread10(std::uint32_t(q.y())) << 1) |
-                (spread10(std::uint32_t(q.z())) << 2);
+    morton[i] =
+        spread10(std::uint32_t(q.x())) | (spread10(std::uint32_t(q.y())) << 1) | (spread10(std::uint32_t(q.z())) << 2);
   }
   std::vector<std::uint32_t> order(n);
   std::iota(order.begin(), order.end(), 0u);
@@ -152,8 +152,8 @@ void main() {
 
 GLuint compile(GLenum type, const char* src, bool textured) {
   const GLuint s = glCreateShader(type);
-  const char* parts[2] = {textured ? "#version 330 core\n#define TEXTURED 1\n" : "#version 330 core\n#define TEXTURED 0\n",
-                          src};
+  const char* parts[2] = {
+      textured ? "#version 330 core\n#define TEXTURED 1\n" : "#version 330 core\n#define TEXTURED 0\n", src};
   glShaderSource(s, 2, parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
@@ -326,7 +326,8 @@ class OsmesaRenderer final : public Renderer {
       glActiveTexture(GL_TEXTURE0);
       // Reversed z: window depth = near / z-depth, cleared to 0 (= nothing hit).
       auto clip_control = reinterpret_cast<PFNGLCLIPCONTROLPROC>(glProc("glClipControl"));
-      if (!clip_control) throw Error("--renderer osmesa", osmesaFailure("no glClipControl (OpenGL 4.5) in this OSMesa"));
+      if (!clip_control)
+        throw Error("--renderer osmesa", osmesaFailure("no glClipControl (OpenGL 4.5) in this OSMesa"));
       clip_control(GL_LOWER_LEFT, GL_ZERO_TO_ONE);
       glEnable(GL_DEPTH_TEST);
       glDepthFunc(GL_GREATER);
@@ -352,7 +353,7 @@ class OsmesaRenderer final : public Renderer {
     max_size_ = std::min({max_size_, vp[0], vp[1]});
     if (double(layout_.tri_data.size()) / 4.0 > double(max_tbo))
       throw Error("--renderer osmesa", osmesaFailure("the scene's " + std::to_string(scene_->triangles.size()) +
-                                          " triangles exceed this OSMesa's buffer-texture limit"));
+                                                     " triangles exceed this OSMesa's buffer-texture limit"));
     glGenBuffers(1, &vbo_);
     glBindBuffer(GL_ARRAY_BUFFER, vbo_);
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(layout_.vertices.size() * sizeof(Vertex)), layout_.vertices.data(),
@@ -431,7 +432,8 @@ class OsmesaRenderer final : public Renderer {
     s.fb_w = s.fb_h = 0;
     checkGl("allocating a " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer");
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("--renderer osmesa", osmesaFailure("incomplete " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer"));
+      throw Error("--renderer osmesa",
+                  osmesaFailure("incomplete " + std::to_string(w) + "x" + std::to_string(h) + " framebuffer"));
     s.fb_w = w, s.fb_h = h;
   }
 
@@ -491,10 +493,10 @@ class OsmesaRenderer final : public Renderer {
     for (const Group& g : layout_.groups) {
       visible.clear();
       for (const Cluster& cl : g.clusters)
-        if (fr.overlaps(cl.box)) visible.emplace_back((c.cwiseMax(cl.box.min).cwiseMin(cl.box.max) - c).squaredNorm(), &cl);
+        if (fr.overlaps(cl.box))
+          visible.emplace_back((c.cwiseMax(cl.box.min).cwiseMin(cl.box.max) - c).squaredNorm(), &cl);
       if (visible.empty()) continue;
-      std::sort(visible.begin(), visible.end(),
-                [](const auto& a, const auto& b) { return a.first < b.first; });
+      std::sort(visible.begin(), visible.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
       firsts.clear();
       counts.clear();
       for (const auto& v : visible) firsts.push_back(v.second->first), counts.push_back(v.second->count);

@@ -31,9 +31,9 @@
 namespace emnav::render {
 
 struct OsmesaConfig {
-  int threads = 0;          // contexts/threads renderViews() uses; 0 = all cores
-  int raster_threads = 0;   // llvmpipe's LP_NUM_THREADS (process-wide, first context only); 0 = in the caller
-  int cluster_size = 64;    // triangles per culling cluster (and per sub-draw)
+  int threads = 0;         // contexts/threads renderViews() uses; 0 = all cores
+  int raster_threads = 0;  // llvmpipe's LP_NUM_THREADS (process-wide, first context only); 0 = in the caller
+  int cluster_size = 64;   // triangles per culling cluster (and per sub-draw)
 };
 
 std::unique_ptr<Renderer> makeOsmesaRenderer(assets::ScenePtr scene, const OsmesaConfig& cfg);

@@ -30,12 +30,12 @@ struct RenderOptions {
 };
 
 struct Frame {
-  ImageRGB rgb;       // 3 channels, when kRGB
-  ImageF depth;       // z-depth along the optical axis in metres, when kDepth
-  ImageI triangle;    // triangle index + 1 (0 = no hit), when kSemantic
-  ImageI object;      // object id, when kSemantic
-  ImageI category;    // category id, when kSemantic
-  ImageI region;      // region index or -1, when kSemantic
+  ImageRGB rgb;     // 3 channels, when kRGB
+  ImageF depth;     // z-depth along the optical axis in metres, when kDepth
+  ImageI triangle;  // triangle index + 1 (0 = no hit), when kSemantic
+  ImageI object;    // object id, when kSemantic
+  ImageI category;  // category id, when kSemantic
+  ImageI region;    // region index or -1, when kSemantic
 };
 
 class RayTracer;  // ray_tracer.h

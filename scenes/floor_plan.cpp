@@ -102,10 +102,10 @@ std::vector<Want> makeProgram(int n, Rng& rng) {
   // A hallway when there are many rooms to connect; it is laid out as a strip, not from an area.
   const bool hallway = n >= 8 || (n >= 6 && rng.chance(0.5));
   const int want_rooms = n - (hallway ? 1 : 0);
-  std::vector<RoomTypeDraw> pool = {{RoomType::kBedroom, 3.0, 3},  {RoomType::kDiningRoom, 2.0, 1},
-                            {RoomType::kOffice, 1.5, 1},   {RoomType::kToilet, 1.2, 1},
-                            {RoomType::kLaundryRoom, 1.0, 1}, {RoomType::kCloset, 1.0, 2},
-                            {RoomType::kEntryway, 1.0, 1}, {RoomType::kBathroom, 0.6, 1}};
+  std::vector<RoomTypeDraw> pool = {{RoomType::kBedroom, 3.0, 3},     {RoomType::kDiningRoom, 2.0, 1},
+                                    {RoomType::kOffice, 1.5, 1},      {RoomType::kToilet, 1.2, 1},
+                                    {RoomType::kLaundryRoom, 1.0, 1}, {RoomType::kCloset, 1.0, 2},
+                                    {RoomType::kEntryway, 1.0, 1},    {RoomType::kBathroom, 0.6, 1}};
   drawRoomTypes(pool, want_rooms, rng, types);
   std::vector<Want> out;
   for (RoomType t : types) out.push_back({t, areaOf(t)});
@@ -181,8 +181,8 @@ float splitRooms(const std::vector<int>& ids, const std::vector<Want>& rooms, co
 }
 
 struct Adjacency {
-  int a, b;          // a at smaller coordinate across the line
-  bool vertical;     // line x = c
+  int a, b;            // a at smaller coordinate across the line
+  bool vertical;       // line x = c
   float line, lo, hi;  // shared interval along the line
 };
 
@@ -260,9 +260,12 @@ bool chooseDoors(const std::vector<Rect>& cells, const std::vector<RoomType>& ty
     for (int e = 0; e < int(adj.size()); ++e) {
       const auto& ad = adj[std::size_t(e)];
       int u = -1, v = -1;
-      if (in_tree[std::size_t(ad.a)] && !in_tree[std::size_t(ad.b)]) u = ad.a, v = ad.b;
-      else if (in_tree[std::size_t(ad.b)] && !in_tree[std::size_t(ad.a)]) u = ad.b, v = ad.a;
-      else continue;
+      if (in_tree[std::size_t(ad.a)] && !in_tree[std::size_t(ad.b)])
+        u = ad.a, v = ad.b;
+      else if (in_tree[std::size_t(ad.b)] && !in_tree[std::size_t(ad.a)])
+        u = ad.b, v = ad.a;
+      else
+        continue;
       const double s = hubScore(types[std::size_t(u)], types[std::size_t(v)]) + rng.uniform(0.0f, 3.0f);
       if (s > best_score) best_score = s, best = e;
     }
@@ -337,7 +340,8 @@ bool tryLayout(const std::vector<Want>& program, FloorPlan& plan, Rng& rng) {
   const float t = plan.wall_thickness;
   std::vector<Want> rooms = program;
   rng.shuffle(rooms);
-  const bool hallway = std::any_of(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; });
+  const bool hallway =
+      std::any_of(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; });
   float S = 0;
   for (const auto& w : rooms) S += w.area;
   const float aspect = rng.uniform(1.05f, 1.6f);
@@ -366,11 +370,13 @@ bool tryLayout(const std::vector<Want>& program, FloorPlan& plan, Rng& rng) {
   }
   std::vector<Rect> cells(rooms.size());
   if (hallway) {
-    const int hall = int(std::find_if(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; }) -
-                         rooms.begin());
+    const int hall =
+        int(std::find_if(rooms.begin(), rooms.end(), [](const Want& w) { return w.type == RoomType::kHallway; }) -
+            rooms.begin());
     // Two bands either side of the strip, rooms dealt to the band with less area so far.
     std::vector<int> sorted = ids;
-    std::stable_sort(sorted.begin(), sorted.end(), [&](int a, int b) { return area[std::size_t(a)] > area[std::size_t(b)]; });
+    std::stable_sort(sorted.begin(), sorted.end(),
+                     [&](int a, int b) { return area[std::size_t(a)] > area[std::size_t(b)]; });
     std::vector<int> lower, upper;
     float al = 0, au = 0;
     for (int i : sorted) {
@@ -417,19 +423,18 @@ bool tryLayout(const std::vector<Want>& program, FloorPlan& plan, Rng& rng) {
   return true;
 }
 
-
 // Band rooms of one storey of a two-floor house: living spaces below, bedrooms above.
 std::vector<Want> makeStoreyProgram(int level, int n, Rng& rng) {
   std::vector<RoomType> types;
   std::vector<RoomTypeDraw> pool;
   if (level == 0) {
     types = {RoomType::kLivingRoom, RoomType::kKitchen};
-    pool = {{RoomType::kDiningRoom, 2.0, 1}, {RoomType::kToilet, 1.5, 1},     {RoomType::kOffice, 1.0, 1},
+    pool = {{RoomType::kDiningRoom, 2.0, 1},  {RoomType::kToilet, 1.5, 1},   {RoomType::kOffice, 1.0, 1},
             {RoomType::kLaundryRoom, 1.0, 1}, {RoomType::kEntryway, 1.0, 1}, {RoomType::kCloset, 0.6, 1},
             {RoomType::kBedroom, 0.5, 1}};
   } else {
     types = {RoomType::kBedroom, RoomType::kBathroom};
-    pool = {{RoomType::kBedroom, 3.0, 2}, {RoomType::kOffice, 1.5, 1}, {RoomType::kCloset, 1.0, 2},
+    pool = {{RoomType::kBedroom, 3.0, 2}, {RoomType::kOffice, 1.5, 1},      {RoomType::kCloset, 1.0, 2},
             {RoomType::kToilet, 0.8, 1},  {RoomType::kLaundryRoom, 0.5, 1}, {RoomType::kBathroom, 0.6, 1}};
   }
   drawRoomTypes(pool, n, rng, types);
@@ -472,10 +477,10 @@ void dealBands(const std::vector<Want>& rooms, float lower_target, float upper_t
   }
 }
 
-constexpr float kMaxRiser = 0.185f;  // building codes: <= 0.19 m
-constexpr float kTread = 0.28f;      // >= 0.26 m
-constexpr float kFootLanding = 0.9f; // clear floor between the foot door and the first riser
-constexpr float kStripPart = 2.2f;   // shortest hallway beside the stairwell (room for a door)
+constexpr float kMaxRiser = 0.185f;   // building codes: <= 0.19 m
+constexpr float kTread = 0.28f;       // >= 0.26 m
+constexpr float kFootLanding = 0.9f;  // clear floor between the foot door and the first riser
+constexpr float kStripPart = 2.2f;    // shortest hallway beside the stairwell (room for a door)
 
 // Two storeys over one footprint: a hallway strip along x holding the stairwell cell,
 // bands of rooms below and above it on each level (see floor_plan.h).
@@ -604,8 +609,8 @@ bool tryTwoFloorLayout(std::vector<Want> prog0, std::vector<Want> prog1, FloorPl
 
 FloorPlan generateFloorPlan(const FloorPlanParams& p, Rng& rng) {
   if (p.min_rooms < 1 || p.max_rooms > 12 || p.min_rooms > p.max_rooms)
-    throw Error("--min-rooms/--max-rooms", "need 1 <= min <= max <= 12, got " + std::to_string(p.min_rooms) + ".." +
-                                               std::to_string(p.max_rooms));
+    throw Error("--min-rooms/--max-rooms",
+                "need 1 <= min <= max <= 12, got " + std::to_string(p.min_rooms) + ".." + std::to_string(p.max_rooms));
   if (p.floors < 1 || p.floors > 2) throw Error("--floors", "need 1 or 2 floors, got " + std::to_string(p.floors));
   FloorPlan plan;
   plan.wall_height = roundTo(rng.uniform(2.6f, 3.0f), 0.05f);
@@ -617,7 +622,8 @@ FloorPlan generateFloorPlan(const FloorPlanParams& p, Rng& rng) {
   if (p.floors == 2) {
     // Per storey: the rooms beside the strip (4..7, two per band at least: a storey is about
     // 10 m long beside a stair); the strip adds two hallways on each level and the stairs below.
-    const int n0 = std::clamp(n, 4, 7), n1 = std::clamp(rng.uniformInt(std::max(p.min_rooms, 4), std::max(p.max_rooms, 4)), 4, 7);
+    const int n0 = std::clamp(n, 4, 7),
+              n1 = std::clamp(rng.uniformInt(std::max(p.min_rooms, 4), std::max(p.max_rooms, 4)), 4, 7);
     for (int attempt = 0;; ++attempt) {
       const int shrink = attempt / 1000;
       Rng sub = rng.fork(std::uint64_t(attempt));

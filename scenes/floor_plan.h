@@ -27,8 +27,18 @@ namespace emnav::scenes {
 using Vec2 = Eigen::Vector2f;
 
 enum class RoomType {
-  kLivingRoom, kKitchen, kDiningRoom, kBedroom, kBathroom, kToilet, kOffice, kHallway,
-  kLaundryRoom, kCloset, kEntryway, kStairs
+  kLivingRoom,
+  kKitchen,
+  kDiningRoom,
+  kBedroom,
+  kBathroom,
+  kToilet,
+  kOffice,
+  kHallway,
+  kLaundryRoom,
+  kCloset,
+  kEntryway,
+  kStairs
 };
 constexpr int kRoomTypeCount = 12;
 // R2R / Matterport-style region label: "living room", "kitchen", ...
@@ -53,8 +63,8 @@ struct Rect {
 
 struct Door {
   int room_a = -1, room_b = -1;  // room indices; a is left/below of the wall line
-  int level = 0;  // the door's floor is at level * FloorPlan::storeyHeight()
-  bool vertical = false;  // the wall line is x = line (door spans y in [lo, hi]); else y = line
+  int level = 0;                 // the door's floor is at level * FloorPlan::storeyHeight()
+  bool vertical = false;         // the wall line is x = line (door spans y in [lo, hi]); else y = line
   float line = 0;
   float lo = 0, hi = 0;
   float height = 2.05f;
@@ -88,24 +98,24 @@ struct FloorPlanParams {
 // at the foot door, then `risers` risers of `riser` metres; the treads between them are
 // `tread` deep and the last riser ends at the top door's threshold on the upper floor.
 struct Stair {
-  int room = -1;               // the stairs room (level 0)
+  int room = -1;                      // the stairs room (level 0)
   int foot_room = -1, top_room = -1;  // hallway at the foot door (level 0), at the top door (level 1)
   int foot_door = -1, top_door = -1;
-  int dir = 1;                 // +1 climbs towards +x, -1 towards -x
+  int dir = 1;  // +1 climbs towards +x, -1 towards -x
   int risers = 0;
   float riser = 0, tread = 0, width = 0;
-  float z0 = 0, z1 = 0;        // foot and top floor heights
-  float first_riser = 0;       // x of the first riser; riser k (1-based) at first_riser + dir (k-1) tread
-  float y0 = 0, y1 = 0;        // the treads' extent across
-  Rect opening;                // the stairwell opening in the upper floor slab
+  float z0 = 0, z1 = 0;   // foot and top floor heights
+  float first_riser = 0;  // x of the first riser; riser k (1-based) at first_riser + dir (k-1) tread
+  float y0 = 0, y1 = 0;   // the treads' extent across
+  Rect opening;           // the stairwell opening in the upper floor slab
   // Top of the walking surface at x: z0 before the first riser, z1 beyond the last.
   float heightAt(float x) const;
-  Rect run() const;            // plan rectangle of the treads
+  Rect run() const;  // plan rectangle of the treads
 };
 
 struct FloorPlan {
   Rect footprint;
-  float wall_height = 2.8f;     // floor to ceiling
+  float wall_height = 2.8f;  // floor to ceiling
   float wall_thickness = 0.15f;
   float door_width = 1.0f;
   float door_height = 2.05f;
@@ -113,11 +123,13 @@ struct FloorPlan {
   float slab_thickness = 0.2f;  // between a ceiling and the floor above
   float storeyHeight() const { return wall_height + slab_thickness; }
   // Floor to ceiling of a room: the stairs room spans both storeys.
-  float roomHeight(const Room& r) const { return r.type == RoomType::kStairs ? storeyHeight() + wall_height : wall_height; }
+  float roomHeight(const Room& r) const {
+    return r.type == RoomType::kStairs ? storeyHeight() + wall_height : wall_height;
+  }
   std::vector<Room> rooms;
   std::vector<Door> doors;
   std::vector<Stair> stairs;  // one per storey above the ground
-  int attempts = 0;  // layouts tried before one met every rule (for the record)
+  int attempts = 0;           // layouts tried before one met every rule (for the record)
 };
 
 // Throws emnav::Error when the parameters are out of range (rooms outside 1..12, min >

@@ -87,8 +87,10 @@ class Parts {
  private:
   // A triangle wound so that its normal points along `out`.
   void tri(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& out, int m) {
-    if ((b - a).cross(c - a).dot(out) >= 0) b_.triangle(a, b, c, m, obj_);
-    else b_.triangle(a, c, b, m, obj_);
+    if ((b - a).cross(c - a).dot(out) >= 0)
+      b_.triangle(a, b, c, m, obj_);
+    else
+      b_.triangle(a, c, b, m, obj_);
   }
   const Item& it_;
   assets::SceneBuilder& b_;
@@ -157,7 +159,9 @@ void seating(const Item& it, Parts& p, bool armchair) {
       p.box(x0 + i * cw + 0.01f, -hd + 0.2f, seat + 0.04f, x0 + (i + 1) * cw - 0.01f, -hd + 0.34f, h - 0.04f, M);
   }
   if (!armchair && r.chance(0.7)) {  // cushions in an accent colour
-    for (int sx : {-1, 1}) p.box(sx * (hw - arm - 0.22f) - 0.18f, -hd + 0.34f, seat + 0.04f, sx * (hw - arm - 0.22f) + 0.18f, -hd + 0.46f, std::min(h, seat + 0.36f), it.accent);
+    for (int sx : {-1, 1})
+      p.box(sx * (hw - arm - 0.22f) - 0.18f, -hd + 0.34f, seat + 0.04f, sx * (hw - arm - 0.22f) + 0.18f, -hd + 0.46f,
+            std::min(h, seat + 0.36f), it.accent);
   }
 }
 
@@ -179,7 +183,8 @@ void table(const Item& it, Parts& p, TableKind kind) {
     p.box(-hw, -hd, h - th, hw, hd, h, M);
     const float leg = kind == TableKind::kDining ? 0.065f : 0.045f;
     legs4(p, hw, hd, 0.05f, leg, h - th, it.variant == 2 ? S : M);
-    if (kind == TableKind::kCoffee && it.variant == 2) p.box(-hw + 0.06f, -hd + 0.06f, 0.1f, hw - 0.06f, hd - 0.06f, 0.13f, M);
+    if (kind == TableKind::kCoffee && it.variant == 2)
+      p.box(-hw + 0.06f, -hd + 0.06f, 0.1f, hw - 0.06f, hd - 0.06f, 0.13f, M);
     if (kind == TableKind::kDining && it.variant == 2) p.box(-hw + 0.07f, -0.03f, 0.12f, hw - 0.07f, 0.03f, 0.18f, S);
     if (kind == TableKind::kSide && r.chance(0.4)) tableLamp(p, 0, 0, h, it.accent);
   }
@@ -195,7 +200,9 @@ void shelving(const Item& it, Parts& p, bool open) {
   const int shelves = std::max(3, int((h - 0.1f) / 0.36f));
   if (open) {
     for (int sx : {-1, 1})
-      for (int sy : {-1, 1}) p.box(sx * hw - (sx > 0 ? 0.03f : 0), sy * hd - (sy > 0 ? 0.03f : 0), 0, sx * hw + (sx < 0 ? 0.03f : 0), sy * hd + (sy < 0 ? 0.03f : 0), h, it.second);
+      for (int sy : {-1, 1})
+        p.box(sx * hw - (sx > 0 ? 0.03f : 0), sy * hd - (sy > 0 ? 0.03f : 0), 0, sx * hw + (sx < 0 ? 0.03f : 0),
+              sy * hd + (sy < 0 ? 0.03f : 0), h, it.second);
   } else {
     p.box(-hw, -hd, 0, -hw + s, hd, h, M);
     p.box(hw - s, -hd, 0, hw, hd, h, M);
@@ -238,8 +245,10 @@ void counterUnit(const Item& it, Parts& p, bool sink) {
   p.box(-hw, -hd, 0, hw, hd - 0.06f, 0.1f, kDark);
   p.box(-hw, -hd, 0.1f, hw, hd - 0.03f, top, M);
   p.box(-hw, -hd, top, hw, hd, h, it.second);
-  if (it.variant == 1 && !sink) fronts(p, -hw + 0.01f, hw - 0.01f, 0.11f, top - 0.01f, hd - 0.01f, 1, 3, M, it.accent, true);
-  else fronts(p, -hw + 0.01f, hw - 0.01f, 0.11f, top - 0.01f, hd - 0.01f, w > 0.7f ? 2 : 1, 1, M, it.accent, false);
+  if (it.variant == 1 && !sink)
+    fronts(p, -hw + 0.01f, hw - 0.01f, 0.11f, top - 0.01f, hd - 0.01f, 1, 3, M, it.accent, true);
+  else
+    fronts(p, -hw + 0.01f, hw - 0.01f, 0.11f, top - 0.01f, hd - 0.01f, w > 0.7f ? 2 : 1, 1, M, it.accent, false);
   if (sink) {
     p.box(-hw + 0.08f, -hd + 0.1f, h, hw - 0.08f, hd - 0.08f, h + 0.005f, kMetal);
     p.box(-hw + 0.11f, -hd + 0.13f, h + 0.005f, hw - 0.11f, hd - 0.11f, h + 0.006f, kDark);
@@ -316,8 +325,10 @@ void buildDresser(const Item& it, Parts& p) {
   const Paint& M = it.main;
   const int rows = it.variant == 1 ? 4 : 3;
   const float base = it.variant == 2 ? 0.15f : 0.05f;
-  if (it.variant == 2) legs4(p, hw, hd, 0.04f, 0.05f, base, M);
-  else p.box(-hw + 0.02f, -hd, 0, hw - 0.02f, hd - 0.04f, base, kDark);
+  if (it.variant == 2)
+    legs4(p, hw, hd, 0.04f, 0.05f, base, M);
+  else
+    p.box(-hw + 0.02f, -hd, 0, hw - 0.02f, hd - 0.04f, base, kDark);
   p.box(-hw, -hd, base, hw, hd - 0.02f, h, M);
   fronts(p, -hw + 0.02f, hw - 0.02f, base + 0.02f, h - 0.03f, hd, it.variant == 0 ? 2 : 1, rows, M, it.accent, true);
 }
@@ -363,14 +374,17 @@ void buildChair(const Item& it, Parts& p) {
     p.box(-hw + 0.02f, -hd + 0.04f, seat - 0.07f, hw - 0.02f, hd - 0.02f, seat, M);
     p.box(-hw + 0.04f, -hd, seat + 0.05f, hw - 0.04f, -hd + 0.06f, h, M);
     p.box(-0.03f, -hd + 0.02f, seat - 0.05f, 0.03f, -hd + 0.05f, seat + 0.1f, kDark);
-    for (int sx : {-1, 1}) p.box(sx > 0 ? hw - 0.03f : -hw, -hd + 0.1f, seat + 0.16f, sx > 0 ? hw : -hw + 0.03f, hd - 0.1f, seat + 0.19f, kDark);
+    for (int sx : {-1, 1})
+      p.box(sx > 0 ? hw - 0.03f : -hw, -hd + 0.1f, seat + 0.16f, sx > 0 ? hw : -hw + 0.03f, hd - 0.1f, seat + 0.19f,
+            kDark);
   } else {
     legs4(p, hw, hd, 0.03f, 0.035f, seat - 0.04f, S);
     p.box(-hw, -hd, seat - 0.04f, hw, hd, seat, M);
     if (it.variant == 0) {
       p.box(-hw + 0.01f, -hd, seat, hw - 0.01f, -hd + 0.035f, h, M);
     } else {
-      for (int sx : {-1, 1}) p.box(sx * hw - (sx > 0 ? 0.035f : 0.0f), -hd, seat, sx * hw + (sx < 0 ? 0.035f : 0.0f), -hd + 0.035f, h, S);
+      for (int sx : {-1, 1})
+        p.box(sx * hw - (sx > 0 ? 0.035f : 0.0f), -hd, seat, sx * hw + (sx < 0 ? 0.035f : 0.0f), -hd + 0.035f, h, S);
       p.box(-hw, -hd, h - 0.08f, hw, -hd + 0.035f, h, S);
       for (float x : {-0.1f, 0.0f, 0.1f}) p.box(x - 0.015f, -hd + 0.005f, seat, x + 0.015f, -hd + 0.03f, h - 0.08f, S);
     }
@@ -417,8 +431,10 @@ void buildCabinet(const Item& it, Parts& p) {
     fronts(p, -hw + 0.01f, hw - 0.01f, 0.01f, h - 0.01f, hd, w > 0.7f ? 2 : 1, 1, M, A, false);
   } else {
     const float base = it.variant == 2 ? 0.03f : 0.14f;
-    if (it.variant == 2) p.box(-hw, -hd, 0, hw, hd - 0.02f, base, kDark);
-    else legs4(p, hw, hd, 0.05f, 0.04f, base, it.second);
+    if (it.variant == 2)
+      p.box(-hw, -hd, 0, hw, hd - 0.02f, base, kDark);
+    else
+      legs4(p, hw, hd, 0.05f, 0.04f, base, it.second);
     p.box(-hw, -hd, base, hw, hd - 0.02f, h, M);
     fronts(p, -hw + 0.02f, hw - 0.02f, base + 0.02f, h - 0.03f, hd, std::max(2, int(w / 0.45f)), 1, M, A, false);
   }
@@ -454,7 +470,8 @@ void buildStove(const Item& it, Parts& p) {
   p.box(-hw + 0.05f, hd - 0.02f, 0.12f, hw - 0.05f, hd, h - 0.2f, M);
   p.box(-hw + 0.1f, hd, 0.2f, hw - 0.1f, hd + 0.003f, h - 0.32f, kScreen);
   p.box(-hw + 0.07f, hd, h - 0.26f, hw - 0.07f, hd + 0.02f, h - 0.24f, kMetal);
-  for (int i = 0; i < 4; ++i) p.box(-0.2f + i * 0.13f - 0.015f, hd, h - 0.12f, -0.2f + i * 0.13f + 0.015f, hd + 0.02f, h - 0.09f, kDark);
+  for (int i = 0; i < 4; ++i)
+    p.box(-0.2f + i * 0.13f - 0.015f, hd, h - 0.12f, -0.2f + i * 0.13f + 0.015f, hd + 0.02f, h - 0.09f, kDark);
 }
 
 void buildCounter(const Item& it, Parts& p) { counterUnit(it, p, false); }
@@ -549,8 +566,10 @@ void buildLamp(const Item& it, Parts& p) {
   const Paint& S = it.second;
   p.cyl(0, 0, 0, 0.15f, 0.03f, S, 16);
   p.cyl(0, 0, 0.03f, 0.015f, h - 0.35f, S, 8);
-  if (it.variant == 1) p.cyl(0, 0, h - 0.36f, std::min(hw, hd), 0.36f, M, 18, std::min(hw, hd));
-  else p.cyl(0, 0, h - 0.34f, std::min(hw, hd), 0.34f, M, 18, std::min(hw, hd) * 0.6f);
+  if (it.variant == 1)
+    p.cyl(0, 0, h - 0.36f, std::min(hw, hd), 0.36f, M, 18, std::min(hw, hd));
+  else
+    p.cyl(0, 0, h - 0.34f, std::min(hw, hd), 0.34f, M, 18, std::min(hw, hd) * 0.6f);
 }
 
 void buildRug(const Item& it, Parts& p) {
@@ -583,7 +602,8 @@ void buildPainting(const Item& it, Parts& p) {
     for (int i = 0; i < 3; ++i) {
       const Paint col = namedPaint(r.pick(furnitureColorNames()), r, 0.05f);
       const float bx = r.uniform(-hw + 0.06f, 0.0f), bz = r.uniform(0.06f, 0.5f * h);
-      p.box(bx, hd + 0.003f, bz, bx + r.uniform(0.1f, hw), hd + 0.005f + 0.001f * i, bz + r.uniform(0.08f, 0.4f * h), col);
+      p.box(bx, hd + 0.003f, bz, bx + r.uniform(0.1f, hw), hd + 0.005f + 0.001f * i, bz + r.uniform(0.08f, 0.4f * h),
+            col);
     }
   }
 }
@@ -637,7 +657,8 @@ void buildCoatRack(const Item& it, Parts& p) {
     p.cyl(0, 0, 0.03f, 0.02f, h - 0.03f, M, 8);
     for (int i = 0; i < 4; ++i) {
       const Vec2 dir = frontDir(i);
-      p.box(dir.x() * 0.12f - 0.015f, dir.y() * 0.12f - 0.015f, h - 0.15f, dir.x() * 0.12f + 0.015f, dir.y() * 0.12f + 0.015f, h - 0.12f, M);
+      p.box(dir.x() * 0.12f - 0.015f, dir.y() * 0.12f - 0.015f, h - 0.15f, dir.x() * 0.12f + 0.015f,
+            dir.y() * 0.12f + 0.015f, h - 0.12f, M);
     }
     const Paint col = namedPaint(r.pick(furnitureColorNames()), r, 0.05f);
     p.box(-0.15f, 0.02f, h - 0.85f, 0.15f, 0.14f, h - 0.14f, col);
@@ -652,7 +673,8 @@ void buildBench(const Item& it, Parts& p) {
     p.box(-hw + 0.02f, -hd + 0.02f, h - 0.06f, hw - 0.02f, hd - 0.02f, h, it.second);
   } else {
     p.box(-hw, -hd, h - 0.05f, hw, hd, h, M);
-    for (int sx : {-1, 1}) p.box(sx * (hw - 0.06f) - 0.025f, -hd + 0.03f, 0, sx * (hw - 0.06f) + 0.025f, hd - 0.03f, h - 0.05f, M);
+    for (int sx : {-1, 1})
+      p.box(sx * (hw - 0.06f) - 0.025f, -hd + 0.03f, 0, sx * (hw - 0.06f) + 0.025f, hd - 0.03f, h - 0.05f, M);
   }
 }
 

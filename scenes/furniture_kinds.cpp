@@ -77,7 +77,8 @@ void drawDresser(Item& it, ItemDraws& d) {
 }
 void drawDesk(Item& it, ItemDraws& d) {
   d.size(it, 1.0f, 1.5f, 0.6f, 0.72f, 0.73f, 0.76f);
-  it.variant = d.variant(), it.main = d.woodOrPainted(0.3), it.second = namedPaint(d.rng.chance(0.5) ? "black" : "grey", d.rng);
+  it.variant = d.variant(), it.main = d.woodOrPainted(0.3),
+  it.second = namedPaint(d.rng.chance(0.5) ? "black" : "grey", d.rng);
 }
 void drawChair(Item& it, ItemDraws& d) {
   it.variant = d.variant();
@@ -91,7 +92,8 @@ void drawSofa(Item& it, ItemDraws& d) {
 }
 void drawArmchair(Item& it, ItemDraws& d) {
   d.size(it, 0.8f, 0.95f, 0.8f, 0.9f, 0.8f, 0.95f);
-  it.variant = d.variant(), it.main = d.rng.chance(0.5) ? d.style.fabrics[0] : d.fabric(), it.second = namedPaint("black", d.rng);
+  it.variant = d.variant(), it.main = d.rng.chance(0.5) ? d.style.fabrics[0] : d.fabric(),
+  it.second = namedPaint("black", d.rng);
 }
 void drawCoffeeTable(Item& it, ItemDraws& d) {
   it.variant = d.variant();
@@ -124,12 +126,15 @@ void drawBookshelf(Item& it, ItemDraws& d) {
 }
 void drawShelf(Item& it, ItemDraws& d) {
   d.size(it, 0.8f, 1.2f, 0.35f, 0.45f, 1.6f, std::min(2.0f, d.wall_h - 0.2f));
-  it.variant = d.variant(), it.main = d.woodOrPainted(0.5), it.second = namedPaint(d.rng.chance(0.5) ? "grey" : "black", d.rng);
+  it.variant = d.variant(), it.main = d.woodOrPainted(0.5),
+  it.second = namedPaint(d.rng.chance(0.5) ? "grey" : "black", d.rng);
 }
 void drawCabinet(Item& it, ItemDraws& d) {
   it.variant = d.variant();
-  if (it.variant == 1) d.size(it, 0.6f, 1.0f, 0.33f, 0.36f, 0.65f, 0.75f);
-  else d.size(it, 1.0f, 1.6f, 0.42f, 0.48f, 0.75f, 0.9f);
+  if (it.variant == 1)
+    d.size(it, 0.6f, 1.0f, 0.33f, 0.36f, 0.65f, 0.75f);
+  else
+    d.size(it, 1.0f, 1.6f, 0.42f, 0.48f, 0.75f, 0.9f);
   it.main = d.woodOrPainted(0.35), it.second = namedPaint("black", d.rng);
 }
 void drawFridge(Item& it, ItemDraws& d) {  // the width picks the variant: side by side when wide
@@ -212,8 +217,10 @@ void drawShoeRack(Item& it, ItemDraws& d) {
 }
 void drawCoatRack(Item& it, ItemDraws& d) {
   it.variant = d.variant();
-  if (it.variant == 1) d.size(it, 0.7f, 1.0f, 0.22f, 0.24f, 1.65f, 1.75f);
-  else it.w = it.d = 0.45f, it.h = d.rnd(1.7f, 1.8f);
+  if (it.variant == 1)
+    d.size(it, 0.7f, 1.0f, 0.22f, 0.24f, 1.65f, 1.75f);
+  else
+    it.w = it.d = 0.45f, it.h = d.rnd(1.7f, 1.8f);
   it.main = d.woodOrPainted(0.4);
 }
 void drawBench(Item& it, ItemDraws& d) {
@@ -273,40 +280,40 @@ std::vector<FurnitureKind> checkedAgainstAssets(std::vector<FurnitureKind> kinds
 const std::vector<FurnitureKind>& furnitureKinds() {
   static const std::vector<FurnitureKind> kinds = checkedAgainstAssets({
       // name            variants fronted  sizes, paints       geometry
-      {"bed",               3,     false,  drawBed,            buildBed},
-      {"nightstand",        2,     true,   drawNightstand,     buildNightstand},
-      {"wardrobe",          3,     true,   drawWardrobe,       buildWardrobe},
-      {"dresser",           3,     true,   drawDresser,        buildDresser},
-      {"desk",              3,     true,   drawDesk,           buildDesk},
-      {"chair",             2,     false,  drawChair,          buildChair},
-      {"sofa",              3,     false,  drawSofa,           buildSofa},
-      {"armchair",          3,     false,  drawArmchair,       buildArmchair},
-      {"coffee table",      3,     false,  drawCoffeeTable,    buildCoffeeTable},
-      {"tv",                1,     false,  drawTv,             buildTv},
-      {"tv stand",          2,     true,   drawTvStand,        buildTvStand},
-      {"bookshelf",         1,     false,  drawBookshelf,      buildBookshelf},
-      {"dining table",      3,     false,  drawDiningTable,    buildDiningTable},
-      {"fridge",            2,     true,   drawFridge,         buildFridge},
-      {"stove",             2,     true,   drawStove,          buildStove},
-      {"sink",              2,     true,   drawSink,           buildSink},
-      {"counter",           2,     true,   drawCounter,        buildCounter},
-      {"toilet",            2,     false,  drawToilet,         buildToilet},
-      {"bathtub",           2,     false,  drawBathtub,        buildBathtub},
-      {"shower",            1,     false,  drawShower,         buildShower},
-      {"washing machine",   2,     true,   drawLaundryMachine, buildWashingMachine},
-      {"dryer",             2,     true,   drawLaundryMachine, buildDryer},
-      {"plant",             3,     false,  drawPlant,          buildPlant},
-      {"lamp",              2,     false,  drawLamp,           buildLamp},
-      {"rug",               3,     false,  drawRug,            buildRug},
-      {"painting",          2,     true,   drawPainting,       buildPainting},
-      {"mirror",            1,     true,   drawMirror,         buildMirror},
-      {"cabinet",           3,     true,   drawCabinet,        buildCabinet},
-      {"side table",        2,     false,  drawSideTable,      buildSideTable},
-      {"shelf",             1,     false,  drawShelf,          buildShelf},
-      {"laundry basket",    1,     false,  drawLaundryBasket,  buildLaundryBasket},
-      {"shoe rack",         1,     false,  drawShoeRack,       buildShoeRack},
-      {"coat rack",         2,     false,  drawCoatRack,       buildCoatRack},
-      {"bench",             2,     false,  drawBench,          buildBench},
+      {"bed", 3, false, drawBed, buildBed},
+      {"nightstand", 2, true, drawNightstand, buildNightstand},
+      {"wardrobe", 3, true, drawWardrobe, buildWardrobe},
+      {"dresser", 3, true, drawDresser, buildDresser},
+      {"desk", 3, true, drawDesk, buildDesk},
+      {"chair", 2, false, drawChair, buildChair},
+      {"sofa", 3, false, drawSofa, buildSofa},
+      {"armchair", 3, false, drawArmchair, buildArmchair},
+      {"coffee table", 3, false, drawCoffeeTable, buildCoffeeTable},
+      {"tv", 1, false, drawTv, buildTv},
+      {"tv stand", 2, true, drawTvStand, buildTvStand},
+      {"bookshelf", 1, false, drawBookshelf, buildBookshelf},
+      {"dining table", 3, false, drawDiningTable, buildDiningTable},
+      {"fridge", 2, true, drawFridge, buildFridge},
+      {"stove", 2, true, drawStove, buildStove},
+      {"sink", 2, true, drawSink, buildSink},
+      {"counter", 2, true, drawCounter, buildCounter},
+      {"toilet", 2, false, drawToilet, buildToilet},
+      {"bathtub", 2, false, drawBathtub, buildBathtub},
+      {"shower", 1, false, drawShower, buildShower},
+      {"washing machine", 2, true, drawLaundryMachine, buildWashingMachine},
+      {"dryer", 2, true, drawLaundryMachine, buildDryer},
+      {"plant", 3, false, drawPlant, buildPlant},
+      {"lamp", 2, false, drawLamp, buildLamp},
+      {"rug", 3, false, drawRug, buildRug},
+      {"painting", 2, true, drawPainting, buildPainting},
+      {"mirror", 1, true, drawMirror, buildMirror},
+      {"cabinet", 3, true, drawCabinet, buildCabinet},
+      {"side table", 2, false, drawSideTable, buildSideTable},
+      {"shelf", 1, false, drawShelf, buildShelf},
+      {"laundry basket", 1, false, drawLaundryBasket, buildLaundryBasket},
+      {"shoe rack", 1, false, drawShoeRack, buildShoeRack},
+      {"coat rack", 2, false, drawCoatRack, buildCoatRack},
+      {"bench", 2, false, drawBench, buildBench},
   });
   return kinds;
 }

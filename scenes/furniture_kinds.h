@@ -27,8 +27,8 @@ struct FurnitureKind {
   // Handles, knobs or doors stick out of the front: the body is built that much shallower so
   // that the whole piece stays inside its footprint.
   bool fronted;
-  void (*draw)(Item& item, ItemDraws& draws);         // sizes and paints
-  void (*build)(const Item& item, Parts& parts);      // geometry
+  void (*draw)(Item& item, ItemDraws& draws);     // sizes and paints
+  void (*build)(const Item& item, Parts& parts);  // geometry
 };
 
 // The table, one row per category of furnitureCategories().

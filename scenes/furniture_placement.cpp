@@ -267,7 +267,9 @@ void kitchenRun(Ctx& c) {
   // Plain counters give way to it, last placed first.
   for (const char* must : {"fridge", "stove", "kitchen sink"}) {
     const std::string cat = std::string(must) == "kitchen sink" ? "sink" : must;
-    auto has = [&] { return std::any_of(c.items.begin(), c.items.end(), [&](const Item& i) { return i.category == cat; }); };
+    auto has = [&] {
+      return std::any_of(c.items.begin(), c.items.end(), [&](const Item& i) { return i.category == cat; });
+    };
     while (!has() && !placeWall(c, make(c, must))) {
       auto last = std::find_if(c.items.rbegin(), c.items.rend(), [](const Item& i) { return i.category == "counter"; });
       if (last == c.items.rend()) break;
@@ -295,7 +297,8 @@ void furnish(Ctx& c) {
       c.essential = false;
       if (sofa) {
         const Item s = *sofa;
-        const Item* table = maybe(0.9) ? placeInFront(c, s, make(c, "coffee table"), rnd(c, 0.35f, 0.5f), false) : nullptr;
+        const Item* table =
+            maybe(0.9) ? placeInFront(c, s, make(c, "coffee table"), rnd(c, 0.35f, 0.5f), false) : nullptr;
         if (table && maybe(0.6)) {
           Item rug = make(c, "rug");
           placeAt(c, rug, centerOf(*table), table->quarter);
@@ -418,7 +421,8 @@ void furnish(Ctx& c) {
         m.z0 = sk.top() + 0.2f;
         placeAbove(c, sk, m);
       }
-      const bool tub = std::min(c.in.width(), c.in.height()) > 1.9f && std::max(c.in.width(), c.in.height()) > 2.2f && maybe(0.6);
+      const bool tub =
+          std::min(c.in.width(), c.in.height()) > 1.9f && std::max(c.in.width(), c.in.height()) > 2.2f && maybe(0.6);
       Item wet = make(c, tub ? "bathtub" : "shower");
       // Tubs and showers go in a corner.
       const Item* wp = nullptr;
@@ -495,7 +499,8 @@ void furnish(Ctx& c) {
     case RoomType::kLaundryRoom: {
       if (const Item* wm = placeWall(c, make(c, "washing machine"))) {
         const Item w = *wm;
-        if (maybe(0.8) && !placeBeside(c, w, make(c, "dryer"), maybe(0.5) ? 1 : -1, 0.02f)) placeWall(c, make(c, "dryer"));
+        if (maybe(0.8) && !placeBeside(c, w, make(c, "dryer"), maybe(0.5) ? 1 : -1, 0.02f))
+          placeWall(c, make(c, "dryer"));
       }
       if (maybe(0.5)) placeWall(c, make(c, "sink", 1));
       if (maybe(0.6)) placeWall(c, make(c, "shelf"));

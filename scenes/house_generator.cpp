@@ -4,8 +4,8 @@
 #include "assets/exporter.h"
 #include "assets/scene_builder.h"
 #include "assets/semantics.h"
-#include "render/renderer.h"
 #include "render/image_io.h"
+#include "render/renderer.h"
 #include "scenes/plan_image.h"
 
 #include <algorithm>
@@ -36,8 +36,10 @@ void wallQuad(assets::SceneBuilder& b, Vec2 p, Vec2 q, float z0, float z1, const
 // A horizontal rectangle at height z facing up or down.
 void flatQuad(assets::SceneBuilder& b, const Rect& r, float z, bool up, int m, int obj, float uv) {
   const Vec3 a(r.x0, r.y0, z), bb(r.x1, r.y0, z), c(r.x1, r.y1, z), d(r.x0, r.y1, z);
-  if (up) b.quad(a, bb, c, d, m, obj, uv);
-  else b.quad(a, d, c, bb, m, obj, uv);
+  if (up)
+    b.quad(a, bb, c, d, m, obj, uv);
+  else
+    b.quad(a, d, c, bb, m, obj, uv);
 }
 
 struct SideDoor {
@@ -82,7 +84,8 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
 void stairGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& st, int step_m, int rail_m, int obj) {
   for (int k = 1; k < st.risers; ++k) {
     const float xa = st.first_riser + float(st.dir) * float(k - 1) * st.tread, xb = xa + float(st.dir) * st.tread;
-    b.box(Vec3(std::min(xa, xb), st.y0, st.z0), Vec3(std::max(xa, xb), st.y1, st.z0 + float(k) * st.riser), step_m, obj);
+    b.box(Vec3(std::min(xa, xb), st.y0, st.z0), Vec3(std::max(xa, xb), st.y1, st.z0 + float(k) * st.riser), step_m,
+          obj);
   }
   // The top hallway's floor reaches the wall's centre line; the threshold covers the rest.
   const Door& top = plan.doors[std::size_t(st.top_door)];
@@ -122,8 +125,10 @@ void doorGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Door& d,
     const float face = d.line + s * 0.5f * t;
     const float f0 = s < 0 ? face - tp : face, f1 = s < 0 ? face : face + tp;
     auto box = [&](float a0, float a1, float z0, float z1) {
-      if (d.vertical) b.box(Vec3(f0, a0, z + z0), Vec3(f1, a1, z + z1), trim_m, door_obj);
-      else b.box(Vec3(a0, f0, z + z0), Vec3(a1, f1, z + z1), trim_m, door_obj);
+      if (d.vertical)
+        b.box(Vec3(f0, a0, z + z0), Vec3(f1, a1, z + z1), trim_m, door_obj);
+      else
+        b.box(Vec3(a0, f0, z + z0), Vec3(a1, f1, z + z1), trim_m, door_obj);
     };
     box(d.lo - tw, d.lo, 0, h + tw);
     box(d.hi, d.hi + tw, 0, h + tw);
@@ -192,7 +197,8 @@ bool hasEssentials(const Room& room, const std::vector<Item>& items) {
     case RoomType::kLivingRoom: return has("sofa");
     case RoomType::kKitchen: return has("fridge") && has("stove") && has("sink");
     case RoomType::kBedroom: return has("bed");
-    case RoomType::kBathroom: case RoomType::kToilet: return has("toilet");
+    case RoomType::kBathroom:
+    case RoomType::kToilet: return has("toilet");
     default: return true;
   }
 }
@@ -296,7 +302,8 @@ House generateHouse(const HouseParams& params) {
                  wall_obj[std::size_t(a)], door_obj);
   }
   for (const Stair& st : plan.stairs) {
-    const int so = addObject("stairs_" + std::to_string(&st - plan.stairs.data()), "stairs", st.room, h.style.wood.name);
+    const int so =
+        addObject("stairs_" + std::to_string(&st - plan.stairs.data()), "stairs", st.room, h.style.wood.name);
     stairGeometry(b, plan, st, mats.get(h.style.wood), trim_m, so);
   }
   std::map<std::string, int> counts;
@@ -345,9 +352,8 @@ nlohmann::json houseInfo(const House& h) {
   j["format"] = "emnav-house";
   j["version"] = 1;
   j["seed"] = h.params.seed;
-  j["params"] = {{"floors", h.params.plan.floors},
-                 {"min_rooms", h.params.plan.min_rooms},
-                 {"max_rooms", h.params.plan.max_rooms}};
+  j["params"] = {
+      {"floors", h.params.plan.floors}, {"min_rooms", h.params.plan.min_rooms}, {"max_rooms", h.params.plan.max_rooms}};
   j["rng"] = "mt19937_64 with emnav's own distributions (scenes/rng.h)";
   j["footprint"] = {p.footprint.x0, p.footprint.y0, p.footprint.x1, p.footprint.y1};
   j["area"] = p.footprint.area();
@@ -360,18 +366,19 @@ nlohmann::json houseInfo(const House& h) {
   json rooms = json::array();
   for (const Room& r : p.rooms) {
     const RoomView& v = h.views[std::size_t(r.index)];
-    rooms.push_back({{"region", r.index},
-                     {"label", r.label},
-                     {"name", r.name},
-                     {"level", r.level},
-                     {"cell", {r.cell.x0, r.cell.y0, r.cell.x1, r.cell.y1}},
-                     {"interior", {r.interior.x0, r.interior.y0, r.interior.x1, r.interior.y1}},
-                     {"doors", r.doors},
-                     {"wall_color", h.style.room_walls[std::size_t(r.index)].name},
-                     {"floor", h.style.room_floors[std::size_t(r.index)] == FloorKind::kWood   ? "wood"
-                               : h.style.room_floors[std::size_t(r.index)] == FloorKind::kTile ? "tile"
-                                                                                               : "carpet"},
-                     {"view", {{"position", {v.position.x(), v.position.y(), v.position.z()}}, {"heading", v.heading}}}});
+    rooms.push_back(
+        {{"region", r.index},
+         {"label", r.label},
+         {"name", r.name},
+         {"level", r.level},
+         {"cell", {r.cell.x0, r.cell.y0, r.cell.x1, r.cell.y1}},
+         {"interior", {r.interior.x0, r.interior.y0, r.interior.x1, r.interior.y1}},
+         {"doors", r.doors},
+         {"wall_color", h.style.room_walls[std::size_t(r.index)].name},
+         {"floor", h.style.room_floors[std::size_t(r.index)] == FloorKind::kWood   ? "wood"
+                   : h.style.room_floors[std::size_t(r.index)] == FloorKind::kTile ? "tile"
+                                                                                   : "carpet"},
+         {"view", {{"position", {v.position.x(), v.position.y(), v.position.z()}}, {"heading", v.heading}}}});
   }
   j["rooms"] = rooms;
   json doors = json::array();

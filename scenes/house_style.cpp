@@ -17,20 +17,20 @@ struct Named {
 // Wall paints: light, as real walls are.
 const std::vector<Named>& wallColors() {
   static const std::vector<Named> v = {
-      {"white", {0.93f, 0.93f, 0.91f}},  {"beige", {0.90f, 0.83f, 0.68f}}, {"grey", {0.70f, 0.71f, 0.73f}},
-      {"blue", {0.60f, 0.73f, 0.88f}},   {"green", {0.66f, 0.80f, 0.62f}}, {"yellow", {0.95f, 0.87f, 0.55f}},
-      {"pink", {0.93f, 0.70f, 0.73f}},   {"orange", {0.95f, 0.70f, 0.48f}}, {"purple", {0.73f, 0.64f, 0.85f}},
-      {"brown", {0.62f, 0.48f, 0.36f}},  {"red", {0.80f, 0.40f, 0.37f}}};
+      {"white", {0.93f, 0.93f, 0.91f}}, {"beige", {0.90f, 0.83f, 0.68f}},  {"grey", {0.70f, 0.71f, 0.73f}},
+      {"blue", {0.60f, 0.73f, 0.88f}},  {"green", {0.66f, 0.80f, 0.62f}},  {"yellow", {0.95f, 0.87f, 0.55f}},
+      {"pink", {0.93f, 0.70f, 0.73f}},  {"orange", {0.95f, 0.70f, 0.48f}}, {"purple", {0.73f, 0.64f, 0.85f}},
+      {"brown", {0.62f, 0.48f, 0.36f}}, {"red", {0.80f, 0.40f, 0.37f}}};
   return v;
 }
 
 // Saturated colours for fabrics, painted furniture and details.
 const std::vector<Named>& solidColors() {
   static const std::vector<Named> v = {
-      {"red", {0.72f, 0.15f, 0.13f}},    {"blue", {0.17f, 0.30f, 0.65f}},  {"green", {0.20f, 0.50f, 0.25f}},
-      {"grey", {0.46f, 0.46f, 0.48f}},   {"beige", {0.84f, 0.75f, 0.59f}}, {"yellow", {0.92f, 0.76f, 0.18f}},
+      {"red", {0.72f, 0.15f, 0.13f}},    {"blue", {0.17f, 0.30f, 0.65f}},   {"green", {0.20f, 0.50f, 0.25f}},
+      {"grey", {0.46f, 0.46f, 0.48f}},   {"beige", {0.84f, 0.75f, 0.59f}},  {"yellow", {0.92f, 0.76f, 0.18f}},
       {"orange", {0.90f, 0.45f, 0.12f}}, {"purple", {0.46f, 0.24f, 0.58f}}, {"pink", {0.92f, 0.55f, 0.66f}},
-      {"black", {0.11f, 0.11f, 0.12f}},  {"white", {0.92f, 0.92f, 0.90f}}, {"brown", {0.45f, 0.29f, 0.16f}}};
+      {"black", {0.11f, 0.11f, 0.12f}},  {"white", {0.92f, 0.92f, 0.90f}},  {"brown", {0.45f, 0.29f, 0.16f}}};
   return v;
 }
 
@@ -83,7 +83,8 @@ assets::Texture woodTexture(const Vec3& base, Rng& rng) {
     const int r = y * rows / n;
     const bool seam = (y * rows) % n < rows;  // first texel row of each plank
     for (int x = 0; x < n; ++x) {
-      const float grain = 0.93f + 0.07f * std::sin(6.283f * 3.0f * float(x) / n + phase[std::size_t(r)] + 0.6f * std::sin(float(y) * 0.9f));
+      const float grain = 0.93f + 0.07f * std::sin(6.283f * 3.0f * float(x) / n + phase[std::size_t(r)] +
+                                                   0.6f * std::sin(float(y) * 0.9f));
       float f = tone[std::size_t(r)] * grain * rng.uniform(0.97f, 1.03f);
       if (seam || x == joint[std::size_t(r)]) f *= 0.6f;
       put(t, x, y, base * f);
@@ -191,9 +192,10 @@ HouseStyle makeHouseStyle(Rng& rng) {
   static const std::vector<Named> appliances = {
       {"white", {0.92f, 0.92f, 0.92f}}, {"grey", {0.64f, 0.65f, 0.67f}}, {"black", {0.14f, 0.14f, 0.15f}}};
   s.appliance = fromNamed(appliances[std::size_t(rng.weighted({3.0, 2.0, 1.0}))], rng, 0.02f);
-  static const std::vector<Named> tops = {
-      {"grey", {0.40f, 0.40f, 0.42f}}, {"white", {0.90f, 0.90f, 0.88f}}, {"black", {0.12f, 0.12f, 0.13f}},
-      {"beige", {0.80f, 0.72f, 0.58f}}};
+  static const std::vector<Named> tops = {{"grey", {0.40f, 0.40f, 0.42f}},
+                                          {"white", {0.90f, 0.90f, 0.88f}},
+                                          {"black", {0.12f, 0.12f, 0.13f}},
+                                          {"beige", {0.80f, 0.72f, 0.58f}}};
   s.counter_top = fromNamed(tops[std::size_t(rng.uniformInt(0, int(tops.size()) - 1))], rng, 0.02f);
   static const std::vector<std::string> cabinets = {"white", "grey", "blue", "green", "black", "beige"};
   s.cabinet = rng.chance(0.4) ? s.wood : namedPaint(cabinets[std::size_t(rng.uniformInt(0, 5))], rng, 0.03f);
@@ -208,13 +210,14 @@ void assignRoomPaints(HouseStyle& s, const FloorPlan& plan, Rng& rng) {
     s.room_walls.push_back(u < 0.55 ? s.wall_base : u < 0.8 ? s.wall_accent1 : s.wall_accent2);
     FloorKind f = FloorKind::kWood;
     switch (r.type) {
-      case RoomType::kKitchen: case RoomType::kBathroom: case RoomType::kToilet: case RoomType::kLaundryRoom:
-        f = FloorKind::kTile;
-        break;
+      case RoomType::kKitchen:
+      case RoomType::kBathroom:
+      case RoomType::kToilet:
+      case RoomType::kLaundryRoom: f = FloorKind::kTile; break;
       case RoomType::kEntryway: f = s.tile_living ? FloorKind::kTile : FloorKind::kWood; break;
-      case RoomType::kBedroom: case RoomType::kOffice: case RoomType::kCloset:
-        f = s.carpet_bedrooms ? FloorKind::kCarpet : FloorKind::kWood;
-        break;
+      case RoomType::kBedroom:
+      case RoomType::kOffice:
+      case RoomType::kCloset: f = s.carpet_bedrooms ? FloorKind::kCarpet : FloorKind::kWood; break;
       default: f = s.tile_living ? FloorKind::kTile : FloorKind::kWood; break;
     }
     s.room_floors.push_back(f);
@@ -230,7 +233,8 @@ int MaterialCache::get(const Paint& p) {
   int tex = -1;
   if (p.texture >= 0) {
     auto t = textures_.find(p.texture);
-    if (t == textures_.end()) t = textures_.emplace(p.texture, b_.addTexture(style_.textures[std::size_t(p.texture)])).first;
+    if (t == textures_.end())
+      t = textures_.emplace(p.texture, b_.addTexture(style_.textures[std::size_t(p.texture)])).first;
     tex = t->second;
   }
   const int m = b_.addMaterial(key, p.rgb, tex);

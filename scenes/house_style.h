@@ -17,10 +17,10 @@
 namespace emnav::scenes {
 
 struct Paint {
-  std::string name;                     // colour name: "white", "brown", ...
-  assets::Vec3 rgb{0.8f, 0.8f, 0.8f};   // albedo multiplier (sRGB 0..1, as the renderer uses it)
-  int texture = -1;                     // index into HouseStyle::textures, -1 for none
-  float uv_metres = 1.0f;               // one texture repeat spans this many metres
+  std::string name;                    // colour name: "white", "brown", ...
+  assets::Vec3 rgb{0.8f, 0.8f, 0.8f};  // albedo multiplier (sRGB 0..1, as the renderer uses it)
+  int texture = -1;                    // index into HouseStyle::textures, -1 for none
+  float uv_metres = 1.0f;              // one texture repeat spans this many metres
 };
 
 enum class FloorKind { kWood, kTile, kCarpet };
@@ -29,14 +29,14 @@ struct HouseStyle {
   std::vector<assets::Texture> textures;  // wood, tile, carpet (128x128, tileable)
   Paint wall_base, wall_accent1, wall_accent2, ceiling;
   Paint wood_floor, tile_floor, carpet_floor;
-  Paint wood, wood_dark;            // furniture woods
-  std::vector<Paint> fabrics;       // 3 upholstery / bedding colours
-  Paint appliance;                  // fridge, stove, washing machine
-  Paint counter_top;                // kitchen worktops
-  Paint cabinet;                    // kitchen / bathroom cabinet fronts
+  Paint wood, wood_dark;       // furniture woods
+  std::vector<Paint> fabrics;  // 3 upholstery / bedding colours
+  Paint appliance;             // fridge, stove, washing machine
+  Paint counter_top;           // kitchen worktops
+  Paint cabinet;               // kitchen / bathroom cabinet fronts
   bool carpet_bedrooms = true;
   bool tile_living = false;
-  std::vector<Paint> room_walls;    // per room index, filled by assignRoomPaints
+  std::vector<Paint> room_walls;  // per room index, filled by assignRoomPaints
   std::vector<FloorKind> room_floors;
 
   const Paint& floorPaint(FloorKind k) const;

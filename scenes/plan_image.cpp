@@ -100,7 +100,8 @@ render::ImageRGB drawPlan(const House& h, float ppm) {
       if (std::size_t(r.index) < h.views.size()) {
         const RoomView& v = h.views[std::size_t(r.index)];
         const render::Vec2 a = px(v.position.x(), v.position.y());
-        const render::Vec2 b = px(v.position.x() + 0.7f * std::sin(v.heading), v.position.y() + 0.7f * std::cos(v.heading));
+        const render::Vec2 b =
+            px(v.position.x() + 0.7f * std::sin(v.heading), v.position.y() + 0.7f * std::cos(v.heading));
         cv.arrow(a, b, render::colors::kBlue, 1.5f, 6.0f);
       }
       const std::string label = r.name;

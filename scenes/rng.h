@@ -25,12 +25,15 @@ class Rng {
     const std::uint64_t span = std::uint64_t(std::int64_t(hi) - lo) + 1;
     const std::uint64_t limit = (~std::uint64_t(0)) - ((~std::uint64_t(0)) % span);
     std::uint64_t x;
-    do x = eng_(); while (x >= limit);
+    do x = eng_();
+    while (x >= limit);
     return lo + int(x % span);
   }
   bool chance(double p) { return uniform() < p; }
   template <typename T>
-  const T& pick(const std::vector<T>& v) { return v[std::size_t(uniformInt(0, int(v.size()) - 1))]; }
+  const T& pick(const std::vector<T>& v) {
+    return v[std::size_t(uniformInt(0, int(v.size()) - 1))];
+  }
   // Index drawn with probability proportional to weights (all >= 0, not all 0).
   int weighted(const std::vector<double>& w) {
     double total = 0;

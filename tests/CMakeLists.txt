@@ -35,3 +35,8 @@ endforeach()
 add_test(NAME tree_layering COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-tree.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tree_check_catches_upward_include
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_selftest.sh ${PROJECT_SOURCE_DIR}/tools/check-tree.sh)
+# The code follows .clang-format (tools/format.sh rewrites it; Debian's clang-format).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME tree_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
+endif()

@@ -21,11 +21,11 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
-#include <random>
-#include <sstream>
 #include <cstring>
 #include <filesystem>
 #include <iostream>
+#include <random>
+#include <sstream>
 
 using namespace emnav;
 using namespace emnav::agent;
@@ -187,8 +187,8 @@ TEST(AgentFinetune, BadViewImageFilesThrowNamingTheFile) {
                   {{"s", "v"}}, rgba.data(), rgba.size(), nlohmann::json::object());
   expectErrorNaming([&] { ViewImages::open(f.dir / "rgba.bin"); }, "rgba.bin", "4 channels");
   // Writer refuses data that does not match the keys; reader names the file for absent keys.
-  expectErrorNaming([&] { writeViewImages(f.dir / "w.bin", kW, kH, f.keys, std::vector<std::uint8_t>(10)); },
-                    "w.bin", "wrong data size");
+  expectErrorNaming([&] { writeViewImages(f.dir / "w.bin", kW, kH, f.keys, std::vector<std::uint8_t>(10)); }, "w.bin",
+                    "wrong data size");
   EXPECT_FALSE(fs::exists(f.dir / "w.bin"));
   expectErrorNaming([&] { f.set->images->views("house0", "Z"); }, "views.bin", "absent viewpoint");
 }
@@ -265,8 +265,8 @@ TEST(AgentFinetune, ModelUsesTheCnnFeaturesOfEachView) {
     // Orientation values stay the environment's.
     EXPECT_TRUE(torch::equal(in.views[b].narrow(1, kD, 4), batch.views[b].narrow(1, kD, 4)));
     for (int k = 0; k < obs[b]->num_candidates; ++k) {
-      EXPECT_TRUE(torch::allclose(in.candidates[b][k].narrow(0, 0, kD), expected[obs[b]->candidate_views[k]], 1e-5,
-                                  1e-6));
+      EXPECT_TRUE(
+          torch::allclose(in.candidates[b][k].narrow(0, 0, kD), expected[obs[b]->candidate_views[k]], 1e-5, 1e-6));
       EXPECT_TRUE(torch::equal(in.candidates[b][k].narrow(0, kD, 4), batch.candidates[b][k].narrow(0, kD, 4)));
     }
     for (int64_t k = obs[b]->num_candidates; k < K; ++k)  // padding stays zero
@@ -385,8 +385,7 @@ TEST(AgentFinetune, CheckpointedBackwardGivesTheFullGraphsGradients) {
     const auto& gb = pb[p.key()].grad();
     ASSERT_EQ(ga.defined(), gb.defined()) << p.key();
     if (!ga.defined()) continue;
-    EXPECT_TRUE(torch::allclose(ga, gb, 1e-4, 1e-7)) << p.key() << " max diff "
-                                                      << (ga - gb).abs().max().item<float>();
+    EXPECT_TRUE(torch::allclose(ga, gb, 1e-4, 1e-7)) << p.key() << " max diff " << (ga - gb).abs().max().item<float>();
     if (p.key().rfind("vision.trunk", 0) == 0) cnn += ga.abs().sum().item<double>() > 0;
   }
   EXPECT_GT(cnn, 4);  // the CNN got gradient on both paths
@@ -406,7 +405,8 @@ TEST(AgentFinetune, CheckpointCarriesTheCnnAndResumesExactly) {
   resumed.load(f.dir / "ckpt.pt");
   EXPECT_EQ(resumed.iteration(), 2);
   const auto fresh = byName(Trainer(cfg, f.episodes, f.factory()));
-  EXPECT_NE(byName(resumed).at("vision.trunk.0.weight"), fresh.at("vision.trunk.0.weight"));  // restored, not vision.pt's
+  EXPECT_NE(byName(resumed).at("vision.trunk.0.weight"),
+            fresh.at("vision.trunk.0.weight"));  // restored, not vision.pt's
   resumed.iterate();
   const auto a = byName(straight), b = byName(resumed);
   ASSERT_EQ(a.size(), b.size());
@@ -417,8 +417,12 @@ TEST(AgentFinetune, CheckpointCarriesTheCnnAndResumesExactly) {
   // A finetune model refuses a checkpoint without the CNN.
   Trainer cached(f.train(false), f.episodes, f.factory());
   cached.save(f.dir / "cached.pt");
-  expectErrorNaming([&] { Trainer t(cfg, f.episodes, f.factory()); t.loadParameters(f.dir / "cached.pt"); },
-                    "cached.pt", "checkpoint without the CNN");
+  expectErrorNaming(
+      [&] {
+        Trainer t(cfg, f.episodes, f.factory());
+        t.loadParameters(f.dir / "cached.pt");
+      },
+      "cached.pt", "checkpoint without the CNN");
 }
 
 // Not a check: ms per training iteration, finetune vs cached, same process and inputs: the
@@ -451,8 +455,8 @@ TEST(AgentFinetune, DISABLED_Timing) {
   std::vector<float> features(keys.size() * kNumViews * vc.feature_dim);
   {
     torch::NoGradGuard no_grad;
-    auto bytes = torch::from_blob(images.data(), {int64_t(keys.size()) * kNumViews, vc.height, vc.width, 3},
-                                  torch::kUInt8);
+    auto bytes =
+        torch::from_blob(images.data(), {int64_t(keys.size()) * kNumViews, vc.height, vc.width, 3}, torch::kUInt8);
     auto f = net->features(VisionNetImpl::toInput(bytes)).contiguous();
     std::memcpy(features.data(), f.data_ptr<float>(), features.size() * sizeof(float));
   }
@@ -506,9 +510,12 @@ TEST(AgentFinetune, DISABLED_Timing) {
         actor += s.actor_seconds, learner += s.learner_seconds, steps += s.steps;
       }
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() / n;
-      std::cout << "batch " << batch << (variant == 0 ? " cached" : variant == 1 ? " finetune" : " finetune+checkpoint_vision") << ": " << ms << " ms/iter (actor "
-                << 1000 * actor / n << ", learner " << 1000 * learner / n << "), " << double(steps) / n
-                << " decisions/iter" << std::endl;
+      std::cout << "batch " << batch
+                << (variant == 0   ? " cached"
+                    : variant == 1 ? " finetune"
+                                   : " finetune+checkpoint_vision")
+                << ": " << ms << " ms/iter (actor " << 1000 * actor / n << ", learner " << 1000 * learner / n << "), "
+                << double(steps) / n << " decisions/iter" << std::endl;
     }
   }
   fs::remove_all(dir);

@@ -141,7 +141,7 @@ TEST(AgentGraphEnv, OffPathTeacherAndNdhRegionReward) {
   e.key = 1;  // NDH: D -> C, goal region {C}
   auto o = env.reset(e);
   ASSERT_EQ(o.num_candidates, 2);
-  auto r = env.step(1);  // D -> B
+  auto r = env.step(1);               // D -> B
   EXPECT_NEAR(r.reward, 2.0f, 1e-5);  // geodesic 4 m -> 2 m
   // At B heading west (from D): C is to the right, A to the left; teacher goes to C.
   o = r.observation;
@@ -157,7 +157,7 @@ TEST(AgentGraphEnv, OffPathTeacherAndNdhRegionReward) {
   r = env.step(to_a);  // wander off the path to A
   EXPECT_NEAR(r.reward, -2.0f, 1e-5);
   EXPECT_EQ(r.observation.teacher_action, 1);  // back to B, the shortest way to C
-  r = env.step(0);  // stop 4 m from the region: no bonus
+  r = env.step(0);                             // stop 4 m from the region: no bonus
   EXPECT_EQ(r.reward, 0.0f);
 }
 
@@ -169,7 +169,8 @@ TEST(AgentGraphEnv, EpisodesFromTasks) {
   EXPECT_EQ(eps[0].task, Task::kVln);
   EXPECT_EQ(eps[1].task, Task::kNdh);
   EXPECT_EQ(eps[0].house, 3);
-  EXPECT_EQ(eps[0].tokens, (std::vector<int>{vocab.id("walk"), vocab.id("forward"), Vocabulary::kUnk, Vocabulary::kUnk}));
+  EXPECT_EQ(eps[0].tokens,
+            (std::vector<int>{vocab.id("walk"), vocab.id("forward"), Vocabulary::kUnk, Vocabulary::kUnk}));
   EXPECT_EQ(eps[1].tokens[0], vocab.id("<TAR>"));
   EXPECT_EQ(eps[1].tokens[1], vocab.id("bed"));
   EXPECT_THROW(episodesFromTasks(f.set->tasks, vocab, {{"other", 0}}, 0), Error);

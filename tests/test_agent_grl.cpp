@@ -1,11 +1,11 @@
 // Gradient reversal and the environment classifier: the GRL's backward is exactly -lambda times
 // the incoming gradient; with env_loss aware the classifier's gradient reaches the encoder
 // unchanged (checked against a hand-derived gradient), with agnostic reversed and scaled.
+#include "agent/actor.h"
 #include "agent/env_classifier.h"
 #include "agent/grl.h"
 #include "agent/learner.h"
 #include "agent/synthetic_world.h"
-#include "agent/actor.h"
 
 #include <gtest/gtest.h>
 
@@ -41,7 +41,8 @@ torch::Tensor explicitClassifierGradient(EnvClassifier& c, const torch::Tensor& 
   return dpre.matmul(W1);
 }
 
-torch::Tensor classifierGradient(EnvLoss mode, torch::Tensor z, const torch::Tensor& labels, torch::Tensor* explicit_grad) {
+torch::Tensor classifierGradient(EnvLoss mode, torch::Tensor z, const torch::Tensor& labels,
+                                 torch::Tensor* explicit_grad) {
   torch::manual_seed(11);
   EnvClassifier c(16, 128, 4, mode, 1.3);
   auto zz = z.detach().clone().requires_grad_(true);

@@ -165,10 +165,14 @@ TEST(AgentModel, OrientationRepeatIsAReparametrisation) {
     if (p.value().sizes() != w.sizes()) {
       const std::string& n = p.key();
       const int64_t axis = w.dim() - 1;
-      if (n == "trajectory.cell0.weight_ih") w = lift(lift(w, axis, 0, true), axis, F + 4 * (k - 1), true);
-      else if (n == "predictor.stop_embedding") w = lift(w, 0, 0, false);
-      else if (n == "predictor.context_proj.weight") w = lift(w, axis, w.size(axis) - F, true);
-      else w = lift(w, axis, 0, true);
+      if (n == "trajectory.cell0.weight_ih")
+        w = lift(lift(w, axis, 0, true), axis, F + 4 * (k - 1), true);
+      else if (n == "predictor.stop_embedding")
+        w = lift(w, 0, 0, false);
+      else if (n == "predictor.context_proj.weight")
+        w = lift(w, axis, w.size(axis) - F, true);
+      else
+        w = lift(w, axis, 0, true);
       ++lifted;
     }
     ASSERT_EQ(p.value().sizes(), w.sizes()) << p.key();
@@ -239,15 +243,16 @@ TEST(AgentModel, CandidateArrangementCountsNeighboursOnEachSide) {
   ASSERT_EQ(a.sizes(), (std::vector<int64_t>{1, K, 4}));
   // (left within 45, right within 45, left within 90, right within 90), counts / 2.
   const std::vector<std::vector<float>> want = {
-      {0, 0, 0, 0},          // stop: not a direction
-      {0, 0.5, 0.5, 0.5},    // -100: -60 is 40 to its right, -170 is 70 to its left
-      {0.5, 0, 0.5, 0.5},    // -60: -100 40 left; 10 is 70 right
-      {0, 0.5, 0.5, 0.5},    // 10: 50 40 right, -60 70 left; the masked 30 does not count
-      {0.5, 0, 0.5, 0},      // 50: 10 40 left
-      {0, 0, 0, 0.5},        // -170: -100 is 70 to its right
-      {0, 0, 0, 0}};         // masked
+      {0, 0, 0, 0},        // stop: not a direction
+      {0, 0.5, 0.5, 0.5},  // -100: -60 is 40 to its right, -170 is 70 to its left
+      {0.5, 0, 0.5, 0.5},  // -60: -100 40 left; 10 is 70 right
+      {0, 0.5, 0.5, 0.5},  // 10: 50 40 right, -60 70 left; the masked 30 does not count
+      {0.5, 0, 0.5, 0},    // 50: 10 40 left
+      {0, 0, 0, 0.5},      // -170: -100 is 70 to its right
+      {0, 0, 0, 0}};       // masked
   for (int64_t k = 0; k < K; ++k)
-    for (int64_t j = 0; j < 4; ++j) EXPECT_FLOAT_EQ(a[0][k][j].item<float>(), want[size_t(k)][size_t(j)]) << k << "," << j;
+    for (int64_t j = 0; j < 4; ++j)
+      EXPECT_FLOAT_EQ(a[0][k][j].item<float>(), want[size_t(k)][size_t(j)]) << k << "," << j;
 
   // Behind the agent the order is the listener's after turning around: facing back, +170 is
   // the left one and -170 (190) the right one, across the wrap at 180.

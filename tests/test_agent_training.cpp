@@ -94,7 +94,8 @@ TEST(AgentTraining, ResumedRunMatchesUninterruptedRun) {
   auto c = fresh.parameters();
   double moved = 0;
   for (size_t i = 0; i < a.size(); ++i)
-    for (size_t j = 0; j < a[i].second.size(); ++j) moved = std::max(moved, double(std::abs(a[i].second[j] - c[i].second[j])));
+    for (size_t j = 0; j < a[i].second.size(); ++j)
+      moved = std::max(moved, double(std::abs(a[i].second[j] - c[i].second[j])));
   EXPECT_GT(moved, 1e-3);
   fs::remove_all(dir);
 }
@@ -124,7 +125,8 @@ TEST(AgentTraining, LearningRateDecaysLinearlyAndIsApplied) {
   double diff = 0;
   const auto pa = a.parameters(), pb = b.parameters();
   for (size_t i = 0; i < pa.size(); ++i)
-    for (size_t j = 0; j < pa[i].second.size(); ++j) diff = std::max(diff, double(std::abs(pa[i].second[j] - pb[i].second[j])));
+    for (size_t j = 0; j < pa[i].second.size(); ++j)
+      diff = std::max(diff, double(std::abs(pa[i].second[j] - pb[i].second[j])));
   EXPECT_GT(diff, 1e-5);
 }
 

@@ -8,8 +8,8 @@
 #include "agent/vision_net.h"
 #include "agent/vision_pretrain.h"
 #include "assets/core/error.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 #include "scenes/house_generator.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_builder.h"
@@ -40,7 +40,7 @@ agent::VisionTrainConfig tinyConfig() {
   c.learning_rate = 3e-3;
   c.views_per_node = 12;
   c.color_jitter = 0;  // three tiny epochs: the loss tests below want the plain signal
-  c.threads = 2;  // render threads; torch_threads stays 1 (tests run side by side in CI)
+  c.threads = 2;       // render threads; torch_threads stays 1 (tests run side by side in CI)
   c.progress = false;
   return c;
 }
@@ -103,10 +103,10 @@ TEST(VisionLabels, CoarseLogDepthIsTheMeanLogPerCell) {
   d.at(0, 0) = float(M_E * M_E);  // one pixel of the top-left cell at log 2
   const auto g = agent::coarseLogDepth(d, 2, 2);
   ASSERT_EQ(g.size(), 4u);
-  EXPECT_NEAR(g[0], 2.0 / 8.0, 1e-5);                      // 7 pixels at log 1 m = 0, one at 2
-  EXPECT_NEAR(g[1], 1.0, 1e-5);                            // e metres
-  EXPECT_NEAR(g[2], 0.0, 1e-5);                            // 1 metre
-  EXPECT_NEAR(g[3], std::log(agent::kFarDepth), 1e-5);     // no hit counts as far
+  EXPECT_NEAR(g[0], 2.0 / 8.0, 1e-5);                   // 7 pixels at log 1 m = 0, one at 2
+  EXPECT_NEAR(g[1], 1.0, 1e-5);                         // e metres
+  EXPECT_NEAR(g[2], 0.0, 1e-5);                         // 1 metre
+  EXPECT_NEAR(g[3], std::log(agent::kFarDepth), 1e-5);  // no hit counts as far
 }
 
 TEST_F(VisionFixture, RoomLabelIsTheRegionUnderTheCamera) {
@@ -369,8 +369,8 @@ TEST_F(VisionFixture, BadInputNamesTheFile) {
 
 TEST(VisionCli, BadInputExitsOneWithOneLine) {
   const fs::path d = testkit::scratchDir("agent_vision_cli");
-  const auto r = testkit::runEmnav("features --houses '" + (d / "nope").string() + "' --graphs '" +
-                                       (d / "g").string() + "' --out '" + (d / "out").string() + "' --no-progress",
+  const auto r = testkit::runEmnav("features --houses '" + (d / "nope").string() + "' --graphs '" + (d / "g").string() +
+                                       "' --out '" + (d / "out").string() + "' --no-progress",
                                    d);
   EXPECT_EQ(r.code, 1) << r.err;
   EXPECT_NE(r.err.find("houses.json"), std::string::npos) << r.err;

@@ -16,17 +16,16 @@ void expectCategories(std::initializer_list<std::pair<const char*, const char*>>
 }  // namespace
 
 TEST(NodeNames, CommonExporterNames) {
-  expectCategories({
-                     {"Chair_03", "chair"},
-                     {"chair.001", "chair"},
-                     {"Chair 3", "chair"},
-                     {"chair3", "chair"},
-                     {"DiningTable-12", "dining_table"},
-                     {"office_chair_2", "office_chair"},
-                     {"Sofa_primitive0", "sofa"},
-                     {"Lamp_mesh", "lamp"},
-                     {"bed_0", "bed"},
-                     {"TV", "tv"}});
+  expectCategories({{"Chair_03", "chair"},
+                    {"chair.001", "chair"},
+                    {"Chair 3", "chair"},
+                    {"chair3", "chair"},
+                    {"DiningTable-12", "dining_table"},
+                    {"office_chair_2", "office_chair"},
+                    {"Sofa_primitive0", "sofa"},
+                    {"Lamp_mesh", "lamp"},
+                    {"bed_0", "bed"},
+                    {"TV", "tv"}});
 }
 
 TEST(NodeNames, GenericNamesCarryNoCategory) {
@@ -37,13 +36,12 @@ TEST(NodeNames, GenericNamesCarryNoCategory) {
 }
 
 TEST(NodeNames, IfcClasses) {
-  expectCategories({
-                     {"IfcWallStandardCase_Wand-Ext-ERDG-1_3rPX_Juz59peXXY6wDJl18", "wall"},
-                     {"IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B", "slab"},
-                     {"IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0", "door"},
-                     {"IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m", "window"},
-                     {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "furniture"},
-                     {"IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr", "stairs"}});
+  expectCategories({{"IfcWallStandardCase_Wand-Ext-ERDG-1_3rPX_Juz59peXXY6wDJl18", "wall"},
+                    {"IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B", "slab"},
+                    {"IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0", "door"},
+                    {"IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m", "window"},
+                    {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "furniture"},
+                    {"IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr", "stairs"}});
 }
 
 TEST(NodeNames, ExportNamesAreUniqueAndStable) {

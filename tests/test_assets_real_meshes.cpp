@@ -41,7 +41,7 @@ TEST(RealMeshes, FzkHausIsAHouseInMetres) {
   EXPECT_LT(b.size().x(), 25.0f);
   EXPECT_GT(b.size().y(), 8.0f);
   EXPECT_LT(b.size().y(), 25.0f);
-  EXPECT_GT(b.max.z(), 5.0f);   // two storeys and a roof
+  EXPECT_GT(b.max.z(), 5.0f);  // two storeys and a roof
   EXPECT_LT(b.max.z(), 10.0f);
   EXPECT_GT(b.min.z(), -2.0f);  // foundations just below ground
   EXPECT_LT(b.min.z(), 0.5f);
@@ -116,9 +116,9 @@ TEST(RealMeshes, SweetHome3dFurnitureHasCatalogProportions) {
 TEST(RealMeshes, AssimpSamples) {
   if (!fs::exists(kModels)) GTEST_SKIP() << kModels << " absent: apt-get install assimp-testmodels";
   // Embedded textures: GLB buffer view, glTF data URI, FBX embedded image.
-  for (const char* f : {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb",
-                        "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf", "glTF2/BoxTextured-glTF/BoxTextured.gltf",
-                        "FBX/box_orphant_embedded_texture.fbx", "Collada/duck.dae"}) {
+  for (const char* f :
+       {"glTF2/BoxTextured-glTF-Binary/BoxTextured.glb", "glTF2/BoxTextured-glTF-Embedded/BoxTextured.gltf",
+        "glTF2/BoxTextured-glTF/BoxTextured.gltf", "FBX/box_orphant_embedded_texture.fbx", "Collada/duck.dae"}) {
     if (!fs::exists(kModels / f)) continue;
     std::vector<std::string> w;
     const assets::Scene s = assets::loadScene(kModels / f, {}, &w);

@@ -17,14 +17,27 @@ using namespace emnav::assets;
 namespace fs = std::filesystem;
 
 TEST(RoomTypes, NamesInEnglishAndGermanGiveTheirType) {
-  const std::pair<const char*, const char*> cases[] = {
-      {"Küche", "kitchen"},          {"KÜCHE", "kitchen"},           {"Bad", "bathroom"},
-      {"Schlafzimmer", "bedroom"},   {"Wohnen", "living room"},      {"Flur", "hallway"},
-      {"Buero", "office"},           {"Galerie", "landing"},         {"Master Bedroom 2", "bedroom"},
-      {"Living Room", "living room"}, {"WC-1", "toilet"},            {"Kinderschlafzimmer", "bedroom"},
-      {"Wohnküche", "kitchen"},      {"Garage", "garage"},           {"Terrasse", "terrace"},
-      {"Balkon", "balcony"},         {"Eingang", "entryway"},        {"Abstellraum", "storage"},
-      {"dining_room", "dining room"}, {"Atelier", ""},               {"", ""}};
+  const std::pair<const char*, const char*> cases[] = {{"Küche", "kitchen"},
+                                                       {"KÜCHE", "kitchen"},
+                                                       {"Bad", "bathroom"},
+                                                       {"Schlafzimmer", "bedroom"},
+                                                       {"Wohnen", "living room"},
+                                                       {"Flur", "hallway"},
+                                                       {"Buero", "office"},
+                                                       {"Galerie", "landing"},
+                                                       {"Master Bedroom 2", "bedroom"},
+                                                       {"Living Room", "living room"},
+                                                       {"WC-1", "toilet"},
+                                                       {"Kinderschlafzimmer", "bedroom"},
+                                                       {"Wohnküche", "kitchen"},
+                                                       {"Garage", "garage"},
+                                                       {"Terrasse", "terrace"},
+                                                       {"Balkon", "balcony"},
+                                                       {"Eingang", "entryway"},
+                                                       {"Abstellraum", "storage"},
+                                                       {"dining_room", "dining room"},
+                                                       {"Atelier", ""},
+                                                       {"", ""}};
   for (const auto& [name, label] : cases) EXPECT_EQ(roomLabelFromName(name), label) << name;
 }
 
@@ -35,8 +48,8 @@ TEST(RoomTypes, OutdoorRoomsAreMarkedAndTheGeneratorsTypesComeFirst) {
   }
   for (const char* l : {"kitchen", "garage", "landing", "stairs"}) EXPECT_FALSE(roomTypeOfLabel(l)->outdoor) << l;
   EXPECT_EQ(roomTypeOfLabel("ballroom"), nullptr);
-  const std::vector<std::string> first = {"living room", "kitchen", "dining room", "bedroom", "bathroom", "toilet",
-                                          "office", "hallway", "laundry room", "closet", "entryway", "stairs"};
+  const std::vector<std::string> first = {"living room", "kitchen", "dining room",  "bedroom", "bathroom", "toilet",
+                                          "office",      "hallway", "laundry room", "closet",  "entryway", "stairs"};
   for (std::size_t i = 0; i < first.size(); ++i) EXPECT_EQ(roomTypes()[i].label, first[i]);
 }
 

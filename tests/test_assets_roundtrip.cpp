@@ -5,8 +5,8 @@
 #include "assets/exporter.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 #include "tests/support/asset_fixtures.h"
 
 #include <gtest/gtest.h>

@@ -47,8 +47,13 @@ TEST(Sidecar, NodeNamesAndRegionsOnAForeignMesh) {
   EXPECT_EQ(plain.categories[std::size_t(plain.objects[1].category)], "thing");
   json sc = {{"version", 1},
              {"objects", {{{"node", "Thing_1"}, {"name", "oven_0"}, {"category", "oven"}}}},
-             {"regions", {{{"label", "kitchen"}, {"name", "kitchen_0"}, {"level", 0}, {"floor_z", 0.0},
-                           {"height", 2.5}, {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}}}}};
+             {"regions",
+              {{{"label", "kitchen"},
+                {"name", "kitchen_0"},
+                {"level", 0},
+                {"floor_z", 0.0},
+                {"height", 2.5},
+                {"polygon", {{0, 0}, {4, 0}, {4, 3}, {0, 3}}}}}}};
   testkit::writeText(dir / "m.obj.semantics.json", sc.dump());
   auto s = assets::loadScene(dir / "m.obj");
   // The sidecar names the cube; the floor keeps its node-derived object.

@@ -26,10 +26,14 @@ namespace {
 constexpr float kCell = scenes::kGridCell;
 constexpr float kAgentRadius = 0.25f;
 
-bool isStructure(const std::string& cat) { return cat == "floor" || cat == "wall" || cat == "ceiling" || cat == "door"; }
+bool isStructure(const std::string& cat) {
+  return cat == "floor" || cat == "wall" || cat == "ceiling" || cat == "door";
+}
 
 // Plan rectangle of an object's built triangles.
-Rect planBounds(const assets::Object& o) { return {o.bounds.min.x(), o.bounds.min.y(), o.bounds.max.x(), o.bounds.max.y()}; }
+Rect planBounds(const assets::Object& o) {
+  return {o.bounds.min.x(), o.bounds.min.y(), o.bounds.max.x(), o.bounds.max.y()};
+}
 
 // A grid over the whole footprint (the scenes' RoomGrid layout: cell centres at world
 // multiples of kCell) with the cells reached by a flood fill.
@@ -84,7 +88,8 @@ HouseGrid floodHouse(const scenes::House& h) {
         for (int di = -rad; di <= rad; ++di) {
           const int a = i + di, b = j + dj;
           if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
-          if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius) g.free[std::size_t(b) * g.nx + a] = 0;
+          if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius)
+            g.free[std::size_t(b) * g.nx + a] = 0;
         }
     }
   // Reached from the first room's view (nothing when its cell is blocked).
@@ -100,8 +105,8 @@ float triArea(const assets::Scene& s, std::size_t t) {
 }
 
 const std::vector<std::string>& allowedLabels() {
-  static const std::vector<std::string> v = {"living room", "kitchen", "dining room", "bedroom", "bathroom", "toilet",
-                                             "office", "hallway", "laundry room", "closet", "entryway", "stairs"};
+  static const std::vector<std::string> v = {"living room", "kitchen", "dining room",  "bedroom", "bathroom", "toilet",
+                                             "office",      "hallway", "laundry room", "closet",  "entryway", "stairs"};
   return v;
 }
 
@@ -159,7 +164,9 @@ TEST_F(Houses, DoorsFormAConnectedGraphWithLeafRoomsAsLeaves) {
     const int n = int(h.plan.rooms.size());
     std::vector<int> comp(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) comp[std::size_t(i)] = i;
-    std::function<int(int)> find = [&](int x) { return comp[std::size_t(x)] == x ? x : comp[std::size_t(x)] = find(comp[std::size_t(x)]); };
+    std::function<int(int)> find = [&](int x) {
+      return comp[std::size_t(x)] == x ? x : comp[std::size_t(x)] = find(comp[std::size_t(x)]);
+    };
     for (const auto& d : h.plan.doors) comp[std::size_t(find(d.room_a))] = find(d.room_b);
     std::set<int> roots;
     for (int i = 0; i < n; ++i) roots.insert(find(i));
@@ -193,8 +200,8 @@ TEST_F(Houses, FurnitureDoesNotOverlapAndStaysInItsFootprint) {
         const assets::Vec3 pen = a.max.cwiseMin(b.max) - a.min.cwiseMax(b.min);
         ++pairs_checked;
         EXPECT_FALSE(pen.x() > 5e-3f && pen.y() > 5e-3f && pen.z() > 5e-3f)
-            << "seed " << h.params.seed << ": " << s.objects[std::size_t(h.furniture_object[i] - 1)].name << " overlaps "
-            << s.objects[std::size_t(h.furniture_object[j] - 1)].name;
+            << "seed " << h.params.seed << ": " << s.objects[std::size_t(h.furniture_object[i] - 1)].name
+            << " overlaps " << s.objects[std::size_t(h.furniture_object[j] - 1)].name;
       }
   }
   EXPECT_GT(pairs_checked, 10000);
@@ -240,7 +247,8 @@ TEST_F(Houses, EveryRoomHasALabelAndAPolygonMatchingItsFloor) {
       EXPECT_TRUE(names.insert(r.name).second) << "duplicate region name " << r.name;
       EXPECT_GE(r.polygon.size(), 3u);
       EXPECT_GT(r.area(), 1.0f);
-      EXPECT_NEAR(floor_area[std::size_t(r.id)], r.area(), 1e-4 * r.area()) << "seed " << h.params.seed << " " << r.name;
+      EXPECT_NEAR(floor_area[std::size_t(r.id)], r.area(), 1e-4 * r.area())
+          << "seed " << h.params.seed << " " << r.name;
       total += r.area();
     }
     // The rooms tile the footprint.
@@ -274,7 +282,8 @@ TEST_F(Houses, PlanRulesHold) {
       std::set<std::string> in;
       for (const auto& it : h.furniture)
         if (it.room == r.index) in.insert(it.category);
-      if (r.type == scenes::RoomType::kKitchen) EXPECT_TRUE(in.count("fridge") && in.count("stove")) << "seed " << h.params.seed;
+      if (r.type == scenes::RoomType::kKitchen)
+        EXPECT_TRUE(in.count("fridge") && in.count("stove")) << "seed " << h.params.seed;
       if (r.type == scenes::RoomType::kBedroom) EXPECT_TRUE(in.count("bed")) << "seed " << h.params.seed;
       if (r.type == scenes::RoomType::kBathroom || r.type == scenes::RoomType::kToilet)
         EXPECT_TRUE(in.count("toilet")) << "seed " << h.params.seed << " " << r.name;
@@ -286,7 +295,8 @@ TEST_F(Houses, PlanRulesHold) {
   EXPECT_EQ(scenes::furnitureCategories().size(), 34u);
   for (const auto& c : categories)
     EXPECT_NE(std::find(scenes::furnitureCategories().begin(), scenes::furnitureCategories().end(), c),
-              scenes::furnitureCategories().end()) << c;
+              scenes::furnitureCategories().end())
+        << c;
 }
 
 TEST(HouseParams, RoomCountFollowsTheOptions) {
@@ -314,9 +324,11 @@ bool upward(const assets::Scene& s, std::size_t t) { return s.faceNormal(t).z() 
 bool inTriangle2d(const assets::Scene& s, std::size_t t, float x, float y) {
   const auto& tri = s.triangles[t];
   const assets::Vec3 &a = s.positions[tri[0]], &b = s.positions[tri[1]], &c = s.positions[tri[2]];
-  auto side = [&](const assets::Vec3& p, const assets::Vec3& q) { return (q.x() - p.x()) * (y - p.y()) - (q.y() - p.y()) * (x - p.x()); };
+  auto side = [&](const assets::Vec3& p, const assets::Vec3& q) {
+    return (q.x() - p.x()) * (y - p.y()) - (q.y() - p.y()) * (x - p.x());
+  };
   const float d1 = side(a, b), d2 = side(b, c), d3 = side(c, a);
-  const bool neg = d1 < 0 || d2 < 0 || d3 < 0, pos = d1 > 0 || d2 > 0 || d3 > 0;
+  const bool neg = d1 < 0 || d2 < 0 || d3<0, pos = d1> 0 || d2 > 0 || d3 > 0;
   return !(neg && pos);
 }
 
@@ -384,7 +396,8 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
         for (const Rect& r : well) in_well = in_well || r.contains(p);
         for (const Rect& r : obstacles) obs = obs || r.contains(p);
         blocked[std::size_t(j) * g.nx + i] = !in || obs;
-        if (in_well) f.height[level][std::size_t(j) * g.nx + i] = flat_stairs ? 0.0f : stairHeight(s, tris, p.x(), p.y(), 0.0f);
+        if (in_well)
+          f.height[level][std::size_t(j) * g.nx + i] = flat_stairs ? 0.0f : stairHeight(s, tris, p.x(), p.y(), 0.0f);
       }
     g.free.assign(n, 1);
     for (int j = 0; j < g.ny; ++j)
@@ -394,7 +407,8 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
           for (int di = -rad; di <= rad; ++di) {
             const int a = i + di, b = j + dj;
             if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
-            if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius) g.free[std::size_t(b) * g.nx + a] = 0;
+            if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius)
+              g.free[std::size_t(b) * g.nx + a] = 0;
           }
       }
     g.reached.assign(n, 0);
@@ -470,13 +484,15 @@ TEST_F(TwoFloorHouses, StairHasCodeDimensionsFromItsTriangles) {
       Rect r{1e9f, 1e9f, -1e9f, -1e9f};
       for (int k = 0; k < 3; ++k) {
         const auto& p = s.positions[s.triangles[t][k]];
-        r.x0 = std::min(r.x0, p.x()), r.y0 = std::min(r.y0, p.y()), r.x1 = std::max(r.x1, p.x()), r.y1 = std::max(r.y1, p.y());
+        r.x0 = std::min(r.x0, p.x()), r.y0 = std::min(r.y0, p.y()), r.x1 = std::max(r.x1, p.x()),
+        r.y1 = std::max(r.y1, p.y());
       }
       if (r.height() < 0.5f) continue;  // the handrail
       const int zmm = int(std::lround(s.positions[s.triangles[t][0]].z() * 1000));
       auto [it, fresh] = treads.emplace(zmm, r);
-      if (!fresh) it->second = {std::min(it->second.x0, r.x0), std::min(it->second.y0, r.y0), std::max(it->second.x1, r.x1),
-                                std::max(it->second.y1, r.y1)};
+      if (!fresh)
+        it->second = {std::min(it->second.x0, r.x0), std::min(it->second.y0, r.y0), std::max(it->second.x1, r.x1),
+                      std::max(it->second.y1, r.y1)};
     }
     // Every riser (floor -> first tread -> ... -> top threshold) is at most 0.19 m.
     ASSERT_GE(treads.size(), 14u) << "seed " << h.params.seed;
@@ -512,11 +528,16 @@ TEST_F(TwoFloorHouses, StairHasCodeDimensionsFromItsTriangles) {
       for (std::size_t t = 0; t < s.triangles.size(); ++t) {
         const auto& tri = s.triangles[t];
         const auto &a = s.positions[tri[0]], &b = s.positions[tri[1]], &c = s.positions[tri[2]];
-        if (std::abs(a.y() - side) > 1e-4f || std::abs(b.y() - side) > 1e-4f || std::abs(c.y() - side) > 1e-4f) continue;
-        const float x0 = std::max(run.x0, std::min({a.x(), b.x(), c.x()})), x1 = std::min(run.x1, std::max({a.x(), b.x(), c.x()}));
-        if (x1 > x0) area += triArea(s, t) * (x1 - x0) / std::max(1e-6f, std::max({a.x(), b.x(), c.x()}) - std::min({a.x(), b.x(), c.x()}));
+        if (std::abs(a.y() - side) > 1e-4f || std::abs(b.y() - side) > 1e-4f || std::abs(c.y() - side) > 1e-4f)
+          continue;
+        const float x0 = std::max(run.x0, std::min({a.x(), b.x(), c.x()})),
+                    x1 = std::min(run.x1, std::max({a.x(), b.x(), c.x()}));
+        if (x1 > x0)
+          area += triArea(s, t) * (x1 - x0) /
+                  std::max(1e-6f, std::max({a.x(), b.x(), c.x()}) - std::min({a.x(), b.x(), c.x()}));
       }
-      EXPECT_NEAR(area, run.width() * top, 0.02 * run.width() * top) << "seed " << h.params.seed << " wall at y " << side;
+      EXPECT_NEAR(area, run.width() * top, 0.02 * run.width() * top)
+          << "seed " << h.params.seed << " wall at y " << side;
     }
   }
 }
@@ -568,7 +589,8 @@ TEST_F(TwoFloorHouses, FurnitureClearsDoorsOnBothStoreys) {
         for (std::size_t i = 0; i < h.furniture.size(); ++i) {
           const auto& it = h.furniture[i];
           if (it.category == "rug" || h.plan.rooms[std::size_t(it.room)].level != d.level) continue;
-          EXPECT_FALSE(zone.overlaps(it.footprint, 1e-3f)) << "seed " << h.params.seed << ": " << it.category << " in front of a door";
+          EXPECT_FALSE(zone.overlaps(it.footprint, 1e-3f))
+              << "seed " << h.params.seed << ": " << it.category << " in front of a door";
         }
       }
     for (std::size_t i = 0; i < h.furniture.size(); ++i) {

@@ -6,8 +6,8 @@
 #include "assets/core/atomic_file.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"
-#include "render/renderer.h"
 #include "render/image_io.h"
+#include "render/renderer.h"
 #include "scenes/house_generator.h"
 
 #include "tests/support/cli_runner.h"
@@ -68,7 +68,8 @@ TEST(HouseOutput, SameSeedGivesByteIdenticalFiles) {
   scenes::writeHouse(house(3), b);
   const auto fa = filesOf(a), fb = filesOf(b);
   ASSERT_EQ(fa.size(), 4u);  // house.glb, its sidecar, plan.png, house.json
-  for (const char* f : {"house.glb", "house.glb.semantics.json", "plan.png", "house.json"}) ASSERT_TRUE(fa.count(f)) << f;
+  for (const char* f : {"house.glb", "house.glb.semantics.json", "plan.png", "house.json"})
+    ASSERT_TRUE(fa.count(f)) << f;
   for (const auto& [name, bytes] : fa) {
     ASSERT_TRUE(fb.count(name)) << name;
     EXPECT_EQ(bytes, fb.at(name)) << name << " differs between two runs with the same seed";

@@ -1,7 +1,7 @@
 // A camera inside an axis-aligned box room: the rendered z-depth equals the analytic one.
 #include "assets/scene_builder.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 

@@ -4,12 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 
@@ -88,13 +88,13 @@ TEST(RenderCli, WritesThePanoramaFiles) {
   const fs::path pos = tmp() / "two.txt";
   std::ofstream(pos) << "1.5 1.5 1.5\n1.5 1.5 1.5 90\n";
   const CliRun r = runEmnav("render --scene " + kScene + " --positions " + pos.string() +
-                      " --size 32x24 --equirect --equirect-size 64x32 --threads 2 --out " + out.string());
+                            " --size 32x24 --equirect --equirect-size 64x32 --threads 2 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.err;
-  for (const char* f : {"config.json", "poses.json", "semantics.json", "pano_0000/contact_sheet.png",
-                        "pano_0000/rgb/view_00.png", "pano_0000/rgb/view_35.png", "pano_0000/depth/view_17.png",
-                        "pano_0000/semantic/view_05.png", "pano_0000/semantic/object_05.png",
-                        "pano_0000/semantic/region_05.png", "pano_0000/equirect_rgb.png", "pano_0001/rgb.png",
-                        "pano_0001/depth.png", "pano_0001/object.png"})
+  for (const char* f :
+       {"config.json", "poses.json", "semantics.json", "pano_0000/contact_sheet.png", "pano_0000/rgb/view_00.png",
+        "pano_0000/rgb/view_35.png", "pano_0000/depth/view_17.png", "pano_0000/semantic/view_05.png",
+        "pano_0000/semantic/object_05.png", "pano_0000/semantic/region_05.png", "pano_0000/equirect_rgb.png",
+        "pano_0001/rgb.png", "pano_0001/depth.png", "pano_0001/object.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
   const auto sheet = emnav::render::readPngRGB(out / "pano_0000/contact_sheet.png");
   EXPECT_EQ(sheet.width, 12 * 32 + 13 * 2);

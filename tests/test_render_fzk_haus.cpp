@@ -2,8 +2,8 @@
 // (Debian's assimp-testmodels, IFC, metres, y-up) has plausible depth in every view and sees
 // walls, slabs (floor/ceiling) and more.
 #include "assets/importer.h"
-#include "render/ray_tracer.h"
 #include "render/panorama.h"
+#include "render/ray_tracer.h"
 
 #include <gtest/gtest.h>
 
@@ -50,7 +50,8 @@ Probe probe(const render::Renderer& r, const render::Vec3& p) {
 }  // namespace
 
 TEST(FzkHaus, PanoramaInsideTheGroundFloorHasPlausibleDepthEverywhere) {
-  if (!std::filesystem::exists(kFzk)) GTEST_SKIP() << kFzk << " not installed (tools/install-deps.sh --test installs assimp-testmodels)";
+  if (!std::filesystem::exists(kFzk))
+    GTEST_SKIP() << kFzk << " not installed (tools/install-deps.sh --test installs assimp-testmodels)";
   assets::Scene loaded;
   try {
     loaded = assets::loadScene(kFzk);
@@ -74,7 +75,8 @@ TEST(FzkHaus, PanoramaInsideTheGroundFloorHasPlausibleDepthEverywhere) {
       for (float y = bb.min.y() + 0.25f; y < bb.max.y(); y += 0.5f) {
         const render::Vec3 p(x, y, z);
         const Probe pr = probe(*r, p);
-        if (!(pr.down > 1.2f && pr.down < 1.8f && pr.up > 0.6f && pr.up < 3.5f && pr.ring_closed && pr.ring_max < 15.0f))
+        if (!(pr.down > 1.2f && pr.down < 1.8f && pr.up > 0.6f && pr.up < 3.5f && pr.ring_closed &&
+              pr.ring_max < 15.0f))
           continue;
         if (pr.ring_min > best_clear) best_clear = pr.ring_min, best = p;
       }

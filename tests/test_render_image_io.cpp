@@ -1,15 +1,15 @@
 // PNG writers round-trip: RGB exactly, depth within 0.25 mm, ids exactly.
-#include "render/color.h"
-#include "render/image_io.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "render/color.h"
+#include "render/image_io.h"
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <random>
-#include <unistd.h>
 
 using namespace emnav::render;
 namespace fs = std::filesystem;
@@ -34,7 +34,8 @@ TEST(ImageIo, RgbRoundTrips) {
   EXPECT_EQ(back.data, img.data);
   // Nothing but the target is left in the folder (atomic write).
   int files = 0;
-  for (const auto& e : fs::directory_iterator(p.parent_path())) files += e.path().filename().string().find(".tmp") == std::string::npos ? 0 : 1;
+  for (const auto& e : fs::directory_iterator(p.parent_path()))
+    files += e.path().filename().string().find(".tmp") == std::string::npos ? 0 : 1;
   EXPECT_EQ(files, 0);
 }
 
@@ -43,10 +44,10 @@ TEST(ImageIo, DepthRoundTripsWithinQuarterMillimetre) {
   std::mt19937 rng(2);
   std::uniform_real_distribution<float> u(0.01f, 16.0f);
   for (auto& v : d.data) v = u(rng);
-  d.at(0, 0) = 0.0f;                                       // no depth
-  d.at(1, 0) = std::numeric_limits<float>::infinity();     // no hit -> 0
-  d.at(2, 0) = 40.0f;                                      // beyond 16.38 m -> clamped
-  d.at(3, 0) = 1.0f;                                       // exactly 4000 units
+  d.at(0, 0) = 0.0f;                                    // no depth
+  d.at(1, 0) = std::numeric_limits<float>::infinity();  // no hit -> 0
+  d.at(2, 0) = 40.0f;                                   // beyond 16.38 m -> clamped
+  d.at(3, 0) = 1.0f;                                    // exactly 4000 units
   const fs::path p = tmpDir() / "depth.png";
   writeDepthPng(p, d);
   const ImageU16 raw = readPngGray16(p);

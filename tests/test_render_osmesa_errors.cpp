@@ -97,10 +97,10 @@ TEST(OsmesaErrors, CommandLineSaysOneLineAndExits1) {
     std::ofstream obj(dir / "tri.obj");
     obj << "v 0 2 0\nv 1 2 0\nv 0 2 1\nf 1 2 3\n";
   }
-  const testkit::RunResult r = testkit::runEmnav("render --scene " + (dir / "tri.obj").string() +
-                                                     " --up z --position 0,0,0.5 --size 64x48 --renderer osmesa --out " +
-                                                     (dir / "out").string(),
-                                                 dir, "EMNAV_OSMESA_GL_VERSION=9.9 ");
+  const testkit::RunResult r =
+      testkit::runEmnav("render --scene " + (dir / "tri.obj").string() +
+                            " --up z --position 0,0,0.5 --size 64x48 --renderer osmesa --out " + (dir / "out").string(),
+                        dir, "EMNAV_OSMESA_GL_VERSION=9.9 ");
   const std::string& err = r.err;
   std::filesystem::remove_all(dir);
   ASSERT_NE(r.code, -1);

@@ -5,9 +5,9 @@
 // neighbour on another triangle or across a depth jump) or, in meshes with overlapping
 // faces, show the other of two coincident triangles.
 #include "assets/scene_builder.h"
-#include "render/renderer.h"
 #include "render/osmesa_renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 
 #if __has_include("scenes/house_generator.h")
 #include "scenes/house_generator.h"
@@ -47,13 +47,11 @@ assets::ScenePtr furnishedRoom() {
   b.quad(p[3], p[7], p[4], p[0], wall, b.addObject("wall_w", "wall"));
   b.box(Vec3(1, 1, 0), Vec3(2.5f, 2, 0.75f), mat("red", 0.8f, 0.1f, 0.1f), b.addObject("table", "table"));
   b.box(Vec3(5, 3.5f, 0), Vec3(7.5f, 5.8f, 0.5f), mat("blue", 0.1f, 0.2f, 0.85f), b.addObject("bed", "bed"));
-  b.box(Vec3(0.2f, 4.5f, 0), Vec3(1.0f, 5.8f, 2.0f), mat("green", 0.1f, 0.7f, 0.2f),
-        b.addObject("cabinet", "cabinet"));
+  b.box(Vec3(0.2f, 4.5f, 0), Vec3(1.0f, 5.8f, 2.0f), mat("green", 0.1f, 0.7f, 0.2f), b.addObject("cabinet", "cabinet"));
   b.box(Vec3(3, 5.5f, 1.5f), Vec3(4.5f, 5.9f, 1.55f), mat("cyan", 0.1f, 0.8f, 0.8f), b.addObject("shelf", "shelf"));
   b.box(Vec3(5.5f, 0.5f, 2.2f), Vec3(6.5f, 1.2f, 2.4f), mat("grey", 0.4f, 0.4f, 0.4f), b.addObject("vent", "vent"));
   b.cylinder(Vec3(4, 1.5f, 0), 0.3f, 3.0f, mat("yellow", 0.9f, 0.85f, 0.1f), b.addObject("column", "column"), 24);
-  b.cylinder(Vec3(6.8f, 1, 0), 0.25f, 1.6f, mat("magenta", 0.8f, 0.1f, 0.7f), b.addObject("lamp", "lamp"), 16,
-             0.05f);
+  b.cylinder(Vec3(6.8f, 1, 0), 0.25f, 1.6f, mat("magenta", 0.8f, 0.1f, 0.7f), b.addObject("lamp", "lamp"), 16, 0.05f);
   return std::make_shared<const assets::Scene>(b.build());
 }
 
@@ -150,9 +148,10 @@ Stats checkPanorama(const render::Renderer& embree, const render::Renderer& gl, 
   if (total.differing > 0) {
     EXPECT_GE(double(total.differing_on_edge + total.coincident) / double(total.differing), 0.99) << label;
   }
-  std::printf("%s: depth %.4f objects %.4f rgb MAD %.3f/255; %zu differing pixels: %zu on edges, %zu on coincident faces\n",
-              label.c_str(), total.depthFraction(), total.objectFraction(), total.rgbMad(), total.differing,
-              total.differing_on_edge, total.coincident);
+  std::printf(
+      "%s: depth %.4f objects %.4f rgb MAD %.3f/255; %zu differing pixels: %zu on edges, %zu on coincident faces\n",
+      label.c_str(), total.depthFraction(), total.objectFraction(), total.rgbMad(), total.differing,
+      total.differing_on_edge, total.coincident);
   return total;
 }
 
@@ -164,8 +163,8 @@ TEST(OsmesaParity, FurnishedRoomAllViews) {
   auto gl = render::makeOsmesaRenderer(scene, 1);
   const render::Intrinsics k{160, 120, float(M_PI) / 3.0f};
   for (const Vec3& cam : {Vec3(3, 3, 1.5f), Vec3(6.2f, 2.2f, 1.2f), Vec3(1.6f, 3.4f, 1.7f)}) {
-    const Stats s = checkPanorama(*embree, *gl, cam, k,
-                                  "room at " + std::to_string(cam.x()) + "," + std::to_string(cam.y()));
+    const Stats s =
+        checkPanorama(*embree, *gl, cam, k, "room at " + std::to_string(cam.x()) + "," + std::to_string(cam.y()));
     // The room is closed: every pixel hits something (up to Embree's rare seam leaks: it is
     // built without RTC_SCENE_FLAG_ROBUST, about 1 ray in 2.4 M slips through).
     EXPECT_LE(s.no_hit, s.pixels / 10000);
@@ -230,12 +229,14 @@ TEST(OsmesaParity, TexturedWallMatchesWhenMagnified) {
   for (int y = 0; y < 4; ++y)
     for (int x = 0; x < 4; ++x) {
       const bool on = (x + y) % 2 == 0;
-      t.texels.insert(t.texels.end(), {std::uint8_t(on ? 230 : 20), std::uint8_t(40 + 50 * x), std::uint8_t(200 - 40 * y)});
+      t.texels.insert(t.texels.end(),
+                      {std::uint8_t(on ? 230 : 20), std::uint8_t(40 + 50 * x), std::uint8_t(200 - 40 * y)});
     }
   const int tex = b.addTexture(t);
   const int m = b.addMaterial("checker", Vec3(1, 1, 1), tex);
   // Wall in the plane y = 1.5 facing -y, uv 0..1 over 2 m.
-  b.quad(Vec3(1, 1.5f, 0), Vec3(-1, 1.5f, 0), Vec3(-1, 1.5f, 2), Vec3(1, 1.5f, 2), m, b.addObject("wall", "wall"), 2.0f);
+  b.quad(Vec3(1, 1.5f, 0), Vec3(-1, 1.5f, 0), Vec3(-1, 1.5f, 2), Vec3(1, 1.5f, 2), m, b.addObject("wall", "wall"),
+         2.0f);
   auto scene = std::make_shared<const assets::Scene>(b.build());
   auto embree = render::makeRenderer(scene, {"embree", 1});
   auto gl = render::makeOsmesaRenderer(scene, 1);
@@ -253,7 +254,6 @@ TEST(OsmesaParity, TexturedWallMatchesWhenMagnified) {
   EXPECT_LT(mad, 3.0);
   EXPECT_GT(spread / double(fe.rgb.data.size()), 20.0);  // the texture is visible, not flat
 }
-
 
 #ifdef EMNAV_HAVE_HOUSES
 TEST(OsmesaParity, GeneratedHouseAllViews) {

@@ -17,7 +17,8 @@ namespace {
 assets::ScenePtr room() {
   assets::SceneBuilder b;
   b.box(Vec3(0, 0, 0), Vec3(5, 4, 3), b.addMaterial("wall", Vec3(0.8f, 0.7f, 0.6f)), b.addObject("room", "wall"), true);
-  b.box(Vec3(1, 1, 0), Vec3(2, 1.6f, 0.8f), b.addMaterial("red", Vec3(0.8f, 0.1f, 0.1f)), b.addObject("table", "table"));
+  b.box(Vec3(1, 1, 0), Vec3(2, 1.6f, 0.8f), b.addMaterial("red", Vec3(0.8f, 0.1f, 0.1f)),
+        b.addObject("table", "table"));
   b.cylinder(Vec3(3.5f, 2.5f, 0), 0.3f, 1.8f, b.addMaterial("blue", Vec3(0.1f, 0.2f, 0.8f)), b.addObject("bin", "bin"));
   return std::make_shared<const assets::Scene>(b.build());
 }
@@ -40,7 +41,8 @@ TEST(OsmesaThreads, TwoContextsGiveTheSamePanorama) {
   const auto pb = render::renderPanorama(*two, Vec3(2.5f, 2, 1.5f), k);
   ASSERT_EQ(pa.views.size(), 36u);
   ASSERT_EQ(pb.views.size(), 36u);
-  for (int v = 0; v < 36; ++v) expectSame(pa.views[std::size_t(v)], pb.views[std::size_t(v)], "view " + std::to_string(v));
+  for (int v = 0; v < 36; ++v)
+    expectSame(pa.views[std::size_t(v)], pb.views[std::size_t(v)], "view " + std::to_string(v));
   // Not a blank image: the table and the bin are both visible somewhere.
   std::set<int> seen;
   for (const auto& f : pa.views) seen.insert(f.object.data.begin(), f.object.data.end());

@@ -5,8 +5,8 @@
 #include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/contact_sheet.h"
-#include "render/ray_tracer.h"
 #include "render/panorama.h"
+#include "render/ray_tracer.h"
 
 #include <gtest/gtest.h>
 
@@ -18,8 +18,8 @@ using assets::Vec3;
 
 namespace {
 
-constexpr float kApothem = 3.0f;   // camera to every wall, horizontally
-constexpr float kCamZ = 2.0f;      // camera height; ceiling at 4 m
+constexpr float kApothem = 3.0f;                       // camera to every wall, horizontally
+constexpr float kCamZ = 2.0f;                          // camera height; ceiling at 4 m
 constexpr float kBands[4] = {0.0f, 1.0f, 3.0f, 4.0f};  // band e spans [kBands[e], kBands[e+1])
 
 Vec3 bandColour(int view) {
@@ -74,14 +74,15 @@ TEST(PanoramaViews, EveryHeadingAndElevationSeesItsWallBand) {
     const int cx = k.width / 2, cy = k.height / 2;
     EXPECT_EQ(f.object.at(cx, cy), room.band_object[v]) << "view " << v;
     const Vec3 want = expectedRgb(v);
-    for (int c = 0; c < 3; ++c) EXPECT_NEAR(float(f.rgb.at(cx, cy, c)), want[c], 1.5f) << "view " << v << " channel " << c;
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(float(f.rgb.at(cx, cy, c)), want[c], 1.5f) << "view " << v << " channel " << c;
     // z-depth along the axis: horizontal distance 3 m over cos(elevation).
     EXPECT_NEAR(f.depth.at(cx, cy), kApothem / std::cos(render::viewElevation(v)), 1e-3f) << "view " << v;
     EXPECT_EQ(render::nearestView(render::viewHeading(v), render::viewElevation(v)), v);
   }
   // Looking down, the top of the image is higher up the wall than the bottom.
   const render::Frame& down = pano.views[0];
-  EXPECT_EQ(down.object.at(16, 24), 0);                   // below the floor edge: nothing (no floor)
+  EXPECT_EQ(down.object.at(16, 24), 0);                    // below the floor edge: nothing (no floor)
   EXPECT_EQ(down.object.at(16, 0), room.band_object[12]);  // the middle band above
 }
 

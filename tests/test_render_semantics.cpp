@@ -2,8 +2,8 @@
 // in a room; for every pixel of every view, the point reconstructed from the depth lies on
 // the object whose id is at that pixel, and the boxes appear where they were put.
 #include "assets/scene_builder.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The persistent pool covers every index exactly once, survives many small loops, and lets
 // several threads render with one Embree renderer at once with the same results as alone.
 #include "assets/scene_builder.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 #include "render/thread_pool.h"
 
 #include <gtest/gtest.h>
@@ -18,11 +18,14 @@ TEST(ThreadPool, EveryIndexOnceAcrossManyLoops) {
   for (int round = 0; round < 2000; ++round) {
     const std::size_t n = std::size_t(round % 37);
     std::vector<std::atomic<int>> seen(n);
-    pool.parallelFor(n, [&](std::size_t i, int tid) {
-      ASSERT_GE(tid, 0);
-      ASSERT_LT(tid, 3);
-      seen[i].fetch_add(1);
-    }, 1 + std::size_t(round % 3));
+    pool.parallelFor(
+        n,
+        [&](std::size_t i, int tid) {
+          ASSERT_GE(tid, 0);
+          ASSERT_LT(tid, 3);
+          seen[i].fetch_add(1);
+        },
+        1 + std::size_t(round % 3));
     for (std::size_t i = 0; i < n; ++i) ASSERT_EQ(seen[i].load(), 1) << "round " << round << " index " << i;
   }
 }
@@ -56,8 +59,12 @@ TEST(ThreadPool, ConcurrentPanoramasMatchSerialOnes) {
   const render::Vec3 p1(0, 0, 1.5f), p2(1, -1, 1.2f);
   const auto s1 = render::renderPanorama(*r, p1, k), s2 = render::renderPanorama(*r, p2, k);
   render::Panorama c1, c2;
-  std::thread t1([&] { for (int i = 0; i < 5; ++i) c1 = render::renderPanorama(*r, p1, k); });
-  std::thread t2([&] { for (int i = 0; i < 5; ++i) c2 = render::renderPanorama(*r, p2, k); });
+  std::thread t1([&] {
+    for (int i = 0; i < 5; ++i) c1 = render::renderPanorama(*r, p1, k);
+  });
+  std::thread t2([&] {
+    for (int i = 0; i < 5; ++i) c2 = render::renderPanorama(*r, p2, k);
+  });
   t1.join();
   t2.join();
   for (int v = 0; v < 36; ++v) {

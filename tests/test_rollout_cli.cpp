@@ -56,11 +56,19 @@ const Fixture& fixture() {
     side.rooms = {{0, "bedroom_0", "bedroom", 0}, {1, "dining_room_0", "dining room", 0}};
     sim::writeGraph(g, h, side);
     x.tasks = x.root / "R2R_test.json";
-    const nlohmann::json r2r = nlohmann::json::array(
-        {{{"distance", 6.0}, {"scan", "h1"}, {"path_id", 1}, {"path", {"vp0", "vp1", "vp2", "vp3"}},
-          {"heading", M_PI / 2}, {"instructions", {"Walk past the bed into the dining room.", "Go to the far chair."}}},
-         {{"distance", 3.8}, {"scan", "h1"}, {"path_id", 2}, {"path", {"vp4", "vp2", "vp3"}}, {"heading", 0.0},
-          {"instructions", {"Cut through to the dining table and stop by the chair."}}}});
+    const nlohmann::json r2r =
+        nlohmann::json::array({{{"distance", 6.0},
+                                {"scan", "h1"},
+                                {"path_id", 1},
+                                {"path", {"vp0", "vp1", "vp2", "vp3"}},
+                                {"heading", M_PI / 2},
+                                {"instructions", {"Walk past the bed into the dining room.", "Go to the far chair."}}},
+                               {{"distance", 3.8},
+                                {"scan", "h1"},
+                                {"path_id", 2},
+                                {"path", {"vp4", "vp2", "vp3"}},
+                                {"heading", 0.0},
+                                {"instructions", {"Cut through to the dining table and stop by the chair."}}}});
     writeJsonAtomic(x.tasks, r2r);
     return x;
   }();
@@ -121,11 +129,14 @@ TEST(RolloutCli, StepFilesExistWithTheDeclaredSizes) {
 TEST(RolloutCli, MapMarkersAreAtTheNodesPixels) {
   const Fixture& f = fixture();
   const fs::path out = f.root / "markers";
-  { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline stop", "--ids 1_0"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
+  {
+    const auto rr_ = runEmnav(rolloutArgs(out, "--baseline stop", "--ids 1_0"), f.root);
+    ASSERT_EQ(rr_.code, 0) << rr_.err;
+  }
   // The same map the rollout drew: same scene (read back from the GLB), graph and size.
   const auto scene = assets::loadScene(f.houses / "h1" / "house.glb");
-  const auto g = std::make_shared<const sim::NavGraph>(
-      sim::readConnectivity(sim::connectivityPath(f.houses / "h1", "h1")));
+  const auto g =
+      std::make_shared<const sim::NavGraph>(sim::readConnectivity(sim::connectivityPath(f.houses / "h1", "h1")));
   const sim::TopDownMap map(scene, g, 200, 200);
   const auto img = render::readPngRGB(out / "episodes" / "1_0" / "map.png");
   for (auto [vp, colour] : {std::pair{"vp0", sim::map_colors::kStart}, std::pair{"vp3", sim::map_colors::kGoal}}) {
@@ -141,7 +152,10 @@ TEST(RolloutCli, EpisodeMetricsEqualEval) {
   const Fixture& f = fixture();
   for (const std::string baseline : {"random", "shortest"}) {
     const fs::path out = f.root / ("metrics_" + baseline), eval = f.root / ("eval_" + baseline + ".json");
-    { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline " + baseline + " --seed 5"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
+    {
+      const auto rr_ = runEmnav(rolloutArgs(out, "--baseline " + baseline + " --seed 5"), f.root);
+      ASSERT_EQ(rr_.code, 0) << rr_.err;
+    }
     const auto e = runEmnav("eval --tasks " + q(f.tasks) + " --graphs " + q(f.houses / "h1") + " --baseline " +
                                 baseline + " --seed 5 --out " + q(eval),
                             f.root);
@@ -170,8 +184,14 @@ TEST(RolloutCli, EpisodeMetricsEqualEval) {
 TEST(RolloutCli, DeterministicForASeed) {
   const Fixture& f = fixture();
   const fs::path a = f.root / "det_a", b = f.root / "det_b";
-  { const auto rr_ = runEmnav(rolloutArgs(a, "--baseline random --seed 9", "--threads 2"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
-  { const auto rr_ = runEmnav(rolloutArgs(b, "--baseline random --seed 9", "--threads 1"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
+  {
+    const auto rr_ = runEmnav(rolloutArgs(a, "--baseline random --seed 9", "--threads 2"), f.root);
+    ASSERT_EQ(rr_.code, 0) << rr_.err;
+  }
+  {
+    const auto rr_ = runEmnav(rolloutArgs(b, "--baseline random --seed 9", "--threads 1"), f.root);
+    ASSERT_EQ(rr_.code, 0) << rr_.err;
+  }
   for (const char* ep : {"1_0", "1_1", "2_0"}) {
     EXPECT_EQ(readFile(a / "episodes" / ep / "episode.json"), readFile(b / "episodes" / ep / "episode.json")) << ep;
     EXPECT_EQ(readFile(a / "episodes" / ep / "rollout.gif"), readFile(b / "episodes" / ep / "rollout.gif")) << ep;
@@ -227,7 +247,8 @@ TEST(RolloutCli, BadPredictionsWriteNothing) {
   const fs::path dir = f.root / "bad";
   fs::create_directories(dir);
   const fs::path unknown_vp = dir / "unknown_vp.json", unknown_ep = dir / "unknown_ep.json";
-  writeJsonAtomic(unknown_vp, nlohmann::json::array({{{"instr_id", "1_0"}, {"trajectory", {{"vp0", 0, 0}, {"nowhere", 0, 0}}}}}));
+  writeJsonAtomic(unknown_vp,
+                  nlohmann::json::array({{{"instr_id", "1_0"}, {"trajectory", {{"vp0", 0, 0}, {"nowhere", 0, 0}}}}}));
   writeJsonAtomic(unknown_ep, nlohmann::json::array({{{"instr_id", "1_0"}, {"trajectory", {{"vp0", 0, 0}}}},
                                                      {{"instr_id", "77_0"}, {"trajectory", {{"vp0", 0, 0}}}}}));
   for (const auto& [file, needle] : {std::pair{unknown_vp, "nowhere"}, std::pair{unknown_ep, "77_0"}}) {
@@ -271,8 +292,9 @@ std::string dumpDom(const std::string& browser, const fs::path& page, const fs::
   const std::string cmd = "timeout 60 " + browser +
                           " --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
                           "--disable-background-networking --disable-component-update --disable-sync "
-                          "--user-data-dir=" + q(profile) + " --dump-dom 'file://" + fs::absolute(page).string() +
-                          "' >" + q(dom) + " 2>/dev/null";
+                          "--user-data-dir=" +
+                          q(profile) + " --dump-dom 'file://" + fs::absolute(page).string() + "' >" + q(dom) +
+                          " 2>/dev/null";
   if (std::system(cmd.c_str()) != 0) return "";
   return readFile(dom);
 }
@@ -282,7 +304,10 @@ TEST(RolloutHtml, ChromiumShowsTheTableAndAnEpisodePage) {
   if (browser.empty()) GTEST_SKIP() << "chromium is not installed (tools/install-deps.sh --test installs it)";
   const Fixture& f = fixture();
   const fs::path out = f.root / "html";
-  { const auto rr_ = runEmnav(rolloutArgs(out, "--baseline shortest"), f.root); ASSERT_EQ(rr_.code, 0) << rr_.err; }
+  {
+    const auto rr_ = runEmnav(rolloutArgs(out, "--baseline shortest"), f.root);
+    ASSERT_EQ(rr_.code, 0) << rr_.err;
+  }
   const std::string index = dumpDom(browser, out / "index.html", f.root);
   ASSERT_FALSE(index.empty()) << "chromium --dump-dom failed";
   EXPECT_NE(index.find("data-ready=\"1\""), std::string::npos) << "the table's script ran";

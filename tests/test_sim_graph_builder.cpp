@@ -29,11 +29,12 @@ TEST(GraphBuilder, TestHouse) {
   GraphBuildReport rep;
   GraphBuilderConfig cfg;
   NavGraph g = buildNavGraph(house.scene, cfg, &rep);
-  std::printf("test house: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %.3f s (spots %.3f, roadmap %.3f, "
-              "nodes %.3f, edges %.3f), roadmap %zu/%zu, %zu contact tests\n",
-              g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), rep.seconds_total, rep.seconds_spots,
-              rep.seconds_roadmap, rep.seconds_nodes, rep.seconds_edges, rep.roadmap_vertices, rep.roadmap_edges,
-              rep.contact_tests);
+  std::printf(
+      "test house: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %.3f s (spots %.3f, roadmap %.3f, "
+      "nodes %.3f, edges %.3f), roadmap %zu/%zu, %zu contact tests\n",
+      g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), rep.seconds_total, rep.seconds_spots,
+      rep.seconds_roadmap, rep.seconds_nodes, rep.seconds_edges, rep.roadmap_vertices, rep.roadmap_edges,
+      rep.contact_tests);
   ASSERT_GT(g.size(), 5);
   // Levels: one floor at z = 0.
   ASSERT_EQ(rep.levels.size(), 1u);
@@ -88,8 +89,10 @@ TEST(GraphBuilder, ClosedDoorDisconnectsRooms) {
   for (int i = 0; i < g.size(); ++i)
     for (int j = 0; j < g.size(); ++j) {
       const bool ai = g.node(i).room == 0, aj = g.node(j).room == 0;
-      if (ai != aj) EXPECT_EQ(g.distance(i, j), kUnreachable);
-      else EXPECT_LT(g.distance(i, j), kUnreachable);
+      if (ai != aj)
+        EXPECT_EQ(g.distance(i, j), kUnreachable);
+      else
+        EXPECT_LT(g.distance(i, j), kUnreachable);
     }
   bool warned = false;
   for (const auto& w : rep.warnings) warned |= w.find("disconnected island") != std::string::npos;

@@ -71,7 +71,9 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   ASSERT_GT(n, 10);
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  std::function<int(int)> find = [&](int x) { return parent[std::size_t(x)] == x ? x : parent[std::size_t(x)] = find(parent[std::size_t(x)]); };
+  std::function<int(int)> find = [&](int x) {
+    return parent[std::size_t(x)] == x ? x : parent[std::size_t(x)] = find(parent[std::size_t(x)]);
+  };
   int edges = 0;
   double length = 0;
   auto pos = [&](int i) {
@@ -83,7 +85,8 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
       if (conn[std::size_t(i)]["unobstructed"][std::size_t(j)].get<bool>()) {
         ++edges;
         const auto a = pos(i), b = pos(j);
-        length += std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+        length +=
+            std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
         parent[std::size_t(find(i))] = find(j);
       }
   std::set<int> roots, rooms;
@@ -93,8 +96,8 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   const std::size_t total_rooms = side["rooms"].size();
   char expect[256];
   std::snprintf(expect, sizeof expect,
-                "nodes %5d  edges %5d  mean edge %.2f m  mean degree %.2f  components %zu  rooms covered %zu/%zu", n, edges,
-                length / edges, 2.0 * edges / n, roots.size(), rooms.size(), total_rooms);
+                "nodes %5d  edges %5d  mean edge %.2f m  mean degree %.2f  components %zu  rooms covered %zu/%zu", n,
+                edges, length / edges, 2.0 * edges / n, roots.size(), rooms.size(), total_rooms);
   ASSERT_EQ(run("graph --stats " + (graphs / "h4_connectivity.json").string(), &out, &err, tmp), 0) << err;
   EXPECT_NE(out.find(expect), std::string::npos) << "got:      " << out << "expected: " << expect;
   EXPECT_EQ(roots.size(), 1u);
@@ -102,7 +105,8 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   // A directory of graphs: the same line and a total.
   ASSERT_EQ(run("graph --stats " + graphs.string(), &out, &err, tmp), 0) << err;
   EXPECT_NE(out.find(expect), std::string::npos) << out;
-  EXPECT_NE(out.find("total: 1 graphs, " + std::to_string(n) + " nodes, " + std::to_string(edges) + " edges"), std::string::npos)
+  EXPECT_NE(out.find("total: 1 graphs, " + std::to_string(n) + " nodes, " + std::to_string(edges) + " edges"),
+            std::string::npos)
       << out;
 
   // Bad input: exit 1, one line naming the file, nothing written.

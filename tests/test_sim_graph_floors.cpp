@@ -46,8 +46,10 @@ std::vector<float> surfaces(const scenes::FloorPlan& plan, float x, float y) {
   const scenes::Vec2 p(x, y);
   for (const auto& r : plan.rooms) {
     if (!r.interior.contains(p)) continue;
-    if (r.type == scenes::RoomType::kStairs) out.push_back(plan.stairs[0].heightAt(x));
-    else out.push_back(r.floor_z);
+    if (r.type == scenes::RoomType::kStairs)
+      out.push_back(plan.stairs[0].heightAt(x));
+    else
+      out.push_back(r.floor_z);
   }
   for (const auto& d : plan.doors)
     if (d.opening(plan.wall_thickness).contains(p)) out.push_back(float(d.level) * plan.storeyHeight());
@@ -101,7 +103,8 @@ TEST(GraphFloors, GeneratedTwoFloorHousesAreJoinedThroughTheStairs) {
     // Every edge follows the plan's surfaces (never off the stair, never through a floor).
     for (const auto& e : g.edges())
       EXPECT_TRUE(walkable(plan, g.node(e.a).floorPoint(), g.node(e.b).floorPoint(), 0.25f))
-          << seed << ": edge " << g.node(e.a).floorPoint().transpose() << " -> " << g.node(e.b).floorPoint().transpose();
+          << seed << ": edge " << g.node(e.a).floorPoint().transpose() << " -> "
+          << g.node(e.b).floorPoint().transpose();
     // Every shortest path from a ground-floor room node to an upper-floor room node goes
     // through stairs nodes, climbing from the foot hallway to the top hallway.
     int paths = 0;

@@ -9,8 +9,8 @@
 
 #include "tests/support/nav_fixtures.h"
 
-#include "tests/support/reference_dijkstra.h"
 #include <nlohmann/json.hpp>
+#include "tests/support/reference_dijkstra.h"
 
 #include <cmath>
 #include <filesystem>
@@ -27,7 +27,8 @@ namespace {
 
 // A 3-4-5 triangle plus a detour and an isolated node.
 NavGraph smallGraph() {
-  std::vector<NavNode> nodes = {testNode("a", 0, 0), testNode("b", 3, 0), testNode("c", 3, 4), testNode("d", 0, 4), testNode("lone", 50, 50)};
+  std::vector<NavNode> nodes = {testNode("a", 0, 0), testNode("b", 3, 0), testNode("c", 3, 4), testNode("d", 0, 4),
+                                testNode("lone", 50, 50)};
   return NavGraph("small", nodes, {{0, 1}, {1, 2}, {2, 3}, {0, 3}, {3, 0}, {1, 1}});
 }
 
@@ -40,7 +41,7 @@ const fs::path kConnectivity = fs::path(EMNAV_SHARED_DATA) / "mp3d" / "connectiv
 TEST(NavGraph, DistancesPathsAndHeadings) {
   NavGraph g = smallGraph();
   EXPECT_EQ(g.size(), 5);
-  EXPECT_EQ(g.edges().size(), 4u);  // duplicates and the self loop merged/dropped
+  EXPECT_EQ(g.edges().size(), 4u);              // duplicates and the self loop merged/dropped
   EXPECT_FLOAT_EQ(g.distance("a", "c"), 7.0f);  // a-b-c (3+4) ties a-d-c (4+3)
   EXPECT_FLOAT_EQ(g.distance("b", "d"), 7.0f);
   EXPECT_FLOAT_EQ(g.distance("a", "b"), 3.0f);
@@ -124,11 +125,12 @@ TEST(Connectivity, OfficialNodeRuleAndErrors) {
   // v0 and v1 linked; v2 included but unlinked; v3 linked to v0 but not included.
   auto entry = [](const std::string& id, float x, bool inc, std::vector<bool> unob) {
     std::vector<float> pose = {1, 0, 0, x, 0, 1, 0, 0, 0, 0, 1, 1.5f, 0, 0, 0, 1};
-    return nlohmann::json{{"image_id", id}, {"pose", pose}, {"included", inc},
+    return nlohmann::json{{"image_id", id},  {"pose", pose},         {"included", inc},
                           {"visible", unob}, {"unobstructed", unob}, {"height", 1.5}};
   };
-  nlohmann::json j = {entry("v0", 0, true, {false, true, false, true}), entry("v1", 2, true, {true, false, false, false}),
-                      entry("v2", 4, true, {false, false, false, false}), entry("v3", 6, false, {true, false, false, false})};
+  nlohmann::json j = {
+      entry("v0", 0, true, {false, true, false, true}), entry("v1", 2, true, {true, false, false, false}),
+      entry("v2", 4, true, {false, false, false, false}), entry("v3", 6, false, {true, false, false, false})};
   NavGraph g = parseConnectivity(j, "mem.json", "mem");
   EXPECT_EQ(g.size(), 2);
   EXPECT_EQ(g.edges().size(), 1u);

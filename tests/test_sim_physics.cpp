@@ -64,7 +64,7 @@ TEST(PhysicsWorld, SteepRampIsNotFloor) {
   auto mesh = std::make_shared<const CollisionMesh>(b.build());
   PhysicsWorld pw(mesh);
   ASSERT_TRUE(pw.ray(Vec3(1, 0.5f, 3), Vec3(1, 0.5f, -1)));  // the 45-degree face is there
-  EXPECT_FALSE(pw.floorBelow(Vec3(1, 0.5f, 3), 4.0f));  // but too steep
+  EXPECT_FALSE(pw.floorBelow(Vec3(1, 0.5f, 3), 4.0f));       // but too steep
   auto f = pw.floorBelow(Vec3(1, 2.5f, 3), 4.0f);
   ASSERT_TRUE(f);
   EXPECT_NEAR(f->z(), t20 / 2, 1e-3);

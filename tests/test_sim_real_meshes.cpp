@@ -32,7 +32,8 @@ double coverage(const PhysicsWorld& w, const NavGraph& g, float z, float radius,
       if (!w.ray(*f + Vec3(0, 0, 0.05f), *f + Vec3(0, 0, 10.0f))) continue;
       ++total;
       for (const auto& n : g.nodes())
-        if (std::abs(n.floorPoint().z() - f->z()) < 0.3f && std::hypot(n.position.x() - x, n.position.y() - y) < radius) {
+        if (std::abs(n.floorPoint().z() - f->z()) < 0.3f &&
+            std::hypot(n.position.x() - x, n.position.y() - y) < radius) {
           ++near;
           break;
         }
@@ -58,7 +59,8 @@ TEST(RealMeshes, FzkHausGroundFloor) {
   std::printf("FZK-Haus: %zu triangles, %d nodes, %d edges, mean edge %.2f m, degree %.2f, %d components, levels",
               scene.triangleCount(), g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(),
               g.componentCount());
-  for (std::size_t l = 0; l < rep.levels.size(); ++l) std::printf(" %.2f m (%.1f m2)", rep.levels[l], rep.level_area[l]);
+  for (std::size_t l = 0; l < rep.levels.size(); ++l)
+    std::printf(" %.2f m (%.1f m2)", rep.levels[l], rep.level_area[l]);
   std::printf(", %.2f s\n", rep.seconds_total);
   ASSERT_GE(rep.levels.size(), 1u);
   ASSERT_GT(g.size(), 5);
@@ -88,10 +90,11 @@ TEST(RealMeshes, GeneratedHouse) {
   NavGraph g = buildNavGraph(house.scene, {}, &rep);
   double area = 0;
   for (const auto& r : house.scene.regions) area += r.area();
-  std::printf("generated house (seed 3): %zu rooms, %.1f m2, %d nodes, %d edges, mean edge %.2f m, degree %.2f, %d "
-              "components, %.2f s\n",
-              house.scene.regions.size(), area, g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(),
-              g.componentCount(), rep.seconds_total);
+  std::printf(
+      "generated house (seed 3): %zu rooms, %.1f m2, %d nodes, %d edges, mean edge %.2f m, degree %.2f, %d "
+      "components, %.2f s\n",
+      house.scene.regions.size(), area, g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(),
+      g.componentCount(), rep.seconds_total);
   EXPECT_EQ(g.componentCount(), 1);
   EXPECT_TRUE(rep.rooms_without_nodes.empty());
   for (const auto& n : g.nodes()) EXPECT_GE(n.room, 0) << n.id;

@@ -24,10 +24,11 @@ namespace {
 // south, "w" west 3 m and 1 m higher.
 NavGraphPtr star() {
   const float h20 = 20.0f * float(M_PI) / 180.0f;
-  std::vector<NavNode> nodes = {testNode("c", 0, 0), testNode("n", 0, 2), testNode("nne", 2 * std::sin(h20), 2 * std::cos(h20)),
-                                testNode("e", 2, 0), testNode("s", 0, -2), testNode("w", -3, 0, 2.5f)};
-  return std::make_shared<const NavGraph>("star", nodes,
-                                          std::vector<std::pair<int, int>>{{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}, {1, 3}});
+  std::vector<NavNode> nodes = {
+      testNode("c", 0, 0), testNode("n", 0, 2),  testNode("nne", 2 * std::sin(h20), 2 * std::cos(h20)),
+      testNode("e", 2, 0), testNode("s", 0, -2), testNode("w", -3, 0, 2.5f)};
+  return std::make_shared<const NavGraph>(
+      "star", nodes, std::vector<std::pair<int, int>>{{0, 1}, {0, 2}, {0, 3}, {0, 4}, {0, 5}, {1, 3}});
 }
 
 }  // namespace
@@ -96,29 +97,31 @@ TEST(Simulator, PanoramicCandidatesAndAllNeighbours) {
   sim.addScan(star());
   sim.newEpisode({"star", "star"}, {"c", "e"}, {float(M_PI / 2), 0.0f}, {0.0f, 0.0f});
   const auto& st = sim.getState();
-  ASSERT_EQ(st[0].navigableLocations.size(), 6u);  // all five neighbours
-  EXPECT_EQ(st[0].navigableLocations[1].viewpointId, "e");  // straight ahead
+  ASSERT_EQ(st[0].navigableLocations.size(), 6u);               // all five neighbours
+  EXPECT_EQ(st[0].navigableLocations[1].viewpointId, "e");      // straight ahead
   EXPECT_EQ(st[0].navigableLocations.back().viewpointId, "w");  // behind, farthest angle
-  EXPECT_EQ(st[1].navigableLocations.size(), 3u);  // e: c and n
+  EXPECT_EQ(st[1].navigableLocations.size(), 3u);               // e: c and n
   std::map<std::string, int> point;
   for (const auto& c : sim.candidates(0)) point[c.viewpointId] = c.pointId;
   EXPECT_EQ(point["n"], 12);
   EXPECT_EQ(point["e"], 15);
   EXPECT_EQ(point["s"], 18);
-  EXPECT_EQ(point["w"], 33);  // 18.4 degrees up is nearer +30 than 0
+  EXPECT_EQ(point["w"], 33);    // 18.4 degrees up is nearer +30 than 0
   EXPECT_EQ(point["nne"], 13);  // 20 deg: nearer 30 than 0
 }
 
 TEST(Simulator, RendersTheCurrentView) {
   // A 6 x 6 m box room; the camera at its centre facing +x sees the wall 3 m away.
   assets::SceneBuilder b;
-  b.box(Vec3(-3, -3, 0), Vec3(3, 3, 2.7f), b.addMaterial("w", Vec3(0.8f, 0.8f, 0.8f)), b.addObject("room", "wall"), true);
+  b.box(Vec3(-3, -3, 0), Vec3(3, 3, 2.7f), b.addMaterial("w", Vec3(0.8f, 0.8f, 0.8f)), b.addObject("room", "wall"),
+        true);
   auto scene = std::make_shared<const assets::Scene>(b.build());
   SimulatorConfig cfg;
   cfg.render = true;
   cfg.camera.width = 64, cfg.camera.height = 48;
   Simulator sim(cfg);
-  sim.addScan(std::make_shared<const NavGraph>("box", std::vector<NavNode>{testNode("o", 0, 0)}, std::vector<std::pair<int, int>>{}),
+  sim.addScan(std::make_shared<const NavGraph>("box", std::vector<NavNode>{testNode("o", 0, 0)},
+                                               std::vector<std::pair<int, int>>{}),
               render::makeRenderer(scene));
   sim.newEpisode({"box"}, {"o"}, {float(M_PI / 2)}, {0.0f});
   const SimState& s = sim.getState()[0];
@@ -132,7 +135,8 @@ TEST(Simulator, RendersTheCurrentView) {
 
 TEST(Simulator, MatterportGraphNeighbours) {
   const auto dir = std::filesystem::path(EMNAV_SHARED_DATA) / "mp3d" / "connectivity";
-  if (!std::filesystem::exists(dir / "17DRP5sb8fy_connectivity.json")) GTEST_SKIP() << "no Matterport graphs at " << dir;
+  if (!std::filesystem::exists(dir / "17DRP5sb8fy_connectivity.json"))
+    GTEST_SKIP() << "no Matterport graphs at " << dir;
   auto graphs = loadGraphs(dir, {"17DRP5sb8fy"});
   SimulatorConfig cfg;
   cfg.navigable_in_view_only = false;

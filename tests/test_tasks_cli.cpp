@@ -5,9 +5,9 @@
 #include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -35,8 +35,8 @@ TEST(TasksCli, EvalScoresTheShortestAgentFixtureAndBaselines) {
   fs::create_directories(dir);
   const std::string common = "eval --tasks " + (kData / "tasks/R2R/R2R_val_unseen.json").string() + " --graphs " +
                              (kData / "connectivity").string();
-  ASSERT_EQ(run(common + " --predictions " + (kData / "fixtures/val_unseen_shortest_agent.json").string() +
-                " --out " + (dir / "m.json").string()),
+  ASSERT_EQ(run(common + " --predictions " + (kData / "fixtures/val_unseen_shortest_agent.json").string() + " --out " +
+                (dir / "m.json").string()),
             0);
   const nlohmann::json m = emnav::readJson(dir / "m.json");
   EXPECT_EQ(m["episodes"], 2349);
@@ -52,9 +52,9 @@ TEST(TasksCli, EvalScoresTheShortestAgentFixtureAndBaselines) {
   bad[5]["trajectory"][1][0] = "not_a_viewpoint";
   emnav::writeJsonAtomic(dir / "bad.json", bad);
   std::string err;
-  EXPECT_EQ(run(common + " --predictions " + (dir / "bad.json").string() + " --out " + (dir / "bad_m.json").string(),
-                &err),
-            1);
+  EXPECT_EQ(
+      run(common + " --predictions " + (dir / "bad.json").string() + " --out " + (dir / "bad_m.json").string(), &err),
+      1);
   EXPECT_NE(err.find("entry 5"), std::string::npos) << err;
   EXPECT_NE(err.find("not_a_viewpoint"), std::string::npos) << err;
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;

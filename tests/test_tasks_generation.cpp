@@ -3,20 +3,20 @@
 // resolution), CVDN-shaped dialogs, and the reference baselines.
 #include "render/renderer.h"
 #include "scenes/house_generator.h"
-#include "sim/eval/baseline.h"
-#include "sim/nav/graph_builder.h"
 #include "sim/episodes/instruction_generator.h"
-#include "sim/eval/metrics_eval.h"
-#include "sim/tasks/task.h"
 #include "sim/episodes/task_generator.h"
+#include "sim/eval/baseline.h"
+#include "sim/eval/metrics_eval.h"
+#include "sim/nav/graph_builder.h"
+#include "sim/tasks/task.h"
 #include "sim/tasks/vocab.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
@@ -107,7 +107,9 @@ void checkLandmarks(const TaskHouse& h, const nlohmann::json& list, const std::s
     static std::map<std::string, std::vector<std::pair<int, int>>> cache;  // viewpoint -> objects
     auto it = cache.find(h.scan + "/" + vp);
     if (it == cache.end())
-      it = cache.emplace(h.scan + "/" + vp, renderVisibleObjects(*r, h.graph->node(h.graph->index(vp)).position, 64, 48)).first;
+      it =
+          cache.emplace(h.scan + "/" + vp, renderVisibleObjects(*r, h.graph->node(h.graph->index(vp)).position, 64, 48))
+              .first;
     const auto& seen = it->second;
     const bool visible = std::any_of(seen.begin(), seen.end(), [&](const auto& p) { return p.first == object; });
     EXPECT_TRUE(visible) << phrase << " (object " << object << ") not visible from " << vp;
@@ -202,9 +204,11 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
         EXPECT_EQ(inst[i - 1]->player_path.back(), e.player_path.front());
         // The answer describes the whole planner path: when that path ends in the goal room,
         // however long it is, the answer says the target is there.
-        const bool reaches = std::find(e.end_panos.begin(), e.end_panos.end(), e.planner_path.back()) != e.end_panos.end();
+        const bool reaches =
+            std::find(e.end_panos.begin(), e.end_panos.end(), e.planner_path.back()) != e.end_panos.end();
         if (reaches) {
-          EXPECT_NE(e.dialog_history.back().message.find(e.target), std::string::npos) << e.dialog_history.back().message;
+          EXPECT_NE(e.dialog_history.back().message.find(e.target), std::string::npos)
+              << e.dialog_history.back().message;
           long_answers_reaching += e.planner_path.size() > 4;
         }
       }
@@ -220,7 +224,8 @@ TEST(TasksGeneration, NdhInstancesFollowCvdnShape) {
     }
     // The game ends in the goal room.
     const auto& last = *inst.back();
-    EXPECT_TRUE(std::find(last.end_panos.begin(), last.end_panos.end(), last.player_path.back()) != last.end_panos.end());
+    EXPECT_TRUE(std::find(last.end_panos.begin(), last.end_panos.end(), last.player_path.back()) !=
+                last.end_panos.end());
   }
   EXPECT_GE(long_answers_reaching, 3);
 }
@@ -244,51 +249,51 @@ TEST(TasksGeneration, WhichWayTellsApartStepsThatReadTheSame) {
   std::mt19937_64 rng(3);
   int ambiguous = 0, by_room = 0, by_side = 0;
   forEachEdge([&](const TaskHouse& h, const InstructionGrammar& grammar, const NavGraph& g, int v, const auto& step) {
-        for (int f = 0; f < 8; ++f) {
-          const double facing = f * M_PI / 4;
-          const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
-          std::vector<int> same;  // the other neighbours with the same turn words
-          for (const auto& o : g.neighbors(v))
-            if (o.node != step.node && classifyTurn(wrapAngle(float(g.heading(v, o.node) - facing))) == t)
-              same.push_back(o.node);
-          bool names_room = true;
-          const std::string way = grammar.whichWay(v, step.node, facing, rng, &names_room);
-          if (!same.empty()) {
-            ASSERT_FALSE(way.empty()) << h.scan << " node " << v;
-            ++ambiguous;
-          }
-          if (way.empty()) {
-            EXPECT_FALSE(names_room);
-            continue;
-          }
-          if (names_room) {
-            ++by_room;
-            for (int o : same) EXPECT_NE(h.node_room[std::size_t(o)], h.node_room[std::size_t(step.node)]) << way;
-            std::vector<std::string> names = roomNames(h.roomLabel(step.node));
-            names.push_back(h.roomLabel(step.node));
-            bool said = false;
-            for (const auto& n : names) said = said || way.find(" the " + n) != std::string::npos;
-            EXPECT_TRUE(said) << way << " for a step into the " << h.roomLabel(step.node);
-            continue;
-          }
-          ++by_side;
-          // Left and right as seen after the turn (behind you they swap).
-          auto seen = [&](int n) {
-            const double d = wrapAngle(float(g.heading(v, n) - facing));
-            return t == Turn::kAround ? double(wrapAngle(float(d - M_PI))) : d;
-          };
-          const bool left = way.find("left") != std::string::npos, right = way.find("right") != std::string::npos;
-          const bool middle = way.find("middle") != std::string::npos;
-          ASSERT_EQ(int(left) + int(right) + int(middle), 1) << way;
-          for (int o : same) {
-            if (left) {
-              EXPECT_LT(seen(step.node), seen(o)) << way;
-            }
-            if (right) {
-              EXPECT_GT(seen(step.node), seen(o)) << way;
-            }
-          }
+    for (int f = 0; f < 8; ++f) {
+      const double facing = f * M_PI / 4;
+      const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
+      std::vector<int> same;  // the other neighbours with the same turn words
+      for (const auto& o : g.neighbors(v))
+        if (o.node != step.node && classifyTurn(wrapAngle(float(g.heading(v, o.node) - facing))) == t)
+          same.push_back(o.node);
+      bool names_room = true;
+      const std::string way = grammar.whichWay(v, step.node, facing, rng, &names_room);
+      if (!same.empty()) {
+        ASSERT_FALSE(way.empty()) << h.scan << " node " << v;
+        ++ambiguous;
+      }
+      if (way.empty()) {
+        EXPECT_FALSE(names_room);
+        continue;
+      }
+      if (names_room) {
+        ++by_room;
+        for (int o : same) EXPECT_NE(h.node_room[std::size_t(o)], h.node_room[std::size_t(step.node)]) << way;
+        std::vector<std::string> names = roomNames(h.roomLabel(step.node));
+        names.push_back(h.roomLabel(step.node));
+        bool said = false;
+        for (const auto& n : names) said = said || way.find(" the " + n) != std::string::npos;
+        EXPECT_TRUE(said) << way << " for a step into the " << h.roomLabel(step.node);
+        continue;
+      }
+      ++by_side;
+      // Left and right as seen after the turn (behind you they swap).
+      auto seen = [&](int n) {
+        const double d = wrapAngle(float(g.heading(v, n) - facing));
+        return t == Turn::kAround ? double(wrapAngle(float(d - M_PI))) : d;
+      };
+      const bool left = way.find("left") != std::string::npos, right = way.find("right") != std::string::npos;
+      const bool middle = way.find("middle") != std::string::npos;
+      ASSERT_EQ(int(left) + int(right) + int(middle), 1) << way;
+      for (int o : same) {
+        if (left) {
+          EXPECT_LT(seen(step.node), seen(o)) << way;
         }
+        if (right) {
+          EXPECT_GT(seen(step.node), seen(o)) << way;
+        }
+      }
+    }
   });
   std::printf("which way: %d ambiguous steps, %d told by room, %d by side\n", ambiguous, by_room, by_side);
   EXPECT_GT(ambiguous, 50);
@@ -303,44 +308,44 @@ TEST(TasksGeneration, StepsThatDoNotGoOnGetTurnWords) {
   std::mt19937_64 rng(5);
   int checked = 0, sharp_turns = 0, sharp_back = 0;
   forEachEdge([&](const TaskHouse& h, const InstructionGrammar& grammar, const NavGraph& g, int v, const auto& from) {
-        const double facing = g.heading(from.node, v);
-        int going_on = 0;
-        for (const auto& step : g.neighbors(v)) {
-          if (!grammar.goesOn(v, step.node, facing)) continue;
-          ++going_on;  // then it is the straightest, by 15 degrees
-          for (const auto& o : g.neighbors(v))
-            if (o.node != step.node) {
-              EXPECT_GT(std::abs(wrapAngle(float(g.heading(v, o.node) - facing))),
-                        std::abs(wrapAngle(float(g.heading(v, step.node) - facing))) + 0.26);
-            }
+    const double facing = g.heading(from.node, v);
+    int going_on = 0;
+    for (const auto& step : g.neighbors(v)) {
+      if (!grammar.goesOn(v, step.node, facing)) continue;
+      ++going_on;  // then it is the straightest, by 15 degrees
+      for (const auto& o : g.neighbors(v))
+        if (o.node != step.node) {
+          EXPECT_GT(std::abs(wrapAngle(float(g.heading(v, o.node) - facing))),
+                    std::abs(wrapAngle(float(g.heading(v, step.node) - facing))) + 0.26);
         }
-        EXPECT_LE(going_on, 1);
-        // A sharp turn back is told apart from the other ways back, not from where one came.
-        for (const auto& step : g.neighbors(v)) {
-          const double d = wrapAngle(float(g.heading(v, step.node) - facing));
-          if (step.node == from.node || classifyTurn(d) != Turn::kAround) continue;
-          bool same = false;
-          for (const auto& o : g.neighbors(v)) {
-            const double od = wrapAngle(float(g.heading(v, o.node) - facing));
-            same = same || (o.node != step.node && o.node != from.node && classifyTurn(od) == Turn::kAround) ||
-                   (o.node != step.node && std::abs(wrapAngle(float(od - d))) < 30 * M_PI / 180);
-          }
-          EXPECT_EQ(grammar.whichWay(v, step.node, facing, rng, nullptr, from.node).empty(), !same) << h.scan;
-          sharp_back += !same;
-          ++sharp_turns;
-        }
-        for (const auto& step : g.neighbors(v)) {
-          const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
-          if (step.node == from.node || grammar.goesOn(v, step.node, facing) ||
-              (t != Turn::kSlightLeft && t != Turn::kSlightRight))
-            continue;
-          const std::string side = t == Turn::kSlightLeft ? "left" : "right";
-          for (int style = 0; style < 3; ++style) {
-            const std::string text = grammar.instruction({from.node, v, step.node}, facing, style, rng).text;
-            EXPECT_NE(text.find(side), std::string::npos) << h.scan << ": " << text;
-            ++checked;
-          }
-        }
+    }
+    EXPECT_LE(going_on, 1);
+    // A sharp turn back is told apart from the other ways back, not from where one came.
+    for (const auto& step : g.neighbors(v)) {
+      const double d = wrapAngle(float(g.heading(v, step.node) - facing));
+      if (step.node == from.node || classifyTurn(d) != Turn::kAround) continue;
+      bool same = false;
+      for (const auto& o : g.neighbors(v)) {
+        const double od = wrapAngle(float(g.heading(v, o.node) - facing));
+        same = same || (o.node != step.node && o.node != from.node && classifyTurn(od) == Turn::kAround) ||
+               (o.node != step.node && std::abs(wrapAngle(float(od - d))) < 30 * M_PI / 180);
+      }
+      EXPECT_EQ(grammar.whichWay(v, step.node, facing, rng, nullptr, from.node).empty(), !same) << h.scan;
+      sharp_back += !same;
+      ++sharp_turns;
+    }
+    for (const auto& step : g.neighbors(v)) {
+      const Turn t = classifyTurn(wrapAngle(float(g.heading(v, step.node) - facing)));
+      if (step.node == from.node || grammar.goesOn(v, step.node, facing) ||
+          (t != Turn::kSlightLeft && t != Turn::kSlightRight))
+        continue;
+      const std::string side = t == Turn::kSlightLeft ? "left" : "right";
+      for (int style = 0; style < 3; ++style) {
+        const std::string text = grammar.instruction({from.node, v, step.node}, facing, style, rng).text;
+        EXPECT_NE(text.find(side), std::string::npos) << h.scan << ": " << text;
+        ++checked;
+      }
+    }
   });
   std::printf("slight turns off the straightest way: %d instructions; %d of %d sharp turns said plainly\n", checked,
               sharp_back, sharp_turns);
@@ -450,8 +455,8 @@ TEST(TasksGeneration, FilesRoundTripAndVocabulary) {
 TEST(TasksVocab, TheTwoRuleSetsDifferOnlyInJoinersAndSeparators) {
   const std::string text = "Don't pass the night_stand <ORA> <x1> <> <LONGTAG>.";
   EXPECT_EQ(tokenize(text, kEpisodeTokens),
-            (std::vector<std::string>{"don", "'", "t", "pass", "the", "night_stand", "<ORA>", "<x1>", "<>", "<", "longtag",
-                                      ">", "."}));
+            (std::vector<std::string>{"don", "'", "t", "pass", "the", "night_stand", "<ORA>", "<x1>", "<>", "<",
+                                      "longtag", ">", "."}));
   EXPECT_EQ(tokenize(text, kAgentTokens),
             (std::vector<std::string>{"don't", "pass", "the", "night", "_", "stand", "<ORA>", "<", "x1", ">", "<", ">",
                                       "<LONGTAG>", "."}));

@@ -138,8 +138,9 @@ TEST(TaskReaders, ValidationNamesUnknownScansViewpointsAndGaps) {
   tf.r2r = parseR2R(json::array({r2rEntry()}), tf.file);
   EXPECT_NO_THROW(validateTaskFile(tf, g));
   tf.r2r[0].path = {"a", "c"};
-  EXPECT_EQ(errorOf([&] { validateTaskFile(tf, g); }),
-            "R2R_x.json: entry 0: field 'path': viewpoints 0 ('a') and 1 ('c') are not adjacent in the graph of scan toy");
+  EXPECT_EQ(
+      errorOf([&] { validateTaskFile(tf, g); }),
+      "R2R_x.json: entry 0: field 'path': viewpoints 0 ('a') and 1 ('c') are not adjacent in the graph of scan toy");
   EXPECT_NO_THROW(validateTaskFile(tf, g, /*check_edges=*/false));
   tf.r2r[0].path = {"a", "zz"};
   EXPECT_EQ(errorOf([&] { validateTaskFile(tf, g); }),
@@ -180,8 +181,9 @@ TEST(TaskReaders, PredictionsAndTheirErrors) {
             "p.json: entry 2 ('7_2'): field 'trajectory[1]': viewpoint 'nowhere' is not in the graph of scan toy");
   bad = preds;
   bad[0]["trajectory"][0][0] = "b";
-  EXPECT_NE(errorOf([&] { evaluatePredictions(tasks, g, parsePredictions(bad, "p.json"), "p.json"); })
-                .find("field 'trajectory[0]': starts at 'b', not at the episode's start 'a'"),
+  EXPECT_NE(errorOf([&] {
+              evaluatePredictions(tasks, g, parsePredictions(bad, "p.json"), "p.json");
+            }).find("field 'trajectory[0]': starts at 'b', not at the episode's start 'a'"),
             std::string::npos);
   bad = preds;
   bad.erase(1);

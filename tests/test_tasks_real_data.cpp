@@ -1,8 +1,8 @@
 // The released R2R and CVDN NDH files in ../shared/data/mp3d: every file loads, every path is a
 // walk on its real Matterport graph, and the shortest-path agent shipped with MatterSim scores
 // SR = SPL = 1 on R2R val_unseen (as the official eval.py does).
-#include "sim/nav/connectivity.h"
 #include "sim/eval/metrics_eval.h"
+#include "sim/nav/connectivity.h"
 #include "sim/nav/nav_graph.h"
 #include "sim/tasks/task.h"
 
@@ -18,9 +18,9 @@ namespace {
 
 const fs::path kData = fs::path(EMNAV_SHARED_DATA) / "mp3d";
 
-#define SKIP_WITHOUT_DATA()                                                                     \
-  if (!fs::exists(kData / "connectivity")) GTEST_SKIP() << "no real data at " << kData.string() \
-                                                        << " (../shared/data is optional)"
+#define SKIP_WITHOUT_DATA()                \
+  if (!fs::exists(kData / "connectivity")) \
+  GTEST_SKIP() << "no real data at " << kData.string() << " (../shared/data is optional)"
 
 const GraphMap& graphs() {
   static const GraphMap g = [] {

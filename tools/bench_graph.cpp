@@ -65,7 +65,8 @@ double stepsPerSecond(sim::Simulator& s, const sim::NavGraph& g, int steps, unsi
 
 void addBenchGraph(CLI::App& bench) {
   auto o = std::make_shared<BenchGraphOptions>();
-  CLI::App* cmd = bench.add_subcommand("graph", "Nav-graph extraction time per house and per 1000 m2; Simulator steps/s");
+  CLI::App* cmd =
+      bench.add_subcommand("graph", "Nav-graph extraction time per house and per 1000 m2; Simulator steps/s");
   cmd->add_option("--houses", o->houses, "generated houses to extract graphs from")->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the generated houses and of the graphs")->capture_default_str();
   cmd->add_option("--steps", o->steps, "simulator steps without rendering")->capture_default_str();
@@ -90,15 +91,22 @@ void addBenchGraph(CLI::App& bench) {
       auto g = std::make_shared<const sim::NavGraph>(sim::buildNavGraph(scene, cfg, &rep));
       const double s = seconds(t);
       if (area <= 0) area = rep.walkable_area;
-      std::printf("%-16s %6zu tris  %6.1f m2  %4d nodes %4d edges  mean edge %.2f m  degree %.2f  comps %d  %.2f s"
-                  "  (%.2f s / 1000 m2)\n",
-                  name.c_str(), scene.triangleCount(), area, g->size(), int(g->edges().size()), g->meanEdgeLength(),
-                  g->meanDegree(), g->componentCount(), s, s / area * 1000.0);
+      std::printf(
+          "%-16s %6zu tris  %6.1f m2  %4d nodes %4d edges  mean edge %.2f m  degree %.2f  comps %d  %.2f s"
+          "  (%.2f s / 1000 m2)\n",
+          name.c_str(), scene.triangleCount(), area, g->size(), int(g->edges().size()), g->meanEdgeLength(),
+          g->meanDegree(), g->componentCount(), s, s / area * 1000.0);
       std::fflush(stdout);
-      res["houses"].push_back({{"name", name}, {"triangles", scene.triangleCount()}, {"area_m2", area},
-                               {"nodes", g->size()}, {"edges", g->edges().size()}, {"mean_edge", g->meanEdgeLength()},
-                               {"mean_degree", g->meanDegree()}, {"components", g->componentCount()},
-                               {"seconds", s}, {"report", rep.toJson()}});
+      res["houses"].push_back({{"name", name},
+                               {"triangles", scene.triangleCount()},
+                               {"area_m2", area},
+                               {"nodes", g->size()},
+                               {"edges", g->edges().size()},
+                               {"mean_edge", g->meanEdgeLength()},
+                               {"mean_degree", g->meanDegree()},
+                               {"components", g->componentCount()},
+                               {"seconds", s},
+                               {"report", rep.toJson()}});
       return std::make_pair(g, s);
     };
     for (int h = 0; h < o->houses; ++h) {
@@ -140,8 +148,14 @@ void addBenchGraph(CLI::App& bench) {
     }
     writeJsonAtomic(std::filesystem::path(o->out) / "results.json", res);
     writeConfig(o->out, "bench graph",
-                {{"houses", o->houses}, {"seed", o->seed}, {"steps", o->steps}, {"render_steps", o->render_steps},
-                 {"batch", o->batch}, {"width", o->width}, {"height", o->height}, {"ifc", o->ifc}});
+                {{"houses", o->houses},
+                 {"seed", o->seed},
+                 {"steps", o->steps},
+                 {"render_steps", o->render_steps},
+                 {"batch", o->batch},
+                 {"width", o->width},
+                 {"height", o->height},
+                 {"ifc", o->ifc}});
   });
 }
 

@@ -9,18 +9,18 @@
 #include "assets/core/atomic_file.h"
 #include "assets/exporter.h"
 #include "render/canvas.h"
-#include "render/renderer.h"
 #include "render/image_io.h"
+#include "render/renderer.h"
 #include "scenes/house_generator.h"
 #include "scenes/plan_image.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <algorithm>
 #include <map>
 
 namespace emnav::tools {
@@ -103,7 +103,8 @@ void run(const BenchHousesOptions& o) {
   const auto [sw, sh] = parseSize("--sheet-size", o.sheet_size);
   const fs::path out(o.out);
   fs::create_directories(out);
-  writeConfig(out, "bench houses", {{"houses", o.houses}, {"seed", o.seed}, {"size", o.size}, {"sheet_size", o.sheet_size}});
+  writeConfig(out, "bench houses",
+              {{"houses", o.houses}, {"seed", o.seed}, {"size", o.size}, {"sheet_size", o.sheet_size}});
   const fs::path tmp = out / "tmp_house";
   double t_gen = 0, t_sidecar = 0, t_plan = 0, t_glb = 0;
   std::size_t tris = 0, rooms_total = 0;
@@ -174,29 +175,32 @@ void run(const BenchHousesOptions& o) {
   j["houses"] = o.houses;
   j["rooms"] = rooms_total;
   j["mean_triangles"] = double(tris) / n;
-  j["ms_per_house"] = {{"generate_mesh_textures", t_gen / n}, {"sidecar_json", t_sidecar / n},
-                       {"plan_png", t_plan / n}, {"glb", t_glb / n},
+  j["ms_per_house"] = {{"generate_mesh_textures", t_gen / n},
+                       {"sidecar_json", t_sidecar / n},
+                       {"plan_png", t_plan / n},
+                       {"glb", t_glb / n},
                        {"total", (t_gen + t_sidecar + t_plan + t_glb) / n}};
-  j["appearance"] = {{"views", feats.size()},
-                     {"image", o.size},
-                     {"histogram", "4x4x4 RGB, L1, leave-one-out 1-NN"},
-                     {"house_accuracy", by_house.accuracy},
-                     {"house_chance", by_house.chance},
-                     {"room_type_accuracy", by_type.accuracy},
-                     {"room_type_chance", by_type.chance},
-                     {"room_types", type_id.size()},
-                     {"furniture_view", {{"house_accuracy", by_house_f.accuracy},
-                                         {"room_type_accuracy", by_type_f.accuracy}}}};
+  j["appearance"] = {
+      {"views", feats.size()},
+      {"image", o.size},
+      {"histogram", "4x4x4 RGB, L1, leave-one-out 1-NN"},
+      {"house_accuracy", by_house.accuracy},
+      {"house_chance", by_house.chance},
+      {"room_type_accuracy", by_type.accuracy},
+      {"room_type_chance", by_type.chance},
+      {"room_types", type_id.size()},
+      {"furniture_view", {{"house_accuracy", by_house_f.accuracy}, {"room_type_accuracy", by_type_f.accuracy}}}};
   j["contact_sheet"] = (out / "contact_sheet.png").string();
   writeJsonAtomic(out / "bench_houses.json", j);
-  std::printf("generation (%d houses, %.0f triangles each): %.1f ms/house total = mesh+textures %.1f + sidecar %.1f + "
-              "plan %.1f + glb %.1f\n",
-              o.houses, double(tris) / n, (t_gen + t_sidecar + t_plan + t_glb) / n, t_gen / n, t_sidecar / n,
-              t_plan / n, t_glb / n);
-  std::printf("appearance (%zu room views, 1-NN on colour histograms): house id %.1f%% (chance %.1f%%), room type "
-              "%.1f%% (chance %.1f%%)\n",
-              feats.size(), 100 * by_house.accuracy, 100 * by_house.chance, 100 * by_type.accuracy,
-              100 * by_type.chance);
+  std::printf(
+      "generation (%d houses, %.0f triangles each): %.1f ms/house total = mesh+textures %.1f + sidecar %.1f + "
+      "plan %.1f + glb %.1f\n",
+      o.houses, double(tris) / n, (t_gen + t_sidecar + t_plan + t_glb) / n, t_gen / n, t_sidecar / n, t_plan / n,
+      t_glb / n);
+  std::printf(
+      "appearance (%zu room views, 1-NN on colour histograms): house id %.1f%% (chance %.1f%%), room type "
+      "%.1f%% (chance %.1f%%)\n",
+      feats.size(), 100 * by_house.accuracy, 100 * by_house.chance, 100 * by_type.accuracy, 100 * by_type.chance);
   std::printf("  facing the most furniture instead: house id %.1f%%, room type %.1f%% (same chance levels)\n",
               100 * by_house_f.accuracy, 100 * by_type_f.accuracy);
   std::printf("contact sheet: %s\n", (out / "contact_sheet.png").string().c_str());
@@ -207,12 +211,16 @@ void run(const BenchHousesOptions& o) {
 void addBenchHouses(CLI::App& bench) {
   auto o = std::make_shared<BenchHousesOptions>();
   CLI::App* c = bench.add_subcommand("houses", "house generation speed and the appearance/semantics measurement");
-  c->add_option("--houses", o->houses, "houses to generate and render")->check(CLI::Range(2, 10000))->capture_default_str();
+  c->add_option("--houses", o->houses, "houses to generate and render")
+      ->check(CLI::Range(2, 10000))
+      ->capture_default_str();
   c->add_option("--seed", o->seed, "seed of the houses (as gen-houses --seed)")->capture_default_str();
   c->add_option("--size", o->size, "view size WxH for the histograms")->capture_default_str();
   c->add_option("--sheet-size", o->sheet_size, "view size WxH on the contact sheet")->capture_default_str();
   c->add_option("--out", o->out, "output folder")->capture_default_str();
-  c->add_option("--threads", o->threads, "render threads (0 = all cores)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--threads", o->threads, "render threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c->callback([o] { run(*o); });
 }
 

@@ -93,7 +93,8 @@ assets::Scene benchScene(int seed, std::vector<Vec3>& cameras) {
           const int level = k / 30;
           const float bx = sx + 0.02f + (k % 30) * 0.039f, bh = 0.2f + 0.15f * U(rng);
           b.box(Vec3(bx, sy + 0.02f, 0.4f * level + 0.02f), Vec3(bx + 0.035f, sy + 0.25f, 0.4f * level + 0.02f + bh),
-                paper[std::size_t(k) % paper.size()], b.addObject(reg.name + "_book" + std::to_string(s * 150 + k), "book"));
+                paper[std::size_t(k) % paper.size()],
+                b.addObject(reg.name + "_book" + std::to_string(s * 150 + k), "book"));
         }
       }
       for (int i = 0; i < 20; ++i) {  // floor lamps: pole + shade (~256 triangles)
@@ -138,7 +139,8 @@ void runBenchRender(const BenchRenderConfig& cfg) {
     if (sizes.empty()) throw Error("--sizes", "empty list");
   }
   const std::vector<int> threads = parseIntList("--threads", cfg.threads);
-  if (!(cfg.seconds > 0) || cfg.rounds < 1 || cfg.positions < 1) throw Error("bench render", "--seconds, --rounds and --positions must be positive");
+  if (!(cfg.seconds > 0) || cfg.rounds < 1 || cfg.positions < 1)
+    throw Error("bench render", "--seconds, --rounds and --positions must be positive");
 
   std::vector<Vec3> cams;
   const auto tb = Clock::now();
@@ -149,8 +151,8 @@ void runBenchRender(const BenchRenderConfig& cfg) {
               scene->triangleCount(), scene->objects.size(), scene->regions.size(), gen_ms, cams.size());
   std::printf("each figure: best of %d rounds of %.1f s; full = RGB + depth + semantics, 36 views per panorama\n\n",
               cfg.rounds, cfg.seconds);
-  std::printf("%-9s %3s %9s %10s %10s %12s %9s %8s %11s\n", "view", "thr", "build ms", "pano/s", "Mrays/s", "raw Mrays/s",
-              "full/raw", "raw", "osmesa p/s");
+  std::printf("%-9s %3s %9s %10s %10s %12s %9s %8s %11s\n", "view", "thr", "build ms", "pano/s", "Mrays/s",
+              "raw Mrays/s", "full/raw", "raw", "osmesa p/s");
   nlohmann::json results = nlohmann::json::array();
   for (const auto& [w, h] : sizes) {
     const render::Intrinsics k{w, h, float(M_PI) / 3.0f};
@@ -168,7 +170,8 @@ void runBenchRender(const BenchRenderConfig& cfg) {
       std::vector<render::Frame> frames;
       r->renderViews(poses[0], k, {}, frames);  // warm-up, allocates the reused buffers
       std::size_t next = 0;
-      const double pano_s = rate(cfg.seconds, cfg.rounds, [&] { r->renderViews(poses[next++ % poses.size()], k, {}, frames); });
+      const double pano_s =
+          rate(cfg.seconds, cfg.rounds, [&] { r->renderViews(poses[next++ % poses.size()], k, {}, frames); });
       // Raw ceiling: the same rays; stored packets when they fit in 256 MB, else generated in the loop.
       const bool store = rays_per_pano * double(poses.size()) * 48.0 <= 256.0 * 1024 * 1024;
       render::RawTraceBench raw(*r, all, k, t, store);
@@ -185,9 +188,15 @@ void runBenchRender(const BenchRenderConfig& cfg) {
       std::printf("%4dx%-4d %3d %9.1f %10.2f %10.1f %12.1f %8.0f%% %8s %11.2f\n", w, h, t, build_ms, pano_s,
                   full_rays / 1e6, raw_rays / 1e6, 100.0 * ratio, store ? "stored" : "gen", gl_s);
       std::fflush(stdout);
-      results.push_back({{"width", w}, {"height", h}, {"threads", t}, {"bvh_build_ms", build_ms},
-                         {"panoramas_per_s", pano_s}, {"rays_per_s", full_rays}, {"raw_rays_per_s", raw_rays},
-                         {"raw_rays", store ? "stored packets" : "generated in the loop"}, {"full_over_raw", ratio},
+      results.push_back({{"width", w},
+                         {"height", h},
+                         {"threads", t},
+                         {"bvh_build_ms", build_ms},
+                         {"panoramas_per_s", pano_s},
+                         {"rays_per_s", full_rays},
+                         {"raw_rays_per_s", raw_rays},
+                         {"raw_rays", store ? "stored packets" : "generated in the loop"},
+                         {"full_over_raw", ratio},
                          {"osmesa_panoramas_per_s", gl_s}});
       if (cfg.osmesa)
         std::printf("%21s faster: %s (%.1fx)\n", "", gl_s > pano_s ? "osmesa" : "embree",
@@ -213,15 +222,24 @@ void runBenchRender(const BenchRenderConfig& cfg) {
   if (!cfg.out.empty()) {
     const std::filesystem::path dir(cfg.out);
     std::filesystem::create_directories(dir);
-    nlohmann::json j{{"scene", {{"triangles", scene->triangleCount()}, {"objects", scene->objects.size()},
-                                {"rooms", scene->regions.size()}, {"positions", cams.size()}}},
+    nlohmann::json j{{"scene",
+                      {{"triangles", scene->triangleCount()},
+                       {"objects", scene->objects.size()},
+                       {"rooms", scene->regions.size()},
+                       {"positions", cams.size()}}},
                      {"hardware_threads", std::thread::hardware_concurrency()},
                      {"results", results},
                      {"scaling", scaling}};
     writeJsonAtomic(dir / "bench_render.json", j);
     writeConfig(dir, "bench render",
-                {{"sizes", cfg.sizes}, {"threads", cfg.threads}, {"seconds", cfg.seconds}, {"rounds", cfg.rounds},
-                 {"positions", cfg.positions}, {"seed", cfg.seed}, {"osmesa", cfg.osmesa}, {"out", cfg.out}});
+                {{"sizes", cfg.sizes},
+                 {"threads", cfg.threads},
+                 {"seconds", cfg.seconds},
+                 {"rounds", cfg.rounds},
+                 {"positions", cfg.positions},
+                 {"seed", cfg.seed},
+                 {"osmesa", cfg.osmesa},
+                 {"out", cfg.out}});
     std::printf("wrote %s\n", (dir / "bench_render.json").c_str());
   }
 }
@@ -231,8 +249,9 @@ void runBenchRender(const BenchRenderConfig& cfg) {
 void addBenchRender(CLI::App& bench) {
   auto cfg = std::make_shared<BenchRenderConfig>();
   CLI::App* c = bench.add_subcommand(
-      "render", "Panoramas/s and rays/s of the Embree renderer (and OSMesa's panoramas/s) on a generated ~100k-triangle scene, "
-                "next to the raw Embree ceiling (bare rtcIntersect16 over the same rays)");
+      "render",
+      "Panoramas/s and rays/s of the Embree renderer (and OSMesa's panoramas/s) on a generated ~100k-triangle scene, "
+      "next to the raw Embree ceiling (bare rtcIntersect16 over the same rays)");
   c->add_option("--sizes", cfg->sizes, "per-view sizes WxH, comma separated")->capture_default_str();
   c->add_option("--threads", cfg->threads, "thread counts, comma separated")->capture_default_str();
   c->add_option("--seconds", cfg->seconds, "seconds per measurement round")->capture_default_str();

@@ -4,7 +4,8 @@
 namespace emnav::tools {
 
 void addBenchCommand(CLI::App& app) {
-  CLI::App* bench = app.add_subcommand("bench", "Benchmarks: throughput of rendering, house generation, graphs, training");
+  CLI::App* bench =
+      app.add_subcommand("bench", "Benchmarks: throughput of rendering, house generation, graphs, training");
   bench->require_subcommand(1);
   addBenchRender(*bench);
   addBenchHouses(*bench);

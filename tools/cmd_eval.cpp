@@ -4,8 +4,8 @@
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "sim/eval/baseline.h"
-#include "sim/nav/connectivity.h"
 #include "sim/eval/metrics_eval.h"
+#include "sim/nav/connectivity.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -64,9 +64,16 @@ void runEval(const EvalOptions& o) {
     writeJsonAtomic(o.out, j);
     const auto dir = std::filesystem::path(o.out).parent_path();
     writeConfig(dir.empty() ? "." : dir, "eval",
-                {{"tasks", o.tasks}, {"graphs", o.graphs}, {"predictions", o.predictions}, {"baseline", o.baseline},
-                 {"out", o.out}, {"save_predictions", o.save_predictions}, {"ndh_path", o.ndh_path},
-                 {"seed", o.seed}, {"success_distance", o.success_distance}, {"allow_missing", o.allow_missing}});
+                {{"tasks", o.tasks},
+                 {"graphs", o.graphs},
+                 {"predictions", o.predictions},
+                 {"baseline", o.baseline},
+                 {"out", o.out},
+                 {"save_predictions", o.save_predictions},
+                 {"ndh_path", o.ndh_path},
+                 {"seed", o.seed},
+                 {"success_distance", o.success_distance},
+                 {"allow_missing", o.allow_missing}});
   }
 }
 
@@ -75,12 +82,14 @@ void runEval(const EvalOptions& o) {
 void addEvalCommand(CLI::App& app) {
   auto o = std::make_shared<EvalOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "eval", "Score R2R-leaderboard predictions [{instr_id, trajectory: [[viewpoint, heading, elevation], ...]}] "
-              "on an R2R or NDH task file: PL, NE, SR, OSR, SPL, CLS, nDTW, SDTW (and NDH goal progress)");
+      "eval",
+      "Score R2R-leaderboard predictions [{instr_id, trajectory: [[viewpoint, heading, elevation], ...]}] "
+      "on an R2R or NDH task file: PL, NE, SR, OSR, SPL, CLS, nDTW, SDTW (and NDH goal progress)");
   cmd->add_option("--tasks", o->tasks, "R2R or NDH task file (R2R_<split>.json, NDH_<split>.json)")->required();
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json files (emnav's or Matterport's)")
       ->required();
-  cmd->add_option("--predictions", o->predictions, "predictions file (R2R leaderboard format; NDH: instr_id or inst_idx)");
+  cmd->add_option("--predictions", o->predictions,
+                  "predictions file (R2R leaderboard format; NDH: instr_id or inst_idx)");
   cmd->add_option("--baseline", o->baseline, "score a reference agent instead: shortest, random (R2R's) or stop")
       ->check(CLI::IsMember({"shortest", "random", "stop"}));
   cmd->add_option("--out", o->out, "write mean and per-episode metrics as JSON here (config.json next to it)");

@@ -48,8 +48,9 @@ void runEvaluate(const EvaluateOptions& o) {
 void addEvaluateCommand(CLI::App& app) {
   auto o = std::make_shared<EvaluateOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "evaluate", "Greedy-decode a trained run (`emnav train --out RUN`) on one split and print PL, NE, SR, SPL, CLS, "
-                  "nDTW, NDH progress next to the random and shortest-path agents");
+      "evaluate",
+      "Greedy-decode a trained run (`emnav train --out RUN`) on one split and print PL, NE, SR, SPL, CLS, "
+      "nDTW, NDH progress next to the random and shortest-path agents");
   cmd->add_option("--run", o->run, "training run folder")->required();
   cmd->add_option("--split", o->split, "split of the run's task folder (R2R_/NDH_<split>.json)")->capture_default_str();
   cmd->add_option("--checkpoint", o->checkpoint,

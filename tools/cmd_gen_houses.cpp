@@ -72,8 +72,13 @@ void run(const GenHousesOptions& o) {
     scenes::generateFloorPlan(base.plan, probe);
   }
   writeConfig(out, "gen-houses",
-              {{"count", o.count}, {"seed", o.seed}, {"floors", o.floors}, {"min_rooms", o.min_rooms},
-               {"max_rooms", o.max_rooms}, {"val_fraction", o.val_fraction}, {"test_fraction", o.test_fraction}});
+              {{"count", o.count},
+               {"seed", o.seed},
+               {"floors", o.floors},
+               {"min_rooms", o.min_rooms},
+               {"max_rooms", o.max_rooms},
+               {"val_fraction", o.val_fraction},
+               {"test_fraction", o.test_fraction}});
   const auto split = makeSplit(o.count, o.val_fraction, o.test_fraction, o.seed);
   std::vector<nlohmann::json> entries(static_cast<std::size_t>(o.count));
   Progress progress("gen-houses", std::size_t(o.count), isatty(2));
@@ -110,8 +115,8 @@ void run(const GenHousesOptions& o) {
   index["seed"] = o.seed;
   index["count"] = o.count;
   index["houses"] = entries;
-  nlohmann::json splits = {{"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()},
-                           {"test", nlohmann::json::array()}};
+  nlohmann::json splits = {
+      {"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()}, {"test", nlohmann::json::array()}};
   for (const auto& e : entries) splits[e["split"].get<std::string>()].push_back(e["name"]);
   index["splits"] = splits;
   writeJsonAtomic(out / "houses.json", index);
@@ -137,9 +142,15 @@ void addGenHousesCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--min-rooms", o->min_rooms, "fewest rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--max-rooms", o->max_rooms, "most rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
-  c->add_option("--val-fraction", o->val_fraction, "share of houses in val_unseen")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  c->add_option("--test-fraction", o->test_fraction, "share of houses in test")->check(CLI::Range(0.0, 1.0))->capture_default_str();
-  c->add_option("--threads", o->threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber)->capture_default_str();
+  c->add_option("--val-fraction", o->val_fraction, "share of houses in val_unseen")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  c->add_option("--test-fraction", o->test_fraction, "share of houses in test")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  c->add_option("--threads", o->threads, "worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
   c->callback([o] { run(*o); });
 }
 

@@ -4,9 +4,9 @@
 // OUT/graphs so that `emnav eval --graphs OUT/graphs` scores the tasks.
 #include "assets/core/atomic_file.h"
 #include "assets/core/progress.h"
-#include "sim/nav/connectivity.h"
 #include "sim/episodes/task_generator.h"
 #include "sim/episodes/task_house_io.h"
+#include "sim/nav/connectivity.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -26,8 +26,8 @@ struct GenTasksOptions {
 };
 
 void printStats(const nlohmann::json& st) {
-  std::printf("%-10s %6s %7s %7s %7s | %6s %6s %7s %7s %8s %8s\n", "split", "paths", "instr", "words", "len_m",
-              "games", "inst", "w/inst", "w/dlg", "player_m", "dlg_m");
+  std::printf("%-10s %6s %7s %7s %7s | %6s %6s %7s %7s %8s %8s\n", "split", "paths", "instr", "words", "len_m", "games",
+              "inst", "w/inst", "w/dlg", "player_m", "dlg_m");
   for (const auto& [name, s] : st["splits"].items())
     std::printf("%-10s %6d %7d %7.1f %7.2f | %6d %6d %7.1f %7.1f %8.2f %8.2f\n", name.c_str(),
                 s["vln_paths"].get<int>(), s["vln_instructions"].get<int>(),
@@ -84,13 +84,15 @@ void runGenTasks(const GenTasksOptions& o) {
 void addGenTasksCommand(CLI::App& app) {
   auto o = std::make_shared<GenTasksOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "gen-tasks", "Generate VLN (R2R format) and NDH (CVDN format) tasks on generated houses: "
-                   "R2R_/NDH_{train,val_seen,val_unseen,test}.json, vocab_{vln,ndh,joint}.txt, stats.json, graphs/");
+      "gen-tasks",
+      "Generate VLN (R2R format) and NDH (CVDN format) tasks on generated houses: "
+      "R2R_/NDH_{train,val_seen,val_unseen,test}.json, vocab_{vln,ndh,joint}.txt, stats.json, graphs/");
   cmd->add_option("--houses", o->houses, "folder of houses (houses.json with splits, or house folders with house.glb)")
       ->required();
   cmd->add_option("--out", o->out, "output folder (replaced)")->required();
-  cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json to use (default: look in the houses, "
-                                         "else build)");
+  cmd->add_option("--graphs", o->graphs,
+                  "folder of <scan>_connectivity.json to use (default: look in the houses, "
+                  "else build)");
   cmd->add_option("--vln-per-house", o->gen.vln_per_house, "VLN paths per house (3 instructions each)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
@@ -100,8 +102,8 @@ void addGenTasksCommand(CLI::App& app) {
   cmd->add_option("--val-seen-fraction", o->gen.val_seen_fraction, "val_seen paths per train house, as a fraction")
       ->capture_default_str();
   cmd->add_flag("--terse-oracle", o->gen.dialog.terse_oracle,
-               "NDH answers describe only the 2-3 steps the navigator heeds, not the whole planner path "
-               "(CVDN-like terse answers; the planner path's last steps are then never said)");
+                "NDH answers describe only the 2-3 steps the navigator heeds, not the whole planner path "
+                "(CVDN-like terse answers; the planner path's last steps are then never said)");
   cmd->add_option("--seed", o->gen.seed, "random seed")->capture_default_str();
   cmd->add_option("--min-count", o->gen.min_vocab_count, "vocabulary: minimum count in the training text")
       ->capture_default_str();

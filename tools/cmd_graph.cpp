@@ -5,11 +5,11 @@
 // and rooms covered of a connectivity file (or of every one in a directory).
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
-#include "assets/importer.h"
 #include "assets/core/progress.h"
+#include "assets/importer.h"
 #include "render/image_io.h"
-#include "sim/nav/connectivity.h"
 #include "sim/episodes/task_house_io.h"
+#include "sim/nav/connectivity.h"
 #include "sim/nav/graph_builder.h"
 #include "sim/rollout/graph_image.h"
 #include "tools/cli_util.h"
@@ -39,8 +39,8 @@ void printStats(const sim::NavGraph& g, const sim::GraphSidecar& side) {
   std::set<int> rooms;
   for (const auto& n : g.nodes())
     if (n.room >= 0) rooms.insert(n.room);
-  std::printf("%-24s nodes %5d  edges %5zu  mean edge %.2f m  mean degree %.2f  components %d", g.scan().c_str(), g.size(),
-              g.edges().size(), g.meanEdgeLength(), g.meanDegree(), g.componentCount());
+  std::printf("%-24s nodes %5d  edges %5zu  mean edge %.2f m  mean degree %.2f  components %d", g.scan().c_str(),
+              g.size(), g.edges().size(), g.meanEdgeLength(), g.meanDegree(), g.componentCount());
   if (!side.rooms.empty())
     std::printf("  rooms covered %zu/%zu", rooms.size(), side.rooms.size());
   else if (!rooms.empty())
@@ -103,10 +103,11 @@ void runBuild(GraphOptions& o) {
   writeConfig(out, "graph", cfg);
   progress.tick();
   progress.finish();
-  std::printf("%s: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %d component(s), %zu level(s), "
-              "walkable %.1f m2, %.2f s\n",
-              g.scan().c_str(), g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), g.componentCount(),
-              rep.levels.size(), rep.walkable_area, rep.seconds_total);
+  std::printf(
+      "%s: %d nodes, %d edges, mean edge %.2f m, mean degree %.2f, %d component(s), %zu level(s), "
+      "walkable %.1f m2, %.2f s\n",
+      g.scan().c_str(), g.size(), int(g.edges().size()), g.meanEdgeLength(), g.meanDegree(), g.componentCount(),
+      rep.levels.size(), rep.walkable_area, rep.seconds_total);
   if (!scene.regions.empty())
     std::printf("rooms covered %zu/%zu\n", scene.regions.size() - rep.rooms_without_nodes.size(), scene.regions.size());
   std::printf("wrote %s\n", sim::connectivityPath(out, g.scan()).string().c_str());
@@ -116,13 +117,15 @@ void runBuild(GraphOptions& o) {
 
 void addGraphCommand(CLI::App& app) {
   auto o = std::make_shared<GraphOptions>();
-  CLI::App* cmd = app.add_subcommand("graph", "Extract a Matterport-like nav graph from a mesh (--scene), or print a "
-                                              "graph's statistics (--stats)");
+  CLI::App* cmd = app.add_subcommand("graph",
+                                     "Extract a Matterport-like nav graph from a mesh (--scene), or print a "
+                                     "graph's statistics (--stats)");
   auto* scene = cmd->add_option("--scene", o->scene, "mesh file to extract a graph from");
   auto* stats = cmd->add_option("--stats", o->stats, "a <scan>_connectivity.json (or a directory of them) to describe");
   scene->excludes(stats);
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
-  cmd->add_option("--scan", o->scan, "scan name (default: the house folder's name for DIR/NAME/house.glb, else the mesh file's stem)");
+  cmd->add_option("--scan", o->scan,
+                  "scan name (default: the house folder's name for DIR/NAME/house.glb, else the mesh file's stem)");
   cmd->add_option("--spacing", o->cfg.spacing, "target distance between neighbouring nodes (m)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
@@ -139,7 +142,9 @@ void addGraphCommand(CLI::App& app) {
                   "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
       ->check(CLI::Range(90.0f, 180.0f))
       ->capture_default_str();
-  cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")->check(CLI::PositiveNumber)->capture_default_str();
+  cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
   cmd->add_option("--max-step", o->cfg.body.max_step, "highest step the agent climbs (m)")->capture_default_str();
   cmd->add_option("--indoor", o->cfg.indoor,
                   "which spots are indoors: ceiling (a surface above), building (a ceiling, a room region or "
@@ -156,8 +161,10 @@ void addGraphCommand(CLI::App& app) {
   cmd->add_flag("!--no-image", o->image, "do not draw <scan>_graph.png");
   cmd->callback([o, cmd] {
     if (o->stats.empty() && o->scene.empty()) throw CLI::RequiredError("--scene or --stats");
-    if (!o->stats.empty()) runStats(*o);
-    else runBuild(*o);
+    if (!o->stats.empty())
+      runStats(*o);
+    else
+      runBuild(*o);
   });
 }
 

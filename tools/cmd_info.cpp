@@ -40,11 +40,16 @@ nlohmann::json describe(const assets::Scene& s, const std::vector<std::string>& 
   j["categories"] = per_cat;
   json regions = json::array();
   for (const auto& r : s.regions)
-    regions.push_back({{"id", r.id}, {"label", r.label}, {"name", r.name}, {"level", r.level},
-                       {"floor_z", r.floor_z}, {"area", r.area()}});
+    regions.push_back({{"id", r.id},
+                       {"label", r.label},
+                       {"name", r.name},
+                       {"level", r.level},
+                       {"floor_z", r.floor_z},
+                       {"area", r.area()}});
   j["regions"] = regions;
   const assets::Aabb b = s.bounds();
-  j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}}, {"max", {b.max.x(), b.max.y(), b.max.z()}},
+  j["bounds"] = {{"min", {b.min.x(), b.min.y(), b.min.z()}},
+                 {"max", {b.max.x(), b.max.y(), b.max.z()}},
                  {"size", {b.size().x(), b.size().y(), b.size().z()}}};
   j["warnings"] = warnings;
   return j;
@@ -78,8 +83,9 @@ void printText(const assets::Scene& s, const nlohmann::json& j) {
 
 void addInfoCommand(CLI::App& app) {
   auto opt = std::make_shared<InfoOptions>();
-  CLI::App* cmd = app.add_subcommand("info", "Import a mesh and describe it: triangles, materials, textures, "
-                                             "objects, regions, bounding box in metres, warnings");
+  CLI::App* cmd = app.add_subcommand("info",
+                                     "Import a mesh and describe it: triangles, materials, textures, "
+                                     "objects, regions, bounding box in metres, warnings");
   cmd->add_option("file", opt->file, "mesh file (any format assimp reads; its .semantics.json is read too)")
       ->required();
   cmd->add_option("--up", opt->up, "up axis of the file: auto (from the format), y or z")

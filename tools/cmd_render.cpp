@@ -1,18 +1,18 @@
 // `emnav render`: R2R-style 36-view panoramas (RGB, depth, semantics) of a mesh, off-screen.
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
-#include "assets/importer.h"
 #include "assets/core/progress.h"
+#include "assets/importer.h"
 #include "render/backend_choice.h"
 #include "render/contact_sheet.h"
-#include "render/ray_tracer.h"
 #include "render/image_io.h"
 #include "render/panorama.h"
+#include "render/ray_tracer.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
-#include <nlohmann/json.hpp>
 #include <spdlog/spdlog.h>
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -23,7 +23,8 @@ namespace emnav::tools {
 namespace {
 namespace fs = std::filesystem;
 
-constexpr const char* kRenderHelp = R"(Renders 36-view panoramas (MatterSim / R2R conventions: viewIndex = 12 * elevationIndex +
+constexpr const char* kRenderHelp =
+    R"(Renders 36-view panoramas (MatterSim / R2R conventions: viewIndex = 12 * elevationIndex +
 headingIndex, elevations -30, 0, +30 degrees, headings 0..330 clockwise from +y) at one
 position (--position) or at every line of a file (--positions).
 
@@ -87,7 +88,8 @@ std::vector<Pose> readPositions(const std::string& file) {
         v.push_back(std::stod(tok, &used));
         if (used != tok.size() || !std::isfinite(v.back())) throw std::invalid_argument(tok);
       } catch (const std::exception&) {
-        throw Error(file + ":" + std::to_string(lineno), "'" + tok + "' is not a finite number (expected 'x y z [heading_deg]')");
+        throw Error(file + ":" + std::to_string(lineno),
+                    "'" + tok + "' is not a finite number (expected 'x y z [heading_deg]')");
       }
     }
     if (v.empty()) continue;
@@ -108,10 +110,14 @@ unsigned parseOutputs(const std::string& s) {
   std::stringstream ss(s);
   std::string item;
   while (std::getline(ss, item, ',')) {
-    if (item == "rgb") out |= render::kRGB;
-    else if (item == "depth") out |= render::kDepth;
-    else if (item == "semantic") out |= render::kSemantic;
-    else throw Error("--outputs", "unknown output '" + item + "' (expected rgb, depth, semantic)");
+    if (item == "rgb")
+      out |= render::kRGB;
+    else if (item == "depth")
+      out |= render::kDepth;
+    else if (item == "semantic")
+      out |= render::kSemantic;
+    else
+      throw Error("--outputs", "unknown output '" + item + "' (expected rgb, depth, semantic)");
   }
   if (!out) throw Error("--outputs", "no outputs asked for");
   return out;
@@ -144,7 +150,8 @@ nlohmann::json semanticsIndex(const assets::Scene& s) {
   nlohmann::json objects = nlohmann::json::array(), regions = nlohmann::json::array();
   for (const auto& o : s.objects)
     objects.push_back({{"id", o.id}, {"name", o.name}, {"category", o.category}, {"region", o.region}});
-  for (const auto& r : s.regions) regions.push_back({{"id", r.id}, {"png_value", r.id + 1}, {"name", r.name}, {"label", r.label}});
+  for (const auto& r : s.regions)
+    regions.push_back({{"id", r.id}, {"png_value", r.id + 1}, {"name", r.name}, {"label", r.label}});
   return {{"categories", s.categories}, {"objects", objects}, {"regions", regions}};
 }
 
@@ -162,8 +169,10 @@ void runRender(const RenderConfig& cfg) {
     poses = readPositions(cfg.positions_file);
   }
   const auto [w, h] = parseSize("--size", cfg.size);
-  if (!(cfg.vfov > 1.0 && cfg.vfov < 179.0)) throw Error("--vfov", "expected degrees in (1, 179), got " + std::to_string(cfg.vfov));
-  if (!std::isfinite(cfg.elevation) || std::abs(cfg.elevation) > 90.0) throw Error("--elevation", "expected degrees in [-90, 90]");
+  if (!(cfg.vfov > 1.0 && cfg.vfov < 179.0))
+    throw Error("--vfov", "expected degrees in (1, 179), got " + std::to_string(cfg.vfov));
+  if (!std::isfinite(cfg.elevation) || std::abs(cfg.elevation) > 90.0)
+    throw Error("--elevation", "expected degrees in [-90, 90]");
   const unsigned outputs = parseOutputs(cfg.outputs);
   const auto [ew, eh] = parseSize("--equirect-size", cfg.equirect_size);
   if (cfg.equirect && cfg.renderer == "osmesa") throw Error("--equirect", "needs the embree renderer");
@@ -185,12 +194,23 @@ void runRender(const RenderConfig& cfg) {
   const fs::path out(cfg.out);
   fs::create_directories(out);
   writeConfig(out, "render",
-              {{"scene", cfg.scene}, {"position", cfg.position}, {"positions", cfg.positions_file},
+              {{"scene", cfg.scene},
+               {"position", cfg.position},
+               {"positions", cfg.positions_file},
                {"heading", std::isfinite(cfg.heading) ? nlohmann::json(cfg.heading) : nlohmann::json()},
-               {"elevation", cfg.elevation}, {"size", cfg.size}, {"vfov", cfg.vfov}, {"out", cfg.out},
-               {"outputs", cfg.outputs}, {"equirect", cfg.equirect}, {"equirect_size", cfg.equirect_size},
-               {"up", cfg.up}, {"scale", cfg.scale}, {"threads", rc.threads}, {"renderer", rc.backend},
-               {"labels", cfg.labels}, {"triangles", scene->triangleCount()}});
+               {"elevation", cfg.elevation},
+               {"size", cfg.size},
+               {"vfov", cfg.vfov},
+               {"out", cfg.out},
+               {"outputs", cfg.outputs},
+               {"equirect", cfg.equirect},
+               {"equirect_size", cfg.equirect_size},
+               {"up", cfg.up},
+               {"scale", cfg.scale},
+               {"threads", rc.threads},
+               {"renderer", rc.backend},
+               {"labels", cfg.labels},
+               {"triangles", scene->triangleCount()}});
   writeJsonAtomic(out / "semantics.json", semanticsIndex(*scene));
 
   nlohmann::json index = nlohmann::json::array();
@@ -204,7 +224,8 @@ void runRender(const RenderConfig& cfg) {
     fs::create_directories(dir.tmp());
     if (p.has_heading) {
       render::Frame f;
-      renderer->render({p.position, float(p.heading_deg * M_PI / 180.0), float(cfg.elevation * M_PI / 180.0)}, k, opt, f);
+      renderer->render({p.position, float(p.heading_deg * M_PI / 180.0), float(cfg.elevation * M_PI / 180.0)}, k, opt,
+                       f);
       writeFrame(f, dir.tmp(), "", outputs);
     } else {
       renderer->renderViews(render::panoramaPoses(p.position), k, opt, views);
@@ -274,10 +295,12 @@ void addRenderCommand(CLI::App& app) {
   c->add_option("--up", cfg->up, "up axis of the file: auto (from the format), y or z")
       ->check(CLI::IsMember({"auto", "y", "z"}))
       ->capture_default_str();
-  c->add_option("--scale", cfg->scale, "multiplies positions after the axis change (0.01 for cm)")->capture_default_str();
+  c->add_option("--scale", cfg->scale, "multiplies positions after the axis change (0.01 for cm)")
+      ->capture_default_str();
   c->add_option("--threads", cfg->threads, "threads (0 = all cores)")->capture_default_str();
   c->add_option("--renderer", cfg->renderer, "backend: embree, osmesa or " + render::autoBackendHelp())
-      ->check(CLI::IsMember({"auto", "embree", "osmesa"}))->capture_default_str();
+      ->check(CLI::IsMember({"auto", "embree", "osmesa"}))
+      ->capture_default_str();
   c->add_flag("--labels", cfg->labels, "print view indices on the contact sheets");
   c->callback([cfg] { runRender(*cfg); });
 }

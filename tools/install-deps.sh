@@ -20,6 +20,7 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
   pkgs+=(chromium)  # tests/test_rollout_cli (RolloutHtml): rollout pages in a headless browser
   pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
+  pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
 fi
 
 missing=()

@@ -16,7 +16,7 @@ constexpr int kCheckExitCode = 3;
 
 }  // namespace emnav
 
-#define EMNAV_CHECK(condition, message)                                            \
-  do {                                                                             \
+#define EMNAV_CHECK(condition, message)                                                \
+  do {                                                                                 \
     if (!(condition)) ::emnav::checkFailed(__FILE__, __LINE__, #condition, (message)); \
   } while (false)

@@ -1,7 +1,7 @@
 #include "assets/core/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+#include <cstdio>
 
 namespace emnav {
 
@@ -44,8 +44,8 @@ void Progress::draw(bool) {
   bar.resize(width, '.');
   const double rate = secs > 0 ? d / secs : 0.0;
   const double eta = rate > 0 && total_ > d ? (total_ - d) / rate : 0.0;
-  std::fprintf(stderr, "\r%s [%s] %zu/%zu %.1f/s eta %.0fs %s\033[K", label_.c_str(), bar.c_str(), d, total_,
-               rate, eta, status_.c_str());
+  std::fprintf(stderr, "\r%s [%s] %zu/%zu %.1f/s eta %.0fs %s\033[K", label_.c_str(), bar.c_str(), d, total_, rate, eta,
+               status_.c_str());
   std::fflush(stderr);
 }
 

@@ -159,9 +159,9 @@ emnav::assets::Scene makeTwoRooms() {
   // bookshelf.
   const int fabric = h.material("sofa_fabric", 0.35f, 0.5f, 0.35f);
   const int sofa = h.object("sofa");
-  h.box(4.6f, 3.1f, 0.0f, 6.8f, 3.95f, 0.45f, fabric, sofa);    // seat
-  h.box(4.6f, 3.7f, 0.45f, 6.8f, 3.95f, 0.9f, fabric, sofa);    // back
-  h.box(4.6f, 3.1f, 0.45f, 4.8f, 3.95f, 0.65f, fabric, sofa);   // arms
+  h.box(4.6f, 3.1f, 0.0f, 6.8f, 3.95f, 0.45f, fabric, sofa);   // seat
+  h.box(4.6f, 3.7f, 0.45f, 6.8f, 3.95f, 0.9f, fabric, sofa);   // back
+  h.box(4.6f, 3.1f, 0.45f, 4.8f, 3.95f, 0.65f, fabric, sofa);  // arms
   h.box(6.6f, 3.1f, 0.45f, 6.8f, 3.95f, 0.65f, fabric, sofa);
   h.table("coffee_table", 5.2f, 2.2f, 6.2f, 2.75f, 0.42f, h.material("coffee_table", 0.3f, 0.2f, 0.15f));
   const int stand = h.material("tv_stand", 0.25f, 0.25f, 0.28f);

@@ -105,9 +105,8 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     // The navigator's question: open, or a yes/no guess about a neighbour.
     std::string question, yesno;
     if (turn == 0) {
-      question = fill(pick(words, {"Hi, where should I go?", "Hello, which way do I go to find {t}?",
-                                 "Where is {t}?", "Which room should I go to?", "Hi, where do I start?",
-                                 "Which way to {t}?"}),
+      question = fill(pick(words, {"Hi, where should I go?", "Hello, which way do I go to find {t}?", "Where is {t}?",
+                                   "Which room should I go to?", "Hi, where do I start?", "Which way to {t}?"}),
                       "{t}", target_phrase);
     } else {
       const auto& nb = g.neighbors(cur);
@@ -117,7 +116,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
       if (chance(words, 0.55)) {
         if (!gr.empty() && h.node_room[std::size_t(guess)] != h.node_room[std::size_t(cur)])
           question = fill(pick(words, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
-                                     "Should I head to the {r}?", "Is the way through the {r}?"}),
+                                       "Should I head to the {r}?", "Is the way through the {r}?"}),
                           "{r}", gr);
         else {
           const std::string side = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
@@ -130,11 +129,12 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
         yesno = right_guess ? pick(words, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
                             : pick(words, {"No, ", "No. ", "Not that way, ", "Nope, "});
       } else {
-        question = fill(pick(words, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
-                                   "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?",
-                                   "I am lost, which way?", "Is {t} near here?", "Which direction should I take?",
-                                   "Okay, what now?", "Where do I find {t} from here?"}),
-                        "{t}", target_phrase);
+        question =
+            fill(pick(words, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
+                              "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?",
+                              "I am lost, which way?", "Is {t} near here?", "Which direction should I take?",
+                              "Okay, what now?", "Where do I find {t} from here?"}),
+                 "{t}", target_phrase);
       }
     }
     // The oracle describes all of the planner path it was shown (the NDH target and its trusted
@@ -152,7 +152,8 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     }
     if (turn == 0 && chance(words, 0.6)) {
       a = fill(pick(words, {"Go to the {r} with {t}. ", "Find the {r} with {t}. ", "{T} is in the {r}. "}), "{r}",
-               goal_label) + a;
+               goal_label) +
+          a;
       a = fill(fill(a, "{T}", "The " + target), "{t}", target_phrase);
       answer.landmarks.push_back({goal.object, target_seen_at, target_phrase});
     }

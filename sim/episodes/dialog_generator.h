@@ -17,9 +17,9 @@
 namespace emnav::sim {
 
 struct DialogConfig {
-  int planner_steps = 5;      // edges of the oracle's view of the shortest path
-  int max_turns = 7;          // question/answer pairs before the oracle walks it home
-  double wander = 0.4;        // chance of 1-3 random steps after following an answer
+  int planner_steps = 5;            // edges of the oracle's view of the shortest path
+  int max_turns = 7;                // question/answer pairs before the oracle walks it home
+  double wander = 0.4;              // chance of 1-3 random steps after following an answer
   float min_start_distance = 6.0f;  // metres from the start to the goal room
   // The oracle describes only the 2-3 steps the navigator will heed, as CVDN's terse human
   // answers often do, instead of the whole planner path (the trusted supervision still walks
@@ -28,7 +28,7 @@ struct DialogConfig {
 };
 
 struct GeneratedDialog {
-  std::vector<NdhEntry> instances;                   // one per turn
+  std::vector<NdhEntry> instances;                    // one per turn
   std::vector<std::vector<NamedLandmark>> landmarks;  // per oracle answer (incl. the target)
   std::vector<std::string> full_player_path;
   int target_object = 0;

@@ -50,7 +50,6 @@ std::string turnClause(Turn t, std::mt19937_64& rng) {
                     "continue forward", "proceed forward", "go ahead", "walk straight", "head forward"});
 }
 
-
 }  // namespace
 
 const std::vector<std::string>& categoryNames(const std::string& c) {
@@ -111,7 +110,9 @@ std::string synonym(const std::vector<std::string>& names, const std::string& fa
   return pick(rng, names);
 }
 
-std::string room(const std::string& label, std::mt19937_64& rng) { return "the " + synonym(roomNames(label), label, rng); }
+std::string room(const std::string& label, std::mt19937_64& rng) {
+  return "the " + synonym(roomNames(label), label, rng);
+}
 
 }  // namespace
 
@@ -139,8 +140,10 @@ std::string joinClauses(const std::vector<std::string>& clauses, std::mt19937_64
     const bool last = i + 1 == clauses.size();
     auto opener = [&](bool first) {
       if (first && chance(rng, 0.15)) return pick(rng, {"first, ", "to start, ", "starting out, ", "from here, "});
-      if (!first && last && chance(rng, 0.3)) return pick(rng, {"finally, ", "at last, ", "once there, ", "at the end, "});
-      if (!first && chance(rng, 0.2)) return pick(rng, {"next, ", "after that, ", "now ", "from there, ", "afterwards, "});
+      if (!first && last && chance(rng, 0.3))
+        return pick(rng, {"finally, ", "at last, ", "once there, ", "at the end, "});
+      if (!first && chance(rng, 0.2))
+        return pick(rng, {"next, ", "after that, ", "now ", "from there, ", "afterwards, "});
       return std::string();
     };
     if (in_sentence == 0) {
@@ -188,7 +191,8 @@ const char* const kNumbers[] = {"one", "two", "three", "four", "five", "six", "s
 
 std::string sharpTurn(bool left, std::mt19937_64& rng) {
   const std::string d = left ? "left" : "right";
-  return fill(pick(rng, {"make a sharp {d}", "turn sharply {d}", "take a hard {d}", "double back to the {d}"}), "{d}", d);
+  return fill(pick(rng, {"make a sharp {d}", "turn sharply {d}", "take a hard {d}", "double back to the {d}"}), "{d}",
+              d);
 }
 
 }  // namespace
@@ -222,8 +226,8 @@ std::string InstructionGrammar::whichWay(int v, int next, double facing, std::mt
     (afterTurn(wrapAngle(float(g.heading(v, o) - facing))) < a_next ? left_of_next : right_of_next)++;
   const std::string which = left_of_next == 0 ? "left" : right_of_next == 0 ? "right" : "middle";
   if (which == "middle") return pick(rng, {" and take the middle one", " and take the middle way"});
-  return fill(pick(rng, {" and take the {w} one", ", keeping {w}", " and take the {w}most way", " and stay {w}"}), "{w}",
-              which);
+  return fill(pick(rng, {" and take the {w} one", ", keeping {w}", " and take the {w}most way", " and stay {w}"}),
+              "{w}", which);
 }
 
 bool InstructionGrammar::goesOn(int v, int next, double facing) const {
@@ -285,7 +289,8 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
       c = turnClause(t, rng) + whichWay(v, next, facing, rng, &way_names_room, path[k - 1]);
       if (chance(rng, p_landmark * 0.5))
         if (int o = landmarkAt(v, 2.0f, out.named))
-          c += pick(rng, {" at ", " by ", " next to ", " when you reach ", " just past "}) + name(o, v, chance(rng, 0.7));
+          c += pick(rng, {" at ", " by ", " next to ", " when you reach ", " just past "}) +
+               name(o, v, chance(rng, 0.7));
     }
     // Rooms: leaving the start room, passing through, entering the last.
     const bool change = h_.node_room[std::size_t(v)] != h_.node_room[std::size_t(next)];
@@ -304,7 +309,8 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
                  "{r}", room(ra, rng));
         left_start = true;
         if (!rb.empty() && chance(rng, 0.35))
-          r += fill(pick(rng, {" into {r}", " and enter {r}", " through the doorway into {r}"}), "{r}", roomPhrase(next));
+          r += fill(pick(rng, {" into {r}", " and enter {r}", " through the doorway into {r}"}), "{r}",
+                    roomPhrase(next));
       } else if (!rb.empty() && (style != 2 || final_room || chance(rng, 0.4))) {
         if (final_room)
           r = fill(pick(rng, {"enter {r}", "walk into {r}", "go into {r}", "step into {r}", "head into {r}",
@@ -314,12 +320,15 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
           r = fill(pick(rng, {"walk down {r}", "go down {r}", "go through {r}", "follow {r}", "walk along {r}"}), "{r}",
                    room(rb, rng));
         else
-          r = fill(pick(rng, {"go through {r}", "walk through {r}", "cross {r}", "walk across {r}", "pass through {r}"}),
-                   "{r}", roomPhrase(next));
+          r = fill(
+              pick(rng, {"go through {r}", "walk through {r}", "cross {r}", "walk across {r}", "pass through {r}"}),
+              "{r}", roomPhrase(next));
       }
     }
-    if (!c.empty() && !r.empty()) c += pick(rng, {" and ", " to ", " then "}) + r;
-    else if (c.empty()) c = r;
+    if (!c.empty() && !r.empty())
+      c += pick(rng, {" and ", " to ", " then "}) + r;
+    else if (c.empty())
+      c = r;
     if (!c.empty()) {
       out.text.push_back(c);
       straight_run = 0.0;
@@ -340,10 +349,10 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
                                        "{o}", ph),
                                   "{s}", side));
         else
-          out.text.push_back(fill(pick(rng, {"walk past {o}", "go past {o}", "pass {o}", "walk towards {o}",
-                                             "head towards {o}", "go by {o}", "walk along {o}", "continue past {o}",
-                                             "move towards {o}"}),
-                                  "{o}", ph));
+          out.text.push_back(
+              fill(pick(rng, {"walk past {o}", "go past {o}", "pass {o}", "walk towards {o}", "head towards {o}",
+                              "go by {o}", "walk along {o}", "continue past {o}", "move towards {o}"}),
+                   "{o}", ph));
         straight_run = 0.0;
         continue;
       }

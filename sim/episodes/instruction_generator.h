@@ -36,12 +36,11 @@ class InstructionGrammar {
 
   // A full instruction for `path` (node indices, >= 2 nodes) starting with heading
   // `start_heading`; style 0 detailed, 1 room-level, 2 landmark-level.
-  GeneratedText instruction(const std::vector<int>& path, double start_heading, int style,
-                            std::mt19937_64& rng) const;
+  GeneratedText instruction(const std::vector<int>& path, double start_heading, int style, std::mt19937_64& rng) const;
   // The oracle's partial instruction for the next steps; ends with where the target is when
   // the steps reach the goal room (`target_phrase` "the plant", `goal_room` its region).
-  GeneratedText partial(const std::vector<int>& path, double heading, int goal_room,
-                        const std::string& target_phrase, std::mt19937_64& rng) const;
+  GeneratedText partial(const std::vector<int>& path, double heading, int goal_room, const std::string& target_phrase,
+                        std::mt19937_64& rng) const;
 
   // "left" / "right" / "ahead" / "behind you" of a heading relative to `facing`.
   static std::string sideOf(double heading, double facing);

@@ -34,8 +34,11 @@ double round3(double v) { return std::round(v * 1000.0) / 1000.0; }
 nlohmann::json landmarksJson(const TaskHouse& h, const std::vector<NamedLandmark>& ls) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& l : ls)
-    j.push_back({{"object", l.object}, {"category", h.category(l.object)}, {"color", h.color(l.object)},
-                 {"phrase", l.phrase}, {"viewpoint", h.graph->node(l.node).id}});
+    j.push_back({{"object", l.object},
+                 {"category", h.category(l.object)},
+                 {"color", h.color(l.object)},
+                 {"phrase", l.phrase},
+                 {"viewpoint", h.graph->node(l.node).id}});
   return j;
 }
 
@@ -106,12 +109,20 @@ double mean(const std::vector<double>& v) {
 }  // namespace
 
 nlohmann::json TaskGenConfig::toJson() const {
-  return {{"vln_per_house", vln_per_house}, {"ndh_per_house", ndh_per_house},
-          {"val_seen_fraction", val_seen_fraction}, {"seed", seed}, {"min_edges", min_edges},
-          {"max_edges", max_edges}, {"min_length", min_length}, {"max_length", max_length},
-          {"min_vocab_count", min_vocab_count}, {"planner_steps", dialog.planner_steps},
-          {"max_turns", dialog.max_turns}, {"wander", dialog.wander},
-          {"min_start_distance", dialog.min_start_distance}, {"terse_oracle", dialog.terse_oracle}};
+  return {{"vln_per_house", vln_per_house},
+          {"ndh_per_house", ndh_per_house},
+          {"val_seen_fraction", val_seen_fraction},
+          {"seed", seed},
+          {"min_edges", min_edges},
+          {"max_edges", max_edges},
+          {"min_length", min_length},
+          {"max_length", max_length},
+          {"min_vocab_count", min_vocab_count},
+          {"planner_steps", dialog.planner_steps},
+          {"max_turns", dialog.max_turns},
+          {"wander", dialog.wander},
+          {"min_start_distance", dialog.min_start_distance},
+          {"terse_oracle", dialog.terse_oracle}};
 }
 
 GeneratedTasks generateTasks(const std::vector<TaskHouse>& houses, const TaskGenConfig& cfg) {
@@ -158,7 +169,9 @@ GeneratedTasks generateTasks(const std::vector<TaskHouse>& houses, const TaskGen
   for (const auto& [name, s] : out.splits)
     for (const auto& e : s.r2r)
       for (const auto& i : e.instructions) all_vln.add(i);
-  st["vocab"] = {{"vln", out.vocab_vln.size()}, {"ndh", out.vocab_ndh.size()}, {"joint", out.vocab_joint.size()},
+  st["vocab"] = {{"vln", out.vocab_vln.size()},
+                 {"ndh", out.vocab_ndh.size()},
+                 {"joint", out.vocab_joint.size()},
                  {"vln_distinct_tokens_all_splits", all_vln.counts().size()},
                  {"min_count", cfg.min_vocab_count}};
   st["config"] = cfg.toJson();
@@ -173,8 +186,10 @@ nlohmann::json splitStats(const SplitTasks& s, const std::map<std::string, NavGr
     edges.push_back(double(e.path.size()) - 1);
     if (e.distance) lengths.push_back(*e.distance);
   }
-  nlohmann::json j = {{"vln_paths", s.r2r.size()}, {"vln_instructions", words.size()},
-                      {"vln_words_per_instruction", mean(words)}, {"vln_path_length_m", mean(lengths)},
+  nlohmann::json j = {{"vln_paths", s.r2r.size()},
+                      {"vln_instructions", words.size()},
+                      {"vln_words_per_instruction", mean(words)},
+                      {"vln_path_length_m", mean(lengths)},
                       {"vln_path_edges", mean(edges)}};
   // NDH: per instance, and per whole dialog (the last instance of each game).
   std::map<long long, const NdhEntry*> last_of_game;

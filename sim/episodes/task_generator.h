@@ -11,9 +11,9 @@
 #pragma once
 
 #include "sim/episodes/dialog_generator.h"
+#include "sim/episodes/task_house.h"
 #include "sim/tasks/ndh.h"
 #include "sim/tasks/r2r.h"
-#include "sim/episodes/task_house.h"
 
 #include <nlohmann/json.hpp>
 
@@ -26,8 +26,8 @@
 namespace emnav::sim {
 
 struct TaskGenConfig {
-  int vln_per_house = 20;   // paths per train / val_unseen / test house
-  int ndh_per_house = 4;    // dialogs per house
+  int vln_per_house = 20;           // paths per train / val_unseen / test house
+  int ndh_per_house = 4;            // dialogs per house
   double val_seen_fraction = 0.25;  // val_seen paths per train house = ceil(fraction * per_house)
   std::uint64_t seed = 1;
   int min_edges = 4, max_edges = 6;

@@ -1,8 +1,8 @@
 #include "sim/episodes/task_house.h"
 
 #include "assets/core/atomic_file.h"
-#include "render/renderer.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
 
 #include <nlohmann/json.hpp>
 

@@ -17,10 +17,10 @@
 namespace emnav::sim {
 
 struct VisibleObject {
-  int object = 0;          // object id (1-based)
-  int pixels = 0;          // pixels of the panorama showing it
-  float distance = 0.0f;   // plan distance from the node to the object's bounding box (m)
-  float heading = 0.0f;    // heading from the node to the object's centre (radians)
+  int object = 0;         // object id (1-based)
+  int pixels = 0;         // pixels of the panorama showing it
+  float distance = 0.0f;  // plan distance from the node to the object's bounding box (m)
+  float heading = 0.0f;   // heading from the node to the object's centre (radians)
 };
 
 struct VisibilityConfig {

@@ -15,8 +15,8 @@
 // works on the output of `emnav gen-houses` alone and uses `emnav graph` outputs when there.
 #pragma once
 
-#include "sim/nav/connectivity.h"
 #include "sim/episodes/task_house.h"
+#include "sim/nav/connectivity.h"
 
 #include <filesystem>
 #include <string>

@@ -25,7 +25,7 @@ const char* baselineName(Baseline b);
 
 struct BaselineConfig {
   std::uint64_t seed = 1;
-  double vfov = M_PI / 3.0;       // MatterSim's R2R camera: 640x480, 60 degrees vertical
+  double vfov = M_PI / 3.0;  // MatterSim's R2R camera: 640x480, 60 degrees vertical
   double aspect = 640.0 / 480.0;
   int forward_steps = 5;
   int max_actions = 30;

@@ -107,8 +107,8 @@ MetricsSummary summarize(const std::vector<EpisodeScore>& scores) {
     m.ndh = m.ndh && s.ndh;
   }
   const double n = double(scores.size());
-  for (double* v : {&m.pl, &m.ne, &m.oracle_error, &m.sr, &m.osr, &m.spl, &m.cls, &m.ndtw, &m.sdtw, &m.progress,
-                    &m.steps})
+  for (double* v :
+       {&m.pl, &m.ne, &m.oracle_error, &m.sr, &m.osr, &m.spl, &m.cls, &m.ndtw, &m.sdtw, &m.progress, &m.steps})
     *v /= n;
   return m;
 }

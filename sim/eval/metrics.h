@@ -37,7 +37,7 @@ struct EpisodeScore {
   std::string id;
   std::string scan;
   bool ndh = false;
-  int steps = 0;          // trajectory entries - 1 (R2R's trajectory_steps)
+  int steps = 0;  // trajectory entries - 1 (R2R's trajectory_steps)
   double pl = 0, ne = 0, oracle_error = 0, shortest = 0;
   double sr = 0, osr = 0, spl = 0, cls = 0, ndtw = 0, sdtw = 0, dtw = 0;
   double progress = NAN;  // NDH only

@@ -54,8 +54,8 @@ EvalReport evaluatePredictions(const std::vector<Task>& tasks, const GraphMap& g
                   "', not at the episode's start '" + task.start + "'");
     for (std::size_t k = 1; k < traj.size(); ++k)
       if (g.distance(traj[0], traj[k]) == kUnreachable)
-        throw Error(where + ": field 'trajectory[" + std::to_string(k) + "]': viewpoint '" +
-                    p.trajectory[k].viewpoint + "' cannot be reached from the start");
+        throw Error(where + ": field 'trajectory[" + std::to_string(k) + "]': viewpoint '" + p.trajectory[k].viewpoint +
+                    "' cannot be reached from the start");
     EpisodeScore s = scoreEpisode(g, traj, ref, region, cfg);
     s.id = task.id;
     rep.episodes.push_back(std::move(s));
@@ -66,17 +66,36 @@ EvalReport evaluatePredictions(const std::vector<Task>& tasks, const GraphMap& g
 
 nlohmann::json reportToJson(const EvalReport& r, bool per_episode) {
   const auto& m = r.mean;
-  nlohmann::json j = {{"task", taskKindName(r.kind)}, {"episodes", m.episodes}, {"pl", m.pl}, {"ne", m.ne},
-                      {"oracle_error", m.oracle_error}, {"sr", m.sr}, {"osr", m.osr}, {"spl", m.spl},
-                      {"cls", m.cls}, {"ndtw", m.ndtw}, {"sdtw", m.sdtw}, {"steps", m.steps}};
+  nlohmann::json j = {{"task", taskKindName(r.kind)},
+                      {"episodes", m.episodes},
+                      {"pl", m.pl},
+                      {"ne", m.ne},
+                      {"oracle_error", m.oracle_error},
+                      {"sr", m.sr},
+                      {"osr", m.osr},
+                      {"spl", m.spl},
+                      {"cls", m.cls},
+                      {"ndtw", m.ndtw},
+                      {"sdtw", m.sdtw},
+                      {"steps", m.steps}};
   if (r.kind == TaskKind::kNDH) j["progress"] = m.progress;
   if (r.missing) j["missing"] = r.missing;
   if (per_episode) {
     nlohmann::json list = nlohmann::json::array();
     for (const auto& s : r.episodes) {
-      nlohmann::json e = {{"instr_id", s.id}, {"scan", s.scan}, {"steps", s.steps}, {"pl", s.pl}, {"ne", s.ne},
-                          {"oracle_error", s.oracle_error}, {"shortest", s.shortest}, {"sr", s.sr},
-                          {"osr", s.osr}, {"spl", s.spl}, {"cls", s.cls}, {"ndtw", s.ndtw}, {"sdtw", s.sdtw}};
+      nlohmann::json e = {{"instr_id", s.id},
+                          {"scan", s.scan},
+                          {"steps", s.steps},
+                          {"pl", s.pl},
+                          {"ne", s.ne},
+                          {"oracle_error", s.oracle_error},
+                          {"shortest", s.shortest},
+                          {"sr", s.sr},
+                          {"osr", s.osr},
+                          {"spl", s.spl},
+                          {"cls", s.cls},
+                          {"ndtw", s.ndtw},
+                          {"sdtw", s.sdtw}};
       if (s.ndh) e["progress"] = s.progress;
       list.push_back(std::move(e));
     }
@@ -88,15 +107,15 @@ nlohmann::json reportToJson(const EvalReport& r, bool per_episode) {
 std::string formatTable(const std::vector<std::pair<std::string, EvalReport>>& rows) {
   std::string out;
   char buf[256];
-  std::snprintf(buf, sizeof buf, "%-22s %6s %6s %6s %6s %6s %6s %6s %6s %6s %8s\n", "run", "n", "PL", "NE", "SR",
-                "OSR", "SPL", "CLS", "nDTW", "SDTW", "progress");
+  std::snprintf(buf, sizeof buf, "%-22s %6s %6s %6s %6s %6s %6s %6s %6s %6s %8s\n", "run", "n", "PL", "NE", "SR", "OSR",
+                "SPL", "CLS", "nDTW", "SDTW", "progress");
   out += buf;
   for (const auto& [name, r] : rows) {
     const auto& m = r.mean;
     char prog[32] = "-";
     if (r.kind == TaskKind::kNDH) std::snprintf(prog, sizeof prog, "%.2f", m.progress);
-    std::snprintf(buf, sizeof buf, "%-22s %6d %6.2f %6.2f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8s\n",
-                  name.c_str(), m.episodes, m.pl, m.ne, m.sr, m.osr, m.spl, m.cls, m.ndtw, m.sdtw, prog);
+    std::snprintf(buf, sizeof buf, "%-22s %6d %6.2f %6.2f %6.3f %6.3f %6.3f %6.3f %6.3f %6.3f %8s\n", name.c_str(),
+                  m.episodes, m.pl, m.ne, m.sr, m.osr, m.spl, m.cls, m.ndtw, m.sdtw, prog);
     out += buf;
   }
   return out;

@@ -34,9 +34,12 @@ std::vector<bool> boolList(const nlohmann::json& v, const char* key, std::size_t
     throw Error(where + ": '" + key + "' must be a list of " + std::to_string(n) + " booleans");
   std::vector<bool> out(n);
   for (std::size_t k = 0; k < n; ++k) {
-    if (v[k].is_boolean()) out[k] = v[k].get<bool>();
-    else if (v[k].is_number_integer()) out[k] = v[k].get<int>() != 0;
-    else throw Error(where + ": '" + key + "'[" + std::to_string(k) + "] is not a boolean");
+    if (v[k].is_boolean())
+      out[k] = v[k].get<bool>();
+    else if (v[k].is_number_integer())
+      out[k] = v[k].get<int>() != 0;
+    else
+      throw Error(where + ": '" + key + "'[" + std::to_string(k) + "] is not a boolean");
   }
   return out;
 }
@@ -113,8 +116,7 @@ NavGraph parseConnectivity(const nlohmann::json& j, const std::string& file, con
       if (raw[i].unobstructed[k] != raw[k].unobstructed[i]) ++asymmetric;
       if (raw[i].unobstructed[k] || raw[k].unobstructed[i]) edges.emplace_back(remap[i], remap[k]);
     }
-  if (asymmetric > 0)
-    spdlog::warn("{}: {} unobstructed links are one-way; treated as two-way", file, asymmetric);
+  if (asymmetric > 0) spdlog::warn("{}: {} unobstructed links are one-way; treated as two-way", file, asymmetric);
   return NavGraph(scan, std::move(nodes), edges);
 }
 
@@ -153,8 +155,8 @@ NavGraph readConnectivity(const fs::path& file, GraphSidecar* sidecar) {
     sidecar->rooms.clear();
     if (s.contains("rooms") && s["rooms"].is_array())
       for (const auto& r : s["rooms"])
-        sidecar->rooms.push_back({r.value("index", -1), r.value("name", std::string()),
-                                  r.value("label", std::string()), r.value("level", 0)});
+        sidecar->rooms.push_back({r.value("index", -1), r.value("name", std::string()), r.value("label", std::string()),
+                                  r.value("level", 0)});
   }
   std::vector<std::pair<int, int>> edges;
   for (const auto& e : g.edges()) edges.emplace_back(e.a, e.b);

@@ -32,7 +32,7 @@ struct RoomInfo {
 };
 
 struct GraphSidecar {
-  std::string scene;           // mesh file the graph was extracted from
+  std::string scene;                                 // mesh file the graph was extracted from
   nlohmann::json params = nlohmann::json::object();  // extraction parameters (spacing, seed, ...)
   std::vector<RoomInfo> rooms;
 };

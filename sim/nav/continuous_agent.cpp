@@ -46,8 +46,10 @@ MoveResult ContinuousAgent::moveForward(float metres) {
     Vec3 best = pos_;
     for (int k = 0; k < 9; ++k) {
       const float mid = 0.5f * (lo + hi);
-      if (auto f = world_.step(pos_, pos_.x() + stepv.x() * mid, pos_.y() + stepv.y() * mid)) lo = mid, best = *f;
-      else hi = mid;
+      if (auto f = world_.step(pos_, pos_.x() + stepv.x() * mid, pos_.y() + stepv.y() * mid))
+        lo = mid, best = *f;
+      else
+        hi = mid;
     }
     r.moved += (Eigen::Vector2f(best.x(), best.y()) - Eigen::Vector2f(pos_.x(), pos_.y())).norm();
     remaining -= stepv * lo;

@@ -207,8 +207,9 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
   PhysicsWorld world(mesh, cfg.body);
   const AgentBody& body = cfg.body;
   const std::string scan =
-      !cfg.scan.empty() ? cfg.scan
-                        : (scene.source.empty() ? std::string("scene") : std::filesystem::path(scene.source).stem().string());
+      !cfg.scan.empty()
+          ? cfg.scan
+          : (scene.source.empty() ? std::string("scene") : std::filesystem::path(scene.source).stem().string());
   auto warn = [&](const std::string& w) {
     spdlog::warn("{}: {}", scan, w);
     rep.warnings.push_back(w);
@@ -417,11 +418,11 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     // furniture): an empty graph would hide why.
     std::string hint = "";
     if (rep.indoor == "ceiling" && in_building > 2 * with_ceiling)
-      hint = "; " + std::to_string(in_building) + " spots lie inside the building without a ceiling: try --indoor building";
-    throw Error(scene.source, "no walkable floor found for the agent (radius " + std::to_string(body.radius) +
-                                  " m): " + std::to_string(spots.size()) + " standing spots by the '" + rep.indoor +
-                                  "' rule (" + std::to_string(with_ceiling) +
-                                  " under a ceiling), but no connected floor of " +
+      hint = "; " + std::to_string(in_building) +
+             " spots lie inside the building without a ceiling: try --indoor building";
+    throw Error(scene.source, "no walkable floor found for the agent (radius " + std::to_string(body.radius) + " m): " +
+                                  std::to_string(spots.size()) + " standing spots by the '" + rep.indoor + "' rule (" +
+                                  std::to_string(with_ceiling) + " under a ceiling), but no connected floor of " +
                                   std::to_string(cfg.min_island_area).substr(0, 4) + " m² on a level of " +
                                   std::to_string(cfg.min_level_area).substr(0, 4) + " m²" + hint);
   }
@@ -551,8 +552,10 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     for (int k = 0; k < int(nodes.size()) && src_comp < 0; ++k) {
       const int rc = rm.comp[nodes[k]];
       auto it = first_nc.find(rc);
-      if (it == first_nc.end()) first_nc.emplace(rc, nc[k]);
-      else if (it->second != nc[k]) src_comp = it->second;
+      if (it == first_nc.end())
+        first_nc.emplace(rc, nc[k]);
+      else if (it->second != nc[k])
+        src_comp = it->second;
     }
     if (src_comp < 0) break;
     // Dijkstra from all nodes of src_comp to the nearest node of another component.
@@ -589,7 +592,8 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
       std::size_t reach = cur + 1;
       for (std::size_t k = path.size() - 1; k > cur + 1; --k)
         if ((rm.p[path[k]] - rm.p[path[cur]]).norm() <= cfg.max_edge &&
-            world.canMoveStraight(rm.p[path[cur]], rm.p[path[k]]) && world.canMoveStraight(rm.p[path[k]], rm.p[path[cur]])) {
+            world.canMoveStraight(rm.p[path[cur]], rm.p[path[k]]) &&
+            world.canMoveStraight(rm.p[path[k]], rm.p[path[cur]])) {
           reach = k;
           break;
         }

@@ -35,8 +35,8 @@ namespace emnav::sim {
 
 struct GraphBuilderConfig {
   AgentBody body;
-  std::string scan;             // graph name; default: the scene file's stem
-  float spacing = 2.25f;        // target distance between neighbouring nodes (m)
+  std::string scan;       // graph name; default: the scene file's stem
+  float spacing = 2.25f;  // target distance between neighbouring nodes (m)
   // Farthest-point selection stops when every sample is within cover_ratio * spacing of a
   // node. Measured (`emnav graph`, 24 houses of `gen-houses --count 24 --seed 1`, and the
   // FZK-Haus): 0.7 with pruning at 170 degrees gives degree 2.74 / mean edge 1.64 m on the
@@ -44,16 +44,16 @@ struct GraphBuilderConfig {
   // houses but 5.90 / 2.15 m on the FZK-Haus (Matterport: 4.1, 2.27 m). Generated rooms
   // are small and joined by doors, so their degree stays low at Matterport's density.
   float cover_ratio = 0.7f;
-  float max_edge = 3.5f;        // longest edge (m)
+  float max_edge = 3.5f;  // longest edge (m)
   // Grid cell of the roadmap's samples (m). 0.2: a 0.3 grid missed passages 0.6 m wide
   // (0.1 m wider than the agent) in 2 of 24 generated houses, leaving rooms as islands.
   float sample_spacing = 0.2f;
-  unsigned neighbors = 12;      // PRM: k nearest neighbours tried per sample
+  unsigned neighbors = 12;  // PRM: k nearest neighbours tried per sample
   unsigned seed = 1;
-  float min_level_area = 4.0f;  // m^2 of floor for a height to count as a level
-  float min_island_area = 1.0f; // m^2: smaller roadmap components are dropped
-  bool door_nodes = true;       // a node in each doorway between rooms
-  float collinear_deg = 170.0f; // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
+  float min_level_area = 4.0f;   // m^2 of floor for a height to count as a level
+  float min_island_area = 1.0f;  // m^2: smaller roadmap components are dropped
+  bool door_nodes = true;        // a node in each doorway between rooms
+  float collinear_deg = 170.0f;  // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
   // Which spots are indoors (the graph covers the inside of the building only):
   //   "ceiling"  a surface above the spot (a ceiling, a roof or the storey above);
   //   "building" a ceiling, or inside a room region that is not outdoor, or enclosed by the
@@ -69,13 +69,13 @@ struct GraphBuilderConfig {
 
 struct GraphBuildReport {
   std::size_t spots = 0, roadmap_vertices = 0, roadmap_edges = 0, dropped_vertices = 0;
-  std::vector<float> levels;            // floor heights, ascending
-  std::vector<double> level_area;       // walkable m^2 per level (kept roadmap)
-  double walkable_area = 0.0;           // m^2 (kept roadmap)
+  std::vector<float> levels;       // floor heights, ascending
+  std::vector<double> level_area;  // walkable m^2 per level (kept roadmap)
+  double walkable_area = 0.0;      // m^2 (kept roadmap)
   int nodes = 0, edges = 0, components = 0;
   int door_nodes = 0, room_seed_nodes = 0, repair_nodes = 0;
-  std::vector<int> rooms_without_nodes; // region indices
-  std::string indoor;                   // the rule the spots were chosen by ("ceiling", "building", "any")
+  std::vector<int> rooms_without_nodes;  // region indices
+  std::string indoor;                    // the rule the spots were chosen by ("ceiling", "building", "any")
   std::vector<std::string> warnings;
   double seconds_spots = 0, seconds_roadmap = 0, seconds_nodes = 0, seconds_edges = 0, seconds_total = 0;
   std::size_t contact_tests = 0;

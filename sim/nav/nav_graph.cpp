@@ -31,8 +31,7 @@ NavGraph::NavGraph(std::string scan, std::vector<NavNode> nodes, const std::vect
     : scan_(std::move(scan)), nodes_(std::move(nodes)) {
   const int n = int(nodes_.size());
   for (int i = 0; i < n; ++i)
-    if (!index_.emplace(nodes_[i].id, i).second)
-      throw Error(scan_, "duplicate viewpoint id '" + nodes_[i].id + "'");
+    if (!index_.emplace(nodes_[i].id, i).second) throw Error(scan_, "duplicate viewpoint id '" + nodes_[i].id + "'");
   std::set<std::pair<int, int>> unique;
   for (const auto& [a, b] : edges) {
     if (a < 0 || b < 0 || a >= n || b >= n)
@@ -162,6 +161,8 @@ double NavGraph::meanEdgeLength() const {
   return s / double(edges_.size());
 }
 
-double NavGraph::meanDegree() const { return nodes_.empty() ? 0.0 : 2.0 * double(edges_.size()) / double(nodes_.size()); }
+double NavGraph::meanDegree() const {
+  return nodes_.empty() ? 0.0 : 2.0 * double(edges_.size()) / double(nodes_.size());
+}
 
 }  // namespace emnav::sim

@@ -21,13 +21,13 @@ namespace emnav::sim {
 using Vec3 = Eigen::Vector3f;
 
 struct NavNode {
-  std::string id;                             // Matterport image_id, or emnav's generated id
-  Vec3 position = Vec3::Zero();               // camera position, world frame (z up, metres)
+  std::string id;                                      // Matterport image_id, or emnav's generated id
+  Vec3 position = Vec3::Zero();                        // camera position, world frame (z up, metres)
   Eigen::Matrix4f pose = Eigen::Matrix4f::Identity();  // camera-to-world, as in the connectivity file
-  float height = 1.5f;                        // camera height above the floor ("height" field)
-  bool included = true;                       // Matterport's "included"
-  int floor = -1;                             // floor level, -1 when unknown (Matterport graphs)
-  int room = -1;                              // index into the scene's regions, -1 when unknown
+  float height = 1.5f;                                 // camera height above the floor ("height" field)
+  bool included = true;                                // Matterport's "included"
+  int floor = -1;                                      // floor level, -1 when unknown (Matterport graphs)
+  int room = -1;                                       // index into the scene's regions, -1 when unknown
   Vec3 floorPoint() const { return position - Vec3(0.0f, 0.0f, height); }
 };
 
@@ -106,8 +106,8 @@ class NavGraph {
   std::vector<NavEdge> edges_;
   std::vector<std::vector<Neighbor>> adjacency_;
   std::unordered_map<std::string, int> index_;
-  std::vector<float> dist_;           // n x n
-  std::vector<std::int32_t> next_;    // n x n
+  std::vector<float> dist_;         // n x n
+  std::vector<std::int32_t> next_;  // n x n
   std::vector<int> component_;
   int components_ = 0;
 };

@@ -20,8 +20,8 @@ constexpr float kPenetrationTolerance = 1e-3f;
 
 struct AnyPenetration : btCollisionWorld::ContactResultCallback {
   bool hit = false;
-  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int, const btCollisionObjectWrapper*,
-                           int, int) override {
+  btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                           const btCollisionObjectWrapper*, int, int) override {
     if (cp.getDistance() < -kPenetrationTolerance) hit = true;
     return 0;
   }

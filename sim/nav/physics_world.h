@@ -24,11 +24,11 @@ using Vec3 = Eigen::Vector3f;
 
 struct AgentBody {
   float radius = 0.25f;
-  float height = 1.6f;         // floor to the top of the capsule
-  float camera_height = 1.5f;  // floor to the camera
-  float max_step = 0.25f;      // highest step it climbs (and deepest it steps down)
-  float max_slope_deg = 35.0f; // steepest walkable floor
-  float sample_step = 0.1f;    // spacing of the checks along a straight move (< 2 * radius)
+  float height = 1.6f;          // floor to the top of the capsule
+  float camera_height = 1.5f;   // floor to the camera
+  float max_step = 0.25f;       // highest step it climbs (and deepest it steps down)
+  float max_slope_deg = 35.0f;  // steepest walkable floor
+  float sample_step = 0.1f;     // spacing of the checks along a straight move (< 2 * radius)
 };
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.

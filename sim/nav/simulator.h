@@ -28,10 +28,10 @@ namespace emnav::sim {
 
 struct SimulatorConfig {
   int batch_size = 1;
-  bool discretized = true;            // MatterSim's setDiscretizedViewingAngles
-  bool navigable_in_view_only = true; // MatterSim: only neighbours inside the horizontal FOV
-  render::Intrinsics camera;          // 640 x 480, vfov 60 degrees
-  bool render = false;                // render the current view in getState()
+  bool discretized = true;             // MatterSim's setDiscretizedViewingAngles
+  bool navigable_in_view_only = true;  // MatterSim: only neighbours inside the horizontal FOV
+  render::Intrinsics camera;           // 640 x 480, vfov 60 degrees
+  bool render = false;                 // render the current view in getState()
   render::RenderOptions render_options;
   float min_elevation = -float(M_PI) / 2, max_elevation = float(M_PI) / 2;  // continuous mode
 };
@@ -53,7 +53,7 @@ struct SimState {
   float elevation = 0;
   int viewIndex = 0;
   std::vector<NavigableLocation> navigableLocations;
-  render::Frame view;          // when SimulatorConfig::render
+  render::Frame view;  // when SimulatorConfig::render
 };
 
 // A neighbour in the panoramic action space (as R2R-EnvDrop / RCM): every neighbour with
@@ -61,7 +61,7 @@ struct SimState {
 struct Candidate {
   int node = -1;
   std::string viewpointId;
-  int pointId = 0;  // view index 0..35
+  int pointId = 0;                                 // view index 0..35
   float heading = 0, elevation = 0, distance = 0;  // absolute heading/elevation to it
 };
 
@@ -77,7 +77,8 @@ class Simulator {
   // Throws emnav::Error for an unknown scan or viewpoint or a size mismatch.
   void newEpisode(const std::vector<std::string>& scanIds, const std::vector<std::string>& viewpointIds,
                   const std::vector<float>& headings, const std::vector<float>& elevations);
-  void makeAction(const std::vector<int>& index, const std::vector<float>& heading, const std::vector<float>& elevation);
+  void makeAction(const std::vector<int>& index, const std::vector<float>& heading,
+                  const std::vector<float>& elevation);
   const std::vector<SimState>& getState();
 
   // The panoramic candidates of episode i's current viewpoint.

@@ -26,13 +26,15 @@ nlohmann::json episodeToJson(const Task& task, const EpisodeLog& log) {
   j["continuous"] = log.continuous;
   nlohmann::json steps = nlohmann::json::array();
   for (const auto& s : log.steps) {
-    nlohmann::json e = {{"step", s.step},       {"viewpoint", s.viewpoint}, {"heading", s.heading},
+    nlohmann::json e = {{"step", s.step},           {"viewpoint", s.viewpoint},    {"heading", s.heading},
                         {"elevation", s.elevation}, {"position", vec(s.position)}, {"action", s.action},
                         {"chosen", s.chosen}};
     if (!s.next_viewpoint.empty()) e["next_viewpoint"] = s.next_viewpoint;
     nlohmann::json c = nlohmann::json::array();
     for (const auto& k : s.candidates)
-      c.push_back({{"viewpoint", k.viewpoint}, {"rel_heading", k.rel_heading}, {"rel_elevation", k.rel_elevation},
+      c.push_back({{"viewpoint", k.viewpoint},
+                   {"rel_heading", k.rel_heading},
+                   {"rel_elevation", k.rel_elevation},
                    {"distance", k.distance}});
     e["candidates"] = std::move(c);
     if (!s.probabilities.empty()) e["probabilities"] = s.probabilities;

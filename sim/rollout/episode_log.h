@@ -34,11 +34,11 @@ struct StepLog {
   Vec3 position = Vec3::Zero();  // camera position (continuous: where the body really is)
   std::string action;            // forward | turn | jump (not adjacent) | stop
   std::string next_viewpoint;
-  int chosen = -1;               // 0 = stop, k = candidates[k - 1]; -1 turn / jump
+  int chosen = -1;                    // 0 = stop, k = candidates[k - 1]; -1 turn / jump
   std::vector<Candidate> candidates;  // the node's neighbours, nearest the view centre first
   std::vector<float> probabilities;
-  bool collided = false, blocked = false;  // continuous mode, this step's move
-  std::vector<Vec3> swept;                 // continuous mode, this step's move
+  bool collided = false, blocked = false;        // continuous mode, this step's move
+  std::vector<Vec3> swept;                       // continuous mode, this step's move
   std::string image, panorama, depth, semantic;  // file names in the episode folder
 };
 

@@ -26,7 +26,8 @@ ColorMapObject* makePalette() {
         c.Blue = GifByteType(b * 255 / (kB - 1));
       }
   const int greys[4] = {64, 96, 160, 192};
-  for (int i = 0; i < 4; ++i) map->Colors[252 + i] = {GifByteType(greys[i]), GifByteType(greys[i]), GifByteType(greys[i])};
+  for (int i = 0; i < 4; ++i)
+    map->Colors[252 + i] = {GifByteType(greys[i]), GifByteType(greys[i]), GifByteType(greys[i])};
   return map;
 }
 

@@ -40,8 +40,10 @@ render::ImageRGB drawGraph(const assets::Scene& scene, const NavGraph& g, const 
   for (const auto& n : g.nodes()) {
     auto it = floor_z.find(n.floor);
     const float z = n.floorPoint().z();
-    if (it == floor_z.end()) floor_z.emplace(n.floor, z);
-    else it->second = std::min(it->second, z);
+    if (it == floor_z.end())
+      floor_z.emplace(n.floor, z);
+    else
+      it->second = std::min(it->second, z);
   }
   if (floor_z.empty()) floor_z.emplace(0, scene.bounds().min.z());
   const assets::Aabb box = scene.bounds();

@@ -49,9 +49,9 @@ std::string indexHtml(const std::vector<ReportRow>& rows, const std::string& tit
     auto cell = [](double v, int d) { return "<td class=\"n\" data-v=\"" + num(v, 6) + "\">" + num(v, d) + "</td>"; };
     h += "<tr><td data-v=\"" + htmlEscape(r.id) + "\"><a href=\"" + htmlEscape(r.folder) + "/index.html\">" +
          htmlEscape(r.id) + "</a></td><td data-v=\"" + r.task + "\">" + r.task + "</td><td data-v=\"" +
-         htmlEscape(r.scan) + "\">" + htmlEscape(r.scan) + "</td>" + cell(r.steps, 0) + cell(r.sr, 0) +
-         cell(r.spl, 3) + (r.ndh ? cell(r.progress, 2) : std::string("<td class=\"n\" data-v=\"-1e9\">-</td>")) +
-         cell(r.pl, 2) + cell(r.ne, 2) + "</tr>\n";
+         htmlEscape(r.scan) + "\">" + htmlEscape(r.scan) + "</td>" + cell(r.steps, 0) + cell(r.sr, 0) + cell(r.spl, 3) +
+         (r.ndh ? cell(r.progress, 2) : std::string("<td class=\"n\" data-v=\"-1e9\">-</td>")) + cell(r.pl, 2) +
+         cell(r.ne, 2) + "</tr>\n";
   }
   h += R"(</tbody></table>
 <script>
@@ -78,8 +78,8 @@ std::string indexHtml(const std::vector<ReportRow>& rows, const std::string& tit
 
 std::string episodeHtml(const nlohmann::json& e) {
   const std::string id = e.value("id", "");
-  std::string h = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>episode " + htmlEscape(id) +
-                  "</title>" + kStyle + "</head><body>\n<p><a href=\"../../index.html\">&larr; all episodes</a></p>\n" +
+  std::string h = "<!DOCTYPE html>\n<html><head><meta charset=\"utf-8\"><title>episode " + htmlEscape(id) + "</title>" +
+                  kStyle + "</head><body>\n<p><a href=\"../../index.html\">&larr; all episodes</a></p>\n" +
                   "<h1>episode " + htmlEscape(id) + "</h1>\n<p>" + htmlEscape(e.value("task", "")) + " &middot; scan " +
                   htmlEscape(e.value("scan", "")) + " &middot; policy " + htmlEscape(e.value("policy", "")) +
                   (e.value("continuous", false) ? " &middot; continuous motion" : "") + "</p>\n";
@@ -122,8 +122,10 @@ std::string episodeHtml(const nlohmann::json& e) {
     std::string act = s.value("action", "");
     if (s.contains("next_viewpoint")) act += " to " + s["next_viewpoint"].get<std::string>();
     if (s.value("collided", false)) act += " (collided)";
-    nlohmann::json js = {{"image", s.value("image", "")}, {"pano", s.value("panorama", "")},
-                         {"vp", s.value("viewpoint", "")}, {"action", act}};
+    nlohmann::json js = {{"image", s.value("image", "")},
+                         {"pano", s.value("panorama", "")},
+                         {"vp", s.value("viewpoint", "")},
+                         {"action", act}};
     h += (i ? "," : "") + js.dump();
   }
   h += R"(];

@@ -2,19 +2,19 @@
 
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
-#include "assets/importer.h"
 #include "assets/core/progress.h"
+#include "assets/importer.h"
 #include "render/canvas.h"
-#include "render/renderer.h"
 #include "render/image_io.h"
 #include "render/panorama.h"
+#include "render/renderer.h"
+#include "sim/episodes/task_house_io.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/continuous_agent.h"
+#include "sim/nav/physics_world.h"
 #include "sim/rollout/episode_log.h"
 #include "sim/rollout/gif_writer.h"
 #include "sim/rollout/html_report.h"
-#include "sim/nav/physics_world.h"
-#include "sim/episodes/task_house_io.h"
 #include "sim/rollout/topdown_map.h"
 
 #include <unistd.h>
@@ -22,10 +22,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cctype>
-#include <cstdio>
-#include <cstring>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <exception>
 #include <map>
 #include <mutex>
@@ -148,8 +148,8 @@ char* stepName(char* buf, std::size_t n, const char* prefix, int step) {
 // The view with the candidates drawn: rings at each neighbour (projected 0.5 m above its
 // floor point, so that near ones below the view's lower edge still land inside), the chosen
 // one filled, and a caption bar.
-void drawCandidates(render::Canvas& cv, const render::CameraPose& pose, const render::Intrinsics& k,
-                    const NavGraph& g, const StepLog& s) {
+void drawCandidates(render::Canvas& cv, const render::CameraPose& pose, const render::Intrinsics& k, const NavGraph& g,
+                    const StepLog& s) {
   const float scale = std::max(1.0f, float(k.height) / 240.0f);
   for (std::size_t c = 0; c < s.candidates.size(); ++c) {
     const bool chosen = s.chosen == int(c) + 1;
@@ -189,7 +189,8 @@ void drawCandidates(render::Canvas& cv, const render::CameraPose& pose, const re
   cv.text(Vec2(3, 2), cap, render::colors::kWhite, scale);
   if (s.action == "stop") {
     const Vec2 sz = render::Canvas::textSize("STOP", 3.0f * scale);
-    cv.text(Vec2(0.5f * (float(k.width) - sz.x()), float(k.height) - sz.y() - 6), "STOP", map_colors::kGoal, 3.0f * scale);
+    cv.text(Vec2(0.5f * (float(k.width) - sz.x()), float(k.height) - sz.y() - 6), "STOP", map_colors::kGoal,
+            3.0f * scale);
   }
   if (s.collided) cv.text(Vec2(3, 14.0f * scale), "collision", map_colors::kGoal, 1.5f * scale);
 }
@@ -204,8 +205,7 @@ struct EpisodeJob {
 
 int stepsOf(const EpisodeJob& j) { return int(j.policy.prediction.trajectory.size()); }
 
-void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::string& policy_name,
-                Progress* bar) {
+void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::string& policy_name, Progress* bar) {
   const Task& task = *job.task;
   const House& h = *job.house;
   const NavGraph& g = *h.graph;
@@ -308,8 +308,7 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
 
     // The 12 horizon views.
     std::vector<render::CameraPose> poses;
-    for (int v = 0; v < render::kHeadings; ++v)
-      poses.push_back({s.position, float(v) * render::kViewStep, 0.0f});
+    for (int v = 0; v < render::kHeadings; ++v) poses.push_back({s.position, float(v) * render::kViewStep, 0.0f});
     h.renderer->renderViews(poses, pk, {pano_out, true}, pano);
     render::Canvas strip(pk.width * render::kHeadings, pk.height, render::colors::kBlack);
     for (int v = 0; v < render::kHeadings; ++v) strip.blit(pano[std::size_t(v)].rgb, v * pk.width, 0);
@@ -373,8 +372,7 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
 // ---------------------------------------------------------------- the run
 
 RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, const RolloutConfig& cfg,
-                           const fs::path& out,
-                           const std::function<void(const fs::path&)>& write_config) {
+                           const fs::path& out, const std::function<void(const fs::path&)>& write_config) {
   const TaskFile tf = loadTaskFile(in.tasks, in.ndh_path);
   // Selection, in file order (or --ids order).
   std::vector<std::size_t> sel;

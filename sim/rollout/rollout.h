@@ -69,7 +69,7 @@ std::unique_ptr<RolloutPolicy> makePredictionsPolicy(const std::filesystem::path
 struct RolloutConfig {
   int width = 320, height = 240;  // the agent's view; step images are (width + height) x height
   float vfov = float(M_PI) / 3.0f;
-  int map_size = 640;             // map.png is map_size x map_size
+  int map_size = 640;  // map.png is map_size x map_size
   bool continuous = false;
   bool depth = false, semantic = false;  // extra panorama strips
   bool gif = true;

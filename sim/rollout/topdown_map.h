@@ -39,7 +39,7 @@ struct MapOverlay {
   int current = -1;              // the agent's node now
   Vec3 position = Vec3::Zero();  // the agent's position now (== current's unless continuous)
   float heading = 0.0f;
-  int floor = -1;                // the floor to draw; -1: the current node's
+  int floor = -1;  // the floor to draw; -1: the current node's
 };
 
 class TopDownMap {
@@ -62,7 +62,7 @@ class TopDownMap {
 
   NavGraphPtr graph_;
   render::MapTransform T_;
-  std::map<int, render::ImageRGB> floors_;  // floor level -> background
+  std::map<int, render::ImageRGB> floors_;                 // floor level -> background
   std::vector<std::vector<render::Vec2>> region_polygon_;  // per scene region (pixels), for shading goal rooms
   std::vector<int> region_level_;
   std::vector<int> node_level_;  // per node: its room's level, else its floor

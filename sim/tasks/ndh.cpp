@@ -8,7 +8,7 @@
 namespace emnav::sim {
 
 namespace {
-const char* const kNdhFields[] = {"inst_idx",    "scan",         "target",      "dialog_history", "nav_history",
+const char* const kNdhFields[] = {"inst_idx",     "scan",        "target",     "dialog_history", "nav_history",
                                   "planner_path", "player_path", "start_pano", "end_panos"};
 }
 
@@ -63,8 +63,8 @@ nlohmann::json ndhToJson(const NdhEntry& e) {
   j["nav_history"] = e.nav_history;
   j["planner_path"] = e.planner_path;
   j["player_path"] = e.player_path;
-  j["start_pano"] = {{"heading", e.start_pano.heading}, {"elevation", e.start_pano.elevation},
-                     {"pano", e.start_pano.pano}};
+  j["start_pano"] = {
+      {"heading", e.start_pano.heading}, {"elevation", e.start_pano.elevation}, {"pano", e.start_pano.pano}};
   j["end_panos"] = e.end_panos;
   for (auto it = e.extra.begin(); it != e.extra.end(); ++it) j[it.key()] = it.value();
   return j;

@@ -4,8 +4,8 @@
 // turn), planner_path (the oracle's shortest path from the current position), player_path (the
 // navigator's actual path from the current position), start_pano {heading (radians),
 // elevation (not radians in CVDN; ignored by its environment), pano}, end_panos (the goal
-// room's viewpoints). Optional: nav_history (VALAN's files omit it), game_idx, nav_camera and the CVDN quality and R2R_* scores;
-// those and any unknown field are kept in `extra` for a lossless round trip.
+// room's viewpoints). Optional: nav_history (VALAN's files omit it), game_idx, nav_camera and the CVDN quality and
+// R2R_* scores; those and any unknown field are kept in `extra` for a lossless round trip.
 #pragma once
 
 #include <nlohmann/json.hpp>

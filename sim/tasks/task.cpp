@@ -89,7 +89,8 @@ void useGoalRoomPaths(std::vector<Task>& tasks, const std::map<std::string, std:
     const auto& player = t.player_path;
     bool walk = !player.empty() && player.front() == t.start &&
                 std::find(region.begin(), region.end(), player.back()) != region.end();
-    for (std::size_t k = 1; walk && k < player.size(); ++k) walk = g.adjacent(g.index(player[k - 1]), g.index(player[k]));
+    for (std::size_t k = 1; walk && k < player.size(); ++k)
+      walk = g.adjacent(g.index(player[k - 1]), g.index(player[k]));
     if (walk) {
       t.path = player;
       continue;
@@ -143,8 +144,7 @@ struct Checker {
   }
 };
 
-const NavGraph& graphFor(const GraphMap& graphs, const std::string& file, std::size_t entry,
-                         const std::string& scan) {
+const NavGraph& graphFor(const GraphMap& graphs, const std::string& file, std::size_t entry, const std::string& scan) {
   auto it = graphs.find(scan);
   if (it == graphs.end() || !it->second)
     throw Error(file + ": entry " + std::to_string(entry) + ": field 'scan': no graph for scan '" + scan + "'");

@@ -28,11 +28,11 @@ NdhPath parseNdhPath(const std::string& name);  // "planner" | "player" | "trust
 
 struct Task {
   TaskKind kind = TaskKind::kVLN;
-  std::string id;             // instr_id: "<path_id>_<k>" (VLN) or "<inst_idx>" (NDH)
+  std::string id;  // instr_id: "<path_id>_<k>" (VLN) or "<inst_idx>" (NDH)
   std::string scan;
-  std::string start;          // start viewpoint (== path.front())
-  double heading = 0.0;       // start heading, radians
-  std::string instruction;    // VLN: the instruction; NDH: "<TAR> target <NAV> q <ORA> a ..."
+  std::string start;                     // start viewpoint (== path.front())
+  double heading = 0.0;                  // start heading, radians
+  std::string instruction;               // VLN: the instruction; NDH: "<TAR> target <NAV> q <ORA> a ..."
   std::vector<std::string> path;         // reference path (R2R path; NDH per NdhPath)
   std::vector<std::string> goal_region;  // NDH end_panos; VLN: {path.back()}
   // NDH only.

@@ -37,7 +37,7 @@ class EntryReader {
 
   [[noreturn]] void fail(const std::string& field, const std::string& problem) const;
   [[noreturn]] void failEntry(const std::string& problem) const;  // no field
-  std::string where() const;  // "FILE: entry N"
+  std::string where() const;                                      // "FILE: entry N"
   const std::string& file() const { return file_; }
   std::size_t index() const { return index_; }
   const nlohmann::json& json() const { return j_; }

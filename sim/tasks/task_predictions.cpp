@@ -24,7 +24,8 @@ std::vector<Prediction> parsePredictions(const nlohmann::json& doc, const std::s
     else
       r.fail(key, "expected a string or an integer, got " + jsonTypeName(id));
     const auto& traj = r.raw("trajectory");
-    if (!traj.is_array()) r.fail("trajectory", "expected a list of [viewpoint, heading, elevation], got " + jsonTypeName(traj));
+    if (!traj.is_array())
+      r.fail("trajectory", "expected a list of [viewpoint, heading, elevation], got " + jsonTypeName(traj));
     if (traj.empty()) r.fail("trajectory", "empty (must start at the episode's start viewpoint)");
     for (std::size_t k = 0; k < traj.size(); ++k) {
       const auto& s = traj[k];

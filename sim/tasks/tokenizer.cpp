@@ -9,7 +9,8 @@ namespace {
 bool isSeparator(std::string_view inner, const TokenRules& rules) {
   if (inner.size() > rules.max_separator) return false;
   if (!rules.separator_letters_only) return true;
-  return !inner.empty() && std::all_of(inner.begin(), inner.end(), [](char c) { return std::isalpha((unsigned char)c); });
+  return !inner.empty() &&
+         std::all_of(inner.begin(), inner.end(), [](char c) { return std::isalpha((unsigned char)c); });
 }
 
 }  // namespace

@@ -2,13 +2,13 @@
 // exit code, stdout and stderr. The one runner of the test suite.
 #pragma once
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace emnav::testkit {
 

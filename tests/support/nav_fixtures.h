@@ -34,7 +34,8 @@ inline std::shared_ptr<const sim::NavGraph> plusGraph() {
     nodes[i].id = ids[i];
     nodes[i].position = sim::Vec3(xy[i][0], xy[i][1], 1.5f);
   }
-  return std::make_shared<const sim::NavGraph>("house0", nodes, std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {1, 3}});
+  return std::make_shared<const sim::NavGraph>("house0", nodes,
+                                               std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {1, 3}});
 }
 
 }  // namespace emnav::test

@@ -27,7 +27,8 @@ TestHouse makeTestHouse(const TestHouseOptions& o) {
   solid("floor", "floor", -0.2f, -0.2f, 10.2f, 8.2f, -0.1f, 0.0f, floor);
   if (o.ceiling) solid("ceiling", "ceiling", -0.2f, -0.2f, 10.2f, 8.2f, H, H + 0.1f, wall);
   if (o.ground > 0)
-    solid("ground", "ground", -0.2f - o.ground, -0.2f - o.ground, 10.2f + o.ground, 8.2f + o.ground, -0.2f, -0.1f, floor);
+    solid("ground", "ground", -0.2f - o.ground, -0.2f - o.ground, 10.2f + o.ground, 8.2f + o.ground, -0.2f, -0.1f,
+          floor);
   // Outer walls.
   solid("wall_s", "wall", -0.2f, -0.2f, 10.2f, 0.0f, 0.0f, H, wall);
   solid("wall_n", "wall", -0.2f, 8.0f, 10.2f, 8.2f, 0.0f, H, wall);
