@@ -2,10 +2,13 @@
 // command line or a JSON file; the run writes what it used next to its outputs.
 #pragma once
 
+#include "agent/config_fields.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace emnav::agent {
 
@@ -16,6 +19,11 @@ enum class EnvLoss : std::uint8_t {
 };
 const char* envLossName(EnvLoss e);
 EnvLoss parseEnvLoss(const std::string& name);  // throws emnav::Error
+std::vector<std::string> envLossNames();
+// EnvLoss as a config field (config_fields.h): written and read by name.
+inline std::string fieldText(EnvLoss e) { return envLossName(e); }
+inline void parseField(const std::string& name, EnvLoss& e) { e = parseEnvLoss(name); }
+inline std::vector<std::string> fieldChoices(EnvLoss) { return envLossNames(); }
 
 struct ModelConfig {
   std::string preset = "small";
@@ -54,6 +62,9 @@ struct ModelConfig {
   // "paper": embedding 300, biLSTM 256/dir, LSTM 512, attention 128, features 2048+4.
   // "small" (CPU default): embedding 64, biLSTM 64, LSTM 128, attention 64, features 128+4.
   static ModelConfig fromPreset(const std::string& name);  // throws emnav::Error on unknown names
+  // Sets `preset` and the sizes it decides (feature_dim, embedding_dim, encoder_hidden,
+  // decoder_hidden, attention_dim); the other fields stay. Throws emnav::Error on unknown names.
+  void applyPreset(const std::string& name);
 };
 
 struct LearnerConfig {
@@ -98,6 +109,79 @@ struct TrainConfig {
   int workers = 1;
 };
 
+// The fields of each config, once (config_fields.h): JSON key, and the `emnav train` flag where
+// it has one. ModelConfig's preset is listed first, so that a file's explicit sizes override
+// the preset's.
+template <class V>
+void visitFields(V& v, ModelConfig& c) {
+  v("preset", c.preset, Flag("--preset", "model sizes: small (CPU) or paper").choices({"small", "paper"}));
+  v("vocab_size", c.vocab_size);
+  v("feature_dim", c.feature_dim);
+  v("embedding_dim", c.embedding_dim);
+  v("encoder_hidden", c.encoder_hidden);
+  v("decoder_hidden", c.decoder_hidden);
+  v("attention_dim", c.attention_dim);
+  v("classifier_hidden", c.classifier_hidden);
+  v("num_houses", c.num_houses);
+  v("separate_encoders", c.separate_encoders,
+    Flag("--separate-encoders", "one language encoder per task (ablation)"));
+  v("prev_action_input", c.prev_action_input);
+  v("orientation_repeat", c.orientation_repeat,
+    Flag("--orientation-repeat", "copies of the 4 orientation values inside the model (R2R-EnvDrop: 32); same "
+                                 "information, faster-learning turns")
+        .positive());
+  v("candidate_context", c.candidate_context,
+    Flag("--candidate-context", "not in the paper: the action scores also see where each direction lies among the "
+                                "others (for \"take the leftmost way\"; agent/candidate_arrangement.h)"));
+  v("env_loss", c.env_loss, Flag("--env-loss", "environment classifier: agnostic (gradient reversal), aware, none"));
+  v("grl_lambda", c.grl_lambda);
+  v("dropout", c.dropout,
+    Flag("--dropout", "dropout on the word embeddings, the view features and between LSTM layers (training only)")
+        .range(0.0, 0.95));
+  v("finetune_vision", c.finetune_vision);
+  v("vision_model", c.vision_model);
+}
+
+template <class V>
+void visitFields(V& v, LearnerConfig& c) {
+  v("learning_rate", c.learning_rate, Flag("--lr", "Adam learning rate"));
+  v("lr_decay_iterations", c.lr_decay_iterations,
+    Flag("--lr-decay-iterations", "iterations over which --lr-final is reached (default: --iterations)")
+        .nonNegative()
+        .noDefault());
+  v("lr_final_fraction", c.lr_final_fraction,
+    Flag("--lr-final", "decay the learning rate linearly to this fraction of --lr at the last iteration (1 = constant)")
+        .range(1e-6, 1.0));
+  v("gamma", c.gamma);
+  v("bc_weight", c.bc_weight);
+  v("sampled_bc_weight", c.sampled_bc_weight,
+    Flag("--sampled-bc-weight", "behaviour cloning on the sampled part too: the demonstrated action at each state "
+                                "the policy reached (0 = REINFORCE only)"));
+  v("rl_weight", c.rl_weight);
+  v("value_weight", c.value_weight);
+  v("env_weight", c.env_weight);
+  v("entropy_weight", c.entropy_weight);
+  v("max_grad_norm", c.max_grad_norm);
+  v("max_importance", c.max_importance);
+  v("checkpoint_vision", c.checkpoint_vision);
+}
+
+template <class V>
+void visitFields(V& v, TrainConfig& c) {
+  v.object("model", c.model);
+  v.object("learner", c.learner);
+  v("batch_size", c.batch_size, Flag("--batch-size", "episodes per iteration"));
+  v("teacher_fraction", c.teacher_fraction,
+    Flag("--teacher-fraction", "part of each batch teacher-forced on the demonstration (the rest sampled, REINFORCE)"));
+  v("max_steps", c.max_steps, Flag("--max-steps", "decisions per episode at most"));
+  v("seed", c.seed, Flag("--seed", "seed of the parameters, samplers and mixture"));
+  v("threads", c.threads, Flag("--threads", "LibTorch threads (per worker)"));
+  v("workers", c.workers,
+    Flag("--workers", "data-parallel worker threads, each with its shard of the batch and a model replica (2 uses "
+                      "both cores of a 2-core machine; a different count gives a different run)")
+        .positive());
+}
+
 nlohmann::json toJson(const ModelConfig& c);
 nlohmann::json toJson(const LearnerConfig& c);
 nlohmann::json toJson(const TrainConfig& c);
@@ -105,5 +189,15 @@ nlohmann::json toJson(const TrainConfig& c);
 ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where);
 LearnerConfig learnerConfigFromJson(const nlohmann::json& j, const std::string& where);
 TrainConfig trainConfigFromJson(const nlohmann::json& j, const std::string& where);
+// The same readers by type, for the field lists' nested configs (JsonReader::object).
+inline void fromJson(const nlohmann::json& j, const std::string& where, ModelConfig& c) {
+  c = modelConfigFromJson(j, where);
+}
+inline void fromJson(const nlohmann::json& j, const std::string& where, LearnerConfig& c) {
+  c = learnerConfigFromJson(j, where);
+}
+inline void fromJson(const nlohmann::json& j, const std::string& where, TrainConfig& c) {
+  c = trainConfigFromJson(j, where);
+}
 
 }  // namespace emnav::agent

@@ -28,6 +28,13 @@ const char* ndhInputsName(NdhInputs n) {
   return "?";
 }
 
+std::vector<std::string> ndhInputsNames() {
+  std::vector<std::string> out;
+  for (NdhInputs n : {NdhInputs::kTarget, NdhInputs::kTargetAnswer, NdhInputs::kTargetAnswerQuestion, NdhInputs::kAll})
+    out.push_back(ndhInputsName(n));
+  return out;
+}
+
 std::vector<sim::DialogTurn> selectDialog(const std::vector<sim::DialogTurn>& dialog, NdhInputs inputs) {
   if (inputs == NdhInputs::kAll) return dialog;
   if (inputs == NdhInputs::kTarget) return {};

@@ -20,6 +20,7 @@ namespace emnav::agent {
 enum class NdhInputs : std::uint8_t { kTarget, kTargetAnswer, kTargetAnswerQuestion, kAll };
 NdhInputs parseNdhInputs(const std::string& name);  // "t0" | "t0,ai" | "t0,ai,qi" | "all"; throws emnav::Error
 const char* ndhInputsName(NdhInputs n);
+std::vector<std::string> ndhInputsNames();  // all of them, in the order above (the --ndh-inputs choices)
 
 // The dialog turns the agent reads, in dialog order.
 std::vector<sim::DialogTurn> selectDialog(const std::vector<sim::DialogTurn>& dialog, NdhInputs inputs);

@@ -29,29 +29,7 @@ namespace emnav::agent {
 // ---------------------------------------------------------------------------------------------
 // RunSpec <-> JSON
 
-nlohmann::json toJson(const RunSpec& s) {
-  return {{"houses", s.houses.string()},
-          {"tasks", s.tasks.string()},
-          {"features", s.features.string()},
-          {"finetune_vision", s.finetune_vision},
-          {"vision_model", s.vision_model.string()},
-          {"view_images", s.view_images.string()},
-          {"train", toJson(s.train)},
-          {"task_names", s.task_names},
-          {"ndh_inputs", s.ndh_inputs},
-          {"ndh_supervision", s.ndh_supervision},
-          {"ndh_newest_first", s.ndh_newest_first},
-          {"vln_fraction", s.vln_fraction},
-          {"total_paths", s.total_paths},
-          {"iterations", s.iterations},
-          {"eval_every", s.eval_every},
-          {"checkpoint_every", s.checkpoint_every},
-          {"log_every", s.log_every},
-          {"eval_splits", s.eval_splits},
-          {"max_tokens", s.max_tokens},
-          {"vocab_min_count", s.vocab_min_count},
-          {"progress", s.progress}};
-}
+nlohmann::json toJson(const RunSpec& s) { return fieldsToJson(s); }
 
 namespace {
 
@@ -91,32 +69,7 @@ void validate(const RunSpec& s, const std::string& where) {
 RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where) {
   if (!j.is_object()) throw Error(where, "expected a JSON object (a RunSpec)");
   RunSpec s;
-  JsonFields r(j, where);
-  std::string houses = s.houses.string(), tasks = s.tasks.string(), features = s.features.string();
-  std::string vision = s.vision_model.string(), images = s.view_images.string();
-  r.get("houses", houses);
-  r.get("tasks", tasks);
-  r.get("features", features);
-  r.get("finetune_vision", s.finetune_vision);
-  r.get("vision_model", vision);
-  r.get("view_images", images);
-  if (const auto* train = r.sub("train")) s.train = trainConfigFromJson(*train, where + ": train");
-  r.get("task_names", s.task_names);
-  r.get("ndh_inputs", s.ndh_inputs);
-  r.get("ndh_supervision", s.ndh_supervision);
-  r.get("ndh_newest_first", s.ndh_newest_first);
-  r.get("vln_fraction", s.vln_fraction);
-  r.get("total_paths", s.total_paths);
-  r.get("iterations", s.iterations);
-  r.get("eval_every", s.eval_every);
-  r.get("checkpoint_every", s.checkpoint_every);
-  r.get("log_every", s.log_every);
-  r.get("eval_splits", s.eval_splits);
-  r.get("max_tokens", s.max_tokens);
-  r.get("vocab_min_count", s.vocab_min_count);
-  r.get("progress", s.progress);
-  r.finish();
-  s.houses = houses, s.tasks = tasks, s.features = features, s.vision_model = vision, s.view_images = images;
+  readFields(j, where, s);
   validate(s, where);
   return s;
 }

@@ -1,57 +1,16 @@
 #include "agent/vision_config.h"
 
-#include "agent/json_fields.h"
 #include "assets/error.h"
-
-#include <set>
 
 namespace emnav::agent {
 
-nlohmann::json toJson(const VisionNetConfig& c) {
-  return {{"width", c.width},
-          {"height", c.height},
-          {"feature_dim", c.feature_dim},
-          {"num_room_types", c.num_room_types},
-          {"num_categories", c.num_categories},
-          {"depth_rows", c.depth_rows},
-          {"depth_cols", c.depth_cols},
-          {"room_types", c.room_types},
-          {"categories", c.categories}};
-}
+nlohmann::json toJson(const VisionNetConfig& c) { return fieldsToJson(c); }
 
-nlohmann::json toJson(const VisionTrainConfig& c) {
-  return {{"net", toJson(c.net)},
-          {"epochs", c.epochs},
-          {"batch_size", c.batch_size},
-          {"learning_rate", c.learning_rate},
-          {"vfov_degrees", c.vfov_degrees},
-          {"seed", c.seed},
-          {"threads", c.threads},
-          {"torch_threads", c.torch_threads},
-          {"progress", c.progress},
-          {"views_per_node", c.views_per_node},
-          {"color_jitter", c.color_jitter},
-          {"object_min_fraction", c.object_min_fraction},
-          {"room_view_min_fraction", c.room_view_min_fraction},
-          {"depth_weight", c.depth_weight},
-          {"object_weight", c.object_weight},
-          {"room_weight", c.room_weight},
-          {"view_room_weight", c.view_room_weight}};
-}
+nlohmann::json toJson(const VisionTrainConfig& c) { return fieldsToJson(c); }
 
 VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where) {
   VisionNetConfig c;
-  JsonFields r(j, where);
-  r.get("width", c.width);
-  r.get("height", c.height);
-  r.get("feature_dim", c.feature_dim);
-  r.get("num_room_types", c.num_room_types);
-  r.get("num_categories", c.num_categories);
-  r.get("depth_rows", c.depth_rows);
-  r.get("depth_cols", c.depth_cols);
-  r.get("room_types", c.room_types);
-  r.get("categories", c.categories);
-  r.finish();
+  readFields(j, where, c);
   if (c.width < 16 || c.height < 16 || c.width > 1024 || c.height > 1024)
     throw Error(where, "width and height must be in [16, 1024]");
   if (c.feature_dim <= 0) throw Error(where, "feature_dim must be positive");
@@ -68,25 +27,7 @@ VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::stri
 
 VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::string& where) {
   VisionTrainConfig c;
-  JsonFields r(j, where);
-  if (auto* n = r.sub("net")) c.net = visionNetConfigFromJson(*n, where + ": net");
-  r.get("epochs", c.epochs);
-  r.get("batch_size", c.batch_size);
-  r.get("learning_rate", c.learning_rate);
-  r.get("vfov_degrees", c.vfov_degrees);
-  r.get("seed", c.seed);
-  r.get("threads", c.threads);
-  r.get("torch_threads", c.torch_threads);
-  r.get("progress", c.progress);
-  r.get("views_per_node", c.views_per_node);
-  r.get("color_jitter", c.color_jitter);
-  r.get("object_min_fraction", c.object_min_fraction);
-  r.get("depth_weight", c.depth_weight);
-  r.get("object_weight", c.object_weight);
-  r.get("room_weight", c.room_weight);
-  r.get("room_view_min_fraction", c.room_view_min_fraction);
-  r.get("view_room_weight", c.view_room_weight);
-  r.finish();
+  readFields(j, where, c);
   if (c.epochs < 0) throw Error(where, "epochs must not be negative");
   if (c.batch_size <= 0) throw Error(where, "batch_size must be positive");
   if (!(c.learning_rate > 0)) throw Error(where, "learning_rate must be positive");

@@ -1,6 +1,8 @@
 // Plain configuration of the view CNN and of its pre-training (no torch: tools/ reads it).
 #pragma once
 
+#include "agent/config_fields.h"
+
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
@@ -52,10 +54,59 @@ struct VisionTrainConfig {
   double depth_weight = 1.0, object_weight = 1.0, room_weight = 1.0, view_room_weight = 0.0;
 };
 
+// The fields of each config, once (config_fields.h): JSON key, and the `emnav features` flag
+// where it has one.
+template <class V>
+void visitFields(V& v, VisionNetConfig& c) {
+  v("width", c.width, Flag("--width", "view width (pixels)").range(16, 1024));
+  v("height", c.height, Flag("--height", "view height (pixels)").range(16, 1024));
+  v("feature_dim", c.feature_dim, Flag("--feature-dim", "feature size per view").positive());
+  v("num_room_types", c.num_room_types);
+  v("num_categories", c.num_categories);
+  v("depth_rows", c.depth_rows);
+  v("depth_cols", c.depth_cols);
+  v("room_types", c.room_types);
+  v("categories", c.categories);
+}
+
+template <class V>
+void visitFields(V& v, VisionTrainConfig& c) {
+  v.object("net", c.net);
+  v("epochs", c.epochs, Flag("--epochs", "pre-training epochs").nonNegative());
+  v("views_per_node", c.views_per_node,
+    Flag("--views-per-node", "random views of each train node per epoch (36 = all)").range(1, 36));
+  v("color_jitter", c.color_jitter,
+    Flag("--color-jitter", "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
+        .range(0.0, 0.95));
+  v("view_room_weight", c.view_room_weight,
+    Flag("--view-room-weight",
+         "pre-training weight of the room types each view sees, through doors too (0 = off; agent/README.md)")
+        .nonNegative());
+  v("batch_size", c.batch_size, Flag("--batch-size", "pre-training minibatch").positive());
+  v("learning_rate", c.learning_rate, Flag("--lr", "Adam learning rate").positive());
+  v("seed", c.seed, Flag("--seed", "random seed (initialisation, sampling)"));
+  v("threads", c.threads, Flag("--threads", "render threads (0 = all cores)"));
+  v("torch_threads", c.torch_threads,
+    Flag("--torch-threads", "CNN threads; 1 is fastest when the cores are shared (OpenMP spin-waits), 2 can pay on "
+                            "an idle machine or with OMP_WAIT_POLICY=passive")
+        .positive());
+  v("vfov_degrees", c.vfov_degrees);
+  v("progress", c.progress);
+  v("object_min_fraction", c.object_min_fraction);
+  v("room_view_min_fraction", c.room_view_min_fraction);
+  v("depth_weight", c.depth_weight);
+  v("object_weight", c.object_weight);
+  v("room_weight", c.room_weight);
+}
+
 nlohmann::json toJson(const VisionNetConfig& c);
 nlohmann::json toJson(const VisionTrainConfig& c);
 // Missing keys keep defaults; unknown keys or bad values throw emnav::Error naming `where`.
 VisionNetConfig visionNetConfigFromJson(const nlohmann::json& j, const std::string& where);
 VisionTrainConfig visionTrainConfigFromJson(const nlohmann::json& j, const std::string& where);
+// The net's reader by type, for VisionTrainConfig's field list (JsonReader::object).
+inline void fromJson(const nlohmann::json& j, const std::string& where, VisionNetConfig& c) {
+  c = visionNetConfigFromJson(j, where);
+}
 
 }  // namespace emnav::agent

@@ -425,6 +425,69 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
   EXPECT_NE(err.find("config.json"), std::string::npos) << err;
 }
 
+TEST(AgentRun, CliFlagsOverrideTheConfigFileAndKeepTheirRules) {
+  const World& w = world();
+  const std::string inputs =
+      "train --houses " + w.houses.string() + " --tasks " + w.tasks.string() + " --features " + w.features.string();
+  const fs::path a = freshDir("cli_flags_a"), b = freshDir("cli_flags_b"), c = freshDir("cli_flags_c");
+  std::string err;
+  // Without --config: the RunSpec defaults but 1 thread; --lr-final decays over --iterations.
+  ASSERT_EQ(run(inputs + " --out " + a.string() +
+                    " --iterations 2 --batch-size 4 --eval-every 0 --lr-final 0.5 --task vln --eval-splits val_seen"
+                    " --env-loss aware --candidate-context --orientation-repeat 2",
+                &err),
+            0)
+      << err;
+  const RunSpec sa = readRunSpec(a);
+  EXPECT_EQ(sa.train.threads, 1);
+  EXPECT_DOUBLE_EQ(sa.train.learner.lr_final_fraction, 0.5);
+  EXPECT_EQ(sa.train.learner.lr_decay_iterations, 2);
+  EXPECT_EQ(sa.task_names, std::vector<std::string>{"vln"});
+  EXPECT_EQ(sa.eval_splits, std::vector<std::string>{"val_seen"});
+  EXPECT_EQ(sa.train.model.env_loss, EnvLoss::kAware);
+  EXPECT_TRUE(sa.train.model.candidate_context);
+  EXPECT_EQ(sa.train.model.orientation_repeat, 2);
+  EXPECT_EQ(sa.iterations, 2);
+  EXPECT_EQ(sa.train.batch_size, 4);
+  EXPECT_EQ(sa.ndh_inputs, "all");  // not given: the default
+
+  // With --config: what the file says, except the flags given; the file's threads stay.
+  RunSpec threaded = sa;
+  threaded.train.threads = 2;
+  writeJsonAtomic(world().root / "cli_flags.json", toJson(threaded));
+  ASSERT_EQ(run("train --config " + (world().root / "cli_flags.json").string() + " --out " + b.string() +
+                    " --iterations 1 --lr 0.002 --lr-decay-iterations 7",
+                &err),
+            0)
+      << err;
+  const RunSpec sb = readRunSpec(b);
+  EXPECT_EQ(sb.train.threads, 2);
+  EXPECT_EQ(sb.iterations, 1);
+  EXPECT_DOUBLE_EQ(sb.train.learner.learning_rate, 0.002);
+  EXPECT_EQ(sb.train.learner.lr_decay_iterations, 7);
+  EXPECT_DOUBLE_EQ(sb.train.learner.lr_final_fraction, 0.5);
+  EXPECT_EQ(sb.train.model.env_loss, EnvLoss::kAware);
+  EXPECT_EQ(sb.task_names, std::vector<std::string>{"vln"});
+
+  // --preset brings its sizes over the file's; the file's other model settings stay.
+  RunSpec sized = sa;
+  sized.train.model.embedding_dim = 16;
+  writeJsonAtomic(world().root / "cli_flags_sized.json", toJson(sized));
+  ASSERT_EQ(run("train --config " + (world().root / "cli_flags_sized.json").string() + " --out " + c.string() +
+                    " --iterations 0 --preset small",
+                &err),
+            0)
+      << err;
+  const RunSpec sc = readRunSpec(c);
+  EXPECT_EQ(sc.train.model.embedding_dim, ModelConfig{}.embedding_dim);
+  EXPECT_EQ(sc.train.model.orientation_repeat, 2);
+  EXPECT_TRUE(sc.train.model.candidate_context);
+
+  // A bad choice is a usage error (exit 2) naming the flag.
+  EXPECT_EQ(run(inputs + " --out " + freshDir("cli_flags_bad").string() + " --env-loss sometimes", &err), 2);
+  EXPECT_NE(err.find("--env-loss"), std::string::npos) << err;
+}
+
 TEST(AgentRun, FinetuneVisionTrainsTheCnnThroughTheRun) {
   const World& w = world();
   // A small CNN, random views for every viewpoint and the CNN's own features of them.

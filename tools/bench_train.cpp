@@ -8,6 +8,7 @@
 #include "assets/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/config_flags.h"
 
 #include <cstdio>
 #include <sstream>
@@ -26,15 +27,29 @@ struct BenchTrainConfig {
   std::string out;
 };
 
+// The options, once: the key in OUT/config.json and the flag (config_flags.h).
+template <class V>
+void visitFields(V& v, BenchTrainConfig& c) {
+  using agent::Flag;
+  v("presets", c.presets, Flag("--presets", "model presets, comma separated (small, paper)"));
+  v("batch", c.batch, Flag("--batch", "episodes per iteration"));
+  v("iterations", c.iterations, Flag("--iterations", "timed iterations (after one warm-up)"));
+  v("threads", c.threads, Flag("--threads", "torch threads per worker"));
+  v("workers", c.workers,
+    Flag("--workers", "data-parallel worker counts, comma separated, each timed in turn (e.g. 1,2: the ratio is "
+                      "printed)"));
+  v("allocator", c.allocator, Flag("--allocator", "keep-heap (mallopt: freed memory stays mapped) or default"));
+  v("seed", c.seed, Flag("--seed", "seed of the synthetic inputs and the model"));
+  v("out", c.out, Flag("--out", "folder for bench_train.json and config.json (none: print only)").noDefault());
+}
+
 void runBenchTrain(const BenchTrainConfig& cfg) {
   if (cfg.allocator != "keep-heap" && cfg.allocator != "default")
     throw Error("--allocator", "expected keep-heap or default, got '" + cfg.allocator + "'");
   if (cfg.batch < 1 || cfg.iterations < 1 || cfg.threads < 1)
     throw Error("--batch/--iterations/--threads", "must be positive");
   agent::tuneAllocator(cfg.allocator == "keep-heap" ? agent::AllocatorTuning::kKeepHeap : agent::AllocatorTuning::kNone);
-  std::vector<std::string> presets;
-  std::stringstream ss(cfg.presets);
-  for (std::string p; std::getline(ss, p, ',');) presets.push_back(p);
+  const std::vector<std::string> presets = splitCommas(cfg.presets);
   nlohmann::json results = nlohmann::json::array();
   const std::vector<int> workers = parseIntList("--workers", cfg.workers);
   for (int w : workers)
@@ -71,9 +86,7 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
     std::filesystem::create_directories(dir);
     writeJsonAtomic(dir / "bench_train.json",
                     {{"results", results}, {"allocator", cfg.allocator}, {"glibc_tunables", agent::glibcTunables()}});
-    writeConfig(dir, "bench train",
-                {{"presets", cfg.presets}, {"batch", cfg.batch}, {"iterations", cfg.iterations},
-                 {"threads", cfg.threads}, {"workers", cfg.workers}, {"allocator", cfg.allocator}, {"seed", cfg.seed}, {"out", cfg.out}});
+    writeConfig(dir, "bench train", agent::fieldsToJson(cfg));
     std::printf("wrote %s\n", (dir / "bench_train.json").c_str());
   }
 }
@@ -85,17 +98,7 @@ void addBenchTrain(CLI::App& bench) {
   CLI::App* c = bench.add_subcommand(
       "train", "Training episodes/s and ms per iteration (actor + learner) per preset on synthetic inputs of "
                "realistic shapes, next to one dense product of the model's largest layer");
-  c->add_option("--presets", cfg->presets, "model presets, comma separated (small, paper)")->capture_default_str();
-  c->add_option("--batch", cfg->batch, "episodes per iteration")->capture_default_str();
-  c->add_option("--iterations", cfg->iterations, "timed iterations (after one warm-up)")->capture_default_str();
-  c->add_option("--threads", cfg->threads, "torch threads per worker")->capture_default_str();
-  c->add_option("--workers", cfg->workers,
-                "data-parallel worker counts, comma separated, each timed in turn (e.g. 1,2: the ratio is printed)")
-      ->capture_default_str();
-  c->add_option("--allocator", cfg->allocator, "keep-heap (mallopt: freed memory stays mapped) or default")
-      ->capture_default_str();
-  c->add_option("--seed", cfg->seed, "seed of the synthetic inputs and the model")->capture_default_str();
-  c->add_option("--out", cfg->out, "folder for bench_train.json and config.json (none: print only)");
+  addFlags(*c, *cfg);
   c->callback([cfg] { runBenchTrain(*cfg); });
 }
 

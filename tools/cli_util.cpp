@@ -16,15 +16,33 @@
 
 namespace emnav::tools {
 
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  for (auto& item : splitCommas(text))
+    if (!item.empty()) out.push_back(std::move(item));
+  return out;
+}
+
+std::string joinList(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + items[i];
+  return out;
+}
+
 namespace {
 
 // "a,b,c" converted item by item (convert is std::stof, std::stoi, ...); false when an item
 // is not a whole number of that kind.
 template <class T, class Convert>
 bool parseCommaSeparated(const std::string& text, Convert convert, std::vector<T>& out) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const auto& item : splitCommas(text)) {
     try {
       std::size_t used = 0;
       out.push_back(convert(item, &used));

@@ -17,6 +17,12 @@ Eigen::Vector3f parseVec3(const std::string& option, const std::string& text);
 std::pair<int, int> parseSize(const std::string& option, const std::string& text);
 // "1,2,4" -> {1, 2, 4}: positive integers; throws emnav::Error naming the option.
 std::vector<int> parseIntList(const std::string& option, const std::string& text);
+// "a,b,,c" -> {"a", "b", "", "c"}: the items between commas ("" has none, nor does a trailing comma).
+std::vector<std::string> splitCommas(const std::string& text);
+// The same without empty items, for option lists: "vln,,ndh" -> {"vln", "ndh"}.
+std::vector<std::string> splitList(const std::string& text);
+// {"vln", "ndh"} -> "vln,ndh".
+std::string joinList(const std::vector<std::string>& items);
 // Writes DIR/config.json (atomically) with the command name and its options.
 void writeConfig(const std::filesystem::path& dir, const std::string& command, const nlohmann::json& options);
 // Threads to use: 0 -> hardware concurrency.

@@ -12,6 +12,7 @@
 #include "assets/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/config_flags.h"
 
 #include <algorithm>
 #include <chrono>
@@ -24,6 +25,35 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The training stage's settings where the demo's differ from `emnav train`'s.
+agent::RunSpec demoTraining() {
+  agent::RunSpec s;
+  // 3000 rather than 2250: with the texts of round 6 the NDH figure still rose at 2250
+  // (best val_unseen progress 4.25 / 4.23 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
+  // "Tuning, round 6"). Costs about 3 more minutes.
+  s.iterations = 3000;
+  // The last answer rather than the whole dialog: the oracle answers from where the navigator
+  // stands, so older answers describe routes from elsewhere, and with them the agent learnt
+  // to follow late answers badly (val_unseen NDH after 1500 iterations: 1.45 m with `all`,
+  // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
+  // which pays for the longer run.
+  s.ndh_inputs = "t0,ai";
+  // The learning rate decays linearly to this fraction of its start over the run, so that the
+  // last evaluations do not swing as much (agent/README.md "Tuning, round 3").
+  s.train.learner.lr_final_fraction = 0.1;
+  s.eval_every = 250;
+  // Agent training on both cores: one model replica per core, 1.42x the iterations per second
+  // of one worker on this idle machine (`emnav bench train --workers 1,2`, agent/README.md).
+  s.train.workers = 2;
+  // Not in the paper: the action scores also see where each direction lies among the others,
+  // for "take the leftmost way" (agent/candidate_arrangement.h). First moves right when the
+  // answer tells neighbours apart by side: 57-69 % -> 71-80 %, and 35-41 % -> 76-82 % after
+  // "turn around"; NDH progress best 3.62 / 3.65 m (seeds 1 / 2) against 3.65 / 3.04
+  // (agent/README.md "Tuning, round 4").
+  s.train.model.candidate_context = true;
+  return s;
+}
+
 struct DemoOptions {
   std::string out = "emnav-demo";
   // 60 rather than the example of 24: with 18 train houses the agent and the view CNN
@@ -31,42 +61,56 @@ struct DemoOptions {
   // with 48, same features and training; notes in agent/README.md), and 6 val_unseen houses
   // make the val_unseen figures less noisy than 3. Costs about 2 more minutes.
   int houses = 60;
-  std::uint64_t seed = 1;
-  // 3000 rather than 2250: with the texts of round 6 the NDH figure still rose at 2250
-  // (best val_unseen progress 4.25 / 4.23 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
-  // "Tuning, round 6"). Costs about 3 more minutes.
-  int iterations = 3000;
-  // The last answer rather than the whole dialog: the oracle answers from where the navigator
-  // stands, so older answers describe routes from elsewhere, and with them the agent learnt
-  // to follow late answers badly (val_unseen NDH after 1500 iterations: 1.45 m with `all`,
-  // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
-  // which pays for the longer run.
-  std::string ndh_inputs = "t0,ai";
-  // The learning rate decays linearly to this fraction of its start over the run, so that the
-  // last evaluations do not swing as much (agent/README.md "Tuning, round 3").
-  double lr_final = 0.1;
-  int eval_every = 250;
-  int batch_size = 32;
-  std::string preset = "small";
+  std::uint64_t seed = 1;  // of every stage
+  // The training stage: its iterations, evaluations, learning rate, sizes, workers, ... (the
+  // flags below set some; runDemo adds the inputs and the rest).
+  agent::RunSpec run = demoTraining();
   std::string view_size = "64x48";
   int vision_epochs = -1;  // -1: the features stage's default
   int threads = 2;        // rendering
   int torch_threads = 1;  // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
-  // Agent training on both cores: one model replica per core, 1.42x the iterations per second
-  // of one worker on this idle machine (`emnav bench train --workers 1,2`, agent/README.md).
-  int workers = 2;
-  // Not in the paper: the action scores also see where each direction lies among the others,
-  // for "take the leftmost way" (agent/candidate_arrangement.h). First moves right when the
-  // answer tells neighbours apart by side: 57-69 % -> 71-80 %, and 35-41 % -> 76-82 % after
-  // "turn around"; NDH progress best 3.62 / 3.65 m (seeds 1 / 2) against 3.65 / 3.04
-  // (agent/README.md "Tuning, round 4").
-  bool candidate_context = true;
   // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
   // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
   // 0.367; agent/README.md "Tuning, round 3").
   int vln_per_house = 20, ndh_per_house = 8;
   bool force = false;
 };
+
+// The demo's options, once: the key in DIR/config.json and the flag (config_flags.h).
+template <class V>
+void visitFields(V& v, DemoOptions& o) {
+  using agent::Flag;
+  agent::RunSpec& run = o.run;
+  v("out", o.out, Flag("--out", "output folder"));
+  v("houses", o.houses,
+    Flag("--houses", "houses to generate (a tenth each, at least 3, for val_unseen and test; 60: 48/6/6)")
+        .range(3, 10000));
+  v("seed", o.seed, Flag("--seed", "seed of every stage"));
+  v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
+  v("eval_every", run.eval_every,
+    Flag("--eval-every", "evaluate (and keep the best checkpoint) every N iterations").positive());
+  v("ndh_inputs", run.ndh_inputs,
+    Flag("--ndh-inputs", "dialog parts the agent reads (`emnav train --ndh-inputs`)").choices(agent::ndhInputsNames()));
+  v("lr_final", run.train.learner.lr_final_fraction,
+    Flag("--lr-final", "learning rate at the last iteration, as a fraction of the first (1 = constant)")
+        .range(1e-6, 1.0));
+  v("batch_size", run.train.batch_size, Flag("--batch-size", "episodes per iteration").positive());
+  v("preset", run.train.model.preset, Flag("--preset", "model size").choices({"small", "paper"}));
+  v("view_size", o.view_size, Flag("--view-size", "size of each of the 36 rendered views (WxH)"));
+  v("vision_epochs", o.vision_epochs, Flag("--vision-epochs", "view CNN pre-training epochs (-1: the default)"));
+  v("vln_per_house", o.vln_per_house, Flag("--vln-per-house", "VLN paths per house").positive());
+  v("ndh_per_house", o.ndh_per_house, Flag("--ndh-per-house", "NDH dialogs per house").positive());
+  v("threads", o.threads, Flag("--threads", "rendering threads").positive());
+  v("torch_threads", o.torch_threads,
+    Flag("--torch-threads", "LibTorch threads (CNN pre-training, agent training)").positive());
+  v("workers", run.train.workers,
+    Flag("--workers", "agent training: data-parallel worker threads (each a model replica)").positive());
+  v("candidate_context", run.train.model.candidate_context,
+    Flag("--candidate-context,!--no-candidate-context",
+         "on by default: action scores see each direction's left/right neighbours (not in the paper; "
+         "--no-candidate-context gives the paper's scores)"));
+  v("force", o.force, Flag("--force", "redo every stage"));
+}
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -178,23 +222,17 @@ void runDemo(const DemoOptions& o) {
   // 4. Training.
   banner(4, "training MT-RCM + EnvAg on VLN and NDH");
   t0 = Clock::now();
-  agent::RunSpec spec;
+  agent::RunSpec spec = o.run;
   spec.houses = houses;
   spec.tasks = tasks;
   spec.features = feats.features;
-  spec.train.model = agent::ModelConfig::fromPreset(o.preset);
-  spec.train.model.env_loss = agent::EnvLoss::kAgnostic;
-  spec.train.model.candidate_context = o.candidate_context;
-  spec.train.batch_size = o.batch_size;
+  // What the demo's flags decide besides the fields they set.
+  spec.train.model.applyPreset(spec.train.model.preset);
   spec.train.seed = o.seed;
   spec.train.threads = o.torch_threads;
-  spec.train.workers = o.workers;
-  spec.iterations = o.iterations;
-  spec.train.learner.lr_final_fraction = o.lr_final;
-  spec.train.learner.lr_decay_iterations = o.lr_final < 1 ? o.iterations : 0;
-  spec.ndh_inputs = o.ndh_inputs;
-  spec.eval_every = std::min(o.eval_every, o.iterations);
-  spec.checkpoint_every = std::max(1, std::min(100, o.iterations));
+  spec.train.learner.lr_decay_iterations = spec.train.learner.lr_final_fraction < 1 ? spec.iterations : 0;
+  spec.eval_every = std::min(spec.eval_every, spec.iterations);
+  spec.checkpoint_every = std::max(1, std::min(100, spec.iterations));
   const fs::path run = dir / "run";
   const nlohmann::json run_args = agent::toJson(spec);
   const bool run_done = !upstream_changed && stages.upToDate("run", run_args, run / "config.json");
@@ -267,11 +305,7 @@ void runDemo(const DemoOptions& o) {
                       {"metrics", (run / "metrics.jsonl").string()}};
   summary["run"] = run_args;
   writeJsonAtomic(dir / "summary.json", summary);
-  writeConfig(dir, "demo",
-              {{"out", o.out}, {"houses", o.houses}, {"seed", o.seed}, {"iterations", o.iterations},
-               {"eval_every", o.eval_every}, {"ndh_inputs", o.ndh_inputs}, {"lr_final", o.lr_final}, {"batch_size", o.batch_size}, {"preset", o.preset},
-               {"view_size", o.view_size}, {"vision_epochs", o.vision_epochs}, {"threads", o.threads}, {"torch_threads", o.torch_threads}, {"workers", o.workers}, {"candidate_context", o.candidate_context},
-               {"vln_per_house", o.vln_per_house}, {"ndh_per_house", o.ndh_per_house}});
+  writeConfig(dir, "demo", agent::fieldsToJson(o));
 
   std::printf("\ntime: houses %.0f s, tasks %.0f s, features %.0f s, training %.0f s, evaluation %.0f s, total %.0f s\n",
               timings["houses"].get<double>(), timings["tasks"].get<double>(), timings["features"].get<double>(),
@@ -289,39 +323,7 @@ void addDemoCommand(CLI::App& app) {
       "demo", "The main job: generate houses, nav graphs, renders and view features, VLN and NDH tasks; train the "
               "multitask environment-agnostic agent; evaluate it against the random and shortest-path agents; "
               "print the table and write DIR/summary.json. Work already done is reused.");
-  c->add_option("--out", o->out, "output folder")->capture_default_str();
-  c->add_option("--houses", o->houses, "houses to generate (a tenth each, at least 3, for val_unseen and test; 60: 48/6/6)")
-      ->check(CLI::Range(3, 10000))
-      ->capture_default_str();
-  c->add_option("--seed", o->seed, "seed of every stage")->capture_default_str();
-  c->add_option("--iterations", o->iterations, "training iterations")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--eval-every", o->eval_every, "evaluate (and keep the best checkpoint) every N iterations")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_option("--ndh-inputs", o->ndh_inputs, "dialog parts the agent reads (`emnav train --ndh-inputs`)")
-      ->check(CLI::IsMember({"t0", "t0,ai", "t0,ai,qi", "all"}))
-      ->capture_default_str();
-  c->add_option("--lr-final", o->lr_final, "learning rate at the last iteration, as a fraction of the first (1 = constant)")
-      ->check(CLI::Range(1e-6, 1.0))
-      ->capture_default_str();
-  c->add_option("--batch-size", o->batch_size, "episodes per iteration")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--preset", o->preset, "model size")->check(CLI::IsMember({"small", "paper"}))->capture_default_str();
-  c->add_option("--view-size", o->view_size, "size of each of the 36 rendered views (WxH)")->capture_default_str();
-  c->add_option("--vision-epochs", o->vision_epochs, "view CNN pre-training epochs (-1: the default)")
-      ->capture_default_str();
-  c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--ndh-per-house", o->ndh_per_house, "NDH dialogs per house")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--threads", o->threads, "rendering threads")->check(CLI::PositiveNumber)->capture_default_str();
-  c->add_option("--torch-threads", o->torch_threads, "LibTorch threads (CNN pre-training, agent training)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_option("--workers", o->workers, "agent training: data-parallel worker threads (each a model replica)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  c->add_flag("--candidate-context,!--no-candidate-context", o->candidate_context,
-              "on by default: action scores see each direction's left/right neighbours (not in the paper; "
-              "--no-candidate-context gives the paper's scores)");
-  c->add_flag("--force", o->force, "redo every stage");
+  addFlags(*c, *o);
   c->callback([o] { runDemo(*o); });
 }
 

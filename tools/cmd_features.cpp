@@ -4,6 +4,7 @@
 #include "assets/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/config_flags.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -90,33 +91,7 @@ void addFeaturesCommand(CLI::App& app) {
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
       ->required();
   cmd->add_option("--out", o->out, "output folder (replaced)")->required();
-  auto& c = o->cfg;
-  cmd->add_option("--width", c.net.width, "view width (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
-  cmd->add_option("--height", c.net.height, "view height (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
-  cmd->add_option("--feature-dim", c.net.feature_dim, "feature size per view")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--epochs", c.epochs, "pre-training epochs")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--views-per-node", c.views_per_node, "random views of each train node per epoch (36 = all)")
-      ->check(CLI::Range(1, 36))
-      ->capture_default_str();
-  cmd->add_option("--color-jitter", c.color_jitter,
-                  "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
-      ->check(CLI::Range(0.0, 0.95))
-      ->capture_default_str();
-  cmd->add_option("--view-room-weight", c.view_room_weight,
-                  "pre-training weight of the room types each view sees, through doors too (0 = off; agent/README.md)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", c.seed, "random seed (initialisation, sampling)")->capture_default_str();
-  cmd->add_option("--threads", c.threads, "render threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--torch-threads", c.torch_threads,
-                  "CNN threads; 1 is fastest when the cores are shared (OpenMP spin-waits), 2 can pay on an idle "
-                  "machine or with OMP_WAIT_POLICY=passive")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  addFlags(*cmd, o->cfg);
   cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
   cmd->callback([o] { runFeatures(*o); });

@@ -11,7 +11,6 @@
 #include "tools/commands.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace emnav::tools {
 namespace {
@@ -23,15 +22,6 @@ struct RolloutOptions {
   std::uint64_t seed = 1;
   bool continuous = false, no_gif = false;
 };
-
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
 
 void runRollout(const RolloutOptions& o) {
   const int given = int(!o.run.empty()) + int(!o.baseline.empty()) + int(!o.predictions.empty());
