@@ -1,10 +1,12 @@
 #include "agent/training_run.h"
 
+#include "agent/best_checkpoints.h"
 #include "agent/graph_environment.h"
-#include "agent/json_fields.h"
+#include "agent/run_dir.h"
 #include "agent/runtime.h"
 #include "agent/task_episodes.h"
 #include "agent/trainer.h"
+#include "agent/training_pool.h"
 #include "assets/atomic_file.h"
 #include "assets/error.h"
 #include "assets/progress.h"
@@ -20,7 +22,6 @@
 #include <cstdio>
 #include <mutex>
 #include <set>
-#include <sstream>
 
 namespace fs = std::filesystem;
 
@@ -86,7 +87,7 @@ fs::path taskFilePath(const fs::path& dir, Task t, const std::string& split) {
 }  // namespace
 
 RunSpec readRunSpec(const fs::path& run_dir) {
-  const fs::path config_file = run_dir / "config.json";
+  const fs::path config_file = RunDir(run_dir).configFile();
   std::error_code ec;
   if (!fs::is_regular_file(config_file, ec)) throw Error(config_file.string(), "not a training run (no config.json)");
   return runSpecFromJson(readJson(config_file), config_file.string());
@@ -333,60 +334,149 @@ Decoded decode(Trainer& trainer, RunWorld& w, const Slice& s, const std::string&
 
 sim::TaskKind kindOf(Task t) { return t == Task::kVln ? sim::TaskKind::kVLN : sim::TaskKind::kNDH; }
 
-// The value a best checkpoint is chosen by: SPL for VLN, goal progress for NDH.
-double selectionMetric(Task t, const nlohmann::json& metrics) {
-  return metrics.value(t == Task::kVln ? "spl" : "progress", 0.0);
-}
-
-std::vector<nlohmann::json> readJsonLines(const fs::path& file) {
-  std::vector<nlohmann::json> out;
-  std::error_code ec;
-  if (!fs::exists(file, ec)) return out;
-  std::istringstream is(readFile(file));
-  std::string line;
-  for (int n = 1; std::getline(is, line); ++n) {
-    if (line.empty()) continue;
-    try {
-      out.push_back(nlohmann::json::parse(line));
-    } catch (const nlohmann::json::exception& e) {
-      throw Error(file.string(), "line " + std::to_string(n) + ": " + e.what());
-    }
-  }
-  return out;
-}
-
-void writeJsonLines(const fs::path& file, const std::vector<nlohmann::json>& lines) {
-  std::string text;
-  for (const auto& l : lines) text += l.dump() + "\n";
-  writeFileAtomic(file, text);
-}
-
 fs::path absolutePath(const fs::path& p) { return p.empty() ? p : fs::absolute(p).lexically_normal(); }
-
-// Keys that may change when a run is resumed: they do not affect the parameters.
-nlohmann::json resumeComparable(const RunSpec& s) {
-  nlohmann::json j = toJson(s);
-  for (const char* k : {"iterations", "eval_every", "checkpoint_every", "log_every", "progress"}) j.erase(k);
-  j["train"].erase("threads");
-  return j.flatten();
-}
-
-void checkResumable(const RunSpec& stored, const RunSpec& now, const fs::path& config_file) {
-  const auto a = resumeComparable(stored), b = resumeComparable(now);
-  for (auto it = b.begin(); it != b.end(); ++it) {
-    auto o = a.find(it.key());
-    if (o == a.end() || *o != it.value())
-      throw Error(config_file.string(), "--resume: '" + it.key() + "' is " + (o == a.end() ? "absent" : o->dump()) +
-                                            " in the run but " + it.value().dump() + " now");
-  }
-  for (auto it = a.begin(); it != a.end(); ++it)
-    if (!b.contains(it.key())) throw Error(config_file.string(), "--resume: '" + it.key() + "' is absent now");
-}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
+}
+
+// The spec as the run stores it: checked, with absolute paths.
+RunSpec checkedSpec(const RunSpec& in) {
+  validate(in, "run spec");
+  RunSpec spec = in;
+  spec.houses = absolutePath(spec.houses), spec.tasks = absolutePath(spec.tasks), spec.features = absolutePath(spec.features);
+  spec.vision_model = absolutePath(spec.vision_model), spec.view_images = absolutePath(spec.view_images);
+  return spec;
+}
+
+// agent/README.md "Fine-tuning the CNN with the policy": the model loads the CNN from
+// vision_model, the environment adds the views' images.
+void useFinetunedVision(RunSpec& spec) {
+  std::error_code ec;
+  if (!fs::is_regular_file(spec.vision_model, ec))
+    throw Error(spec.vision_model.string(), "--vision: no such CNN file (`emnav features` OUT/vision.pt)");
+  spec.train.model.finetune_vision = true;
+  spec.train.model.vision_model = spec.vision_model.string();
+}
+
+// The run's vocabulary: per task the tokens of its train texts, as the agent reads them.
+Vocabulary runVocabulary(const RunWorld& w, const RunSpec& spec) {
+  const TextOptions text = textOptions(spec);
+  std::vector<std::vector<std::string>> texts[kNumTasks];
+  for (const auto& s : w.train)
+    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, text));
+  return buildRunVocabulary(texts[0], texts[1], spec.vocab_min_count);
+}
+
+// Train episodes carry their house's label; evaluation episodes label unknown houses 0.
+void makeRunEpisodes(RunWorld& w, const Vocabulary& vocab, const RunSpec& spec) {
+  const TextOptions text = textOptions(spec);
+  for (auto& s : w.train) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text);
+  for (auto& s : w.eval) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text, 0);
+}
+
+std::vector<TrainEpisodes> trainEpisodes(const RunWorld& w) {
+  std::vector<TrainEpisodes> out;
+  for (const auto& s : w.train) out.push_back({s.task, s.file.string(), &s.episodes});
+  return out;
+}
+
+nlohmann::json runInfo(const BlasInfo& blas, const RunWorld& w, const Vocabulary& vocab, const Trainer& trainer,
+                       const std::vector<Episode>& pool) {
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& s : w.train) counts[taskName(s.task)]["train"] = s.episodes.size();
+  for (const auto& s : w.eval) counts[taskName(s.task)][s.split] = s.episodes.size();
+  return {{"blas", blas.library},       {"blas_kind", blas.kind},
+          {"blas_gflops", blas.gflops}, {"threads", blas.threads},
+          {"glibc_tunables", glibcTunables()}, {"train_houses", w.train_houses},
+          {"vocab_size", vocab.size()}, {"parameters", trainer.numParameters()},
+          {"training_pool", poolCounts(pool)}, {"episodes", counts}};
+}
+
+// What a training run holds while it trains.
+struct Training {
+  RunWorld& world;
+  RunDir& dir;
+  Trainer& trainer;
+  BestCheckpoints& best;
+  RunSummary& summary;
+};
+
+// Greedy decoding of every eval slice at iteration `it`: predictions, metrics.jsonl lines and
+// the best checkpoints.
+void evaluateAt(Training& t, std::int64_t it) {
+  std::vector<nlohmann::json> lines;
+  for (const auto& s : t.world.eval) {
+    const std::string task = taskName(s.task);
+    const fs::path pred_file = t.dir.predictionFile(s.split, task, it);
+    Decoded d = decode(t.trainer, t.world, s, pred_file.string());
+    sim::writePredictions(pred_file, d.predictions, kindOf(s.task));
+    nlohmann::json m = sim::reportToJson(d.report, false);
+    lines.push_back(
+        {{"iteration", it}, {"split", s.split}, {"task", task}, {"metrics", m}, {"predictions", pred_file.string()}});
+    t.summary.last_metrics[s.split][task] = m;
+    t.best.consider(s.split, s.task, m, [&](const fs::path& f) { t.trainer.save(f); });
+  }
+  t.dir.appendMetrics(lines);
+}
+
+nlohmann::json trainLine(const IterationStats& s, double secs, double eps) {
+  return {{"iteration", s.iteration},
+          {"loss", s.loss},
+          {"bc_loss", s.bc_loss},
+          {"sampled_bc_loss", s.sampled_bc_loss},
+          {"pg_loss", s.pg_loss},
+          {"value_loss", s.value_loss},
+          {"env_loss", s.env_loss},
+          {"env_accuracy", s.env_accuracy},
+          {"entropy", s.entropy},
+          {"mean_reward", s.mean_reward},
+          {"episodes", s.episodes},
+          {"steps", s.steps},
+          {"ms_per_iteration", 1000 * secs},
+          {"actor_ms", 1000 * s.actor_seconds},
+          {"learner_ms", 1000 * s.learner_seconds},
+          {"episodes_per_second", eps}};
+}
+
+// The progress bar's status: smoothed loss, speed and the last evaluation on the selection split.
+std::string statusLine(const Training& t, double loss, double eps) {
+  const std::string& split = t.best.split();
+  std::string st = "loss " + fmt("%.3f", loss) + ", " + fmt("%.1f", eps) + " ep/s";
+  if (t.summary.last_metrics.contains(split))
+    for (const auto& [task, m] : t.summary.last_metrics[split].items())
+      st += task == "vln" ? ", " + split + " SPL " + fmt("%.2f", m.value("spl", 0.0))
+                          : ", " + split + " progress " + fmt("%.2f", m.value("progress", 0.0));
+  return st;
+}
+
+// Iterations up to spec.iterations, logging every log_every, evaluating every eval_every and
+// writing last.pt every checkpoint_every (all three at the last iteration too).
+void trainIterations(Training& t, const RunSpec& spec) {
+  const std::int64_t first = t.trainer.iteration();
+  Progress bar("train", std::size_t(std::max<std::int64_t>(0, spec.iterations - first)), spec.progress);
+  double loss_avg = NAN;
+  std::int64_t it = first;
+  while (it < spec.iterations) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const IterationStats s = t.trainer.iterate();
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    it = s.iteration;
+    loss_avg = std::isnan(loss_avg) ? s.loss : 0.9 * loss_avg + 0.1 * s.loss;
+    const double eps = s.episodes / std::max(secs, 1e-9);
+    if (spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations))
+      t.dir.appendTrain(trainLine(s, secs, eps));
+    if (spec.eval_every > 0 && !t.world.eval.empty() && (it % spec.eval_every == 0 || it == spec.iterations))
+      evaluateAt(t, it);
+    // After the evaluation, so that a resumed run knows the best checkpoints up to here.
+    if ((spec.checkpoint_every > 0 && it % spec.checkpoint_every == 0) || it == spec.iterations)
+      t.trainer.save(t.dir.lastCheckpoint());
+    bar.setStatus(statusLine(t, loss_avg, eps));
+    bar.tick();
+  }
+  bar.finish();
 }
 
 }  // namespace
@@ -396,196 +486,41 @@ std::string fmt(const char* f, double v) {
 
 RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume) {
   const auto t_start = std::chrono::steady_clock::now();
-  validate(spec_in, "run spec");
-  RunSpec spec = spec_in;
-  spec.houses = absolutePath(spec.houses), spec.tasks = absolutePath(spec.tasks), spec.features = absolutePath(spec.features);
-  spec.vision_model = absolutePath(spec.vision_model), spec.view_images = absolutePath(spec.view_images);
-  const fs::path config_file = run_dir / "config.json", ckpt_dir = run_dir / "checkpoints";
-  const fs::path last = ckpt_dir / "last.pt";
-  std::error_code ec;
-  if (resume) {
-    if (!fs::is_regular_file(config_file, ec))
-      throw Error(config_file.string(), "--resume: not a training run (no config.json)");
-    if (!fs::is_regular_file(last, ec)) throw Error(last.string(), "--resume: no checkpoint to resume from");
-  } else if (fs::exists(config_file, ec)) {
-    throw Error(run_dir.string(), "already holds a training run (config.json): pass --resume to continue it, or "
-                                  "choose another --out");
-  }
-  if (spec.finetune_vision) {
-    // agent/README.md "Fine-tuning the CNN with the policy": the model loads the CNN from
-    // vision_model, the environment adds the views' images.
-    if (!fs::is_regular_file(spec.vision_model, ec))
-      throw Error(spec.vision_model.string(), "--vision: no such CNN file (`emnav features` OUT/vision.pt)");
-    spec.train.model.finetune_vision = true;
-    spec.train.model.vision_model = spec.vision_model.string();
-  }
+  RunSpec spec = checkedSpec(spec_in);
+  RunDir dir(run_dir);
+  dir.checkStart(resume);
+  if (spec.finetune_vision) useFinetunedVision(spec);
 
   // Everything is read and checked before anything is written.
   RunWorld w = loadWorld(spec, true, spec.eval_splits);
-  const TextOptions text = textOptions(spec);
-  std::vector<std::vector<std::string>> texts[kNumTasks];
-  for (const auto& s : w.train)
-    for (const auto& t : s.tasks) texts[int(s.task)].push_back(taskTokens(t, text));
-  const Vocabulary vocab = buildRunVocabulary(texts[0], texts[1], spec.vocab_min_count);
-
+  const Vocabulary vocab = runVocabulary(w, spec);
   spec.train.model.vocab_size = vocab.size();
   spec.train.model.feature_dim = w.set->featureDim();
   spec.train.model.num_houses = int(w.train_houses.size());
-
-  for (auto& s : w.train) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text);
-  for (auto& s : w.eval) s.episodes = makeEpisodes(s.tasks, s.offset, vocab, w.house_ids, text, 0);
-
-  std::vector<Episode> pool;
-  if (spec.total_paths > 0) {
-    const MixtureCounts counts = mixtureCounts(spec.vln_fraction, spec.total_paths);
-    for (Task t : {Task::kVln, Task::kNdh}) {
-      const int want = t == Task::kVln ? counts.vln : counts.ndh;
-      const Slice* s = nullptr;
-      for (const auto& x : w.train)
-        if (x.task == t) s = &x;
-      if (!s) {
-        if (want > 0)
-          throw Error("--vln-fraction", "the mixture asks for " + std::to_string(want) + " " + taskName(t) +
-                                            " episodes but --task does not include " + taskName(t));
-        continue;
-      }
-      for (std::size_t i : sampleWithoutReplacement(s->episodes.size(), want, spec.train.seed * 31 + int(t),
-                                                    s->file.string()))
-        pool.push_back(s->episodes[i]);
-    }
-  } else {
-    for (const auto& s : w.train) pool.insert(pool.end(), s.episodes.begin(), s.episodes.end());
-  }
-  if (pool.empty()) throw Error("run spec", "no training episodes selected");
-
-  std::vector<nlohmann::json> metrics_lines, train_lines;
-  if (resume) {
-    const RunSpec stored = runSpecFromJson(readJson(config_file), config_file.string());
-    checkResumable(stored, spec, config_file);
-    const fs::path vocab_file = run_dir / "vocab.json";
-    const Vocabulary saved = Vocabulary::fromJson(readJson(vocab_file), vocab_file.string());
-    if (saved.words() != vocab.words())
-      throw Error(vocab_file.string(), "--resume: the training text gives a different vocabulary (" +
-                                           std::to_string(vocab.size()) + " tokens vs " + std::to_string(saved.size()) +
-                                           " saved): the task files changed");
-  }
+  makeRunEpisodes(w, vocab, spec);
+  const std::vector<Episode> pool = trainingPool(trainEpisodes(w), spec);
+  if (resume) dir.checkResumable(spec, vocab);
 
   // After the input checks, so that a bad input gives one line (the BLAS check may warn).
   const BlasInfo blas = configureTorch(spec.train.threads);
   tuneAllocator(AllocatorTuning::kKeepHeap);
   Trainer trainer(spec.train, pool, w.factory());
   if (resume) {
-    trainer.load(last);
-    // Lines logged after the checkpoint belong to iterations that run again.
-    auto keep = [&](const fs::path& f) {
-      std::vector<nlohmann::json> out;
-      for (auto& l : readJsonLines(f))
-        if (l.value("iteration", std::int64_t(0)) <= trainer.iteration()) out.push_back(std::move(l));
-      return out;
-    };
-    metrics_lines = keep(run_dir / "metrics.jsonl");
-    train_lines = keep(run_dir / "train.jsonl");
+    trainer.load(dir.lastCheckpoint());
+    dir.keepLogsUpTo(trainer.iteration());
   }
+  dir.write(spec, vocab, runInfo(blas, w, vocab, trainer, pool));
 
-  fs::create_directories(ckpt_dir);
-  fs::create_directories(run_dir / "predictions");
-  writeJsonAtomic(config_file, toJson(spec));
-  writeJsonAtomic(run_dir / "vocab.json", vocab.toJson());
-  {
-    nlohmann::json counts = nlohmann::json::object();
-    for (const auto& s : w.train) counts[taskName(s.task)]["train"] = s.episodes.size();
-    for (const auto& s : w.eval) counts[taskName(s.task)][s.split] = s.episodes.size();
-    nlohmann::json pool_counts = {{"vln", 0}, {"ndh", 0}};
-    for (const auto& e : pool) pool_counts[taskName(e.task)] = pool_counts[taskName(e.task)].get<int>() + 1;
-    writeJsonAtomic(run_dir / "run_info.json",
-                    {{"blas", blas.library}, {"blas_kind", blas.kind}, {"blas_gflops", blas.gflops},
-                     {"threads", blas.threads}, {"glibc_tunables", glibcTunables()},
-                     {"train_houses", w.train_houses}, {"vocab_size", vocab.size()},
-                     {"parameters", trainer.numParameters()}, {"training_pool", pool_counts}, {"episodes", counts}});
-  }
-  writeJsonLines(run_dir / "metrics.jsonl", metrics_lines);
-  writeJsonLines(run_dir / "train.jsonl", train_lines);
-
-  // Best checkpoints are chosen on val_unseen (else the last evaluated split).
-  const std::string select_split =
-      std::find(spec.eval_splits.begin(), spec.eval_splits.end(), "val_unseen") != spec.eval_splits.end()
-          ? "val_unseen"
-          : spec.eval_splits.empty() ? "" : spec.eval_splits.back();
-  std::map<std::string, double> best_value;
+  BestCheckpoints best(spec.eval_splits, dir);
   RunSummary summary;
-  for (const auto& l : metrics_lines) {
-    if (l.value("split", "") != select_split) continue;
-    const std::string task = l.value("task", "");
-    const double v = selectionMetric(parseTask(task), l.at("metrics"));
-    if (!best_value.count(task) || v > best_value[task]) best_value[task] = v;
-    summary.last_metrics[l.value("split", "")][task] = l.at("metrics");
-  }
-  for (const auto& [task, v] : best_value) {
-    const fs::path p = ckpt_dir / ("best_" + task + ".pt");
-    if (fs::exists(p, ec)) summary.best[task] = p;
-  }
-
-  auto evaluate = [&](std::int64_t it) {
-    for (const auto& s : w.eval) {
-      const std::string task = taskName(s.task);
-      const fs::path pred_file = run_dir / "predictions" / (s.split + "_" + task + "_" + std::to_string(it) + ".json");
-      Decoded d = decode(trainer, w, s, pred_file.string());
-      sim::writePredictions(pred_file, d.predictions, kindOf(s.task));
-      nlohmann::json m = sim::reportToJson(d.report, false);
-      metrics_lines.push_back(
-          {{"iteration", it}, {"split", s.split}, {"task", task}, {"metrics", m}, {"predictions", pred_file.string()}});
-      summary.last_metrics[s.split][task] = m;
-      if (s.split == select_split) {
-        const double v = selectionMetric(s.task, m);
-        if (!best_value.count(task) || v > best_value[task]) {
-          best_value[task] = v;
-          const fs::path p = ckpt_dir / ("best_" + task + ".pt");
-          trainer.save(p);
-          summary.best[task] = p;
-        }
-      }
-    }
-    writeJsonLines(run_dir / "metrics.jsonl", metrics_lines);
-  };
-  auto status = [&](double loss, double eps) {
-    std::string st = "loss " + fmt("%.3f", loss) + ", " + fmt("%.1f", eps) + " ep/s";
-    if (summary.last_metrics.contains(select_split))
-      for (const auto& [task, m] : summary.last_metrics[select_split].items())
-        st += task == "vln" ? ", " + select_split + " SPL " + fmt("%.2f", m.value("spl", 0.0))
-                            : ", " + select_split + " progress " + fmt("%.2f", m.value("progress", 0.0));
-    return st;
-  };
-
-  const std::int64_t first = trainer.iteration();
-  Progress bar("train", std::size_t(std::max<std::int64_t>(0, spec.iterations - first)), spec.progress);
-  double loss_avg = NAN;
-  std::int64_t it = first;
-  while (it < spec.iterations) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const IterationStats s = trainer.iterate();
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    it = s.iteration;
-    loss_avg = std::isnan(loss_avg) ? s.loss : 0.9 * loss_avg + 0.1 * s.loss;
-    const double eps = s.episodes / std::max(secs, 1e-9);
-    if (spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations)) {
-      train_lines.push_back({{"iteration", it},         {"loss", s.loss},
-                             {"bc_loss", s.bc_loss}, {"sampled_bc_loss", s.sampled_bc_loss},    {"pg_loss", s.pg_loss},
-                             {"value_loss", s.value_loss}, {"env_loss", s.env_loss},
-                             {"env_accuracy", s.env_accuracy}, {"entropy", s.entropy},
-                             {"mean_reward", s.mean_reward}, {"episodes", s.episodes},
-                             {"steps", s.steps},        {"ms_per_iteration", 1000 * secs},
-                             {"actor_ms", 1000 * s.actor_seconds}, {"learner_ms", 1000 * s.learner_seconds},
-                             {"episodes_per_second", eps}});
-      writeJsonLines(run_dir / "train.jsonl", train_lines);
-    }
-    if (spec.eval_every > 0 && !w.eval.empty() && (it % spec.eval_every == 0 || it == spec.iterations)) evaluate(it);
-    // After the evaluation, so that a resumed run knows the best checkpoints up to here.
-    if ((spec.checkpoint_every > 0 && it % spec.checkpoint_every == 0) || it == spec.iterations) trainer.save(last);
-    bar.setStatus(status(loss_avg, eps));
-    bar.tick();
-  }
-  bar.finish();
-  if (!fs::exists(last, ec)) trainer.save(last);  // iterations == 0: the initial parameters
+  best.restore(dir.metricsLog());
+  for (const auto& l : dir.metricsLog())  // the status line shows a resumed run's evaluations so far
+    if (l.value("split", "") == best.split()) summary.last_metrics[best.split()][l.value("task", "")] = l.at("metrics");
+  Training t{w, dir, trainer, best, summary};
+  trainIterations(t, spec);
+  std::error_code ec;
+  if (!fs::exists(dir.lastCheckpoint(), ec)) trainer.save(dir.lastCheckpoint());  // iterations == 0: the initial parameters
+  summary.best = best.files();
   summary.iterations = trainer.iteration();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return summary;
@@ -608,7 +543,7 @@ OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& split
   OpenedRun r;
   r.spec = readRunSpec(run_dir);
   const RunSpec& spec = r.spec;
-  const fs::path vocab_file = run_dir / "vocab.json";
+  const fs::path vocab_file = RunDir(run_dir).vocabFile();
   const Vocabulary vocab = Vocabulary::fromJson(readJson(vocab_file), vocab_file.string());
   if (vocab.size() != spec.train.model.vocab_size)
     throw Error(vocab_file.string(), "has " + std::to_string(vocab.size()) + " tokens but the model was built for " +
@@ -637,13 +572,13 @@ OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& split
 // "best" = best_<task>.pt (last.pt when no evaluation ran during training), "last", or a file.
 fs::path resolveCheckpoint(const fs::path& run_dir, const std::string& checkpoint, Task task) {
   std::error_code ec;
-  const fs::path ckpt_dir = run_dir / "checkpoints";
+  const RunDir dir(run_dir);
   fs::path f;
   if (checkpoint == "best") {
-    f = ckpt_dir / (std::string("best_") + taskName(task) + ".pt");
-    if (!fs::exists(f, ec)) f = ckpt_dir / "last.pt";
+    f = dir.bestCheckpoint(taskName(task));
+    if (!fs::exists(f, ec)) f = dir.lastCheckpoint();
   } else if (checkpoint == "last") {
-    f = ckpt_dir / "last.pt";
+    f = dir.lastCheckpoint();
   } else {
     f = checkpoint;
   }

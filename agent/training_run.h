@@ -12,8 +12,9 @@
 // else the planner's: mixed supervision); evaluation scores NDH against the planner path and
 // the goal region. Evaluations run every eval_every iterations and at the end, then last.pt is
 // written (every checkpoint_every and at the end); a resumed run drops log lines after its
-// checkpoint, so that the logs equal an uninterrupted run's.
-// Plain header: tools/ includes it.
+// checkpoint, so that the logs equal an uninterrupted run's. trainRun composes run_dir.h (the
+// folder, its logs, resuming), training_pool.h (the episodes trained on) and
+// best_checkpoints.h. Plain header: tools/ includes it.
 #pragma once
 
 #include "agent/config.h"

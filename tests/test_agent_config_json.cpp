@@ -7,15 +7,16 @@
 #include "agent/training_run.h"
 #include "agent/vision_config.h"
 #include "assets/error.h"
+#include "tests/support/error_of.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
-#include <functional>
 #include <string>
 
 using namespace emnav;
 using namespace emnav::agent;
+using emnav::test::errorOf;
 using nlohmann::json;
 
 namespace {
@@ -297,15 +298,6 @@ VisionTrainConfig nonDefaultVision() {
   c.color_jitter = 0.5, c.object_min_fraction = 0.02, c.room_view_min_fraction = 0.1;
   c.depth_weight = 0.5, c.object_weight = 2, c.room_weight = 0, c.view_room_weight = 1;
   return c;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(no error)";
 }
 
 }  // namespace

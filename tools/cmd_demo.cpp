@@ -6,6 +6,7 @@
 //   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
 //   DIR/summary.json  agent vs random vs shortest on val_seen and val_unseen, both tasks
 // The first two stages run the very subcommands a user would (same code, same outputs).
+#include "agent/run_dir.h"
 #include "agent/training_run.h"
 #include "agent/vision_features.h"
 #include "assets/atomic_file.h"
@@ -241,7 +242,8 @@ void runDemo(const DemoOptions& o) {
     std::printf("reusing %s\n", run.c_str());
   } else {
     // Same inputs as a run that was interrupted: continue it; otherwise start afresh.
-    const bool resume = !upstream_changed && stages.upToDate("run_started", run_args, run / "checkpoints" / "last.pt");
+    const bool resume =
+        !upstream_changed && stages.upToDate("run_started", run_args, agent::RunDir(run).lastCheckpoint());
     if (!resume && fs::exists(run)) fs::remove_all(run);
     stages.record("run_started", run_args);
     trained = agent::trainRun(spec, run, resume);
