@@ -26,7 +26,9 @@ class RunDir {
   std::filesystem::path vocabFile() const { return root_ / "vocab.json"; }
   std::filesystem::path checkpointDir() const { return root_ / "checkpoints"; }
   std::filesystem::path lastCheckpoint() const { return checkpointDir() / "last.pt"; }
-  std::filesystem::path bestCheckpoint(const std::string& task) const { return checkpointDir() / ("best_" + task + ".pt"); }
+  std::filesystem::path bestCheckpoint(const std::string& task) const {
+    return checkpointDir() / ("best_" + task + ".pt");
+  }
   // RUN/predictions/<split>_<task>_<iteration>.json
   std::filesystem::path predictionFile(const std::string& split, const std::string& task, std::int64_t iteration) const;
 

@@ -519,7 +519,7 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   Training t{w, dir, trainer, best, summary};
   trainIterations(t, spec);
   std::error_code ec;
-  if (!fs::exists(dir.lastCheckpoint(), ec)) trainer.save(dir.lastCheckpoint());  // iterations == 0: the initial parameters
+  if (!fs::exists(dir.lastCheckpoint(), ec)) trainer.save(dir.lastCheckpoint());  // iterations == 0: initial parameters
   summary.best = best.files();
   summary.iterations = trainer.iteration();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

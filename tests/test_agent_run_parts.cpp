@@ -48,7 +48,8 @@ std::vector<std::string> ids(const std::vector<Episode>& pool) {
 }
 
 json metricsLine(int it, const std::string& split, const std::string& task, double value) {
-  return {{"iteration", it}, {"split", split}, {"task", task}, {"metrics", {{task == "vln" ? "spl" : "progress", value}}}};
+  const char* metric = task == "vln" ? "spl" : "progress";
+  return {{"iteration", it}, {"split", split}, {"task", task}, {"metrics", {{metric, value}}}};
 }
 
 }  // namespace
@@ -86,7 +87,8 @@ TEST(AgentRunParts, RunDirStartsResumesAndKeepsTheLogsUpToTheCheckpoint) {
   other.train.learner.gamma = 0.5;
   EXPECT_EQ(errorOf([&] { resumed.checkResumable(other, Vocabulary()); }),
             (root / "config.json").string() + ": --resume: '/train/learner/gamma' is 0.9 in the run but 0.5 now");
-  EXPECT_NE(errorOf([&] { resumed.checkResumable(RunSpec{}, Vocabulary(std::vector<std::string>{"left"})); }).find("different vocabulary"),
+  const Vocabulary other_words(std::vector<std::string>{"left"});
+  EXPECT_NE(errorOf([&] { resumed.checkResumable(RunSpec{}, other_words); }).find("different vocabulary"),
             std::string::npos);
 }
 
