@@ -18,14 +18,14 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-#include <cstring>
-#include <cstdlib>
-#include <filesystem>
-#include <random>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <random>
 
 using namespace emnav;
 using namespace emnav::agent;
@@ -104,7 +104,8 @@ const World& world() {
     fs::create_directories(x.root);
     x.houses = x.root / "houses", x.tasks = x.root / "tasks", x.features = x.root / "features.bin";
     if (run("gen-houses --count 4 --min-rooms 4 --max-rooms 5 --val-fraction 0.25 --test-fraction 0.25 --threads 2 "
-            "--seed 3 --out " + x.houses.string()) != 0 ||
+            "--seed 3 --out " +
+            x.houses.string()) != 0 ||
         run("gen-tasks --vln-per-house 8 --ndh-per-house 2 --threads 2 --houses " + x.houses.string() + " --out " +
             x.tasks.string()) != 0)
       throw std::runtime_error("could not generate the houses and tasks");
@@ -188,7 +189,8 @@ TEST(AgentRun, NdhInputsSelectTheExpectedDialogParts) {
               {1, "oracle", "No, the kitchen."}};
   using V = std::vector<std::string>;
   EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0"), 0}), (V{"<TAR>", "sofa"}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai"), 0}), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai"), 0}),
+            (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
   EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0}),
             (V{"<TAR>", "sofa", "<NAV>", "upstairs", "?", "<ORA>", "no", ",", "the", "kitchen", "."}));
   EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0}),
@@ -201,7 +203,8 @@ TEST(AgentRun, NdhInputsSelectTheExpectedDialogParts) {
   EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?", "<ORA>", "go",
                "left", ".", "<NAV>", "where", "now", "?"}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 8, true}), (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 8, true}),
+            (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
   EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?"}));
   // VLN ignores the NDH inputs and keeps the first tokens.
@@ -254,7 +257,8 @@ TEST(AgentRun, TinyRunLearnsItsTrainingPathsAndWritesTheRun) {
   const auto train = jsonLines(dir / "train.jsonl");
   ASSERT_EQ(train.size(), 60u);
   double first = 0, last = 0;
-  for (int i = 0; i < 10; ++i) first += train[i]["bc_loss"].get<double>(), last += train[50 + i]["bc_loss"].get<double>();
+  for (int i = 0; i < 10; ++i)
+    first += train[i]["bc_loss"].get<double>(), last += train[50 + i]["bc_loss"].get<double>();
   EXPECT_LT(last, 0.7 * first) << "behaviour cloning loss: first 10 " << first / 10 << ", last 10 " << last / 10;
 
   // Evaluations at 30 and 60 on val_seen and val_unseen; best_vln.pt by val_unseen SPL.
@@ -383,11 +387,11 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
   EXPECT_TRUE(b["ndh"].contains("shortest"));
   // The run as a rollout policy: its greedy trajectories, replayed and scored.
   const fs::path roll = world().root / "cli_rollout";
-  ASSERT_EQ(run("rollout --houses " + w.houses.string() + " --tasks " + (w.tasks / "NDH_val_seen.json").string() +
-                    " --run " + dir.string() + " --episodes 8 --size 32x24 --map-size 64 --no-gif --threads 1 --out " +
-                    roll.string(),
-                &err),
-            0)
+  ASSERT_EQ(
+      run("rollout --houses " + w.houses.string() + " --tasks " + (w.tasks / "NDH_val_seen.json").string() + " --run " +
+              dir.string() + " --episodes 8 --size 32x24 --map-size 64 --no-gif --threads 1 --out " + roll.string(),
+          &err),
+      0)
       << err;
   const auto rm = readJson(roll / "metrics.json");
   const auto ev = readJson(dir / "eval/val_seen_best/metrics.json");
@@ -425,6 +429,69 @@ TEST(AgentRun, CliTrainsAndEvaluatesAndBadInputExitsOneWithOneLine) {
   EXPECT_NE(err.find("config.json"), std::string::npos) << err;
 }
 
+TEST(AgentRun, CliFlagsOverrideTheConfigFileAndKeepTheirRules) {
+  const World& w = world();
+  const std::string inputs =
+      "train --houses " + w.houses.string() + " --tasks " + w.tasks.string() + " --features " + w.features.string();
+  const fs::path a = freshDir("cli_flags_a"), b = freshDir("cli_flags_b"), c = freshDir("cli_flags_c");
+  std::string err;
+  // Without --config: the RunSpec defaults but 1 thread; --lr-final decays over --iterations.
+  ASSERT_EQ(run(inputs + " --out " + a.string() +
+                    " --iterations 2 --batch-size 4 --eval-every 0 --lr-final 0.5 --task vln --eval-splits val_seen"
+                    " --env-loss aware --candidate-context --orientation-repeat 2",
+                &err),
+            0)
+      << err;
+  const RunSpec sa = readRunSpec(a);
+  EXPECT_EQ(sa.train.threads, 1);
+  EXPECT_DOUBLE_EQ(sa.train.learner.lr_final_fraction, 0.5);
+  EXPECT_EQ(sa.train.learner.lr_decay_iterations, 2);
+  EXPECT_EQ(sa.task_names, std::vector<std::string>{"vln"});
+  EXPECT_EQ(sa.eval_splits, std::vector<std::string>{"val_seen"});
+  EXPECT_EQ(sa.train.model.env_loss, EnvLoss::kAware);
+  EXPECT_TRUE(sa.train.model.candidate_context);
+  EXPECT_EQ(sa.train.model.orientation_repeat, 2);
+  EXPECT_EQ(sa.iterations, 2);
+  EXPECT_EQ(sa.train.batch_size, 4);
+  EXPECT_EQ(sa.ndh_inputs, "all");  // not given: the default
+
+  // With --config: what the file says, except the flags given; the file's threads stay.
+  RunSpec threaded = sa;
+  threaded.train.threads = 2;
+  writeJsonAtomic(world().root / "cli_flags.json", toJson(threaded));
+  ASSERT_EQ(run("train --config " + (world().root / "cli_flags.json").string() + " --out " + b.string() +
+                    " --iterations 1 --lr 0.002 --lr-decay-iterations 7",
+                &err),
+            0)
+      << err;
+  const RunSpec sb = readRunSpec(b);
+  EXPECT_EQ(sb.train.threads, 2);
+  EXPECT_EQ(sb.iterations, 1);
+  EXPECT_DOUBLE_EQ(sb.train.learner.learning_rate, 0.002);
+  EXPECT_EQ(sb.train.learner.lr_decay_iterations, 7);
+  EXPECT_DOUBLE_EQ(sb.train.learner.lr_final_fraction, 0.5);
+  EXPECT_EQ(sb.train.model.env_loss, EnvLoss::kAware);
+  EXPECT_EQ(sb.task_names, std::vector<std::string>{"vln"});
+
+  // --preset brings its sizes over the file's; the file's other model settings stay.
+  RunSpec sized = sa;
+  sized.train.model.embedding_dim = 16;
+  writeJsonAtomic(world().root / "cli_flags_sized.json", toJson(sized));
+  ASSERT_EQ(run("train --config " + (world().root / "cli_flags_sized.json").string() + " --out " + c.string() +
+                    " --iterations 0 --preset small",
+                &err),
+            0)
+      << err;
+  const RunSpec sc = readRunSpec(c);
+  EXPECT_EQ(sc.train.model.embedding_dim, ModelConfig{}.embedding_dim);
+  EXPECT_EQ(sc.train.model.orientation_repeat, 2);
+  EXPECT_TRUE(sc.train.model.candidate_context);
+
+  // A bad choice is a usage error (exit 2) naming the flag.
+  EXPECT_EQ(run(inputs + " --out " + freshDir("cli_flags_bad").string() + " --env-loss sometimes", &err), 2);
+  EXPECT_NE(err.find("--env-loss"), std::string::npos) << err;
+}
+
 TEST(AgentRun, FinetuneVisionTrainsTheCnnThroughTheRun) {
   const World& w = world();
   // A small CNN, random views for every viewpoint and the CNN's own features of them.
@@ -444,7 +511,8 @@ TEST(AgentRun, FinetuneVisionTrainsTheCnnThroughTheRun) {
   {
     torch::NoGradGuard no_grad;
     net->eval();
-    auto bytes = torch::from_blob(images.data(), {std::int64_t(keys.size()) * 36, vc.height, vc.width, 3}, torch::kUInt8);
+    auto bytes =
+        torch::from_blob(images.data(), {std::int64_t(keys.size()) * 36, vc.height, vc.width, 3}, torch::kUInt8);
     auto f = net->features(VisionNetImpl::toInput(bytes)).contiguous();
     std::memcpy(features.data(), f.data_ptr<float>(), features.size() * sizeof(float));
   }

@@ -16,15 +16,33 @@
 
 namespace emnav::tools {
 
+std::vector<std::string> splitCommas(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) out.push_back(item);
+  return out;
+}
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  for (auto& item : splitCommas(text))
+    if (!item.empty()) out.push_back(std::move(item));
+  return out;
+}
+
+std::string joinList(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) out += (i ? "," : "") + items[i];
+  return out;
+}
+
 namespace {
 
 // "a,b,c" converted item by item (convert is std::stof, std::stoi, ...); false when an item
 // is not a whole number of that kind.
 template <class T, class Convert>
 bool parseCommaSeparated(const std::string& text, Convert convert, std::vector<T>& out) {
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  for (const auto& item : splitCommas(text)) {
     try {
       std::size_t used = 0;
       out.push_back(convert(item, &used));
@@ -40,7 +58,8 @@ bool parseCommaSeparated(const std::string& text, Convert convert, std::vector<T
 
 Eigen::Vector3f parseVec3(const std::string& option, const std::string& text) {
   std::vector<float> v;
-  if (!parseCommaSeparated(text, [](const std::string& t, std::size_t* used) { return std::stof(t, used); }, v))
+  if (!parseCommaSeparated(
+          text, [](const std::string& t, std::size_t* used) { return std::stof(t, used); }, v))
     throw Error(option, "expected three numbers x,y,z, got '" + text + "'");
   if (v.size() != 3 || !std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
     throw Error(option, "expected three finite numbers x,y,z, got '" + text + "'");
@@ -51,8 +70,7 @@ std::pair<int, int> parseSize(const std::string& option, const std::string& text
   int w = 0, h = 0;
   char x = 0, extra = 0;
   std::stringstream ss(text);
-  if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || (ss >> extra) || w <= 0 || h <= 0 || w > 16384 ||
-      h > 16384)
+  if (!(ss >> w >> x >> h) || (x != 'x' && x != 'X') || (ss >> extra) || w <= 0 || h <= 0 || w > 16384 || h > 16384)
     throw Error(option, "expected a size WIDTHxHEIGHT (e.g. 640x480), got '" + text + "'");
   return {w, h};
 }
@@ -98,7 +116,8 @@ void reexecWithHugePages() {
 
 std::vector<int> parseIntList(const std::string& opt, const std::string& s) {
   std::vector<int> v;
-  if (!parseCommaSeparated(s, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, v) ||
+  if (!parseCommaSeparated(
+          s, [](const std::string& t, std::size_t* used) { return std::stoi(t, used); }, v) ||
       std::any_of(v.begin(), v.end(), [](int x) { return x <= 0; }))
     throw Error(opt, "expected positive integers separated by commas, got '" + s + "'");
   if (v.empty()) throw Error(opt, "empty list");

@@ -4,6 +4,7 @@
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/config_flags.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -30,15 +31,15 @@ double num(const nlohmann::json& j, const char* a, const char* b = nullptr, cons
 
 void printSummary(const agent::FeatureBuildResult& r) {
   const nlohmann::json& rep = r.report;
-  std::printf("%s: %d houses, %d viewpoints x 36 views\n", r.reused ? "reused" : "built",
-              int(num(rep, "houses")), int(num(rep, "viewpoints")));
+  std::printf("%s: %d houses, %d viewpoints x 36 views\n", r.reused ? "reused" : "built", int(num(rep, "houses")),
+              int(num(rep, "viewpoints")));
   if (rep.contains("pretraining") && rep["pretraining"].contains("epochs"))
     for (const auto& e : rep["pretraining"]["epochs"])
       std::printf("  epoch %d: loss %.4f (room %.4f, objects %.4f, depth %.4f, rooms seen %.4f) %.1f s\n",
-                  e["epoch"].get<int>(), e["loss"].get<double>(), e["room"].get<double>(),
-                  e["objects"].get<double>(), e["depth"].get<double>(), e.value("view_rooms", 0.0),
-                  e["seconds"].get<double>());
-  const nlohmann::json& v = rep.contains("evaluation") ? rep["evaluation"].value("val_unseen", nlohmann::json()) : nlohmann::json();
+                  e["epoch"].get<int>(), e["loss"].get<double>(), e["room"].get<double>(), e["objects"].get<double>(),
+                  e["depth"].get<double>(), e.value("view_rooms", 0.0), e["seconds"].get<double>());
+  const nlohmann::json& v =
+      rep.contains("evaluation") ? rep["evaluation"].value("val_unseen", nlohmann::json()) : nlohmann::json();
   if (num(v, "views") > 0) {
     std::printf("held-out val_unseen (%d views):\n", int(num(v, "views")));
     std::printf("  room type accuracy %.3f per view, %.3f per node (chance %.3f, train majority %.3f)\n",
@@ -71,8 +72,11 @@ void runFeatures(FeaturesOptions o) {
   // Same checks as a config file gets (names the option family on bad values).
   o.cfg = agent::visionTrainConfigFromJson(agent::toJson(o.cfg), "emnav features options");
   const agent::FeatureBuildResult r = agent::buildFeatures(o.houses, o.graphs, o.out, o.cfg, o.save_images);
-  nlohmann::json opts = {{"houses", o.houses}, {"graphs", o.graphs}, {"out", o.out},
-                         {"save_images", o.save_images}, {"vision", agent::toJson(o.cfg)}};
+  nlohmann::json opts = {{"houses", o.houses},
+                         {"graphs", o.graphs},
+                         {"out", o.out},
+                         {"save_images", o.save_images},
+                         {"vision", agent::toJson(o.cfg)}};
   writeConfig(o.out, "features", opts);
   printSummary(r);
   std::printf("report:   %s\n", (std::filesystem::path(o.out) / "vision_report.json").string().c_str());
@@ -82,41 +86,17 @@ void runFeatures(FeaturesOptions o) {
 
 void addFeaturesCommand(CLI::App& app) {
   auto o = std::make_shared<FeaturesOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "features", "Render the 36 views of every viewpoint, pre-train the view CNN on the train houses "
-                  "(room type, visible objects, coarse depth; optionally the room types each view sees) and write OUT/features.bin, OUT/vision.pt, "
-                  "OUT/vision_report.json (reused when inputs and options are unchanged)");
+  CLI::App* cmd =
+      app.add_subcommand("features",
+                         "Render the 36 views of every viewpoint, pre-train the view CNN on the train houses "
+                         "(room type, visible objects, coarse depth; optionally the room types each view sees) and "
+                         "write OUT/features.bin, OUT/vision.pt, "
+                         "OUT/vision_report.json (reused when inputs and options are unchanged)");
   cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)")->required();
   cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
       ->required();
   cmd->add_option("--out", o->out, "output folder (replaced)")->required();
-  auto& c = o->cfg;
-  cmd->add_option("--width", c.net.width, "view width (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
-  cmd->add_option("--height", c.net.height, "view height (pixels)")->check(CLI::Range(16, 1024))->capture_default_str();
-  cmd->add_option("--feature-dim", c.net.feature_dim, "feature size per view")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--epochs", c.epochs, "pre-training epochs")->check(CLI::NonNegativeNumber)->capture_default_str();
-  cmd->add_option("--views-per-node", c.views_per_node, "random views of each train node per epoch (36 = all)")
-      ->check(CLI::Range(1, 36))
-      ->capture_default_str();
-  cmd->add_option("--color-jitter", c.color_jitter,
-                  "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
-      ->check(CLI::Range(0.0, 0.95))
-      ->capture_default_str();
-  cmd->add_option("--view-room-weight", c.view_room_weight,
-                  "pre-training weight of the room types each view sees, through doors too (0 = off; agent/README.md)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  cmd->add_option("--batch-size", c.batch_size, "pre-training minibatch")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--lr", c.learning_rate, "Adam learning rate")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", c.seed, "random seed (initialisation, sampling)")->capture_default_str();
-  cmd->add_option("--threads", c.threads, "render threads (0 = all cores)")->capture_default_str();
-  cmd->add_option("--torch-threads", c.torch_threads,
-                  "CNN threads; 1 is fastest when the cores are shared (OpenMP spin-waits), 2 can pay on an idle "
-                  "machine or with OMP_WAIT_POLICY=passive")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
+  addFlags(*cmd, o->cfg);
   cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
   cmd->callback([o] { runFeatures(*o); });

@@ -11,7 +11,6 @@
 #include "tools/commands.h"
 
 #include <cstdio>
-#include <sstream>
 
 namespace emnav::tools {
 namespace {
@@ -24,23 +23,16 @@ struct RolloutOptions {
   bool continuous = false, no_gif = false;
 };
 
-std::vector<std::string> splitList(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ','))
-    if (!item.empty()) out.push_back(item);
-  return out;
-}
-
 void runRollout(const RolloutOptions& o) {
   const int given = int(!o.run.empty()) + int(!o.baseline.empty()) + int(!o.predictions.empty());
   if (given != 1)
     throw CLI::ValidationError("rollout", "give exactly one of --run RUN, --baseline NAME or --predictions FILE");
-  if (!o.ids.empty() && o.episodes > 0) throw CLI::ValidationError("rollout", "give --episodes N or --ids LIST, not both");
+  if (!o.ids.empty() && o.episodes > 0)
+    throw CLI::ValidationError("rollout", "give --episodes N or --ids LIST, not both");
 #ifndef EMNAV_WITH_AGENT
   if (!o.run.empty())
-    throw Error("--run " + o.run + ": rolling out trained checkpoints is not available yet; write the agent's "
+    throw Error("--run " + o.run +
+                ": rolling out trained checkpoints is not available yet; write the agent's "
                 "predictions (R2R leaderboard JSON) and pass them with --predictions FILE");
 #endif
 
@@ -48,9 +40,12 @@ void runRollout(const RolloutOptions& o) {
   std::tie(cfg.width, cfg.height) = parseSize("--size", o.size);
   for (const auto& out : splitList(o.outputs)) {
     if (out == "rgb") continue;
-    if (out == "depth") cfg.depth = true;
-    else if (out == "semantic") cfg.semantic = true;
-    else throw CLI::ValidationError("--outputs", "unknown output '" + out + "' (rgb, depth, semantic)");
+    if (out == "depth")
+      cfg.depth = true;
+    else if (out == "semantic")
+      cfg.semantic = true;
+    else
+      throw CLI::ValidationError("--outputs", "unknown output '" + out + "' (rgb, depth, semantic)");
   }
   cfg.continuous = o.continuous;
   cfg.map_size = o.map_size;
@@ -77,16 +72,25 @@ void runRollout(const RolloutOptions& o) {
   } else {
     policy = sim::makePredictionsPolicy(o.predictions, sim::loadTaskFile(o.tasks, in.ndh_path).tasks);
   }
-  const nlohmann::json options = {
-      {"houses", o.houses},     {"graphs", o.graphs},       {"tasks", o.tasks},      {"run", o.run},
-      {"baseline", o.baseline}, {"predictions", o.predictions}, {"episodes", o.episodes}, {"ids", o.ids},
-      {"size", o.size},         {"seed", o.seed},           {"continuous", o.continuous}, {"outputs", o.outputs},
-      {"map_size", o.map_size}, {"threads", cfg.threads},   {"ndh_path", o.ndh_path}, {"gif", cfg.gif},
-      {"out", o.out}};
-  const sim::RolloutSummary s = sim::runRollouts(in, *policy, cfg, o.out,
-                                                 [&](const std::filesystem::path& tmp) {
-                                                   writeConfig(tmp, "rollout", options);
-                                                 });
+  const nlohmann::json options = {{"houses", o.houses},
+                                  {"graphs", o.graphs},
+                                  {"tasks", o.tasks},
+                                  {"run", o.run},
+                                  {"baseline", o.baseline},
+                                  {"predictions", o.predictions},
+                                  {"episodes", o.episodes},
+                                  {"ids", o.ids},
+                                  {"size", o.size},
+                                  {"seed", o.seed},
+                                  {"continuous", o.continuous},
+                                  {"outputs", o.outputs},
+                                  {"map_size", o.map_size},
+                                  {"threads", cfg.threads},
+                                  {"ndh_path", o.ndh_path},
+                                  {"gif", cfg.gif},
+                                  {"out", o.out}};
+  const sim::RolloutSummary s = sim::runRollouts(
+      in, *policy, cfg, o.out, [&](const std::filesystem::path& tmp) { writeConfig(tmp, "rollout", options); });
   const auto& m = s.report.mean;
   std::printf("%d episodes, %d steps in %.2f s (%.1f steps/s, %dx%d, %d workers): SR %.3f SPL %.3f PL %.2f m\n",
               s.episodes, s.steps, s.seconds, s.seconds > 0 ? s.steps / s.seconds : 0.0, cfg.width, cfg.height,
@@ -99,14 +103,17 @@ void runRollout(const RolloutOptions& o) {
 void addRolloutCommand(CLI::App& app) {
   auto o = std::make_shared<RolloutOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "rollout", "Roll out a policy headless and write image logs: per-step views with candidates and a top-down "
-                 "map, panoramas, episode.json with metrics, a GIF, and index.html over all episodes");
+      "rollout",
+      "Roll out a policy headless and write image logs: per-step views with candidates and a top-down "
+      "map, panoramas, episode.json with metrics, a GIF, and index.html over all episodes");
   cmd->add_option("--houses", o->houses, "folder of houses (<scan>/house.glb, as `emnav gen-houses` writes)")
       ->required();
   cmd->add_option("--tasks", o->tasks, "R2R or NDH task file")->required();
-  cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (default: HOUSES/<scan>/, "
-                                         "HOUSES/graphs/, then the task file's graphs/ folder)");
-  cmd->add_option("--run", o->run, "a training run's folder: its best checkpoint decodes the tasks (agent builds only)");
+  cmd->add_option("--graphs", o->graphs,
+                  "folder of <scan>_connectivity.json (default: HOUSES/<scan>/, "
+                  "HOUSES/graphs/, then the task file's graphs/ folder)");
+  cmd->add_option("--run", o->run,
+                  "a training run's folder: its best checkpoint decodes the tasks (agent builds only)");
   cmd->add_option("--baseline", o->baseline, "a reference agent: shortest, random (R2R's) or stop")
       ->check(CLI::IsMember({"shortest", "random", "stop"}));
   cmd->add_option("--predictions", o->predictions, "predictions file (R2R leaderboard format)");
@@ -115,7 +122,9 @@ void addRolloutCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_option("--ids", o->ids, "roll out these episode ids (comma-separated)");
   cmd->add_option("--size", o->size, "the agent's view WxH; step images are (W+H)xH")->capture_default_str();
-  cmd->add_option("--map-size", o->map_size, "map.png size in pixels")->check(CLI::Range(64, 4096))->capture_default_str();
+  cmd->add_option("--map-size", o->map_size, "map.png size in pixels")
+      ->check(CLI::Range(64, 4096))
+      ->capture_default_str();
   cmd->add_option("--seed", o->seed, "seed of the random baseline")->capture_default_str();
   cmd->add_flag("--continuous", o->continuous, "move with the capsule agent (collisions, sliding) between viewpoints");
   cmd->add_option("--outputs", o->outputs, "panorama strips to write: rgb[,depth][,semantic]")->capture_default_str();
