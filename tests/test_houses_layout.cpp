@@ -43,6 +43,16 @@ struct HouseGrid : scenes::RoomGrid {
     int i, j;
     return cellOf({x, y}, i, j) && reached[std::size_t(j) * nx + i];
   }
+  // Marks not free every cell whose centre lies within the agent's radius of cell (i, j).
+  void blockAround(int i, int j) {
+    const int rad = int(std::ceil(kAgentRadius / kCell));
+    for (int dj = -rad; dj <= rad; ++dj)
+      for (int di = -rad; di <= rad; ++di) {
+        const int a = i + di, b = j + dj;
+        if (a < 0 || b < 0 || a >= nx || b >= ny) continue;
+        if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius) free[std::size_t(b) * nx + a] = 0;
+      }
+  }
 };
 
 // Open space = room interiors and door openings; blocked = the rest and furniture (rugs
@@ -72,7 +82,6 @@ HouseGrid floodHouse(const scenes::House& h) {
       blocked[std::size_t(j) * g.nx + i] = !in || obs;
     }
   g.free.assign(n, 1);
-  const int rad = int(std::ceil(kAgentRadius / kCell));
   for (int j = 0; j < g.ny; ++j)
     for (int i = 0; i < g.nx; ++i) {
       if (!blocked[std::size_t(j) * g.nx + i]) continue;
@@ -83,14 +92,7 @@ HouseGrid floodHouse(const scenes::House& h) {
         const int a = i + (k == 0) - (k == 1), b = j + (k == 2) - (k == 3);
         edge = a >= 0 && b >= 0 && a < g.nx && b < g.ny && !blocked[std::size_t(b) * g.nx + a];
       }
-      if (!edge) continue;
-      for (int dj = -rad; dj <= rad; ++dj)
-        for (int di = -rad; di <= rad; ++di) {
-          const int a = i + di, b = j + dj;
-          if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
-          if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius)
-            g.free[std::size_t(b) * g.nx + a] = 0;
-        }
+      if (edge) g.blockAround(i, j);
     }
   // Reached from the first room's view (nothing when its cell is blocked).
   const auto& v0 = h.views.at(0).position;
@@ -370,7 +372,6 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
   StoreyFlood f;
   const auto tris = stairTriangles(s);
   const Rect fp = plan.footprint;
-  const int rad = int(std::ceil(kAgentRadius / kCell));
   for (int level = 0; level < 2; ++level) {
     HouseGrid& g = f.g[level];
     g.x0 = std::floor(fp.x0 / kCell) * kCell, g.y0 = std::floor(fp.y0 / kCell) * kCell;
@@ -402,14 +403,7 @@ StoreyFlood floodStoreys(const scenes::House& h, bool flat_stairs = false) {
     g.free.assign(n, 1);
     for (int j = 0; j < g.ny; ++j)
       for (int i = 0; i < g.nx; ++i) {
-        if (!blocked[std::size_t(j) * g.nx + i]) continue;
-        for (int dj = -rad; dj <= rad; ++dj)
-          for (int di = -rad; di <= rad; ++di) {
-            const int a = i + di, b = j + dj;
-            if (a < 0 || b < 0 || a >= g.nx || b >= g.ny) continue;
-            if (float(di * di + dj * dj) * kCell * kCell < kAgentRadius * kAgentRadius)
-              g.free[std::size_t(b) * g.nx + a] = 0;
-          }
+        if (blocked[std::size_t(j) * g.nx + i]) g.blockAround(i, j);
       }
     g.reached.assign(n, 0);
   }

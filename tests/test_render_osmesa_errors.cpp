@@ -6,6 +6,7 @@
 #include "render/backend_choice.h"
 #include "render/osmesa_renderer.h"
 
+#include "tests/support/asset_fixtures.h"
 #include "tests/support/cli_runner.h"
 
 #include <gtest/gtest.h>
@@ -24,11 +25,7 @@ using assets::Vec3;
 
 namespace {
 
-assets::ScenePtr box() {
-  assets::SceneBuilder b;
-  b.box(Vec3(0, 0, 0), Vec3(2, 2, 2), b.addMaterial("w", Vec3(0.5f, 0.5f, 0.5f)), b.addObject("box", "wall"), true);
-  return std::make_shared<const assets::Scene>(b.build());
-}
+assets::ScenePtr box() { return testkit::greyBoxRoom(Vec3(2, 2, 2)); }
 
 void expectOneLineSuggestingEmbree(const std::string& msg) {
   EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;

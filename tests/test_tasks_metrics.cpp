@@ -70,14 +70,7 @@ TEST(TaskMetrics, PredictionEqualToReference) {
   // PL 6, NE 0, SR = OSR = 1, SPL 6/6 = 1, DTW 0 -> nDTW = SDTW = 1,
   // coverage 1, expected 6, LS 6/(6+0) = 1 -> CLS 1.
   const EpisodeScore e = scoreEpisode(g, kRef, kRef);
-  EXPECT_NEAR(e.pl, 6.0, kTol);
-  EXPECT_NEAR(e.ne, 0.0, kTol);
-  EXPECT_EQ(e.sr, 1.0);
-  EXPECT_EQ(e.osr, 1.0);
-  EXPECT_NEAR(e.spl, 1.0, kTol);
-  EXPECT_NEAR(e.ndtw, 1.0, kTol);
-  EXPECT_NEAR(e.sdtw, 1.0, kTol);
-  EXPECT_NEAR(e.cls, 1.0, kTol);
+  expectScores(e, {6.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0});
   EXPECT_EQ(e.steps, 3);
 }
 
@@ -85,10 +78,7 @@ TEST(TaskMetrics, TurningInPlaceRepeatsChangeNothing) {
   const NavGraph g = lineGraph();
   // A leaderboard trajectory repeats the viewpoint while turning: same PL, DTW, CLS.
   const EpisodeScore e = scoreEpisode(g, {n0, n0, n0, n1, n1, n2, n3, n3}, kRef);
-  EXPECT_NEAR(e.pl, 6.0, kTol);
-  EXPECT_NEAR(e.ndtw, 1.0, kTol);
-  EXPECT_NEAR(e.cls, 1.0, kTol);
-  EXPECT_NEAR(e.spl, 1.0, kTol);
+  expectScores(e, {6.0, 0.0, 1.0, 1.0, 1.0, 0.0, 1.0, 1.0, 1.0});
   EXPECT_EQ(e.steps, 7);
 }
 

@@ -24,6 +24,12 @@
 namespace emnav::tools {
 namespace {
 
+// What `emnav --help` says of the command.
+const char* const kAbout =
+    "The main job: generate houses, nav graphs, renders and view features, VLN and NDH tasks; train the "
+    "multitask environment-agnostic agent; evaluate it against the random and shortest-path agents; "
+    "print the table and write DIR/summary.json. Work already done is reused.";
+
 namespace fs = std::filesystem;
 
 // The training stage's settings where the demo's differ from `emnav train`'s.
@@ -191,19 +197,16 @@ void runDemo(const DemoOptions& o) {
   auto t0 = Clock::now();
   const fs::path houses = dir / "houses";
   const double held_out = o.houses >= 24 ? std::max(3.0, std::round(0.1 * o.houses)) / o.houses : 0.15;
+  // Flag and value pairs, one pair a line.
+  // clang-format off
   const nlohmann::json house_args = {"gen-houses",
-                                     "--count",
-                                     std::to_string(o.houses),
-                                     "--seed",
-                                     std::to_string(o.seed),
-                                     "--out",
-                                     houses.string(),
-                                     "--val-fraction",
-                                     std::to_string(held_out),
-                                     "--test-fraction",
-                                     std::to_string(held_out),
-                                     "--threads",
-                                     threads};
+                                     "--count", std::to_string(o.houses),
+                                     "--seed", std::to_string(o.seed),
+                                     "--out", houses.string(),
+                                     "--val-fraction", std::to_string(held_out),
+                                     "--test-fraction", std::to_string(held_out),
+                                     "--threads", threads};
+  // clang-format on
   runStage(stages, "houses", house_args, houses, houses / "houses.json", addGenHousesCommand, upstream_changed);
   timings["houses"] = secondsSince(t0);
 
@@ -211,19 +214,16 @@ void runDemo(const DemoOptions& o) {
   banner(2, "nav graphs and VLN / NDH tasks");
   t0 = Clock::now();
   const fs::path tasks = dir / "tasks";
+  // Flag and value pairs, one pair a line.
+  // clang-format off
   const nlohmann::json task_args = {"gen-tasks",
-                                    "--houses",
-                                    houses.string(),
-                                    "--out",
-                                    tasks.string(),
-                                    "--seed",
-                                    std::to_string(o.seed),
-                                    "--vln-per-house",
-                                    std::to_string(o.vln_per_house),
-                                    "--ndh-per-house",
-                                    std::to_string(o.ndh_per_house),
-                                    "--threads",
-                                    threads};
+                                    "--houses", houses.string(),
+                                    "--out", tasks.string(),
+                                    "--seed", std::to_string(o.seed),
+                                    "--vln-per-house", std::to_string(o.vln_per_house),
+                                    "--ndh-per-house", std::to_string(o.ndh_per_house),
+                                    "--threads", threads};
+  // clang-format on
   runStage(stages, "tasks", task_args, tasks, tasks / "config.json", addGenTasksCommand, upstream_changed);
   timings["tasks"] = secondsSince(t0);
 
@@ -345,11 +345,7 @@ void runDemo(const DemoOptions& o) {
 
 void addDemoCommand(CLI::App& app) {
   auto o = std::make_shared<DemoOptions>();
-  CLI::App* c = app.add_subcommand(
-      "demo",
-      "The main job: generate houses, nav graphs, renders and view features, VLN and NDH tasks; train the "
-      "multitask environment-agnostic agent; evaluate it against the random and shortest-path agents; "
-      "print the table and write DIR/summary.json. Work already done is reused.");
+  CLI::App* c = app.add_subcommand("demo", kAbout);
   addFlags(*c, *o);
   c->callback([o] { runDemo(*o); });
 }

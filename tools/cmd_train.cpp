@@ -17,6 +17,12 @@
 namespace emnav::tools {
 namespace {
 
+// What `emnav --help` says of the command.
+const char* const kAbout =
+    "Train the multitask RCM agent (VLN + NDH, environment classifier behind a gradient reversal) on "
+    "`emnav gen-tasks` output and view features; writes RUN/{config.json, vocab.json, checkpoints/, "
+    "metrics.jsonl, train.jsonl, predictions/}";
+
 // The options that are no RunSpec field; the rest are RunSpec's flags (agent/training_run.h).
 struct TrainOptions {
   std::string out, config;
@@ -69,11 +75,7 @@ void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags,
 
 void addTrainCommand(CLI::App& app) {
   auto o = std::make_shared<TrainOptions>();
-  CLI::App* cmd = app.add_subcommand(
-      "train",
-      "Train the multitask RCM agent (VLN + NDH, environment classifier behind a gradient reversal) on "
-      "`emnav gen-tasks` output and view features; writes RUN/{config.json, vocab.json, checkpoints/, "
-      "metrics.jsonl, train.jsonl, predictions/}");
+  CLI::App* cmd = app.add_subcommand("train", kAbout);
   cmd->add_option("--out", o->out, "run folder")->required();
   cmd->add_option("--config", o->config, "RunSpec JSON (e.g. an earlier RUN/config.json); flags override it");
   cmd->add_flag("--resume", o->resume, "continue RUN from checkpoints/last.pt (the inputs must match RUN/config.json)");

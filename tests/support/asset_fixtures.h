@@ -56,6 +56,15 @@ inline assets::Scene twoRoomScene() {
 }
 
 // A fresh directory under the build tree, removed first.
+// A grey box seen from inside (normals inward) from the origin to `size`: the smallest room
+// that renders.
+inline assets::ScenePtr greyBoxRoom(const assets::Vec3& size) {
+  assets::SceneBuilder b;
+  b.box(assets::Vec3(0, 0, 0), size, b.addMaterial("w", assets::Vec3(0.5f, 0.5f, 0.5f)), b.addObject("box", "wall"),
+        true);
+  return std::make_shared<const assets::Scene>(b.build());
+}
+
 inline std::filesystem::path scratchDir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("emnav_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
