@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   spdlog::set_pattern("%^%l%$: %v");
   // Subcommands, in the order of the pipeline.
   emnav::tools::addInfoCommand(app);
+  emnav::tools::addImportCommand(app);
   emnav::tools::addRenderCommand(app);
   emnav::tools::addGenHousesCommand(app);
   emnav::tools::addGraphCommand(app);

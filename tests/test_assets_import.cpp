@@ -1,0 +1,138 @@
+// `emnav import`: a mesh becomes a house folder that the rest of the pipeline takes, on a mesh
+// written here and on the FZK-Haus (a real IFC house, Debian's assimp-testmodels).
+#include "assets/core/atomic_file.h"
+#include "assets/importer.h"
+#include "render/image_io.h"
+#include "tests/support/asset_fixtures.h"
+#include "tests/support/cli_runner.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+using namespace emnav;
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path kFzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
+
+// Two rooms named as Sweet Home 3D's OBJ export names them, and a wall; y-up.
+const char* kFlat = R"(o room_Kitchen
+v 0 0 0
+v 4 0 0
+v 4 0 -3
+v 0 0 -3
+f 1 2 3
+f 1 3 4
+o room_Living_room
+v 4 0 0
+v 9 0 0
+v 9 0 -3
+v 4 0 -3
+f 5 6 7
+f 5 7 8
+o wall_1
+v 0 0 0
+v 9 0 0
+v 9 2.5 0
+v 0 2.5 0
+f 9 10 11
+f 9 11 12
+)";
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace
+
+TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
+  const fs::path dir = testkit::scratchDir("import_cli");
+  testkit::writeText(dir / "flat.obj", kFlat);
+  const fs::path houses = dir / "houses";
+  auto r =
+      testkit::runEmnav("import " + q(dir / "flat.obj") + " --out " + q(houses / "flat") + " --split val_unseen", dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* f : {"house.glb", "house.glb.semantics.json", "house.json", "plan.png"})
+    EXPECT_TRUE(fs::exists(houses / "flat" / f)) << f;
+  // The written house keeps the rooms (through its sidecar) in emnav's frame.
+  const assets::Scene s = assets::loadScene(houses / "flat" / "house.glb");
+  ASSERT_EQ(s.regions.size(), 2u);
+  std::set<std::string> labels;
+  for (const auto& reg : s.regions) labels.insert(reg.label);
+  EXPECT_EQ(labels, (std::set<std::string>{"kitchen", "living room"}));
+  EXPECT_EQ(s.regionAt(assets::Vec3(2, 1.5f, 1)), 0);
+  const auto info = readJson(houses / "flat" / "house.json");
+  EXPECT_EQ(info["rooms"].size(), 2u);
+  EXPECT_EQ(info["levels"], 1);
+  // plan.png: 48 px/m over the footprint grown by 0.3 m, 12 px margin; the floor is drawn.
+  const auto plan = render::readPngRGB(houses / "flat" / "plan.png");
+  EXPECT_EQ(plan.width, int(std::ceil((9 + 0.6f) * 48 + 24))) << plan.width;
+  int drawn = 0;
+  for (std::size_t i = 0; i < plan.data.size(); i += 3) drawn += plan.data[i] < 250;
+  EXPECT_GT(drawn, int(plan.data.size() / 3 / 2));
+
+  // A second house joins the index; the same name again needs --force and replaces it.
+  testkit::writeText(dir / "flat2.obj", kFlat);
+  ASSERT_EQ(testkit::runEmnav("import " + q(dir / "flat2.obj") + " --out " + q(houses / "other"), dir).code, 0);
+  r = testkit::runEmnav("import " + q(dir / "flat2.obj") + " --out " + q(houses / "flat"), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--force"), std::string::npos) << r.err;
+  ASSERT_EQ(testkit::runEmnav(
+                "import " + q(dir / "flat2.obj") + " --out " + q(houses / "flat") + " --force --split test", dir)
+                .code,
+            0);
+  const auto index = readJson(houses / "houses.json");
+  ASSERT_EQ(index["houses"].size(), 2u);
+  EXPECT_EQ(index["splits"]["test"], nlohmann::json::array({"flat"}));
+  EXPECT_EQ(index["splits"]["train"], nlohmann::json::array({"other"}));
+  EXPECT_TRUE(index["splits"]["val_unseen"].empty());
+  fs::remove_all(dir);
+}
+
+TEST(ImportCommand, BadInputIsOneLineAndWritesNothing) {
+  const fs::path dir = testkit::scratchDir("import_bad");
+  auto r = testkit::runEmnav("import " + q(dir / "missing.obj") + " --out " + q(dir / "h" / "x"), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_NE(r.err.find("missing.obj"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "h"));
+  testkit::writeText(dir / "junk.obj", "this is not a mesh\n");
+  r = testkit::runEmnav("import " + q(dir / "junk.obj") + " --out " + q(dir / "h" / "x"), dir);
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "h"));
+  EXPECT_EQ(
+      testkit::runEmnav("import " + q(dir / "junk.obj") + " --out " + q(dir / "h" / "x") + " --split dev", dir).code,
+      2);
+  fs::remove_all(dir);
+}
+
+// The FZK-Haus end to end as far as episodes: import (its 7 rooms), graph and gen-tasks take
+// the folder unchanged, and the instructions name its rooms.
+TEST(ImportCommand, FzkHausGivesEpisodesThatNameItsRooms) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no " << kFzk << " (Debian's assimp-testmodels)";
+  const fs::path dir = testkit::scratchDir("import_fzk");
+  const fs::path houses = dir / "houses";
+  auto r = testkit::runEmnav("import " + q(kFzk) + " --out " + q(houses / "fzk"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("7 rooms on 2 level(s)"), std::string::npos) << r.out;
+  r = testkit::runEmnav("graph --scene " + q(houses / "fzk" / "house.glb") + " --out " + q(dir / "graphs"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "graphs" / "fzk_connectivity.json"));  // named after its folder
+  EXPECT_NE(r.out.find("rooms covered 7/7"), std::string::npos) << r.out;
+  r = testkit::runEmnav("gen-tasks --houses " + q(houses) + " --out " + q(dir / "tasks"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto vln = readJson(dir / "tasks" / "R2R_train.json");
+  ASSERT_GT(vln.size(), 5u);
+  int naming = 0;
+  for (const auto& e : vln)
+    for (const auto& text : e["instructions"]) {
+      const std::string t = text.get<std::string>();
+      for (const char* room : {"hallway", "kitchen", "bedroom", "bathroom", "office", "living room", "landing"})
+        naming += t.find(room) != std::string::npos;
+    }
+  EXPECT_GT(naming, 5);
+  fs::remove_all(dir);
+}

@@ -1,0 +1,170 @@
+// `emnav import SRC --out DIR/NAME`: a user's mesh becomes a house folder like the ones
+// `emnav gen-houses` writes, so that graph, gen-tasks, features, train, rollout and render take
+// it unchanged:
+//   DIR/NAME/house.glb (+ house.glb.semantics.json)  the scene in emnav's frame, with the rooms
+//                      the mesh names itself (assets/named_regions.h) and its objects
+//   DIR/NAME/house.json  where it came from, its rooms, levels, footprint, warnings
+//   DIR/NAME/plan.png    a top-down view cut 1.5 m above the lowest floor, rooms outlined
+//   DIR/houses.json      the house added (or replaced) with its --split; other houses kept
+// Sweet Home 3D files, --regions FILE and room segmentation for meshes that name no rooms
+// are not here yet (issue #18).
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "assets/exporter.h"
+#include "assets/importer.h"
+#include "render/image_io.h"
+#include "render/plan_view.h"
+#include "sim/episodes/task_house_io.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <set>
+
+namespace emnav::tools {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ImportCmdOptions {
+  std::string src, out, split = "train", up = "auto";
+  float scale = 1.0f;
+  bool force = false;
+};
+
+// DIR/houses.json with `entry` added, or put in place of the house of the same name; the
+// splits are recomputed from the entries. Houses listed in another shape are rewritten in
+// gen-houses' shape.
+nlohmann::json mergedIndex(const fs::path& dir, const nlohmann::json& entry) {
+  const fs::path file = dir / "houses.json";
+  nlohmann::json index = nlohmann::json::object();
+  std::error_code ec;
+  if (fs::exists(file, ec)) {
+    index = readJson(file);
+    if (!index.is_object() || !index.contains("houses") || !index["houses"].is_array()) {
+      nlohmann::json houses = nlohmann::json::array();
+      for (const auto& h : sim::listHouses(dir))
+        houses.push_back({{"name", h.scan}, {"dir", fs::relative(h.dir, dir).string()}, {"split", h.split}});
+      index = {{"houses", houses}};
+    }
+  }
+  nlohmann::json houses = nlohmann::json::array();
+  for (const auto& h : index.value("houses", nlohmann::json::array()))
+    if (h.value("name", "") != entry["name"]) houses.push_back(h);
+  houses.push_back(entry);
+  nlohmann::json splits = {
+      {"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()}, {"test", nlohmann::json::array()}};
+  for (const auto& h : houses) {
+    const std::string split = h.value("split", "train");
+    if (!splits.contains(split))
+      throw Error(file.string(), "house '" + h.value("name", "") + "': unknown split '" + split + "'");
+    splits[split].push_back(h.value("name", ""));
+  }
+  index["houses"] = houses;
+  index["splits"] = splits;
+  index["count"] = houses.size();
+  return index;
+}
+
+void runImport(const ImportCmdOptions& o) {
+  const fs::path out(o.out);
+  const std::string name = out.filename().string();
+  if (name.empty() || name == "." || name == "..")
+    throw Error(o.out, "--out must name the house folder (DIR/NAME), e.g. houses/my_flat");
+  std::error_code ec;
+  if (fs::exists(out, ec) && !o.force) throw Error(o.out, "exists (--force replaces it)");
+  assets::ImportOptions io;
+  io.up = o.up;
+  io.scale = o.scale;
+  io.log_warnings = false;
+  std::vector<std::string> warnings;
+  const assets::ScenePtr scene = std::make_shared<const assets::Scene>(assets::loadScene(o.src, io, &warnings));
+  if (scene->regions.empty())
+    warnings.push_back(o.src +
+                       ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes): the house has "
+                       "no regions, so episodes cannot name rooms");
+
+  // Plan: the footprint at 48 px/m with 0.3 m around and 12 px margin (the transform the
+  // rollout maps read plan.png with, sim/rollout/topdown_map.cpp), fewer pixels for big scenes.
+  const assets::Aabb b = scene->bounds();
+  const Eigen::Vector2f lo(b.min.x(), b.min.y()), hi(b.max.x(), b.max.y());
+  const float extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
+  const float ppm = extent <= 60.0f ? 48.0f : 2400.0f / extent;
+  const auto T =
+      render::MapTransform::fitScale(lo - Eigen::Vector2f(0.3f, 0.3f), hi + Eigen::Vector2f(0.3f, 0.3f), ppm, 12.0f);
+  float floor_z = b.min.z();
+  if (!scene->regions.empty()) {
+    floor_z = scene->regions[0].floor_z;
+    for (const auto& r : scene->regions) floor_z = std::min(floor_z, r.floor_z);
+  }
+  const auto renderer = render::makeRenderer(scene, {"embree", 0});
+  const render::ImageRGB plan = render::renderPlanView(*renderer, T, floor_z + 1.5f);
+
+  std::set<int> levels;
+  nlohmann::json rooms = nlohmann::json::array();
+  for (const auto& r : scene->regions) {
+    levels.insert(r.level);
+    rooms.push_back({{"name", r.name}, {"label", r.label}, {"level", r.level}, {"area", r.area()}});
+  }
+  nlohmann::json info = {{"format", "emnav-import"},
+                         {"version", 1},
+                         {"source", fs::absolute(o.src).string()},
+                         {"up", o.up},
+                         {"scale", o.scale},
+                         {"triangles", scene->triangleCount()},
+                         {"objects", scene->objects.size()},
+                         {"rooms", rooms},
+                         {"levels", std::max<std::size_t>(1, levels.size())},
+                         {"footprint", {lo.x(), lo.y(), hi.x(), hi.y()}},
+                         {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
+                         {"warnings", warnings}};
+  const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
+  const nlohmann::json index = mergedIndex(out.parent_path().empty() ? fs::path(".") : out.parent_path(), entry);
+
+  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  AtomicPath dir(out);
+  fs::create_directories(dir.tmp());
+  assets::saveScene(*scene, dir.tmp() / "house.glb");
+  writeJsonAtomic(dir.tmp() / "house.json", info);
+  render::writePngRGB(dir.tmp() / "plan.png", plan);
+  if (fs::exists(out, ec)) fs::remove_all(out);  // --force
+  dir.commit();
+  writeJsonAtomic((out.parent_path().empty() ? fs::path(".") : out.parent_path()) / "houses.json", index);
+
+  std::printf("imported %s -> %s: %zu triangles, %zu objects, %zu rooms on %zu level(s), split %s\n", o.src.c_str(),
+              out.string().c_str(), scene->triangleCount(), scene->objects.size(), scene->regions.size(),
+              std::max<std::size_t>(1, levels.size()), o.split.c_str());
+  for (const auto& r : scene->regions)
+    std::printf("  %-14s %-20s level %d  %.1f m2\n", r.label.c_str(), r.name.c_str(), r.level, r.area());
+  for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+}
+
+}  // namespace
+
+void addImportCommand(CLI::App& app) {
+  auto o = std::make_shared<ImportCmdOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "import",
+      "Turn a mesh (any format assimp reads: IFC, OBJ, glTF, FBX, ...) into a house folder that graph, "
+      "gen-tasks, features, train and rollout take: DIR/NAME/{house.glb, house.json, plan.png} and "
+      "DIR/houses.json");
+  cmd->add_option("src", o->src, "the mesh file")->required();
+  cmd->add_option("--out", o->out, "the house folder DIR/NAME (NAME becomes the scan name)")->required();
+  cmd->add_option("--split", o->split, "the split the house joins in DIR/houses.json")
+      ->check(CLI::IsMember({"train", "val_unseen", "test"}))
+      ->capture_default_str();
+  cmd->add_option("--up", o->up, "up axis of the file: auto (from the format), y or z")
+      ->check(CLI::IsMember({"auto", "y", "z"}))
+      ->capture_default_str();
+  cmd->add_option("--scale", o->scale, "multiply positions (0.01 for centimetres)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  cmd->add_flag("--force", o->force, "replace an existing DIR/NAME");
+  cmd->callback([o] { runImport(*o); });
+}
+
+}  // namespace emnav::tools
