@@ -20,37 +20,13 @@ namespace {
 
 const fs::path kFzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
 
-// Two rooms named as Sweet Home 3D's OBJ export names them, and a wall; y-up.
-const char* kFlat = R"(o room_Kitchen
-v 0 0 0
-v 4 0 0
-v 4 0 -3
-v 0 0 -3
-f 1 2 3
-f 1 3 4
-o room_Living_room
-v 4 0 0
-v 9 0 0
-v 9 0 -3
-v 4 0 -3
-f 5 6 7
-f 5 7 8
-o wall_1
-v 0 0 0
-v 9 0 0
-v 9 2.5 0
-v 0 2.5 0
-f 9 10 11
-f 9 11 12
-)";
-
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
 
 }  // namespace
 
 TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   const fs::path dir = testkit::scratchDir("import_cli");
-  testkit::writeText(dir / "flat.obj", kFlat);
+  testkit::writeText(dir / "flat.obj", testkit::kRoomNodesObj);
   const fs::path houses = dir / "houses";
   auto r =
       testkit::runEmnav("import " + q(dir / "flat.obj") + " --out " + q(houses / "flat") + " --split val_unseen", dir);
@@ -59,23 +35,25 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
     EXPECT_TRUE(fs::exists(houses / "flat" / f)) << f;
   // The written house keeps the rooms (through its sidecar) in emnav's frame.
   const assets::Scene s = assets::loadScene(houses / "flat" / "house.glb");
-  ASSERT_EQ(s.regions.size(), 2u);
+  ASSERT_EQ(s.regions.size(), 3u);
   std::set<std::string> labels;
   for (const auto& reg : s.regions) labels.insert(reg.label);
-  EXPECT_EQ(labels, (std::set<std::string>{"kitchen", "living room"}));
+  EXPECT_EQ(labels, (std::set<std::string>{"kitchen", "bedroom", "landing"}));
   EXPECT_EQ(s.regionAt(assets::Vec3(2, 1.5f, 1)), 0);
   const auto info = readJson(houses / "flat" / "house.json");
-  EXPECT_EQ(info["rooms"].size(), 2u);
-  EXPECT_EQ(info["levels"], 1);
-  // plan.png: 48 px/m over the footprint grown by 0.3 m, 12 px margin; the floor is drawn.
+  EXPECT_EQ(info["rooms"].size(), 3u);
+  EXPECT_EQ(info["levels"], 2);
+  // plan.png: 48 px/m over the footprint grown by 0.3 m, 12 px margin; the 24 m^2 of ground
+  // floor are drawn (the gallery 3 m up is above the cut), little else.
   const auto plan = render::readPngRGB(houses / "flat" / "plan.png");
   EXPECT_EQ(plan.width, int(std::ceil((9 + 0.6f) * 48 + 24))) << plan.width;
   int drawn = 0;
   for (std::size_t i = 0; i < plan.data.size(); i += 3) drawn += plan.data[i] < 250;
-  EXPECT_GT(drawn, int(plan.data.size() / 3 / 2));
+  EXPECT_GT(drawn, int(0.95 * 24 * 48 * 48));
+  EXPECT_LT(drawn, int(1.15 * 24 * 48 * 48));
 
   // A second house joins the index; the same name again needs --force and replaces it.
-  testkit::writeText(dir / "flat2.obj", kFlat);
+  testkit::writeText(dir / "flat2.obj", testkit::kRoomNodesObj);
   ASSERT_EQ(testkit::runEmnav("import " + q(dir / "flat2.obj") + " --out " + q(houses / "other"), dir).code, 0);
   r = testkit::runEmnav("import " + q(dir / "flat2.obj") + " --out " + q(houses / "flat"), dir);
   EXPECT_EQ(r.code, 1);

@@ -64,37 +64,7 @@ TEST(IfcText, StepStringEscapesDecodeToUtf8) {
 
 TEST(NamedRegions, RoomFloorNodesBecomeLabelledRegions) {
   const fs::path dir = testkit::scratchDir("named_regions");
-  // OBJ is y-up: floors at y = 0 and y = 3 (a second storey); an L-shaped bedroom of
-  // 4x4 minus 2x2 = 12 m^2 made of four triangles; a wall that is no room.
-  testkit::writeText(dir / "rooms.obj", R"(o room_Kitchen
-v 0 0 0
-v 4 0 0
-v 4 0 -3
-v 0 0 -3
-f 1 2 3
-f 1 3 4
-o Room-Schlafzimmer
-v 5 0 0
-v 9 0 0
-v 9 0 -2
-v 7 0 -2
-v 7 0 -4
-v 5 0 -4
-f 5 6 7
-f 5 7 8
-f 5 8 9
-f 5 9 10
-o floor_Galerie
-v 0 3 0
-v 3 3 0
-v 3 3 -2
-f 11 12 13
-o wall_1
-v 0 0 0
-v 4 0 0
-v 4 2.5 0
-f 14 15 16
-)");
+  testkit::writeText(dir / "rooms.obj", testkit::kRoomNodesObj);
   std::vector<std::string> warnings;
   ImportOptions io;
   io.log_warnings = false;

@@ -65,6 +65,40 @@ inline assets::ScenePtr greyBoxRoom(const assets::Vec3& size) {
   return std::make_shared<const assets::Scene>(b.build());
 }
 
+// An OBJ whose rooms are named as Sweet Home 3D's export names them (y-up): a 4x3 kitchen
+// (room_Kitchen) and an L-shaped bedroom of 4x4 minus 2x2 = 12 m^2 in four triangles
+// (Room-Schlafzimmer) at floor height 0, x in [0, 9]; a gallery (floor_Galerie) 3 m up; a wall
+// that is no room.
+inline const char* const kRoomNodesObj = R"(o room_Kitchen
+v 0 0 0
+v 4 0 0
+v 4 0 -3
+v 0 0 -3
+f 1 2 3
+f 1 3 4
+o Room-Schlafzimmer
+v 5 0 0
+v 9 0 0
+v 9 0 -2
+v 7 0 -2
+v 7 0 -4
+v 5 0 -4
+f 5 6 7
+f 5 7 8
+f 5 8 9
+f 5 9 10
+o floor_Galerie
+v 0 3 0
+v 3 3 0
+v 3 3 -2
+f 11 12 13
+o wall_1
+v 0 0 0
+v 4 0 0
+v 4 2.5 0
+f 14 15 16
+)";
+
 inline std::filesystem::path scratchDir(const std::string& name) {
   auto d = std::filesystem::temp_directory_path() / ("emnav_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(d);
