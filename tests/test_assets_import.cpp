@@ -67,6 +67,14 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   EXPECT_EQ(index["splits"]["test"], nlohmann::json::array({"flat"}));
   EXPECT_EQ(index["splits"]["train"], nlohmann::json::array({"other"}));
   EXPECT_TRUE(index["splits"]["val_unseen"].empty());
+
+  // gen-houses into the same folder keeps the imported houses beside the generated ones.
+  ASSERT_EQ(testkit::runEmnav("gen-houses --count 3 --seed 2 --out " + q(houses), dir).code, 0);
+  const auto both = readJson(houses / "houses.json");
+  std::set<std::string> names;
+  for (const auto& h : both["houses"]) names.insert(h["name"].get<std::string>());
+  EXPECT_EQ(names, (std::set<std::string>{"flat", "other", "house_000", "house_001", "house_002"}));
+  EXPECT_EQ(both["splits"]["test"].size() + both["splits"]["train"].size() + both["splits"]["val_unseen"].size(), 5u);
   fs::remove_all(dir);
 }
 

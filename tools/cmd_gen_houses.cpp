@@ -7,6 +7,7 @@
 #include "assets/core/progress.h"
 #include "render/parallel.h"
 #include "scenes/house_generator.h"
+#include "sim/episodes/task_house_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -111,14 +112,13 @@ void run(const GenHousesOptions& o) {
   });
   progress.finish();
   if (failure) std::rethrow_exception(failure);
-  nlohmann::json index;
+  // Houses imported into this folder (`emnav import`, their entries have a "source") stay;
+  // earlier generated ones are replaced.
+  nlohmann::json index =
+      sim::mergeHousesIndex(out, entries, [](const nlohmann::json& house) { return house.contains("source"); });
   index["seed"] = o.seed;
   index["count"] = o.count;
-  index["houses"] = entries;
-  nlohmann::json splits = {
-      {"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()}, {"test", nlohmann::json::array()}};
-  for (const auto& e : entries) splits[e["split"].get<std::string>()].push_back(e["name"]);
-  index["splits"] = splits;
+  const nlohmann::json& splits = index["splits"];
   writeJsonAtomic(out / "houses.json", index);
   std::printf("wrote %d houses to %s (train %zu, val_unseen %zu, test %zu)\n", o.count, out.string().c_str(),
               splits["train"].size(), splits["val_unseen"].size(), splits["test"].size());

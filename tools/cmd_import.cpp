@@ -36,40 +36,6 @@ struct ImportCmdOptions {
   bool force = false;
 };
 
-// DIR/houses.json with `entry` added, or put in place of the house of the same name; the
-// splits are recomputed from the entries. Houses listed in another shape are rewritten in
-// gen-houses' shape.
-nlohmann::json mergedIndex(const fs::path& dir, const nlohmann::json& entry) {
-  const fs::path file = dir / "houses.json";
-  nlohmann::json index = nlohmann::json::object();
-  std::error_code ec;
-  if (fs::exists(file, ec)) {
-    index = readJson(file);
-    if (!index.is_object() || !index.contains("houses") || !index["houses"].is_array()) {
-      nlohmann::json houses = nlohmann::json::array();
-      for (const auto& h : sim::listHouses(dir))
-        houses.push_back({{"name", h.scan}, {"dir", fs::relative(h.dir, dir).string()}, {"split", h.split}});
-      index = {{"houses", houses}};
-    }
-  }
-  nlohmann::json houses = nlohmann::json::array();
-  for (const auto& h : index.value("houses", nlohmann::json::array()))
-    if (h.value("name", "") != entry["name"]) houses.push_back(h);
-  houses.push_back(entry);
-  nlohmann::json splits = {
-      {"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()}, {"test", nlohmann::json::array()}};
-  for (const auto& h : houses) {
-    const std::string split = h.value("split", "train");
-    if (!splits.contains(split))
-      throw Error(file.string(), "house '" + h.value("name", "") + "': unknown split '" + split + "'");
-    splits[split].push_back(h.value("name", ""));
-  }
-  index["houses"] = houses;
-  index["splits"] = splits;
-  index["count"] = houses.size();
-  return index;
-}
-
 void runImport(const ImportCmdOptions& o) {
   const fs::path out(o.out);
   const std::string name = out.filename().string();
@@ -123,7 +89,9 @@ void runImport(const ImportCmdOptions& o) {
                          {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
                          {"warnings", warnings}};
   const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
-  const nlohmann::json index = mergedIndex(out.parent_path().empty() ? fs::path(".") : out.parent_path(), entry);
+  nlohmann::json index = sim::mergeHousesIndex(out.parent_path().empty() ? fs::path(".") : out.parent_path(), {entry},
+                                               [](const nlohmann::json&) { return true; });
+  index["count"] = index["houses"].size();
 
   if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
   AtomicPath dir(out);

@@ -20,6 +20,41 @@ std::string scanNameOfMesh(const std::filesystem::path& mesh) {
   return mesh.stem().string();
 }
 
+nlohmann::json mergeHousesIndex(const fs::path& dir, const std::vector<nlohmann::json>& added,
+                                const std::function<bool(const nlohmann::json& house)>& keep) {
+  const fs::path file = dir / "houses.json";
+  nlohmann::json index = nlohmann::json::object();
+  std::error_code ec;
+  if (fs::exists(file, ec)) {
+    index = readJson(file);
+    if (!index.is_object() || !index.contains("houses") || !index["houses"].is_array()) {
+      nlohmann::json houses = nlohmann::json::array();
+      for (const auto& h : listHouses(dir))
+        houses.push_back({{"name", h.scan}, {"dir", fs::relative(h.dir, dir).string()}, {"split", h.split}});
+      index = {{"houses", houses}};
+    }
+  }
+  nlohmann::json houses = nlohmann::json::array();
+  for (const auto& h : index.value("houses", nlohmann::json::array())) {
+    const bool replaced = std::any_of(added.begin(), added.end(), [&](const nlohmann::json& a) {
+      return a.value("name", "") == h.value("name", "");
+    });
+    if (!replaced && keep(h)) houses.push_back(h);
+  }
+  for (const auto& a : added) houses.push_back(a);
+  nlohmann::json splits = {
+      {"train", nlohmann::json::array()}, {"val_unseen", nlohmann::json::array()}, {"test", nlohmann::json::array()}};
+  for (const auto& h : houses) {
+    const std::string split = h.value("split", "train");
+    if (!splits.contains(split))
+      throw Error(file.string(), "house '" + h.value("name", "") + "': unknown split '" + split + "'");
+    splits[split].push_back(h.value("name", ""));
+  }
+  index["houses"] = houses;
+  index["splits"] = splits;
+  return index;
+}
+
 std::vector<HouseRef> listHouses(const fs::path& dir) {
   std::vector<HouseRef> out;
   const fs::path index = dir / "houses.json";

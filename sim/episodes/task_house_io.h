@@ -18,7 +18,10 @@
 #include "sim/episodes/task_house.h"
 #include "sim/nav/connectivity.h"
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,6 +39,14 @@ struct HouseRef {
 // Throws emnav::Error naming houses.json and the entry for malformed entries, or DIR when
 // no house is found.
 std::vector<HouseRef> listHouses(const std::filesystem::path& houses_dir);
+
+// DIR/houses.json as it becomes with `added` in it: the existing index's houses that `keep`
+// accepts and that `added` does not replace by name, then `added`; "splits" recomputed from
+// the houses, the index's other keys kept. An index in another of the shapes above is
+// rewritten in the {"houses": [...]} shape. Throws emnav::Error naming houses.json for a
+// house with an unknown split. (`emnav import` keeps every house; `gen-houses` the imported.)
+nlohmann::json mergeHousesIndex(const std::filesystem::path& dir, const std::vector<nlohmann::json>& added,
+                                const std::function<bool(const nlohmann::json& house)>& keep);
 
 struct LoadedHouse {
   TaskHouse house;
