@@ -116,6 +116,9 @@ TEST(ImportCommand, FzkHausGivesEpisodesThatNameItsRooms) {
   for (const auto& e : vln)
     for (const auto& text : e["instructions"]) {
       const std::string t = text.get<std::string>();
+      // The building's own parts are no landmarks (sim::isLandmarkCategory).
+      for (const char* part : {" slab", " beam", " covering", " member", " opening"})
+        EXPECT_EQ(t.find(part), std::string::npos) << t;
       for (const char* room : {"hallway", "kitchen", "bedroom", "bathroom", "office", "living room", "landing"})
         naming += t.find(room) != std::string::npos;
     }

@@ -13,8 +13,14 @@
 namespace emnav::sim {
 
 bool isLandmarkCategory(const std::string& c) {
-  return !(c.empty() || c == "unknown" || c == "floor" || c == "ceiling" || c == "wall" || c == "door" ||
-           c == "window" || c == "stairs" || c == "railing");
+  // The building itself, which no one says "stop near" of: the generator's structure and the
+  // structural classes real IFC houses bring (assets/node_names.cpp), so that an imported
+  // house's instructions do not send the agent to "the slab" or "the beam".
+  static const char* const kStructure[] = {"",        "unknown", "floor",   "ceiling",  "wall",    "door",
+                                           "window",  "stairs",  "railing", "slab",     "roof",    "beam",
+                                           "column",  "member",  "plate",   "covering", "footing", "pile",
+                                           "opening", "space",   "terrain", "ramp",     "chimney", "shading"};
+  return std::none_of(std::begin(kStructure), std::end(kStructure), [&](const char* s) { return c == s; });
 }
 
 std::string TaskHouse::roomLabel(int node) const {
