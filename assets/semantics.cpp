@@ -121,6 +121,37 @@ json semanticsToJson(const Scene& scene) {
 
 void writeSemantics(const Scene& scene, const fs::path& path) { writeJsonAtomic(path, semanticsToJson(scene)); }
 
+std::vector<Region> readRegions(const json& arr, const std::string& file) {
+  std::vector<Region> regions;
+  if (!arr.is_array()) throw Error(file, "regions: expected an array");
+  for (std::size_t i = 0; i < arr.size(); ++i) {
+    Entry e(arr[i], file, "regions[" + std::to_string(i) + "]");
+    Region r;
+    r.id = int(i);
+    if (e.has("id") && e.integer("id", long(i)) != long(i))
+      e.fail("id", "expected " + std::to_string(i) + " (region ids are their positions in the list)");
+    r.label = e.str("label", "", true);
+    r.name = e.str("name", r.label + "_" + std::to_string(i));
+    r.level = int(e.integer("level", 0));
+    r.floor_z = e.number("floor_z", 0.0f);
+    r.height = e.number("height", 2.7f);
+    if (!(r.height > 0.0f)) e.fail("height", "must be positive");
+    if (!e.has("polygon")) e.fail("polygon", "missing (a list of at least 3 [x, y] points is required)");
+    const json& poly = e.at("polygon");
+    if (!poly.is_array() || poly.size() < 3) e.fail("polygon", "expected a list of at least 3 [x, y] points");
+    for (std::size_t k = 0; k < poly.size(); ++k) {
+      const json& p = poly[k];
+      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
+          !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
+        e.fail("polygon[" + std::to_string(k) + "]", "expected [x, y] with finite numbers, got " + p.dump());
+      r.polygon.emplace_back(p[0].get<float>(), p[1].get<float>());
+    }
+    if (r.area() <= 0.0f) e.fail("polygon", "has zero area");
+    regions.push_back(std::move(r));
+  }
+  return regions;
+}
+
 void applySemantics(const json& sidecar, const std::string& file, const std::vector<std::string>& node_of_triangle,
                     Scene& scene) {
   if (!sidecar.is_object()) throw Error(file, "expected a JSON object with \"objects\" and \"regions\"");
@@ -130,35 +161,7 @@ void applySemantics(const json& sidecar, const std::string& file, const std::vec
 
   // Regions first: objects refer to them by index.
   std::vector<Region> regions;
-  if (sidecar.contains("regions")) {
-    const json& arr = sidecar["regions"];
-    if (!arr.is_array()) throw Error(file, "regions: expected an array");
-    for (std::size_t i = 0; i < arr.size(); ++i) {
-      Entry e(arr[i], file, "regions[" + std::to_string(i) + "]");
-      Region r;
-      r.id = int(i);
-      if (e.has("id") && e.integer("id", long(i)) != long(i))
-        e.fail("id", "expected " + std::to_string(i) + " (region ids are their positions in the list)");
-      r.label = e.str("label", "", true);
-      r.name = e.str("name", r.label + "_" + std::to_string(i));
-      r.level = int(e.integer("level", 0));
-      r.floor_z = e.number("floor_z", 0.0f);
-      r.height = e.number("height", 2.7f);
-      if (!(r.height > 0.0f)) e.fail("height", "must be positive");
-      if (!e.has("polygon")) e.fail("polygon", "missing (a list of at least 3 [x, y] points is required)");
-      const json& poly = e.at("polygon");
-      if (!poly.is_array() || poly.size() < 3) e.fail("polygon", "expected a list of at least 3 [x, y] points");
-      for (std::size_t k = 0; k < poly.size(); ++k) {
-        const json& p = poly[k];
-        if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number() ||
-            !std::isfinite(p[0].get<double>()) || !std::isfinite(p[1].get<double>()))
-          e.fail("polygon[" + std::to_string(k) + "]", "expected [x, y] with finite numbers, got " + p.dump());
-        r.polygon.emplace_back(p[0].get<float>(), p[1].get<float>());
-      }
-      if (r.area() <= 0.0f) e.fail("polygon", "has zero area");
-      regions.push_back(std::move(r));
-    }
-  }
+  if (sidecar.contains("regions")) regions = readRegions(sidecar["regions"], file);
 
   if (sidecar.contains("objects")) {
     const json& arr = sidecar["objects"];

@@ -27,6 +27,11 @@ std::filesystem::path sidecarPath(const std::filesystem::path& mesh);
 nlohmann::json semanticsToJson(const Scene& scene);
 void writeSemantics(const Scene& scene, const std::filesystem::path& path);
 
+// The sidecar's "regions" list (also what `emnav import --regions FILE` reads): region i is
+// {"label", "name"?, "level"?, "floor_z"?, "height"?, "polygon": [[x, y], ...] (3 or more)};
+// throws emnav::Error naming the file, the entry and the field.
+std::vector<Region> readRegions(const nlohmann::json& regions, const std::string& file);
+
 // Applies a sidecar to a scene whose triangles came from the importer. `node_of_triangle`
 // gives each triangle's node name (may be empty). Throws emnav::Error naming the sidecar
 // file, the entry index and the field for malformed entries.

@@ -78,6 +78,30 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   fs::remove_all(dir);
 }
 
+TEST(ImportCommand, RegionsFileGivesTheRooms) {
+  const fs::path dir = testkit::scratchDir("import_regions");
+  testkit::writeText(dir / "flat.obj", testkit::kRoomNodesObj);
+  testkit::writeText(dir / "rooms.json", R"({"regions": [
+      {"label": "office", "name": "study", "polygon": [[0, 0], [9, 0], [9, 4], [0, 4]]}]})");
+  auto r = testkit::runEmnav(
+      "import " + q(dir / "flat.obj") + " --regions " + q(dir / "rooms.json") + " --out " + q(dir / "h" / "flat"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  const assets::Scene s = assets::loadScene(dir / "h" / "flat" / "house.glb");
+  ASSERT_EQ(s.regions.size(), 1u);
+  EXPECT_EQ(s.regions[0].label, "office");
+  EXPECT_EQ(s.regions[0].name, "study");
+  EXPECT_EQ(s.regionAt(assets::Vec3(6, 1, 1)), 0);
+  // A polygon of two points: one line naming the file and the entry; nothing written.
+  testkit::writeText(dir / "bad.json", R"({"regions": [{"label": "office", "polygon": [[0, 0], [1, 0]]}]})");
+  r = testkit::runEmnav(
+      "import " + q(dir / "flat.obj") + " --regions " + q(dir / "bad.json") + " --out " + q(dir / "h" / "bad"), dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("bad.json: regions[0].polygon"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "h" / "bad"));
+  fs::remove_all(dir);
+}
+
 TEST(ImportCommand, BadInputIsOneLineAndWritesNothing) {
   const fs::path dir = testkit::scratchDir("import_bad");
   auto r = testkit::runEmnav("import " + q(dir / "missing.obj") + " --out " + q(dir / "h" / "x"), dir);

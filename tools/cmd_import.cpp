@@ -6,12 +6,14 @@
 //   DIR/NAME/house.json  where it came from, its rooms, levels, footprint, warnings
 //   DIR/NAME/plan.png    a top-down view cut 1.5 m above the lowest floor, rooms outlined
 //   DIR/houses.json      the house added (or replaced) with its --split; other houses kept
-// Sweet Home 3D files, --regions FILE and room segmentation for meshes that name no rooms
-// are not here yet (issue #18).
+// --regions FILE gives the rooms instead (the sidecar's regions list, assets/semantics.h).
+// Sweet Home 3D files and room segmentation for meshes that name no rooms are not here yet
+// (issue #18).
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/exporter.h"
 #include "assets/importer.h"
+#include "assets/semantics.h"
 #include "render/image_io.h"
 #include "render/plan_view.h"
 #include "sim/episodes/task_house_io.h"
@@ -31,7 +33,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ImportCmdOptions {
-  std::string src, out, split = "train", up = "auto";
+  std::string src, out, split = "train", up = "auto", regions;
   float scale = 1.0f;
   bool force = false;
 };
@@ -48,7 +50,16 @@ void runImport(const ImportCmdOptions& o) {
   io.scale = o.scale;
   io.log_warnings = false;
   std::vector<std::string> warnings;
-  const assets::ScenePtr scene = std::make_shared<const assets::Scene>(assets::loadScene(o.src, io, &warnings));
+  assets::Scene loaded = assets::loadScene(o.src, io, &warnings);
+  if (!o.regions.empty()) {
+    const nlohmann::json j = readJson(o.regions);
+    if (!j.is_object() || !j.contains("regions"))
+      throw Error(o.regions, "expected {\"regions\": [...]} (the semantics sidecar's regions list)");
+    loaded.regions = assets::readRegions(j["regions"], o.regions);  // in place of the mesh's own
+    for (auto& object : loaded.objects) object.region = -1;         // which were the mesh's rooms
+    assets::assignRegions(loaded);
+  }
+  const assets::ScenePtr scene = std::make_shared<const assets::Scene>(std::move(loaded));
   if (scene->regions.empty())
     warnings.push_back(o.src +
                        ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes): the house has "
@@ -131,6 +142,10 @@ void addImportCommand(CLI::App& app) {
   cmd->add_option("--scale", o->scale, "multiply positions (0.01 for centimetres)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  cmd->add_option("--regions", o->regions,
+                  "rooms from a JSON file instead of the mesh's own naming: {\"regions\": [{\"label\": \"kitchen\", "
+                  "\"name\": ..., \"floor_z\": ..., \"polygon\": [[x, y], ...]}, ...]} in emnav's frame (z up, "
+                  "metres; the semantics sidecar's format)");
   cmd->add_flag("--force", o->force, "replace an existing DIR/NAME");
   cmd->callback([o] { runImport(*o); });
 }
