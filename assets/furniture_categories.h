@@ -12,4 +12,8 @@ namespace emnav::assets {
 // Every furniture category, lower case with spaces ("washing machine"), in a fixed order.
 const std::vector<std::string>& furnitureCategoryNames();
 
+// The category of a furniture name as files give it, English or German ("Doppelbett",
+// "Buerostuhl", "Waschbecken-2", "office chair"; assets/name_match.h); "" for none.
+std::string furnitureCategoryFromName(const std::string& name);
+
 }  // namespace emnav::assets

@@ -1,5 +1,7 @@
 #include "assets/node_names.h"
 
+#include "assets/furniture_categories.h"
+
 #include <algorithm>
 #include <cctype>
 #include <unordered_set>
@@ -115,7 +117,15 @@ std::string categoryFromNodeName(const std::string& node_name) {
     const std::string entity =
         lower(name.substr(3, name.find('_') == std::string::npos ? std::string::npos : name.find('_') - 3));
     if (entity == "mappeditem" || entity == "building" || entity == "buildingstorey" || entity == "project") return "";
-    return ifcCategory(entity);
+    const std::string category = ifcCategory(entity);
+    // IfcFurnishingElement_<Name>_<GlobalId>: the element's name says what it is
+    // ("Doppelbett" -> bed); names no category has stay generic furniture.
+    const std::size_t first = name.find('_');
+    if (category == "furniture" && first != std::string::npos && name.size() > first + 24) {
+      const std::string element = furnitureCategoryFromName(name.substr(first + 1, name.size() - 23 - first - 1));
+      if (!element.empty()) return element;
+    }
+    return category;
   }
   // Split into words at separators and lower->upper camelCase boundaries.
   std::vector<std::string> words;

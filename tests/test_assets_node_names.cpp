@@ -1,8 +1,11 @@
 // Categories from node names, and the unique node names the exporter writes.
+#include "assets/furniture_categories.h"
 #include "assets/node_names.h"
 #include "assets/scene_builder.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 using emnav::assets::categoryFromNodeName;
 
@@ -40,8 +43,30 @@ TEST(NodeNames, IfcClasses) {
                     {"IfcSlab_Bodenplatte_1pPHnf7cXCpPsNEnQf8_6B", "slab"},
                     {"IfcDoor_Haustuer_2jTRqchjf7oB0yhQ6462T0", "door"},
                     {"IfcWindow_OG-Fenster-1_2ACmFFQhT1Ouf0x4YRUh9m", "window"},
-                    {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "furniture"},
+                    // A furnishing element is what its name says, else generic furniture (#18).
+                    {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "bed"},
+                    {"IfcFurnishingElement_Buerostuhl_0fWxEqVqz4Hf9YMRmwBm1y", "chair"},
+                    {"IfcFurnishingElement_Waschbecken-2_1dDHWdmOfBdxSXZP82C8_A", "sink"},
+                    {"IfcFurnishingElement_Laufband_2xGkRbrIf7xQB6pDMSKVbd", "furniture"},
                     {"IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr", "stairs"}});
+}
+
+TEST(NodeNames, FurnitureNamesInEnglishAndGerman) {
+  const std::pair<const char*, const char*> cases[] = {{"Doppelbett", "bed"},
+                                                       {"Sessel", "armchair"},
+                                                       {"Badewanne", "bathtub"},
+                                                       {"Duschwanne", "shower"},
+                                                       {"Kuechenschrank-3", "cabinet"},
+                                                       {"Office Chair 2", "chair"},
+                                                       {"Kühlschrank", "fridge"},
+                                                       {"Laufband", ""},
+                                                       {"", ""}};
+  for (const auto& [name, category] : cases)
+    EXPECT_EQ(emnav::assets::furnitureCategoryFromName(name), category) << name;
+  // Every answer is a category emnav knows.
+  const auto& known = emnav::assets::furnitureCategoryNames();
+  for (const char* n : {"Doppelbett", "Sessel", "Badewanne", "WC", "Herd", "Teppich", "Garderobe"})
+    EXPECT_NE(std::find(known.begin(), known.end(), emnav::assets::furnitureCategoryFromName(n)), known.end()) << n;
 }
 
 TEST(NodeNames, ExportNamesAreUniqueAndStable) {

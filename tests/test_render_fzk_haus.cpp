@@ -1,6 +1,7 @@
 // A real mesh nobody on the project made: a panorama inside the ground floor of the FZK-Haus
 // (Debian's assimp-testmodels, IFC, metres, y-up) has plausible depth in every view and sees
 // walls, slabs (floor/ceiling) and more.
+#include "assets/furniture_categories.h"
 #include "assets/importer.h"
 #include "render/panorama.h"
 #include "render/ray_tracer.h"
@@ -115,6 +116,12 @@ TEST(FzkHaus, PanoramaInsideTheGroundFloorHasPlausibleDepthEverywhere) {
   };
   EXPECT_TRUE(has("wall")) << seen;
   EXPECT_TRUE(has("slab") || has("floor")) << seen;
-  EXPECT_TRUE(has("furni")) << seen;
+  // Furniture: generic, or named by its IFC element's name since #18 (the bed is "bed").
+  const auto& furniture = assets::furnitureCategoryNames();
+  EXPECT_TRUE(has("furni") || std::any_of(categories.begin(), categories.end(),
+                                          [&](const std::string& c) {
+                                            return std::find(furniture.begin(), furniture.end(), c) != furniture.end();
+                                          }))
+      << seen;
   std::cout << "camera " << best.transpose() << ", clearance " << best_clear << " m, categories seen: " << seen << "\n";
 }
