@@ -2,9 +2,6 @@
 
 #include "assets/name_match.h"
 
-#include <algorithm>
-#include <cctype>
-
 namespace emnav::assets {
 
 const std::vector<RoomType>& roomTypes() {

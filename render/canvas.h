@@ -32,6 +32,12 @@ class MapTransform {
   static MapTransform fit(const Vec2& lo, const Vec2& hi, int width, int height, float margin = 10.0f);
   // Chooses the image size for a fixed resolution: the box at `pixels_per_metre` plus the margin.
   static MapTransform fitScale(const Vec2& lo, const Vec2& hi, float pixels_per_metre, float margin = 10.0f);
+  // The plan.png convention of one-floor houses, generated (scenes/plan_image.cpp) or imported
+  // (`emnav import`), which rollout maps rely on to draw over a plan: the footprint [lo, hi]
+  // grown by 0.3 m on every side, at pixels_per_metre, with a 12 px margin.
+  static MapTransform plan(const Vec2& lo, const Vec2& hi, float pixels_per_metre = 48.0f) {
+    return fitScale(lo - Vec2(0.3f, 0.3f), hi + Vec2(0.3f, 0.3f), pixels_per_metre, 12.0f);
+  }
 
   Vec2 toPixel(const Vec2& world) const { return {ox_ + scale_ * world.x(), oy_ - scale_ * world.y()}; }
   Vec2 toPixel(float x, float y) const { return toPixel(Vec2(x, y)); }

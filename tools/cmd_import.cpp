@@ -65,14 +65,12 @@ void runImport(const ImportCmdOptions& o) {
                        ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes): the house has "
                        "no regions, so episodes cannot name rooms");
 
-  // Plan: the footprint at 48 px/m with 0.3 m around and 12 px margin (the transform the
-  // rollout maps read plan.png with, sim/rollout/topdown_map.cpp), fewer pixels for big scenes.
+  // Plan: MapTransform::plan, so that rollout maps draw over it; fewer pixels for big scenes.
   const assets::Aabb b = scene->bounds();
   const Eigen::Vector2f lo(b.min.x(), b.min.y()), hi(b.max.x(), b.max.y());
   const float extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
   const float ppm = extent <= 60.0f ? 48.0f : 2400.0f / extent;
-  const auto T =
-      render::MapTransform::fitScale(lo - Eigen::Vector2f(0.3f, 0.3f), hi + Eigen::Vector2f(0.3f, 0.3f), ppm, 12.0f);
+  const auto T = render::MapTransform::plan(lo, hi, ppm);
   float floor_z = b.min.z();
   if (!scene->regions.empty()) {
     floor_z = scene->regions[0].floor_z;
@@ -100,11 +98,11 @@ void runImport(const ImportCmdOptions& o) {
                          {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
                          {"warnings", warnings}};
   const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
-  nlohmann::json index = sim::mergeHousesIndex(out.parent_path().empty() ? fs::path(".") : out.parent_path(), {entry},
-                                               [](const nlohmann::json&) { return true; });
+  const fs::path houses_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
+  nlohmann::json index = sim::mergeHousesIndex(houses_dir, {entry}, [](const nlohmann::json&) { return true; });
   index["count"] = index["houses"].size();
 
-  if (!out.parent_path().empty()) fs::create_directories(out.parent_path());
+  fs::create_directories(houses_dir);
   AtomicPath dir(out);
   fs::create_directories(dir.tmp());
   assets::saveScene(*scene, dir.tmp() / "house.glb");
@@ -112,7 +110,7 @@ void runImport(const ImportCmdOptions& o) {
   render::writePngRGB(dir.tmp() / "plan.png", plan);
   if (fs::exists(out, ec)) fs::remove_all(out);  // --force
   dir.commit();
-  writeJsonAtomic((out.parent_path().empty() ? fs::path(".") : out.parent_path()) / "houses.json", index);
+  writeJsonAtomic(houses_dir / "houses.json", index);
 
   std::printf("imported %s -> %s: %zu triangles, %zu objects, %zu rooms on %zu level(s), split %s\n", o.src.c_str(),
               out.string().c_str(), scene->triangleCount(), scene->objects.size(), scene->regions.size(),

@@ -245,6 +245,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     }
     return hits >= 12;
   };
+  const bool weighs_building = cfg.indoor == "auto" || cfg.indoor == "building";
   const int nx = std::max(1, int(std::ceil((box.max.x() - box.min.x()) / cs)));
   const int ny = std::max(1, int(std::ceil((box.max.y() - box.min.y()) / cs)));
   const float top = box.max.z() + 0.5f, bottom = box.min.z() - 0.5f;
@@ -270,11 +271,19 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
           continue;
         }
         const bool ceiling = up.has_value();
-        candidates.push_back({p, ceiling, ceiling || enclosed(p)});
+        // The 16 enclosure rays only where the rule can use them ("ceiling" and "any" spots
+        // need none; a failed "ceiling" build counts them for its hint below).
+        candidates.push_back({p, ceiling, ceiling || (weighs_building && enclosed(p))});
       }
     }
   std::size_t with_ceiling = 0, in_building = 0;
   for (const auto& c : candidates) with_ceiling += c.ceiling, in_building += c.building;
+  // For the message of a "ceiling" build that finds no floor: the spots indoors by the building.
+  auto buildingSpots = [&] {
+    std::size_t n = 0;
+    for (const auto& c : candidates) n += c.ceiling || enclosed(c.p);
+    return n;
+  };
   rep.indoor = cfg.indoor != "auto" ? cfg.indoor : (2 * with_ceiling >= in_building ? "ceiling" : "building");
   if (cfg.indoor == "auto" && rep.indoor == "building")
     warn("only " + std::to_string(with_ceiling) + " of " + std::to_string(in_building) +
@@ -417,9 +426,10 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     // Spots, but only scattered ones (under door lintels of a mesh without ceilings, on
     // furniture): an empty graph would hide why.
     std::string hint = "";
-    if (rep.indoor == "ceiling" && in_building > 2 * with_ceiling)
-      hint = "; " + std::to_string(in_building) +
-             " spots lie inside the building without a ceiling: try --indoor building";
+    const std::size_t building = rep.indoor == "ceiling" ? buildingSpots() : in_building;
+    if (rep.indoor == "ceiling" && building > 2 * with_ceiling)
+      hint =
+          "; " + std::to_string(building) + " spots lie inside the building without a ceiling: try --indoor building";
     throw Error(scene.source, "no walkable floor found for the agent (radius " + std::to_string(body.radius) + " m): " +
                                   std::to_string(spots.size()) + " standing spots by the '" + rep.indoor + "' rule (" +
                                   std::to_string(with_ceiling) + " under a ceiling), but no connected floor of " +

@@ -21,8 +21,8 @@ render::Rgb roomFill(const std::string& label) {
   return render::mix(render::idColor(1 + long(std::hash<std::string>{}(label) % 9973)), render::colors::kWhite, 0.65f);
 }
 
-// The generator's plan.png and the transform drawPlan used for it (scenes/plan_image.cpp:
-// footprint grown by 0.3 m, 48 px/m, 12 px margin). Empty when absent, multi-level, or the
+// The house's plan.png and the transform it was drawn with (MapTransform::plan: footprint
+// grown by 0.3 m, 48 px/m, 12 px margin). Empty when absent, multi-level, or the
 // image size does not match that transform (a plan drawn some other way).
 bool loadPlan(const fs::path& dir, render::ImageRGB& img, render::MapTransform& P) {
   std::error_code ec;
@@ -32,7 +32,7 @@ bool loadPlan(const fs::path& dir, render::ImageRGB& img, render::MapTransform& 
     if (!j.contains("footprint") || j.value("levels", 1) > 1) return false;
     const auto f = j["footprint"].get<std::vector<float>>();
     if (f.size() != 4) return false;
-    P = render::MapTransform::fitScale(Vec2(f[0] - 0.3f, f[1] - 0.3f), Vec2(f[2] + 0.3f, f[3] + 0.3f), 48.0f, 12.0f);
+    P = render::MapTransform::plan(Vec2(f[0], f[1]), Vec2(f[2], f[3]));
     img = render::readPngRGB(dir / "plan.png");
     return img.width == P.width() && img.height == P.height();
   } catch (const std::exception&) {
