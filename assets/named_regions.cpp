@@ -108,51 +108,57 @@ std::vector<Vec2> floorOutline(const std::vector<std::array<Vec3, 3>>& triangles
   return best.size() >= 3 ? withoutCollinear(best) : best;
 }
 
-void addNamedRegions(Scene& scene, const std::vector<RegionShape>& shapes, std::vector<std::string>* warnings) {
-  struct Found {
-    const RegionShape* shape = nullptr;
-    std::vector<Vec2> outline;
-    float floor_z = 0, top_z = 0;
-  };
-  std::vector<Found> found;
-  for (const RegionShape& s : shapes) {
-    Found f;
-    f.shape = &s;
-    f.outline = floorOutline(s.triangles, &f.floor_z, &f.top_z);
+void addRoomRegions(Scene& scene, const std::vector<RoomOutline>& rooms, std::vector<std::string>* warnings) {
+  std::vector<const RoomOutline*> found;
+  for (const RoomOutline& room : rooms) {
     Region probe;
-    probe.polygon = f.outline;
-    if (f.outline.size() < 3 || probe.area() < 0.25f) {
+    probe.polygon = room.polygon;
+    if (room.polygon.size() < 3 || probe.area() < 0.25f) {
       if (warnings)
-        warnings->push_back(scene.source + ": room '" + s.name +
+        warnings->push_back(scene.source + ": room '" + room.name +
                             "': no floor outline of 0.25 m² or more; not a region");
       continue;
     }
-    found.push_back(std::move(f));
+    found.push_back(&room);
   }
   // Levels: distinct floor heights, a new level where the next floor is 1 m or more higher.
   std::vector<float> heights;
-  for (const auto& f : found) heights.push_back(f.floor_z);
+  for (const auto* f : found) heights.push_back(f->floor_z);
   std::sort(heights.begin(), heights.end());
   std::vector<float> level_start;
   for (float h : heights)
     if (level_start.empty() || h >= level_start.back() + 1.0f) level_start.push_back(h);
   std::map<std::string, int> used;
   for (const auto& r : scene.regions) ++used[r.name];
-  for (const auto& f : found) {
+  for (const auto* f : found) {
     Region r;
     r.id = int(scene.regions.size());
-    r.label = roomLabelFromName(f.shape->name);
-    if (f.shape->external && (r.label.empty() || !roomTypeOfLabel(r.label)->outdoor)) r.label = "outdoor";
+    r.label = roomLabelFromName(f->name);
+    if (f->external && (r.label.empty() || !roomTypeOfLabel(r.label)->outdoor)) r.label = "outdoor";
     if (r.label.empty()) r.label = "unknown";
-    std::string name = f.shape->name.empty() ? r.label : f.shape->name;
+    std::string name = f->name.empty() ? r.label : f->name;
     const int n = used[name]++;
     r.name = n == 0 ? name : name + "_" + std::to_string(n + 1);
-    r.level = int(std::upper_bound(level_start.begin(), level_start.end(), f.floor_z) - level_start.begin()) - 1;
-    r.floor_z = f.floor_z;
-    if (f.shape->volume && f.top_z > f.floor_z + 1.0f) r.height = f.top_z - f.floor_z;
-    r.polygon = f.outline;
+    r.level = int(std::upper_bound(level_start.begin(), level_start.end(), f->floor_z) - level_start.begin()) - 1;
+    r.floor_z = f->floor_z;
+    if (f->height > 0) r.height = f->height;
+    r.polygon = f->polygon;
     scene.regions.push_back(std::move(r));
   }
+}
+
+void addNamedRegions(Scene& scene, const std::vector<RegionShape>& shapes, std::vector<std::string>* warnings) {
+  std::vector<RoomOutline> rooms;
+  for (const RegionShape& s : shapes) {
+    RoomOutline room;
+    room.name = s.name;
+    room.external = s.external;
+    float top_z = 0;
+    room.polygon = floorOutline(s.triangles, &room.floor_z, &top_z);
+    if (s.volume && top_z > room.floor_z + 1.0f) room.height = top_z - room.floor_z;
+    rooms.push_back(std::move(room));
+  }
+  addRoomRegions(scene, rooms, warnings);
 }
 
 }  // namespace emnav::assets

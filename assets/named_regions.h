@@ -35,6 +35,21 @@ std::string roomNameOfNode(const std::string& node_name);
 std::vector<Vec2> floorOutline(const std::vector<std::array<Vec3, 3>>& triangles, float* floor_z = nullptr,
                                float* top_z = nullptr);
 
+// A room's floor outline as a file gives it (Sweet Home 3D's room polygons, IFC spaces).
+struct RoomOutline {
+  std::string name;  // "" for an unnamed room
+  std::vector<Vec2> polygon;
+  float floor_z = 0;
+  float height = -1;  // floor to ceiling; -1: Region's default
+  bool external = false;
+};
+
+// Appends a region per outline of 0.25 m² or more (others are reported in `warnings`):
+// labels from the names (room_types.h; "unknown" when none matches, "outdoor" for an external
+// room of no outdoor type), names made unique, levels numbered by floor height from the
+// lowest (a new level 1 m or more above the previous one).
+void addRoomRegions(Scene& scene, const std::vector<RoomOutline>& rooms, std::vector<std::string>* warnings);
+
 // Appends a region per shape with an outline of 3 points or more and an area of at least
 // 0.25 m² (others are reported in `warnings`).
 void addNamedRegions(Scene& scene, const std::vector<RegionShape>& shapes, std::vector<std::string>* warnings);

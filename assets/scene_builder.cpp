@@ -123,6 +123,35 @@ void SceneBuilder::append(const Scene& o) {
   }
 }
 
+void SceneBuilder::appendInstance(const Scene& o, const Eigen::Affine3f& T, int object, int material) {
+  const int vbase = int(scene_.positions.size());
+  const int mbase = int(scene_.materials.size());
+  const int tbase = int(scene_.textures.size());
+  const Eigen::Matrix3f N = T.linear().inverse().transpose();
+  const bool mirrored = T.linear().determinant() < 0;
+  for (std::size_t i = 0; i < o.positions.size(); ++i) {
+    scene_.positions.push_back(T * o.positions[i]);
+    const Vec3 n = N * (i < o.normals.size() ? o.normals[i] : Vec3::UnitZ());
+    scene_.normals.push_back(n.norm() > 0 ? Vec3(n.normalized()) : Vec3::UnitZ());
+  }
+  scene_.uvs.insert(scene_.uvs.end(), o.uvs.begin(), o.uvs.end());
+  scene_.uvs.resize(scene_.positions.size(), Vec2(0, 0));
+  if (material < 0) {
+    for (auto t : o.textures) scene_.textures.push_back(std::move(t));
+    for (auto m : o.materials) {
+      if (m.texture >= 0) m.texture += tbase;
+      scene_.materials.push_back(std::move(m));
+    }
+  }
+  for (std::size_t i = 0; i < o.triangles.size(); ++i) {
+    Eigen::Vector3i t = o.triangles[i] + Eigen::Vector3i::Constant(vbase);
+    if (mirrored) std::swap(t[1], t[2]);
+    scene_.triangles.push_back(t);
+    scene_.triangle_material.push_back(material >= 0 ? material : o.triangle_material[i] + mbase);
+    scene_.triangle_object.push_back(object);
+  }
+}
+
 Scene SceneBuilder::build() {
   Scene s = std::move(scene_);
   scene_ = Scene();

@@ -32,6 +32,10 @@ class SceneBuilder {
                 float r_top = -1.0f);
   // Appends another scene's geometry, materials, textures, categories and objects (regions too).
   void append(const Scene& other);
+  // Appends another scene's triangles moved by `T` (a mirroring T keeps faces front-facing)
+  // as one object of this builder's, e.g. a furniture model placed in a house. Its
+  // materials come along, or all triangles take `material` when it is >= 0.
+  void appendInstance(const Scene& other, const Eigen::Affine3f& T, int object, int material = -1);
 
   std::size_t triangleCount() const { return scene_.triangles.size(); }
   // Finishes: object bounds, triangle regions. The builder is left empty.

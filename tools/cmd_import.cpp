@@ -7,13 +7,14 @@
 //   DIR/NAME/plan.png    a top-down view cut 1.5 m above the lowest floor, rooms outlined
 //   DIR/houses.json      the house added (or replaced) with its --split; other houses kept
 // --regions FILE gives the rooms instead (the sidecar's regions list, assets/semantics.h).
-// Sweet Home 3D files and room segmentation for meshes that name no rooms are not here yet
-// (issue #18).
+// Sweet Home 3D homes (.sh3d, or a bare Home.xml with the catalog's models) are built by
+// assets/sweethome_scene.h, their rooms from the room polygons.
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/exporter.h"
 #include "assets/importer.h"
 #include "assets/semantics.h"
+#include "assets/sweethome_scene.h"
 #include "render/image_io.h"
 #include "render/plan_view.h"
 #include "sim/episodes/task_house_io.h"
@@ -33,7 +34,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ImportCmdOptions {
-  std::string src, out, split = "train", up = "auto", regions;
+  std::string src, out, split = "train", up = "auto", regions, catalog;
   float scale = 1.0f;
   bool force = false;
 };
@@ -50,7 +51,21 @@ void runImport(const ImportCmdOptions& o) {
   io.scale = o.scale;
   io.log_warnings = false;
   std::vector<std::string> warnings;
-  assets::Scene loaded = assets::loadScene(o.src, io, &warnings);
+  assets::Scene loaded;
+  nlohmann::json levels_info;  // a Sweet Home 3D home's levels, hidden ones marked
+  nlohmann::json sh3d_info;
+  if (assets::isSweetHomeFile(o.src)) {
+    assets::SweetHomeImport home = assets::loadSweetHome(o.src, o.catalog, &warnings);
+    loaded = std::move(home.scene);
+    for (const auto& l : home.levels)
+      levels_info.push_back(
+          {{"name", l.name}, {"elevation", l.elevation}, {"height", l.height}, {"visible", l.visible}});
+    sh3d_info = {{"rooms_in_file", home.rooms_in_file},
+                 {"pieces_in_file", home.pieces_in_file},
+                 {"models_missing", home.models_missing}};
+  } else {
+    loaded = assets::loadScene(o.src, io, &warnings);
+  }
   if (!o.regions.empty()) {
     const nlohmann::json j = readJson(o.regions);
     if (!j.is_object() || !j.contains("regions"))
@@ -97,6 +112,8 @@ void runImport(const ImportCmdOptions& o) {
                          {"footprint", {lo.x(), lo.y(), hi.x(), hi.y()}},
                          {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
                          {"warnings", warnings}};
+  if (!levels_info.is_null()) info["level_list"] = levels_info;
+  if (!sh3d_info.is_null()) info["sweet_home_3d"] = sh3d_info;
   const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
   const fs::path houses_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   nlohmann::json index = sim::mergeHousesIndex(houses_dir, {entry}, [](const nlohmann::json&) { return true; });
@@ -126,10 +143,11 @@ void addImportCommand(CLI::App& app) {
   auto o = std::make_shared<ImportCmdOptions>();
   CLI::App* cmd = app.add_subcommand(
       "import",
-      "Turn a mesh (any format assimp reads: IFC, OBJ, glTF, FBX, ...) into a house folder that graph, "
+      "Turn a mesh (any format assimp reads: IFC, OBJ, glTF, FBX, ...) or a Sweet Home 3D home (.sh3d, Home.xml) "
+      "into a house folder that graph, "
       "gen-tasks, features, train and rollout take: DIR/NAME/{house.glb, house.json, plan.png} and "
       "DIR/houses.json");
-  cmd->add_option("src", o->src, "the mesh file")->required();
+  cmd->add_option("src", o->src, "the mesh file, .sh3d or Home.xml")->required();
   cmd->add_option("--out", o->out, "the house folder DIR/NAME (NAME becomes the scan name)")->required();
   cmd->add_option("--split", o->split, "the split the house joins in DIR/houses.json")
       ->check(CLI::IsMember({"train", "val_unseen", "test"}))
@@ -144,6 +162,9 @@ void addImportCommand(CLI::App& app) {
                   "rooms from a JSON file instead of the mesh's own naming: {\"regions\": [{\"label\": \"kitchen\", "
                   "\"name\": ..., \"floor_z\": ..., \"polygon\": [[x, y], ...]}, ...]} in emnav's frame (z up, "
                   "metres; the semantics sidecar's format)");
+  cmd->add_option("--catalog", o->catalog,
+                  "Sweet Home 3D: the jar whose models a bare Home.xml names (default: Debian's "
+                  "/usr/share/sweethome3d/sweethome3d.jar)");
   cmd->add_flag("--force", o->force, "replace an existing DIR/NAME");
   cmd->callback([o] { runImport(*o); });
 }

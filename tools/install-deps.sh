@@ -10,6 +10,7 @@ pkgs=(
   libtorch-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libstb-dev
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev
   libgif-dev  # rollout GIFs (sim/gif_writer.cpp)
+  libtinyxml2-dev libminizip-dev libglu1-mesa-dev  # Sweet Home 3D import (assets/sweethome_*)
   # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
   # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
   libopenblas0-openmp
@@ -20,6 +21,7 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
   pkgs+=(chromium)  # tests/test_rollout_cli (RolloutHtml): rollout pages in a headless browser
   pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
+  pkgs+=(sweethome3d)  # its jar: the 9 example homes and the default catalog's models (emnav import)
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
 fi
 

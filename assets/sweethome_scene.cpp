@@ -1,0 +1,356 @@
+#include "assets/sweethome_scene.h"
+
+#include "assets/core/error.h"
+#include "assets/furniture_categories.h"
+#include "assets/importer.h"
+#include "assets/named_regions.h"
+#include "assets/polygon_tess.h"
+#include "assets/scene_builder.h"
+#include "assets/sweethome_home.h"
+#include "assets/sweethome_walls.h"
+#include "assets/zip_archive.h"
+
+#include <unistd.h>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+
+namespace emnav::assets {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string lower(std::string s) {
+  for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// A folder under the system's temporary directory, removed with everything in it.
+class TempDir {
+ public:
+  TempDir() {
+    static int counter = 0;  // several imports in one process
+    path_ = fs::temp_directory_path() / ("emnav_sh3d_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// Sweet Home 3D's plan -> emnav: (x, y up, z = plan y) in cm -> (x, -z, y) in metres.
+Eigen::Affine3f toEmnav() {
+  Eigen::Matrix3f m;
+  m << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  Eigen::Affine3f a = Eigen::Affine3f::Identity();
+  a.linear() = m * 0.01f;
+  return a;
+}
+
+// Where a piece stands: its model frame (y up, cm, bottom centre at the origin) moved to the
+// piece's place: turned by -angle about y (the plan's angle is clockwise on screen), at x,
+// the level's elevation + its own, y.
+Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
+  return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation, p.y) * Eigen::AngleAxisf(-p.angle, Vec3::UnitY());
+}
+
+// Finds the models a home names, in its own .sh3d first, then in the catalog jar; loads each
+// once.
+class ModelSource {
+ public:
+  ModelSource(const ZipArchive* home, const ZipArchive* catalog) : home_(home), catalog_(catalog) {}
+
+  // The model's scene in its own frame (as the file has it), or nullptr with `why` set.
+  std::shared_ptr<const Scene> get(const std::string& model, std::string& why) {
+    std::string entry = model;
+    while (!entry.empty() && entry.front() == '/') entry.erase(0, 1);
+    auto it = cache_.find(entry);
+    if (it != cache_.end()) {
+      why = it->second.second;
+      return it->second.first;
+    }
+    std::shared_ptr<const Scene> scene;
+    const ZipArchive* zip =
+        home_ && home_->has(entry) ? home_ : (catalog_ && catalog_->has(entry) ? catalog_ : nullptr);
+    if (entry.empty()) {
+      why = "the piece names no model";
+    } else if (!zip) {
+      why = "model " + entry + " is neither in the home nor in the catalog" +
+            (catalog_ ? " (" + catalog_->path().string() + ")" : std::string(" (no catalog jar found)"));
+    } else {
+      try {
+        const auto slash = entry.rfind('/');
+        const std::string dir = slash == std::string::npos ? "" : entry.substr(0, slash);
+        const fs::path dest = tmp_.path() / std::to_string(folders_.size());
+        auto [f, fresh] = folders_.emplace(zip->path().string() + "!" + dir, dest);
+        if (fresh) zip->extractFolder(dir, f->second);
+        fs::path file = f->second / entry.substr(slash == std::string::npos ? 0 : slash + 1);
+        if (file.extension().empty()) {  // .sh3d content entries ("0", "12") are OBJ text
+          fs::copy_file(file, fs::path(file.string() + ".obj"), fs::copy_options::overwrite_existing);
+          file += ".obj";
+        }
+        ImportOptions io;
+        io.up = "z";  // keep the model's own frame: the piece's transform does the rest
+        io.load_sidecar = false;
+        io.log_warnings = false;
+        std::vector<std::string> ignored;  // unit guesses mean nothing for a model fitted to its box
+        scene = std::make_shared<const Scene>(loadScene(file, io, &ignored));
+      } catch (const std::exception& e) {
+        why = e.what();
+      }
+    }
+    cache_[entry] = {scene, why};
+    return scene;
+  }
+
+ private:
+  const ZipArchive* home_;
+  const ZipArchive* catalog_;
+  TempDir tmp_;
+  std::map<std::string, fs::path> folders_;
+  std::map<std::string, std::pair<std::shared_ptr<const Scene>, std::string>> cache_;
+};
+
+// The transform that fits a model into the piece: rotated by modelRotation, its bounding box
+// scaled to width x height x depth with the bottom centre at the origin, mirrored in x.
+Eigen::Affine3f fitModel(const Scene& model, const SweetHomePiece& p) {
+  Eigen::Matrix3f R;
+  R << p.model_rotation[0], p.model_rotation[1], p.model_rotation[2], p.model_rotation[3], p.model_rotation[4],
+      p.model_rotation[5], p.model_rotation[6], p.model_rotation[7], p.model_rotation[8];
+  Aabb box;
+  for (const Vec3& v : model.positions) box.extend(R * v);
+  const Vec3 size = box.size(), target(p.width, p.height, p.depth);
+  Vec3 s;
+  for (int k = 0; k < 3; ++k) s[k] = size[k] > 1e-6f ? target[k] / size[k] : 1.0f;
+  if (p.mirrored) s.x() = -s.x();
+  Eigen::Affine3f rotation = Eigen::Affine3f::Identity();
+  rotation.linear() = R;  // (Transform * Matrix3f would be a plain matrix product in Eigen)
+  return Eigen::Translation3f(0, p.height / 2, 0) * Eigen::Scaling(s) * Eigen::Translation3f(-box.center()) * rotation;
+}
+
+bool contains(const std::string& haystack, const char* needle) {
+  return lower(haystack).find(needle) != std::string::npos;
+}
+
+bool isStair(const SweetHomePiece& p) {
+  return !p.staircase_cutout.empty() || contains(p.name, "stair") || contains(p.catalog_id, "stair");
+}
+
+// A door, or a French window down to the floor: people walk through it.
+bool isPassable(const SweetHomePiece& p) {
+  if (!p.door_or_window) return false;
+  if (contains(p.name, "door") || contains(p.catalog_id, "door") || contains(p.name, "tür")) return true;
+  return p.elevation <= 30.0f && p.height >= 190.0f;
+}
+
+std::string categoryOf(const SweetHomePiece& p) {
+  if (isStair(p)) return "stairs";
+  if (p.door_or_window) return contains(p.name, "window") || contains(p.catalog_id, "window") ? "window" : "door";
+  std::string c = furnitureCategoryFromName(p.name);
+  if (c.empty()) {  // "eTeks#bed140x190" -> "bed"
+    std::string id = p.catalog_id.substr(p.catalog_id.find('#') == std::string::npos ? 0 : p.catalog_id.find('#') + 1);
+    std::string words;
+    for (char ch : id) {
+      if (std::isdigit(static_cast<unsigned char>(ch))) break;
+      if (std::isupper(static_cast<unsigned char>(ch)) && !words.empty()) words += ' ';
+      words += char(std::tolower(static_cast<unsigned char>(ch)));
+    }
+    c = furnitureCategoryFromName(words);
+  }
+  return c.empty() ? "furniture" : c;
+}
+
+// The staircase's cut-out outlines in emnav's frame.
+std::vector<Contour> cutOutOf(const SweetHomePiece& p, const std::string& where) {
+  std::vector<Contour> out;
+  const float cs = std::cos(-p.angle), sn = std::sin(-p.angle);
+  const Vec2 c = fromPlan(Vec2(p.x, p.y));
+  for (const auto& loop : parseSvgPath(p.staircase_cutout, where)) {
+    Contour k;
+    for (const Vec2& u : loop) {
+      float dx = (u.x() - 0.5f) * p.width * 0.01f, dy = -(u.y() - 0.5f) * p.depth * 0.01f;
+      if (p.mirrored) dx = -dx;
+      k.emplace_back(c.x() + cs * dx - sn * dy, c.y() + sn * dx + cs * dy);
+    }
+    if (k.size() >= 3) out.push_back(std::move(k));
+  }
+  return out;
+}
+
+struct StairCut {
+  std::vector<Contour> outline;
+  float z0, z1;  // metres
+};
+
+std::vector<Contour> cutsAt(const std::vector<StairCut>& stairs, float z) {
+  std::vector<Contour> out;
+  for (const auto& s : stairs)
+    if (z > s.z0 + 0.1f && z <= s.z1 + 0.01f) out.insert(out.end(), s.outline.begin(), s.outline.end());
+  return out;
+}
+
+}  // namespace
+
+fs::path defaultSweetHomeCatalog() {
+  const fs::path jar = "/usr/share/sweethome3d/sweethome3d.jar";
+  std::error_code ec;
+  return fs::is_regular_file(jar, ec) ? jar : fs::path();
+}
+
+bool isSweetHomeFile(const fs::path& path) {
+  const std::string ext = lower(path.extension().string());
+  if (ext == ".sh3d") return true;
+  if (ext != ".xml") return false;
+  std::ifstream in(path);
+  std::string head(512, '\0');
+  in.read(head.data(), std::streamsize(head.size()));
+  head.resize(std::size_t(in.gcount()));
+  return head.find("<home") != std::string::npos;
+}
+
+SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path, std::vector<std::string>* warnings) {
+  const std::string file = path.string();
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) throw Error(file, "no such file");
+  std::unique_ptr<ZipArchive> archive;
+  std::string xml, xml_name = file;
+  if (lower(path.extension().string()) == ".sh3d") {
+    archive = std::make_unique<ZipArchive>(path);
+    if (!archive->has("Home.xml"))
+      throw Error(file, archive->has("Home") ? "no Home.xml entry (saved by Sweet Home 3D older than 5.3: open and "
+                                               "save it again in a newer one)"
+                                             : "not a Sweet Home 3D file (no Home.xml entry)");
+    xml = archive->read("Home.xml");
+    xml_name = file + ":Home.xml";
+  } else {
+    std::ifstream in(path, std::ios::binary);
+    xml.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const SweetHome home = parseSweetHomeXml(xml, xml_name);
+  if (home.walls.empty() && home.rooms.empty() && home.pieces.empty())
+    throw Error(file, "the home is empty (no walls, rooms or furniture)");
+
+  const fs::path cat = catalog_path.empty() ? defaultSweetHomeCatalog() : catalog_path;
+  std::unique_ptr<ZipArchive> catalog;
+  if (!cat.empty()) catalog = std::make_unique<ZipArchive>(cat);
+  ModelSource models(archive.get(), catalog.get());
+
+  SweetHomeImport out;
+  out.rooms_in_file = home.rooms.size();
+  for (const auto& l : home.levels) out.levels.push_back({l.name, l.elevation * 0.01f, l.height * 0.01f, l.visible});
+  if (out.levels.empty()) out.levels.push_back({"", 0.0f, home.wall_height * 0.01f, true});
+
+  SceneBuilder b;
+  const int wall_mat = b.addMaterial("wall", Vec3(0.85f, 0.84f, 0.8f));
+  const int floor_mat = b.addMaterial("floor", Vec3(0.55f, 0.42f, 0.3f));
+  const int ceiling_mat = b.addMaterial("ceiling", Vec3(0.95f, 0.95f, 0.95f));
+  const int frame_mat = b.addMaterial("door frame", Vec3(0.9f, 0.9f, 0.88f));
+  auto warn = [&](const std::string& w) {
+    if (warnings) warnings->push_back(w);
+  };
+
+  std::vector<StairCut> stairs;
+  std::vector<WallOpening> openings_all;
+  std::vector<std::string> opening_level;
+  for (const auto& p : home.pieces) {
+    if (!p.visible) continue;
+    const float base = (home.levelElevation(p.level) + p.elevation) * 0.01f;
+    if (!p.staircase_cutout.empty())
+      stairs.push_back({cutOutOf(p, xml_name + ":" + std::to_string(p.line)), base, base + p.height * 0.01f});
+    if (p.door_or_window) {
+      openings_all.push_back({pieceFootprint(p), base, base + p.height * 0.01f});
+      opening_level.push_back(p.level.empty() && !home.levels.empty() ? home.levels[0].id : p.level);
+    }
+  }
+
+  // Walls.
+  for (std::size_t i = 0; i < home.walls.size(); ++i) {
+    const SweetHomeWall& w = home.walls[i];
+    const std::string level = w.level.empty() && !home.levels.empty() ? home.levels[0].id : w.level;
+    std::vector<WallOpening> openings;
+    for (std::size_t k = 0; k < openings_all.size(); ++k)
+      if (opening_level[k] == level) openings.push_back(openings_all[k]);
+    const float h0 = w.height > 0 ? w.height : home.wall_height;
+    const float h1 = w.height_at_end > 0 ? w.height_at_end : h0;
+    const int obj = b.addObject("wall_" + std::to_string(i), "wall");
+    addSweetHomeWall(b, w, home.levelElevation(w.level) * 0.01f, h0, h1, openings, wall_mat, obj);
+  }
+
+  // Rooms: floors and ceilings, minus the staircases' openings; their outlines become regions.
+  std::vector<RoomOutline> outlines;
+  for (std::size_t i = 0; i < home.rooms.size(); ++i) {
+    const SweetHomeRoom& r = home.rooms[i];
+    Contour poly;
+    for (const Vec2& p : r.points) poly.push_back(fromPlan(p));
+    if (signedArea(poly) < 0) std::reverse(poly.begin(), poly.end());
+    const float z = home.levelElevation(r.level) * 0.01f, top = z + home.levelHeight(r.level) * 0.01f;
+    const std::string name = r.name.empty() ? "room_" + std::to_string(i) : r.name;
+    if (r.floor_visible) {
+      const int obj = b.addObject("floor_" + name, "floor");
+      for (const auto& t : tessellateDifference({poly}, cutsAt(stairs, z)))
+        b.triangle(Vec3(t[0].x(), t[0].y(), z), Vec3(t[1].x(), t[1].y(), z), Vec3(t[2].x(), t[2].y(), z), floor_mat,
+                   obj);
+    }
+    if (r.ceiling_visible) {
+      const int obj = b.addObject("ceiling_" + name, "ceiling");
+      for (const auto& t : tessellateDifference({poly}, cutsAt(stairs, top)))
+        b.triangle(Vec3(t[0].x(), t[0].y(), top), Vec3(t[2].x(), t[2].y(), top), Vec3(t[1].x(), t[1].y(), top),
+                   ceiling_mat, obj);
+    }
+    outlines.push_back({r.name, poly, z, top - z, false});
+  }
+
+  // Pieces.
+  for (const auto& p : home.pieces) {
+    if (!p.visible) continue;
+    ++out.pieces_in_file;
+    const float base_cm = home.levelElevation(p.level);
+    const std::string label = p.name.empty() ? p.catalog_id : p.name;
+    const int obj = b.addObject(label, categoryOf(p));
+    const Eigen::Affine3f place = placement(p, base_cm);
+    if (isPassable(p)) {  // the frame: two 4 cm jambs across the opening's depth
+      SceneBuilder frame;
+      frame.addObject("frame", "door");
+      const float j = std::min(4.0f, p.width / 4), d = std::min(p.depth, 30.0f) / 2;
+      frame.box(Vec3(-p.width / 2, 0, -d), Vec3(-p.width / 2 + j, p.height, d), 0, 1);
+      frame.box(Vec3(p.width / 2 - j, 0, -d), Vec3(p.width / 2, p.height, d), 0, 1);
+      b.appendInstance(frame.build(), place, obj, frame_mat);
+      continue;
+    }
+    std::string why;
+    const auto model = models.get(p.model, why);
+    int mat = -1;
+    if (p.has_color) mat = b.addMaterial(label, p.color);
+    if (model) {
+      b.appendInstance(*model, place * fitModel(*model, p), obj, mat);
+    } else {
+      ++out.models_missing;
+      warn(xml_name + ":" + std::to_string(p.line) + ": '" + label + "': " + why + "; built as its " +
+           std::to_string(int(p.width)) + "x" + std::to_string(int(p.depth)) + "x" + std::to_string(int(p.height)) +
+           " cm box");
+      SceneBuilder box;
+      box.addObject("box", "furniture");
+      box.box(Vec3(-p.width / 2, 0, -p.depth / 2), Vec3(p.width / 2, p.height, p.depth / 2), 0, 1);
+      b.appendInstance(box.build(), place, obj, mat >= 0 ? mat : b.addMaterial(label, Vec3(0.6f, 0.6f, 0.6f)));
+    }
+  }
+
+  out.scene = b.build();
+  out.scene.source = file;
+  addRoomRegions(out.scene, outlines, warnings);
+  assignRegions(out.scene);
+  if (out.scene.triangles.empty())
+    throw Error(file, "the home has no geometry (no walls, floors or furniture to build)");
+  return out;
+}
+
+}  // namespace emnav::assets

@@ -1,0 +1,64 @@
+#include "assets/zip_archive.h"
+
+#include "assets/core/error.h"
+
+#include <unzip.h>
+
+#include <algorithm>
+#include <fstream>
+
+namespace emnav::assets {
+
+ZipArchive::ZipArchive(const std::filesystem::path& path) : path_(path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw Error(path.string(), "no such file");
+  zip_ = unzOpen64(path.c_str());
+  if (!zip_) throw Error(path.string(), "not a zip archive (corrupt or truncated)");
+  for (int rc = unzGoToFirstFile(zip_); rc == UNZ_OK; rc = unzGoToNextFile(zip_)) {
+    char name[4096];
+    unz_file_info64 info;
+    if (unzGetCurrentFileInfo64(zip_, &info, name, sizeof(name), nullptr, 0, nullptr, 0) != UNZ_OK) {
+      unzClose(zip_);
+      throw Error(path.string(), "corrupt zip directory");
+    }
+    entries_.emplace_back(name);
+  }
+  std::sort(entries_.begin(), entries_.end());
+}
+
+ZipArchive::~ZipArchive() {
+  if (zip_) unzClose(zip_);
+}
+
+bool ZipArchive::has(const std::string& entry) const {
+  return std::binary_search(entries_.begin(), entries_.end(), entry);
+}
+
+std::string ZipArchive::read(const std::string& entry) const {
+  const std::string where = path_.string() + ": entry " + entry;
+  if (!has(entry) || unzLocateFile(zip_, entry.c_str(), 1) != UNZ_OK) throw Error(where, "not in the archive");
+  if (unzOpenCurrentFile(zip_) != UNZ_OK) throw Error(where, "cannot be opened (corrupt or encrypted)");
+  std::string data;
+  char buf[1 << 16];
+  int n = 0;
+  while ((n = unzReadCurrentFile(zip_, buf, sizeof(buf))) > 0) data.append(buf, std::size_t(n));
+  const int close_rc = unzCloseCurrentFile(zip_);  // UNZ_CRCERROR when the data is damaged
+  if (n < 0 || close_rc != UNZ_OK) throw Error(where, "corrupt data (CRC mismatch or truncated archive)");
+  return data;
+}
+
+void ZipArchive::extractFolder(const std::string& dir, const std::filesystem::path& dest) const {
+  const std::string prefix = dir.empty() || dir.back() == '/' ? dir : dir + "/";
+  std::filesystem::create_directories(dest);
+  for (const auto& e : entries_) {
+    if (e.compare(0, prefix.size(), prefix) != 0 || e.size() == prefix.size()) continue;
+    const std::string rest = e.substr(prefix.size());
+    if (rest.find('/') != std::string::npos) continue;
+    std::ofstream out(dest / rest, std::ios::binary);
+    const std::string data = read(e);
+    out.write(data.data(), std::streamsize(data.size()));
+    if (!out) throw Error((dest / rest).string(), "cannot write");
+  }
+}
+
+}  // namespace emnav::assets

@@ -1,0 +1,36 @@
+// Read-only access to the entries of a zip file (minizip): Sweet Home 3D's .sh3d files and
+// the furniture catalog inside its jar.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace emnav::assets {
+
+class ZipArchive {
+ public:
+  // Throws emnav::Error("FILE: not a zip archive (...)") for a missing or corrupt file.
+  explicit ZipArchive(const std::filesystem::path& path);
+  ~ZipArchive();
+  ZipArchive(const ZipArchive&) = delete;
+  ZipArchive& operator=(const ZipArchive&) = delete;
+
+  const std::filesystem::path& path() const { return path_; }
+  const std::vector<std::string>& entries() const { return entries_; }
+  bool has(const std::string& entry) const;
+  // The entry's bytes; throws emnav::Error naming the archive and the entry when it is missing
+  // or its data is corrupt (a CRC mismatch, a truncated archive).
+  std::string read(const std::string& entry) const;
+  // Writes every entry in `dir` of the archive (not its sub-folders) under `dest`, keeping
+  // the names: a model and the materials and textures beside it.
+  void extractFolder(const std::string& dir, const std::filesystem::path& dest) const;
+
+ private:
+  std::filesystem::path path_;
+  void* zip_ = nullptr;  // unzFile
+  std::vector<std::string> entries_;
+};
+
+}  // namespace emnav::assets
