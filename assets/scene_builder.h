@@ -38,6 +38,7 @@ class SceneBuilder {
   void appendInstance(const Scene& other, const Eigen::Affine3f& T, int object, int material = -1);
 
   std::size_t triangleCount() const { return scene_.triangles.size(); }
+  const Scene& peek() const { return scene_; }  // what is built so far (no bounds, no regions)
   // Finishes: object bounds, triangle regions. The builder is left empty.
   Scene build();
 

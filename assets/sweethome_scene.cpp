@@ -198,6 +198,26 @@ std::vector<Contour> cutsAt(const std::vector<StairCut>& stairs, float z) {
   return out;
 }
 
+// How far (metres) object `obj`'s triangles stand out from or fall short of the piece's box
+// in Home.xml, measured along the piece's width and depth axes (from the plan's x, y and angle,
+// sweethome_walls.h pieceFootprint) and in height.
+float footprintError(const SweetHomePiece& p, float base_cm, const SceneBuilder& b, int obj) {
+  const std::array<Vec2, 4> fp = pieceFootprint(p);
+  const Vec2 c = (fp[0] + fp[2]) / 2, ex = (fp[1] - fp[0]).normalized(), ey = (fp[3] - fp[0]).normalized();
+  Eigen::Vector3f lo = Vec3::Constant(1e9f), hi = Vec3::Constant(-1e9f);
+  const Scene& s = b.peek();
+  for (std::size_t t = s.triangles.size(); t-- > 0 && s.triangle_object[t] == obj;)
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = s.positions[std::size_t(s.triangles[t][k])];
+      const Vec3 q((Vec2(v.x(), v.y()) - c).dot(ex), (Vec2(v.x(), v.y()) - c).dot(ey), v.z());
+      lo = lo.cwiseMin(q), hi = hi.cwiseMax(q);
+    }
+  const float w = p.width * 0.005f, d = p.depth * 0.005f, z0 = (base_cm + p.elevation) * 0.01f;
+  const float z1 = z0 + p.height * 0.01f;
+  return std::max({std::abs(lo.x() + w), std::abs(hi.x() - w), std::abs(lo.y() + d), std::abs(hi.y() - d),
+                   std::abs(lo.z() - z0), std::abs(hi.z() - z1)});
+}
+
 }  // namespace
 
 fs::path defaultSweetHomeCatalog() {
@@ -332,6 +352,10 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
     if (p.has_color) mat = b.addMaterial(label, p.color);
     if (model) {
       b.appendInstance(*model, place * fitModel(*model, p), obj, mat);
+      const float off = footprintError(p, base_cm, b, obj);
+      ++out.footprints_checked;
+      if (off > 0.02f) ++out.footprints_off;
+      out.footprint_worst = std::max(out.footprint_worst, off);
     } else {
       ++out.models_missing;
       warn(xml_name + ":" + std::to_string(p.line) + ": '" + label + "': " + why + "; built as its " +

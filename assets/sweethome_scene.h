@@ -34,6 +34,11 @@ struct SweetHomeImport {
   std::size_t rooms_in_file = 0;   // <room> elements
   std::size_t pieces_in_file = 0;  // visible pieces, doors and windows included
   std::size_t models_missing = 0;  // pieces built as boxes
+  // Each placed model's triangles measured along the piece's own axes against Home.xml's x,
+  // y, angle, width, depth, elevation and height (a placement check, from the geometry):
+  std::size_t footprints_checked = 0;
+  std::size_t footprints_off = 0;  // more than 2 cm off on some side
+  float footprint_worst = 0;       // metres, the largest deviation of any side
 };
 
 // Debian's sweethome3d jar (/usr/share/sweethome3d/sweethome3d.jar), or "" when absent.

@@ -8,6 +8,7 @@ namespace emnav::tools {
 // One line per tools/cmd_<name>.cpp.
 void addInfoCommand(CLI::App& app);
 void addImportCommand(CLI::App& app);
+void addAuditCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addGenHousesCommand(CLI::App& app);
 void addGraphCommand(CLI::App& app);

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   // Subcommands, in the order of the pipeline.
   emnav::tools::addInfoCommand(app);
   emnav::tools::addImportCommand(app);
+  emnav::tools::addAuditCommand(app);
   emnav::tools::addRenderCommand(app);
   emnav::tools::addGenHousesCommand(app);
   emnav::tools::addGraphCommand(app);

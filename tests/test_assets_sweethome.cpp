@@ -1,0 +1,220 @@
+// Sweet Home 3D import on the 9 example homes inside Debian's sweethome3d jar (real homes
+// nobody here made, with the default catalog's models), on a .sh3d made here, and bad input.
+#include "assets/sweethome_home.h"
+#include "assets/sweethome_scene.h"
+#include "assets/zip_archive.h"
+#include "sim/nav/graph_audit.h"
+#include "sim/nav/graph_builder.h"
+#include "tests/support/asset_fixtures.h"
+#include "tests/support/cli_runner.h"
+#include "tests/support/error_of.h"
+
+#include <gtest/gtest.h>
+#include <minizip/zip.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+using namespace emnav;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExamples = "com/eteks/sweethome3d/io/resources/examples/";
+
+// The example homes' Home.xml texts, read from the jar; empty (and the test skips) without it.
+std::map<std::string, std::string> exampleHomes() {
+  std::map<std::string, std::string> homes;
+  const fs::path jar = assets::defaultSweetHomeCatalog();
+  if (jar.empty()) return homes;
+  assets::ZipArchive zip(jar);
+  for (const auto& e : zip.entries())
+    if (e.rfind(kExamples, 0) == 0 && e.size() > 4 && e.substr(e.size() - 4) == ".xml")
+      homes[e.substr(kExamples.size(), e.size() - kExamples.size() - 4)] = zip.read(e);
+  return homes;
+}
+
+#define SKIP_WITHOUT_SWEETHOME3D()                                                                           \
+  if (assets::defaultSweetHomeCatalog().empty())                                                             \
+  GTEST_SKIP() << "Debian's sweethome3d package is not installed (/usr/share/sweethome3d/sweethome3d.jar); " \
+                  "tools/install-deps.sh --test installs it"
+
+fs::path writeFile(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p, std::ios::binary) << text;
+  return p;
+}
+
+void writeZip(const fs::path& path, const std::map<std::string, std::string>& entries) {
+  zipFile z = zipOpen64(path.c_str(), APPEND_STATUS_CREATE);
+  ASSERT_NE(z, nullptr);
+  for (const auto& [name, data] : entries) {
+    zip_fileinfo info{};
+    ASSERT_EQ(zipOpenNewFileInZip64(z, name.c_str(), &info, nullptr, 0, nullptr, 0, nullptr, Z_DEFLATED, 6, 0), ZIP_OK);
+    ASSERT_EQ(zipWriteInFileInZip(z, data.data(), unsigned(data.size())), ZIP_OK);
+    zipCloseFileInZip(z);
+  }
+  zipClose(z, nullptr);
+}
+
+double centroidCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+  return (b - a).x() * (c - a).y() - (b - a).y() * (c - a).x();
+}
+
+}  // namespace
+
+// Every example home: all rooms of Home.xml are regions with their labels, every model is
+// found in the catalog, and each placed model's triangles fill the piece's box as Home.xml
+// gives it (x, y, angle, width, depth, elevation, height) to 2 cm.
+TEST(SweetHome, AllNineExampleHomesImport) {
+  SKIP_WITHOUT_SWEETHOME3D();
+  const auto homes = exampleHomes();
+  ASSERT_EQ(homes.size(), 9u);
+  const fs::path dir = testkit::scratchDir("sh3d_examples");
+  for (const auto& [name, xml] : homes) {
+    SCOPED_TRACE(name);
+    const fs::path file = writeFile(dir / (name + ".xml"), xml);
+    std::vector<std::string> warnings;
+    const assets::SweetHomeImport h = assets::loadSweetHome(file, "", &warnings);
+    const assets::SweetHome parsed = assets::parseSweetHomeXml(xml, name);
+    EXPECT_EQ(h.rooms_in_file, parsed.rooms.size());
+    EXPECT_EQ(h.scene.regions.size(), parsed.rooms.size());  // none under 0.25 m² in these homes
+    EXPECT_EQ(h.models_missing, 0u);
+    EXPECT_GT(h.footprints_checked, 40u);
+    EXPECT_EQ(h.footprints_off, 0u) << "worst " << h.footprint_worst << " m";
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    int doors = 0, walls = 0;
+    for (const auto& o : h.scene.objects) {
+      doors += h.scene.categories[std::size_t(o.category)] == "door";
+      walls += h.scene.categories[std::size_t(o.category)] == "wall";
+    }
+    EXPECT_GE(doors, 2);
+    EXPECT_EQ(walls, int(parsed.walls.size()));
+    EXPECT_EQ(h.levels.size(), std::max<std::size_t>(1, parsed.levels.size()));
+  }
+}
+
+// The plan is not mirrored: three rooms that run clockwise on Sweet Home 3D's screen (y down)
+// run clockwise seen from above in emnav's frame (z up), and labels come from the names.
+TEST(SweetHome, StudioKeepsItsHandednessAndRoomNames) {
+  SKIP_WITHOUT_SWEETHOME3D();
+  const auto homes = exampleHomes();
+  const fs::path file = writeFile(testkit::scratchDir("sh3d_studio") / "Studio.xml", homes.at("Studio"));
+  const assets::SweetHomeImport h = assets::loadSweetHome(file, "", nullptr);
+  const assets::SweetHome parsed = assets::parseSweetHomeXml(homes.at("Studio"), "Studio");
+  ASSERT_GE(parsed.rooms.size(), 3u);
+  std::map<std::string, std::string> labels;
+  for (const auto& r : h.scene.regions) labels[r.name] = r.label;
+  EXPECT_EQ(labels["Bathroom"], "bathroom");
+  EXPECT_EQ(labels["Kitchen"], "kitchen");
+  EXPECT_EQ(labels["Balcony"], "balcony");
+  auto planCentroid = [&](std::size_t i) {
+    Eigen::Vector2d c(0, 0);
+    for (const auto& p : parsed.rooms[i].points) c += p.cast<double>();
+    return Eigen::Vector2d(c / double(parsed.rooms[i].points.size()));
+  };
+  auto sceneCentroid = [&](std::size_t i) {
+    Eigen::Vector2d c(0, 0);
+    for (const auto& p : h.scene.regions[i].polygon) c += p.cast<double>();
+    return Eigen::Vector2d(c / double(h.scene.regions[i].polygon.size()));
+  };
+  const double screen = centroidCross(planCentroid(0), planCentroid(1), planCentroid(2));    // y down
+  const double above = centroidCross(sceneCentroid(0), sceneCentroid(1), sceneCentroid(2));  // y up
+  ASSERT_GT(std::abs(screen), 1.0);
+  EXPECT_LT(screen * above, 0) << "a mirrored plan: the rooms' turn reverses";
+}
+
+// After `graph`: one component, no edge through a wall (checked against the wall triangles,
+// not by the builder), and most free floor within 1 m of a node (83 % measured).
+TEST(SweetHome, StudioGraphIsConnectedAndKeepsOutOfWalls) {
+  SKIP_WITHOUT_SWEETHOME3D();
+  const fs::path file = writeFile(testkit::scratchDir("sh3d_graph") / "Studio.xml", exampleHomes().at("Studio"));
+  const assets::Scene scene = assets::loadSweetHome(file, "", nullptr).scene;
+  sim::GraphBuilderConfig cfg;
+  cfg.scan = "Studio";
+  const sim::NavGraph graph = sim::buildNavGraph(scene, cfg);
+  const sim::GraphAudit a = sim::auditGraph(scene, graph);
+  EXPECT_EQ(a.components.size(), 1u);
+  EXPECT_GT(a.wall_triangles, 100u);
+  EXPECT_GT(a.edges_checked, 10u);
+  EXPECT_TRUE(a.crossings.empty());
+  EXPECT_GT(a.freeCoverage(), 0.75);
+  EXPECT_GT(a.indoor_area, 20.0);
+}
+
+// A .sh3d made here: Home.xml and a model inside the zip; a piece whose model is nowhere is
+// its box, with a warning naming it.
+TEST(SweetHome, Sh3dArchiveWithItsOwnModel) {
+  const fs::path dir = testkit::scratchDir("sh3d_zip");
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string xml =
+      "<?xml version='1.0'?>\n<home version='6000' wallHeight='250'>\n"
+      "<pieceOfFurniture name='Bed' model='0/cube.obj' x='200' y='100' width='140' depth='190' height='50' "
+      "angle='0.5'/>\n"
+      "<pieceOfFurniture name='Mystery thing' model='missing.obj' x='300' y='300' width='50' depth='50' height='80'/>\n"
+      "<wall xStart='0' yStart='0' xEnd='500' yEnd='0' thickness='10'/>\n"
+      "<room name='Schlafzimmer'><point x='0' y='0'/><point x='500' y='0'/><point x='500' y='400'/><point x='0' "
+      "y='400'/></room>\n"
+      "</home>\n";
+  writeZip(dir / "flat.sh3d", {{"Home.xml", xml}, {"0/cube.obj", obj}});
+  writeZip(dir / "catalog.jar", {{"README", "a catalog without the missing model"}});
+  std::vector<std::string> warnings;
+  const assets::SweetHomeImport h = assets::loadSweetHome(dir / "flat.sh3d", dir / "catalog.jar", &warnings);
+  ASSERT_EQ(h.scene.regions.size(), 1u);
+  EXPECT_EQ(h.scene.regions[0].label, "bedroom");
+  EXPECT_NEAR(h.scene.regions[0].area(), 20.0f, 0.01f);
+  EXPECT_EQ(h.footprints_checked, 1u);
+  EXPECT_LT(h.footprint_worst, 0.005f);
+  EXPECT_EQ(h.models_missing, 1u);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("Mystery thing"), std::string::npos) << warnings[0];
+  std::map<std::string, std::string> category;
+  for (const auto& o : h.scene.objects) category[o.name] = h.scene.categories[std::size_t(o.category)];
+  EXPECT_EQ(category["Bed"], "bed");
+  EXPECT_EQ(category["Mystery thing"], "furniture");  // no emnav category: a generic object
+}
+
+TEST(SweetHome, BadInputIsOneLineAndWritesNothing) {
+  const fs::path dir = testkit::scratchDir("sh3d_bad");
+  writeFile(dir / "corrupt.sh3d", "PK\x03\x04 this is not really a zip archive");
+  writeZip(dir / "old.sh3d", {{"Home", "java serialised"}});
+  writeFile(dir / "two_points.xml",
+            "<?xml version='1.0'?>\n<home>\n<room name='Kitchen'>\n<point x='0' y='0'/><point x='100' "
+            "y='0'/>\n</room>\n</home>\n");
+  writeFile(dir / "broken.xml", "<?xml version='1.0'?>\n<home>\n<wall xStart='0'\n</home>\n");
+  writeFile(dir / "nan.xml",
+            "<?xml version='1.0'?>\n<home>\n<wall xStart='nan' yStart='0' xEnd='1' yEnd='1'/>\n</home>\n");
+  const std::map<std::string, std::string> expect = {
+      {"corrupt.sh3d", "not a zip archive"},
+      {"old.sh3d", "older than 5.3"},
+      {"two_points.xml", "two_points.xml:3: <room name='Kitchen'> has 2 point(s); a room polygon needs at least 3"},
+      {"broken.xml", "malformed XML"},
+      {"nan.xml", "xStart='nan' is not a finite number"}};
+  for (const auto& [file, message] : expect) {
+    SCOPED_TRACE(file);
+    const auto r = testkit::runEmnav(
+        "import '" + (dir / file).string() + "' --out '" + (dir / "houses" / "h").string() + "'", dir / "run");
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find(message), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "houses" / "h"));
+    EXPECT_FALSE(fs::exists(dir / "houses" / "houses.json"));
+  }
+}
+
+TEST(SweetHome, SvgCutOutShapes) {
+  const auto loops = assets::parseSvgPath("M0,0 v1 h1 v-1 z", "test");
+  ASSERT_EQ(loops.size(), 1u);
+  ASSERT_EQ(loops[0].size(), 4u);
+  EXPECT_EQ(loops[0][2], assets::Vec2(1, 1));
+  const auto two = assets::parseSvgPath("M 0 0 L 0.5 0 L 0.5 1 Z m 0.6 0 l 0.4 0 l 0 1 z", "test");
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[1][0], assets::Vec2(0.6f, 0));
+  EXPECT_EQ(two[1][2], assets::Vec2(1.0f, 1));
+  EXPECT_NE(test::errorOf([] { assets::parseSvgPath("M0,0 X1", "f.xml:3"); }).find("unknown SVG command"),
+            std::string::npos);
+}
