@@ -7,6 +7,7 @@
 #include "agent/task_episodes.h"
 #include "agent/trainer.h"
 #include "agent/training_pool.h"
+#include "agent/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/core/progress.h"
@@ -548,10 +549,41 @@ struct OpenedRun {
   std::vector<Episode> pool;
 };
 
+// Features of other houses must come from the CNN the run's own features came from, or the
+// policy reads vectors it never saw. Checked when both sides say which CNN (by hash).
+void checkSameVision(const RunSpec& run, const fs::path& features) {
+  const nlohmann::json& extra = FeatureFile::open(features)->extra();
+  if (!extra.contains("vision") || !extra["vision"].contains("fnv1a64")) return;
+  const fs::path own = run.features.parent_path() / "vision.pt";
+  std::error_code ec;
+  if (!fs::is_regular_file(own, ec)) return;
+  if (extra["vision"]["fnv1a64"] != fileHash(own))
+    throw Error(features.string(), "features of CNN " + extra["vision"].value("file", std::string("?")) +
+                                       ", not of the run's own " + own.string() +
+                                       " (`emnav features --vision " + own.string() + "`)");
+}
+
+}  // namespace
+
+RunSpec evaluationSpec(const fs::path& run_dir, const EvalInputs& in) {
+  RunSpec spec = readRunSpec(run_dir);
+  if (!in.tasks.empty()) spec.tasks = fs::absolute(in.tasks).lexically_normal();
+  if (!in.features.empty()) {
+    const fs::path own = spec.features;
+    spec.features = fs::absolute(in.features).lexically_normal();
+    RunSpec run = spec;
+    run.features = own;
+    checkSameVision(run, spec.features);
+  }
+  return spec;
+}
+
+namespace {
+
 OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& splits,
-                  const std::vector<fs::path>& task_files) {
+                  const std::vector<fs::path>& task_files, const EvalInputs& inputs = {}) {
   OpenedRun r;
-  r.spec = readRunSpec(run_dir);
+  r.spec = evaluationSpec(run_dir, inputs);
   const RunSpec& spec = r.spec;
   const fs::path vocab_file = RunDir(run_dir).vocabFile();
   const Vocabulary vocab = Vocabulary::fromJson(readJson(vocab_file), vocab_file.string());
@@ -599,8 +631,8 @@ fs::path resolveCheckpoint(const fs::path& run_dir, const std::string& checkpoin
 }  // namespace
 
 RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, const std::string& checkpoint,
-                          bool progress) {
-  OpenedRun r = openRun(run_dir, {split}, {});
+                          bool progress, const EvalInputs& inputs, const fs::path& out_dir) {
+  OpenedRun r = openRun(run_dir, {split}, {}, inputs);
   RunWorld& w = r.world;
   if (r.pool.empty()) throw Error(run_dir.string(), "split '" + split + "' has no episodes");
   // Checkpoint per task, checked before anything runs.
@@ -611,7 +643,7 @@ RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, con
 
   Trainer trainer(r.spec.train, r.pool, w.factory());
   RunEvaluation out;
-  AtomicPath dir(run_dir / "eval" / (split + "_" + name));
+  AtomicPath dir(out_dir.empty() ? run_dir / "eval" / (split + "_" + name) : out_dir);
   fs::create_directories(dir.tmp());
   nlohmann::json metrics = nlohmann::json::object();
   Progress bar("evaluate " + split, w.eval.size(), progress);
@@ -627,6 +659,8 @@ RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, con
                      {"metrics", sim::reportToJson(d.report, true)}};
     out.reports[task] = std::move(d.report);
     out.predictions[task] = pred;
+    out.checkpoints[task] = files[task];
+    out.iterations[task] = trainer.iteration();
     bar.tick();
   }
   bar.finish();

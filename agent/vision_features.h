@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <string>
 
 namespace emnav::agent {
 
@@ -29,5 +30,22 @@ struct FeatureBuildResult {
 FeatureBuildResult buildFeatures(const std::filesystem::path& houses_dir, const std::filesystem::path& graphs_dir,
                                  const std::filesystem::path& out_dir, const VisionTrainConfig& cfg,
                                  bool save_images = false);
+
+// `emnav features --vision FILE`: the view CNN a previous buildFeatures trained (its
+// vision.pt), applied unchanged to the houses of houses_dir, whatever their splits: no
+// pre-training, so the agent trained on that run's features reads these as it read its own. A
+// house's rows equal those the original run wrote for the same house (same renders, same
+// weights). View size, feature size and label spaces come from the archive; the field of view
+// and label thresholds from the vision_report.json beside it when there is one, else from cfg.
+// OUT/features.bin's header ("extra": "vision") and OUT/vision_report.json ("vision") record
+// the model's absolute path and its FNV-1a 64 hash; OUT holds no vision.pt (result.model is
+// the model applied). Reused, written and checked as buildFeatures.
+FeatureBuildResult applyVisionModel(const std::filesystem::path& houses_dir, const std::filesystem::path& graphs_dir,
+                                    const std::filesystem::path& vision_model, const std::filesystem::path& out_dir,
+                                    const VisionTrainConfig& cfg, bool save_images = false);
+
+// FNV-1a 64 of a file's bytes as 16 hex digits: how features name the CNN that made them
+// (training_run.cpp checks it against the run's CNN). Throws emnav::Error naming the file.
+std::string fileHash(const std::filesystem::path& path);
 
 }  // namespace emnav::agent

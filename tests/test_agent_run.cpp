@@ -10,6 +10,7 @@
 #include "agent/task_episodes.h"
 #include "agent/training_run.h"
 #include "agent/view_images.h"
+#include "agent/vocabulary.h"
 #include "agent/vision_net.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
@@ -26,6 +27,7 @@
 #include <cstring>
 #include <filesystem>
 #include <random>
+#include <set>
 
 using namespace emnav;
 using namespace emnav::agent;
@@ -548,4 +550,112 @@ TEST(AgentRun, FinetuneVisionTrainsTheCnnThroughTheRun) {
   // Images missing: named.
   s.view_images = dir / "nope.bin";
   EXPECT_NE(errorOf([&] { trainRun(s, freshDir("finetune_bad")); }).find("nope.bin"), std::string::npos);
+}
+
+// `emnav evaluate --tasks --features --out`: another task folder (here the run's test house
+// alone, copied with its own graph and features, as `emnav gen-tasks` and `emnav features
+// --vision` would give them for imported houses) decodes as the run's own episodes do; words
+// the run never saw read as <unk>; the run folder is left alone.
+TEST(AgentRun, EvaluatesAnotherTaskFolderLikeItsOwnWithUnknownWordsAsUnk) {
+  const World& w = world();
+  RunSpec s = tinySpec();
+  s.iterations = 4, s.eval_every = 2;
+  const fs::path dir = freshDir("foreign_run");
+  trainRun(s, dir);
+
+  const fs::path foreign = freshDir("foreign_tasks");
+  fs::create_directories(foreign / "graphs");
+  std::set<std::string> scans;
+  for (const char* f : {"R2R_test.json", "NDH_test.json"}) {
+    fs::copy_file(w.tasks / f, foreign / f);
+    for (const auto& e : readJson(w.tasks / f)) scans.insert(e["scan"].get<std::string>());
+  }
+  ASSERT_EQ(scans.size(), 1u);
+  const std::string scan = *scans.begin();
+  for (const char* suffix : {"_connectivity.json", "_graph.json"})
+    fs::copy_file(w.tasks / "graphs" / (scan + suffix), foreign / "graphs" / (scan + suffix));
+  writeSyntheticFeatures(foreign / "graphs", foreign / "features.bin", 32);
+  const std::string args = "evaluate --run " + dir.string() + " --split test --tasks " + foreign.string() +
+                           " --features " + (foreign / "features.bin").string() + " --out ";
+
+  std::string err;
+  const fs::path out = world().root / "foreign_eval";
+  ASSERT_EQ(run(args + out.string(), &err), 0) << err;
+  EXPECT_FALSE(fs::exists(dir / "eval"));  // nothing written into the run
+  const auto own = evaluateRun(dir, "test", "best", false);
+  const auto m = readJson(out / "metrics.json");
+  for (const char* task : {"vln", "ndh"}) {
+    const auto& a = m[task]["metrics"];
+    const auto& b = own.reports.at(task);
+    ASSERT_EQ(a["episodes"].get<int>(), b.mean.episodes) << task;
+    EXPECT_GT(b.mean.episodes, 0) << task;
+    EXPECT_DOUBLE_EQ(a["pl"].get<double>(), b.mean.pl) << task;
+    EXPECT_DOUBLE_EQ(a["ne"].get<double>(), b.mean.ne) << task;
+    EXPECT_EQ(m[task]["checkpoint"], (dir / ("checkpoints/best_" + std::string(task) + ".pt")).string());
+  }
+  EXPECT_DOUBLE_EQ(m["ndh"]["metrics"]["progress"].get<double>(), own.reports.at("ndh").mean.progress);
+  const auto base = readJson(out / "baselines.json");
+  EXPECT_DOUBLE_EQ(base["vln"]["shortest"]["sr"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(base["vln"]["shortest"]["ne"].get<double>(), 0.0);
+  const std::string table = readFile(out / "table.md");
+  EXPECT_NE(table.find("| test | vln | agent (best_vln.pt @"), std::string::npos) << table;
+  EXPECT_NE(table.find("| test | ndh | shortest |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 2 + 6) << table;  // header, rule, 2 tasks x 3 agents
+
+  // Two instructions of words the run's vocabulary lacks: both read as three <unk>, so the
+  // agent walks the same path for each.
+  const Vocabulary vocab = Vocabulary::fromJson(readJson(dir / "vocab.json"), "vocab.json");
+  for (const char* word : {"zyzzyva", "frobnicate", "quux", "blorp", "snark", "wibble"})
+    ASSERT_EQ(vocab.id(word), Vocabulary::kUnk) << word;
+  nlohmann::json r2r = readJson(foreign / "R2R_test.json");
+  r2r[0]["instructions"] = {"Zyzzyva frobnicate quux", "blorp snark wibble"};
+  writeJsonAtomic(foreign / "R2R_test.json", r2r);
+  ASSERT_EQ(run(args + out.string(), &err), 0) << err;
+  const auto preds = readJson(out / "vln_predictions.json");
+  const std::string id = std::to_string(r2r[0]["path_id"].get<long long>());
+  nlohmann::json first, second;
+  for (const auto& p : preds) {
+    if (p["instr_id"] == id + "_0") first = p["trajectory"];
+    if (p["instr_id"] == id + "_1") second = p["trajectory"];
+  }
+  ASSERT_FALSE(first.is_null());
+  EXPECT_EQ(first, second);
+}
+
+// Foreign inputs that do not fit: one line naming the file, exit 1, no output folder.
+TEST(AgentRun, ForeignInputsThatDoNotFitNameTheFileAndWriteNothing) {
+  const World& w = world();
+  RunSpec s = tinySpec();
+  s.iterations = 2, s.eval_every = 2;
+  const fs::path dir = freshDir("foreign_bad_run");
+  trainRun(s, dir);
+  const fs::path foreign = freshDir("foreign_bad");
+  fs::copy(w.tasks, foreign, fs::copy_options::recursive);
+  const std::string scan = readJson(w.tasks / "R2R_test.json")[0]["scan"].get<std::string>();
+  const sim::NavGraph g = sim::readConnectivity(sim::connectivityPath(w.tasks / "graphs", scan));
+  const std::string missing = g.node(g.size() / 2).id;
+  const fs::path features = foreign / "features_missing.bin";
+  writeSyntheticFeatures(w.tasks / "graphs", features, 32, missing);
+  const fs::path out = world().root / "foreign_bad_out";
+  const std::string args = "evaluate --run " + dir.string() + " --split test --tasks " + foreign.string() + " --out " +
+                           out.string() + " --features ";
+  std::string err;
+  EXPECT_EQ(run(args + features.string(), &err), 1);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(features.string()), std::string::npos) << err;
+  EXPECT_NE(err.find(missing), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+
+  // A graph the episodes need is missing.
+  fs::remove(sim::connectivityPath(foreign / "graphs", scan));
+  EXPECT_EQ(run(args + w.features.string(), &err), 1);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(scan + "_connectivity.json"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  // --tasks without --out (or without --features) is a usage error.
+  EXPECT_EQ(run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --features " +
+                w.features.string()),
+            2);
+  EXPECT_EQ(run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out));
 }

@@ -336,6 +336,54 @@ TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {
   EXPECT_FALSE(agent::buildFeatures(*dir_, *dir_ / "graphs", out, other).reused);  // images not asked: other config
 }
 
+// `emnav features --vision`: a trained CNN applied to a houses folder of its own (here
+// house_2 alone, in split test): no training, and the house's features are the original run's.
+TEST_F(VisionFixture, AppliedModelGivesTheOriginalRunsFeaturesOfAHouse) {
+  const fs::path src = *dir_ / "features_src", foreign = *dir_ / "foreign";
+  const auto original = agent::buildFeatures(*dir_, *dir_ / "graphs", src, tinyConfig());
+  fs::create_directories(foreign);
+  const nlohmann::json house = {{"name", "house_2"}, {"split", "test"}, {"dir", (*dir_ / "house_2").string()}};
+  testkit::writeText(foreign / "houses.json", nlohmann::json{{"houses", nlohmann::json::array({house})}}.dump());
+  agent::VisionTrainConfig other = tinyConfig();
+  other.net.width = 64, other.net.feature_dim = 8, other.epochs = 0;  // the model's own settings win
+  const fs::path out = foreign / "features";
+  const auto r = agent::applyVisionModel(foreign, *dir_ / "graphs", original.model, out, other);
+  EXPECT_FALSE(r.reused);
+  EXPECT_FALSE(fs::exists(out / "vision.pt"));
+  auto a = agent::FeatureFile::open(original.features), b = agent::FeatureFile::open(r.features);
+  ASSERT_EQ(b->dim(), 16);
+  std::size_t house_2 = 0;
+  for (const auto& n : views_->nodes) house_2 += views_->scans[std::size_t(n.house)] == "house_2";
+  ASSERT_GT(house_2, 0u);
+  ASSERT_EQ(b->size(), house_2);
+  float max_diff = 0;
+  for (const auto& [scan, vp] : b->index()) {
+    EXPECT_EQ(scan, "house_2");
+    const float *x = a->find(scan, vp), *y = b->find(scan, vp);
+    ASSERT_NE(x, nullptr) << vp;
+    for (int k = 0; k < 36 * 16; ++k) max_diff = std::max(max_diff, std::fabs(x[k] - y[k]));
+  }
+  std::printf("applied CNN: max |feature difference| %.3g over %zu viewpoints\n", max_diff, house_2);
+  EXPECT_EQ(max_diff, 0.0f);
+  // Which CNN made them: recorded in the file's header and the report.
+  const std::string hash = agent::fileHash(original.model);
+  EXPECT_EQ(hash.size(), 16u);
+  EXPECT_EQ(b->extra()["vision"]["fnv1a64"], hash);
+  EXPECT_EQ(b->extra()["vision"]["file"], fs::absolute(original.model).lexically_normal().string());
+  EXPECT_EQ(r.report["vision"]["fnv1a64"], hash);
+  EXPECT_EQ(r.report["views"]["test"], house_2 * 36);
+  EXPECT_TRUE(agent::applyVisionModel(foreign, *dir_ / "graphs", original.model, out, other).reused);
+  // A missing model: named, nothing written.
+  const fs::path out2 = foreign / "features2";
+  try {
+    agent::applyVisionModel(foreign, *dir_ / "graphs", foreign / "nope.pt", out2, other);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("nope.pt"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(out2));
+}
+
 TEST_F(VisionFixture, BadInputNamesTheFile) {
   const fs::path empty = testkit::scratchDir("agent_vision_empty");
   try {

@@ -1,5 +1,6 @@
 // `emnav features`: render the 36 views of every nav-graph viewpoint, pre-train the view CNN
-// on the train houses and write the agent's view features (agent/vision_features.h).
+// on the train houses and write the agent's view features (agent/vision_features.h); with
+// --vision, apply a CNN trained before to other houses instead.
 #include "agent/vision_features.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
@@ -13,7 +14,7 @@ namespace emnav::tools {
 namespace {
 
 struct FeaturesOptions {
-  std::string houses, graphs, out;
+  std::string houses, graphs, out, vision;
   agent::VisionTrainConfig cfg;
   bool save_images = false;
   bool no_progress = false;
@@ -55,6 +56,9 @@ void printSummary(const agent::FeatureBuildResult& r) {
                   num(v, "view_rooms", "model", "recall"), num(v, "view_rooms", "true_camera_room", "f1"));
     std::printf("  depth log MAE %.3f (train mean per elevation and cell %.3f)\n", num(v, "depth", "log_mae"),
                 num(v, "depth", "train_mean_log_mae"));
+  } else if (rep.contains("vision")) {
+    std::printf("applied %s (fnv1a64 %s): no pre-training, no held-out evaluation\n",
+                rep["vision"].value("file", "").c_str(), rep["vision"].value("fnv1a64", "").c_str());
   } else {
     std::printf("no val_unseen house: no held-out evaluation\n");
   }
@@ -71,10 +75,13 @@ void runFeatures(FeaturesOptions o) {
   o.cfg.progress = !o.no_progress;
   // Same checks as a config file gets (names the option family on bad values).
   o.cfg = agent::visionTrainConfigFromJson(agent::toJson(o.cfg), "emnav features options");
-  const agent::FeatureBuildResult r = agent::buildFeatures(o.houses, o.graphs, o.out, o.cfg, o.save_images);
+  const agent::FeatureBuildResult r =
+      o.vision.empty() ? agent::buildFeatures(o.houses, o.graphs, o.out, o.cfg, o.save_images)
+                       : agent::applyVisionModel(o.houses, o.graphs, o.vision, o.out, o.cfg, o.save_images);
   nlohmann::json opts = {{"houses", o.houses},
                          {"graphs", o.graphs},
                          {"out", o.out},
+                         {"vision_model", o.vision.empty() ? nlohmann::json(nullptr) : r.report["vision"]},
                          {"save_images", o.save_images},
                          {"vision", agent::toJson(o.cfg)}};
   writeConfig(o.out, "features", opts);
@@ -97,6 +104,9 @@ void addFeaturesCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--out", o->out, "output folder (replaced)")->required();
   addFlags(*cmd, o->cfg);
+  cmd->add_option("--vision", o->vision,
+                  "apply this trained CNN (a previous run's OUT/vision.pt) to the houses instead of pre-training "
+                  "one: no vision.pt written, its path and hash recorded; view size and features from the model");
   cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
   cmd->callback([o] { runFeatures(*o); });

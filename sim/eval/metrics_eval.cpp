@@ -121,4 +121,25 @@ std::string formatTable(const std::vector<std::pair<std::string, EvalReport>>& r
   return out;
 }
 
+std::string formatMarkdownTable(const std::vector<std::string>& labels,
+                                const std::vector<std::pair<std::vector<std::string>, EvalReport>>& rows) {
+  static const char* const kColumns[] = {"n", "PL", "NE", "SR", "OSR", "SPL", "CLS", "nDTW", "SDTW", "progress"};
+  std::string out = "|", rule = "|";
+  for (const auto& l : labels) out += " " + l + " |", rule += " --- |";
+  for (const char* c : kColumns) out += std::string(" ") + c + " |", rule += " ---: |";
+  out += "\n" + rule + "\n";
+  char buf[256];
+  for (const auto& [names, r] : rows) {
+    out += "|";
+    for (std::size_t i = 0; i < labels.size(); ++i) out += " " + (i < names.size() ? names[i] : "") + " |";
+    const auto& m = r.mean;
+    char prog[32] = "-";
+    if (r.kind == TaskKind::kNDH) std::snprintf(prog, sizeof prog, "%.2f", m.progress);
+    std::snprintf(buf, sizeof buf, " %d | %.2f | %.2f | %.3f | %.3f | %.3f | %.3f | %.3f | %.3f | %s |\n", m.episodes,
+                  m.pl, m.ne, m.sr, m.osr, m.spl, m.cls, m.ndtw, m.sdtw, prog);
+    out += buf;
+  }
+  return out;
+}
+
 }  // namespace emnav::sim

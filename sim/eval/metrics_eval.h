@@ -32,5 +32,9 @@ EvalReport evaluatePredictions(const std::vector<Task>& tasks, const GraphMap& g
 //  "sdtw":..., ["progress":...], "per_episode": [{"instr_id", "scan", ...}]}
 nlohmann::json reportToJson(const EvalReport& r, bool per_episode = true);
 std::string formatTable(const std::vector<std::pair<std::string, EvalReport>>& rows);
+// The same columns as a Markdown table, the `labels` columns first (e.g. split, task, agent):
+// one header line, one separator line, then one line per row (so tables concatenate by rows).
+std::string formatMarkdownTable(const std::vector<std::string>& labels,
+                                const std::vector<std::pair<std::vector<std::string>, EvalReport>>& rows);
 
 }  // namespace emnav::sim
