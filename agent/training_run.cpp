@@ -559,8 +559,8 @@ void checkSameVision(const RunSpec& run, const fs::path& features) {
   if (!fs::is_regular_file(own, ec)) return;
   if (extra["vision"]["fnv1a64"] != fileHash(own))
     throw Error(features.string(), "features of CNN " + extra["vision"].value("file", std::string("?")) +
-                                       ", not of the run's own " + own.string() +
-                                       " (`emnav features --vision " + own.string() + "`)");
+                                       ", not of the run's own " + own.string() + " (`emnav features --vision " +
+                                       own.string() + "`)");
 }
 
 }  // namespace

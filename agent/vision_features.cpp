@@ -58,10 +58,14 @@ std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std:
   std::vector<torch::Tensor> room, objects, depth, seen;
   constexpr std::size_t kBatch = 36 * 8;
   Progress bar("features", vs.nodes.size(), progress && isatty(2));
-  for (std::size_t lo = 0; lo < total; lo += kBatch) {
+  // Batches never span two houses, so that a house's batches (and its features, to the bit)
+  // are the same whatever houses come before it (applyVisionModel on other folders).
+  for (std::size_t lo = 0, house_end = 0; lo < total; lo = std::min(house_end, lo + kBatch)) {
+    if (lo == house_end)
+      while (house_end < total && vs.nodes[house_end / 36].house == vs.nodes[lo / 36].house) house_end += 36;
     std::vector<std::size_t> ids;
     std::vector<std::int64_t> keep;
-    for (std::size_t i = lo; i < std::min(total, lo + kBatch); ++i) {
+    for (std::size_t i = lo; i < std::min(house_end, lo + kBatch); ++i) {
       if (vs.isSplit(i / 36, split)) keep.push_back(std::int64_t(ids.size()));
       ids.push_back(i);
     }
@@ -276,8 +280,7 @@ FeatureBuildResult applyVisionModel(const fs::path& houses_dir, const fs::path& 
   report["vision"] = vision;
   report["houses"] = houses.size();
   report["pretraining"] = nullptr;  // none: the model is applied as trained
-  report["seconds"] = {
-      {"load_scenes", load_s}, {"render", render_s}, {"features", feat_s}, {"total", since(t_start)}};
+  report["seconds"] = {{"load_scenes", load_s}, {"render", render_s}, {"features", feat_s}, {"total", since(t_start)}};
   writeOutputs(out_dir, vs, features, cfg.net.feature_dim, extra, nullptr, save_images, report);
   result.report = std::move(report);
   return result;

@@ -10,12 +10,13 @@
 #include "agent/task_episodes.h"
 #include "agent/training_run.h"
 #include "agent/view_images.h"
-#include "agent/vocabulary.h"
 #include "agent/vision_net.h"
+#include "agent/vocabulary.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/nav_graph.h"
+#include "sim/tasks/task.h"
 
 #include <gtest/gtest.h>
 
@@ -620,6 +621,12 @@ TEST(AgentRun, EvaluatesAnotherTaskFolderLikeItsOwnWithUnknownWordsAsUnk) {
   }
   ASSERT_FALSE(first.is_null());
   EXPECT_EQ(first, second);
+  // As the agent reads them: the run's vocabulary turns both into <unk> <unk> <unk>.
+  const auto tasks = sim::loadTaskFile(foreign / "R2R_test.json", sim::NdhPath::kPlanner).tasks;
+  const auto episodes = makeEpisodes({tasks[0], tasks[1]}, 0, vocab, {}, {}, 0);
+  EXPECT_EQ(episodes[0].tokens, std::vector<int>(3, Vocabulary::kUnk));
+  EXPECT_EQ(episodes[1].tokens, episodes[0].tokens);
+  std::printf("unknown-word episodes: %zu steps each\n", first.size());
 }
 
 // Foreign inputs that do not fit: one line naming the file, exit 1, no output folder.
@@ -653,9 +660,8 @@ TEST(AgentRun, ForeignInputsThatDoNotFitNameTheFileAndWriteNothing) {
   EXPECT_NE(err.find(scan + "_connectivity.json"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
   // --tasks without --out (or without --features) is a usage error.
-  EXPECT_EQ(run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --features " +
-                w.features.string()),
-            2);
+  EXPECT_EQ(
+      run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --features " + w.features.string()), 2);
   EXPECT_EQ(run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --out " + out.string()), 2);
   EXPECT_FALSE(fs::exists(out));
 }

@@ -31,7 +31,8 @@ void runEvaluate(const EvaluateOptions& o) {
   std::vector<std::pair<std::vector<std::string>, sim::EvalReport>> md;
   std::filesystem::path dir;
   for (const auto& [task, rep] : ev.reports) {
-    const std::string ckpt = ev.checkpoints.at(task).filename().string() + " @" + std::to_string(ev.iterations.at(task));
+    const std::string ckpt =
+        ev.checkpoints.at(task).filename().string() + " @" + std::to_string(ev.iterations.at(task));
     std::printf("%s %s (%s, checkpoint %s)\n", o.split.c_str(), task.c_str(),
                 agent::runTaskFile(spec, task, o.split).c_str(), ckpt.c_str());
     std::vector<std::pair<std::string, sim::EvalReport>> rows = {{"agent", rep}};
