@@ -552,7 +552,7 @@ struct OpenedRun {
 // Features of other houses must come from the CNN the run's own features came from, or the
 // policy reads vectors it never saw. Checked when both sides say which CNN (by hash).
 void checkSameVision(const RunSpec& run, const fs::path& features) {
-  const nlohmann::json& extra = FeatureFile::open(features)->extra();
+  const nlohmann::json extra = FeatureFile::open(features)->extra();
   if (!extra.contains("vision") || !extra["vision"].contains("fnv1a64")) return;
   const fs::path own = run.features.parent_path() / "vision.pt";
   std::error_code ec;

@@ -10,6 +10,7 @@
 #include "agent/task_episodes.h"
 #include "agent/training_run.h"
 #include "agent/view_images.h"
+#include "agent/vision_features.h"
 #include "agent/vision_net.h"
 #include "agent/vocabulary.h"
 #include "assets/core/atomic_file.h"
@@ -659,6 +660,39 @@ TEST(AgentRun, ForeignInputsThatDoNotFitNameTheFileAndWriteNothing) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
   EXPECT_NE(err.find(scan + "_connectivity.json"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out));
+  // Features of another CNN than the run's (the run's features folder holds its vision.pt).
+  const fs::path cnn_dir = world().root / "foreign_cnn";
+  fs::remove_all(cnn_dir);
+  fs::create_directories(cnn_dir);
+  fs::copy_file(w.features, cnn_dir / "features.bin");
+  writeFileAtomic(cnn_dir / "vision.pt", "the run's CNN");
+  s.features = cnn_dir / "features.bin";
+  const fs::path cnn_run = freshDir("foreign_cnn_run");
+  trainRun(s, cnn_run);
+  fs::copy(w.tasks, foreign, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  auto withVision = [&](const std::string& hash, const fs::path& file) {
+    const auto ff = FeatureFile::open(w.features);
+    std::vector<float> data;
+    for (const auto& [scan, vp] : ff->index()) {
+      const float* row = ff->find(scan, vp);
+      data.insert(data.end(), row, row + 36 * ff->dim());
+    }
+    writeFeatureFile(file, ff->dim(), ff->index(), data,
+                     {{"vision", {{"file", "/elsewhere/vision.pt"}, {"fnv1a64", hash}}}});
+  };
+  const std::string cnn_args = "evaluate --run " + cnn_run.string() + " --split test --tasks " + foreign.string() +
+                               " --out " + out.string() + " --features ";
+  withVision("0123456789abcdef", foreign / "other_cnn.bin");
+  EXPECT_EQ(run(cnn_args + (foreign / "other_cnn.bin").string(), &err), 1);
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find("other_cnn.bin"), std::string::npos) << err;
+  EXPECT_NE(err.find((cnn_dir / "vision.pt").string()), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
+  withVision(fileHash(cnn_dir / "vision.pt"), foreign / "same_cnn.bin");
+  EXPECT_EQ(run(cnn_args + (foreign / "same_cnn.bin").string(), &err), 0) << err;
+  EXPECT_TRUE(fs::exists(out / "metrics.json"));
+  fs::remove_all(out);
+
   // --tasks without --out (or without --features) is a usage error.
   EXPECT_EQ(
       run("evaluate --run " + dir.string() + " --tasks " + foreign.string() + " --features " + w.features.string()), 2);

@@ -7,6 +7,7 @@
 #include "agent/vision_features.h"
 #include "agent/vision_net.h"
 #include "agent/vision_pretrain.h"
+#include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "render/panorama.h"
 #include "render/renderer.h"
@@ -382,6 +383,22 @@ TEST_F(VisionFixture, AppliedModelGivesTheOriginalRunsFeaturesOfAHouse) {
     EXPECT_NE(std::string(e.what()).find("nope.pt"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(out2));
+  // The command line: the same features; a missing model is one line, exit 1.
+  const std::string args = "features --no-progress --houses '" + foreign.string() + "' --graphs '" +
+                           (*dir_ / "graphs").string() + "' --out '" + out2.string() + "' --vision ";
+  auto bad = testkit::runEmnav(args + "'" + (foreign / "nope.pt").string() + "'", foreign / "cli");
+  EXPECT_EQ(bad.code, 1) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_NE(bad.err.find("nope.pt"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out2));
+  auto ok = testkit::runEmnav(args + "'" + original.model.string() + "'", foreign / "cli");
+  ASSERT_EQ(ok.code, 0) << ok.err;
+  EXPECT_NE(ok.out.find(hash), std::string::npos) << ok.out;
+  const auto cli = agent::FeatureFile::open(out2 / "features.bin");
+  ASSERT_EQ(cli->size(), b->size());
+  EXPECT_EQ(0, std::memcmp(cli->find("house_2", b->index()[0].second), b->find("house_2", b->index()[0].second),
+                           36 * 16 * sizeof(float)));
+  EXPECT_EQ(readJson(out2 / "config.json")["options"]["vision_model"]["fnv1a64"], hash);
 }
 
 TEST_F(VisionFixture, BadInputNamesTheFile) {
