@@ -551,10 +551,10 @@ struct OpenedRun {
 
 // Features of other houses must come from the CNN the run's own features came from, or the
 // policy reads vectors it never saw. Checked when both sides say which CNN (by hash).
-void checkSameVision(const RunSpec& run, const fs::path& features) {
+void checkSameVision(const fs::path& run_features, const fs::path& features) {
   const nlohmann::json extra = FeatureFile::open(features)->extra();
   if (!extra.contains("vision") || !extra["vision"].contains("fnv1a64")) return;
-  const fs::path own = run.features.parent_path() / "vision.pt";
+  const fs::path own = run_features.parent_path() / "vision.pt";
   std::error_code ec;
   if (!fs::is_regular_file(own, ec)) return;
   if (extra["vision"]["fnv1a64"] != fileHash(own))
@@ -569,11 +569,9 @@ RunSpec evaluationSpec(const fs::path& run_dir, const EvalInputs& in) {
   RunSpec spec = readRunSpec(run_dir);
   if (!in.tasks.empty()) spec.tasks = fs::absolute(in.tasks).lexically_normal();
   if (!in.features.empty()) {
-    const fs::path own = spec.features;
-    spec.features = fs::absolute(in.features).lexically_normal();
-    RunSpec run = spec;
-    run.features = own;
-    checkSameVision(run, spec.features);
+    const fs::path features = fs::absolute(in.features).lexically_normal();
+    checkSameVision(spec.features, features);
+    spec.features = features;
   }
   return spec;
 }

@@ -62,7 +62,10 @@ void printSummary(const agent::FeatureBuildResult& r) {
   } else {
     std::printf("no val_unseen house: no held-out evaluation\n");
   }
-  if (!r.reused)
+  if (!r.reused && rep.contains("vision"))
+    std::printf("time: load %.1f s, render %.1f s, features %.1f s, total %.1f s\n", num(rep, "seconds", "load_scenes"),
+                num(rep, "seconds", "render"), num(rep, "seconds", "features"), num(rep, "seconds", "total"));
+  else if (!r.reused)
     std::printf("time: load %.1f s, render %.1f s, pre-train %.1f s, evaluate %.1f s, features %.1f s, total %.1f s\n",
                 num(rep, "seconds", "load_scenes"), num(rep, "seconds", "render"), num(rep, "seconds", "pretrain"),
                 num(rep, "seconds", "evaluate"), num(rep, "seconds", "features"), num(rep, "seconds", "total"));
