@@ -37,6 +37,12 @@ void printStats(const nlohmann::json& st) {
                 s["ndh_dialog_path_m"].get<double>());
   std::printf("vocabulary (count >= %d in train): vln %d, ndh %d, joint %d\n", st["vocab"]["min_count"].get<int>(),
               st["vocab"]["vln"].get<int>(), st["vocab"]["ndh"].get<int>(), st["vocab"]["joint"].get<int>());
+  const auto& unlabelled = st["rooms"]["unlabelled_houses"];
+  if (!unlabelled.empty())
+    std::printf(
+        "%zu house(s) with unlabelled rooms (%s): their instructions use turns, doors and objects, not room "
+        "names\n",
+        unlabelled.size(), unlabelled.dump().c_str());
 }
 
 void runGenTasks(const GenTasksOptions& o) {

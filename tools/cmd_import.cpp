@@ -9,6 +9,9 @@
 // --regions FILE gives the rooms instead (the sidecar's regions list, assets/semantics.h).
 // Sweet Home 3D homes (.sh3d, or a bare Home.xml with the catalog's models) are built by
 // assets/sweethome_scene.h, their rooms from the room polygons.
+// A mesh that names no rooms gets rooms segmented from its walkable floor (room_N, type unknown:
+// tools/import_rooms.h); --segment-rooms segments them even so, and scores the segments against
+// the rooms withheld.
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/exporter.h"
@@ -20,6 +23,7 @@
 #include "sim/episodes/task_house_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/import_rooms.h"
 
 #include <nlohmann/json.hpp>
 
@@ -36,7 +40,7 @@ namespace fs = std::filesystem;
 struct ImportCmdOptions {
   std::string src, out, split = "train", up = "auto", regions, catalog;
   float scale = 1.0f;
-  bool force = false;
+  bool force = false, segment_rooms = false;
 };
 
 void runImport(const ImportCmdOptions& o) {
@@ -77,11 +81,17 @@ void runImport(const ImportCmdOptions& o) {
     for (auto& object : loaded.objects) object.region = -1;         // which were the mesh's rooms
     assets::assignRegions(loaded);
   }
+  nlohmann::json segmentation;  // null unless the rooms were segmented
+  std::vector<std::string> segmentation_lines;
+  if (o.segment_rooms || loaded.regions.empty())
+    segmentation = segmentImportedRooms(
+        loaded, o.segment_rooms ? "--segment-rooms: the file's own rooms withheld" : "the mesh names no rooms",
+        &segmentation_lines);
   const assets::ScenePtr scene = std::make_shared<const assets::Scene>(std::move(loaded));
   if (scene->regions.empty())
     warnings.push_back(o.src +
-                       ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes): the house has "
-                       "no regions, so episodes cannot name rooms");
+                       ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes, no walkable floor to "
+                       "segment): the house has no regions, so episodes cannot name rooms");
 
   // Plan: MapTransform::plan, so that rollout maps draw over it; fewer pixels for big scenes.
   const assets::Aabb b = scene->bounds();
@@ -117,6 +127,7 @@ void runImport(const ImportCmdOptions& o) {
                          {"warnings", warnings}};
   if (!levels_info.is_null()) info["level_list"] = levels_info;
   if (!sh3d_info.is_null()) info["sweet_home_3d"] = sh3d_info;
+  if (!segmentation.is_null()) info["segmentation"] = segmentation;
   const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
   const fs::path houses_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   nlohmann::json index = sim::mergeHousesIndex(houses_dir, {entry}, [](const nlohmann::json&) { return true; });
@@ -137,6 +148,7 @@ void runImport(const ImportCmdOptions& o) {
               std::max<std::size_t>(1, levels.size()), o.split.c_str());
   for (const auto& r : scene->regions)
     std::printf("  %-14s %-20s level %d  %.1f m2\n", r.label.c_str(), r.name.c_str(), r.level, r.area());
+  for (const auto& l : segmentation_lines) std::printf("%s\n", l.c_str());
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
@@ -168,6 +180,10 @@ void addImportCommand(CLI::App& app) {
   cmd->add_option("--catalog", o->catalog,
                   "Sweet Home 3D: the jar whose models a bare Home.xml names (default: Debian's "
                   "/usr/share/sweethome3d/sweethome3d.jar)");
+  cmd->add_flag("--segment-rooms", o->segment_rooms,
+                "segment the rooms from the walkable floor (room_N, type unknown) even when the mesh or --regions "
+                "names them, and print each withheld room's best IoU with a segment (what a mesh that names no "
+                "rooms gets anyway)");
   cmd->add_flag("--force", o->force, "replace an existing DIR/NAME");
   cmd->callback([o] { runImport(*o); });
 }

@@ -89,7 +89,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
 
   const std::string target = h.category(goal.object);
   const std::string target_phrase = "the " + target;
-  const std::string goal_label = h.scene->regions[std::size_t(goal.room)].label;
+  const std::string goal_label = h.regionLabel(goal.room).empty() ? "room" : h.regionLabel(goal.room);
   std::vector<int> walked = {start};  // the navigator's whole path
   double heading = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
   std::vector<DialogTurn> history;

@@ -253,19 +253,23 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
     out.named.push_back(l);
     return l.phrase;
   };
-  // "the kitchen", or "the room with the fridge" (an object of that room seen from `node`).
-  auto roomPhrase = [&](int node) {
+  // "the room with the fridge" (an object of node's room seen from there, not named yet), or "".
+  auto roomWithObject = [&](int node) {
     const int region = h_.node_room[std::size_t(node)];
-    const std::string label = h_.roomLabel(node);
-    if (chance(rng, style == 2 ? 0.45 : 0.2)) {
-      for (const auto& v : h_.visible[std::size_t(node)]) {
-        if (h_.scene->objects[std::size_t(v.object - 1)].region != region || v.distance > 4.0f) continue;
-        bool used = false;
-        for (const auto& l : out.named) used = used || h_.category(l.object) == h_.category(v.object);
-        if (used) continue;
-        return pick(rng, {"the room with ", "the room that has "}) + name(v.object, node, chance(rng, 0.6));
-      }
+    for (const auto& v : h_.visible[std::size_t(node)]) {
+      if (h_.scene->objects[std::size_t(v.object - 1)].region != region || v.distance > 4.0f) continue;
+      bool used = false;
+      for (const auto& l : out.named) used = used || h_.category(l.object) == h_.category(v.object);
+      if (used) continue;
+      return pick(rng, {"the room with ", "the room that has "}) + name(v.object, node, chance(rng, 0.6));
     }
+    return std::string();
+  };
+  // "the kitchen", or "the room with the fridge".
+  auto roomPhrase = [&](int node) {
+    const std::string label = h_.roomLabel(node);
+    if (chance(rng, style == 2 ? 0.45 : 0.2))
+      if (std::string with = roomWithObject(node); !with.empty()) return with;
     return room(label, rng);
   };
   bool left_start = false;
@@ -311,6 +315,14 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
         if (!rb.empty() && chance(rng, 0.35))
           r += fill(pick(rng, {" into {r}", " and enter {r}", " through the doorway into {r}"}), "{r}",
                     roomPhrase(next));
+      } else if (rb.empty() && h_.node_room[std::size_t(next)] >= 0 && (style != 2 || final_room || chance(rng, 0.5))) {
+        // A room with no type to say (segmented from the floor): its doorway and what is in it.
+        r = pick(rng, {"go through the doorway", "walk through the door", "pass through the doorway",
+                       "go through the door", "step through the doorway"});
+        if (const std::string with = roomWithObject(next); !with.empty())
+          r += pick(rng, {" into ", " and enter "}) + with;
+        else if (final_room)
+          r += pick(rng, {" into the next room", " into the room ahead"});
       } else if (!rb.empty() && (style != 2 || final_room || chance(rng, 0.4))) {
         if (final_room)
           r = fill(pick(rng, {"enter {r}", "walk into {r}", "go into {r}", "step into {r}", "head into {r}",
@@ -402,8 +414,12 @@ GeneratedText InstructionGrammar::partial(const std::vector<int>& path, double h
   Clauses c;
   if (path.size() >= 2) walk(path, heading, int(std::uniform_int_distribution<int>(0, 2)(rng)), rng, c);
   const bool reaches = h_.node_room[std::size_t(path.back())] == goal_room;
-  const std::string r = goal_room >= 0 ? h_.scene->regions[std::size_t(goal_room)].label : "";
-  if (reaches && !r.empty())
+  const std::string r = h_.regionLabel(goal_room);
+  if (reaches && r.empty())  // an unlabelled room: no type to say
+    c.text.push_back(fill(pick(rng, {"{t} is in that room", "you will find {t} in there", "{t} should be right there",
+                                     "look for {t} in that room"}),
+                          "{t}", target_phrase));
+  else if (reaches)
     c.text.push_back(fill(fill(pick(rng, {"{t} is in {r}", "you will find {t} in {r}", "{r} has {t}",
                                           "{t} should be right there in {r}"}),
                                "{t}", target_phrase),

@@ -165,6 +165,12 @@ GeneratedTasks generateTasks(const std::vector<TaskHouse>& houses, const TaskGen
   std::map<std::string, int> houses_per_split;
   for (const auto& h : houses) houses_per_split[h.split]++;
   st["houses"] = houses_per_split;
+  // Houses whose rooms have no type (segmented by `emnav import`): their instructions and
+  // dialogs use turns, doors and objects, never room names.
+  nlohmann::json unlabelled = nlohmann::json::array();
+  for (const auto& h : houses)
+    if (h.roomsUnlabelled()) unlabelled.push_back(h.scan);
+  st["rooms"] = {{"labelled_houses", houses.size() - unlabelled.size()}, {"unlabelled_houses", unlabelled}};
   Vocab all_vln;
   for (const auto& [name, s] : out.splits)
     for (const auto& e : s.r2r)

@@ -23,9 +23,18 @@ bool isLandmarkCategory(const std::string& c) {
   return std::none_of(std::begin(kStructure), std::end(kStructure), [&](const char* s) { return c == s; });
 }
 
-std::string TaskHouse::roomLabel(int node) const {
-  const int r = node_room[std::size_t(node)];
-  return r >= 0 && std::size_t(r) < scene->regions.size() ? scene->regions[std::size_t(r)].label : "";
+std::string TaskHouse::roomLabel(int node) const { return regionLabel(node_room[std::size_t(node)]); }
+
+std::string TaskHouse::regionLabel(int region) const {
+  if (region < 0 || std::size_t(region) >= scene->regions.size()) return "";
+  const std::string& l = scene->regions[std::size_t(region)].label;
+  return l == "unknown" ? "" : l;
+}
+
+bool TaskHouse::roomsUnlabelled() const {
+  for (int r = 0; r < int(scene->regions.size()); ++r)
+    if (!regionLabel(r).empty()) return false;
+  return true;
 }
 
 std::string TaskHouse::category(int object) const {

@@ -39,7 +39,12 @@ struct TaskHouse {
   std::vector<int> node_room;                       // region index per node, -1 outside rooms
   std::vector<std::vector<VisibleObject>> visible;  // per node, most pixels first
 
-  std::string roomLabel(int node) const;  // "" when outside every room
+  // A room's type to say in text: "" when outside every room or when the room is unlabelled
+  // ("unknown": segmented from the floor by `emnav import`, or a name no room type matches).
+  std::string roomLabel(int node) const;
+  std::string regionLabel(int region) const;  // the same for a region index
+  // True when no region has a label to say (a house whose rooms were segmented).
+  bool roomsUnlabelled() const;
   std::string category(int object) const;
   std::string color(int object) const;
   // "the green sofa" / "the sofa" (colour omitted when unknown or with_color false).

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 namespace emnav::testkit {
 
@@ -53,6 +54,52 @@ inline assets::Scene twoRoomScene() {
   b.addRegion(r0);
   b.addRegion(r1);
   return b.build();
+}
+
+// Three rooms joined by 0.9 m doorways, walls 0.1 m thick and 2.5 m high (lintels at 2.05 m),
+// a floor, a bed, a table and a sofa, and no regions: room A [0, 3.95] x [0, 2.95] and room B
+// [4.05, 8] x [0, 2.95] side by side (door at y in [1, 1.9]), a long room C [0, 8] x [3.05, 5]
+// along their north side (doors at x in [1.5, 2.4] and [5.5, 6.4]). The true rooms, inside the
+// wall faces, are threeRoomTruth().
+inline assets::Scene threeRoomFlat() {
+  using assets::Vec3;
+  assets::SceneBuilder b;
+  const int wall_m = b.addMaterial("wall", Vec3(0.8f, 0.8f, 0.75f));
+  const int floor_m = b.addMaterial("floor", Vec3(0.6f, 0.5f, 0.4f));
+  const int wall = b.addObject("wall_0", "wall");
+  auto box = [&](float x0, float y0, float x1, float y1, float z0, float z1, int object) {
+    b.box(Vec3(x0, y0, z0), Vec3(x1, y1, z1), wall_m, object);
+  };
+  // Outer walls, then the inner ones with their doors (a gap under a lintel).
+  box(-0.1f, -0.1f, 8.1f, 0, 0, 2.5f, wall);
+  box(-0.1f, 5, 8.1f, 5.1f, 0, 2.5f, wall);
+  box(-0.1f, 0, 0, 5, 0, 2.5f, wall);
+  box(8, 0, 8.1f, 5, 0, 2.5f, wall);
+  box(3.95f, 0, 4.05f, 1, 0, 2.5f, wall);
+  box(3.95f, 1, 4.05f, 1.9f, 2.05f, 2.5f, wall);
+  box(3.95f, 1.9f, 4.05f, 2.95f, 0, 2.5f, wall);
+  const float y0 = 2.95f, y1 = 3.05f;
+  box(0, y0, 1.5f, y1, 0, 2.5f, wall);
+  box(1.5f, y0, 2.4f, y1, 2.05f, 2.5f, wall);
+  box(2.4f, y0, 5.5f, y1, 0, 2.5f, wall);
+  box(5.5f, y0, 6.4f, y1, 2.05f, 2.5f, wall);
+  box(6.4f, y0, 8, y1, 0, 2.5f, wall);
+  b.quad(Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 5, 0), Vec3(0, 5, 0), floor_m, b.addObject("floor_0", "floor"));
+  b.box(Vec3(0.1f, 0.1f, 0), Vec3(1.7f, 2.1f, 0.5f), wall_m, b.addObject("bed_0", "bed"));
+  b.box(Vec3(5.5f, 1.0f, 0), Vec3(6.7f, 1.8f, 0.75f), wall_m, b.addObject("table_0", "table"));
+  b.box(Vec3(3.0f, 4.1f, 0), Vec3(5.0f, 4.95f, 0.8f), wall_m, b.addObject("sofa_0", "sofa"));
+  return b.build();
+}
+
+inline std::vector<assets::Region> threeRoomTruth() {
+  auto rect = [](const char* name, float x0, float y0, float x1, float y1) {
+    assets::Region r;
+    r.label = "unknown";
+    r.name = name;
+    r.polygon = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+    return r;
+  };
+  return {rect("A", 0, 0, 3.95f, 2.95f), rect("B", 4.05f, 0, 8, 2.95f), rect("C", 0, 3.05f, 8, 5)};
 }
 
 // A fresh directory under the build tree, removed first.

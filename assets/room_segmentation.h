@@ -1,0 +1,77 @@
+// Rooms for a mesh that names none: each level's walkable floor split at doorways and narrow
+// passages, the distance-transform method of Bormann et al., "Room Segmentation: Survey,
+// Implementation, and Analysis" (ICRA 2016), with a saddle rule instead of one global
+// threshold. Pure geometry on the Scene's triangles (no renderer); plan cells of `cell` metres.
+//   1. Levels: upward-facing triangles (normal within 25 degrees of +z), their area binned by
+//      height (5 cm); a bin holding `level_min_area` or more is a floor level unless a larger
+//      one lies within `level_separation` (table tops, beds and steps are not levels).
+//   2. Per level at height z, cells over the plan: floor = under an upward triangle within
+//      `floor_tolerance` of z; wall = under a steep triangle (within 30 degrees of vertical)
+//      between z + `wall_low` and z + `wall_high` (above furniture, below door heads, so that
+//      doorways stay open); overhead = under a non-steep triangle between z + `overhead_low`
+//      and z + `wall_high`, or a sloped one of 1 m² or more lower down (a roof coming down);
+//      blocked = under anything between z + `walk_low` and z + `walk_high`. The rooms' space is
+//      free = floor, not wall, not overhead; the void = none of these.
+//      Furniture is not an obstacle here: as one (blocked cells not free), beds, sofas and
+//      tables narrow rooms into passages that split them (20 generated houses: 64 of 172 rooms
+//      matched at IoU 0.7, against 170 with walls only); roof beams crossing the wall band
+//      would split an attic into strips without the overhead rule.
+//   3. D = Euclidean distance of each free cell to the nearest cell that is not free.
+//   4. Flood from the largest D down (union-find over 4-neighbours). Where two basins meet at a
+//      saddle of distance s, they stay apart when s <= `door_half_width` (a doorway or a passage
+//      up to twice that wide) and each basin rises `min_prominence` above s over
+//      `min_core_area` or more; otherwise they merge (alcoves, wide openings).
+//   5. Segments under `min_room_area` join the neighbour they share the most border with
+//      (dropped if none: pockets inside walls); a segment whose border runs more than
+//      `max_open_border` along the void around the building (the void reached from the plan's
+//      edge, not a stairwell inside) is open ground (the ground slab, a terrace) and dropped.
+//   6. Floor under a low roof (overhead, not wall) goes to the nearest segment; each segment's
+//      outer outline (holes ignored), simplified within `simplify`, becomes a Region: label
+//      "unknown", name room_N (numbered by level, then from the south-west), the level, its
+//      floor height and the height up to the next level (or the scene's top).
+// Limits: rooms that no wall or doorway separates (an open-plan kitchen and living room)
+// come out as one segment, and a stairwell's flight is not floor (its room is the floor at its
+// foot). Measured (region_match.h, `emnav import --segment-rooms`): FZK-Haus 4 of 7 rooms at
+// IoU >= 0.7 (its hallway, kitchen and living room are one open space); generated houses
+// (gen-houses --seed 1, 20 houses) 170 of 172, two-storey ones 169 of 183 (the stairs rooms).
+
+#pragma once
+
+#include "assets/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace emnav::assets {
+
+struct RoomSegmentationConfig {
+  float cell = 0.05f;             // m; coarser automatically for scenes over 200 m across
+  float level_min_area = 4.0f;    // m² of upward floor at one height
+  float level_separation = 1.5f;  // m between levels
+  float floor_tolerance = 0.25f;  // m: floor steps and thresholds within this count as the level
+  float walk_low = 0.2f;          // m above the floor: the band where obstacles block walking
+  float walk_high = 1.8f;         //
+  float wall_low = 1.85f;         // m above the floor: the band where walls still stand
+  float wall_high = 1.95f;        //   and doorways are open
+  float overhead_low = 1.2f;      // m: a roof or ceiling facing down from here to wall_high is low
+  float door_half_width = 0.55f;  // m: saddles up to this (passages up to 1.1 m wide) split
+  float min_prominence = 0.1f;    // m a room's core rises above the saddle
+  float min_core_area = 0.1f;     // m² of a room's core above the saddle
+  float min_room_area = 1.0f;     // m²: smaller segments join a neighbour
+  float max_open_border = 0.5f;   // share of a segment's border on void: open ground, dropped
+  float simplify = 0.075f;        // m: outline simplification tolerance
+};
+
+struct RoomSegmentationReport {
+  std::vector<float> level_z;  // floor height per level found
+  int open_dropped = 0;        // segments dropped as open ground
+  int small_merged = 0;        // segments under min_room_area joined to a neighbour (or dropped)
+  float cell = 0.0f;           // the cell size used
+};
+
+// The rooms of `scene` by the method above, ids 0..N-1, in the order named. Throws nothing;
+// a scene without a level (no upward floor of level_min_area) gives no rooms.
+std::vector<Region> segmentRooms(const Scene& scene, const RoomSegmentationConfig& cfg = {},
+                                 RoomSegmentationReport* report = nullptr);
+
+}  // namespace emnav::assets
