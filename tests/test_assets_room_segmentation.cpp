@@ -1,13 +1,18 @@
 // Rooms segmented from the walkable floor (assets/room_segmentation.h) and scored against true
 // rooms (assets/region_match.h): a flat built here, the FZK-Haus with its labels withheld.
+#include "assets/core/atomic_file.h"
+#include "assets/exporter.h"
 #include "assets/importer.h"
 #include "assets/region_match.h"
 #include "assets/room_segmentation.h"
 #include "tests/support/asset_fixtures.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <map>
+#include <string>
 
 using namespace emnav;
 namespace fs = std::filesystem;
@@ -57,4 +62,97 @@ TEST(RoomSegmentation, OneBoxIsOneRoomAndNoFloorIsNone) {
   b.box(assets::Vec3(0, 0, 0), assets::Vec3(1, 1, 1), b.addMaterial("m", assets::Vec3(1, 1, 1)),
         b.addObject("cube", "box"));
   EXPECT_TRUE(assets::segmentRooms(b.build()).empty());  // 1 m² of top: no level
+}
+
+namespace {
+
+const fs::path kFzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
+
+std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+
+}  // namespace
+
+// The FZK-Haus with its 7 IfcSpaces withheld. Its office, bathroom and bedroom have walls and
+// doors and are found; its upper floor (one room under the roof) too. Its hallway, kitchen and
+// living room are one open space with no wall between them: one segment, which matches none
+// of the three. Figures measured when the method was chosen, with a margin.
+TEST(RoomSegmentation, FzkHausWithItsLabelsWithheld) {
+  if (!fs::exists(kFzk)) GTEST_SKIP() << "no " << kFzk << " (Debian's assimp-testmodels)";
+  assets::ImportOptions io;
+  io.log_warnings = false;
+  const assets::Scene s = assets::loadScene(kFzk, io);
+  ASSERT_EQ(s.regions.size(), 7u);
+  assets::RoomSegmentationReport rep;
+  const auto rooms = assets::segmentRooms(s, {}, &rep);
+  ASSERT_EQ(rep.level_z.size(), 2u);
+  EXPECT_EQ(rooms.size(), 5u);
+  EXPECT_EQ(rep.open_dropped, 1);  // the ground slab around the house
+  const auto m = assets::matchRooms(s.regions, rooms);
+  const std::map<std::string, float> measured = {{"Buero", 0.961f},   {"Bad", 0.928f},  {"Schlafzimmer", 0.972f},
+                                                 {"Galerie", 0.777f}, {"Flur", 0.204f}, {"Wohnen", 0.539f},
+                                                 {"Küche", 0.237f}};
+  for (const auto& r : m) {
+    const std::string& name = s.regions[std::size_t(r.truth)].name;
+    ASSERT_TRUE(measured.count(name)) << name;
+    EXPECT_NEAR(r.iou, measured.at(name), 0.03f) << name;
+  }
+  EXPECT_NEAR(assets::shareMatched(m), 4.0f / 7.0f, 1e-4f);
+  // The open space is one segment, the best match of all three rooms.
+  EXPECT_EQ(m[0].best, m[1].best);
+  EXPECT_EQ(m[0].best, m[5].best);
+}
+
+// A mesh that names no rooms: import segments them, and gen-tasks' instructions and dialogs
+// there speak of turns, doors and objects, never of "the unknown", and the stats say so.
+TEST(RoomSegmentation, UnlabelledHouseGetsRoomsAndEpisodesThatDoNotNameThem) {
+  const fs::path dir = testkit::scratchDir("segment_cli");
+  assets::saveScene(testkit::threeRoomFlat(), dir / "flat.glb");
+  auto r = testkit::runEmnav("import " + q(dir / "flat.glb") + " --out " + q(dir / "houses" / "flat"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("rooms segmented from the walkable floor (the mesh names no rooms): 3 rooms"), std::string::npos)
+      << r.out;
+  const auto info = readJson(dir / "houses" / "flat" / "house.json");
+  EXPECT_EQ(info["segmentation"]["rooms"], 3);
+  EXPECT_FALSE(info["segmentation"].contains("matches"));  // nothing withheld, nothing scored
+  ASSERT_EQ(info["rooms"].size(), 3u);
+  for (const auto& room : info["rooms"]) EXPECT_EQ(room["label"], "unknown");
+
+  // --segment-rooms on a mesh with rooms scores them.
+  r = testkit::runEmnav(
+      "import " + q(dir / "houses" / "flat" / "house.glb") + " --out " + q(dir / "again" / "flat") + " --segment-rooms",
+      dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("100 % of 3 true rooms matched with IoU >= 0.7"), std::string::npos) << r.out;
+
+  r = testkit::runEmnav("gen-tasks --houses " + q(dir / "houses") + " --out " + q(dir / "tasks") +
+                            " --vln-per-house 30 --ndh-per-house 4 --min-count 1",
+                        dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("1 house(s) with unlabelled rooms"), std::string::npos) << r.out;
+  const auto stats = readJson(dir / "tasks" / "stats.json");
+  EXPECT_EQ(stats["rooms"]["unlabelled_houses"], nlohmann::json::array({"flat"}));
+  EXPECT_EQ(stats["rooms"]["labelled_houses"], 0);
+  int doors = 0, objects = 0, instructions = 0;
+  for (const char* split : {"train", "val_seen"})
+    for (const auto& e : readJson(dir / "tasks" / ("R2R_" + std::string(split) + ".json")))
+      for (const auto& text : e["instructions"]) {
+        const std::string t = text.get<std::string>();
+        ++instructions;
+        EXPECT_EQ(t.find("unknown"), std::string::npos) << t;
+        EXPECT_EQ(t.find("the room_"), std::string::npos) << t;
+        doors += t.find("door") != std::string::npos;
+        for (const char* o : {"bed", "table", "sofa", "couch"}) objects += t.find(o) != std::string::npos;
+      }
+  EXPECT_GT(instructions, 30);
+  EXPECT_GT(doors, instructions / 10) << doors << " of " << instructions;
+  EXPECT_GT(objects, instructions / 4) << objects << " of " << instructions;
+  const auto ndh = readJson(dir / "tasks" / "NDH_train.json");
+  ASSERT_FALSE(ndh.empty());
+  for (const auto& e : ndh)
+    for (const auto& turn : e["dialog_history"]) {
+      const std::string m = turn["message"].get<std::string>();
+      EXPECT_EQ(m.find("unknown"), std::string::npos) << m;
+      EXPECT_EQ(m.find("the  "), std::string::npos) << m;
+    }
+  fs::remove_all(dir);
 }
