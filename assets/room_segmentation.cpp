@@ -227,17 +227,20 @@ std::vector<std::uint8_t> outsideVoid(const PlanGrid& g, const std::vector<std::
 
 // Step 5: joins small segments to their neighbours, drops open ones. Returns labels renumbered.
 std::vector<int> cleanSegments(const PlanGrid& g, std::vector<int> label, const std::vector<std::uint8_t>& outside,
-                               const RoomSegmentationConfig& cfg, RoomSegmentationReport& rep) {
+                               const std::vector<float>& d2, const RoomSegmentationConfig& cfg,
+                               RoomSegmentationReport& rep) {
   int n = 0;
   for (int l : label) n = std::max(n, l + 1);
   const std::size_t count = static_cast<std::size_t>(n);
   std::vector<int> area(count, 0), to_void(count, 0), border(count, 0);
+  std::vector<float> peak(count, 0.0f);  // the largest D (squared cells)
   std::map<std::pair<int, int>, int> shared;
   for (int y = 0; y < g.height; ++y)
     for (int x = 0; x < g.width; ++x) {
       const int l = label[g.index(x, y)];
       if (l < 0) continue;
       ++area[std::size_t(l)];
+      peak[std::size_t(l)] = std::max(peak[std::size_t(l)], d2[g.index(x, y)]);
       for (int k = 0; k < 4; ++k) {
         const int nx = x + kDx[k], ny = y + kDy[k];
         const int m = g.inside(nx, ny) ? label[g.index(nx, ny)] : -1;
@@ -279,6 +282,7 @@ std::vector<int> cleanSegments(const PlanGrid& g, std::vector<int> label, const 
     area[std::size_t(best)] += area[std::size_t(small)];
     to_void[std::size_t(best)] += to_void[std::size_t(small)];
     border[std::size_t(best)] += border[std::size_t(small)];
+    peak[std::size_t(best)] = std::max(peak[std::size_t(best)], peak[std::size_t(small)]);
   }
   // Open ground: the border (to other segments too, which a doorway joins) mostly on the void
   // around the building.
@@ -286,6 +290,10 @@ std::vector<int> cleanSegments(const PlanGrid& g, std::vector<int> label, const 
   int next = 0;
   for (int l = 0; l < n; ++l) {
     if (find(l) != l || area[std::size_t(l)] == 0) continue;
+    if (std::sqrt(peak[std::size_t(l)]) * g.cell < 0.5f * cfg.min_room_width) {  // a wall's top, a ledge
+      ++rep.narrow_dropped;
+      continue;
+    }
     int inner = 0;  // border between parts merged into one: not border any more
     for (const auto& [ab, count] : shared)
       if (find(ab.first) == l && find(ab.second) == l) inner += count;
@@ -369,7 +377,7 @@ std::vector<Region> segmentRooms(const Scene& scene, const RoomSegmentationConfi
     }
     const std::vector<float> d2 = distanceTransform(g, not_free);
     std::vector<int> label =
-        cleanSegments(g, floodSegments(g, free, d2, cfg), outsideVoid(g, floor, blocked, wall, overhead), cfg, rep);
+        cleanSegments(g, floodSegments(g, free, d2, cfg), outsideVoid(g, floor, blocked, wall, overhead), d2, cfg, rep);
     restoreLowCeilings(g, label, floor, overhead, wall);
     int n = 0;
     for (int l : label) n = std::max(n, l + 1);

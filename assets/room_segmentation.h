@@ -13,9 +13,9 @@
 //      blocked = under anything between z + `walk_low` and z + `walk_high`. The rooms' space is
 //      free = floor, not wall, not overhead; the void = none of these.
 //      Furniture is not an obstacle here: as one (blocked cells not free), beds, sofas and
-//      tables narrow rooms into passages that split them (20 generated houses: 64 of 172 rooms
-//      matched at IoU 0.7, against 170 with walls only); roof beams crossing the wall band
-//      would split an attic into strips without the overhead rule.
+//      tables narrow rooms into passages that split them (20 generated houses, door_half_width
+//      0.55: 64 of 172 rooms matched at IoU 0.7, against 170 with walls only); roof beams
+//      crossing the wall band would split an attic into strips without the overhead rule.
 //   3. D = Euclidean distance of each free cell to the nearest cell that is not free.
 //   4. Flood from the largest D down (union-find over 4-neighbours). Where two basins meet at a
 //      saddle of distance s, they stay apart when s <= `door_half_width` (a doorway or a passage
@@ -24,16 +24,21 @@
 //   5. Segments under `min_room_area` join the neighbour they share the most border with
 //      (dropped if none: pockets inside walls); a segment whose border runs more than
 //      `max_open_border` along the void around the building (the void reached from the plan's
-//      edge, not a stairwell inside) is open ground (the ground slab, a terrace) and dropped.
+//      edge, not a stairwell inside) is open ground (the ground slab, a terrace) and dropped,
+//      and so is one nowhere `min_room_width` wide (the tops of walls under no ceiling).
 //   6. Floor under a low roof (overhead, not wall) goes to the nearest segment; each segment's
 //      outer outline (holes ignored), simplified within `simplify`, becomes a Region: label
 //      "unknown", name room_N (numbered by level, then from the south-west), the level, its
 //      floor height and the height up to the next level (or the scene's top).
-// Limits: rooms that no wall or doorway separates (an open-plan kitchen and living room)
-// come out as one segment, and a stairwell's flight is not floor (its room is the floor at its
-// foot). Measured (region_match.h, `emnav import --segment-rooms`): FZK-Haus 4 of 7 rooms at
-// IoU >= 0.7 (its hallway, kitchen and living room are one open space); generated houses
-// (gen-houses --seed 1, 20 houses) 170 of 172, two-storey ones 169 of 183 (the stairs rooms).
+// Limits: rooms that no wall or doorway separates (an open-plan kitchen, dining and living
+// room; a hallway open to them) come out as one segment; a stairwell's flight is not floor (its
+// room is the floor at its foot); open ground (terraces, balconies open to the outside) is
+// dropped. Measured (region_match.h, `emnav import --segment-rooms`), rooms at IoU >= 0.7:
+// FZK-Haus 4 of 7 (its hallway, kitchen and living room are one open space); the 9 Sweet Home
+// 3D example homes 49 of 90; generated houses (gen-houses --seed 1, 20 houses) 166 of 172,
+// two-storey ones (--floors 2 --seed 7, 10 houses) 168 of 183 (the misses: stairs rooms).
+// door_half_width 0.6 was the best of 0.55-0.75 on these (0.55: 43 Sweet Home 3D rooms, 170
+// generated); a wall band at 0.6 m (furniture as walls) matched 28 and 132.
 
 #pragma once
 
@@ -54,9 +59,10 @@ struct RoomSegmentationConfig {
   float wall_low = 1.85f;         // m above the floor: the band where walls still stand
   float wall_high = 1.95f;        //   and doorways are open
   float overhead_low = 1.2f;      // m: a roof or ceiling facing down from here to wall_high is low
-  float door_half_width = 0.55f;  // m: saddles up to this (passages up to 1.1 m wide) split
+  float door_half_width = 0.6f;   // m: saddles up to this (passages up to 1.2 m wide) split
   float min_prominence = 0.1f;    // m a room's core rises above the saddle
   float min_core_area = 0.1f;     // m² of a room's core above the saddle
+  float min_room_width = 0.6f;    // m: narrower segments (wall tops, ledges) are no rooms
   float min_room_area = 1.0f;     // m²: smaller segments join a neighbour
   float max_open_border = 0.5f;   // share of a segment's border on void: open ground, dropped
   float simplify = 0.075f;        // m: outline simplification tolerance
@@ -65,6 +71,7 @@ struct RoomSegmentationConfig {
 struct RoomSegmentationReport {
   std::vector<float> level_z;  // floor height per level found
   int open_dropped = 0;        // segments dropped as open ground
+  int narrow_dropped = 0;      // segments dropped as narrower than min_room_width
   int small_merged = 0;        // segments under min_room_area joined to a neighbour (or dropped)
   float cell = 0.0f;           // the cell size used
 };

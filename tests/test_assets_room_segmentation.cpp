@@ -5,6 +5,8 @@
 #include "assets/importer.h"
 #include "assets/region_match.h"
 #include "assets/room_segmentation.h"
+#include "assets/sweethome_scene.h"
+#include "assets/zip_archive.h"
 #include "tests/support/asset_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -100,6 +102,44 @@ TEST(RoomSegmentation, FzkHausWithItsLabelsWithheld) {
   // The open space is one segment, the best match of all three rooms.
   EXPECT_EQ(m[0].best, m[1].best);
   EXPECT_EQ(m[0].best, m[5].best);
+}
+
+// Two of Sweet Home 3D's example homes (in Debian's jar) with their room polygons withheld: a
+// one-bedroom flat is found whole; in the four-bedroom house the corridor, open to the living
+// room, and the bedroom behind it are not, nor the terrace (open ground). Measured, with a margin.
+TEST(RoomSegmentation, SweetHomeExamplesWithTheirRoomsWithheld) {
+  const fs::path jar = "/usr/share/sweethome3d/sweethome3d.jar";
+  if (!fs::exists(jar)) GTEST_SKIP() << "no " << jar << " (Debian's sweethome3d)";
+  const fs::path dir = testkit::scratchDir("segment_sh3d");
+  const assets::ZipArchive zip(jar);
+  const std::map<std::string, std::map<std::string, float>> measured = {
+      {"1BedroomApartmentWithRoundWall", {{"Bedroom", 0.954f}, {"Living room", 0.936f}, {"Bathroom", 0.921f}}},
+      {"4BedroomHouse",
+       {{"Bathroom", 0.947f},
+        {"Terrace", 0.0f},
+        {"Bedroom #3", 0.968f},
+        {"Bedroom #4", 0.957f},
+        {"Bathroom_2", 0.950f},
+        {"Corridor", 0.377f},
+        {"Living room", 0.812f},
+        {"Bedroom #2", 0.546f},
+        {"unknown", 0.843f},
+        {"Bedroom #1", 0.922f},
+        {"Kitchen", 0.857f}}}};
+  for (const auto& [home, rooms] : measured) {
+    const fs::path xml = dir / (home + ".xml");
+    testkit::writeText(xml, zip.read("com/eteks/sweethome3d/io/resources/examples/" + home + ".xml"));
+    std::vector<std::string> warnings;
+    const assets::Scene s = assets::loadSweetHome(xml, "", &warnings).scene;
+    ASSERT_EQ(s.regions.size(), rooms.size()) << home;
+    const auto m = assets::matchRooms(s.regions, assets::segmentRooms(s));
+    for (const auto& r : m) {
+      const std::string& name = s.regions[std::size_t(r.truth)].name;
+      ASSERT_TRUE(rooms.count(name)) << home << ": " << name;
+      EXPECT_NEAR(r.iou, rooms.at(name), 0.03f) << home << ": " << name;
+    }
+  }
+  fs::remove_all(dir);
 }
 
 // A mesh that names no rooms: import segments them, and gen-tasks' instructions and dialogs

@@ -4,6 +4,7 @@
 #include "assets/room_segmentation.h"
 
 #include <cstdio>
+#include <set>
 
 namespace emnav::tools {
 
@@ -19,10 +20,13 @@ nlohmann::json segmentImportedRooms(assets::Scene& scene, const std::string& why
                       {"level_z", rep.level_z},
                       {"cell", rep.cell},
                       {"open_dropped", rep.open_dropped},
-                      {"small_merged", rep.small_merged}};
+                      {"small_merged", rep.small_merged},
+                      {"narrow_dropped", rep.narrow_dropped}};
   char buf[256];
+  std::set<int> levels;  // that hold rooms (a ceiling's top can look like a floor and hold none)
+  for (const auto& r : scene.regions) levels.insert(r.level);
   std::snprintf(buf, sizeof buf, "rooms segmented from the walkable floor (%s): %zu rooms on %zu level(s)", why.c_str(),
-                scene.regions.size(), rep.level_z.size());
+                scene.regions.size(), levels.size());
   lines->push_back(buf);
   if (truth.empty()) return j;
   const auto matches = assets::matchRooms(truth, scene.regions);
