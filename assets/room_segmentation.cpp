@@ -400,8 +400,14 @@ std::vector<Region> segmentRooms(const Scene& scene, const RoomSegmentationConfi
     if (a.region.level != b.region.level) return a.region.level < b.region.level;
     return a.centre.x() + a.centre.y() < b.centre.x() + b.centre.y();
   });
+  // Levels that hold rooms, numbered from 0 (a ceiling's top can pass for a floor and hold none).
+  std::map<int, int> level_index;
+  for (const auto& f : found) level_index.emplace(f.region.level, 0);
+  int next_level = 0;
+  for (auto& [lv, index] : level_index) index = next_level++;
   std::vector<Region> out;
   for (auto& f : found) {
+    f.region.level = level_index[f.region.level];
     f.region.id = int(out.size());
     f.region.name = "room_" + std::to_string(out.size() + 1);
     out.push_back(std::move(f.region));

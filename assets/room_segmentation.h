@@ -28,8 +28,9 @@
 //      and so is one nowhere `min_room_width` wide (the tops of walls under no ceiling).
 //   6. Floor under a low roof (overhead, not wall) goes to the nearest segment; each segment's
 //      outer outline (holes ignored), simplified within `simplify`, becomes a Region: label
-//      "unknown", name room_N (numbered by level, then from the south-west), the level, its
-//      floor height and the height up to the next level (or the scene's top).
+//      "unknown", name room_N (numbered by level, then from the south-west), the level (counting
+//      only levels that hold rooms), its floor height and the height up to the next level found
+//      (or the scene's top).
 // Limits: rooms that no wall or doorway separates (an open-plan kitchen, dining and living
 // room; a hallway open to them) come out as one segment; a stairwell's flight is not floor (its
 // room is the floor at its foot); open ground (terraces, balconies open to the outside) is
@@ -54,11 +55,11 @@ struct RoomSegmentationConfig {
   float level_min_area = 4.0f;    // m² of upward floor at one height
   float level_separation = 1.5f;  // m between levels
   float floor_tolerance = 0.25f;  // m: floor steps and thresholds within this count as the level
-  float walk_low = 0.2f;          // m above the floor: the band where obstacles block walking
-  float walk_high = 1.8f;         //
+  float walk_low = 0.2f;          // m above the floor: the band where anything blocks walking
+  float walk_high = 1.8f;         //   (blocked cells are no void, and no open ground beyond)
   float wall_low = 1.85f;         // m above the floor: the band where walls still stand
   float wall_high = 1.95f;        //   and doorways are open
-  float overhead_low = 1.2f;      // m: a roof or ceiling facing down from here to wall_high is low
+  float overhead_low = 1.2f;      // m: a non-steep surface from here to wall_high is a low ceiling
   float door_half_width = 0.6f;   // m: saddles up to this (passages up to 1.2 m wide) split
   float min_prominence = 0.1f;    // m a room's core rises above the saddle
   float min_core_area = 0.1f;     // m² of a room's core above the saddle

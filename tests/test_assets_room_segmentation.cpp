@@ -132,7 +132,13 @@ TEST(RoomSegmentation, SweetHomeExamplesWithTheirRoomsWithheld) {
     std::vector<std::string> warnings;
     const assets::Scene s = assets::loadSweetHome(xml, "", &warnings).scene;
     ASSERT_EQ(s.regions.size(), rooms.size()) << home;
-    const auto m = assets::matchRooms(s.regions, assets::segmentRooms(s));
+    const auto segments = assets::segmentRooms(s);
+    if (home == "1BedroomApartmentWithRoundWall") {
+      // Three rooms on one level: the walls' tops, level under no ceiling, are no floor of rooms.
+      EXPECT_EQ(segments.size(), 3u);
+      for (const auto& r : segments) EXPECT_EQ(r.level, 0) << r.name;
+    }
+    const auto m = assets::matchRooms(s.regions, segments);
     for (const auto& r : m) {
       const std::string& name = s.regions[std::size_t(r.truth)].name;
       ASSERT_TRUE(rooms.count(name)) << home << ": " << name;
