@@ -30,8 +30,10 @@ ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z) {
     for (const auto& p : region.polygon) px.push_back(T.toPixel(p)), centre += p;
     centre /= float(region.polygon.size());
     canvas.polyline(px, colors::kBlack, 2.0f, 0.8f, /*closed=*/true);
-    const Vec2 size = Canvas::textSize(region.label, 1.5f);
-    canvas.text(T.toPixel(centre) - 0.5f * size, region.label, colors::kBlack, 1.5f);
+    // A room of no known type (segmented: room_3) by its name.
+    const std::string& text = region.label.empty() || region.label == "unknown" ? region.name : region.label;
+    const Vec2 size = Canvas::textSize(text, 1.5f);
+    canvas.text(T.toPixel(centre) - 0.5f * size, text, colors::kBlack, 1.5f);
   }
   return canvas.take();
 }

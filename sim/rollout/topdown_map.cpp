@@ -104,7 +104,8 @@ TopDownMap::TopDownMap(const assets::Scene& scene, NavGraphPtr graph, int width,
         Vec2 c = Vec2::Zero();
         for (const auto& p : region_polygon_[i]) c += p;
         c /= float(region_polygon_[i].size());
-        const std::string& label = scene.regions[i].label.empty() ? scene.regions[i].name : scene.regions[i].label;
+        const std::string& type = scene.regions[i].label;
+        const std::string& label = type.empty() || type == "unknown" ? scene.regions[i].name : type;
         const Vec2 sz = render::Canvas::textSize(label);
         cv.text(c - 0.5f * sz, label, {50, 50, 50});
       }
