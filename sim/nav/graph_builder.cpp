@@ -48,7 +48,11 @@ nlohmann::json GraphBuilderConfig::toJson() const {
             {"camera_height", body.camera_height},
             {"max_step", body.max_step},
             {"max_slope_deg", body.max_slope_deg},
-            {"sample_step", body.sample_step}}}};
+            {"sample_step", body.sample_step},
+            {"stair_lift", body.stair_lift},
+            {"stair_radius", body.stair_radius},
+            {"stair_height", body.stair_height},
+            {"foot_reach", body.foot_reach}}}};
 }
 
 nlohmann::json GraphBuildReport::toJson() const {
@@ -266,7 +270,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
           ++low_headroom;
           continue;
         }
-        if (!world.fits(p)) {
+        if (!world.fits(p) && !world.fitsOnStair(p)) {
           ++no_fit;
           continue;
         }
@@ -358,7 +362,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
     si->setStateValidityChecker([&](const ob::State* s) {
       const Vec3 p = toVec(s);
       auto f = world.floorBelow(p + Vec3(0, 0, 0.05f), 0.1f);
-      return f && world.fits(p);
+      return f && (world.fits(p) || world.fitsOnStair(p));
     });
     const float link = std::max(3.0f * cs, 2.5f * body.sample_step);
     si->setMotionValidator(std::make_shared<StraightMotion>(si, &world, link));

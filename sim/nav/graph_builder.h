@@ -2,12 +2,14 @@
 //
 // 1. Standing spots: a jittered grid of vertical columns over the scene; in each column,
 //    every upward walkable surface (slope <= max_slope) under a ceiling with the agent's
-//    headroom where the capsule fits (all storeys, stairs and landings at once).
+//    headroom where the capsule fits, or on a stair where a person stands (the stair rule in
+//    physics_world.h: a foot on the tread, the upper body clear), all storeys at once.
 // 2. Levels: clusters of spot heights with at least `min_level_area` of floor and a quarter
 //    of the largest cluster's.
 // 3. Roadmap: OMPL PRM over R^3 whose valid-state sampler hands out the spots (shuffled with
 //    the seed, so the roadmap is deterministic), state validity = floor + fits, motion
-//    validity = PhysicsWorld::canMoveStraight (floor-following, so stairs connect levels).
+//    validity = PhysicsWorld::canMoveStraight (floor-following, a riser per short step, so
+//    stairs connect levels).
 //    Components that are small or not on a level (table tops, beds) are dropped.
 // 4. Nodes: doorway nodes (where roadmap edges cross between rooms), one node per room
 //    without one, then farthest-point selection in roadmap-geodesic distance until every

@@ -4,6 +4,7 @@
 
 #include <btBulletCollisionCommon.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -61,11 +62,23 @@ struct NormalSum : btCollisionWorld::ContactResultCallback {
   }
 };
 
+// The closest hit and its triangle (the index into CollisionMesh::Impl's triangles).
+struct TriangleRay : btCollisionWorld::ClosestRayResultCallback {
+  using ClosestRayResultCallback::ClosestRayResultCallback;
+  int triangle = -1;
+  btScalar addSingleResult(btCollisionWorld::LocalRayResult& r, bool normal_in_world) override {
+    const btScalar f = ClosestRayResultCallback::addSingleResult(r, normal_in_world);
+    if (r.m_hitFraction <= m_closestHitFraction && r.m_localShapeInfo) triangle = r.m_localShapeInfo->m_triangleIndex;
+    return f;
+  }
+};
+
 }  // namespace
 
 struct CollisionMesh::Impl {
   std::vector<float> vertices;
   std::vector<int> indices;
+  std::vector<bool> stairs;  // per triangle: part of an object of category "stairs"
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
@@ -84,6 +97,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     bounds_.extend(p);
   }
   impl_->indices.reserve(scene.triangles.size() * 3);
+  const int stairs = scene.categoryId("stairs");
   for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
     const auto& t = scene.triangles[i];
     if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
@@ -91,6 +105,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     const Vec3 n = (scene.positions[t[1]] - scene.positions[t[0]]).cross(scene.positions[t[2]] - scene.positions[t[0]]);
     if (n.squaredNorm() < 1e-16f) continue;
     impl_->indices.insert(impl_->indices.end(), {t[0], t[1], t[2]});
+    impl_->stairs.push_back(stairs > 0 && !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs);
   }
   triangle_count_ = impl_->indices.size() / 3;
   if (triangle_count_ == 0) throw Error(scene.source, "scene has only degenerate triangles");
@@ -120,6 +135,8 @@ struct PhysicsWorld::Impl {
   // Capsules by inflation in 0.1 mm units; the agent object is never added to the world
   // (contactTest only needs the scene in the broadphase).
   std::map<int, std::unique_ptr<btCapsuleShapeZ>> capsules;
+  std::unique_ptr<btCapsuleShapeZ> upper_body;  // the stair rule's, from stair_lift to stair_height
+  float upper_centre = 0;                       // its centre above the foot
   btCollisionObject agent;
 };
 
@@ -130,6 +147,15 @@ PhysicsWorld::PhysicsWorld(CollisionMeshPtr mesh, AgentBody body)
     throw Error("agent body: height must exceed max_step + 2 * radius, and radius be positive");
   if (body_.sample_step <= 0 || body_.sample_step >= 2 * body_.radius)
     throw Error("agent body: sample_step must be in (0, 2 * radius)");
+  if (body_.stair_lift > 0) {
+    if (body_.stair_radius <= 0 || body_.foot_reach < 0 || body_.stair_height > body_.height)
+      throw Error("agent body: stair_radius must be positive, foot_reach >= 0 and stair_height at most height");
+    // Never wider than the body; at least a sphere.
+    const float r = std::min(body_.stair_radius, body_.radius);
+    const float cyl = std::max(0.0f, body_.stair_height - body_.stair_lift - 2 * r);
+    impl_->upper_body = std::make_unique<btCapsuleShapeZ>(r, cyl);
+    impl_->upper_centre = body_.stair_lift + r + 0.5f * cyl;
+  }
   min_normal_z_ = std::cos(body_.max_slope_deg * float(M_PI) / 180.0f);
   // Bullet's shape API is non-const, but queries do not modify the BVH.
   impl_->scene_object.setCollisionShape(const_cast<btBvhTriangleMeshShape*>(mesh_->impl().shape.get()));
@@ -175,6 +201,87 @@ bool PhysicsWorld::fits(const Vec3& p, float inflate) const {
   return !cb.hit;
 }
 
+bool PhysicsWorld::upperBodyFits(const Vec3& p) const {
+  ++contact_tests_;
+  btTransform t;
+  t.setIdentity();
+  t.setOrigin(bt(p + Vec3(0, 0, impl_->upper_centre)));
+  impl_->agent.setCollisionShape(impl_->upper_body.get());
+  impl_->agent.setWorldTransform(t);
+  AnyPenetration cb;
+  impl_->world.contactTest(&impl_->agent, cb);
+  return !cb.hit;
+}
+
+namespace {
+// Eight directions for the stair rule's probes around the body's centre.
+constexpr float kRing[8][2] = {{1, 0}, {0.7071f, 0.7071f}, {0, 1}, {-0.7071f, 0.7071f},
+                               {-1, 0}, {-0.7071f, -0.7071f}, {0, -1}, {0.7071f, -0.7071f}};
+}  // namespace
+
+bool PhysicsWorld::onStair(const Vec3& p) const {
+  // A stair's tread (a walkable triangle of the scene's stairs) under the body or within two
+  // radii of it, within a step of p's height.
+  const float probe = body_.max_step + 0.01f;
+  const auto& stairs = mesh_->impl().stairs;
+  auto tread = [&](const Vec3& q) {
+    const btVector3 from = bt(q + Vec3(0, 0, probe)), to = bt(q - Vec3(0, 0, probe));
+    TriangleRay cb(from, to);
+    impl_->world.rayTest(from, to, cb);
+    return cb.hasHit() && std::abs(float(cb.m_hitNormalWorld.z())) >= min_normal_z_ && cb.triangle >= 0 &&
+           stairs[std::size_t(cb.triangle)];
+  };
+  if (tread(p)) return true;
+  for (float r : {0.5f * body_.radius, body_.radius, 2.0f * body_.radius})
+    for (const auto& d : kRing)
+      if (tread(p + Vec3(r * d[0], r * d[1], 0))) return true;
+  return false;
+}
+
+bool PhysicsWorld::fitsOnStair(const Vec3& p) const {
+  return body_.stair_lift > 0 && onStair(p) && upperBodyFits(p);
+}
+
+std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) const {
+  if (body_.stair_lift <= 0) return std::nullopt;
+  // The foot's supports: under the centre and at foot_reach around it, each within max_step
+  // of the previous foot height.
+  const float probe = body_.max_step + 0.01f;
+  const Vec3 c(x, y, from.z());
+  std::vector<float> heights;
+  auto support = [&](float dx, float dy) {
+    auto f = floorBelow(c + Vec3(dx, dy, probe), 2.0f * probe);
+    if (f) heights.push_back(f->z());
+  };
+  support(0, 0);
+  const bool centre_supported = !heights.empty();
+  if (body_.foot_reach > 0)
+    for (const auto& d : kRing) support(body_.foot_reach * d[0], body_.foot_reach * d[1]);
+  if (heights.empty()) return std::nullopt;
+  // The foot goes where the body is headed: nearest the surface under the centre (else
+  // nearest the current height), ties by the probe order, so the walk is deterministic.
+  const float ref = centre_supported ? heights[0] : from.z();
+  std::vector<std::size_t> order(heights.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    return std::abs(heights[a] - ref) < std::abs(heights[b] - ref);
+  });
+  // The body fits where the foot goes, and on the way there: moved at the old height, or
+  // raised (lowered) first on the spot, so that a step down under a low edge is the step up
+  // walked backwards.
+  int moved_fits = -1;  // upperBodyFits(c), once asked
+  for (std::size_t k : order) {
+    const Vec3 f(x, y, heights[k]);
+    if (!upperBodyFits(f)) continue;
+    if (std::abs(f.z() - from.z()) > 0.01f) {
+      if (moved_fits < 0) moved_fits = upperBodyFits(c);
+      if (!moved_fits && !upperBodyFits(Vec3(from.x(), from.y(), f.z()))) continue;
+    }
+    if (onStair(f)) return f;
+  }
+  return std::nullopt;
+}
+
 Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate) const {
   ++contact_tests_;
   placeAgent(p, inflate);
@@ -210,13 +317,13 @@ std::optional<Vec3> PhysicsWorld::floorBelow(const Vec3& p, float max_drop) cons
 std::optional<Vec3> PhysicsWorld::step(const Vec3& from, float x, float y) const {
   const Vec3 p(x, y, from.z());
   // The capsule at the previous floor height: a step higher than max_step blocks it here.
-  if (!fits(p)) return std::nullopt;
-  // The floor within max_step up or down (the ray starts inside the free capsule).
-  const float probe = body_.max_step + 0.01f;
-  auto f = floorBelow(p + Vec3(0, 0, probe), 2.0f * probe);
-  if (!f) return std::nullopt;
-  if (std::abs(f->z() - from.z()) > 0.01f && !fits(*f)) return std::nullopt;
-  return f;
+  if (fits(p)) {
+    // The floor within max_step up or down (the ray starts inside the free capsule).
+    const float probe = body_.max_step + 0.01f;
+    auto f = floorBelow(p + Vec3(0, 0, probe), 2.0f * probe);
+    if (f && (std::abs(f->z() - from.z()) <= 0.01f || fits(*f))) return f;
+  }
+  return stairStep(from, x, y);
 }
 
 bool PhysicsWorld::canMoveStraight(const Vec3& a, const Vec3& b, float z_tolerance) const {
@@ -224,7 +331,7 @@ bool PhysicsWorld::canMoveStraight(const Vec3& a, const Vec3& b, float z_toleran
   const float len = d.norm();
   const int n = std::max(1, int(std::ceil(len / body_.sample_step)));
   Vec3 cur = a;
-  if (!fits(cur)) return false;
+  if (!fits(cur) && !fitsOnStair(cur)) return false;
   for (int i = 1; i <= n; ++i) {
     const float t = float(i) / float(n);
     auto f = step(cur, a.x() + d.x() * t, a.y() + d.y() * t);

@@ -4,6 +4,26 @@
 // The capsule stands on a floor point raised by `max_step` (so steps and thresholds lower
 // than that never block it) and reaches up to `height`.
 //
+// Stairs, as a person climbs them. On a narrow or winding stair (the FZK-Haus's spiral:
+// 0.177 m risers, wedge treads 0.14 m deep on the walking line, 1.44 m under the upper slab's
+// edge) the capsule touches the treads two risers up and the slab edge, so it fits almost
+// nowhere; a person still climbs it: a foot on the tread, the legs lifted over the treads
+// ahead, the upper body leaning and stooping. Where the ordinary capsule does not fit, a spot
+// or a step is still valid *on a stair* when
+//   - the spot is on a stair: a tread of the scene's stairs (objects of category "stairs":
+//     IfcStair, node names stair*/staircase*) lies under the body or within two radii of it,
+//     within max_step of the foot. Geometry alone cannot tell: a generated bed's frame, slats
+//     and mattress make three 0.12-0.24 m rises in a row, like a flight. Scenes without stairs
+//     (the generated single-storey houses) never use the rule;
+//   - the foot has support: a walkable surface under the body's centre or within foot_reach
+//     of it (the foot steps over a gap narrower than that, e.g. between a top tread and the
+//     landing), within max_step of the previous foot height (one riser per short step);
+//   - the upper body fits: a capsule of stair_radius (a torso's half depth: on a tight stair a
+//     person turns the shoulders and leans off a post or a slab edge) from stair_lift above the
+//     foot (knee height: the treads ahead reach into the legs' space) up to stair_height (a
+//     person stooping under a low edge; a spot still needs the full height clear above it).
+// stair_lift = 0 turns the rule off. Generated houses, whose floors are flat, never use it.
+//
 // Threads: a CollisionMesh (the BVH, ~45 ms per 60k triangles) is immutable and shared; a
 // PhysicsWorld is cheap and NOT thread-safe (Bullet's contact tests allocate from the
 // dispatcher's pools): use one per thread over the same CollisionMesh.
@@ -29,6 +49,11 @@ struct AgentBody {
   float max_step = 0.25f;       // highest step it climbs (and deepest it steps down)
   float max_slope_deg = 35.0f;  // steepest walkable floor
   float sample_step = 0.1f;     // spacing of the checks along a straight move (< 2 * radius)
+  // The stair rule (above); defaults from a person's stride on real stairs.
+  float stair_lift = 0.5f;        // the upper body's check starts this far above the foot (0: no stair rule)
+  float stair_radius = 0.13f;     // ... with this radius (half a torso's depth)
+  float stair_height = 1.4f;      // ... and ends this far above it (stooping)
+  float foot_reach = 0.15f;       // the foot's support may lie this far from the body's centre (half a foot)
 };
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.
@@ -73,6 +98,9 @@ class PhysicsWorld {
   // Does the capsule standing on floor point p (raised by max_step) touch nothing?
   // `inflate` grows the radius (for clearance margins).
   bool fits(const Vec3& floor_point, float inflate = 0.0f) const;
+  // The stair rule's spot test (see the top of this file): for a floor point where fits() is
+  // false, is it a stair spot the upper body fits over? False when the rule is off.
+  bool fitsOnStair(const Vec3& floor_point) const;
   // The walkable floor under p: a downward ray from p over `max_drop` metres whose hit
   // slope is at most max_slope. nullopt when there is none (a gap, a steep face).
   std::optional<Vec3> floorBelow(const Vec3& p, float max_drop = 2.0f) const;
@@ -83,7 +111,9 @@ class PhysicsWorld {
   bool canMoveStraight(const Vec3& a, const Vec3& b, float z_tolerance = 0.1f) const;
   // One short move (at most ~sample_step) of the agent standing on `from` to (x, y): the
   // capsule at the old floor height must fit there, the floor under it be walkable within
-  // max_step up or down, and the capsule fit on it. Returns the new floor point.
+  // max_step up or down, and the capsule fit on it. Returns the new floor point. Where that
+  // fails, the stair rule's step: a foot support within foot_reach and max_step, the upper
+  // body fitting; the returned point is (x, y) at the foot's height.
   std::optional<Vec3> step(const Vec3& from, float x, float y) const;
 
   // First hit along the segment from -> to.
@@ -97,6 +127,9 @@ class PhysicsWorld {
 
  private:
   void placeAgent(const Vec3& floor_point, float inflate) const;
+  bool upperBodyFits(const Vec3& foot_at_centre) const;
+  bool onStair(const Vec3& floor_point) const;
+  std::optional<Vec3> stairStep(const Vec3& from, float x, float y) const;
   struct Impl;
   CollisionMeshPtr mesh_;
   AgentBody body_;
