@@ -1,7 +1,8 @@
 // Continuous motion in a scene (as VLN-CE): moveForward(metres) and turn(radians) for a
 // capsule agent under Bullet collision. The agent slides along walls, follows the floor,
-// steps up and down steps of at most max_step, and refuses to walk off a ledge or into a
-// gap. Its pose can be snapped to the nearest nav-graph node.
+// steps up and down steps of at most max_step, climbs stairs by the stair rule
+// (physics_world.h), and refuses to walk off a ledge or into a gap. Its pose can be snapped to the nearest nav-graph
+// node.
 //
 // Holds a reference to a PhysicsWorld, which is not thread-safe: one world per thread.
 #pragma once

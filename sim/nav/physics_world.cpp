@@ -215,7 +215,7 @@ bool PhysicsWorld::upperBodyFits(const Vec3& p) const {
 
 namespace {
 // Eight directions for the stair rule's probes around the body's centre.
-constexpr float kRing[8][2] = {{1, 0}, {0.7071f, 0.7071f}, {0, 1}, {-0.7071f, 0.7071f},
+constexpr float kRing[8][2] = {{1, 0},  {0.7071f, 0.7071f},   {0, 1},  {-0.7071f, 0.7071f},
                                {-1, 0}, {-0.7071f, -0.7071f}, {0, -1}, {0.7071f, -0.7071f}};
 }  // namespace
 
@@ -238,9 +238,7 @@ bool PhysicsWorld::onStair(const Vec3& p) const {
   return false;
 }
 
-bool PhysicsWorld::fitsOnStair(const Vec3& p) const {
-  return body_.stair_lift > 0 && onStair(p) && upperBodyFits(p);
-}
+bool PhysicsWorld::fitsOnStair(const Vec3& p) const { return body_.stair_lift > 0 && onStair(p) && upperBodyFits(p); }
 
 std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) const {
   if (body_.stair_lift <= 0) return std::nullopt;

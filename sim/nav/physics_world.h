@@ -4,25 +4,30 @@
 // The capsule stands on a floor point raised by `max_step` (so steps and thresholds lower
 // than that never block it) and reaches up to `height`.
 //
-// Stairs, as a person climbs them. On a narrow or winding stair (the FZK-Haus's spiral:
-// 0.177 m risers, wedge treads 0.14 m deep on the walking line, 1.44 m under the upper slab's
-// edge) the capsule touches the treads two risers up and the slab edge, so it fits almost
-// nowhere; a person still climbs it: a foot on the tread, the legs lifted over the treads
-// ahead, the upper body leaning and stooping. Where the ordinary capsule does not fit, a spot
-// or a step is still valid *on a stair* when
-//   - the spot is on a stair: a tread of the scene's stairs (objects of category "stairs":
-//     IfcStair, node names stair*/staircase*) lies under the body or within two radii of it,
+// Stairs, as a person climbs them. On a narrow or winding stair the capsule touches the
+// treads two risers up, a nosing or a slab edge, and fits almost nowhere: on the FZK-Haus's
+// spiral (15 risers of 0.177 m, wedge treads 0.14 m deep on the walking line, treads 1-6
+// under the upper slab, whose edge is 1.44 m above tread 6 and beside tread 7 at 1.26 m) and
+// on Sweet Home 3D's staircases (0.218 m risers on 0.22 m treads with nosings). A person
+// still climbs them: a foot on the tread, the legs lifted over the treads ahead, the upper
+// body turned, leaning and stooping. Where the ordinary capsule does not fit, a spot or a
+// step is still valid when
+//   - it is on a stair: a walkable triangle of the scene's stairs (objects of category
+//     "stairs": IfcStair, node names stair*) lies under the body or within two radii of it,
 //     within max_step of the foot. Geometry alone cannot tell: a generated bed's frame, slats
-//     and mattress make three 0.12-0.24 m rises in a row, like a flight. Scenes without stairs
-//     (the generated single-storey houses) never use the rule;
+//     and mattress make three 0.12-0.24 m rises in a row, like a flight;
 //   - the foot has support: a walkable surface under the body's centre or within foot_reach
-//     of it (the foot steps over a gap narrower than that, e.g. between a top tread and the
-//     landing), within max_step of the previous foot height (one riser per short step);
-//   - the upper body fits: a capsule of stair_radius (a torso's half depth: on a tight stair a
-//     person turns the shoulders and leans off a post or a slab edge) from stair_lift above the
-//     foot (knee height: the treads ahead reach into the legs' space) up to stair_height (a
-//     person stooping under a low edge; a spot still needs the full height clear above it).
-// stair_lift = 0 turns the rule off. Generated houses, whose floors are flat, never use it.
+//     of it (over a gap narrower than that, e.g. between a top tread and the landing), at
+//     most max_step from the previous foot height (one riser per sample_step); the foot
+//     takes the support nearest the height under the body's centre whose body fits;
+//   - the upper body fits: a capsule of stair_radius (a torso's half depth) from stair_lift
+//     above the foot (knee height: the treads ahead reach into the legs' space) to
+//     stair_height (stooping under a low edge), where the foot goes and on the way there
+//     (moved at the old height, or raised or lowered on the spot first, so a step down is
+//     the step up walked backwards). The graph builder's spots still need `height` clear
+//     above them, so nodes stand where the camera fits.
+// stair_lift = 0 turns the rule off. Scenes without stairs objects never use it: the graphs
+// of the generated single-storey houses are byte-identical with and without it.
 //
 // Threads: a CollisionMesh (the BVH, ~45 ms per 60k triangles) is immutable and shared; a
 // PhysicsWorld is cheap and NOT thread-safe (Bullet's contact tests allocate from the
@@ -50,10 +55,10 @@ struct AgentBody {
   float max_slope_deg = 35.0f;  // steepest walkable floor
   float sample_step = 0.1f;     // spacing of the checks along a straight move (< 2 * radius)
   // The stair rule (above); defaults from a person's stride on real stairs.
-  float stair_lift = 0.5f;        // the upper body's check starts this far above the foot (0: no stair rule)
-  float stair_radius = 0.13f;     // ... with this radius (half a torso's depth)
-  float stair_height = 1.4f;      // ... and ends this far above it (stooping)
-  float foot_reach = 0.15f;       // the foot's support may lie this far from the body's centre (half a foot)
+  float stair_lift = 0.5f;     // the upper body's check starts this far above the foot (0: no stair rule)
+  float stair_radius = 0.13f;  // ... with this radius (half a torso's depth)
+  float stair_height = 1.4f;   // ... and ends this far above it (stooping)
+  float foot_reach = 0.15f;    // the foot's support may lie this far from the body's centre (half a foot)
 };
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.
