@@ -79,6 +79,7 @@ struct CollisionMesh::Impl {
   std::vector<float> vertices;
   std::vector<int> indices;
   std::vector<bool> stairs;  // per triangle: part of an object of category "stairs"
+  bool any_stairs = false;
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
@@ -108,6 +109,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     impl_->stairs.push_back(stairs > 0 && !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs);
   }
   triangle_count_ = impl_->indices.size() / 3;
+  impl_->any_stairs = std::find(impl_->stairs.begin(), impl_->stairs.end(), true) != impl_->stairs.end();
   if (triangle_count_ == 0) throw Error(scene.source, "scene has only degenerate triangles");
   btIndexedMesh m;
   m.m_numTriangles = int(triangle_count_);
@@ -148,11 +150,11 @@ PhysicsWorld::PhysicsWorld(CollisionMeshPtr mesh, AgentBody body)
   if (body_.sample_step <= 0 || body_.sample_step >= 2 * body_.radius)
     throw Error("agent body: sample_step must be in (0, 2 * radius)");
   if (body_.stair_lift > 0) {
-    if (body_.stair_radius <= 0 || body_.foot_reach < 0 || body_.stair_height > body_.height)
-      throw Error("agent body: stair_radius must be positive, foot_reach >= 0 and stair_height at most height");
-    // Never wider than the body; at least a sphere.
+    if (body_.stair_radius <= 0 || body_.foot_reach < 0 || body_.stair_height <= body_.stair_lift)
+      throw Error("agent body: stair_radius must be positive, foot_reach >= 0 and stair_height above stair_lift");
+    // Never wider or taller than the body; at least a sphere.
     const float r = std::min(body_.stair_radius, body_.radius);
-    const float cyl = std::max(0.0f, body_.stair_height - body_.stair_lift - 2 * r);
+    const float cyl = std::max(0.0f, std::min(body_.stair_height, body_.height) - body_.stair_lift - 2 * r);
     impl_->upper_body = std::make_unique<btCapsuleShapeZ>(r, cyl);
     impl_->upper_centre = body_.stair_lift + r + 0.5f * cyl;
   }
@@ -238,10 +240,12 @@ bool PhysicsWorld::onStair(const Vec3& p) const {
   return false;
 }
 
-bool PhysicsWorld::fitsOnStair(const Vec3& p) const { return body_.stair_lift > 0 && onStair(p) && upperBodyFits(p); }
+bool PhysicsWorld::fitsOnStair(const Vec3& p) const {
+  return body_.stair_lift > 0 && mesh_->impl().any_stairs && onStair(p) && upperBodyFits(p);
+}
 
 std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) const {
-  if (body_.stair_lift <= 0) return std::nullopt;
+  if (body_.stair_lift <= 0 || !mesh_->impl().any_stairs) return std::nullopt;
   // The foot's supports: under the centre and at foot_reach around it, each within max_step
   // of the previous foot height.
   const float probe = body_.max_step + 0.01f;
