@@ -149,3 +149,20 @@ TEST(ImportCommand, FzkHausGivesEpisodesThatNameItsRooms) {
   EXPECT_GT(naming, 5);
   fs::remove_all(dir);
 }
+
+// A mesh with no floor: import warns (and still writes the folder: a user may fix the up axis
+// later), graph fails with the reason in one line and writes no graph.
+TEST(ImportCommand, NoFloorWarnsAndGraphSaysWhy) {
+  const fs::path dir = testkit::scratchDir("import_nofloor");
+  testkit::writeText(dir / "wall.obj", "o wall\nv 0 0 0\nv 4 0 0\nv 4 2.5 0\nv 0 2.5 0\nf 1 2 3 4\n");
+  auto r = testkit::runEmnav("import " + q(dir / "wall.obj") + " --out " + q(dir / "houses" / "wall"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.err.find("wall.obj: no upward-facing surface, so no floor to stand on"), std::string::npos) << r.err;
+  r = testkit::runEmnav("graph --scene " + q(dir / "houses" / "wall" / "house.glb") + " --out " + q(dir / "graphs"),
+                        dir);
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("no walkable floor found"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("no upward surface"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "graphs" / "wall_connectivity.json"));
+}

@@ -88,6 +88,12 @@ void runImport(const ImportCmdOptions& o) {
         loaded, o.segment_rooms ? "--segment-rooms: the file's own rooms withheld" : "the mesh names no rooms",
         &segmentation_lines);
   const assets::ScenePtr scene = std::make_shared<const assets::Scene>(std::move(loaded));
+  std::size_t upward = 0;  // floors: faces that point up
+  for (std::size_t t = 0; t < scene->triangleCount(); ++t) upward += scene->faceNormal(t).z() > 0.7f;
+  if (upward == 0)
+    warnings.push_back(o.src +
+                       ": no upward-facing surface, so no floor to stand on (`emnav graph` will fail; is the "
+                       "up axis right? try --up y or --up z)");
   if (scene->regions.empty())
     warnings.push_back(o.src +
                        ": no rooms found (no IFC spaces, no room_<Name> / floor_<Name> nodes, no walkable floor to "
