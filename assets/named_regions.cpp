@@ -1,6 +1,7 @@
 #include "assets/named_regions.h"
 
 #include "assets/node_names.h"
+#include "assets/polygon_tess.h"
 #include "assets/room_types.h"
 
 #include <algorithm>
@@ -15,16 +16,6 @@ namespace {
 using Key = std::pair<long long, long long>;  // a plan point on a 1 mm grid
 
 Key keyOf(const Vec3& p) { return {std::llround(p.x() * 1000.0), std::llround(p.y() * 1000.0)}; }
-
-double signedArea(const std::vector<Vec2>& poly) {
-  double a = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    a += double(p.x()) * q.y() - double(q.x()) * p.y();
-  }
-  return 0.5 * a;
-}
 
 // Drops vertices on a straight line between their neighbours (a floor split into many
 // triangles has many).

@@ -1,5 +1,7 @@
 #include "assets/plan_grid.h"
 
+#include "assets/polygon_tess.h"
+
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
@@ -56,16 +58,6 @@ void drawSegment(const PlanGrid& g, const Vec2& a, const Vec2& b, std::vector<st
 }
 
 namespace {
-
-double signedArea(const std::vector<Vec2>& poly) {
-  double a = 0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const Vec2& p = poly[i];
-    const Vec2& q = poly[(i + 1) % poly.size()];
-    a += double(p.x()) * q.y() - double(q.x()) * p.y();
-  }
-  return 0.5 * a;
-}
 
 float distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;

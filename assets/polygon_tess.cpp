@@ -27,14 +27,14 @@ void GLAPIENTRY onCombine(GLdouble coords[3], void* [4], GLfloat[4], void** out,
 
 }  // namespace
 
-float signedArea(const Contour& c) {
+double signedArea(const Contour& c) {
   double a = 0;
   for (std::size_t i = 0; i < c.size(); ++i) {
     const Vec2& p = c[i];
     const Vec2& q = c[(i + 1) % c.size()];
     a += double(p.x()) * q.y() - double(q.x()) * p.y();
   }
-  return float(a * 0.5);
+  return a * 0.5;
 }
 
 std::vector<std::array<Vec2, 3>> tessellateDifference(const std::vector<Contour>& keep,

@@ -16,7 +16,7 @@ using Contour = std::vector<Vec2>;
 std::vector<std::array<Vec2, 3>> tessellateDifference(const std::vector<Contour>& keep,
                                                       const std::vector<Contour>& cut);
 
-// Signed area (positive counter-clockwise).
-float signedArea(const Contour& c);
+// Signed area (positive counter-clockwise), in double for long thin outlines.
+double signedArea(const Contour& c);
 
 }  // namespace emnav::assets
