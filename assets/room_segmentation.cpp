@@ -95,6 +95,43 @@ void markBand(const Scene& s, const PlanGrid& g, float lo, float hi, Faces faces
   }
 }
 
+// Door objects (category "door") standing on the level at height z: each one's plan footprint
+// (the convex hull of its vertices, so a frame's two jambs close the opening between them).
+void markDoors(const Scene& scene, const PlanGrid& g, float z, std::vector<std::uint8_t>& mask) {
+  const int door = scene.categoryId("door");
+  if (door < 0) return;
+  std::map<int, std::vector<Vec2>> points;  // by object id
+  for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+    if (scene.categoryOfTriangle(t) != door) continue;
+    for (int k = 0; k < 3; ++k) {
+      const Vec3& v = scene.positions[std::size_t(scene.triangles[t][k])];
+      if (v.z() > z - 0.3f && v.z() < z + 1.0f) points[scene.triangle_object[t]].emplace_back(v.x(), v.y());
+    }
+  }
+  for (auto& [id, p] : points) {
+    std::sort(p.begin(), p.end(),
+              [](const Vec2& a, const Vec2& b) { return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y()); });
+    if (p.size() < 3) continue;
+    auto cross = [](const Vec2& o, const Vec2& a, const Vec2& b) {
+      return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+    };
+    std::vector<Vec2> hull(2 * p.size());  // Andrew's monotone chain
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      while (k >= 2 && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+      hull[k++] = p[i];
+    }
+    for (std::size_t i = p.size() - 1, lower = k + 1; i-- > 0;) {
+      while (k >= lower && cross(hull[k - 2], hull[k - 1], p[i]) <= 0) --k;
+      hull[k++] = p[i];
+    }
+    hull.resize(k > 0 ? k - 1 : 0);
+    if (hull.size() < 3) continue;
+    fillPolygon(g, hull, mask);
+    for (std::size_t i = 0; i < hull.size(); ++i) drawSegment(g, hull[i], hull[(i + 1) % hull.size()], mask);
+  }
+}
+
 // Squared Euclidean distance (in cells) to the nearest cell where `seed` is set (Felzenszwalb &
 // Huttenlocher's lower envelope of parabolas, by columns then rows).
 std::vector<float> distanceTransform(const PlanGrid& g, const std::vector<std::uint8_t>& seed) {
@@ -370,6 +407,7 @@ std::vector<Region> segmentRooms(const Scene& scene, const RoomSegmentationConfi
     markBand(scene, g, z + cfg.overhead_low, z + cfg.wall_high, Faces::kOverhead, overhead);
     markBand(scene, g, z + cfg.walk_low, z + cfg.overhead_low, Faces::kSloped, overhead);
     markBand(scene, g, z + cfg.wall_low, z + cfg.wall_high, Faces::kSteep, wall);
+    if (cfg.doors_split) markDoors(scene, g, z, wall);
     std::vector<std::uint8_t> not_free(g.size(), 0);
     for (std::size_t i = 0; i < g.size(); ++i) {
       free[i] = floor[i] && !wall[i] && !overhead[i];

@@ -31,13 +31,17 @@
 //      "unknown", name room_N (numbered by level, then from the south-west), the level (counting
 //      only levels that hold rooms), its floor height and the height up to the next level found
 //      (or the scene's top).
-// Limits: rooms that no wall or doorway separates (an open-plan kitchen, dining and living
-// room; a hallway open to them) come out as one segment; a stairwell's flight is not floor (its
-// room is the floor at its foot); open ground (terraces, balconies open to the outside) is
-// dropped. Measured (region_match.h, `emnav import --segment-rooms`), rooms at IoU >= 0.7:
-// FZK-Haus 4 of 7 (its hallway, kitchen and living room are one open space); the 9 Sweet Home
-// 3D example homes 49 of 90; generated houses (gen-houses --seed 1, 20 houses) 166 of 172,
-// two-storey ones (--floors 2 --seed 7, 10 houses) 168 of 183 (the misses: stairs rooms).
+//   Doors: the footprint of every door object (category "door": IfcDoor, Sweet Home 3D's doors,
+//      door_* nodes) on the level is wall too, so a door marks a room's edge however wide its
+//      opening (a 1.3 m double door between a corridor and a living room).
+// Limits: rooms that no wall or door separates (an open-plan kitchen, dining and living room; a
+// hallway open to them) come out as one segment; a stairwell's flight is not floor (its room is
+// the floor at its foot); open ground (terraces, balconies open to the outside) is dropped.
+// Measured (region_match.h, `emnav import --segment-rooms`, tools/measure-room-segmentation.sh),
+// rooms at IoU >= 0.7: FZK-Haus 4 of 7 (its hallway, kitchen and living room are one open
+// space); the 9 Sweet Home 3D example homes 55 of 90 (49 without the door rule); generated
+// houses (gen-houses --seed 1, 20 houses) 169 of 172 (166), two-storey ones (--floors 2 --seed
+// 7, 10 houses) 169 of 183 (168; the misses: stairs rooms).
 // door_half_width 0.6 was the best of 0.55-0.75 on these (0.55: 43 Sweet Home 3D rooms, 170
 // generated); a wall band at 0.6 m (furniture as walls) matched 28 and 132.
 
@@ -67,6 +71,7 @@ struct RoomSegmentationConfig {
   float min_room_area = 1.0f;     // m²: smaller segments join a neighbour
   float max_open_border = 0.5f;   // share of a segment's border on void: open ground, dropped
   float simplify = 0.075f;        // m: outline simplification tolerance
+  bool doors_split = true;        // door objects' footprints are walls: a door marks a room's edge
 };
 
 struct RoomSegmentationReport {

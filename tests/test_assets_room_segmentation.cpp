@@ -66,6 +66,45 @@ TEST(RoomSegmentation, OneBoxIsOneRoomAndNoFloorIsNone) {
   EXPECT_TRUE(assets::segmentRooms(b.build()).empty());  // 1 m² of top: no level
 }
 
+// Two rooms joined by a 1.6 m opening, too wide for the distance rule alone: one segment; with
+// a door (two jambs, an object of category door) in the opening, the door marks the rooms'
+// edge and they are two, each matching its room.
+TEST(RoomSegmentation, ADoorObjectSplitsAWideOpening) {
+  using assets::Vec3;
+  auto flat = [](bool with_door) {
+    assets::SceneBuilder b;
+    const int m = b.addMaterial("m", Vec3(0.8f, 0.8f, 0.8f));
+    const int wall = b.addObject("wall_0", "wall");
+    b.box(Vec3(-0.1f, -0.1f, 0), Vec3(8.1f, 0, 2.5f), m, wall);
+    b.box(Vec3(-0.1f, 4, 0), Vec3(8.1f, 4.1f, 2.5f), m, wall);
+    b.box(Vec3(-0.1f, 0, 0), Vec3(0, 4, 2.5f), m, wall);
+    b.box(Vec3(8, 0, 0), Vec3(8.1f, 4, 2.5f), m, wall);
+    b.box(Vec3(3.95f, 0, 0), Vec3(4.05f, 1.2f, 2.5f), m, wall);  // the opening: y 1.2 .. 2.8
+    b.box(Vec3(3.95f, 2.8f, 0), Vec3(4.05f, 4, 2.5f), m, wall);
+    b.box(Vec3(3.95f, 1.2f, 2.1f), Vec3(4.05f, 2.8f, 2.5f), m, wall);
+    if (with_door) {
+      const int door = b.addObject("door_0", "door");
+      b.box(Vec3(3.95f, 1.2f, 0), Vec3(4.05f, 1.24f, 2.1f), m, door);
+      b.box(Vec3(3.95f, 2.76f, 0), Vec3(4.05f, 2.8f, 2.1f), m, door);
+    }
+    b.quad(Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 4, 0), Vec3(0, 4, 0), m, b.addObject("floor_0", "floor"));
+    return b.build();
+  };
+  EXPECT_EQ(assets::segmentRooms(flat(false)).size(), 1u);
+  const auto rooms = assets::segmentRooms(flat(true));
+  ASSERT_EQ(rooms.size(), 2u);
+  assets::Region a, b;
+  a.polygon = {{0, 0}, {3.95f, 0}, {3.95f, 4}, {0, 4}};
+  b.polygon = {{4.05f, 0}, {8, 0}, {8, 4}, {4.05f, 4}};
+  const auto m = assets::matchRooms({a, b}, rooms);
+  EXPECT_GE(m[0].iou, 0.9f);
+  EXPECT_GE(m[1].iou, 0.9f);
+  EXPECT_NE(m[0].best, m[1].best);
+  assets::RoomSegmentationConfig no_doors;
+  no_doors.doors_split = false;
+  EXPECT_EQ(assets::segmentRooms(flat(true), no_doors).size(), 1u);
+}
+
 namespace {
 
 const fs::path kFzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
