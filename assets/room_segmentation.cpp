@@ -1,5 +1,6 @@
 #include "assets/room_segmentation.h"
 
+#include "assets/furniture_categories.h"
 #include "assets/plan_grid.h"
 
 #include <algorithm>
@@ -77,8 +78,22 @@ std::vector<Vec2> sliceBetween(const std::array<Vec3, 3>& tri, float lo, float h
 // down, not a table, a duvet or a chair's back).
 enum class Faces { kAll, kSteep, kOverhead, kSloped };
 
+// Categories that are furniture (furniture_categories.h, and importers' generic "furniture"):
+// a 2 m wardrobe's sides reach the wall band, but a wardrobe does not divide a room.
+std::vector<char> furnitureCategories(const Scene& s) {
+  std::vector<char> is(s.categories.size(), 0);
+  for (std::size_t c = 0; c < s.categories.size(); ++c) {
+    const auto& names = furnitureCategoryNames();
+    is[c] = s.categories[c] == "furniture" || std::find(names.begin(), names.end(), s.categories[c]) != names.end();
+  }
+  return is;
+}
+
 void markBand(const Scene& s, const PlanGrid& g, float lo, float hi, Faces faces, std::vector<std::uint8_t>& mask) {
-  for (const auto& tri : s.triangles) {
+  const std::vector<char> furniture = faces == Faces::kSteep ? furnitureCategories(s) : std::vector<char>();
+  for (std::size_t k = 0; k < s.triangles.size(); ++k) {
+    const auto& tri = s.triangles[k];
+    if (!furniture.empty() && furniture[std::size_t(s.categoryOfTriangle(k))]) continue;
     const std::array<Vec3, 3> t = {s.positions[tri[0]], s.positions[tri[1]], s.positions[tri[2]]};
     const float zmin = std::min({t[0].z(), t[1].z(), t[2].z()}), zmax = std::max({t[0].z(), t[1].z(), t[2].z()});
     if (zmax < lo || zmin > hi) continue;

@@ -31,6 +31,8 @@
 //      "unknown", name room_N (numbered by level, then from the south-west), the level (counting
 //      only levels that hold rooms), its floor height and the height up to the next level found
 //      (or the scene's top).
+//   Furniture (the categories of furniture_categories.h, "furniture") is left out of the wall
+//      band: a 2 m wardrobe's sides reach it, but a wardrobe does not divide a room.
 //   Doors: the footprint of every door object (category "door": IfcDoor, Sweet Home 3D's doors,
 //      door_* nodes) on the level is wall too, so a door marks a room's edge however wide its
 //      opening (a 1.3 m double door between a corridor and a living room).
@@ -39,9 +41,10 @@
 // the floor at its foot); open ground (terraces, balconies open to the outside) is dropped.
 // Measured (region_match.h, `emnav import --segment-rooms`, tools/measure-room-segmentation.sh),
 // rooms at IoU >= 0.7: FZK-Haus 4 of 7 (its hallway, kitchen and living room are one open
-// space); the 9 Sweet Home 3D example homes 55 of 90 (49 without the door rule); generated
-// houses (gen-houses --seed 1, 20 houses) 169 of 172 (166), two-storey ones (--floors 2 --seed
-// 7, 10 houses) 169 of 183 (168; the misses: stairs rooms).
+// space); the 9 Sweet Home 3D example homes 55 of 90 (49 without the door and furniture rules,
+// which raise most rooms' IoU but move few across 0.7); generated houses (gen-houses --seed 1,
+// 20 houses) 170 of 172 (166), two-storey ones (--floors 2 --seed 7, 10 houses) 171 of 183
+// (168; the misses: stairs rooms).
 // door_half_width 0.6 was the best of 0.55-0.75 on these (0.55: 43 Sweet Home 3D rooms, 170
 // generated); a wall band at 0.6 m (furniture as walls) matched 28 and 132.
 

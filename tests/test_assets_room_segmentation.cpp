@@ -129,7 +129,7 @@ TEST(RoomSegmentation, FzkHausWithItsLabelsWithheld) {
   EXPECT_EQ(rooms.size(), 5u);
   EXPECT_EQ(rep.open_dropped, 1);  // the ground slab around the house
   const auto m = assets::matchRooms(s.regions, rooms);
-  const std::map<std::string, float> measured = {{"Buero", 0.961f},   {"Bad", 0.928f},  {"Schlafzimmer", 0.972f},
+  const std::map<std::string, float> measured = {{"Buero", 0.961f},   {"Bad", 0.981f},  {"Schlafzimmer", 0.972f},
                                                  {"Galerie", 0.777f}, {"Flur", 0.204f}, {"Wohnen", 0.539f},
                                                  {"Küche", 0.237f}};
   for (const auto& r : m) {
@@ -152,19 +152,19 @@ TEST(RoomSegmentation, SweetHomeExamplesWithTheirRoomsWithheld) {
   const fs::path dir = testkit::scratchDir("segment_sh3d");
   const assets::ZipArchive zip(jar);
   const std::map<std::string, std::map<std::string, float>> measured = {
-      {"1BedroomApartmentWithRoundWall", {{"Bedroom", 0.954f}, {"Living room", 0.936f}, {"Bathroom", 0.921f}}},
+      {"1BedroomApartmentWithRoundWall", {{"Bedroom", 0.943f}, {"Living room", 0.979f}, {"Bathroom", 0.942f}}},
       {"4BedroomHouse",
-       {{"Bathroom", 0.947f},
+       {{"Bathroom", 0.953f},
         {"Terrace", 0.0f},
-        {"Bedroom #3", 0.968f},
-        {"Bedroom #4", 0.957f},
+        {"Bedroom #3", 0.971f},
+        {"Bedroom #4", 0.954f},
         {"Bathroom_2", 0.950f},
-        {"Corridor", 0.377f},
-        {"Living room", 0.812f},
-        {"Bedroom #2", 0.546f},
-        {"unknown", 0.843f},
-        {"Bedroom #1", 0.922f},
-        {"Kitchen", 0.857f}}}};
+        {"Corridor", 0.403f},
+        {"Living room", 0.825f},
+        {"Bedroom #2", 0.551f},
+        {"unknown", 0.917f},
+        {"Bedroom #1", 0.954f},
+        {"Kitchen", 0.930f}}}};
   for (const auto& [home, rooms] : measured) {
     const fs::path xml = dir / (home + ".xml");
     testkit::writeText(xml, zip.read("com/eteks/sweethome3d/io/resources/examples/" + home + ".xml"));
