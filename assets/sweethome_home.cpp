@@ -41,6 +41,19 @@ class Reader {
     return v ? std::strcmp(v, "true") == 0 : fallback;
   }
 
+  // An AARRGGBB (sRGB) attribute as a linear colour; false when absent.
+  bool color(const XMLElement& e, const char* name, Vec3& out) const {
+    const char* c = e.Attribute(name);
+    if (!c) return false;
+    char* end = nullptr;
+    const unsigned long argb = std::strtoul(c, &end, 16);
+    if (end == c || *end != '\0')
+      throw Error(at(e), std::string("<") + e.Name() + "> " + name + "='" + c + "' is not an AARRGGBB colour");
+    auto lin = [](unsigned long v) { return std::pow(float(v & 0xff) / 255.0f, 2.2f); };
+    out = Vec3(lin(argb >> 16), lin(argb >> 8), lin(argb));
+    return true;
+  }
+
   void level(const XMLElement& e) {
     SweetHomeLevel l;
     l.id = text(e, "id");
@@ -75,6 +88,8 @@ class Reader {
     r.name = text(e, "name");
     r.floor_visible = flag(e, "floorVisible", true);
     r.ceiling_visible = flag(e, "ceilingVisible", true);
+    r.has_floor_color = color(e, "floorColor", r.floor_color);
+    r.has_ceiling_color = color(e, "ceilingColor", r.ceiling_color);
     r.line = e.GetLineNum();
     for (const XMLElement* p = e.FirstChildElement("point"); p; p = p->NextSiblingElement("point"))
       r.points.emplace_back(number(*p, "x", 0, true), number(*p, "y", 0, true));
@@ -111,12 +126,7 @@ class Reader {
         s = end;
       }
     }
-    if (const char* c = e.Attribute("color")) {  // AARRGGBB, sRGB
-      const unsigned long argb = std::strtoul(c, nullptr, 16);
-      auto lin = [](unsigned long v) { return std::pow(float(v & 0xff) / 255.0f, 2.2f); };
-      p.has_color = true;
-      p.color = Vec3(lin(argb >> 16), lin(argb >> 8), lin(argb));
-    }
+    p.has_color = color(e, "color", p.color);
     if (!(p.width > 0 && p.depth > 0 && p.height > 0))
       throw Error(at(e),
                   "<" + std::string(e.Name()) + " name='" + p.name + "'> needs a positive width, depth and height");

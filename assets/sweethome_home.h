@@ -34,6 +34,8 @@ struct SweetHomeRoom {
   std::string level, name;   // name may be empty
   std::vector<Vec2> points;  // plan cm, 3 or more
   bool floor_visible = true, ceiling_visible = true;
+  bool has_floor_color = false, has_ceiling_color = false;  // floorColor, ceilingColor (linear)
+  Vec3 floor_color = Vec3::Ones(), ceiling_color = Vec3::Ones();
   int line = 0;
 };
 

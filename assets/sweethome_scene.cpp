@@ -271,8 +271,8 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
 
   SceneBuilder b;
   const int wall_mat = b.addMaterial("wall", Vec3(0.85f, 0.84f, 0.8f));
-  const int floor_mat = b.addMaterial("floor", Vec3(0.55f, 0.42f, 0.3f));
-  const int ceiling_mat = b.addMaterial("ceiling", Vec3(0.95f, 0.95f, 0.95f));
+  const int default_floor = b.addMaterial("floor", Vec3(0.55f, 0.42f, 0.3f));  // rooms of no floorColor
+  const int default_ceiling = b.addMaterial("ceiling", Vec3(0.95f, 0.95f, 0.95f));
   const int frame_mat = b.addMaterial("door frame", Vec3(0.9f, 0.9f, 0.88f));
   auto warn = [&](const std::string& w) {
     if (warnings) warnings->push_back(w);
@@ -316,12 +316,14 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
     const std::string name = r.name.empty() ? "room_" + std::to_string(i) : r.name;
     if (r.floor_visible) {
       const int obj = b.addObject("floor_" + name, "floor");
+      const int floor_mat = r.has_floor_color ? b.addMaterial("floor " + name, r.floor_color) : default_floor;
       for (const auto& t : tessellateDifference({poly}, cutsAt(stairs, z)))
         b.triangle(Vec3(t[0].x(), t[0].y(), z), Vec3(t[1].x(), t[1].y(), z), Vec3(t[2].x(), t[2].y(), z), floor_mat,
                    obj);
     }
     if (r.ceiling_visible) {
       const int obj = b.addObject("ceiling_" + name, "ceiling");
+      const int ceiling_mat = r.has_ceiling_color ? b.addMaterial("ceiling " + name, r.ceiling_color) : default_ceiling;
       for (const auto& t : tessellateDifference({poly}, cutsAt(stairs, top)))
         b.triangle(Vec3(t[0].x(), t[0].y(), top), Vec3(t[2].x(), t[2].y(), top), Vec3(t[1].x(), t[1].y(), top),
                    ceiling_mat, obj);

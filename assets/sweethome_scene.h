@@ -2,7 +2,8 @@
 // bare Home.xml whose models are the default catalog's, read from Debian's sweethome3d jar.
 //   walls     solid, their doors' and windows' openings cut; doors (and French windows down
 //             to the floor) are passable: their frames are built, not their closed leaves
-//   rooms     floors (and ceilings) from the room polygons, minus staircases' cut-out shapes,
+//   rooms     floors (and ceilings) from the room polygons in their floorColor / ceilingColor,
+//             minus staircases' cut-out shapes,
 //             so stairs lead through to the level above; each room a region named as in the
 //             file (unnamed rooms are regions of type unknown), on its level's elevation
 //   pieces    each furniture model fitted to the piece's width, depth and height, mirrored,
