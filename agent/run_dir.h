@@ -29,6 +29,10 @@ class RunDir {
   std::filesystem::path bestCheckpoint(const std::string& task) const {
     return checkpointDir() / ("best_" + task + ".pt");
   }
+  // One agent = one checkpoint: every task decoded from best.pt (selected_checkpoint.h), whose
+  // iteration and score best.json records.
+  std::filesystem::path selectedCheckpoint() const { return checkpointDir() / "best.pt"; }
+  std::filesystem::path selectionFile() const { return checkpointDir() / "best.json"; }
   // RUN/predictions/<split>_<task>_<iteration>.json
   std::filesystem::path predictionFile(const std::string& split, const std::string& task, std::int64_t iteration) const;
 

@@ -4,6 +4,7 @@
 #include "agent/graph_environment.h"
 #include "agent/run_dir.h"
 #include "agent/runtime.h"
+#include "agent/selected_checkpoint.h"
 #include "agent/task_episodes.h"
 #include "agent/trainer.h"
 #include "agent/training_pool.h"
@@ -412,6 +413,7 @@ struct Training {
   RunDir& dir;
   Trainer& trainer;
   BestCheckpoints& best;
+  SelectedCheckpoint& selected;
   RunSummary& summary;
 };
 
@@ -419,6 +421,7 @@ struct Training {
 // the best checkpoints.
 void evaluateAt(Training& t, std::int64_t it) {
   std::vector<nlohmann::json> lines;
+  std::map<std::string, nlohmann::json> on_selection_split;  // task -> metrics
   for (const auto& s : t.world.eval) {
     const std::string task = taskName(s.task);
     const fs::path pred_file = t.dir.predictionFile(s.split, task, it);
@@ -429,7 +432,9 @@ void evaluateAt(Training& t, std::int64_t it) {
         {{"iteration", it}, {"split", s.split}, {"task", task}, {"metrics", m}, {"predictions", pred_file.string()}});
     t.summary.last_metrics[s.split][task] = m;
     t.best.consider(s.split, s.task, m, [&](const fs::path& f) { t.trainer.save(f); });
+    if (s.split == t.best.split()) on_selection_split[task] = m;
   }
+  t.selected.consider(t.best.split(), it, on_selection_split, [&](const fs::path& f) { t.trainer.save(f); });
   t.dir.appendMetrics(lines);
 }
 
@@ -490,6 +495,19 @@ void trainIterations(Training& t, const RunSpec& spec) {
   bar.finish();
 }
 
+// The one-checkpoint criterion (selected_checkpoint.h): NDH progress is normalised by the
+// shortest agent's on the selection split's episodes, scored as evaluateBaselines scores it.
+SelectionCriterion selectionCriterion(const RunSpec& spec, const std::string& split) {
+  SelectionCriterion c;
+  c.tasks = spec.task_names;
+  if (!split.empty() && std::find(c.tasks.begin(), c.tasks.end(), "ndh") != c.tasks.end()) {
+    RunSpec ndh = spec;
+    ndh.task_names = {"ndh"};
+    c.shortest_ndh_progress = evaluateBaselines(ndh, split).at("ndh").at("shortest").mean.progress;
+  }
+  return c;
+}
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -523,15 +541,19 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   dir.write(spec, vocab, runInfo(blas, w, vocab, trainer, pool));
 
   BestCheckpoints best(spec.eval_splits, dir);
+  SelectedCheckpoint selected(selectionCriterion(spec, best.split()), best.split(), dir);
   RunSummary summary;
   best.restore(dir.metricsLog());
+  selected.restore(dir.metricsLog());
   for (const auto& l : dir.metricsLog())  // the status line shows a resumed run's evaluations so far
     if (l.value("split", "") == best.split()) summary.last_metrics[best.split()][l.value("task", "")] = l.at("metrics");
-  Training t{w, dir, trainer, best, summary};
+  Training t{w, dir, trainer, best, selected, summary};
   trainIterations(t, spec);
   std::error_code ec;
   if (!fs::exists(dir.lastCheckpoint(), ec)) trainer.save(dir.lastCheckpoint());  // iterations == 0: initial parameters
   summary.best = best.files();
+  if (selected.iteration() >= 0 && fs::exists(dir.selectedCheckpoint(), ec))
+    summary.selected = dir.selectedCheckpoint(), summary.selected_iteration = selected.iteration();
   summary.iterations = trainer.iteration();
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   return summary;
@@ -609,13 +631,17 @@ OpenedRun openRun(const fs::path& run_dir, const std::vector<std::string>& split
   return r;
 }
 
-// "best" = best_<task>.pt (last.pt when no evaluation ran during training), "last", or a file.
+// "best" = best_<task>.pt, "selected" = best.pt, the one checkpoint of every task (last.pt
+// when no evaluation ran during training), "last", or a file.
 fs::path resolveCheckpoint(const fs::path& run_dir, const std::string& checkpoint, Task task) {
   std::error_code ec;
   const RunDir dir(run_dir);
   fs::path f;
   if (checkpoint == "best") {
     f = dir.bestCheckpoint(taskName(task));
+    if (!fs::exists(f, ec)) f = dir.lastCheckpoint();
+  } else if (checkpoint == "selected") {
+    f = dir.selectedCheckpoint();
     if (!fs::exists(f, ec)) f = dir.lastCheckpoint();
   } else if (checkpoint == "last") {
     f = dir.lastCheckpoint();
@@ -636,8 +662,9 @@ RunEvaluation evaluateRun(const fs::path& run_dir, const std::string& split, con
   // Checkpoint per task, checked before anything runs.
   std::map<std::string, fs::path> files;
   for (const auto& s : w.eval) files[taskName(s.task)] = resolveCheckpoint(run_dir, checkpoint, s.task);
-  const std::string name =
-      checkpoint == "best" || checkpoint == "last" ? checkpoint : fs::path(checkpoint).stem().string();
+  const std::string name = checkpoint == "best" || checkpoint == "selected" || checkpoint == "last"
+                               ? checkpoint
+                               : fs::path(checkpoint).stem().string();
 
   Trainer trainer(r.spec.train, r.pool, w.factory());
   RunEvaluation out;

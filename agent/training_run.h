@@ -3,6 +3,9 @@
 //   RUN/config.json             the RunSpec used (resume and evaluate read it)
 //   RUN/checkpoints/last.pt     every checkpoint_every iterations (atomic; optimizer + RNGs)
 //   RUN/checkpoints/best_vln.pt best val_unseen SPL (VLN), best_ndh.pt best goal progress (NDH)
+//   RUN/checkpoints/best.pt     the run's one checkpoint for every task: best val_unseen mean of
+//                               VLN SPL and NDH progress / shortest's (selected_checkpoint.h);
+//                               best.json its iteration and score
 //   RUN/metrics.jsonl           one line per evaluation: iteration, split, task, metrics
 //   RUN/train.jsonl             one line per logged iteration: losses, episodes/s
 //   RUN/predictions/<split>_<task>_<iteration>.json   R2R leaderboard format
@@ -116,7 +119,9 @@ struct RunSummary {
   std::int64_t iterations = 0;
   double seconds = 0;
   std::map<std::string, std::filesystem::path> best;  // task -> best checkpoint
-  nlohmann::json last_metrics;                        // split -> task -> metrics of the last evaluation
+  std::filesystem::path selected;                     // best.pt (empty: no evaluation)
+  std::int64_t selected_iteration = -1;
+  nlohmann::json last_metrics;  // split -> task -> metrics of the last evaluation
 };
 
 // Trains into run_dir (created; with resume, continues from RUN/checkpoints/last.pt and the
@@ -145,7 +150,8 @@ struct EvalInputs {
 // RUN/config.json's spec with `in` in place of its task folder and feature file.
 RunSpec evaluationSpec(const std::filesystem::path& run_dir, const EvalInputs& in = {});
 
-// Greedy decoding of a checkpoint ("best" = best_<task>.pt per task, "last", or a file path)
+// Greedy decoding of a checkpoint ("best" = best_<task>.pt per task, "selected" = best.pt for
+// every task, "last", or a file path)
 // on one split's tasks; writes OUT/{<task>_predictions.json, metrics.json} atomically, OUT =
 // out_dir, or RUN/eval/<split>_<checkpoint> when empty. Every input is checked before anything
 // is written: a task file, graph or viewpoint's features missing throws emnav::Error naming
@@ -154,7 +160,7 @@ RunEvaluation evaluateRun(const std::filesystem::path& run_dir, const std::strin
                           const std::string& checkpoint = "best", bool progress = true, const EvalInputs& inputs = {},
                           const std::filesystem::path& out_dir = {});
 
-// Greedy decoding of a checkpoint ("best" / "last" / FILE as in evaluateRun) on any R2R or
+// Greedy decoding of a checkpoint ("best" / "selected" / "last" / FILE as in evaluateRun) on any R2R or
 // NDH task file whose scans are in the run's TASKS/graphs and feature file: leaderboard
 // predictions in task order, each with the policy's action probabilities at every step
 // (`emnav rollout --run RUN`). Writes nothing.

@@ -3,9 +3,11 @@
 // with a run cannot be started again nor one without a run resumed; the mixture draws the
 // asked counts per task, in file order; best checkpoints are chosen on val_unseen (else the
 // last eval split) by SPL / goal progress, a tie keeping the earlier, and a resumed run
-// knows the best values logged so far.
+// knows the best values logged so far; the one checkpoint of every task (best.pt) is chosen by
+// the mean of VLN SPL and NDH progress / shortest's on a known history, and survives a resume.
 #include "agent/best_checkpoints.h"
 #include "agent/run_dir.h"
+#include "agent/selected_checkpoint.h"
 #include "agent/training_pool.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
@@ -15,6 +17,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <tuple>
 
 using namespace emnav;
 using namespace emnav::agent;
@@ -151,5 +154,65 @@ TEST(AgentRunParts, BestCheckpointsFollowTheSelectionSplitAndSurviveAResume) {
   again.consider("val_unseen", Task::kVln, {{"spl", 0.4}}, save);
   again.consider("val_unseen", Task::kNdh, {{"progress", 1.6}}, save);
   EXPECT_EQ(saved, std::vector<fs::path>{dir.bestCheckpoint("ndh")});
+  fs::remove_all(root.parent_path());
+}
+
+// A multitask history on val_unseen with the shortest agent's NDH progress 8 m: scores
+// (SPL + progress / 8) / 2 per iteration are 0.25, 0.5, 0.5 (a tie), 0.4375 (values exact in
+// binary); iteration 200 wins although 300 has the best SPL and 400 the best progress.
+TEST(AgentRunParts, SelectedCheckpointIsTheBestMeanOfNormalisedTasksAndSurvivesAResume) {
+  const fs::path root = freshDir("selected");
+  RunDir dir(root);
+  fs::create_directories(dir.checkpointDir());
+  const SelectionCriterion c{{"vln", "ndh"}, 8.0};
+  EXPECT_DOUBLE_EQ(c.normalised("ndh", {{"progress", 2.0}, {"spl", 0.9}}), 0.25);
+  EXPECT_DOUBLE_EQ(c.normalised("vln", {{"spl", 0.4}, {"progress", 7.0}}), 0.4);
+  EXPECT_FALSE(c.score({{"vln", {{"spl", 0.4}}}}).has_value());  // NDH missing
+  const std::vector<std::tuple<int, double, double>> history = {
+      {100, 0.25, 2.0}, {200, 0.5, 4.0}, {300, 0.75, 2.0}, {400, 0.125, 6.0}};
+  std::vector<json> lines;
+  for (const auto& [it, spl, progress] : history) {
+    lines.push_back(metricsLine(it, "val_unseen", "vln", spl));
+    lines.push_back(metricsLine(it, "val_unseen", "ndh", progress));
+    lines.push_back(metricsLine(it, "val_seen", "vln", 1.0));  // never the selection split
+  }
+  std::vector<std::int64_t> saved_at;
+  SelectedCheckpoint live(c, "val_unseen", dir);
+  for (std::size_t i = 0; i < history.size(); ++i) {
+    const auto& [it, spl, progress] = history[i];
+    live.consider("val_seen", it, {{"vln", {{"spl", 1.0}}}, {"ndh", {{"progress", 8.0}}}},
+                  [&](const fs::path&) { ADD_FAILURE() << "val_seen selected"; });
+    live.consider("val_unseen", it, {{"vln", {{"spl", spl}}}, {"ndh", {{"progress", progress}}}},
+                  [&, it = it](const fs::path& f) {
+                    EXPECT_EQ(f, root / "checkpoints" / "best.pt");
+                    writeFileAtomic(f, "parameters");
+                    saved_at.push_back(it);
+                  });
+  }
+  EXPECT_EQ(saved_at, (std::vector<std::int64_t>{100, 200}));
+  EXPECT_EQ(live.iteration(), 200);
+  EXPECT_DOUBLE_EQ(live.score(), 0.5);
+  const json record = readJson(dir.selectionFile());
+  EXPECT_EQ(record["iteration"], 200);
+  EXPECT_DOUBLE_EQ(record["normalised"]["ndh"].get<double>(), 0.5);
+
+  // Resumed after iteration 400: the same selection from the log; a later 0.4375 does not replace it.
+  SelectedCheckpoint resumed(c, "val_unseen", dir);
+  resumed.restore(lines);
+  EXPECT_EQ(resumed.iteration(), 200);
+  EXPECT_DOUBLE_EQ(resumed.score(), 0.5);
+  resumed.consider("val_unseen", 500, {{"vln", {{"spl", 0.5}}}, {"ndh", {{"progress", 3.0}}}},
+                   [&](const fs::path&) { ADD_FAILURE() << "0.4375 replaced 0.5"; });
+  int saves = 0;
+  resumed.consider("val_unseen", 600, {{"vln", {{"spl", 0.75}}}, {"ndh", {{"progress", 4.0}}}},
+                   [&](const fs::path&) { ++saves; });
+  EXPECT_EQ(saves, 1);
+  EXPECT_EQ(resumed.iteration(), 600);
+
+  // A single-task run: that task's normalised value alone (NDH: 6 / 8 at iteration 400).
+  SelectedCheckpoint ndh_only({{"ndh"}, 8.0}, "val_unseen", dir);
+  ndh_only.restore(lines);
+  EXPECT_EQ(ndh_only.iteration(), 400);
+  EXPECT_DOUBLE_EQ(ndh_only.score(), 0.75);
   fs::remove_all(root.parent_path());
 }

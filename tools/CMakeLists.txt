@@ -1,7 +1,7 @@
 file(GLOB _tool_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT TARGET emnav_agent)
   # -DEMNAV_WITH_AGENT=OFF: a quicker build without LibTorch and without the agent's commands.
-  list(FILTER _tool_src EXCLUDE REGEX "(bench_train|cmd_train|cmd_evaluate|cmd_features|cmd_demo)\\.cpp$")
+  list(FILTER _tool_src EXCLUDE REGEX "(bench_train|cmd_train|cmd_evaluate|cmd_features|cmd_demo|cmd_experiment|demo_training|experiment_[a-z_]*)\\.cpp$")
 endif()
 add_executable(emnav ${_tool_src})
 target_include_directories(emnav PRIVATE ${PROJECT_SOURCE_DIR})

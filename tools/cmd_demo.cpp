@@ -14,6 +14,8 @@
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
+#include "tools/demo_training.h"
+#include "tools/stage_log.h"
 
 #include <algorithm>
 #include <chrono>
@@ -31,35 +33,6 @@ const char* const kAbout =
     "print the table and write DIR/summary.json. Work already done is reused.";
 
 namespace fs = std::filesystem;
-
-// The training stage's settings where the demo's differ from `emnav train`'s.
-agent::RunSpec demoTraining() {
-  agent::RunSpec s;
-  // 3000 rather than 2250: with the texts of round 6 the NDH figure still rose at 2250
-  // (best val_unseen progress 4.25 / 4.23 m against 4.00 / 4.13, seeds 1 / 2; agent/README.md
-  // "Tuning, round 6"). Costs about 3 more minutes.
-  s.iterations = 3000;
-  // The last answer rather than the whole dialog: the oracle answers from where the navigator
-  // stands, so older answers describe routes from elsewhere, and with them the agent learnt
-  // to follow late answers badly (val_unseen NDH after 1500 iterations: 1.45 m with `all`,
-  // 2.92 m with `t0,ai`; agent/README.md "Tuning, round 2"). Also 1.5x cheaper per iteration,
-  // which pays for the longer run.
-  s.ndh_inputs = "t0,ai";
-  // The learning rate decays linearly to this fraction of its start over the run, so that the
-  // last evaluations do not swing as much (agent/README.md "Tuning, round 3").
-  s.train.learner.lr_final_fraction = 0.1;
-  s.eval_every = 250;
-  // Agent training on both cores: one model replica per core, 1.42x the iterations per second
-  // of one worker on this idle machine (`emnav bench train --workers 1,2`, agent/README.md).
-  s.train.workers = 2;
-  // Not in the paper: the action scores also see where each direction lies among the others,
-  // for "take the leftmost way" (agent/candidate_arrangement.h). First moves right when the
-  // answer tells neighbours apart by side: 57-69 % -> 71-80 %, and 35-41 % -> 76-82 % after
-  // "turn around"; NDH progress best 3.62 / 3.65 m (seeds 1 / 2) against 3.65 / 3.04
-  // (agent/README.md "Tuning, round 4").
-  s.train.model.candidate_context = true;
-  return s;
-}
 
 struct DemoOptions {
   std::string out = "emnav-demo";
@@ -121,58 +94,6 @@ void visitFields(V& v, DemoOptions& o) {
 
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Runs one of emnav's own subcommands in this process, exactly as the command line would.
-void runSubcommand(const std::vector<std::string>& args, void (*add)(CLI::App&)) {
-  CLI::App app;
-  app.require_subcommand(1);
-  add(app);
-  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 parses a reversed vector
-  app.parse(reversed);
-}
-
-// A stage is reused when its output exists and it was made with the same arguments.
-class StageLog {
- public:
-  explicit StageLog(fs::path file) : file_(std::move(file)) {
-    if (fs::exists(file_)) log_ = readJson(file_);
-  }
-  bool upToDate(const std::string& stage, const nlohmann::json& args, const fs::path& output) const {
-    return log_.contains(stage) && log_[stage] == args && fs::exists(output);
-  }
-  void record(const std::string& stage, const nlohmann::json& args) {
-    log_[stage] = args;
-    writeJsonAtomic(file_, log_);
-  }
-  void forget(const std::string& stage) {
-    if (log_.contains(stage)) log_.erase(stage), writeJsonAtomic(file_, log_);
-  }
-
- private:
-  fs::path file_;
-  nlohmann::json log_ = nlohmann::json::object();
-};
-
-std::vector<std::string> toArgs(const nlohmann::json& args) {
-  std::vector<std::string> v;
-  for (const auto& a : args) v.push_back(a.get<std::string>());
-  return v;
-}
-
-// One stage made by an emnav subcommand: reused when nothing upstream changed and the stage
-// log has the same arguments and `output` exists; otherwise run (and recorded once done), which
-// makes every later stage stale.
-void runStage(StageLog& stages, const std::string& name, const nlohmann::json& args, const fs::path& dir,
-              const fs::path& output, void (*add)(CLI::App&), bool& upstream_changed) {
-  if (!upstream_changed && stages.upToDate(name, args, output)) {
-    std::printf("reusing %s\n", dir.c_str());
-    return;
-  }
-  stages.forget(name);
-  runSubcommand(toArgs(args), add);
-  stages.record(name, args);
-  upstream_changed = true;
-}
 
 void banner(int k, const char* what) {
   std::printf("\n== %d/5 %s\n", k, what);

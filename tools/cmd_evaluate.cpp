@@ -71,7 +71,9 @@ void addEvaluateCommand(CLI::App& app) {
   cmd->add_option("--run", o->run, "training run folder")->required();
   cmd->add_option("--split", o->split, "split of the task folder (R2R_/NDH_<split>.json)")->capture_default_str();
   cmd->add_option("--checkpoint", o->checkpoint,
-                  "best (best_<task>.pt, by val_unseen SPL / NDH progress; last.pt when none), last, or a file")
+                  "best (best_<task>.pt, by val_unseen SPL / NDH progress; last.pt when none), selected (best.pt: one "
+                  "checkpoint for every task, by the mean of val_unseen SPL and NDH progress / shortest's), last, or a "
+                  "file")
       ->capture_default_str();
   cmd->add_option("--tasks", o->tasks,
                   "decode another `emnav gen-tasks` folder (R2R_/NDH_<split>.json, graphs/) instead of the run's "

@@ -69,6 +69,8 @@ void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags,
                   m.value("spl", 0.0),
                   m.contains("progress") ? (" progress " + std::to_string(m.value("progress", 0.0))).c_str() : "");
   for (const auto& [task, p] : s.best) std::printf("  best %s: %s\n", task.c_str(), p.c_str());
+  if (!s.selected.empty())
+    std::printf("  selected (every task): %s @%lld\n", s.selected.c_str(), (long long)s.selected_iteration);
 }
 
 }  // namespace
