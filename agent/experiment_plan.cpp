@@ -17,6 +17,7 @@ std::string configurationKey(const std::vector<std::string>& flags) {
     pairs.push_back(has_value ? name + "=" + flags[++i] : name);
   }
   std::sort(pairs.begin(), pairs.end());
+  for (auto& p : pairs) std::replace(p.begin(), p.end(), ',', '+');  // a folder name and a CSV field
   std::string key;
   for (const auto& p : pairs) key += (key.empty() ? "" : "_") + p;
   return key.empty() ? "defaults" : key;

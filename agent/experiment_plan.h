@@ -17,8 +17,9 @@ struct Configuration {
   std::vector<std::string> flags;  // `emnav train` flags: {"--task", "vln,ndh", "--env-loss", "agnostic"}
 };
 
-// The run folder's name for `flags` (e.g. "env-loss=agnostic_task=vln,ndh"): the flags sorted
-// by name, so that the same settings give the same folder whatever the plan.
+// The run folder's name for `flags` (e.g. "env-loss=agnostic_task=vln+ndh"): the flags sorted
+// by name, so that the same settings give the same folder whatever the plan; commas become "+"
+// (the name is also a results.csv field).
 std::string configurationKey(const std::vector<std::string>& flags);
 
 // One row of a results table: the configuration its VLN columns and its NDH columns come from

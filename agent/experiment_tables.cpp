@@ -148,7 +148,7 @@ std::string experimentTables(const std::vector<ResultRow>& rows, const Plan& pla
     for (const char* agent : {"random", "shortest"}) {
       md += std::string("| ") + agent + " agent |";
       for (const auto& c : cols) md += " " + baseline(agent, c) + " |";
-      md += std::string(" | | ") + (std::string(agent) == "random" ? "– / 1.09" : "– / 9.58") + " |\n";
+      md += std::string(" – / – | – | – / ") + (std::string(agent) == "random" ? "1.09" : "9.58") + " |\n";
     }
     md += "\n";
   }

@@ -1,7 +1,7 @@
 file(GLOB _tool_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(NOT TARGET emnav_agent)
   # -DEMNAV_WITH_AGENT=OFF: a quicker build without LibTorch and without the agent's commands.
-  list(FILTER _tool_src EXCLUDE REGEX "(bench_train|cmd_train|cmd_evaluate|cmd_features|cmd_demo|cmd_experiment|demo_training|experiment_[a-z_]*)\\.cpp$")
+  list(FILTER _tool_src EXCLUDE REGEX "(bench_train|cmd_train|cmd_evaluate|cmd_features|cmd_demo|cmd_experiment|demo_training|experiment_runs)\\.cpp$")
 endif()
 add_executable(emnav ${_tool_src})
 target_include_directories(emnav PRIVATE ${PROJECT_SOURCE_DIR})
@@ -12,5 +12,6 @@ foreach(lib emnav_scenes emnav_sim emnav_agent)
   endif()
 endforeach()
 if(TARGET emnav_agent)
-  target_compile_definitions(emnav PRIVATE EMNAV_WITH_AGENT=1)
+  # EMNAV_SOURCE_DIR: `emnav experiment` runs tools/plot_experiment.py from the source tree.
+  target_compile_definitions(emnav PRIVATE EMNAV_WITH_AGENT=1 EMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

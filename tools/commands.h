@@ -16,10 +16,11 @@ void addGenTasksCommand(CLI::App& app);
 void addEvalCommand(CLI::App& app);
 // The agent's commands (only with EMNAV_WITH_AGENT): register them in main.cpp inside its
 // #ifdef EMNAV_WITH_AGENT block.
-void addFeaturesCommand(CLI::App& app);  // tools/cmd_features.cpp
-void addTrainCommand(CLI::App& app);     // tools/cmd_train.cpp
-void addEvaluateCommand(CLI::App& app);  // tools/cmd_evaluate.cpp
-void addDemoCommand(CLI::App& app);      // tools/cmd_demo.cpp
+void addFeaturesCommand(CLI::App& app);    // tools/cmd_features.cpp
+void addTrainCommand(CLI::App& app);       // tools/cmd_train.cpp
+void addEvaluateCommand(CLI::App& app);    // tools/cmd_evaluate.cpp
+void addDemoCommand(CLI::App& app);        // tools/cmd_demo.cpp
+void addExperimentCommand(CLI::App& app);  // tools/cmd_experiment.cpp
 void addRolloutCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);  // `emnav bench`, which hosts the hooks below
 // `emnav bench X`, one per tools/bench_X.cpp, each adding its subcommand to `bench`.

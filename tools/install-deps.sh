@@ -16,6 +16,8 @@ pkgs=(
   libopenblas0-openmp
   # c10d's ProcessGroupGloo headers
   libgloo-dev
+  # `emnav experiment`'s plots (tools/plot_experiment.py, run by /usr/bin/python3)
+  python3-matplotlib
 )
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)

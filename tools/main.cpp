@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   emnav::tools::addFeaturesCommand(app);
   emnav::tools::addTrainCommand(app);
   emnav::tools::addEvaluateCommand(app);
+  emnav::tools::addExperimentCommand(app);
 #endif
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);
