@@ -36,16 +36,17 @@ std::string lastLine(const fs::path& file) {
   return last.empty() ? "(no output)" : last;
 }
 
-// The first key where two flattened JSON values differ, as "key: old -> new".
+// The first key where two flattened JSON values differ: "'settings/train/seed' was 1, now 2".
 std::string firstDifference(const nlohmann::json& was, const nlohmann::json& now) {
   const auto a = was.flatten(), b = now.flatten();
+  auto name = [](const std::string& pointer) { return "'" + pointer.substr(1) + "'"; };
   for (auto it = b.begin(); it != b.end(); ++it) {
     const auto o = a.find(it.key());
     if (o == a.end() || *o != *it)
-      return "'" + it.key() + "' was " + (o == a.end() ? "absent" : o->dump()) + ", now " + it->dump();
+      return name(it.key()) + " was " + (o == a.end() ? "absent" : o->dump()) + ", now " + it->dump();
   }
   for (auto it = a.begin(); it != a.end(); ++it)
-    if (!b.contains(it.key())) return "'" + it.key() + "' was " + it->dump() + ", now absent";
+    if (!b.contains(it.key())) return name(it.key()) + " was " + it->dump() + ", now absent";
   return "";
 }
 
