@@ -41,7 +41,7 @@ TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
   std::string out;
   ASSERT_EQ(run(args, &out), 0) << out;
   const nlohmann::json s = emnav::readJson(dir / "summary.json");
-  for (const char* split : {"val_seen", "val_unseen"})
+  for (const char* split : {"val_seen", "val_unseen", "test"})
     for (const char* task : {"vln", "ndh"})
       for (const char* agent : {"agent", "random", "shortest"}) {
         ASSERT_TRUE(s.contains(split) && s[split].contains(task) && s[split][task].contains(agent))
@@ -63,6 +63,12 @@ TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
   EXPECT_EQ(s["val_unseen"]["vln"]["agent"]["episodes"], s["val_unseen"]["vln"]["random"]["episodes"]);
   EXPECT_LT(s["val_unseen"]["vln"]["random"]["sr"].get<double>(), 1.0);
   EXPECT_GT(s["val_unseen"]["ndh"]["shortest"]["progress"].get<double>(), 0.0);
+  // One agent: every task of every split decoded from the one selected checkpoint; the targets
+  // are checked on test.
+  EXPECT_EQ(s["checkpoint"].get<std::string>(), (dir / "run" / "checkpoints" / "best.pt").string());
+  EXPECT_TRUE(fs::exists(s["checkpoint"].get<std::string>()));
+  EXPECT_EQ(s["targets"]["split"], "test");
+  EXPECT_EQ(s["targets"]["vln_sr_vs_random"]["agent"], s["test"]["vln"]["agent"]["sr"]);
   for (const char* p : {"features", "vision_model", "run", "tasks"})
     EXPECT_TRUE(fs::exists(s["paths"][p].get<std::string>())) << p;
 

@@ -4,7 +4,10 @@
 //   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
 //   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
 //   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
-//   DIR/summary.json  agent vs random vs shortest on val_seen and val_unseen, both tasks
+//   DIR/summary.json  agent vs random vs shortest on val_seen, val_unseen and test, both tasks:
+//                 one agent (RUN/checkpoints/best.pt, chosen on val_unseen by the mean of VLN
+//                 SPL and NDH progress / shortest's), its targets checked on test, which no
+//                 selection or tuning reads
 // The first two stages run the very subcommands a user would (same code, same outputs).
 #include "agent/run_dir.h"
 #include "agent/training_run.h"
@@ -194,13 +197,13 @@ void runDemo(const DemoOptions& o) {
   }
   timings["train"] = secondsSince(t0);
 
-  // 5. Evaluation: the agent's best checkpoints against the reference agents, same episodes.
-  banner(5, "evaluation on val_seen and val_unseen");
+  // 5. Evaluation: the run's one selected checkpoint against the reference agents, same episodes.
+  banner(5, "evaluation on val_seen, val_unseen and test (best.pt)");
   t0 = Clock::now();
   nlohmann::json summary;
   std::vector<std::pair<std::string, sim::EvalReport>> rows;
-  for (const std::string split : {"val_seen", "val_unseen"}) {
-    const agent::RunEvaluation ev = agent::evaluateRun(run, split, "best", true);
+  for (const std::string split : {"val_seen", "val_unseen", "test"}) {
+    const agent::RunEvaluation ev = agent::evaluateRun(run, split, "selected", true);
     const auto baselines = agent::evaluateBaselines(spec, split, o.seed);
     for (const auto& [task, report] : ev.reports) {
       summary[split][task]["agent"] = metricsOnly(report);
@@ -220,24 +223,26 @@ void runDemo(const DemoOptions& o) {
   std::printf("\n");
   std::fputs(sim::formatTable(rows).c_str(), stdout);
 
-  // The targets on generated val_unseen.
+  // The targets, on the test houses (nothing was selected or tuned on them).
   nlohmann::json targets;
-  const auto& vu = summary["val_unseen"];
+  const auto& vu = summary["test"];
   if (vu.contains("vln")) {
     const double a = vu["vln"]["agent"]["sr"], r = vu["vln"]["random"]["sr"];
     targets["vln_sr_vs_random"] = {
         {"agent", a}, {"random", r}, {"ratio", r > 0 ? a / r : 0.0}, {"met", a > 0 && a >= 3 * r}};
-    std::printf("VLN val_unseen SR: agent %.3f, random %.3f (target: at least 3x random) %s\n", a, r,
+    std::printf("VLN test SR: agent %.3f, random %.3f (target: at least 3x random) %s\n", a, r,
                 a > 0 && a >= 3 * r ? "met" : "NOT met");
   }
   if (vu.contains("ndh")) {
     const double a = vu["ndh"]["agent"]["progress"], s = vu["ndh"]["shortest"]["progress"];
     targets["ndh_progress_vs_shortest"] = {
         {"agent", a}, {"shortest", s}, {"ratio", s > 0 ? a / s : 0.0}, {"met", a >= 0.5 * s}};
-    std::printf("NDH val_unseen goal progress: agent %.2f m, shortest %.2f m (target: at least half) %s\n", a, s,
+    std::printf("NDH test goal progress: agent %.2f m, shortest %.2f m (target: at least half) %s\n", a, s,
                 a >= 0.5 * s ? "met" : "NOT met");
   }
+  targets["split"] = "test";
   summary["targets"] = targets;
+  summary["checkpoint"] = (run / "checkpoints" / "best.pt").string();
   summary["timings_s"] = timings;
   summary["paths"] = {{"houses", houses.string()},
                       {"plans", (houses / "house_*" / "plan.png").string()},
