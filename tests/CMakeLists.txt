@@ -40,3 +40,12 @@ find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)
   add_test(NAME tree_format COMMAND bash ${PROJECT_SOURCE_DIR}/tools/format.sh --check)
 endif()
+
+# The Python modules' pytest suites (Debian's python3-pytest); they run `emnav` to make a
+# small house and its graph, and use the real Matterport graphs when ../shared/data has them.
+if(TARGET MatterSim)
+  add_test(NAME python_mattersim
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
+  set_tests_properties(python_mattersim PROPERTIES TIMEOUT 600 ENVIRONMENT
+    "PYTHONPATH=$<TARGET_FILE_DIR:MatterSim>;EMNAV_BINARY=$<TARGET_FILE:emnav>;EMNAV_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+endif()

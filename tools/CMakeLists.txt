@@ -15,3 +15,8 @@ if(TARGET emnav_agent)
   # EMNAV_SOURCE_DIR: `emnav experiment` runs tools/plot_experiment.py from the source tree.
   target_compile_definitions(emnav PRIVATE EMNAV_WITH_AGENT=1 EMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+option(EMNAV_WITH_PYTHON "Build the Python modules (tools/python/)" ON)
+if(EMNAV_WITH_PYTHON)
+  add_subdirectory(python)
+endif()

@@ -18,6 +18,8 @@ pkgs=(
   libgloo-dev
   # `emnav experiment`'s plots (tools/plot_experiment.py, run by /usr/bin/python3)
   python3-matplotlib
+  # the Python modules (tools/python/: pybind11, built against Debian's python3 and numpy)
+  pybind11-dev python3-dev python3-numpy
 )
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
@@ -25,6 +27,7 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
   pkgs+=(sweethome3d)  # its jar: the 9 example homes and the default catalog's models (emnav import)
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
+  pkgs+=(python3-pytest)  # tests: the Python modules' suites (tools/python/tests)
 fi
 
 missing=()

@@ -14,6 +14,12 @@ float wrap2pi(float a) {
   a = std::fmod(a, kTwoPi);
   return a < 0 ? a + kTwoPi : a;
 }
+// A discretized heading as a whole number of 30-degree steps: summing float steps drifts
+// (twelve right turns gave 2pi - 5e-7, not 0).
+float snapHeading(float a) {
+  const int h = int(std::lround(a / render::kViewStep)) % render::kHeadings;
+  return float(h < 0 ? h + render::kHeadings : h) * render::kViewStep;
+}
 
 }  // namespace
 
@@ -72,7 +78,7 @@ void Simulator::newEpisode(const std::vector<std::string>& scanIds, const std::v
     e.heading = wrap2pi(headings[i]);
     e.elevation = std::clamp(elevations[i], cfg_.min_elevation, cfg_.max_elevation);
     if (cfg_.discretized) {
-      e.heading = wrap2pi(std::round(e.heading / render::kViewStep) * render::kViewStep);
+      e.heading = snapHeading(e.heading);
       e.elevation = std::clamp(std::round(e.elevation / render::kViewStep), -1.0f, 1.0f) * render::kViewStep;
     }
     e.step = 0;
@@ -96,7 +102,7 @@ void Simulator::makeAction(const std::vector<int>& index, const std::vector<floa
                   " out of range (" + std::to_string(nav.size()) + " navigable locations)");
     e.node = nav[std::size_t(index[i])].node;
     if (cfg_.discretized) {
-      e.heading = wrap2pi(e.heading + float((heading[i] > 0) - (heading[i] < 0)) * render::kViewStep);
+      e.heading = snapHeading(e.heading + float((heading[i] > 0) - (heading[i] < 0)) * render::kViewStep);
       const float el = e.elevation + float((elevation[i] > 0) - (elevation[i] < 0)) * render::kViewStep;
       e.elevation = std::clamp(el, -render::kViewStep, render::kViewStep);
     } else {

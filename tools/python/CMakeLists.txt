@@ -1,0 +1,17 @@
+# The Python modules (pybind11, Debian's pybind11-dev), built into BUILD/python:
+#   PYTHONPATH=BUILD/python /usr/bin/python3 -c "import MatterSim"
+# Debian's interpreter, not the first python3 on PATH, which may lack Debian's packages.
+if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module)
+find_package(pybind11 CONFIG REQUIRED)
+
+# The compatibility layer as a library of its own, so the module file stays bindings only.
+add_library(emnav_python_mattersim STATIC mattersim_simulator.cpp)
+target_include_directories(emnav_python_mattersim PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(emnav_python_mattersim PUBLIC emnav_sim_nav emnav_assets)
+
+pybind11_add_module(MatterSim mattersim_module.cpp)
+target_link_libraries(MatterSim PRIVATE emnav_python_mattersim)
+set_target_properties(MatterSim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
