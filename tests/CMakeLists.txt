@@ -44,8 +44,8 @@ endif()
 # The Python modules' pytest suites (Debian's python3-pytest); they run `emnav` to make a
 # small house and its graph, and use the real Matterport graphs when ../shared/data has them.
 if(TARGET MatterSim)
-  add_test(NAME python_mattersim
-           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
-  set_tests_properties(python_mattersim PROPERTIES TIMEOUT 600 ENVIRONMENT
+  add_test(NAME python_modules
+           COMMAND ${EMNAV_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
+  set_tests_properties(python_modules PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:MatterSim>;EMNAV_BINARY=$<TARGET_FILE:emnav>;EMNAV_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
 endif()
