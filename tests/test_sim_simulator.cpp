@@ -89,6 +89,21 @@ TEST(Simulator, DiscretizedTurnsAndMoves) {
   EXPECT_THROW(sim.makeAction({0, 0}, {0.0f, 0.0f}, {0.0f, 0.0f}), Error);
 }
 
+TEST(Simulator, TwelveRightTurnsComeBackToHeadingZero) {
+  // Summing float 30-degree steps drifted to 2pi - 5e-7 instead of 0 (MatterSim: [0, 2pi)).
+  Simulator sim;
+  sim.addScan(star());
+  sim.newEpisode({"star"}, {"c"}, {0.0f}, {float(-M_PI / 6)});
+  for (int ix = 1; ix <= 36; ++ix) {
+    sim.makeAction({0}, {1.0f}, {ix % 12 == 0 ? 1.0f : 0.0f});
+    const SimState& s = sim.getState()[0];
+    EXPECT_FLOAT_EQ(s.heading, float(ix % 12) * float(M_PI / 6)) << ix;
+    if (ix < 36) {
+      EXPECT_EQ(s.viewIndex, ix) << ix;
+    }
+  }
+}
+
 TEST(Simulator, PanoramicCandidatesAndAllNeighbours) {
   SimulatorConfig cfg;
   cfg.navigable_in_view_only = false;

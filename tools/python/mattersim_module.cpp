@@ -98,8 +98,6 @@ PYBIND11_MODULE(MatterSim, m) {
       .def(
           "makeAction", [](MatterSimulator& s, int index, double h, double e) { s.makeAction({index}, {h}, {e}); },
           py::call_guard<py::gil_scoped_release>())
-      // Copies: a state stays valid after the next action, as MatterSim's.
       .def(
-          "getState", [](MatterSimulator& s) { return std::vector<SimState>(s.getState()); },
-          py::call_guard<py::gil_scoped_release>());
+          "getState", [](MatterSimulator& s) { return s.copyStates(); }, py::call_guard<py::gil_scoped_release>());
 }

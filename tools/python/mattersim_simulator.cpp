@@ -5,6 +5,8 @@
 #include "render/renderer.h"
 #include "sim/nav/connectivity.h"
 
+#include <nlohmann/json.hpp>
+
 #include <fstream>
 #include <stdexcept>
 
@@ -46,6 +48,7 @@ void MatterSimulator::initialize() {
   if (!fs::is_directory(navgraphs_))
     throw std::invalid_argument("MatterSim: nav graph path " + navgraphs_.string() + " is not a folder");
   allowed_.reset();
+  file_index_.clear();
   if (std::ifstream in(navgraphs_ / "scans.txt"); in) {
     allowed_.emplace();
     for (std::string s; in >> s;) allowed_->insert(s);
@@ -85,6 +88,11 @@ void MatterSimulator::loadScan(const std::string& scan) {
   std::shared_ptr<const render::Renderer> renderer;
   try {
     auto graph = std::make_shared<const sim::NavGraph>(sim::readConnectivity(file));
+    std::map<std::string, int> entry;
+    int n = 0;
+    for (const auto& e : nlohmann::json::parse(std::ifstream(file))) entry[e.at("image_id").get<std::string>()] = n++;
+    auto& ix = file_index_[scan];
+    for (const auto& node : graph->nodes()) ix.push_back(entry.at(node.id));
     if (rendering_) {
       const fs::path mesh = dataset_ / scan / "house.glb";
       if (!fs::exists(mesh))
@@ -96,6 +104,16 @@ void MatterSimulator::loadScan(const std::string& scan) {
   } catch (const Error& e) {
     throw std::invalid_argument(std::string("MatterSim: ") + e.what());
   }
+}
+
+std::vector<sim::SimState> MatterSimulator::copyStates() {
+  std::vector<sim::SimState> out = getState();
+  for (auto& s : out) {
+    const auto& ix = file_index_.at(s.scanId);
+    s.location.node = ix[std::size_t(s.location.node)];
+    for (auto& l : s.navigableLocations) l.node = ix[std::size_t(l.node)];
+  }
+  return out;
 }
 
 void MatterSimulator::newEpisode(const std::vector<std::string>& scanIds, const std::vector<std::string>& viewpointIds,

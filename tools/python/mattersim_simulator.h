@@ -12,6 +12,7 @@
 #include "sim/nav/simulator.h"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <optional>
 #include <set>
@@ -46,6 +47,10 @@ class MatterSimulator {
   void makeAction(const std::vector<int>& indices, const std::vector<double>& headings,
                   const std::vector<double>& elevations);
   const std::vector<sim::SimState>& getState();
+  // A copy of the states (they outlive the next action, as MatterSim's) whose locations'
+  // `node` is MatterSim's `ix`: the viewpoint's index in its connectivity file, which counts
+  // the excluded viewpoints the graph drops.
+  std::vector<sim::SimState> copyStates();
   int batchSize() const { return batch_; }
 
  private:
@@ -59,6 +64,7 @@ class MatterSimulator {
   int batch_ = 1, cache_ = 200;
   std::optional<std::set<std::string>> allowed_;  // scans.txt, when the folder has one
   std::unique_ptr<sim::Simulator> sim_;
+  std::map<std::string, std::vector<int>> file_index_;  // per scan: graph node -> file entry
 };
 
 }  // namespace emnav::python

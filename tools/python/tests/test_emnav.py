@@ -50,3 +50,12 @@ def test_bad_ids_raise(matterport):
     with pytest.raises(ValueError, match="missingScan"):
         emnav.load_graphs(matterport, ["missingScan"])
     assert "nope" not in g
+
+
+def test_import_does_not_load_libtorch():
+    import subprocess
+    import sys
+
+    code = "import emnav, MatterSim; print(open('/proc/self/maps').read())"
+    maps = subprocess.run([sys.executable, "-c", code], check=True, capture_output=True, text=True).stdout
+    assert "libtorch" not in maps and "libc10" not in maps

@@ -1,5 +1,6 @@
 """The MatterSim compatibility module against MatterSim's documented behaviour, on a
 generated house's graph and on the real Matterport graphs (graphs only: rendering off)."""
+import json
 import math
 import os
 import random
@@ -137,6 +138,10 @@ def test_navigable_locations(matterport):
             assert angles == sorted(angles)
             in_view = {loc.viewpointId for loc in locs[1:] if abs(loc.rel_heading) <= half_hfov}
             assert {loc.viewpointId for loc in limited.getState()[0].navigableLocations[1:]} == in_view
+            entries = json.loads((matterport / f"{scan}_connectivity.json").read_text())
+            file_ix = {e["image_id"]: i for i, e in enumerate(entries)}
+            for loc in locs:
+                assert loc.ix == file_ix[loc.viewpointId]  # MatterSim's ix: the file's entry
             for loc in locs[1:]:
                 dx, dy = pos[loc.viewpointId][0] - pos[vp][0], pos[loc.viewpointId][1] - pos[vp][1]
                 rel = (math.atan2(dx, dy) - state.heading + math.pi) % (2 * math.pi) - math.pi
