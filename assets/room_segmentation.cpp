@@ -196,6 +196,21 @@ struct UnionFind {
 
 constexpr int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
 
+// Breadth-first spread over 4-neighbours from the cells in `queue`: `take(from, to)` says
+// whether cell `to` joins (and does what joining means).
+template <typename Take>
+void spread4(const PlanGrid& g, std::deque<std::size_t>& queue, Take take) {
+  while (!queue.empty()) {
+    const std::size_t c = queue.front();
+    queue.pop_front();
+    const int x = int(c % std::size_t(g.width)), y = int(c / std::size_t(g.width));
+    for (int k = 0; k < 4; ++k) {
+      const int nx = x + kDx[k], ny = y + kDy[k];
+      if (g.inside(nx, ny) && take(c, g.index(nx, ny))) queue.push_back(g.index(nx, ny));
+    }
+  }
+}
+
 // Step 4: labels (>= 0) per free cell, -1 elsewhere.
 std::vector<int> floodSegments(const PlanGrid& g, const std::vector<std::uint8_t>& free, const std::vector<float>& d2,
                                const RoomSegmentationConfig& cfg) {
@@ -263,17 +278,11 @@ std::vector<std::uint8_t> outsideVoid(const PlanGrid& g, const std::vector<std::
         out[g.index(x, y)] = 1;
         queue.push_back(g.index(x, y));
       }
-  while (!queue.empty()) {
-    const std::size_t c = queue.front();
-    queue.pop_front();
-    const int x = int(c % std::size_t(g.width)), y = int(c / std::size_t(g.width));
-    for (int k = 0; k < 4; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!g.inside(nx, ny) || out[g.index(nx, ny)] || !isVoid(g.index(nx, ny))) continue;
-      out[g.index(nx, ny)] = 1;
-      queue.push_back(g.index(nx, ny));
-    }
-  }
+  spread4(g, queue, [&](std::size_t, std::size_t i) {
+    if (out[i] || !isVoid(i)) return false;
+    out[i] = 1;
+    return true;
+  });
   return out;
 }
 
@@ -367,19 +376,11 @@ void restoreLowCeilings(const PlanGrid& g, std::vector<int>& label, const std::v
   std::deque<std::size_t> queue;
   for (std::size_t i = 0; i < label.size(); ++i)
     if (label[i] >= 0) queue.push_back(i);
-  while (!queue.empty()) {
-    const std::size_t c = queue.front();
-    queue.pop_front();
-    const int x = int(c % std::size_t(g.width)), y = int(c / std::size_t(g.width));
-    for (int k = 0; k < 4; ++k) {
-      const int nx = x + kDx[k], ny = y + kDy[k];
-      if (!g.inside(nx, ny)) continue;
-      const std::size_t i = g.index(nx, ny);
-      if (label[i] >= 0 || !floor[i] || !overhead[i] || wall[i]) continue;
-      label[i] = label[c];
-      queue.push_back(i);
-    }
-  }
+  spread4(g, queue, [&](std::size_t from, std::size_t i) {
+    if (label[i] >= 0 || !floor[i] || !overhead[i] || wall[i]) return false;
+    label[i] = label[from];
+    return true;
+  });
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "sim/nav/graph_audit.h"
 
+#include "assets/plan_grid.h"
 #include "assets/room_types.h"
 
 #include <algorithm>
@@ -45,48 +46,37 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
     if (type && type->outdoor) continue;
     Vec2 lo = r.polygon[0], hi = r.polygon[0];
     for (const Vec2& p : r.polygon) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-    const int nx = int(std::ceil((hi.x() - lo.x()) / cell)), ny = int(std::ceil((hi.y() - lo.y()) / cell));
-    std::vector<char> blocked(std::size_t(nx) * std::size_t(ny), 0);
+    const assets::PlanGrid g = assets::PlanGrid::covering(lo, hi, cell, 0);
+    std::vector<std::uint8_t> room(g.size(), 0), blocked(g.size(), 0);
+    assets::fillPolygon(g, r.polygon, room);
     for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
-      const int cat = scene.categoryOfTriangle(t);
-      if (std::find(structural.begin(), structural.end(), cat) != structural.end()) continue;
+      if (std::find(structural.begin(), structural.end(), scene.categoryOfTriangle(t)) != structural.end()) continue;
       const Vec3 a = scene.positions[std::size_t(scene.triangles[t][0])];
       const Vec3 b = scene.positions[std::size_t(scene.triangles[t][1])];
       const Vec3 c = scene.positions[std::size_t(scene.triangles[t][2])];
       const float zlo = std::min({a.z(), b.z(), c.z()}) - r.floor_z, zhi = std::max({a.z(), b.z(), c.z()}) - r.floor_z;
       if (zhi < 0.05f || zlo > 1.8f) continue;
-      const int x0 = std::max(0, int((std::min({a.x(), b.x(), c.x()}) - lo.x()) / cell));
-      const int x1 = std::min(nx - 1, int((std::max({a.x(), b.x(), c.x()}) - lo.x()) / cell));
-      const int y0 = std::max(0, int((std::min({a.y(), b.y(), c.y()}) - lo.y()) / cell));
-      const int y1 = std::min(ny - 1, int((std::max({a.y(), b.y(), c.y()}) - lo.y()) / cell));
-      for (int y = y0; y <= y1; ++y)
-        for (int x = x0; x <= x1; ++x) {
-          const Vec2 p(lo.x() + (x + 0.5f) * cell, lo.y() + (y + 0.5f) * cell);
-          auto side = [&](const Vec3& u, const Vec3& v) {
-            return (v.x() - u.x()) * (p.y() - u.y()) - (v.y() - u.y()) * (p.x() - u.x());
-          };
-          const float s0 = side(a, b), s1 = side(b, c), s2 = side(c, a);
-          if ((s0 >= 0 && s1 >= 0 && s2 >= 0) || (s0 <= 0 && s1 <= 0 && s2 <= 0))
-            blocked[std::size_t(y) * std::size_t(nx) + std::size_t(x)] = 1;
-        }
+      assets::fillPolygon(g, {Vec2(a.x(), a.y()), Vec2(b.x(), b.y()), Vec2(c.x(), c.y())}, blocked);
     }
     std::vector<Vec2> near;  // nodes on this floor
     for (const auto& n : graph.nodes()) {
       const Vec3 f = n.floorPoint();
       if (std::abs(f.z() - r.floor_z) < 0.5f) near.emplace_back(f.x(), f.y());
     }
+    const double cell_area = g.cellArea();
     double area = 0, covered = 0;
-    for (int y = 0; y < ny; ++y)
-      for (int x = 0; x < nx; ++x) {
-        const Vec2 p(lo.x() + (x + 0.5f) * cell, lo.y() + (y + 0.5f) * cell);
-        if (!r.contains(p)) continue;
-        const bool free = !blocked[std::size_t(y) * std::size_t(nx) + std::size_t(x)];
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        const std::size_t i = g.index(x, y);
+        if (!room[i]) continue;
+        const Vec2 p = g.centre(x, y);
+        const bool free = !blocked[i];
         const bool hit = std::any_of(near.begin(), near.end(),
                                      [&](const Vec2& n) { return (n - p).squaredNorm() <= reach * reach; });
-        area += cell * cell;
-        covered += hit ? cell * cell : 0.0;
-        out.free_area += free ? cell * cell : 0.0;
-        out.free_covered_area += free && hit ? cell * cell : 0.0;
+        area += cell_area;
+        covered += hit ? cell_area : 0.0;
+        out.free_area += free ? cell_area : 0.0;
+        out.free_covered_area += free && hit ? cell_area : 0.0;
       }
     out.indoor_area += area;
     out.covered_area += covered;
