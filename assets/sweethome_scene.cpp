@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace emnav::assets {
 namespace {
@@ -63,6 +64,39 @@ Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
   return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation, p.y) * Eigen::AngleAxisf(-p.angle, Vec3::UnitY());
 }
 
+// Writes an OBJ entry and what it needs, the material libraries it names and their texture
+// maps (entries beside it), under `dest` with their names: not the whole folder around it (the
+// catalog's holds 188 files, 4 MB). Returns the OBJ's path.
+fs::path extractObj(const ZipArchive& zip, const std::string& entry, const fs::path& dest) {
+  const auto slash = entry.rfind('/');
+  const std::string dir = slash == std::string::npos ? "" : entry.substr(0, slash + 1);
+  // The names after `key` on the lines of `text` that start with one of `keys` (the last word:
+  // texture maps may carry options before the file name).
+  auto named = [](const std::string& text, std::initializer_list<const char*> keys) {
+    std::vector<std::string> names;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+      std::istringstream words(line);
+      std::string key, word, last;
+      words >> key;
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) continue;
+      while (words >> word) last = word;
+      if (!last.empty()) names.push_back(last);
+    }
+    return names;
+  };
+  fs::path obj = dest / entry.substr(dir.size());
+  if (obj.extension().empty()) obj += ".obj";  // .sh3d content entries ("0", "12") are OBJ text
+  zip.extract(entry, obj);
+  for (const auto& mtl : named(zip.read(entry), {"mtllib"})) {
+    if (!zip.has(dir + mtl)) continue;  // the importer reports a missing library
+    zip.extract(dir + mtl, dest / mtl);
+    for (const auto& tex : named(zip.read(dir + mtl), {"map_Kd", "map_Ka", "map_Ks", "map_d", "map_bump", "bump"}))
+      if (zip.has(dir + tex) && !fs::exists(dest / tex)) zip.extract(dir + tex, dest / tex);
+  }
+  return obj;
+}
+
 // Finds the models a home names, in its own .sh3d first, then in the catalog jar; loads each
 // once.
 class ModelSource {
@@ -88,16 +122,8 @@ class ModelSource {
             (catalog_ ? " (" + catalog_->path().string() + ")" : std::string(" (no catalog jar found)"));
     } else {
       try {
-        const auto slash = entry.rfind('/');
-        const std::string dir = slash == std::string::npos ? "" : entry.substr(0, slash);
-        const fs::path dest = tmp_.path() / std::to_string(folders_.size());
-        auto [f, fresh] = folders_.emplace(zip->path().string() + "!" + dir, dest);
-        if (fresh) zip->extractFolder(dir, f->second);
-        fs::path file = f->second / entry.substr(slash == std::string::npos ? 0 : slash + 1);
-        if (file.extension().empty()) {  // .sh3d content entries ("0", "12") are OBJ text
-          fs::copy_file(file, fs::path(file.string() + ".obj"), fs::copy_options::overwrite_existing);
-          file += ".obj";
-        }
+        // One folder per model: two models' libraries may share a name.
+        const fs::path file = extractObj(*zip, entry, tmp_.path() / std::to_string(cache_.size()));
         ImportOptions io;
         io.up = "z";  // keep the model's own frame: the piece's transform does the rest
         io.load_sidecar = false;
@@ -116,7 +142,6 @@ class ModelSource {
   const ZipArchive* home_;
   const ZipArchive* catalog_;
   TempDir tmp_;
-  std::map<std::string, fs::path> folders_;
   std::map<std::string, std::pair<std::shared_ptr<const Scene>, std::string>> cache_;
 };
 

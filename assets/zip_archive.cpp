@@ -47,18 +47,12 @@ std::string ZipArchive::read(const std::string& entry) const {
   return data;
 }
 
-void ZipArchive::extractFolder(const std::string& dir, const std::filesystem::path& dest) const {
-  const std::string prefix = dir.empty() || dir.back() == '/' ? dir : dir + "/";
-  std::filesystem::create_directories(dest);
-  for (const auto& e : entries_) {
-    if (e.compare(0, prefix.size(), prefix) != 0 || e.size() == prefix.size()) continue;
-    const std::string rest = e.substr(prefix.size());
-    if (rest.find('/') != std::string::npos) continue;
-    std::ofstream out(dest / rest, std::ios::binary);
-    const std::string data = read(e);
-    out.write(data.data(), std::streamsize(data.size()));
-    if (!out) throw Error((dest / rest).string(), "cannot write");
-  }
+void ZipArchive::extract(const std::string& entry, const std::filesystem::path& dest) const {
+  const std::string data = read(entry);
+  std::filesystem::create_directories(dest.parent_path());
+  std::ofstream out(dest, std::ios::binary);
+  out.write(data.data(), std::streamsize(data.size()));
+  if (!out) throw Error(dest.string(), "cannot write");
 }
 
 }  // namespace emnav::assets

@@ -23,9 +23,8 @@ class ZipArchive {
   // The entry's bytes; throws emnav::Error naming the archive and the entry when it is missing
   // or its data is corrupt (a CRC mismatch, a truncated archive).
   std::string read(const std::string& entry) const;
-  // Writes every entry in `dir` of the archive (not its sub-folders) under `dest`, keeping
-  // the names: a model and the materials and textures beside it.
-  void extractFolder(const std::string& dir, const std::filesystem::path& dest) const;
+  // Writes the entry's bytes to `dest` (throws emnav::Error naming the file it cannot write).
+  void extract(const std::string& entry, const std::filesystem::path& dest) const;
 
  private:
   std::filesystem::path path_;
