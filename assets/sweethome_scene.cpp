@@ -3,6 +3,7 @@
 #include "assets/core/error.h"
 #include "assets/furniture_categories.h"
 #include "assets/importer.h"
+#include "assets/name_match.h"
 #include "assets/named_regions.h"
 #include "assets/polygon_tess.h"
 #include "assets/scene_builder.h"
@@ -162,8 +163,10 @@ Eigen::Affine3f fitModel(const Scene& model, const SweetHomePiece& p) {
   return Eigen::Translation3f(0, p.height / 2, 0) * Eigen::Scaling(s) * Eigen::Translation3f(-box.center()) * rotation;
 }
 
+// A name or catalog id mentions `needle` (lower case), ignoring case as name_match.h does
+// (German capitals too: "TÜR").
 bool contains(const std::string& haystack, const char* needle) {
-  return lower(haystack).find(needle) != std::string::npos;
+  return foldName(haystack).find(needle) != std::string::npos;
 }
 
 bool isStair(const SweetHomePiece& p) {
