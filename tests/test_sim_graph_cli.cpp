@@ -128,3 +128,47 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   EXPECT_EQ(run("graph --scene " + glb.string() + " --spacing -1", &out, &err, tmp), 2);
   fs::remove_all(tmp);
 }
+
+// house.json's graph_settings (what `emnav import` writes): `graph` builds with them, a flag
+// wins over them, and a bad entry is a one-line error naming house.json with nothing written.
+TEST(GraphCli, AHouseFoldersGraphSettingsApplyUnlessAFlagIsGiven) {
+  const fs::path tmp = tempDir("settings");
+  fs::create_directories(tmp);
+  const fs::path houses = tmp / "H";
+  ASSERT_EQ(run("gen-houses --count 1 --seed 4 --out " + houses.string(), nullptr, nullptr, tmp), 0);
+  const fs::path dir = houses / "house_000", glb = dir / "house.glb";
+  auto info = readJson(dir / "house.json");
+  ASSERT_FALSE(info.contains("graph_settings"));  // generated houses keep the builder's defaults
+  auto nodes = [&](const std::string& flags, const std::string& name, std::string* out) {
+    std::string err;
+    EXPECT_EQ(run("graph --scene " + glb.string() + " --out " + (tmp / name).string() + flags, out, &err, tmp), 0)
+        << err;
+    return int(readJson(tmp / name / "house_000_connectivity.json").size());
+  };
+  std::string out;
+  const int plain = nodes("", "plain", &out);
+  EXPECT_EQ(out.find("graph settings from"), std::string::npos) << out;
+  EXPECT_FLOAT_EQ(readJson(tmp / "plain" / "config.json")["options"]["cover_ratio"].get<float>(), 0.7f);
+
+  info["graph_settings"] = {{"cover_ratio", 0.44}};
+  writeJsonAtomic(dir / "house.json", info);
+  const int dense = nodes("", "dense", &out);
+  EXPECT_NE(out.find("graph settings from " + (dir / "house.json").string() + ": cover_ratio 0.44"), std::string::npos)
+      << out;
+  EXPECT_FLOAT_EQ(readJson(tmp / "dense" / "config.json")["options"]["cover_ratio"].get<float>(), 0.44f);
+  EXPECT_GT(dense, plain);  // every spot within 0.99 m of walking of a node instead of 1.58 m
+  EXPECT_EQ(nodes(" --cover-ratio 0.7", "flag", &out), plain);
+  EXPECT_FLOAT_EQ(readJson(tmp / "flag" / "config.json")["options"]["cover_ratio"].get<float>(), 0.7f);
+
+  for (const nlohmann::json& bad : {nlohmann::json{{"cover_ratio", 5.0}}, nlohmann::json{{"coverratio", 0.5}},
+                                    nlohmann::json{{"cover_ratio", "dense"}}}) {
+    info["graph_settings"] = bad;
+    writeJsonAtomic(dir / "house.json", info);
+    std::string err;
+    EXPECT_EQ(run("graph --scene " + glb.string() + " --out " + (tmp / "bad").string(), &out, &err, tmp), 1) << bad;
+    EXPECT_EQ(lines(err), 1) << err;
+    EXPECT_NE(err.find((dir / "house.json").string()), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(tmp / "bad"));
+  }
+  fs::remove_all(tmp);
+}

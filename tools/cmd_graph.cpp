@@ -11,6 +11,7 @@
 #include "sim/episodes/task_house_io.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_builder.h"
+#include "sim/nav/house_graph_settings.h"
 #include "sim/rollout/graph_image.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -32,6 +33,7 @@ struct GraphOptions {
   std::string scene, stats, out = "graphs", scan, up = "auto";
   float scale = 1.0f;
   sim::GraphBuilderConfig cfg;
+  std::set<std::string> given;  // graph settings given as flags (they win over house.json's)
   bool image = true;
 };
 
@@ -82,6 +84,13 @@ void runBuild(GraphOptions& o) {
   progress.setStatus("import");
   const assets::Scene scene = assets::loadScene(o.scene, io);
   if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? sim::scanNameOfMesh(o.scene) : o.scan;
+  const auto house_settings = sim::applyHouseGraphSettings(o.scene, o.cfg, o.given);
+  if (!house_settings.empty()) {
+    std::string list;
+    for (const auto& s : house_settings) list += (list.empty() ? "" : ", ") + s;
+    std::printf("graph settings from %s: %s (flags override them)\n",
+                (fs::path(o.scene).parent_path() / "house.json").string().c_str(), list.c_str());
+  }
   progress.tick();
   progress.setStatus(sim::kGraphStages[0]);
   sim::GraphBuildReport rep;
@@ -161,6 +170,8 @@ void addGraphCommand(CLI::App& app) {
   cmd->add_flag("!--no-image", o->image, "do not draw <scan>_graph.png");
   cmd->callback([o, cmd] {
     if (o->stats.empty() && o->scene.empty()) throw CLI::RequiredError("--scene or --stats");
+    for (const auto& [flag, key] : {std::pair{"--cover-ratio", "cover_ratio"}, {"--spacing", "spacing"}})
+      if (cmd->count(flag)) o->given.insert(key);
     if (!o->stats.empty())
       runStats(*o);
     else

@@ -21,6 +21,7 @@
 #include "render/image_io.h"
 #include "render/plan_view.h"
 #include "sim/episodes/task_house_io.h"
+#include "sim/nav/house_graph_settings.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/import_rooms.h"
@@ -130,6 +131,7 @@ void runImport(const ImportCmdOptions& o) {
                          {"levels", std::max<std::size_t>(1, levels.size())},
                          {"footprint", {lo.x(), lo.y(), hi.x(), hi.y()}},
                          {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
+                         {"graph_settings", sim::importedHouseGraphSettings()},
                          {"warnings", warnings}};
   if (!levels_info.is_null()) info["level_list"] = levels_info;
   if (!sh3d_info.is_null()) info["sweet_home_3d"] = sh3d_info;

@@ -5,6 +5,7 @@
 #include "assets/importer.h"
 #include "assets/semantics.h"
 #include "sim/nav/graph_builder.h"
+#include "sim/nav/house_graph_settings.h"
 #include "sim/tasks/task_json.h"
 
 #include <algorithm>
@@ -127,6 +128,7 @@ LoadedHouse loadTaskHouse(const HouseRef& ref, const fs::path& houses_dir, const
   if (!h.graph) {
     GraphBuilderConfig gc;
     gc.scan = ref.scan;
+    applyHouseGraphSettings(mesh, gc);
     h.graph = std::make_shared<const NavGraph>(buildNavGraph(*scene, gc));
     out.sidecar = makeSidecar(*scene, gc);
     out.built = true;

@@ -1,0 +1,32 @@
+// Graph settings a house folder asks for: house.json's "graph_settings" (written by `emnav
+// import`), applied wherever a command builds the graph of DIR/NAME/house.glb (`emnav graph`,
+// gen-tasks' fallback when no graph exists). Flags the user gave win over them.
+//
+// Why imported homes ask for denser nodes than generated ones: at the builder's cover_ratio
+// 0.7 (1.6 m of walking from any spot to a node; generated houses keep it, for their
+// Matterport-like degree) 74.9-90.3 % of the 9 Sweet Home 3D example homes' free floor is
+// within 1 m of a node; at 0.44 (0.99 m) 91.1-97.5 % is (`emnav audit`, README "Real homes").
+// Real homes' rooms are larger and more open than generated ones, so the same ratio leaves
+// counters, corners and open-plan ends without a node an instruction could stop at.
+#pragma once
+
+#include "sim/nav/graph_builder.h"
+
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace emnav::sim {
+
+// What `emnav import` writes into house.json as "graph_settings".
+nlohmann::json importedHouseGraphSettings();
+
+// Applies the "graph_settings" of the house.json beside `mesh` (when the mesh is a house
+// folder's house.glb and the file has them) to cfg, except the keys in `keep`. Returns the
+// settings applied as "key value" strings (empty when none). Unknown keys or wrong types
+// throw Error naming house.json.
+std::vector<std::string> applyHouseGraphSettings(const std::filesystem::path& mesh, GraphBuilderConfig& cfg,
+                                                 const std::set<std::string>& keep = {});
+
+}  // namespace emnav::sim
