@@ -37,7 +37,8 @@ Observation GraphEnvironment::reset(const Episode& e) {
   path_.clear(), goals_.clear();
   for (const auto& v : task_->path) path_.push_back(graph_->index(v));
   for (const auto& v : task_->goal_region) goals_.push_back(graph_->index(v));
-  if (goals_.empty() && !path_.empty()) goals_.push_back(path_.back());
+  if ((goals_.empty() || (task_->kind == sim::TaskKind::kNDH && set_->ndh_reward_location)) && !path_.empty())
+    goals_ = {path_.back()};
   if (goals_.empty()) throw Error("task " + task_->id, "no goal (empty path and goal region)");
   node_ = graph_->index(task_->start);
   heading_ = float(task_->heading);

@@ -4,7 +4,8 @@
 // plain Observation: 36 views (feature + orientation relative to the agent's heading), stop
 // (stay) + navigable neighbours sorted by angular distance, the teacher action and the
 // shaped reward (VLN: reduction of the distance to the goal, NDH: to the nearest goal-region
-// node; +1 for stopping within success_distance).
+// node, or to the reference path's end with ndh_reward_location; +1 for stopping within
+// success_distance).
 #pragma once
 
 #include "agent/env_interface.h"
@@ -28,6 +29,10 @@ struct GraphTaskSet {
   // Optional, for --finetune-vision: observations then also carry the viewpoint's 36 images.
   std::shared_ptr<const ViewImages> images;
   double success_distance = 3.0;
+  // NDH's shaped reward (and its stop bonus) by the distance to the reference path's last
+  // viewpoint, the exact spot the supervision ends at (CVDN's original reward), instead of to
+  // the nearest viewpoint of the goal room (`--ndh-reward location|room`).
+  bool ndh_reward_location = false;
   int featureDim() const { return features->dim() + 4; }
 };
 

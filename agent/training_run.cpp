@@ -55,6 +55,8 @@ void validate(const RunSpec& s, const std::string& where) {
   if (s.ndh_supervision != "trusted" && s.ndh_supervision != "goal")
     throw Error(where,
                 "ndh_supervision (--ndh-supervision): expected trusted or goal, got '" + s.ndh_supervision + "'");
+  if (s.ndh_reward != "room" && s.ndh_reward != "location")
+    throw Error(where, "ndh_reward (--ndh-reward): expected room or location, got '" + s.ndh_reward + "'");
   if (s.iterations < 0) throw Error(where, "iterations must be >= 0");
   if (s.eval_every < 0 || s.checkpoint_every < 0 || s.log_every < 0)
     throw Error(where, "eval_every, checkpoint_every and log_every must be >= 0");
@@ -283,6 +285,7 @@ RunWorld loadWorld(const RunSpec& spec, bool with_train, const std::vector<std::
   }
   w.set->graphs = w.graphs;
   w.set->features = features;
+  w.set->ndh_reward_location = spec.ndh_reward == "location";
   for (auto* group : {&w.train, &w.eval})
     for (auto& s : *group) {
       s.offset = std::int64_t(w.set->tasks.size());

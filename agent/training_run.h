@@ -49,6 +49,9 @@ struct RunSpec {
   // planner's 5-edge segment, else that segment) or "goal" (to the goal room, sim/task.h
   // useGoalRoomPaths). Evaluation always scores against the planner path and the goal room.
   std::string ndh_supervision = "trusted";
+  // NDH's reward: "room" (distance to the nearest goal-room viewpoint) or "location" (to the
+  // reference path's end, GraphTaskSet::ndh_reward_location).
+  std::string ndh_reward = "room";
   // The agent reads the dialog turns newest first (agent/task_episodes.h TextOptions).
   bool ndh_newest_first = false;
   double vln_fraction = -1;  // with total_paths > 0: the fixed-size mixture study
@@ -90,6 +93,11 @@ void visitFields(V& v, RunSpec& s) {
          "player's path past it) or goal (the player's path when it ends in the goal room, else "
          "the shortest path there)")
         .choices({"trusted", "goal"}));
+  v("ndh_reward", s.ndh_reward,
+    Flag("--ndh-reward",
+         "NDH's shaped reward: room (distance to the goal room's nearest viewpoint) or location (to the "
+         "end of the reference path, the exact spot its supervision ends at)")
+        .choices({"room", "location"}));
   v("ndh_newest_first", s.ndh_newest_first,
     Flag("--ndh-newest-first",
          "read the dialog turns newest first, so the latest answer follows the target whatever "

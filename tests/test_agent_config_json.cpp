@@ -38,6 +38,7 @@ constexpr const char* kDefaultRunSpec = R"json({
   "max_tokens": 160,
   "ndh_inputs": "all",
   "ndh_newest_first": false,
+  "ndh_reward": "room",
   "ndh_supervision": "trusted",
   "progress": true,
   "task_names": [
@@ -109,6 +110,7 @@ constexpr const char* kNonDefaultRunSpec = R"json({
   "max_tokens": 80,
   "ndh_inputs": "t0,ai",
   "ndh_newest_first": true,
+  "ndh_reward": "location",
   "ndh_supervision": "goal",
   "progress": false,
   "task_names": [
@@ -273,6 +275,7 @@ RunSpec nonDefaultSpec() {
   s.task_names = {"ndh"};
   s.ndh_inputs = "t0,ai";
   s.ndh_supervision = "goal";
+  s.ndh_reward = "location";
   s.ndh_newest_first = true;
   s.vln_fraction = 0.4;
   s.total_paths = 500;

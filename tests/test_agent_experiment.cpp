@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <set>
 
 using namespace emnav::agent;
 
@@ -80,11 +81,29 @@ TEST(AgentExperiment, SameSettingsNameTheSameRunFolderAndPlansShareThem) {
             configurationKey({"--env-loss", "none", "--task", "vln,ndh"}));
   EXPECT_EQ(configurationKey({"--task", "vln,ndh", "--env-loss", "none", "--separate-encoders"}),
             "env-loss=none_separate-encoders_task=vln+ndh");
-  // table1 and env share ST-RCM and ST-RCM + EnvAg; `paper` lists each configuration once.
+  // Plans share configurations (table1 and env: ST-RCM and ST-RCM + EnvAg; ndh-inputs and
+  // encoders: MT-RCM + EnvAg with each input); `paper` lists each configuration once: 6 of
+  // table1, 2 more of env, 6 of ndh-inputs (t0,ai is table1's), 4 of encoders, 2 of reward,
+  // 7 of fixed-paths.
   const Plan& paper = planNamed("paper");
-  EXPECT_EQ(paper.configurations.size(), 8u);
-  for (const auto& c : planNamed("env").configurations)
-    EXPECT_NE(std::find(paper.configurations.begin(), paper.configurations.end(), c), paper.configurations.end());
+  EXPECT_EQ(paper.configurations.size(), 27u);
+  EXPECT_EQ(std::set<std::string>(paper.configurations.begin(), paper.configurations.end()).size(), 27u);
+  std::set<std::string> keys;
+  for (const auto& c : configurations()) keys.insert(configurationKey(c.flags));
+  EXPECT_EQ(keys.size(), configurations().size());  // no two configurations train the same thing
+  for (const auto& p : plans())
+    for (const auto& c : p.configurations) {
+      EXPECT_NE(std::find(paper.configurations.begin(), paper.configurations.end(), c), paper.configurations.end())
+          << c;
+      configurationNamed(c);  // every name a plan lists exists
+    }
+  EXPECT_EQ(configurationKey(configurationNamed("mt-envag-vln0.1").flags),
+            "env-loss=agnostic_task=vln+ndh_total-paths=2000_vln-fraction=0.1");
+  EXPECT_EQ(configurationKey(configurationNamed("mt-envag-sep-t0aiqi").flags),
+            "env-loss=agnostic_ndh-inputs=t0+ai+qi_separate-encoders_task=vln+ndh");
+  std::set<int> decided;
+  for (const auto& id : paper.claims) decided.insert(id);
+  EXPECT_EQ(decided, (std::set<int>{1, 2, 3, 4, 5, 6, 7, 8}));
   for (const auto& p : plans())
     for (int id : p.claims)
       for (const auto& c : claims())

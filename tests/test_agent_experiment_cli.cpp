@@ -73,7 +73,14 @@ TEST(ExperimentCli, TrainsResumesSkipsRefusesAndTablesComeFromResults) {
   EXPECT_TRUE(selected == 2 || selected == 4) << selected;
   const std::string csv = emnav::readFile(dir / "results.csv");
 
-  // Finished: nothing trains, every evaluation is reused, same results.
+  // Finished: nothing trains, every evaluation is reused, same results. One run's record is
+  // from before a setting existed (ndh_reward, added later at its default "room"): still done.
+  {
+    auto record = emnav::readJson(mt / "experiment.json");
+    ASSERT_EQ(record["settings"]["ndh_reward"], "room");
+    record["settings"].erase("ndh_reward");
+    emnav::writeJsonAtomic(mt / "experiment.json", record);
+  }
   ASSERT_EQ(run(args + " --batch-size 8", &out), 0) << out;
   EXPECT_EQ(count(out, "  done "), 12) << out;
   EXPECT_EQ(count(out, "training "), 0) << out;

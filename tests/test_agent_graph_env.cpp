@@ -161,6 +161,39 @@ TEST(AgentGraphEnv, OffPathTeacherAndNdhRegionReward) {
   EXPECT_EQ(r.reward, 0.0f);
 }
 
+// --ndh-reward location: the reward and the stop bonus follow the reference path's end (B)
+// instead of the goal room (C); walking on into the room is then a loss.
+TEST(AgentGraphEnv, NdhRewardByLocationFollowsThePathsEnd) {
+  for (const bool location : {false, true}) {
+    Fixture f;
+    f.set->success_distance = 1.0;
+    f.set->ndh_reward_location = location;
+    f.set->tasks[1].path = {"D", "B"};  // the supervision stops short of the goal room {C}
+    GraphEnvironment env(f.set);
+    Episode e;
+    e.key = 1;
+    env.reset(e);
+    auto r = env.step(1);  // D -> B: 4 -> 2 m from C, 2 -> 0 m from B
+    EXPECT_NEAR(r.reward, 2.0f, 1e-5);
+    int to_c = -1;
+    for (int k = 1; k < r.observation.num_candidates; ++k)
+      if (r.observation.candidates[std::size_t(k * (kD + 4))] == featureValue(1, 12, 0)) to_c = k;
+    ASSERT_GE(to_c, 1);
+    r = env.step(to_c);  // B -> C
+    EXPECT_NEAR(r.reward, location ? -2.0f : 2.0f, 1e-5) << location;
+    r = env.step(0);  // stop at C: in the room, 2 m from B
+    EXPECT_EQ(r.reward, location ? 0.0f : 1.0f) << location;
+  }
+  // The VLN episode is unchanged by the NDH setting.
+  Fixture f;
+  f.set->ndh_reward_location = true;
+  GraphEnvironment env(f.set);
+  Episode e;
+  e.key = 0;
+  env.reset(e);
+  EXPECT_NEAR(env.step(1).reward, 2.0f, 1e-5);
+}
+
 TEST(AgentGraphEnv, EpisodesFromTasks) {
   Fixture f;
   Vocabulary vocab({"walk", "forward", "<TAR>", "bed", "go"});

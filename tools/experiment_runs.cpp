@@ -90,7 +90,11 @@ RunState runState(const ExperimentRun& r) {
       throw Error(r.dir.string(), "holds a training run that `emnav experiment` did not start (no experiment.json)");
     return RunState::kNew;
   }
-  const nlohmann::json was = readJson(recordFile(r));
+  nlohmann::json was = readJson(recordFile(r));
+  // Read through RunSpec, so that a setting added to emnav after the run started counts as its
+  // default: the behaviour the run trained with.
+  if (was.contains("settings"))
+    was["settings"] = agent::toJson(agent::runSpecFromJson(was["settings"], recordFile(r).string()));
   const std::string diff = firstDifference(was, record(r));
   if (!diff.empty())
     throw Error(r.dir.string(), "refusing to resume: its " + diff + " (remove the folder to train it again)");

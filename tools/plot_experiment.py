@@ -4,10 +4,12 @@ Debian's python3-matplotlib: run it with /usr/bin/python3 (the python3 first on 
 Debian's packages).
   DIR/plots/gap.png              per strategy: val_seen vs test (VLN SR, NDH progress), mean over seeds
   DIR/plots/learning_curves.png  val_unseen per evaluation, per configuration, seeds as thin lines
+  DIR/plots/vln_fraction.png     fixed-paths runs: NDH progress (test, val_unseen) against the VLN fraction
 Usage: /usr/bin/python3 tools/plot_experiment.py DIR"""
 import csv
 import json
 import os
+import re
 import sys
 from collections import defaultdict
 
@@ -73,7 +75,31 @@ def main(d):
             ax.legend(fontsize=7)
     fig.tight_layout()
     fig.savefig(os.path.join(out, "learning_curves.png"), dpi=100)
-    print("wrote %s/{gap,learning_curves}.png" % out)
+    written = ["gap", "learning_curves"]
+    # NDH progress against the VLN fraction (the fixed-paths plan's runs: vln-fraction=F in the run name).
+    by_fraction = defaultdict(list)  # (split, fraction) -> per-seed progress
+    for r in rows:
+        m = re.search(r"vln-fraction=([0-9.]+)", r["run"])
+        if m and r["agent"] == "agent" and r["house"] == "*" and r["task"] == "ndh" and r["progress"]:
+            by_fraction[(r["split"], float(m.group(1)))].append(float(r["progress"]))
+    if by_fraction:
+        fig, ax = plt.subplots(figsize=(6, 4))
+        for split in ["val_unseen", "test"]:
+            xs = sorted(f for (s, f) in by_fraction if s == split)
+            if not xs:
+                continue
+            means = [sum(by_fraction[(split, f)]) / len(by_fraction[(split, f)]) for f in xs]
+            line, = ax.plot(xs, means, marker="o", label=split)
+            for f in xs:
+                ax.plot([f] * len(by_fraction[(split, f)]), by_fraction[(split, f)], ".", color=line.get_color(), ms=3)
+        ax.set_xlabel("VLN fraction of the training paths")
+        ax.set_ylabel("NDH progress (m)")
+        ax.set_title("Fixed number of paths: NDH progress vs VLN fraction")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "vln_fraction.png"), dpi=100)
+        written.append("vln_fraction")
+    print("wrote %s/{%s}.png" % (out, ",".join(written)))
     return 0
 
 

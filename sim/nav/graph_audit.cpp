@@ -4,8 +4,10 @@
 #include "assets/room_types.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace emnav::sim {
@@ -29,6 +31,52 @@ bool segmentHits(const Vec3& p, const Vec3& q, const Vec3& a, const Vec3& b, con
   const float t = inv * e2.dot(qv);
   return t > 0 && t < 1;
 }
+
+// The floor under a sloped edge (a stair's): the scene's upward-facing triangles but walls'
+// (one does not walk on a wall's top), bucketed on a plan grid so that a lookup tests only the
+// few over its cell.
+class FloorHeights {
+ public:
+  explicit FloorHeights(const assets::Scene& scene) {
+    const int wall = scene.categoryId("wall");
+    for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+      if (wall >= 0 && scene.categoryOfTriangle(t) == wall) continue;
+      const Vec3 &a = scene.positions[std::size_t(scene.triangles[t][0])],
+                 &b = scene.positions[std::size_t(scene.triangles[t][1])],
+                 &c = scene.positions[std::size_t(scene.triangles[t][2])];
+      const Vec3 n = (b - a).cross(c - a);
+      if (n.norm() < 1e-9f || n.z() < 0.8f * n.norm()) continue;  // within 37 degrees of level
+      const int id = int(tris_.size());
+      tris_.push_back({a, b, c});
+      for (int x = key(std::min({a.x(), b.x(), c.x()})); x <= key(std::max({a.x(), b.x(), c.x()})); ++x)
+        for (int y = key(std::min({a.y(), b.y(), c.y()})); y <= key(std::max({a.y(), b.y(), c.y()})); ++y)
+          cells_[{x, y}].push_back(id);
+    }
+  }
+  // The highest surface over (x, y) between heights lo and hi, if any.
+  std::optional<float> highest(float x, float y, float lo, float hi) const {
+    const auto it = cells_.find({key(x), key(y)});
+    if (it == cells_.end()) return std::nullopt;
+    std::optional<float> best;
+    for (int id : it->second) {
+      const auto& [a, b, c] = tris_[std::size_t(id)];
+      const float d = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+      if (std::abs(d) < 1e-12f) continue;
+      const float u = ((x - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (y - a.y())) / d,
+                  v = ((b.x() - a.x()) * (y - a.y()) - (x - a.x()) * (b.y() - a.y())) / d;
+      if (u < 0 || v < 0 || u + v > 1) continue;
+      const float h = a.z() + u * (b.z() - a.z()) + v * (c.z() - a.z());
+      if (h >= lo && h <= hi && (!best || h > *best)) best = h;
+    }
+    return best;
+  }
+
+ private:
+  static constexpr float kCell = 0.5f;
+  static int key(float v) { return int(std::floor(v / kCell)); }
+  std::vector<std::array<Vec3, 3>> tris_;
+  std::map<std::pair<int, int>, std::vector<int>> cells_;
+};
 
 }  // namespace
 
@@ -100,15 +148,39 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
     walls.push_back(w);
   }
   out.wall_triangles = walls.size();
+  const FloorHeights floors(scene);
   for (const auto& e : graph.edges()) {
     ++out.edges_checked;
+    // The floor along the edge: its ends' on a level edge; on a sloped one (a stair) walked
+    // from its first end every 10 cm, each step onto the highest surface at most a riser
+    // (0.4 m) above the last one and at most 1 m below it, since a chord of a winding stair
+    // runs up to half a metre off the treads under it. A walk that does not arrive within
+    // 0.3 m of the other end's floor (a gap in the treads) falls back to the straight line.
+    const Vec3 fa = graph.node(e.a).floorPoint(), fb = graph.node(e.b).floorPoint();
+    std::vector<Vec3> floor = {fa, fb};
+    if (std::abs(fa.z() - fb.z()) > 0.05f) {
+      const int n = std::max(1, int(std::ceil((fb - fa).head<2>().norm() / 0.1f)));
+      std::vector<Vec3> walk = {fa};
+      for (int k = 1; k < n; ++k) {
+        Vec3 p = fa + (fb - fa) * (float(k) / float(n));
+        p.z() = floors.highest(p.x(), p.y(), walk.back().z() - 1.0f, walk.back().z() + 0.4f).value_or(p.z());
+        walk.push_back(p);
+      }
+      if (std::abs(walk.back().z() - fb.z()) <= 0.3f) {
+        walk.push_back(fb);
+        floor = std::move(walk);
+      }
+    }
     for (float h : {0.3f, 1.0f, 1.5f}) {
-      const Vec3 p = graph.node(e.a).floorPoint() + Vec3(0, 0, h), q = graph.node(e.b).floorPoint() + Vec3(0, 0, h);
-      const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
-      const bool hit = std::any_of(walls.begin(), walls.end(), [&](const Tri& w) {
-        return (w.box.min.array() <= hi.array()).all() && (lo.array() <= w.box.max.array()).all() &&
-               segmentHits(p, q, w.a, w.b, w.c);
-      });
+      bool hit = false;
+      for (std::size_t k = 0; k + 1 < floor.size() && !hit; ++k) {
+        const Vec3 p = floor[k] + Vec3(0, 0, h), q = floor[k + 1] + Vec3(0, 0, h);
+        const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+        hit = std::any_of(walls.begin(), walls.end(), [&](const Tri& w) {
+          return (w.box.min.array() <= hi.array()).all() && (lo.array() <= w.box.max.array()).all() &&
+                 segmentHits(p, q, w.a, w.b, w.c);
+        });
+      }
       if (hit) {
         out.crossings.push_back({e.a, e.b, h});
         break;

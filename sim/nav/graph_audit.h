@@ -3,9 +3,12 @@
 //              of a node on the same floor, on a 10 cm raster of the room polygons: of all of
 //              it, and of its free part (no furniture over it below 1.8 m: the floor a
 //              person can stand on);
-//   walls      every edge as straight segments 0.3, 1.0 and 1.5 m above the floor under its
-//              ends, intersected with the triangles of the scene's "wall" objects (door and
-//              window openings have no wall triangles, so they are excepted by construction);
+//   walls      every edge as segments 0.3, 1.0 and 1.5 m above the floor, intersected with the
+//              triangles of the scene's "wall" objects (door and window openings have no wall
+//              triangles, so they are excepted by construction). The floor: under the edge's
+//              ends for a level edge; for a sloped one (a stair) the upward-facing surfaces
+//              under it, walked every 10 cm from one end (a chord of a curved stair runs up to
+//              half a metre off the treads under it), else the line between the ends;
 //   components each with its nodes, the levels and rooms it reaches, and for every one but
 //              the largest a reason it is an island.
 #pragma once
