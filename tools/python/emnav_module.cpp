@@ -1,10 +1,12 @@
-// The `emnav` Python module, first part: nav graphs in the Matterport connectivity format,
-// their shortest paths and geodesic distances (the C++ NavGraph's, so the numbers equal
-// the ones `emnav eval` uses). Like `MatterSim`, it links no LibTorch. emnav's bad-input
-// errors (emnav::Error, one line) become ValueError.
+// The `emnav` Python module: nav graphs in the Matterport connectivity format, their shortest
+// paths and geodesic distances (the C++ NavGraph's, so the numbers equal the ones `emnav eval`
+// uses); scenes, rendering and graph extraction (emnav_scene_bindings.cpp); task files and
+// metrics (emnav_eval_bindings.cpp). Like `MatterSim`, it links no LibTorch. emnav's
+// bad-input errors (emnav::Error, one line) become ValueError.
 #include "assets/core/error.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/nav_graph.h"
+#include "tools/python/emnav_bindings.h"
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -14,9 +16,8 @@
 #include <map>
 
 namespace py = pybind11;
+using emnav::python::GraphPtr;
 using emnav::sim::NavGraph;
-// pybind11 holders are non-const; the module never mutates a graph.
-using GraphPtr = std::shared_ptr<NavGraph>;
 
 namespace {
 
@@ -25,7 +26,7 @@ py::object distanceOrNone(float d) { return std::isfinite(d) ? py::object(py::fl
 }  // namespace
 
 PYBIND11_MODULE(emnav, m) {
-  m.doc() = "emnav: nav graphs, shortest paths and distances";
+  m.doc() = "emnav: scenes, rendering, nav graphs, shortest paths, task files and metrics";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -91,4 +92,6 @@ PYBIND11_MODULE(emnav, m) {
       },
       py::arg("dir"), py::arg("scans") = std::vector<std::string>{},
       "every <scan>_connectivity.json in dir (or only `scans`), by scan", py::call_guard<py::gil_scoped_release>());
+  emnav::python::bindScenes(m);
+  emnav::python::bindEval(m);
 }
