@@ -48,4 +48,10 @@ if(TARGET MatterSim)
            COMMAND ${EMNAV_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tools/python/tests)
   set_tests_properties(python_modules PROPERTIES TIMEOUT 600 ENVIRONMENT
     "PYTHONPATH=$<TARGET_FILE_DIR:MatterSim>;EMNAV_BINARY=$<TARGET_FILE:emnav>;EMNAV_SHARED_DATA=${PROJECT_SOURCE_DIR}/../shared/data")
+  # `pip install --no-build-isolation .` (pyproject.toml, tools/python/setup.py) into a venv,
+  # reusing this build.
+  add_test(NAME python_pip_install
+           COMMAND bash ${PROJECT_SOURCE_DIR}/tools/python/tests/pip_install_check.sh ${EMNAV_PYTHON}
+                   ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+  set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600)
 endif()

@@ -20,6 +20,8 @@ pkgs=(
   python3-matplotlib
   # the Python modules (tools/python/: pybind11, built against Debian's python3 and numpy)
   pybind11-dev python3-dev python3-numpy
+  # `pip install --no-build-isolation .` (pyproject.toml: setuptools driving CMake), into a venv
+  python3-pip python3-setuptools python3-venv
 )
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
