@@ -99,5 +99,8 @@ PYBIND11_MODULE(MatterSim, m) {
           "makeAction", [](MatterSimulator& s, int index, double h, double e) { s.makeAction({index}, {h}, {e}); },
           py::call_guard<py::gil_scoped_release>())
       .def(
-          "getState", [](MatterSimulator& s) { return s.copyStates(); }, py::call_guard<py::gil_scoped_release>());
+          "getState", [](MatterSimulator& s) { return s.copyStates(); }, py::call_guard<py::gil_scoped_release>())
+      // Not MatterSim's: tools/python/bench_mattersim.py's loop in C++, its baseline.
+      .def("_benchmarkLoop", &MatterSimulator::benchmarkLoop, py::arg("seconds"), py::arg("seed") = 1u,
+           py::call_guard<py::gil_scoped_release>());
 }

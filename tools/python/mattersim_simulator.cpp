@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <fstream>
+#include <random>
 #include <stdexcept>
 
 namespace emnav::python {
@@ -147,6 +149,27 @@ void MatterSimulator::makeAction(const std::vector<int>& indices, const std::vec
                                   " navigable locations)");
   s.makeAction(indices, std::vector<float>(headings.begin(), headings.end()),
                std::vector<float>(elevations.begin(), elevations.end()));
+}
+
+double MatterSimulator::benchmarkLoop(double seconds, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::vector<sim::SimState> states = copyStates();
+  const auto n = static_cast<std::size_t>(batch_);
+  std::vector<int> idx(n);
+  std::vector<double> heading(n), elevation(n, 0.0);
+  std::size_t steps = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+  while (elapsed() < seconds) {
+    for (std::size_t i = 0; i < states.size(); ++i) {
+      idx[i] = std::uniform_int_distribution<int>(0, int(states[i].navigableLocations.size()) - 1)(rng);
+      heading[i] = idx[i] == 0 ? 1.0 : 0.0;
+    }
+    makeAction(idx, heading, elevation);
+    states = copyStates();
+    steps += std::size_t(batch_);
+  }
+  return double(steps) / elapsed();
 }
 
 const std::vector<sim::SimState>& MatterSimulator::getState() {

@@ -52,6 +52,10 @@ class MatterSimulator {
   // the excluded viewpoints the graph drops.
   std::vector<sim::SimState> copyStates();
   int batchSize() const { return batch_; }
+  // The loop of tools/python/bench_mattersim.py, in C++, for its speed table: per episode a
+  // random navigable location (a right turn when only "stay" is offered), makeAction, then a
+  // copy of the states (as Python's getState), for `seconds`. Returns agent-steps per second.
+  double benchmarkLoop(double seconds, unsigned seed);
 
  private:
   sim::Simulator& live(const char* call);
