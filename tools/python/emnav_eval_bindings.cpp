@@ -1,4 +1,4 @@
-// `emnav.load_tasks` and `emnav.evaluate`: the task readers and metrics `emnav eval` runs, so a
+// `emnav.load_features`, `emnav.load_tasks` and `emnav.evaluate`: the task readers and metrics `emnav eval` runs, so a
 // Python caller gets the same numbers (PL, NE, SR, SPL, CLS, nDTW, NDH goal progress, ...).
 #include "assets/core/error.h"
 #include "sim/eval/baseline.h"
@@ -11,6 +11,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <fstream>
 #include <optional>
 #include <set>
 
@@ -22,9 +23,42 @@ namespace {
 // nlohmann::json to Python objects, through Python's json module (reports are small).
 py::object toPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
 
+// emnav's feature file (agent/feature_file.h) as numpy reads it: the header's shape and offset
+// for a read-only memmap, and the (scan, viewpoint) of each row.
+py::tuple loadFeatures(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path.string(), "cannot open");
+  std::uint64_t n = 0;
+  in.read(reinterpret_cast<char*>(&n), 8);
+  const auto size = std::filesystem::file_size(path);
+  if (!in || n == 0 || n > size) throw Error(path.string(), "not an emnav feature file (no header)");
+  std::string text(n, '\0');
+  in.read(text.data(), std::streamsize(n));
+  nlohmann::json h;
+  try {
+    h = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    throw Error(path.string(), "not an emnav feature file (its header is not JSON)");
+  }
+  if (h.value("format", "") != "emnav-features" || h.value("dtype", "") != "float32" || !h.contains("shape") ||
+      h["shape"].size() != 3 || !h.contains("offset") || !h.contains("index"))
+    throw Error(path.string(), "not an emnav feature file (format, dtype, shape, offset or index missing)");
+  const auto shape = h["shape"].get<std::vector<std::uint64_t>>();
+  const auto offset = h["offset"].get<std::uint64_t>();
+  if (offset + shape[0] * shape[1] * shape[2] * 4 != size || h["index"].size() != shape[0])
+    throw Error(path.string(), "truncated or inconsistent: the header's shape does not match the file's size");
+  const py::object memmap = py::module_::import("numpy").attr("memmap")(
+      path.string(), py::arg("dtype") = "<f4", py::arg("mode") = "r", py::arg("offset") = offset,
+      py::arg("shape") = py::make_tuple(shape[0], shape[1], shape[2]));
+  return py::make_tuple(memmap, h["index"].get<std::vector<std::pair<std::string, std::string>>>());
+}
+
 }  // namespace
 
 void bindEval(py::module_& m) {
+  m.def("load_features", &loadFeatures, py::arg("path"),
+        "an `emnav features` file as (numpy memmap N x 36 x D float32, read-only; [(scan, viewpoint)] of each "
+        "row)");
   m.def(
       "load_tasks",
       [](const std::filesystem::path& file, const std::string& ndh_path) {

@@ -1,4 +1,4 @@
-"""Builds the MatterSim and emnav extension modules with the project's CMake build and packs
+"""Builds the MatterSim, emnav and emnav_agent extension modules with the project's CMake build and packs
 them into a wheel (pip install --no-build-isolation . from the repository root).
 The CMake build folder is build-python/ at the root, or EMNAV_CMAKE_BUILD_DIR (an existing
 build, e.g. tools/test.sh's build/, is reused as it is: only the two module targets are built)."""
@@ -46,7 +46,8 @@ setup(
                 "and a MatterSim-compatible Simulator",
     python_requires=">=3.9",
     install_requires=["numpy"],
-    ext_modules=[CMakeExtension("MatterSim", "MatterSim"), CMakeExtension("emnav", "emnav_python")],
+    ext_modules=[CMakeExtension("MatterSim", "MatterSim"), CMakeExtension("emnav", "emnav_python"),
+                 CMakeExtension("emnav_agent", "emnav_agent_python")],
     cmdclass={"build_ext": CMakeBuild},
     options={"build": {"build_base": str(scratch / "build")}, "egg_info": {"egg_base": str(scratch)}},
     zip_safe=False,

@@ -76,3 +76,28 @@ def matterport():
     if not any(folder.glob("*_connectivity.json")):
         pytest.skip(f"no Matterport graphs in {folder} (the real-data tests need ../shared/data)")
     return folder
+
+
+@pytest.fixture(scope="session")
+def toy_run(tmp_path_factory):
+    """(run folder, task folder, features file) of a 2-iteration training run on 4 small
+    generated houses, made with the emnav program."""
+    emnav = os.environ.get("EMNAV_BINARY")
+    if not emnav or not Path(emnav).exists():
+        pytest.skip("EMNAV_BINARY is not set to the emnav program (run through ctest)")
+    root = tmp_path_factory.mktemp("toy")
+    houses, tasks, features, run = root / "houses", root / "tasks", root / "features", root / "run"
+
+    def emnav_run(*args):
+        subprocess.run([emnav, *args], check=True, capture_output=True)
+
+    emnav_run("gen-houses", "--count", "4", "--seed", "2", "--out", str(houses))
+    emnav_run("gen-tasks", "--houses", str(houses), "--out", str(tasks), "--vln-per-house", "3", "--ndh-per-house",
+              "1")
+    emnav_run("features", "--no-progress", "--houses", str(houses), "--graphs", str(tasks / "graphs"), "--out",
+              str(features), "--width", "32", "--height", "24", "--epochs", "1", "--views-per-node", "2", "--threads",
+              "2")
+    emnav_run("train", "--houses", str(houses), "--tasks", str(tasks), "--features", str(features / "features.bin"),
+              "--out", str(run), "--iterations", "2", "--batch-size", "4", "--eval-every", "2", "--eval-splits",
+              "val_unseen", "--threads", "1")
+    return run, tasks, features / "features.bin"

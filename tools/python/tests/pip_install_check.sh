@@ -15,8 +15,9 @@ cd "$work"
 import sys
 import MatterSim
 import emnav
+import emnav_agent
 venv = sys.argv[1]
-for m in (emnav, MatterSim):
+for m in (emnav, MatterSim, emnav_agent):
     assert m.__file__.startswith(venv), (m.__name__, m.__file__)
 try:
     emnav.load_graph("missing_connectivity.json")
