@@ -16,6 +16,8 @@ using GraphPtr = std::shared_ptr<sim::NavGraph>;
 // Scenes (load_scene), rendering into numpy arrays (Renderer.render / panorama, the GIL
 // released), graph extraction (build_graph) and writing (save_graph).
 void bindScenes(pybind11::module_& m);
+// Continuous motion (ContinuousAgent).
+void bindMotion(pybind11::module_& m);
 // Task files and metrics: evaluate(), the numbers of `emnav eval --out`.
 void bindEval(pybind11::module_& m);
 

@@ -100,3 +100,36 @@ def test_evaluate_equals_emnav_eval(matterport, tmp_path):
         emnav.evaluate(r2r, matterport)
     with pytest.raises(ValueError, match="noSuchBaseline|baseline"):
         emnav.evaluate(r2r, matterport, baseline="noSuchBaseline")
+
+
+def test_continuous_agent_walks_and_stops_at_walls(generated):
+    graphs, scan, houses = generated
+    scene = emnav.load_scene(houses / scan / "house.glb")
+    g = emnav.load_graph(graphs / f"{scan}_connectivity.json")
+    agent = emnav.ContinuousAgent(scene)
+    start = g.ids[0]
+    x, y, z = g.position(start)
+    agent.reset((x, y, z), heading=0.0)
+    assert agent.snap(g) == start
+    assert agent.floor_point[2] == pytest.approx(z - 1.5, abs=0.05)  # the node's camera is 1.5 m up
+    # Towards a neighbour along the edge: the agent covers the edge and arrives at it.
+    nb = g.neighbors(start)[0]
+    nx, ny, _ = g.position(nb)
+    agent.turn(math.atan2(nx - x, ny - y) - agent.heading)  # headings clockwise from +y
+    length = math.hypot(nx - x, ny - y)
+    step = agent.move_forward(length)
+    assert step["moved"] == pytest.approx(length, abs=0.05) and not step["blocked"]
+    assert agent.snap(g) == nb
+    # Walking on, it is stopped by a wall somewhere within the house, never through it.
+    lo, hi = scene.bounds
+    total = 0.0
+    for _ in range(200):
+        r = agent.move_forward(0.5)
+        total += r["moved"]
+        if r["blocked"]:
+            break
+    assert r["blocked"] and total < math.hypot(hi[0] - lo[0], hi[1] - lo[1])
+    fx, fy, _ = agent.floor_point
+    assert lo[0] <= fx <= hi[0] and lo[1] <= fy <= hi[1]
+    with pytest.raises(ValueError):
+        agent.reset((lo[0] - 50, lo[1] - 50, 1.5))  # no floor out there
