@@ -11,6 +11,12 @@ bash tools/install-deps.sh
 BUILD=${EMNAV_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD" -j "$(nproc)" --target emnav
+# The Python modules into Debian's python3 (import emnav, MatterSim, emnav_agent), built in the
+# same build folder (README "Python"). Not fatal: the demo does not need them.
+echo "== Python modules: pip install into /usr/bin/python3"
+EMNAV_CMAKE_BUILD_DIR="$(cd "$BUILD" && pwd)" /usr/bin/python3 -m pip install -q --no-build-isolation --no-deps --no-index \
+  --break-system-packages . ||
+  echo "quickstart: warning: the Python modules were not installed (see above); PYTHONPATH=$BUILD/python works"
 E="$BUILD/emnav"
 [[ -x "$E" ]] || E="$BUILD/tools/emnav"
 OUT=${1:-emnav-demo}
