@@ -16,8 +16,8 @@ pybind11_add_module(MatterSim mattersim_module.cpp)
 target_link_libraries(MatterSim PRIVATE emnav_python_mattersim)
 set_target_properties(MatterSim PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 
-pybind11_add_module(emnav_python emnav_module.cpp emnav_scene_bindings.cpp emnav_motion_bindings.cpp
-                    emnav_eval_bindings.cpp)
+pybind11_add_module(emnav_python emnav_module.cpp emnav_scene_bindings.cpp emnav_simulator_bindings.cpp
+                    emnav_motion_bindings.cpp emnav_eval_bindings.cpp)
 target_link_libraries(emnav_python PRIVATE emnav_sim_nav emnav_sim_eval emnav_sim_tasks emnav_render emnav_assets)
 set_target_properties(emnav_python PROPERTIES OUTPUT_NAME emnav LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
 # The policy (LibTorch), apart so that `import emnav` loads no LibTorch.

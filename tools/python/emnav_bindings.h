@@ -2,6 +2,7 @@
 // after registering NavGraph, which several return).
 #pragma once
 
+#include "render/renderer.h"
 #include "sim/nav/nav_graph.h"
 
 #include <pybind11/pybind11.h>
@@ -13,9 +14,16 @@ namespace emnav::python {
 // pybind11 holders are non-const; the module never mutates a graph.
 using GraphPtr = std::shared_ptr<sim::NavGraph>;
 
+// A frame's images as numpy arrays over its own buffers (no copy; each array keeps the frame
+// alive): rgb H x W x 3 uint8 (RGB order), depth H x W float32 metres, object / category /
+// region H x W int32, the outputs asked for (render::Output bits).
+pybind11::dict frameArrays(std::shared_ptr<render::Frame> f, unsigned outputs);
+
 // Scenes (load_scene), rendering into numpy arrays (Renderer.render / panorama, the GIL
 // released), graph extraction (build_graph) and writing (save_graph).
 void bindScenes(pybind11::module_& m);
+// The batch simulator (Simulator).
+void bindSimulator(pybind11::module_& m);
 // Continuous motion (ContinuousAgent).
 void bindMotion(pybind11::module_& m);
 // Task files and metrics: evaluate(), the numbers of `emnav eval --out`.

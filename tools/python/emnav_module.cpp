@@ -1,6 +1,7 @@
 // The `emnav` Python module: nav graphs in the Matterport connectivity format, their shortest
 // paths and geodesic distances (the C++ NavGraph's, so the numbers equal the ones `emnav eval`
-// uses); scenes, rendering and graph extraction (emnav_scene_bindings.cpp); continuous motion
+// uses); scenes, rendering and graph extraction (emnav_scene_bindings.cpp); the batch
+// simulator (emnav_simulator_bindings.cpp); continuous motion
 // (emnav_motion_bindings.cpp); feature files, task files and metrics (emnav_eval_bindings.cpp). Like `MatterSim`, it
 // links no LibTorch. emnav's bad-input errors (emnav::Error, one line) become ValueError.
 #include "assets/core/error.h"
@@ -93,6 +94,7 @@ PYBIND11_MODULE(emnav, m) {
       py::arg("dir"), py::arg("scans") = std::vector<std::string>{},
       "every <scan>_connectivity.json in dir (or only `scans`), by scan", py::call_guard<py::gil_scoped_release>());
   emnav::python::bindScenes(m);
+  emnav::python::bindSimulator(m);
   emnav::python::bindMotion(m);
   emnav::python::bindEval(m);
 }

@@ -51,8 +51,8 @@ unsigned parseOutputs(const std::string& outputs) {
   return o;
 }
 
-// rgb H x W x 3 uint8 (RGB order), depth H x W float32 metres, object / category / region
-// H x W int32: the outputs asked for.
+}  // namespace
+
 py::dict frameArrays(std::shared_ptr<render::Frame> f, unsigned outputs) {
   py::dict d;
   if (outputs & render::kRGB) d["rgb"] = view(f, f->rgb.data.data(), {f->rgb.height, f->rgb.width, 3});
@@ -64,6 +64,8 @@ py::dict frameArrays(std::shared_ptr<render::Frame> f, unsigned outputs) {
   }
   return d;
 }
+
+namespace {
 
 class PyRenderer {
  public:

@@ -133,3 +133,35 @@ def test_continuous_agent_walks_and_stops_at_walls(generated):
     assert lo[0] <= fx <= hi[0] and lo[1] <= fy <= hi[1]
     with pytest.raises(ValueError):
         agent.reset((lo[0] - 50, lo[1] - 50, 1.5))  # no floor out there
+
+
+def test_batch_simulator_steps_and_renders(generated):
+    graphs, scan, houses = generated
+    scene = emnav.load_scene(houses / scan / "house.glb")
+    g = emnav.load_graph(graphs / f"{scan}_connectivity.json")
+    sim = emnav.Simulator(batch_size=2, width=32, height=24, render=True)
+    sim.add_scan(g, scene)
+    a, b = g.ids[0], g.ids[1]
+    sim.new_episode([scan, scan], [a, b], [0.0, math.pi], [0.0, 0.0])
+    s0, s1 = sim.get_state()
+    assert (s0["location"]["viewpoint"], s1["location"]["viewpoint"]) == (a, b)
+    assert s0["navigable"][0]["viewpoint"] == a  # [0] is where the agent stands
+    assert s0["view_index"] == 12 and s1["view_index"] == 18  # horizon, heading 0 and 180 degrees
+    assert s0["rgb"].shape == (24, 32, 3) and s0["depth"].shape == (24, 32) and s0["depth"].max() > 0
+    assert {c["viewpoint"] for c in sim.candidates(0)} == set(g.neighbors(a))
+    # Turning right by 30 degrees three times (discretized), then moving to the first neighbour in view.
+    for _ in range(3):
+        sim.make_action([0, 0], [1.0, 0.0], [0.0, 0.0])
+    s0, s1 = sim.get_state()
+    assert s0["view_index"] == 15 and s0["step"] == 3 and s1["view_index"] == 18
+    sim.make_action([0, 0], [0.0, 0.0], [-1.0, 1.0])
+    s0, s1 = sim.get_state()
+    assert s0["view_index"] == 3 and s1["view_index"] == 30  # looking down / up
+    while len(s0["navigable"]) < 2:
+        sim.make_action([0, 0], [1.0, 0.0], [0.0, 0.0])
+        s0, s1 = sim.get_state()
+    target = s0["navigable"][1]["viewpoint"]
+    sim.make_action([1, 0], [0.0, 0.0], [0.0, 0.0])
+    assert sim.get_state()[0]["location"]["viewpoint"] == target
+    with pytest.raises(ValueError):
+        sim.new_episode([scan, scan], ["nope", a], [0.0, 0.0], [0.0, 0.0])
