@@ -252,3 +252,28 @@ def test_rendering_on_a_generated_house(generated):
     depth = np.array(state.depth, copy=False)
     assert rgb.shape == (48, 64, 3) and rgb.dtype == np.uint8 and rgb.std() > 0
     assert depth.shape == (48, 64, 1) and depth.dtype == np.uint16 and depth.max() > 0
+
+
+def test_readme_greedy_loop_reaches_r2r_goals(matterport):
+    """The README's greedy MatterSim loop on the first 30 real R2R val_seen episodes: with the
+    geodesic distances of `emnav`, always moving to the navigable location nearest the goal
+    (turning right when none is nearer) reaches every goal."""
+    import emnav
+
+    episodes = json.loads((matterport.parent / "tasks" / "R2R" / "R2R_val_seen.json").read_text())[:30]
+    sim = MatterSim.Simulator()
+    sim.setNavGraphPath(str(matterport))
+    sim.setRenderingEnabled(False)
+    sim.setDiscretizedViewingAngles(True)
+    sim.setCameraVFOV(math.radians(60))
+    sim.initialize()
+    for ep in episodes:
+        g = emnav.load_graph(matterport / f"{ep['scan']}_connectivity.json")
+        sim.newEpisode([ep["scan"]], [ep["path"][0]], [ep["heading"]], [0])
+        goal, s = ep["path"][-1], sim.getState()[0]
+        while s.location.viewpointId != goal and s.step < 60:
+            locs = s.navigableLocations
+            best = min(range(len(locs)), key=lambda i: g.distance(locs[i].viewpointId, goal))
+            sim.makeAction([best], [1.0 if best == 0 else 0.0], [0])
+            s = sim.getState()[0]
+        assert s.location.viewpointId == goal, ep["path_id"]
