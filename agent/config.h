@@ -89,6 +89,12 @@ struct LearnerConfig {
   // Truncated importance weights min(1, pi/mu) on the policy gradient, so a learner that is
   // ahead of its actors stays unbiased-ish (1 in one process: actor and learner agree).
   double max_importance = 1.0;
+  // V-trace (agent/vtrace.h) instead of Monte Carlo returns: value targets v_s and advantages
+  // rho_s (r_s + gamma v_{s+1} - V(x_s)), with rho_bar = max_importance and c_bar = trace_clip.
+  // Equal to Monte Carlo when the actors' policy is the learner's (one process); it corrects
+  // the lag of actors that run a stale copy (issue #20's actor-learner).
+  bool vtrace = false;
+  double trace_clip = 1.0;
   // finetune_vision only: recompute each step's CNN in the backward pass instead of keeping
   // every step's CNN activations (learner.cpp). Batch 32, 64x48 views: 0.94 vs 1.36 GB peak
   // RSS, 8-40 % slower per iteration (README); worth it for long episodes or big batches.
@@ -164,7 +170,11 @@ void visitFields(V& v, LearnerConfig& c) {
   v("env_weight", c.env_weight);
   v("entropy_weight", c.entropy_weight);
   v("max_grad_norm", c.max_grad_norm);
-  v("max_importance", c.max_importance);
+  v("max_importance", c.max_importance,
+    Flag("--max-importance", "truncation of the importance weights pi/mu on the policy gradient (V-trace's rho bar)")
+        .range(1e-6, 1e6));
+  v("vtrace", c.vtrace, Flag("--vtrace", "V-trace targets and advantages (IMPALA) instead of Monte Carlo returns"));
+  v("trace_clip", c.trace_clip, Flag("--trace-clip", "V-trace's c bar: truncation of the traces").range(1e-6, 1e6));
   v("checkpoint_vision", c.checkpoint_vision);
 }
 

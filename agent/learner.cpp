@@ -1,6 +1,7 @@
 #include "agent/learner.h"
 
 #include "agent/batch.h"
+#include "agent/vtrace.h"
 
 #include <algorithm>
 
@@ -47,6 +48,9 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   torch::Tensor bc = torch::zeros({}), sbc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}),
                 env = torch::zeros({}), entropy = torch::zeros({});
   double n_bc = 0, n_sbc = 0, n_pg = 0, n_env = 0, env_correct = 0;
+  // V-trace needs every step's value before any target: the policy-gradient and value terms
+  // are then built after the loop from these (per step, [B]).
+  std::vector<torch::Tensor> vt_logp, vt_value, vt_weight, vt_behaviour;
   for (int t = 0; t < T; ++t) {
     std::vector<const Observation*> ptrs(B, nullptr);
     std::vector<int64_t> act(B, 0), demo(B, 0);
@@ -80,10 +84,15 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
         auto demos = torch::from_blob(demo.data(), {B}, torch::kLong).clone();
         sbc = sbc - (vec(dw) * out.log_probs.gather(1, demos.unsqueeze(1)).squeeze(1)).sum();
       }
-      auto adv = ret - out.value.detach();
-      auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
-      pg = pg - (sample_w * rho * adv * logp_a).sum();
-      value = value + (sample_w * (out.value - ret).pow(2)).sum();
+      if (config_.vtrace) {
+        vt_logp.push_back(logp_a), vt_value.push_back(out.value), vt_weight.push_back(sample_w);
+        vt_behaviour.push_back(behaviour);
+      } else {
+        auto adv = ret - out.value.detach();
+        auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
+        pg = pg - (sample_w * rho * adv * logp_a).sum();
+        value = value + (sample_w * (out.value - ret).pow(2)).sum();
+      }
       auto p = out.log_probs.exp();
       auto safe_logp = out.log_probs.masked_fill(ob.mask.logical_not(), 0.0);
       entropy = entropy + (sample_w * -(p * safe_logp).sum(1)).sum();
@@ -96,6 +105,30 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
       n_env += valid.sum().item<double>();
     }
     prev = model_->actionFeature(in.candidates, actions);
+  }
+  if (!vt_logp.empty()) {
+    // Steps of one episode are rows t of column b; an episode's end is terminal (bootstrap 0),
+    // as the Monte Carlo returns treat it.
+    const int S = int(vt_logp.size());
+    const auto logp = torch::stack(vt_logp), values = torch::stack(vt_value), weight = torch::stack(vt_weight);
+    const auto log_rho = (logp.detach() - torch::stack(vt_behaviour)).contiguous();
+    const auto v_detached = values.detach().contiguous();
+    const auto lr = log_rho.accessor<float, 2>(), vd = v_detached.accessor<float, 2>();
+    std::vector<float> adv(std::size_t(S) * B, 0.0f), target(std::size_t(S) * B, 0.0f);
+    for (int b = 0; b < B; ++b) {
+      if (batch[b].mode == ActMode::kTeacher) continue;
+      const int len = std::min<int>(S, int(batch[b].steps.size()));
+      std::vector<float> r(len), v(len), l(len);
+      for (int t = 0; t < len; ++t) r[t] = batch[b].steps[t].reward, v[t] = vd[t][b], l[t] = lr[t][b];
+      const VTraceTargets vt =
+          vtrace(r, v, l, 0.0f, float(config_.gamma), float(config_.max_importance), float(config_.trace_clip));
+      for (int t = 0; t < len; ++t)
+        adv[std::size_t(t) * B + b] = vt.pg_advantages[t], target[std::size_t(t) * B + b] = vt.vs[t];
+    }
+    const auto advantages = torch::from_blob(adv.data(), {S, B}).clone(),
+               targets = torch::from_blob(target.data(), {S, B}).clone();
+    pg = -(weight * advantages * logp).sum();
+    value = (weight * (values - targets).pow(2)).sum();
   }
   bc = bc / std::max(1.0, n_bc);
   pg = pg / std::max(1.0, n_pg);

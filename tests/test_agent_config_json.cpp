@@ -62,7 +62,9 @@ constexpr const char* kDefaultRunSpec = R"json({
       "max_importance": 1.0,
       "rl_weight": 1.0,
       "sampled_bc_weight": 0.0,
-      "value_weight": 0.5
+      "trace_clip": 1.0,
+      "value_weight": 0.5,
+      "vtrace": false
     },
     "max_steps": 15,
     "model": {
@@ -133,7 +135,9 @@ constexpr const char* kNonDefaultRunSpec = R"json({
       "max_importance": 2.0,
       "rl_weight": 2.0,
       "sampled_bc_weight": 0.3,
-      "value_weight": 0.25
+      "trace_clip": 0.5,
+      "value_weight": 0.25,
+      "vtrace": true
     },
     "max_steps": 20,
     "model": {
@@ -259,6 +263,7 @@ RunSpec nonDefaultSpec() {
   l.gamma = 0.95;
   l.bc_weight = 0.5;
   l.sampled_bc_weight = 0.3;
+  l.vtrace = true, l.trace_clip = 0.5;
   l.rl_weight = 2.0;
   l.value_weight = 0.25;
   l.env_weight = 0.0;

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace emnav::agent;
 
 namespace {
@@ -69,6 +71,30 @@ TEST(AgentLearner, SampledBehaviourCloningScoresTheDemonstratedAction) {
   for (auto& t : demo_as_taken)
     for (auto& s : t.steps) s.observation.teacher_action = s.action;
   EXPECT_GT(std::abs(f.loss(demo_as_taken, 0, 1) - f.loss(sampled, 0, 1)), 1e-3);
+}
+
+// V-trace in the learner: with the actors' policy equal to the learner's (one process) the
+// loss is the Monte Carlo one; with a stale actor (another policy) the importance weights are
+// not 1 and the loss differs.
+TEST(AgentLearner, VTraceEqualsMonteCarloOnPolicyAndCorrectsAStaleActor) {
+  Fixture f;
+  const auto sampled = f.run(ActMode::kSample);  // the actor's model: torch::manual_seed(4)
+  auto rl_loss = [&](bool vtrace, int seed) {
+    LearnerConfig lc;
+    lc.bc_weight = 0, lc.sampled_bc_weight = 0, lc.env_weight = 0, lc.rl_weight = 1, lc.vtrace = vtrace;
+    torch::manual_seed(seed);
+    Learner learner(RcmModel(f.mc), lc);
+    LearnStats st;
+    const double total = learner.loss(sampled, &st).item<double>();
+    return std::make_pair(total, st.pg_loss);
+  };
+  const auto mc = rl_loss(false, 4), vt = rl_loss(true, 4);  // the learner is the actor
+  EXPECT_NE(mc.second, 0.0);
+  EXPECT_NEAR(vt.first, mc.first, 1e-5 * std::max(1.0, std::abs(mc.first)));
+  EXPECT_NEAR(vt.second, mc.second, 1e-5 * std::max(1.0, std::abs(mc.second)));
+  const auto stale_mc = rl_loss(false, 21), stale_vt = rl_loss(true, 21);  // a learner ahead of its actor
+  EXPECT_TRUE(std::isfinite(stale_vt.first));
+  EXPECT_GT(std::abs(stale_vt.first - stale_mc.first), 1e-4);
 }
 
 TEST(AgentLearner, AveragedReplicaGradientsAreTheMeanShardLossGradient) {
