@@ -6,6 +6,7 @@
 #include "render/backend_choice.h"
 #include "render/contact_sheet.h"
 #include "render/image_io.h"
+#include "render/output_list.h"
 #include "render/panorama.h"
 #include "render/ray_tracer.h"
 #include "tools/cli_util.h"
@@ -105,24 +106,6 @@ std::vector<Pose> readPositions(const std::string& file) {
   return poses;
 }
 
-unsigned parseOutputs(const std::string& s) {
-  unsigned out = 0;
-  std::stringstream ss(s);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    if (item == "rgb")
-      out |= render::kRGB;
-    else if (item == "depth")
-      out |= render::kDepth;
-    else if (item == "semantic")
-      out |= render::kSemantic;
-    else
-      throw Error("--outputs", "unknown output '" + item + "' (expected rgb, depth, semantic)");
-  }
-  if (!out) throw Error("--outputs", "no outputs asked for");
-  return out;
-}
-
 render::ImageI regionPlusOne(const render::ImageI& region) {
   render::ImageI r = region;
   for (auto& v : r.data) v += 1;
@@ -173,7 +156,7 @@ void runRender(const RenderConfig& cfg) {
     throw Error("--vfov", "expected degrees in (1, 179), got " + std::to_string(cfg.vfov));
   if (!std::isfinite(cfg.elevation) || std::abs(cfg.elevation) > 90.0)
     throw Error("--elevation", "expected degrees in [-90, 90]");
-  const unsigned outputs = parseOutputs(cfg.outputs);
+  const unsigned outputs = render::parseOutputs(cfg.outputs, "--outputs");
   const auto [ew, eh] = parseSize("--equirect-size", cfg.equirect_size);
   if (cfg.equirect && cfg.renderer == "osmesa") throw Error("--equirect", "needs the embree renderer");
   if (!(cfg.scale > 0.0f) || !std::isfinite(cfg.scale)) throw Error("--scale", "expected a positive number");

@@ -4,6 +4,7 @@
 // MatterSim` must not. emnav's bad-input errors (one line) become ValueError.
 #include "agent/training_run.h"
 #include "assets/core/error.h"
+#include "tools/python/emnav_bindings.h"
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -13,13 +14,7 @@ namespace py = pybind11;
 
 PYBIND11_MODULE(emnav_agent, m) {
   m.doc() = "emnav_agent: a trained run's policy, greedy decoding (inference; loads LibTorch)";
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const emnav::Error& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
+  emnav::python::translateErrors();
   m.def(
       "decode",
       [](const std::filesystem::path& run, const std::filesystem::path& tasks, const std::string& checkpoint) {

@@ -2,6 +2,7 @@
 // after registering NavGraph, which several return).
 #pragma once
 
+#include "assets/core/error.h"
 #include "render/renderer.h"
 #include "sim/nav/nav_graph.h"
 
@@ -13,6 +14,17 @@ namespace emnav::python {
 
 // pybind11 holders are non-const; the module never mutates a graph.
 using GraphPtr = std::shared_ptr<sim::NavGraph>;
+
+// emnav's bad-input errors (emnav::Error, one line) become ValueError, for every module.
+inline void translateErrors() {
+  pybind11::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const Error& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    }
+  });
+}
 
 // A frame's images as numpy arrays over its own buffers (no copy; each array keeps the frame
 // alive): rgb H x W x 3 uint8 (RGB order), depth H x W float32 metres, object / category /

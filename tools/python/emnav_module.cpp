@@ -28,13 +28,7 @@ py::object distanceOrNone(float d) { return std::isfinite(d) ? py::object(py::fl
 
 PYBIND11_MODULE(emnav, m) {
   m.doc() = "emnav: scenes, rendering, nav graphs, shortest paths, task files and metrics";
-  py::register_exception_translator([](std::exception_ptr p) {
-    try {
-      if (p) std::rethrow_exception(p);
-    } catch (const emnav::Error& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
+  emnav::python::translateErrors();
 
   py::class_<NavGraph, GraphPtr>(m, "NavGraph")
       .def_property_readonly("scan", &NavGraph::scan)

@@ -3,6 +3,7 @@
 // frame alive through a capsule.
 #include "assets/core/error.h"
 #include "assets/importer.h"
+#include "render/output_list.h"
 #include "render/panorama.h"
 #include "render/renderer.h"
 #include "sim/nav/connectivity.h"
@@ -32,25 +33,6 @@ py::array view(const std::shared_ptr<render::Frame>& owner, const T* data, std::
   return py::array_t<T>(shape, data, base);
 }
 
-unsigned parseOutputs(const std::string& outputs) {
-  unsigned o = 0;
-  std::size_t start = 0;
-  while (start <= outputs.size()) {
-    const std::size_t end = std::min(outputs.find(',', start), outputs.size());
-    const std::string name = outputs.substr(start, end - start);
-    if (name == "rgb")
-      o |= render::kRGB;
-    else if (name == "depth")
-      o |= render::kDepth;
-    else if (name == "semantic")
-      o |= render::kSemantic;
-    else
-      throw Error("outputs", "unknown output '" + name + "' (rgb, depth, semantic, comma-separated)");
-    start = end + 1;
-  }
-  return o;
-}
-
 }  // namespace
 
 py::dict frameArrays(std::shared_ptr<render::Frame> f, unsigned outputs) {
@@ -75,7 +57,7 @@ class PyRenderer {
 
   py::dict render(const std::array<float, 3>& position, float heading, float elevation, int width, int height,
                   float vfov_deg, const std::string& outputs) const {
-    const unsigned o = parseOutputs(outputs);
+    const unsigned o = render::parseOutputs(outputs, "outputs");
     const render::Intrinsics k = intrinsics(width, height, vfov_deg);
     auto f = std::make_shared<render::Frame>();
     {
@@ -88,7 +70,7 @@ class PyRenderer {
   // The 36 R2R views (viewIndex = 12 * elevationIndex + headingIndex), each a dict as render().
   py::list panorama(const std::array<float, 3>& position, int width, int height, float vfov_deg,
                     const std::string& outputs) const {
-    const unsigned o = parseOutputs(outputs);
+    const unsigned o = render::parseOutputs(outputs, "outputs");
     render::Panorama p;
     {
       py::gil_scoped_release free;
