@@ -36,7 +36,7 @@ TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
   const fs::path dir = fs::temp_directory_path() / ("emnav_demo_cli_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const std::string args = "demo --out " + dir.string() +
-                           " --houses 4 --iterations 4 --eval-every 2 --batch-size 8 --view-size 32x24"
+                           " --train-houses 2 --val-houses 1 --test-houses 1 --iterations 4 --eval-every 2 --batch-size 8 --view-size 32x24"
                            " --vision-epochs 1 --vln-per-house 3 --ndh-per-house 1 --threads 2";
   std::string out;
   ASSERT_EQ(run(args, &out), 0) << out;
@@ -82,10 +82,10 @@ TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
 
 TEST(DemoCli, BadOptionsExitWithOneLine) {
   std::string out;
-  EXPECT_EQ(run("demo --out /tmp/emnav_demo_bad --houses 2", &out), 2) << out;
+  EXPECT_EQ(run("demo --out /tmp/emnav_demo_bad --train-houses 0", &out), 2) << out;
   const fs::path blocker = fs::temp_directory_path() / ("emnav_demo_blocker_" + std::to_string(::getpid()));
   emnav::writeFileAtomic(blocker, "not a folder");
-  EXPECT_EQ(run("demo --out " + blocker.string() + " --houses 4 --iterations 1", &out), 1) << out;
+  EXPECT_EQ(run("demo --out " + blocker.string() + " --train-houses 2 --iterations 1", &out), 1) << out;
   EXPECT_EQ(count(out, "\n"), 1) << out;
   fs::remove(blocker);
 }

@@ -1,6 +1,7 @@
 // `emnav demo`: the main job, from nothing to a trained agent and a report in one command.
 // Stages (each reused on a second run when its inputs and options are unchanged):
-//   DIR/houses    `emnav gen-houses` (48 train, 6 val_unseen, 6 test by default)
+//   DIR/houses    `emnav gen-houses` (60 train, 20 val_unseen, 30 test by default: `emnav
+//                 experiment`'s data, so its MT-RCM + EnvAg runs are the demo's)
 //   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
 //   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
 //   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
@@ -17,12 +18,12 @@
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
+#include "tools/data_stages.h"
 #include "tools/demo_training.h"
 #include "tools/stage_log.h"
 
 #include <algorithm>
 #include <chrono>
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -39,11 +40,12 @@ namespace fs = std::filesystem;
 
 struct DemoOptions {
   std::string out = "emnav-demo";
-  // 60 rather than the issue's example of 24: with 18 train houses the agent and the view CNN
+  // 60 train houses rather than the issue's example of 18: with 18 the agent and the view CNN
   // learnt the houses rather than the task (val_unseen VLN SR 0.26 with 18 train houses, 0.31
-  // with 48, same features and training; notes in agent/README.md), and 6 val_unseen houses
-  // make the val_unseen figures less noisy than 3. Costs about 2 more minutes.
-  int houses = 60;
+  // with 48, same features and training; notes in agent/README.md). 20 val_unseen and 30 test
+  // houses rather than 6 and 6: on 6 the targets' check swung by more than their margin (the
+  // experiment's 30 test houses, issue #19). Costs about 4 more minutes than 48/6/6.
+  HouseCounts houses;
   std::uint64_t seed = 1;  // of every stage
   // The training stage: its iterations, evaluations, learning rate, sizes, workers, ... (the
   // flags below set some; runDemo adds the inputs and the rest).
@@ -65,9 +67,10 @@ void visitFields(V& v, DemoOptions& o) {
   using agent::Flag;
   agent::RunSpec& run = o.run;
   v("out", o.out, Flag("--out", "output folder"));
-  v("houses", o.houses,
-    Flag("--houses", "houses to generate (a tenth each, at least 3, for val_unseen and test; 60: 48/6/6)")
-        .range(3, 10000));
+  v("train_houses", o.houses.train, Flag("--train-houses", "generated train houses").range(1, 10000));
+  v("val_houses", o.houses.val_unseen,
+    Flag("--val-houses", "generated val_unseen houses (checkpoint selection)").range(1, 10000));
+  v("test_houses", o.houses.test, Flag("--test-houses", "generated test houses (the targets)").range(1, 10000));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
   v("eval_every", run.eval_every,
@@ -107,30 +110,18 @@ nlohmann::json metricsOnly(const sim::EvalReport& r) { return sim::reportToJson(
 
 void runDemo(const DemoOptions& o) {
   reexecWithHugePages();  // the training stage runs in this process
-  if (o.houses < 3) throw Error("--houses", "needs at least 3 houses (train, val_unseen and test)");
   const fs::path dir(o.out);
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
   fs::create_directories(dir);
   StageLog stages(dir / "stages.json");
   nlohmann::json timings = nlohmann::json::object();
-  const std::string threads = std::to_string(o.threads);
   bool upstream_changed = o.force;
 
-  // 1. Houses. A tenth each for val_unseen and test, at least 3 (24 houses: the issue's 18/3/3).
+  // 1. Houses.
   banner(1, "houses");
   auto t0 = Clock::now();
   const fs::path houses = dir / "houses";
-  const double held_out = o.houses >= 24 ? std::max(3.0, std::round(0.1 * o.houses)) / o.houses : 0.15;
-  // Flag and value pairs, one pair a line.
-  // clang-format off
-  const nlohmann::json house_args = {"gen-houses",
-                                     "--count", std::to_string(o.houses),
-                                     "--seed", std::to_string(o.seed),
-                                     "--out", houses.string(),
-                                     "--val-fraction", std::to_string(held_out),
-                                     "--test-fraction", std::to_string(held_out),
-                                     "--threads", threads};
-  // clang-format on
+  const nlohmann::json house_args = genHousesArgs(o.houses, o.seed, houses, o.threads);
   runStage(stages, "houses", house_args, houses, houses / "houses.json", addGenHousesCommand, upstream_changed);
   timings["houses"] = secondsSince(t0);
 
@@ -138,16 +129,7 @@ void runDemo(const DemoOptions& o) {
   banner(2, "nav graphs and VLN / NDH tasks");
   t0 = Clock::now();
   const fs::path tasks = dir / "tasks";
-  // Flag and value pairs, one pair a line.
-  // clang-format off
-  const nlohmann::json task_args = {"gen-tasks",
-                                    "--houses", houses.string(),
-                                    "--out", tasks.string(),
-                                    "--seed", std::to_string(o.seed),
-                                    "--vln-per-house", std::to_string(o.vln_per_house),
-                                    "--ndh-per-house", std::to_string(o.ndh_per_house),
-                                    "--threads", threads};
-  // clang-format on
+  const nlohmann::json task_args = genTasksArgs(houses, tasks, o.seed, o.vln_per_house, o.ndh_per_house, o.threads);
   runStage(stages, "tasks", task_args, tasks, tasks / "config.json", addGenTasksCommand, upstream_changed);
   timings["tasks"] = secondsSince(t0);
 

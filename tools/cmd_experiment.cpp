@@ -18,6 +18,7 @@
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
+#include "tools/data_stages.h"
 #include "tools/demo_training.h"
 #include "tools/experiment_runs.h"
 #include "tools/stage_log.h"
@@ -37,9 +38,9 @@ namespace fs = std::filesystem;
 struct ExperimentOptions {
   std::string plan, out, seeds = "1,2,3";
   int jobs = 1;
-  // 60 train houses as the demo; 20 val_unseen and 30 test rather than the demo's 6 and 6, so
-  // that the house-resampling intervals can resolve differences of a few points (issue #19).
-  int train_houses = 60, val_houses = 20, test_houses = 30;
+  // data_stages.h's defaults, the demo's: 20 val_unseen and 30 test houses, so that the
+  // house-resampling intervals can resolve differences of a few points (issue #19).
+  int train_houses = HouseCounts{}.train, val_houses = HouseCounts{}.val_unseen, test_houses = HouseCounts{}.test;
   std::uint64_t data_seed = 1;
   int vln_per_house = 20, ndh_per_house = 8;  // the demo's
   std::string view_size = "64x48";
@@ -53,12 +54,6 @@ struct ExperimentOptions {
 using Clock = std::chrono::steady_clock;
 double secondsSince(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
-std::string fraction(int part, int total) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9f", double(part) / double(total));
-  return buf;
-}
-
 struct SharedData {
   fs::path houses, tasks, features;
   nlohmann::json fingerprint;
@@ -69,26 +64,12 @@ SharedData makeData(const ExperimentOptions& o, const fs::path& dir) {
   fs::create_directories(dir);
   StageLog stages(dir / "stages.json");
   bool changed = false;
-  const int total = o.train_houses + o.val_houses + o.test_houses;
-  const std::string threads = std::to_string(o.threads);
   SharedData d;
   d.houses = dir / "houses", d.tasks = dir / "tasks";
-  // clang-format off
-  const nlohmann::json house_args = {"gen-houses",
-                                     "--count", std::to_string(total),
-                                     "--seed", std::to_string(o.data_seed),
-                                     "--out", d.houses.string(),
-                                     "--val-fraction", fraction(o.val_houses, total),
-                                     "--test-fraction", fraction(o.test_houses, total),
-                                     "--threads", threads};
-  const nlohmann::json task_args = {"gen-tasks",
-                                    "--houses", d.houses.string(),
-                                    "--out", d.tasks.string(),
-                                    "--seed", std::to_string(o.data_seed),
-                                    "--vln-per-house", std::to_string(o.vln_per_house),
-                                    "--ndh-per-house", std::to_string(o.ndh_per_house),
-                                    "--threads", threads};
-  // clang-format on
+  const nlohmann::json house_args =
+      genHousesArgs({o.train_houses, o.val_houses, o.test_houses}, o.data_seed, d.houses, o.threads);
+  const nlohmann::json task_args =
+      genTasksArgs(d.houses, d.tasks, o.data_seed, o.vln_per_house, o.ndh_per_house, o.threads);
   runStage(stages, "houses", house_args, d.houses, d.houses / "houses.json", addGenHousesCommand, changed);
   runStage(stages, "tasks", task_args, d.tasks, d.tasks / "config.json", addGenTasksCommand, changed);
   agent::VisionTrainConfig vc;

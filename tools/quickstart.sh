@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # From a fresh Debian 12 machine to the main job: installs what is missing, builds, runs it.
 #   tools/quickstart.sh [OUT]      (default OUT=emnav-demo)
-# The main job is `emnav demo`: 60 generated houses -> nav graphs -> renders -> view CNN and
+# The main job is `emnav demo`: 110 generated houses (60 train, 20 val_unseen, 30 test) -> nav graphs -> renders -> view CNN and
 # features -> VLN and NDH tasks -> the multitask environment-agnostic agent trained -> its
 # evaluation against the random and shortest-path agents (OUT/summary.json), then an image-log
 # rollout of the trained agent. Under 20 minutes on 2 cores; a second run reuses the work.

@@ -1,0 +1,24 @@
+// The generated data `emnav demo` and `emnav experiment` both start from: the argument lists of
+// their gen-houses and gen-tasks stages (stage_log.h runs and reuses them). One definition, so
+// that the demo with the experiment's sizes and seed makes the experiment's very houses.
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <filesystem>
+
+namespace emnav::tools {
+
+struct HouseCounts {
+  int train = 60, val_unseen = 20, test = 30;
+  int total() const { return train + val_unseen + test; }
+};
+
+// `gen-houses` making exactly these counts (its split takes fractions of the total).
+nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std::filesystem::path& out, int threads);
+
+nlohmann::json genTasksArgs(const std::filesystem::path& houses, const std::filesystem::path& out, std::uint64_t seed,
+                            int vln_per_house, int ndh_per_house, int threads);
+
+}  // namespace emnav::tools
