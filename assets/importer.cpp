@@ -1,5 +1,7 @@
 #include "assets/importer.h"
 
+#include "assets/mesh_precheck.h"
+
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/ifc_text.h"
@@ -397,12 +399,26 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   if (has_sidecar) sidecar = readJson(sc_path);
 
   const std::string ext = lowerExt(path);
+  // ValidateDataStructure runs first: without it a face index beyond the vertices (a corrupt
+  // binary PLY, found by fuzzing) reaches the later steps, which crash on it.
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+  auto configure = [&](Assimp::Importer& importer) {
+    importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+    // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
+    if (ext == ".ifc") importer.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
+  };
+  // Malformed files assimp would hang or crash on: rejected, or read once in a child first.
+  precheckMesh(
+      path,
+      [&] {
+        Assimp::Importer trial;
+        configure(trial);
+        trial.ReadFile(file, flags);
+      },
+      opt.assimp_timeout_s);
   Assimp::Importer imp;
-  imp.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
-  // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
-  if (ext == ".ifc") imp.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
-  const unsigned flags =
-      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+  configure(imp);
   const aiScene* ai = imp.ReadFile(file, flags);
   if (!ai) throw Error(file, "cannot read: " + oneLine(imp.GetErrorString()));
   if (!ai->mRootNode) throw Error(file, "cannot read: the file has no scene graph");

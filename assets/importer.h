@@ -30,6 +30,9 @@ struct ImportOptions {
   float scale = 1.0f;        // multiplies positions after the axis change (e.g. 0.01 for cm)
   bool load_sidecar = true;  // read <mesh>.semantics.json if it exists
   bool log_warnings = true;  // also log warnings with spdlog (off when the caller reports them)
+  // The trial read in a child process (mesh_precheck.h) may take this long; a file that takes
+  // longer is an error (assimp hangs on some corrupt files). The FZK-Haus reads in ~2 s.
+  double assimp_timeout_s = 300.0;
 };
 
 // Throws emnav::Error("FILE: problem") for a missing, unreadable or corrupt file, no

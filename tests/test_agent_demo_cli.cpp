@@ -35,9 +35,10 @@ int count(const std::string& text, const std::string& what) {
 TEST(DemoCli, ToyRunWritesTheSummaryAndReusesItsWork) {
   const fs::path dir = fs::temp_directory_path() / ("emnav_demo_cli_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const std::string args = "demo --out " + dir.string() +
-                           " --train-houses 2 --val-houses 1 --test-houses 1 --iterations 4 --eval-every 2 --batch-size 8 --view-size 32x24"
-                           " --vision-epochs 1 --vln-per-house 3 --ndh-per-house 1 --threads 2";
+  const std::string args =
+      "demo --out " + dir.string() +
+      " --train-houses 2 --val-houses 1 --test-houses 1 --iterations 4 --eval-every 2 --batch-size 8 --view-size 32x24"
+      " --vision-epochs 1 --vln-per-house 3 --ndh-per-house 1 --threads 2";
   std::string out;
   ASSERT_EQ(run(args, &out), 0) << out;
   const nlohmann::json s = emnav::readJson(dir / "summary.json");

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages emnav needs; skips what is already present.
 #   tools/install-deps.sh           build + run dependencies
-#   tools/install-deps.sh --test    also the real meshes the tests render (assimp-testmodels)
+#   tools/install-deps.sh --test    also what the tests need: the real meshes they render
+#                                   (assimp-testmodels, Sweet Home 3D), clang for the fuzzers, ...
 set -euo pipefail
 
 pkgs=(
@@ -30,6 +31,7 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(sweethome3d)  # its jar: the 9 example homes and the default catalog's models (emnav import)
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
   pkgs+=(python3-pytest)  # tests: the Python modules' suites (tools/python/tests)
+  pkgs+=(clang libclang-rt-14-dev)  # tools/fuzz.sh: libFuzzer, ASan and UBSan (the test command's smoke run)
 fi
 
 missing=()

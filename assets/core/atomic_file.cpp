@@ -71,7 +71,7 @@ nlohmann::json readJson(const fs::path& path) {
   const std::string text = readFile(path);
   try {
     return nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999 (fuzzing)
     std::string what = e.what();
     // nlohmann's message: "[json.exception.parse_error.101] parse error at line 1, column 2: ..."
     auto pos = what.find("] ");

@@ -1,0 +1,127 @@
+// Inputs that broke a reader under tools/fuzz.sh (issue #22), rebuilt from emnav's own files:
+// each must now be emnav's one-line error naming the file, not a crash, a hang or a message
+// broken over lines.
+#include "assets/core/atomic_file.h"
+#include "assets/core/error.h"
+#include "assets/importer.h"
+#include "assets/sweethome_home.h"
+#include "sim/tasks/r2r.h"
+#include "sim/tasks/task_predictions.h"
+#include "tests/support/asset_fixtures.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+
+using namespace emnav;
+namespace fs = std::filesystem;
+
+namespace {
+
+template <typename Read>
+std::string errorOf(Read read) {
+  try {
+    read();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+void expectOneLineNaming(const std::string& message, const fs::path& file) {
+  EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+  EXPECT_EQ(std::count(message.begin(), message.end(), '\n'), 0) << message;
+}
+
+}  // namespace
+
+// nlohmann throws out_of_range, not parse_error, for a number beyond double ("1e999"): it
+// escaped readJson as an uncaught exception (fuzz_r2r, fuzz_ndh, fuzz_connectivity,
+// fuzz_predictions all found it).
+TEST(FuzzRegressions, NumberBeyondDoubleInJsonIsAnError) {
+  const fs::path dir = testkit::scratchDir("fuzz_json_overflow");
+  sim::R2REntry e;
+  e.distance = 9.5, e.scan = "house_000", e.path_id = 7, e.path = {"a", "b"}, e.instructions = {"go"};
+  const fs::path r2r = dir / "R2R_train.json";
+  sim::writeR2R(r2r, {e});
+  ASSERT_EQ(sim::readR2R(r2r).size(), 1u);
+  std::string text = readFile(r2r);
+  const std::size_t at = text.find("9.5");
+  ASSERT_NE(at, std::string::npos) << text;
+  text.replace(at, 3, "1e999");
+  testkit::writeText(r2r, text);
+  const std::string m = errorOf([&] { sim::readR2R(r2r); });
+  expectOneLineNaming(m, r2r);
+  EXPECT_NE(m.find("invalid JSON"), std::string::npos) << m;
+
+  const fs::path preds = dir / "predictions.json";
+  testkit::writeText(preds, R"([{"instr_id": "7_0", "trajectory": [["a", 0.0, 5e78946438]]}])");
+  expectOneLineNaming(errorOf([&] { sim::readPredictions(preds); }), preds);
+}
+
+// Home.xml quotes the attribute it cannot read, and the attribute held a line break
+// (fuzz_home_xml): every emnav::Error escapes control characters and stays one line.
+TEST(FuzzRegressions, ErrorMessagesQuotingTheInputStayOneLine) {
+  const std::string xml = "<?xml version='1.0'?>\n<home version='6400' wallHeight='250;>\n  <level id0'/>\n</home>\n";
+  const std::string m = errorOf([&] { assets::parseSweetHomeXml(xml, "/tmp/Home.xml"); });
+  ASSERT_FALSE(m.empty());
+  EXPECT_EQ(m.rfind("/tmp/Home.xml", 0), 0u) << m;
+  EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 0) << m;
+  EXPECT_NE(m.find("\\n"), std::string::npos) << m;  // the line break, escaped
+
+  EXPECT_EQ(std::string(Error("f", "a\tb\x01").what()), "f: a\\x09b\\x01");
+  const std::string huge = Error("f", std::string(100000, 'x')).what();
+  EXPECT_LE(huge.size(), Error::kMaxLength + 3);
+  EXPECT_EQ(huge.substr(huge.size() - 3), "...");
+}
+
+// assimp's ASCII PLY reader seeks forever when the header has no end_header line
+// (fuzz_mesh: a hang); emnav rejects such a file before assimp sees it.
+TEST(FuzzRegressions, PlyWithoutEndHeaderIsRejectedBeforeAssimp) {
+  const fs::path dir = testkit::scratchDir("fuzz_ply_header");
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 8\nproperty float32 x\nproperty float32 y\nproperty float32 z\n"
+      "element face 6\nproperty list uchar int vertex_indices\n";
+  const fs::path bad = dir / "cube.ply";
+  testkit::writeText(bad, header + "4 0 1 2 3\n4 7 6 5 4\n");
+  const std::string m = errorOf([&] { assets::loadScene(bad); });
+  expectOneLineNaming(m, bad);
+  EXPECT_NE(m.find("end_header"), std::string::npos) << m;
+
+  // The same cube with its end_header loads.
+  std::string body;
+  for (int i = 0; i < 8; ++i)
+    body += std::to_string(i & 1) + " " + std::to_string((i >> 1) & 1) + " " + std::to_string((i >> 2) & 1) + "\n";
+  body += "4 0 2 3 1\n4 4 5 7 6\n4 0 1 5 4\n4 2 6 7 3\n4 0 4 6 2\n4 1 3 7 5\n";
+  const fs::path good = dir / "good.ply";
+  testkit::writeText(good, header + "end_header\n" + body);
+  EXPECT_EQ(assets::loadScene(good).triangles.size(), 12u);
+}
+
+// A binary PLY cube with one byte slipped into its vertex data (fuzz_mesh): the face lists
+// come out misaligned and assimp's triangulation aborts the process on an ai_assert. The trial
+// read in a child process (mesh_precheck.h) turns that into emnav's error.
+TEST(FuzzRegressions, PlyThatAbortsAssimpIsAnErrorNotACrash) {
+  const fs::path dir = testkit::scratchDir("fuzz_ply_abort");
+  const float v[8][3] = {{0, 0, 0}, {0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 0, 0}, {1, 0, 1}, {1, 1, 1}, {1, 1, 0}};
+  const std::int32_t f[12][3] = {{0, 1, 2}, {0, 2, 3}, {7, 6, 5}, {7, 5, 4}, {0, 4, 5}, {0, 5, 1},
+                                 {1, 5, 6}, {1, 6, 2}, {2, 6, 7}, {2, 7, 3}, {3, 7, 4}, {3, 4, 0}};
+  std::string body(reinterpret_cast<const char*>(v), sizeof v);  // little-endian, as this machine
+  for (const auto& t : f) {
+    body += char(3);
+    body.append(reinterpret_cast<const char*>(t), sizeof t);
+  }
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 12\nproperty list uchar int vertex_indices\nend_header\n";
+  const fs::path good = dir / "cube.ply";
+  testkit::writeText(good, header + body);
+  EXPECT_EQ(assets::loadScene(good).triangles.size(), 12u);
+
+  const fs::path bad = dir / "shifted.ply";
+  testkit::writeText(bad, header + body.substr(0, 87) + '[' + body.substr(87));
+  const std::string m = errorOf([&] { assets::loadScene(bad); });
+  expectOneLineNaming(m, bad);
+  EXPECT_NE(m.find("assimp crashed reading it"), std::string::npos) << m;
+}
