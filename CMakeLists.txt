@@ -32,6 +32,12 @@ if(EMNAV_FUZZ)
                       -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=address,undefined)
 endif()
+# `tools/test.sh --sanitize`: the whole suite built with AddressSanitizer and UBSan (gcc).
+option(EMNAV_SANITIZE "Build with -fsanitize=address,undefined (tools/test.sh --sanitize)" OFF)
+if(EMNAV_SANITIZE AND NOT EMNAV_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)

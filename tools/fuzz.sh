@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # libFuzzer runs of emnav's readers (issue #22), with ASan + UBSan, the corpus kept between runs.
 #   tools/fuzz.sh TARGET SECONDS   fuzz one target (r2r, ndh, predictions, connectivity, sidecar,
-#                                  mesh, home_xml, sh3d, ifc_spaces), `all`, or `smoke` (all but
-#                                  mesh: tools/test.sh runs it), each for SECONDS
+#                                  mesh, home_xml, sh3d, ifc_spaces) or `all` (tools/test.sh runs
+#                                  `all 60`), each for SECONDS
 #   tools/fuzz.sh --list           the targets
 #   tools/fuzz.sh --report         per target: runs, seconds, executions, coverage, corpus, crashes
 # Layout of $EMNAV_FUZZ_DIR (default build-fuzz, the clang build tree itself):
@@ -18,10 +18,6 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${EMNAV_FUZZ_DIR:-$root/build-fuzz}
 targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces)
-# Not in the test command's smoke run: mesh, whose fuzzing still finds faults inside assimp
-# itself (an ai_assert abort in its triangulation, assets/mesh_precheck.h) that emnav does
-# not yet isolate; a smoke run would fail on them at random.
-smoke=(r2r ndh predictions connectivity sidecar home_xml sh3d ifc_spaces)
 python=/usr/bin/python3  # Debian's (json, zipfile): the first python3 on PATH may be another
 
 usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
@@ -32,16 +28,16 @@ esac
 
 report() {
   [[ -f $dir/log.tsv ]] || { echo "no runs yet ($dir/log.tsv)"; return; }
+  printf "%-13s %5s %8s %13s %6s %7s %7s\n" target runs seconds executions cov corpus crashes
   awk -F'\t' '{ runs[$2]++; s[$2] += $3; e[$2] += $4; cov[$2] = $5; corp[$2] = $6; cr[$2] += $7 }
-    END { printf "%-13s %5s %8s %13s %6s %7s %7s\n", "target", "runs", "seconds", "executions", "cov", "corpus", "crashes";
-          for (t in runs) printf "%-13s %5d %8d %13d %6d %7d %7d\n", t, runs[t], s[t], e[t], cov[t], corp[t], cr[t] }' \
+    END { for (t in runs) printf "%-13s %5d %8d %13d %6d %7d %7d\n", t, runs[t], s[t], e[t], cov[t], corp[t], cr[t] }' \
     "$dir/log.tsv" | sort
 }
 [[ $1 == --report ]] && { report; exit 0; }
 
 target=$1
 seconds=${2:?usage: tools/fuzz.sh TARGET SECONDS}
-if [[ $target != all && $target != smoke ]] && [[ ! " ${targets[*]} " == *" $target "* ]]; then
+if [[ $target != all ]] && [[ ! " ${targets[*]} " == *" $target "* ]]; then
   echo "tools/fuzz.sh: unknown target '$target' (tools/fuzz.sh --list)" >&2
   exit 2
 fi
@@ -159,12 +155,10 @@ run() {
 }
 
 status=0
-if [[ $target == all || $target == smoke ]]; then
+if [[ $target == all ]]; then
   jobs=${EMNAV_FUZZ_JOBS:-1}
   pids=()
-  group=("${targets[@]}")
-  [[ $target == smoke ]] && group=("${smoke[@]}")
-  for t in "${group[@]}"; do
+  for t in "${targets[@]}"; do
     run "$t" &
     pids+=($!)
     if ((${#pids[@]} >= jobs)); then wait "${pids[0]}" || status=1; pids=("${pids[@]:1}"); fi
