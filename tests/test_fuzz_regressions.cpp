@@ -5,6 +5,7 @@
 #include "assets/core/error.h"
 #include "assets/importer.h"
 #include "assets/sweethome_home.h"
+#include "sim/nav/connectivity.h"
 #include "sim/tasks/r2r.h"
 #include "sim/tasks/task_predictions.h"
 #include "tests/support/asset_fixtures.h"
@@ -124,4 +125,22 @@ TEST(FuzzRegressions, PlyThatAbortsAssimpIsAnErrorNotACrash) {
   const std::string m = errorOf([&] { assets::loadScene(bad); });
   expectOneLineNaming(m, bad);
   EXPECT_NE(m.find("assimp crashed reading it"), std::string::npos) << m;
+}
+
+// Two viewpoints with one image_id: NavGraph rejected it naming the scan, not the file
+// (fuzz_connectivity in the test command's smoke run).
+TEST(FuzzRegressions, RepeatedViewpointIdNamesTheFile) {
+  const fs::path dir = testkit::scratchDir("fuzz_dup_viewpoint");
+  const std::string pose = "[1,0,0,0, 0,1,0,0, 0,0,1,1.5, 0,0,0,1]";
+  auto entry = [&](const std::string& id) {
+    return R"({"image_id": ")" + id + R"(", "pose": )" + pose +
+           R"(, "included": true, "visible": [true, true], "unobstructed": [true, true], "height": 1.5})";
+  };
+  const fs::path file = dir / "scan_connectivity.json";
+  testkit::writeText(file, "[" + entry("a") + ", " + entry("b") + "]");
+  EXPECT_EQ(sim::readConnectivity(file).size(), 2);
+  testkit::writeText(file, "[" + entry("a") + ", " + entry("a") + "]");
+  const std::string m = errorOf([&] { sim::readConnectivity(file); });
+  expectOneLineNaming(m, file);
+  EXPECT_NE(m.find("repeats entry 0"), std::string::npos) << m;
 }

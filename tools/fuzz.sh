@@ -13,14 +13,16 @@
 #   crashes/T/  inputs that broke something (crash, sanitizer report, hang, memory); each is
 #               reproduced by running the target on the file
 #   log.tsv     one line per run: date, target, seconds, executions, cov, corpus files, crashes
-# Exits 1 when a run found a crash. `EMNAV_FUZZ_JOBS=N` runs N targets of `all` at once.
+# Exits 1 when a run found a crash. `EMNAV_FUZZ_JOBS=N` runs N targets of `all` at once;
+# `EMNAV_FUZZ_SEED=S` fixes libFuzzer's seed (the test command's smoke run uses 1, so that a
+# commit's run mutates the same way each time; 0, the default, draws one).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${EMNAV_FUZZ_DIR:-$root/build-fuzz}
 targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces)
 python=/usr/bin/python3  # Debian's (json, zipfile): the first python3 on PATH may be another
 
-usage() { sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
 case ${1:-} in
   --list) printf '%s\n' "${targets[@]}"; exit 0 ;;
   -h | --help | "") usage; exit 0 ;;
@@ -137,7 +139,7 @@ run() {
   # assimp run without it (emnav's own leaks are the other targets' and the sanitizer run's).
   case $t in mesh | sh3d | sidecar) leaks=0 ;; esac
   ASAN_OPTIONS=detect_leaks=$leaks${ASAN_OPTIONS:+:$ASAN_OPTIONS} EMNAV_FUZZ_SCRATCH=${TMPDIR:-/tmp} "$dir/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=20 \
-    -detect_leaks=$leaks -rss_limit_mb=2560 -max_len=262144 -print_final_stats=1 -artifact_prefix="$dir/crashes/$t/" \
+    -seed="${EMNAV_FUZZ_SEED:-0}" -detect_leaks=$leaks -rss_limit_mb=2560 -max_len=262144 -print_final_stats=1 -artifact_prefix="$dir/crashes/$t/" \
     "$dir/corpus/$t" "$dir/seeds/$t" >"$log" 2>&1 || rc=$?
   local execs cov corpus crashed=0
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)

@@ -34,6 +34,6 @@ cmake --build "$BUILD" -j "$(nproc)"
 if [[ ${EMNAV_FUZZ_SMOKE:-1} != 0 ]]; then
   build=$(cd "$BUILD" && pwd)
   echo "fuzz smoke run (tools/fuzz.sh all 60; corpus and logs in $build-fuzz)"
-  EMNAV_FUZZ_DIR="$build-fuzz" EMNAV_BINARY="$build/tools/emnav" EMNAV_FUZZ_JOBS=$(nproc) \
+  EMNAV_FUZZ_DIR="$build-fuzz" EMNAV_BINARY="$build/tools/emnav" EMNAV_FUZZ_JOBS=$(nproc) EMNAV_FUZZ_SEED=1 \
     bash tools/fuzz.sh all "${EMNAV_FUZZ_SECONDS:-60}"
 fi

@@ -74,6 +74,7 @@ NavGraph parseConnectivity(const nlohmann::json& j, const std::string& file, con
     std::vector<bool> unobstructed;
   };
   std::vector<Raw> raw(n);
+  std::map<std::string, std::size_t> first_entry;  // image_id -> its entry
   for (std::size_t i = 0; i < n; ++i) {
     const auto& e = j[i];
     const std::string where = entryName(file, i, e);
@@ -81,6 +82,9 @@ NavGraph parseConnectivity(const nlohmann::json& j, const std::string& file, con
     const auto& id = field(e, "image_id", where);
     if (!id.is_string()) throw Error(where + ": 'image_id' is not a string");
     raw[i].node.id = id.get<std::string>();
+    // Here, not in NavGraph, so that the message names the file (found by fuzzing).
+    if (const auto [it, fresh] = first_entry.emplace(raw[i].node.id, i); !fresh)
+      throw Error(where + ": 'image_id' repeats entry " + std::to_string(it->second) + "'s");
     const auto& pose = field(e, "pose", where);
     if (!pose.is_array() || pose.size() != 16) throw Error(where + ": 'pose' must be a list of 16 numbers");
     for (int k = 0; k < 16; ++k) {
