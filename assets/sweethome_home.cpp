@@ -32,6 +32,14 @@ class Reader {
       throw Error(at(e), std::string("<") + e.Name() + "> " + name + "='" + v + "' is not a finite number");
     return f;
   }
+  // A whole number attribute (an index) within +-1e6: a float such as 6.7e31 does not fit an
+  // int (undefined behaviour, found by fuzzing).
+  int integer(const XMLElement& e, const char* name, int fallback) const {
+    const float f = number(e, name, float(fallback));
+    if (std::abs(f) > 1e6f)
+      throw Error(at(e), std::string("<") + e.Name() + "> " + name + "=" + std::to_string(f) + " is out of range");
+    return int(f);
+  }
   static std::string text(const XMLElement& e, const char* name) {
     const char* v = e.Attribute(name);
     return v ? v : "";
@@ -61,7 +69,7 @@ class Reader {
     l.elevation = number(e, "elevation", 0, true);
     l.floor_thickness = number(e, "floorThickness", 12);
     l.height = number(e, "height", home_.wall_height);
-    l.elevation_index = int(number(e, "elevationIndex", 0));
+    l.elevation_index = integer(e, "elevationIndex", 0);
     l.visible = flag(e, "visible", true) && flag(e, "viewable", true);
     home_.levels.push_back(l);
   }
@@ -75,6 +83,8 @@ class Reader {
     w.height = number(e, "height", -1);
     w.height_at_end = number(e, "heightAtEnd", -1);
     w.arc_extent = number(e, "arcExtent", 0);
+    if (std::abs(w.arc_extent) > float(2 * M_PI) + 1e-3f)  // radians; beyond a full turn is no wall
+      throw Error(at(e), "<wall> arcExtent=" + std::to_string(w.arc_extent) + " is beyond a full turn (radians)");
     w.joined_start = e.Attribute("wallAtStart") != nullptr;
     w.joined_end = e.Attribute("wallAtEnd") != nullptr;
     w.line = e.GetLineNum();

@@ -144,3 +144,21 @@ TEST(FuzzRegressions, RepeatedViewpointIdNamesTheFile) {
   expectOneLineNaming(m, file);
   EXPECT_NE(m.find("repeats entry 0"), std::string::npos) << m;
 }
+
+// A level's elevationIndex of 6.7e31 was cast to int (undefined behaviour; fuzz_home_xml in the
+// test command's smoke run), and an arc wall's arcExtent of 1e30 would have been cut into as
+// many segments: both are errors now.
+TEST(FuzzRegressions, HomeXmlNumbersOutOfRangeAreErrors) {
+  const std::string level = "<level id='l0' name='L' elevation='0' height='250' elevationIndex='6.66667e+31'/>";
+  std::string m =
+      errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + level + "</home>", "/t/Home.xml"); });
+  EXPECT_EQ(m.rfind("/t/Home.xml", 0), 0u) << m;
+  EXPECT_NE(m.find("elevationIndex"), std::string::npos) << m;
+  EXPECT_NE(m.find("out of range"), std::string::npos) << m;
+  const std::string wall = "<wall id='w' xStart='0' yStart='0' xEnd='100' yEnd='0' thickness='10' arcExtent='1e30'/>";
+  m = errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + wall + "</home>", "/t/Home.xml"); });
+  EXPECT_NE(m.find("arcExtent"), std::string::npos) << m;
+  // In range, both read.
+  EXPECT_NO_THROW(assets::parseSweetHomeXml(
+      "<home wallHeight='250'><level id='l0' name='L' elevation='0' height='250' elevationIndex='2'/></home>", "x"));
+}
