@@ -20,10 +20,13 @@ pybind11_add_module(emnav_python emnav_module.cpp emnav_scene_bindings.cpp emnav
                     emnav_motion_bindings.cpp emnav_eval_bindings.cpp)
 target_link_libraries(emnav_python PRIVATE emnav_sim_nav emnav_sim_eval emnav_sim_tasks emnav_render emnav_assets)
 set_target_properties(emnav_python PROPERTIES OUTPUT_NAME emnav LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
-# The policy (LibTorch), apart so that `import emnav` loads no LibTorch.
-pybind11_add_module(emnav_agent_python emnav_agent_module.cpp)
-target_link_libraries(emnav_agent_python PRIVATE emnav_agent)
-set_target_properties(emnav_agent_python PROPERTIES OUTPUT_NAME emnav_agent LIBRARY_OUTPUT_DIRECTORY
-                                                    ${CMAKE_BINARY_DIR}/python)
+# The policy (LibTorch), apart so that `import emnav` loads no LibTorch; not in a build
+# without the agent (-DEMNAV_WITH_AGENT=OFF).
+if(TARGET emnav_agent)
+  pybind11_add_module(emnav_agent_python emnav_agent_module.cpp)
+  target_link_libraries(emnav_agent_python PRIVATE emnav_agent)
+  set_target_properties(emnav_agent_python PROPERTIES OUTPUT_NAME emnav_agent LIBRARY_OUTPUT_DIRECTORY
+                                                      ${CMAKE_BINARY_DIR}/python)
+endif()
 # For the pytest suites' test (tests/CMakeLists.txt), a scope FindPython3's variables miss.
 set(EMNAV_PYTHON ${Python3_EXECUTABLE} CACHE INTERNAL "the interpreter the modules are built for")

@@ -85,6 +85,8 @@ def toy_run(tmp_path_factory):
     emnav = os.environ.get("EMNAV_BINARY")
     if not emnav or not Path(emnav).exists():
         pytest.skip("EMNAV_BINARY is not set to the emnav program (run through ctest)")
+    if subprocess.run([emnav, "train", "--help"], capture_output=True).returncode != 0:
+        pytest.skip("emnav was built without the agent (-DEMNAV_WITH_AGENT=OFF): no training run")
     root = tmp_path_factory.mktemp("toy")
     houses, tasks, features, run = root / "houses", root / "tasks", root / "features", root / "run"
 
