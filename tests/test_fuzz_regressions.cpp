@@ -9,6 +9,7 @@
 #include "sim/tasks/r2r.h"
 #include "sim/tasks/task_predictions.h"
 #include "tests/support/asset_fixtures.h"
+#include "tests/support/error_of.h"
 
 #include <gtest/gtest.h>
 
@@ -19,16 +20,6 @@ using namespace emnav;
 namespace fs = std::filesystem;
 
 namespace {
-
-template <typename Read>
-std::string errorOf(Read read) {
-  try {
-    read();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
 
 void expectOneLineNaming(const std::string& message, const fs::path& file) {
   EXPECT_NE(message.find(file.string()), std::string::npos) << message;
@@ -52,21 +43,21 @@ TEST(FuzzRegressions, NumberBeyondDoubleInJsonIsAnError) {
   ASSERT_NE(at, std::string::npos) << text;
   text.replace(at, 3, "1e999");
   testkit::writeText(r2r, text);
-  const std::string m = errorOf([&] { sim::readR2R(r2r); });
+  const std::string m = test::errorOf([&] { sim::readR2R(r2r); });
   expectOneLineNaming(m, r2r);
   EXPECT_NE(m.find("invalid JSON"), std::string::npos) << m;
 
   const fs::path preds = dir / "predictions.json";
   testkit::writeText(preds, R"([{"instr_id": "7_0", "trajectory": [["a", 0.0, 5e78946438]]}])");
-  expectOneLineNaming(errorOf([&] { sim::readPredictions(preds); }), preds);
+  expectOneLineNaming(test::errorOf([&] { sim::readPredictions(preds); }), preds);
 }
 
 // Home.xml quotes the attribute it cannot read, and the attribute held a line break
 // (fuzz_home_xml): every emnav::Error escapes control characters and stays one line.
 TEST(FuzzRegressions, ErrorMessagesQuotingTheInputStayOneLine) {
   const std::string xml = "<?xml version='1.0'?>\n<home version='6400' wallHeight='250;>\n  <level id0'/>\n</home>\n";
-  const std::string m = errorOf([&] { assets::parseSweetHomeXml(xml, "/tmp/Home.xml"); });
-  ASSERT_FALSE(m.empty());
+  const std::string m = test::errorOf([&] { assets::parseSweetHomeXml(xml, "/tmp/Home.xml"); });
+  ASSERT_NE(m, "(no error)");
   EXPECT_EQ(m.rfind("/tmp/Home.xml", 0), 0u) << m;
   EXPECT_EQ(std::count(m.begin(), m.end(), '\n'), 0) << m;
   EXPECT_NE(m.find("\\n"), std::string::npos) << m;  // the line break, escaped
@@ -86,7 +77,7 @@ TEST(FuzzRegressions, PlyWithoutEndHeaderIsRejectedBeforeAssimp) {
       "element face 6\nproperty list uchar int vertex_indices\n";
   const fs::path bad = dir / "cube.ply";
   testkit::writeText(bad, header + "4 0 1 2 3\n4 7 6 5 4\n");
-  const std::string m = errorOf([&] { assets::loadScene(bad); });
+  const std::string m = test::errorOf([&] { assets::loadScene(bad); });
   expectOneLineNaming(m, bad);
   EXPECT_NE(m.find("end_header"), std::string::npos) << m;
 
@@ -122,7 +113,7 @@ TEST(FuzzRegressions, PlyThatAbortsAssimpIsAnErrorNotACrash) {
 
   const fs::path bad = dir / "shifted.ply";
   testkit::writeText(bad, header + body.substr(0, 87) + '[' + body.substr(87));
-  const std::string m = errorOf([&] { assets::loadScene(bad); });
+  const std::string m = test::errorOf([&] { assets::loadScene(bad); });
   expectOneLineNaming(m, bad);
   EXPECT_NE(m.find("assimp crashed reading it"), std::string::npos) << m;
 }
@@ -140,7 +131,7 @@ TEST(FuzzRegressions, RepeatedViewpointIdNamesTheFile) {
   testkit::writeText(file, "[" + entry("a") + ", " + entry("b") + "]");
   EXPECT_EQ(sim::readConnectivity(file).size(), 2);
   testkit::writeText(file, "[" + entry("a") + ", " + entry("a") + "]");
-  const std::string m = errorOf([&] { sim::readConnectivity(file); });
+  const std::string m = test::errorOf([&] { sim::readConnectivity(file); });
   expectOneLineNaming(m, file);
   EXPECT_NE(m.find("repeats entry 0"), std::string::npos) << m;
 }
@@ -151,12 +142,12 @@ TEST(FuzzRegressions, RepeatedViewpointIdNamesTheFile) {
 TEST(FuzzRegressions, HomeXmlNumbersOutOfRangeAreErrors) {
   const std::string level = "<level id='l0' name='L' elevation='0' height='250' elevationIndex='6.66667e+31'/>";
   std::string m =
-      errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + level + "</home>", "/t/Home.xml"); });
+      test::errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + level + "</home>", "/t/Home.xml"); });
   EXPECT_EQ(m.rfind("/t/Home.xml", 0), 0u) << m;
   EXPECT_NE(m.find("elevationIndex"), std::string::npos) << m;
   EXPECT_NE(m.find("out of range"), std::string::npos) << m;
   const std::string wall = "<wall id='w' xStart='0' yStart='0' xEnd='100' yEnd='0' thickness='10' arcExtent='1e30'/>";
-  m = errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + wall + "</home>", "/t/Home.xml"); });
+  m = test::errorOf([&] { assets::parseSweetHomeXml("<home wallHeight='250'>" + wall + "</home>", "/t/Home.xml"); });
   EXPECT_NE(m.find("arcExtent"), std::string::npos) << m;
   // In range, both read.
   EXPECT_NO_THROW(assets::parseSweetHomeXml(

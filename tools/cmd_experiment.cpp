@@ -40,7 +40,7 @@ struct ExperimentOptions {
   int jobs = 1;
   // data_stages.h's defaults, the demo's: 20 val_unseen and 30 test houses, so that the
   // house-resampling intervals can resolve differences of a few points (issue #19).
-  int train_houses = HouseCounts{}.train, val_houses = HouseCounts{}.val_unseen, test_houses = HouseCounts{}.test;
+  HouseCounts houses;
   std::uint64_t data_seed = 1;
   int vln_per_house = 20, ndh_per_house = 8;  // the demo's
   std::string view_size = "64x48";
@@ -66,8 +66,7 @@ SharedData makeData(const ExperimentOptions& o, const fs::path& dir) {
   bool changed = false;
   SharedData d;
   d.houses = dir / "houses", d.tasks = dir / "tasks";
-  const nlohmann::json house_args =
-      genHousesArgs({o.train_houses, o.val_houses, o.test_houses}, o.data_seed, d.houses, o.threads);
+  const nlohmann::json house_args = genHousesArgs(o.houses, o.data_seed, d.houses, o.threads);
   const nlohmann::json task_args =
       genTasksArgs(d.houses, d.tasks, o.data_seed, o.vln_per_house, o.ndh_per_house, o.threads);
   runStage(stages, "houses", house_args, d.houses, d.houses / "houses.json", addGenHousesCommand, changed);
@@ -172,8 +171,8 @@ void runExperiment(const ExperimentOptions& o) {
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
   const auto t0 = Clock::now();
 
-  std::printf("== 1/4 shared data: %d train, %d val_unseen, %d test houses\n", o.train_houses, o.val_houses,
-              o.test_houses);
+  std::printf("== 1/4 shared data: %d train, %d val_unseen, %d test houses\n", o.houses.train, o.houses.val_unseen,
+              o.houses.test);
   std::fflush(stdout);
   const SharedData data = makeData(o, dir / "data");
 
@@ -214,9 +213,9 @@ void runExperiment(const ExperimentOptions& o) {
               {{"plan", o.plan},
                {"seeds", seeds},
                {"jobs", o.jobs},
-               {"train_houses", o.train_houses},
-               {"val_houses", o.val_houses},
-               {"test_houses", o.test_houses},
+               {"train_houses", o.houses.train},
+               {"val_houses", o.houses.val_unseen},
+               {"test_houses", o.houses.test},
                {"data_seed", o.data_seed},
                {"vln_per_house", o.vln_per_house},
                {"ndh_per_house", o.ndh_per_house},
@@ -253,13 +252,13 @@ void addExperimentCommand(CLI::App& app) {
   c->add_option("--jobs", o->jobs, "runs trained at the same time (each uses --workers threads)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  c->add_option("--train-houses", o->train_houses, "generated train houses")
+  c->add_option("--train-houses", o->houses.train, "generated train houses")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
-  c->add_option("--val-houses", o->val_houses, "generated val_unseen houses (checkpoint selection)")
+  c->add_option("--val-houses", o->houses.val_unseen, "generated val_unseen houses (checkpoint selection)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
-  c->add_option("--test-houses", o->test_houses, "generated test houses (the headline figures)")
+  c->add_option("--test-houses", o->houses.test, "generated test houses (the headline figures)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
   c->add_option("--data-seed", o->data_seed, "seed of houses, tasks and the view CNN")->capture_default_str();
