@@ -90,7 +90,7 @@ std::vector<char> furnitureCategories(const Scene& s) {
 }
 
 void markBand(const Scene& s, const PlanGrid& g, float lo, float hi, Faces faces, std::vector<std::uint8_t>& mask) {
-  const std::vector<char> furniture = faces == Faces::kSteep ? furnitureCategories(s) : std::vector<char>();
+  const std::vector<char> furniture = faces != Faces::kAll ? furnitureCategories(s) : std::vector<char>();
   for (std::size_t k = 0; k < s.triangles.size(); ++k) {
     const auto& tri = s.triangles[k];
     if (!furniture.empty() && furniture[std::size_t(s.categoryOfTriangle(k))]) continue;
@@ -110,17 +110,20 @@ void markBand(const Scene& s, const PlanGrid& g, float lo, float hi, Faces faces
   }
 }
 
-// Door objects (category "door") standing on the level at height z: each one's plan footprint
-// (the convex hull of its vertices, so a frame's two jambs close the opening between them).
-void markDoors(const Scene& scene, const PlanGrid& g, float z, std::vector<std::uint8_t>& mask) {
-  const int door = scene.categoryId("door");
-  if (door < 0) return;
+// Doors and windows (categories "door" and "window") of the level at height z: each one's plan
+// footprint (the convex hull of its vertices, so a frame's two jambs close the opening between
+// them), unless it is wider than `max_width` (an arch, an opening rather than a door).
+void markOpenings(const Scene& scene, const PlanGrid& g, float z, float max_width, std::vector<std::uint8_t>& mask) {
+  const int door = scene.categoryId("door"), window = scene.categoryId("window");
+  if (door < 0 && window < 0) return;
   std::map<int, std::vector<Vec2>> points;  // by object id
   for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
-    if (scene.categoryOfTriangle(t) != door) continue;
+    const int c = scene.categoryOfTriangle(t);
+    if (c < 0 || (c != door && c != window)) continue;
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = scene.positions[std::size_t(scene.triangles[t][k])];
-      if (v.z() > z - 0.3f && v.z() < z + 1.0f) points[scene.triangle_object[t]].emplace_back(v.x(), v.y());
+      // From the floor to a tall window's head (2.4 m), short of the next level's sills.
+      if (v.z() > z - 0.3f && v.z() < z + 2.4f) points[scene.triangle_object[t]].emplace_back(v.x(), v.y());
     }
   }
   for (auto& [id, p] : points) {
@@ -142,6 +145,10 @@ void markDoors(const Scene& scene, const PlanGrid& g, float z, std::vector<std::
     }
     hull.resize(k > 0 ? k - 1 : 0);
     if (hull.size() < 3) continue;
+    float width = 0;  // the hull's diameter: a door's width (its depth is the wall's)
+    for (const Vec2& a : hull)
+      for (const Vec2& b : hull) width = std::max(width, (a - b).norm());
+    if (width > max_width) continue;
     fillPolygon(g, hull, mask);
     for (std::size_t i = 0; i < hull.size(); ++i) drawSegment(g, hull[i], hull[(i + 1) % hull.size()], mask);
   }
@@ -185,6 +192,17 @@ std::vector<float> distanceTransform(const PlanGrid& g, const std::vector<std::u
   return std::vector<float>(d.begin(), d.end());
 }
 
+// Morphological opening of `mask` by a disc of `radius` metres: what no disc fits inside is cleared.
+void openMask(const PlanGrid& g, std::vector<std::uint8_t>& mask, float radius) {
+  const float r2 = (radius / g.cell) * (radius / g.cell);
+  std::vector<std::uint8_t> outside(g.size()), core(g.size());
+  for (std::size_t i = 0; i < g.size(); ++i) outside[i] = !mask[i];
+  const std::vector<float> to_outside = distanceTransform(g, outside);
+  for (std::size_t i = 0; i < g.size(); ++i) core[i] = to_outside[i] > r2;
+  const std::vector<float> to_core = distanceTransform(g, core);
+  for (std::size_t i = 0; i < g.size(); ++i) mask[i] = to_core[i] <= r2;
+}
+
 struct UnionFind {
   std::vector<int> parent;
   explicit UnionFind(std::size_t n) : parent(n, -1) {}
@@ -213,7 +231,7 @@ void spread4(const PlanGrid& g, std::deque<std::size_t>& queue, Take take) {
 
 // Step 4: labels (>= 0) per free cell, -1 elsewhere.
 std::vector<int> floodSegments(const PlanGrid& g, const std::vector<std::uint8_t>& free, const std::vector<float>& d2,
-                               const RoomSegmentationConfig& cfg) {
+                               const std::vector<std::uint8_t>& covered, const RoomSegmentationConfig& cfg) {
   std::vector<int> order;
   for (std::size_t i = 0; i < free.size(); ++i)
     if (free[i]) order.push_back(int(i));
@@ -235,6 +253,8 @@ std::vector<int> floodSegments(const PlanGrid& g, const std::vector<std::uint8_t
       const int nx = x + kDx[k], ny = y + kDy[k];
       if (!g.inside(nx, ny) || uf.parent[g.index(nx, ny)] < 0) continue;
       const int r = uf.find(int(g.index(nx, ny)));
+      // A basin is all covered or all open: the building ends where its cover does.
+      if (covered[std::size_t(r)] != covered[std::size_t(c)]) continue;
       if (std::find(roots.begin(), roots.end(), r) == roots.end()) roots.push_back(r);
     }
     if (roots.empty()) {
@@ -347,24 +367,39 @@ std::vector<int> cleanSegments(const PlanGrid& g, std::vector<int> label, const 
   }
   // Open ground: the border (to other segments too, which a doorway joins) mostly on the void
   // around the building.
+  // Dropped open ground counts as void for its neighbours, so the test repeats until nothing
+  // more drops (a strip under the eaves between the walls and the open ground around them).
+  std::vector<char> dropped(count, 0);
+  for (int l = 0; l < n; ++l)
+    if (find(l) == l && area[std::size_t(l)] > 0 &&
+        std::sqrt(peak[std::size_t(l)]) * g.cell < 0.5f * cfg.min_room_width) {  // a wall's top, a ledge
+      dropped[std::size_t(l)] = 1;
+      ++rep.narrow_dropped;
+    }
+  for (bool again = true; again;) {
+    again = false;
+    std::vector<int> inner(count, 0), to_dropped(count, 0);
+    for (const auto& [ab, c] : shared) {
+      const int a = find(ab.first), b = find(ab.second);
+      if (a == b)
+        inner[std::size_t(a)] += c;  // border between parts merged into one: not border any more
+      else if (dropped[std::size_t(b)] && !dropped[std::size_t(a)])
+        to_dropped[std::size_t(a)] += c;
+    }
+    for (int l = 0; l < n; ++l) {
+      if (find(l) != l || area[std::size_t(l)] == 0 || dropped[std::size_t(l)]) continue;
+      const float b = float(border[std::size_t(l)] - inner[std::size_t(l)]);
+      if (b > 0 && float(to_void[std::size_t(l)] + to_dropped[std::size_t(l)]) > cfg.max_open_border * b) {
+        dropped[std::size_t(l)] = 1;
+        ++rep.open_dropped;
+        again = true;
+      }
+    }
+  }
   std::vector<int> final_id(count, -1);
   int next = 0;
-  for (int l = 0; l < n; ++l) {
-    if (find(l) != l || area[std::size_t(l)] == 0) continue;
-    if (std::sqrt(peak[std::size_t(l)]) * g.cell < 0.5f * cfg.min_room_width) {  // a wall's top, a ledge
-      ++rep.narrow_dropped;
-      continue;
-    }
-    int inner = 0;  // border between parts merged into one: not border any more
-    for (const auto& [ab, count] : shared)
-      if (find(ab.first) == l && find(ab.second) == l) inner += count;
-    const float b = float(border[std::size_t(l)] - inner);
-    if (b > 0 && float(to_void[std::size_t(l)]) > cfg.max_open_border * b) {
-      ++rep.open_dropped;
-      continue;
-    }
-    final_id[std::size_t(l)] = next++;
-  }
+  for (int l = 0; l < n; ++l)
+    if (find(l) == l && area[std::size_t(l)] > 0 && !dropped[std::size_t(l)]) final_id[std::size_t(l)] = next++;
   for (int& l : label)
     if (l >= 0) l = final_id[std::size_t(find(l))];
   return label;
@@ -423,15 +458,29 @@ std::vector<Region> segmentRooms(const Scene& scene, const RoomSegmentationConfi
     markBand(scene, g, z + cfg.overhead_low, z + cfg.wall_high, Faces::kOverhead, overhead);
     markBand(scene, g, z + cfg.walk_low, z + cfg.overhead_low, Faces::kSloped, overhead);
     markBand(scene, g, z + cfg.wall_low, z + cfg.wall_high, Faces::kSteep, wall);
-    if (cfg.doors_split) markDoors(scene, g, z, wall);
-    std::vector<std::uint8_t> not_free(g.size(), 0);
-    for (std::size_t i = 0; i < g.size(); ++i) {
-      free[i] = floor[i] && !wall[i] && !overhead[i];
-      not_free[i] = !free[i];
-    }
-    const std::vector<float> d2 = distanceTransform(g, not_free);
-    std::vector<int> label =
-        cleanSegments(g, floodSegments(g, free, d2, cfg), outsideVoid(g, floor, blocked, wall, overhead), d2, cfg, rep);
+    if (cfg.doors_split) markOpenings(scene, g, z, cfg.max_door_width, wall);
+    // Covered: a ceiling, a roof or the next level's floor somewhere above the walls' band.
+    // Where covered floor meets uncovered floor (a garage door opening on its driveway, a
+    // French window on a terrace) the building ends: the covered side's cell is a wall.
+    std::vector<std::uint8_t> covered(g.size(), 0);
+    markBand(scene, g, z + cfg.wall_high, z + cfg.cover_height, Faces::kOverhead, covered);
+    openMask(g, covered, cfg.min_cover_width / 2);  // a lintel, a wall's top: no cover
+    for (std::size_t i = 0; i < g.size(); ++i) free[i] = floor[i] && !wall[i] && !overhead[i];
+    // D measures to whatever is not free and to the edge of the cover: the space under the
+    // eaves between the walls and the open ground is as narrow as it looks.
+    std::vector<std::uint8_t> edge(g.size(), 0);
+    for (int y = 0; y < g.height; ++y)
+      for (int x = 0; x < g.width; ++x) {
+        const std::size_t i = g.index(x, y);
+        edge[i] = !free[i];
+        for (int k = 0; k < 4 && !edge[i]; ++k) {
+          const int nx = x + kDx[k], ny = y + kDy[k];
+          edge[i] = g.inside(nx, ny) && free[g.index(nx, ny)] && covered[g.index(nx, ny)] != covered[i];
+        }
+      }
+    const std::vector<float> d2 = distanceTransform(g, edge);
+    std::vector<int> label = cleanSegments(g, floodSegments(g, free, d2, covered, cfg),
+                                           outsideVoid(g, floor, blocked, wall, overhead), d2, cfg, rep);
     restoreLowCeilings(g, label, floor, overhead, wall);
     int n = 0;
     for (int l : label) n = std::max(n, l + 1);

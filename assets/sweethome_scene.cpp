@@ -356,7 +356,10 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
         b.triangle(Vec3(t[0].x(), t[0].y(), top), Vec3(t[2].x(), t[2].y(), top), Vec3(t[1].x(), t[1].y(), top),
                    ceiling_mat, obj);
     }
-    outlines.push_back({r.name, poly, z, top - z, false});
+    if (r.floor_visible)
+      outlines.push_back({r.name, poly, z, top - z, false});
+    else
+      ++out.rooms_floorless;
   }
 
   // Pieces.

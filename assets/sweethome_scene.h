@@ -32,7 +32,10 @@ struct SweetHomeLevelInfo {
 struct SweetHomeImport {
   Scene scene;
   std::vector<SweetHomeLevelInfo> levels;
-  std::size_t rooms_in_file = 0;   // <room> elements
+  std::size_t rooms_in_file = 0;  // <room> elements
+  // Rooms whose floor is hidden (floorVisible="false"): a ceiling drawn over other rooms or a
+  // void, with no floor to stand on, so no region.
+  std::size_t rooms_floorless = 0;
   std::size_t pieces_in_file = 0;  // visible pieces, doors and windows included
   std::size_t models_missing = 0;  // pieces built as boxes
   // Each placed model's triangles measured along the piece's own axes against Home.xml's x,

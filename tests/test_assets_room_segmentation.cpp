@@ -6,8 +6,8 @@
 #include "assets/region_match.h"
 #include "assets/room_segmentation.h"
 #include "assets/sweethome_scene.h"
-#include "assets/zip_archive.h"
 #include "tests/support/asset_fixtures.h"
+#include "tests/support/sweethome_examples.h"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -107,6 +107,101 @@ TEST(RoomSegmentation, ADoorObjectSplitsAWideOpening) {
 
 namespace {
 
+// Two 4 x 4 m spaces side by side (x 0..4 and 4.1..8.1), 2.5 m walls, joined through an
+// opening of `opening` metres in the middle wall. `frame` (a category, or "") puts two jambs
+// of that category in it; `cover_right` says whether the right space has a ceiling (else it
+// is a terrace open to the sky; the left one always has one).
+assets::Scene twoSpaces(float opening, const std::string& frame, bool cover_right) {
+  using assets::Vec3;
+  assets::SceneBuilder b;
+  const int m = b.addMaterial("m", Vec3(0.8f, 0.8f, 0.8f));
+  const int wall = b.addObject("wall_0", "wall");
+  const float lo = 2 - opening / 2, hi = 2 + opening / 2;
+  b.box(Vec3(-0.1f, -0.1f, 0), Vec3(4, 0, 2.5f), m, wall);
+  b.box(Vec3(-0.1f, 4, 0), Vec3(4, 4.1f, 2.5f), m, wall);
+  b.box(Vec3(-0.1f, 0, 0), Vec3(0, 4, 2.5f), m, wall);
+  b.box(Vec3(4, -0.1f, 0), Vec3(4.1f, lo, 2.5f), m, wall);
+  b.box(Vec3(4, hi, 0), Vec3(4.1f, 4.1f, 2.5f), m, wall);
+  b.box(Vec3(4, lo, 2.1f), Vec3(4.1f, hi, 2.5f), m, wall);
+  if (cover_right) {  // the right space's other walls; a terrace has a 1 m parapet
+    b.box(Vec3(4.1f, -0.1f, 0), Vec3(8.2f, 0, 2.5f), m, wall);
+    b.box(Vec3(4.1f, 4, 0), Vec3(8.2f, 4.1f, 2.5f), m, wall);
+    b.box(Vec3(8.1f, 0, 0), Vec3(8.2f, 4, 2.5f), m, wall);
+  } else {
+    b.box(Vec3(8.1f, 0, 0), Vec3(8.2f, 4, 1.0f), m, wall);
+  }
+  if (!frame.empty()) {
+    const int f = b.addObject("frame_0", frame);
+    b.box(Vec3(4, lo, 0), Vec3(4.1f, lo + 0.04f, 2.1f), m, f);
+    b.box(Vec3(4, hi - 0.04f, 0), Vec3(4.1f, hi, 2.1f), m, f);
+  }
+  const int floor = b.addObject("floor_0", "floor"), ceiling = b.addObject("ceiling_0", "ceiling");
+  b.quad(Vec3(0, 0, 0), Vec3(8.1f, 0, 0), Vec3(8.1f, 4, 0), Vec3(0, 4, 0), m, floor);
+  const float ceiling_end = cover_right ? 8.1f : 4.1f;
+  b.quad(Vec3(0, 0, 2.5f), Vec3(0, 4, 2.5f), Vec3(ceiling_end, 4, 2.5f), Vec3(ceiling_end, 0, 2.5f), m, ceiling);
+  return b.build();
+}
+
+assets::Region box2d(float x0, float y0, float x1, float y1) {
+  assets::Region r;
+  r.polygon = {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+  return r;
+}
+
+}  // namespace
+
+// A 2.4 m wide room with a pendant lamp (category lamp, 1.85-2.4 m) over its middle: one
+// room. Furniture is neither wall nor low ceiling; the lamp as a low ceiling left two 0.9 m
+// passages beside it, and the room split there (a Sweet Home 3D flat's hall and living room).
+TEST(RoomSegmentation, APendantLampDoesNotSplitItsRoom) {
+  using assets::Vec3;
+  auto room = [](const std::string& lamp_category) {
+    assets::SceneBuilder b;
+    const int m = b.addMaterial("m", Vec3(0.9f, 0.9f, 0.7f));
+    b.box(Vec3(0, 0, 0), Vec3(5, 2.4f, 2.5f), m, b.addObject("box", "wall"), true);
+    b.box(Vec3(2.2f, 0.9f, 1.85f), Vec3(2.8f, 1.5f, 2.4f), m, b.addObject("lamp_0", lamp_category));
+    return b.build();
+  };
+  const auto rooms = assets::segmentRooms(room("lamp"));
+  ASSERT_EQ(rooms.size(), 1u);
+  EXPECT_GE(assets::roomIoU(box2d(0, 0, 5, 2.4f), rooms[0]), 0.95f);
+  // The same box as a piece of the building (a beam, a soffit) is a low ceiling, and splits.
+  EXPECT_EQ(assets::segmentRooms(room("beam")).size(), 2u);
+}
+
+// Where covered floor meets floor open to the sky the building ends: a room's 2.6 m opening
+// (a garage door's, a glass front's) onto a terrace, too wide for the distance rule, still
+// bounds the room. With a ceiling over both sides the same opening joins them into one space.
+TEST(RoomSegmentation, TheCeilingsEdgeBoundsARoomOpenToATerrace) {
+  const auto inside = box2d(0, 0, 4, 4);
+  const auto open = assets::segmentRooms(twoSpaces(2.6f, "", false));
+  ASSERT_FALSE(open.empty());
+  EXPECT_GE(assets::matchRooms({inside}, open)[0].iou, 0.9f);
+  const auto covered = assets::segmentRooms(twoSpaces(2.6f, "", true));
+  ASSERT_EQ(covered.size(), 1u);
+  EXPECT_LT(assets::roomIoU(inside, covered[0]), 0.6f);
+}
+
+// Doors and windows mark a room's edge (a French window's two jambs, category window, in a
+// 1.6 m opening), but a "door" wider than 2 m is an arch: the spaces on both sides are one room.
+TEST(RoomSegmentation, WindowsMarkEdgesAndArchesDoNot) {
+  const auto left = box2d(0, 0, 4, 4), right = box2d(4.1f, 0, 8.1f, 4);
+  for (const char* frame : {"door", "window"}) {
+    SCOPED_TRACE(frame);
+    const auto rooms = assets::segmentRooms(twoSpaces(1.6f, frame, true));
+    ASSERT_EQ(rooms.size(), 2u);
+    const auto m = assets::matchRooms({left, right}, rooms);
+    EXPECT_GE(m[0].iou, 0.9f);
+    EXPECT_GE(m[1].iou, 0.9f);
+  }
+  EXPECT_EQ(assets::segmentRooms(twoSpaces(2.6f, "door", true)).size(), 1u);
+  assets::RoomSegmentationConfig wide;
+  wide.max_door_width = 3.0f;
+  EXPECT_EQ(assets::segmentRooms(twoSpaces(2.6f, "door", true), wide).size(), 2u);
+}
+
+namespace {
+
 const fs::path kFzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
 
 std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
@@ -127,7 +222,7 @@ TEST(RoomSegmentation, FzkHausWithItsLabelsWithheld) {
   const auto rooms = assets::segmentRooms(s, {}, &rep);
   ASSERT_EQ(rep.level_z.size(), 2u);
   EXPECT_EQ(rooms.size(), 5u);
-  EXPECT_EQ(rep.open_dropped, 1);  // the ground slab around the house
+  EXPECT_EQ(rep.open_dropped, 2);  // the ground around the house, cut in two by the eaves' edge
   const auto m = assets::matchRooms(s.regions, rooms);
   const std::map<std::string, float> measured = {{"Buero", 0.961f},   {"Bad", 0.981f},  {"Schlafzimmer", 0.972f},
                                                  {"Galerie", 0.777f}, {"Flur", 0.204f}, {"Wohnen", 0.539f},
@@ -143,47 +238,57 @@ TEST(RoomSegmentation, FzkHausWithItsLabelsWithheld) {
   EXPECT_EQ(m[0].best, m[5].best);
 }
 
-// Two of Sweet Home 3D's example homes (in Debian's jar) with their room polygons withheld: a
-// one-bedroom flat is found whole; in the four-bedroom house the corridor, open to the living
-// room, and the bedroom behind it are not, nor the terrace (open ground). Measured, with a margin.
+// Sweet Home 3D's 9 example homes (in Debian's jar) with their room polygons withheld: issue
+// #18's bar, a segment with IoU >= 0.7 for at least 80 % of the rooms (70 of the 84 with a
+// floor when measured). Two homes room by room: a one-bedroom flat is found whole; in the
+// four-bedroom house the corridor, open to the living room, is not, nor the terrace (open
+// ground). Measured, with a margin.
 TEST(RoomSegmentation, SweetHomeExamplesWithTheirRoomsWithheld) {
-  const fs::path jar = "/usr/share/sweethome3d/sweethome3d.jar";
-  if (!fs::exists(jar)) GTEST_SKIP() << "no " << jar << " (Debian's sweethome3d)";
+  SKIP_WITHOUT_SWEETHOME3D();
   const fs::path dir = testkit::scratchDir("segment_sh3d");
-  const assets::ZipArchive zip(jar);
   const std::map<std::string, std::map<std::string, float>> measured = {
-      {"1BedroomApartmentWithRoundWall", {{"Bedroom", 0.943f}, {"Living room", 0.979f}, {"Bathroom", 0.942f}}},
+      {"1BedroomApartmentWithRoundWall", {{"Bedroom", 0.942f}, {"Living room", 0.981f}, {"Bathroom", 0.964f}}},
       {"4BedroomHouse",
        {{"Bathroom", 0.953f},
         {"Terrace", 0.0f},
-        {"Bedroom #3", 0.971f},
-        {"Bedroom #4", 0.954f},
+        {"Bedroom #3", 0.959f},
+        {"Bedroom #4", 0.942f},
         {"Bathroom_2", 0.950f},
-        {"Corridor", 0.403f},
-        {"Living room", 0.825f},
-        {"Bedroom #2", 0.551f},
+        {"Corridor", 0.227f},
+        {"Living room", 0.747f},
+        {"Bedroom #2", 0.959f},
         {"unknown", 0.917f},
-        {"Bedroom #1", 0.954f},
-        {"Kitchen", 0.930f}}}};
-  for (const auto& [home, rooms] : measured) {
+        {"Bedroom #1", 0.951f},
+        {"Kitchen", 0.923f}}}};
+  std::size_t rooms_total = 0, matched = 0, homes = 0;
+  for (const auto& [home, text] : testkit::sweetHomeExamples()) {
+    SCOPED_TRACE(home);
+    ++homes;
     const fs::path xml = dir / (home + ".xml");
-    testkit::writeText(xml, zip.read("com/eteks/sweethome3d/io/resources/examples/" + home + ".xml"));
+    testkit::writeText(xml, text);
     std::vector<std::string> warnings;
     const assets::Scene s = assets::loadSweetHome(xml, "", &warnings).scene;
-    ASSERT_EQ(s.regions.size(), rooms.size()) << home;
     const auto segments = assets::segmentRooms(s);
+    const auto m = assets::matchRooms(s.regions, segments);
+    rooms_total += m.size();
+    for (const auto& r : m) matched += r.iou >= 0.7f;
     if (home == "1BedroomApartmentWithRoundWall") {
       // Three rooms on one level: the walls' tops, level under no ceiling, are no floor of rooms.
       EXPECT_EQ(segments.size(), 3u);
       for (const auto& r : segments) EXPECT_EQ(r.level, 0) << r.name;
     }
-    const auto m = assets::matchRooms(s.regions, segments);
+    const auto it = measured.find(home);
+    if (it == measured.end()) continue;
+    ASSERT_EQ(s.regions.size(), it->second.size());
     for (const auto& r : m) {
       const std::string& name = s.regions[std::size_t(r.truth)].name;
-      ASSERT_TRUE(rooms.count(name)) << home << ": " << name;
-      EXPECT_NEAR(r.iou, rooms.at(name), 0.03f) << home << ": " << name;
+      ASSERT_TRUE(it->second.count(name)) << name;
+      EXPECT_NEAR(r.iou, it->second.at(name), 0.03f) << name;
     }
   }
+  EXPECT_EQ(homes, 9u);
+  EXPECT_EQ(rooms_total, 84u);
+  EXPECT_GE(double(matched), 0.8 * double(rooms_total)) << matched << " of " << rooms_total;
   fs::remove_all(dir);
 }
 

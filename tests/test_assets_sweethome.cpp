@@ -2,12 +2,12 @@
 // nobody here made, with the default catalog's models), on a .sh3d made here, and bad input.
 #include "assets/sweethome_home.h"
 #include "assets/sweethome_scene.h"
-#include "assets/zip_archive.h"
 #include "sim/nav/graph_audit.h"
 #include "sim/nav/graph_builder.h"
 #include "tests/support/asset_fixtures.h"
 #include "tests/support/cli_runner.h"
 #include "tests/support/error_of.h"
+#include "tests/support/sweethome_examples.h"
 
 #include <gtest/gtest.h>
 #include <minizip/zip.h>
@@ -20,25 +20,6 @@ using namespace emnav;
 namespace fs = std::filesystem;
 
 namespace {
-
-const std::string kExamples = "com/eteks/sweethome3d/io/resources/examples/";
-
-// The example homes' Home.xml texts, read from the jar; empty (and the test skips) without it.
-std::map<std::string, std::string> exampleHomes() {
-  std::map<std::string, std::string> homes;
-  const fs::path jar = assets::defaultSweetHomeCatalog();
-  if (jar.empty()) return homes;
-  assets::ZipArchive zip(jar);
-  for (const auto& e : zip.entries())
-    if (e.rfind(kExamples, 0) == 0 && e.size() > 4 && e.substr(e.size() - 4) == ".xml")
-      homes[e.substr(kExamples.size(), e.size() - kExamples.size() - 4)] = zip.read(e);
-  return homes;
-}
-
-#define SKIP_WITHOUT_SWEETHOME3D()                                                                           \
-  if (assets::defaultSweetHomeCatalog().empty())                                                             \
-  GTEST_SKIP() << "Debian's sweethome3d package is not installed (/usr/share/sweethome3d/sweethome3d.jar); " \
-                  "tools/install-deps.sh --test installs it"
 
 fs::path writeFile(const fs::path& p, const std::string& text) {
   fs::create_directories(p.parent_path());
@@ -69,7 +50,7 @@ double centroidCross(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const E
 // gives it (x, y, angle, width, depth, elevation, height) to 2 cm.
 TEST(SweetHome, AllNineExampleHomesImport) {
   SKIP_WITHOUT_SWEETHOME3D();
-  const auto homes = exampleHomes();
+  const auto homes = testkit::sweetHomeExamples();
   ASSERT_EQ(homes.size(), 9u);
   const fs::path dir = testkit::scratchDir("sh3d_examples");
   for (const auto& [name, xml] : homes) {
@@ -79,7 +60,12 @@ TEST(SweetHome, AllNineExampleHomesImport) {
     const assets::SweetHomeImport h = assets::loadSweetHome(file, "", &warnings);
     const assets::SweetHome parsed = assets::parseSweetHomeXml(xml, name);
     EXPECT_EQ(h.rooms_in_file, parsed.rooms.size());
-    EXPECT_EQ(h.scene.regions.size(), parsed.rooms.size());  // none under 0.25 m² in these homes
+    // Every room with a floor (none under 0.25 m² in these homes); the floorless ones are
+    // ceilings drawn over others (the Mezzanine house's 5) or a stairwell's void.
+    std::size_t floorless = 0;
+    for (const auto& r : parsed.rooms) floorless += !r.floor_visible;
+    EXPECT_EQ(h.rooms_floorless, floorless);
+    EXPECT_EQ(h.scene.regions.size(), parsed.rooms.size() - floorless);
     EXPECT_EQ(h.models_missing, 0u);
     EXPECT_GT(h.footprints_checked, 40u);
     EXPECT_EQ(h.footprints_off, 0u) << "worst " << h.footprint_worst << " m";
@@ -99,7 +85,7 @@ TEST(SweetHome, AllNineExampleHomesImport) {
 // run clockwise seen from above in emnav's frame (z up), and labels come from the names.
 TEST(SweetHome, StudioKeepsItsHandednessAndRoomNames) {
   SKIP_WITHOUT_SWEETHOME3D();
-  const auto homes = exampleHomes();
+  const auto homes = testkit::sweetHomeExamples();
   const fs::path file = writeFile(testkit::scratchDir("sh3d_studio") / "Studio.xml", homes.at("Studio"));
   const assets::SweetHomeImport h = assets::loadSweetHome(file, "", nullptr);
   const assets::SweetHome parsed = assets::parseSweetHomeXml(homes.at("Studio"), "Studio");
@@ -129,7 +115,8 @@ TEST(SweetHome, StudioKeepsItsHandednessAndRoomNames) {
 // not by the builder), and most free floor within 1 m of a node (83 % measured).
 TEST(SweetHome, StudioGraphIsConnectedAndKeepsOutOfWalls) {
   SKIP_WITHOUT_SWEETHOME3D();
-  const fs::path file = writeFile(testkit::scratchDir("sh3d_graph") / "Studio.xml", exampleHomes().at("Studio"));
+  const fs::path file =
+      writeFile(testkit::scratchDir("sh3d_graph") / "Studio.xml", testkit::sweetHomeExamples().at("Studio"));
   const assets::Scene scene = assets::loadSweetHome(file, "", nullptr).scene;
   sim::GraphBuilderConfig cfg;
   cfg.scan = "Studio";

@@ -55,7 +55,10 @@ void runAudit(const AuditOptions& o) {
     std::string rooms = std::to_string(scene.regions.size()), fps = "-";
     if (info.contains("sweet_home_3d")) {
       const auto& s = info["sweet_home_3d"];
-      rooms += " (" + std::to_string(s.value("rooms_in_file", 0)) + ")";
+      rooms += " (" + std::to_string(s.value("rooms_in_file", 0));
+      if (const int floorless = s.value("rooms_floorless", 0); floorless > 0)
+        rooms += ", " + std::to_string(floorless) + " floorless";
+      rooms += ")";
       char buf[64];
       std::snprintf(buf, sizeof(buf), "%d/%d (%.1f cm)", s.value("footprints_off_by_more_than_2cm", 0),
                     s.value("footprints_checked", 0), 100.0 * s.value("footprint_worst_m", 0.0));

@@ -65,12 +65,11 @@ void runImport(const ImportCmdOptions& o) {
     for (const auto& l : home.levels)
       levels_info.push_back(
           {{"name", l.name}, {"elevation", l.elevation}, {"height", l.height}, {"visible", l.visible}});
-    sh3d_info = {{"rooms_in_file", home.rooms_in_file},
-                 {"pieces_in_file", home.pieces_in_file},
-                 {"models_missing", home.models_missing},
-                 {"footprints_checked", home.footprints_checked},
-                 {"footprints_off_by_more_than_2cm", home.footprints_off},
-                 {"footprint_worst_m", home.footprint_worst}};
+    sh3d_info = {
+        {"rooms_in_file", home.rooms_in_file},           {"rooms_floorless", home.rooms_floorless},
+        {"pieces_in_file", home.pieces_in_file},         {"models_missing", home.models_missing},
+        {"footprints_checked", home.footprints_checked}, {"footprints_off_by_more_than_2cm", home.footprints_off},
+        {"footprint_worst_m", home.footprint_worst}};
   } else {
     loaded = assets::loadScene(o.src, io, &warnings);
   }
