@@ -52,10 +52,9 @@ fs::path RunDir::predictionFile(const std::string& split, const std::string& tas
 void RunDir::checkStart(bool resume) const {
   std::error_code ec;
   if (resume) {
+    // A run killed before its first checkpoint resumes from iteration 0 (nothing to lose).
     if (!fs::is_regular_file(configFile(), ec))
       throw Error(configFile().string(), "--resume: not a training run (no config.json)");
-    if (!fs::is_regular_file(lastCheckpoint(), ec))
-      throw Error(lastCheckpoint().string(), "--resume: no checkpoint to resume from");
   } else if (fs::exists(configFile(), ec)) {
     throw Error(root_.string(),
                 "already holds a training run (config.json): pass --resume to continue it, or "
@@ -97,11 +96,11 @@ void RunDir::keepLogsUpTo(std::int64_t iteration) {
 void RunDir::write(const RunSpec& spec, const Vocabulary& vocab, const nlohmann::json& run_info) const {
   fs::create_directories(checkpointDir());
   fs::create_directories(root_ / "predictions");
-  writeJsonAtomic(configFile(), toJson(spec));
   writeJsonAtomic(vocabFile(), vocab.toJson());
   writeJsonAtomic(root_ / "run_info.json", run_info);
   writeJsonLines(root_ / "metrics.jsonl", metrics_);
   writeJsonLines(root_ / "train.jsonl", train_);
+  writeJsonAtomic(configFile(), toJson(spec));  // last: config.json marks a run, --resume reads the rest
 }
 
 void RunDir::appendMetrics(const std::vector<nlohmann::json>& lines) {

@@ -36,7 +36,8 @@ class RunDir {
   // RUN/predictions/<split>_<task>_<iteration>.json
   std::filesystem::path predictionFile(const std::string& split, const std::string& task, std::int64_t iteration) const;
 
-  // Before anything is read: to resume, RUN must hold a run and its last.pt; to start, no run.
+  // Before anything is read: to resume, RUN must hold a run (without its last.pt, one killed
+  // before its first checkpoint, it starts over); to start, no run.
   // Throws emnav::Error naming the file.
   void checkStart(bool resume) const;
   // Resuming: RUN/config.json must equal `spec` but for the settings that leave the parameters

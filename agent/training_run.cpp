@@ -537,15 +537,19 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   const BlasInfo blas = configureTorch(spec.train.threads);
   tuneAllocator(AllocatorTuning::kKeepHeap);
   Trainer trainer(spec.train, pool, w.factory());
+  std::int64_t resumed_from = -1;
   if (resume) {
-    trainer.load(dir.lastCheckpoint());
+    std::error_code ec;
+    if (fs::is_regular_file(dir.lastCheckpoint(), ec)) trainer.load(dir.lastCheckpoint());
     dir.keepLogsUpTo(trainer.iteration());
+    resumed_from = trainer.iteration();
   }
   dir.write(spec, vocab, runInfo(blas, w, vocab, trainer, pool));
 
   BestCheckpoints best(spec.eval_splits, dir);
   SelectedCheckpoint selected(selectionCriterion(spec, best.split()), best.split(), dir);
   RunSummary summary;
+  summary.resumed_from = resumed_from;
   best.restore(dir.metricsLog());
   selected.restore(dir.metricsLog());
   for (const auto& l : dir.metricsLog())  // the status line shows a resumed run's evaluations so far

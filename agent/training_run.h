@@ -125,6 +125,7 @@ RunSpec runSpecFromJson(const nlohmann::json& j, const std::string& where);
 
 struct RunSummary {
   std::int64_t iterations = 0;
+  std::int64_t resumed_from = -1;  // the iteration of the checkpoint resumed from (-1: a new run)
   double seconds = 0;
   std::map<std::string, std::filesystem::path> best;  // task -> best checkpoint
   std::filesystem::path selected;                     // best.pt (empty: no evaluation)

@@ -259,12 +259,13 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
   if (ec) throw Error(path.string(), "cannot create a temporary directory: " + ec.message());
   const fs::path tmp_mesh = staging.tmp() / path.filename();
   if (!fmt.assimp_id[0]) {
-    for (const auto& [name, bytes] : files) writeFileAtomic(staging.tmp() / name, bytes);
+    for (const auto& [name, bytes] : files) writeFileAtomic(staging.tmp() / name, bytes, dir / name);
   } else {
     Assimp::Exporter exporter;
     if (exporter.Export(ai.get(), fmt.assimp_id, tmp_mesh.string()) != aiReturn_SUCCESS)
       throw Error(path.string(), std::string("cannot write: ") + exporter.GetErrorString());
-    for (std::size_t i = 1; i < files.size(); ++i) writeFileAtomic(staging.tmp() / files[i].first, files[i].second);
+    for (std::size_t i = 1; i < files.size(); ++i)
+      writeFileAtomic(staging.tmp() / files[i].first, files[i].second, dir / files[i].first);
   }
   for (const auto& entry : fs::directory_iterator(staging.tmp())) {
     if (entry.path().filename() == path.filename()) continue;

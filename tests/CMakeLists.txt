@@ -55,3 +55,16 @@ if(TARGET MatterSim)
                    ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
   set_tests_properties(python_pip_install PROPERTIES TIMEOUT 600)
 endif()
+
+# Crash safety (issue #22): a few kills of each pipeline command, then rerun or resume and
+# compare with an uninterrupted run (tools/soak.py; its 50-kill runs are in README.md).
+if(TARGET emnav_agent)
+  set(_soak_python ${EMNAV_PYTHON})
+  if(NOT _soak_python)
+    set(_soak_python /usr/bin/python3)  # Debian's (json, subprocess only)
+  endif()
+  add_test(NAME soak_smoke
+           COMMAND ${_soak_python} ${PROJECT_SOURCE_DIR}/tools/soak.py --kills 3 --commands gen-houses,graph,gen-tasks,features,train
+                   --emnav $<TARGET_FILE:emnav> --work ${CMAKE_CURRENT_BINARY_DIR}/soak_smoke)
+  set_tests_properties(soak_smoke PROPERTIES TIMEOUT 900)
+endif()

@@ -68,8 +68,7 @@ TEST(AgentRunParts, RunDirStartsResumesAndKeepsTheLogsUpToTheCheckpoint) {
     EXPECT_TRUE(fs::is_regular_file(root / f)) << f;
   EXPECT_TRUE(fs::is_directory(root / "predictions"));
   EXPECT_NE(errorOf([&] { dir.checkStart(false); }).find("pass --resume"), std::string::npos);
-  EXPECT_EQ(errorOf([&] { dir.checkStart(true); }),
-            dir.lastCheckpoint().string() + ": --resume: no checkpoint to resume from");
+  dir.checkStart(true);  // no last.pt yet (killed before the first): resumable, from iteration 0
 
   for (int it = 1; it <= 5; ++it) dir.appendTrain({{"iteration", it}});
   dir.appendMetrics({metricsLine(2, "val_unseen", "vln", 0.1), metricsLine(2, "val_seen", "vln", 0.2)});

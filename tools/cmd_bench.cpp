@@ -4,12 +4,13 @@
 namespace emnav::tools {
 
 void addBenchCommand(CLI::App& app) {
-  CLI::App* bench =
-      app.add_subcommand("bench", "Benchmarks: throughput of rendering, house generation, graphs, training");
+  CLI::App* bench = app.add_subcommand(
+      "bench", "Benchmarks: throughput of rendering, house generation, graphs, training; a load test");
   bench->require_subcommand(1);
   addBenchRender(*bench);
   addBenchHouses(*bench);
   addBenchGraph(*bench);
+  addBenchStress(*bench);
 #ifdef EMNAV_WITH_AGENT
   addBenchTrain(*bench);
 #endif

@@ -62,6 +62,9 @@ void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags,
     if (value->empty()) throw CLI::ValidationError(name, "required (or give --config FILE)");
 
   const agent::RunSummary s = agent::trainRun(spec, o.out, o.resume);
+  if (s.resumed_from >= 0)
+    std::printf("resumed from iteration %lld (%s)\n", (long long)s.resumed_from,
+                (std::filesystem::path(o.out) / "checkpoints" / "last.pt").c_str());
   std::printf("trained %lld iterations in %.1f s -> %s\n", (long long)s.iterations, s.seconds, o.out.c_str());
   for (const auto& [split, tasks] : s.last_metrics.items())
     for (const auto& [task, m] : tasks.items())

@@ -28,5 +28,6 @@ void addBenchRender(CLI::App& bench);  // tools/bench_render.cpp
 void addBenchHouses(CLI::App& bench);  // tools/bench_houses.cpp
 void addBenchGraph(CLI::App& bench);   // tools/bench_graph.cpp
 void addBenchTrain(CLI::App& bench);   // tools/bench_train.cpp
+void addBenchStress(CLI::App& bench);  // tools/bench_stress.cpp
 
 }  // namespace emnav::tools

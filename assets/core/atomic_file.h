@@ -1,5 +1,7 @@
-// Atomic output: write to a temporary name next to the target, rename on commit, remove
-// on destruction if never committed. Nothing half-written is left behind.
+// Atomic output: write to a temporary name next to the target (TARGET.tmp.PID.N), rename on
+// commit (a folder replacing a folder: swapped in one step, RENAME_EXCHANGE), remove on
+// destruction if never committed. Nothing half-written is left behind under the target's name;
+// what a killed process left under a temporary name goes when the target is next written.
 #pragma once
 
 #include <nlohmann/json_fwd.hpp>
@@ -27,8 +29,14 @@ class AtomicPath {
   bool committed_ = false;
 };
 
-void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes);
+// Throws emnav::Error naming `shown` (default: path) and the reason (e.g. "No space left on
+// device") when the bytes cannot be written; `shown` is for staging copies of a final file.
+void writeFileAtomic(const std::filesystem::path& path, std::string_view bytes,
+                     const std::filesystem::path& shown = {});
 void writeJsonAtomic(const std::filesystem::path& path, const nlohmann::json& j, int indent = 2);
+// The path a user knows: each component's temporary suffix (".tmp.PID.N") taken off, so that an
+// error inside a folder being staged names the folder's final place.
+std::filesystem::path finalPath(const std::filesystem::path& p);
 // Reads a whole file; throws emnav::Error("PATH: cannot read ...") on failure.
 std::string readFile(const std::filesystem::path& path);
 // Parses a JSON file; throws emnav::Error naming the file and the parse position on failure.
