@@ -52,6 +52,32 @@ TEST(FuzzRegressions, NumberBeyondDoubleInJsonIsAnError) {
   expectOneLineNaming(test::errorOf([&] { sim::readPredictions(preds); }), preds);
 }
 
+// An R2R path_id of 34 digits (fuzz_r2r): nlohmann reads it as a double, whose conversion to
+// long long was undefined behaviour; integers beyond +-9.2e18 are errors, as floats or not.
+TEST(FuzzRegressions, IntegerBeyondLongLongIsAnError) {
+  const fs::path dir = testkit::scratchDir("fuzz_int_overflow");
+  sim::R2REntry e;
+  e.distance = 9.5, e.scan = "house_000", e.path_id = 4242, e.path = {"a", "b"}, e.instructions = {"go"};
+  const fs::path r2r = dir / "R2R_train.json";
+  for (const char* id : {"6666666666666666666666666666662131", "18446744073709551615", "-1e30"}) {
+    SCOPED_TRACE(id);
+    sim::writeR2R(r2r, {e});
+    std::string text = readFile(r2r);
+    const std::size_t at = text.find("4242");
+    ASSERT_NE(at, std::string::npos) << text;
+    text.replace(at, 4, id);
+    testkit::writeText(r2r, text);
+    const std::string m = test::errorOf([&] { sim::readR2R(r2r); });
+    expectOneLineNaming(m, r2r);
+    EXPECT_NE(m.find("path_id"), std::string::npos) << m;
+  }
+  sim::writeR2R(r2r, {e});
+  std::string text = readFile(r2r);
+  text.replace(text.find("4242"), 4, "4242.0");  // a whole float is still an integer
+  testkit::writeText(r2r, text);
+  EXPECT_EQ(sim::readR2R(r2r).at(0).path_id, 4242);
+}
+
 // Home.xml quotes the attribute it cannot read, and the attribute held a line break
 // (fuzz_home_xml): every emnav::Error escapes control characters and stays one line.
 TEST(FuzzRegressions, ErrorMessagesQuotingTheInputStayOneLine) {

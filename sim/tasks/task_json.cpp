@@ -1,6 +1,7 @@
 #include "sim/tasks/task_json.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace emnav::sim {
 
@@ -67,12 +68,17 @@ double EntryReader::num(const std::string& field) const {
 
 long long EntryReader::integer(const std::string& field) const {
   const auto& v = raw(field);
-  if (v.is_number_integer()) return v.get<long long>();
-  if (v.is_number_float()) {
+  constexpr double kRange = 9.2e18;  // within long long (2^63 = 9.22e18)
+  if (v.is_number_unsigned()) {
+    if (v.get<unsigned long long>() <= static_cast<unsigned long long>(kRange)) return v.get<long long>();
+  } else if (v.is_number_integer()) {
+    return v.get<long long>();
+  } else if (v.is_number_float()) {  // 7.0; a number too long for an integer ("666...6") is a float
     const double d = v.get<double>();
-    if (d == double(static_cast<long long>(d))) return static_cast<long long>(d);
+    if (std::abs(d) <= kRange && d == std::trunc(d)) return static_cast<long long>(d);
   }
-  fail(field, "expected an integer, got " + jsonTypeName(v));
+  fail(field, "expected an integer (within +-9.2e18), got " +
+                  (v.is_number() ? std::string("the number ") + v.dump() : jsonTypeName(v)));
 }
 
 std::vector<std::string> EntryReader::strList(const std::string& field) const {
