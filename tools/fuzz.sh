@@ -30,9 +30,11 @@ esac
 
 report() {
   [[ -f $dir/log.tsv ]] || { echo "no runs yet ($dir/log.tsv)"; return; }
-  printf "%-13s %5s %8s %13s %6s %7s %7s\n" target runs seconds executions cov corpus crashes
+  # Issue #22's budget for a reader of user files: 10 million executions or 30 minutes in all.
+  printf "%-13s %5s %8s %13s %6s %7s %7s %s\n" target runs seconds executions cov corpus crashes budget
   awk -F'\t' '{ runs[$2]++; s[$2] += $3; e[$2] += $4; cov[$2] = $5; corp[$2] = $6; cr[$2] += $7 }
-    END { for (t in runs) printf "%-13s %5d %8d %13d %6d %7d %7d\n", t, runs[t], s[t], e[t], cov[t], corp[t], cr[t] }' \
+    END { for (t in runs) printf "%-13s %5d %8d %13d %6d %7d %7d %s\n", t, runs[t], s[t], e[t], cov[t], corp[t], cr[t],
+          (e[t] >= 1e7 || s[t] >= 1800) ? "met" : sprintf("%d s to go", 1800 - s[t]) }' \
     "$dir/log.tsv" | sort
 }
 [[ $1 == --report ]] && { report; exit 0; }
