@@ -11,7 +11,8 @@ For each command (toy sizes; each one's inputs are the previous ones' reference 
        - a temporary (a name with ".tmp."), which the rerun must remove, or
        - complete: equal to the reference's file, JSON compared without timings; a log
          (*.jsonl) a prefix of the reference's lines; a run's checkpoint (checkpoints/*.pt) one
-         that `emnav evaluate` loads; a run's best.json valid JSON,
+         that `emnav evaluate` loads; a progress record (best.json, experiment.json,
+         finished.json, stages.json) valid JSON,
      and then the same command (train: with --resume when it left a config.json) runs to
      completion: exit 0, no temporaries left, every file equal to the reference's (a run's
      checkpoints, whose archive bytes vary, by what they decode: its predictions and metrics).
@@ -152,7 +153,7 @@ class Soak:
             if p.suffix == ".jsonl":
                 if got != want[:len(got)]:
                     problems.append(f"{rel}: not a prefix of the reference's log")
-            elif got != want and rel.name not in ("best.json", "experiment.json", "finished.json"):
+            elif got != want and rel.name not in ("best.json", "experiment.json", "finished.json", "stages.json"):
                 problems.append(f"{rel}: differs from the reference")
         return temps
 
