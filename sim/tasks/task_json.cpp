@@ -77,8 +77,8 @@ long long EntryReader::integer(const std::string& field) const {
     const double d = v.get<double>();
     if (std::abs(d) <= kRange && d == std::trunc(d)) return static_cast<long long>(d);
   }
-  fail(field, "expected an integer (within +-9.2e18), got " +
-                  (v.is_number() ? std::string("the number ") + v.dump() : jsonTypeName(v)));
+  const bool beyond = v.is_number() && !(std::abs(v.get<double>()) <= kRange);
+  fail(field, "expected an integer, got " + jsonTypeName(v) + (beyond ? " " + v.dump() + " beyond +-9.2e18" : ""));
 }
 
 std::vector<std::string> EntryReader::strList(const std::string& field) const {
