@@ -1,5 +1,23 @@
-emnav_library(emnav_agent)
-target_link_libraries(emnav_agent PUBLIC emnav_render ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
+# Two libraries. emnav_agent_formats: the agent's file formats without LibTorch (feature and
+# view-image files, RUN/config.json, the vocabulary, the checkpoint container's check), built
+# even without the agent, so that the fuzz build (tools/fuzz.sh) reads them. emnav_agent: the
+# rest, every .cpp of this folder not listed here.
+set(_formats config.cpp vocabulary.cpp task_episodes.cpp run_spec.cpp tensor_file.cpp feature_file.cpp view_images.cpp
+    checkpoint_file.cpp)
+add_library(emnav_agent_formats STATIC ${_formats})
+target_include_directories(emnav_agent_formats PUBLIC ${PROJECT_SOURCE_DIR})
+find_package(ZLIB REQUIRED)  # the checkpoints' seal (checkpoint_file.h)
+target_link_libraries(emnav_agent_formats PUBLIC emnav_sim_tasks emnav_assets PRIVATE ZLIB::ZLIB)
+if(NOT EMNAV_WITH_AGENT)
+  return()
+endif()
+
+file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(TRANSFORM _formats PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+list(REMOVE_ITEM _src ${_formats})
+add_library(emnav_agent STATIC ${_src})
+target_include_directories(emnav_agent PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(emnav_agent PUBLIC emnav_agent_formats emnav_render ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
 if(TARGET emnav_sim)
   target_link_libraries(emnav_agent PUBLIC emnav_sim)
 endif()
@@ -7,6 +25,5 @@ endif()
 # shared by the library's sources cuts that to a few seconds each.
 target_precompile_headers(emnav_agent PRIVATE <torch/torch.h>)
 # Sources without torch skip it (loading the 570 MB header image costs more than they do).
-set_source_files_properties(config.cpp vocabulary.cpp synthetic_world.cpp feature_file.cpp tensor_file.cpp view_images.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-set_source_files_properties(vision_config.cpp vision_dataset.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+set_source_files_properties(synthetic_world.cpp vision_config.cpp vision_dataset.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
 set_source_files_properties(run_dir.cpp training_pool.cpp best_checkpoints.cpp selected_checkpoint.cpp bootstrap.cpp experiment_plan.cpp experiment_results.cpp experiment_tables.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

@@ -82,7 +82,13 @@ nlohmann::json toJson(const TrainConfig& c) { return fieldsToJson(c); }
 
 ModelConfig modelConfigFromJson(const nlohmann::json& j, const std::string& where) {
   ModelConfig c;
-  if (j.contains("preset") && j.at("preset").is_string()) c.applyPreset(j.at("preset").get<std::string>());
+  // The preset's sizes first, so that the file's own sizes override them. An unknown name is
+  // an error naming the file here (applyPreset's names the flag: found by fuzz_run_config).
+  if (j.contains("preset") && j.at("preset").is_string()) {
+    const std::string name = j.at("preset").get<std::string>();
+    if (name != "small" && name != "paper") throw Error(where, "preset: expected small or paper, got '" + name + "'");
+    c.applyPreset(name);
+  }
   readFields(j, where, c);
   for (int v : {c.feature_dim, c.embedding_dim, c.encoder_hidden, c.decoder_hidden, c.attention_dim,
                 c.classifier_hidden, c.num_houses, c.orientation_repeat})

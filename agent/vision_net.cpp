@@ -1,8 +1,11 @@
 #include "agent/vision_net.h"
 
+#include "agent/checkpoint_file.h"
+#include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 
 #include <filesystem>
+#include <sstream>
 
 namespace emnav::agent {
 
@@ -74,11 +77,9 @@ void saveVisionNet(VisionNet& net, const std::filesystem::path& path) {
     torch::serialize::OutputArchive archive;
     archive.write("emnav_vision_config", c10::IValue(toJson(net->config()).dump()));
     net->save(archive);
-    // Written next to the target and renamed: a reader never sees half a model.
-    std::filesystem::path tmp = path;
-    tmp += ".tmp";
-    archive.save_to(tmp.string());
-    std::filesystem::rename(tmp, path);
+    std::ostringstream bytes;
+    archive.save_to(bytes);
+    writeFileAtomic(path, sealTorchArchive(bytes.str()));  // a reader never sees half a model
   } catch (const c10::Error& e) {
     throw Error(path.string(), std::string("cannot write vision model: ") + e.what_without_backtrace());
   } catch (const std::filesystem::filesystem_error& e) {
@@ -89,11 +90,14 @@ void saveVisionNet(VisionNet& net, const std::filesystem::path& path) {
 VisionNet loadVisionNet(const std::filesystem::path& path) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error(path.string(), "no such file (vision model)");
+  checkTorchArchive(path, "vision model");
   torch::serialize::InputArchive archive;
   try {
     archive.load_from(path.string());
   } catch (const c10::Error& e) {
     throw Error(path.string(), std::string("not a torch archive: ") + e.what_without_backtrace());
+  } catch (const std::exception& e) {  // torch::jit::ErrorReport (a damaged entry name), ...
+    throw Error(path.string(), std::string("not a torch archive: ") + e.what());
   }
   c10::IValue config;
   if (!archive.try_read("emnav_vision_config", config) || !config.isString())

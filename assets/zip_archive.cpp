@@ -34,17 +34,26 @@ bool ZipArchive::has(const std::string& entry) const {
   return std::binary_search(entries_.begin(), entries_.end(), entry);
 }
 
-std::string ZipArchive::read(const std::string& entry) const {
+template <class Sink>
+void ZipArchive::stream(const std::string& entry, Sink&& sink) const {
   const std::string where = path_.string() + ": entry " + entry;
   if (!has(entry) || unzLocateFile(zip_, entry.c_str(), 1) != UNZ_OK) throw Error(where, "not in the archive");
   if (unzOpenCurrentFile(zip_) != UNZ_OK) throw Error(where, "cannot be opened (corrupt or encrypted)");
-  std::string data;
   char buf[1 << 16];
   int n = 0;
-  while ((n = unzReadCurrentFile(zip_, buf, sizeof(buf))) > 0) data.append(buf, std::size_t(n));
+  while ((n = unzReadCurrentFile(zip_, buf, sizeof(buf))) > 0) sink(buf, std::size_t(n));
   const int close_rc = unzCloseCurrentFile(zip_);  // UNZ_CRCERROR when the data is damaged
   if (n < 0 || close_rc != UNZ_OK) throw Error(where, "corrupt data (CRC mismatch or truncated archive)");
+}
+
+std::string ZipArchive::read(const std::string& entry) const {
+  std::string data;
+  stream(entry, [&](const char* p, std::size_t n) { data.append(p, n); });
   return data;
+}
+
+void ZipArchive::verify(const std::string& entry) const {
+  stream(entry, [](const char*, std::size_t) {});
 }
 
 void ZipArchive::extract(const std::string& entry, const std::filesystem::path& dest) const {

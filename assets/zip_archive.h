@@ -23,6 +23,8 @@ class ZipArchive {
   // The entry's bytes; throws emnav::Error naming the archive and the entry when it is missing
   // or its data is corrupt (a CRC mismatch, a truncated archive).
   std::string read(const std::string& entry) const;
+  // Reads the entry through, checking its CRC, without keeping its bytes; throws like read().
+  void verify(const std::string& entry) const;
   // Writes the entry's bytes to `dest` (throws emnav::Error naming the file it cannot write).
   void extract(const std::string& entry, const std::filesystem::path& dest) const;
 
@@ -30,6 +32,9 @@ class ZipArchive {
   std::filesystem::path path_;
   void* zip_ = nullptr;  // unzFile
   std::vector<std::string> entries_;
+
+  template <class Sink>
+  void stream(const std::string& entry, Sink&& sink) const;
 };
 
 }  // namespace emnav::assets

@@ -10,7 +10,7 @@ target_compile_definitions(emnav_test_support PUBLIC
   EMNAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   EMNAV_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   EMNAV_BINARY="$<TARGET_FILE:emnav>")
-foreach(lib emnav_scenes emnav_sim)
+foreach(lib emnav_scenes emnav_sim emnav_agent_formats)
   if(TARGET ${lib})
     target_link_libraries(emnav_test_support PUBLIC ${lib})
   endif()

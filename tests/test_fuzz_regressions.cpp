@@ -1,6 +1,7 @@
 // Inputs that broke a reader under tools/fuzz.sh (issue #22), rebuilt from emnav's own files:
 // each must now be emnav's one-line error naming the file, not a crash, a hang or a message
 // broken over lines.
+#include "agent/run_spec.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/importer.h"
@@ -178,4 +179,18 @@ TEST(FuzzRegressions, HomeXmlNumbersOutOfRangeAreErrors) {
   // In range, both read.
   EXPECT_NO_THROW(assets::parseSweetHomeXml(
       "<home wallHeight='250'><level id='l0' name='L' elevation='0' height='250' elevationIndex='2'/></home>", "x"));
+}
+
+// An unknown model preset in RUN/config.json (or `emnav train --config`) was reported as
+// "--preset: expected small or paper", naming the flag, not the file (fuzz_run_config).
+TEST(FuzzRegressions, RunConfigUnknownPresetNamesTheFile) {
+  const fs::path dir = testkit::scratchDir("fuzz_run_preset");
+  const fs::path file = dir / "config.json";
+  nlohmann::json j = agent::toJson(agent::RunSpec{});
+  EXPECT_NO_THROW(agent::runSpecFromJson(j, file.string()));
+  j["train"]["model"]["preset"] = "sm`ll";
+  testkit::writeText(file, j.dump());
+  const std::string m = test::errorOf([&] { agent::runSpecFromJson(readJson(file), file.string()); });
+  expectOneLineNaming(m, file);
+  EXPECT_NE(m.find("preset: expected small or paper, got 'sm`ll'"), std::string::npos) << m;
 }

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # libFuzzer runs of emnav's readers (issue #22), with ASan + UBSan, the corpus kept between runs.
 #   tools/fuzz.sh TARGET SECONDS   fuzz one target (r2r, ndh, predictions, connectivity, sidecar,
-#                                  mesh, home_xml, sh3d, ifc_spaces) or `all` (tools/test.sh runs
-#                                  `all 60`), each for SECONDS
+#                                  mesh, home_xml, sh3d, ifc_spaces; features, run_config,
+#                                  checkpoint) or `all` (tools/test.sh runs `all 60`), each for
+#                                  SECONDS
 #   tools/fuzz.sh --list           the targets
 #   tools/fuzz.sh --report         per target: runs, seconds, executions, coverage, corpus, crashes
 # Layout of $EMNAV_FUZZ_DIR (default build-fuzz, the clang build tree itself):
-#   seeds/T/    valid files emnav writes (a generated house, its graph and tasks), real ones
-#               from ../shared/data when present (trimmed to a few entries), the Sweet Home 3D
-#               examples and assimp's test models when installed; made once
+#   seeds/T/    valid files emnav writes (a generated house, its graph, tasks, features and a
+#               tiny training run), real ones from ../shared/data when present (trimmed to a
+#               few entries), the Sweet Home 3D examples and assimp's test models when
+#               installed; made once (again when the targets change)
 #   corpus/T/   what libFuzzer found interesting, kept and grown by every run
 #   crashes/T/  inputs that broke something (crash, sanitizer report, hang, memory); each is
 #               reproduced by running the target on the file
@@ -19,10 +21,14 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${EMNAV_FUZZ_DIR:-$root/build-fuzz}
-targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces)
+targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces features run_config checkpoint)
+# Issue #22's budgets: 10 million executions, or 30 minutes for a reader of user files and 10
+# minutes for the rest (emnav's own run files: features, run_config, checkpoint).
+budget_awk='function budget(t) { return (t == "features" || t == "run_config" || t == "checkpoint") ? 600 : 1800 }
+'
 python=/usr/bin/python3  # Debian's (json, zipfile): the first python3 on PATH may be another
 
-usage() { sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; }
+usage() { sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; }
 case ${1:-} in
   --list) printf '%s\n' "${targets[@]}"; exit 0 ;;
   -h | --help | "") usage; exit 0 ;;
@@ -30,11 +36,10 @@ esac
 
 report() {
   [[ -f $dir/log.tsv ]] || { echo "no runs yet ($dir/log.tsv)"; return; }
-  # Issue #22's budget for a reader of user files: 10 million executions or 30 minutes in all.
   printf "%-13s %5s %8s %13s %6s %7s %7s %s\n" target runs seconds executions cov corpus crashes budget
-  awk -F'\t' '{ runs[$2]++; s[$2] += $3; e[$2] += $4; cov[$2] = $5; corp[$2] = $6; cr[$2] += $7 }
+  awk -F'\t' "$budget_awk"'{ runs[$2]++; s[$2] += $3; e[$2] += $4; cov[$2] = $5; corp[$2] = $6; cr[$2] += $7 }
     END { for (t in runs) printf "%-13s %5d %8d %13d %6d %7d %7d %s\n", t, runs[t], s[t], e[t], cov[t], corp[t], cr[t],
-          (e[t] >= 1e7 || s[t] >= 1800) ? "met" : sprintf("%d s to go", 1800 - s[t]) }' \
+          (e[t] >= 1e7 || s[t] >= budget(t)) ? "met" : sprintf("%d s to go", budget(t) - s[t]) }' \
     "$dir/log.tsv" | sort
 }
 [[ $1 == --report ]] && { report; exit 0; }
@@ -73,6 +78,20 @@ make_seeds() {
     done
     "$python" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["objects"]=d["objects"][:6]; json.dump(d,open(sys.argv[2],"w"))' \
       "$gen/houses/house_000/house.glb.semantics.json" "$s/sidecar/emnav_house.json"
+    # The agent's files: tiny features (4 floats a view, no pre-training) and a one-iteration run
+    # of a tiny model, so that its checkpoint (~120 KB) fits -max_len.
+    if "$emnav" features --houses "$gen/houses" --graphs "$gen/tasks/graphs" --out "$gen/features" --epochs 0 \
+      --feature-dim 4 --width 16 --height 16 --views-per-node 1 >/dev/null 2>&1; then
+      cp "$gen/features/features.bin" "$s/features/emnav_features.bin"
+      printf '{"train": {"model": {"embedding_dim": 4, "encoder_hidden": 4, "decoder_hidden": 8, "attention_dim": 4, "classifier_hidden": 4}}}' \
+        >"$gen/tiny.json"
+      rm -rf "$gen/run"
+      if "$emnav" train --config "$gen/tiny.json" --out "$gen/run" --houses "$gen/houses" --tasks "$gen/tasks" \
+        --features "$gen/features/features.bin" --iterations 1 --eval-every 0 --batch-size 2 >/dev/null 2>&1; then
+        { cat "$gen/run/config.json"; printf '%s' "$sep"; cat "$gen/run/vocab.json"; } >"$s/run_config/emnav_run.json"
+        cp "$gen/run/checkpoints/last.pt" "$s/checkpoint/emnav_last.pt"
+      fi
+    fi
   else
     echo "tools/fuzz.sh: no emnav at $emnav: seeds without emnav's own files" >&2
   fi
@@ -127,9 +146,10 @@ XML
     [[ -f $f ]] && { printf "\\x0$k"; cat "$f"; } >"$s/mesh/$(basename "$f")"
   done
   printf '\x00v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n' >"$s/mesh/triangle.obj"
-  touch "$s/.done"
+  echo "${targets[*]}" >"$s/.done"
 }
-[[ -f $dir/seeds/.done ]] || make_seeds
+# Made again when the targets changed.
+[[ -f $dir/seeds/.done && $(cat "$dir/seeds/.done") == "${targets[*]}" ]] || make_seeds
 
 # run T: one libFuzzer run of target T for $seconds; appends to log.tsv.
 run() {
