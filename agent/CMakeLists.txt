@@ -1,9 +1,9 @@
-# Two libraries. emnav_agent_formats: the agent's file formats without LibTorch (feature and
-# view-image files, RUN/config.json, the vocabulary, the checkpoint container's check), built
-# even without the agent, so that the fuzz build (tools/fuzz.sh) reads them. emnav_agent: the
-# rest, every .cpp of this folder not listed here.
+# Two libraries. emnav_agent_formats: the agent's parts without LibTorch (its file formats:
+# feature and view-image files, RUN/config.json, the vocabulary, the checkpoint container's
+# check; a job's environment variables), built even without the agent, so that the fuzz build
+# (tools/fuzz.sh) reads them. emnav_agent: the rest, every .cpp of this folder not listed here.
 set(_formats config.cpp vocabulary.cpp task_episodes.cpp run_spec.cpp tensor_file.cpp feature_file.cpp view_images.cpp
-    checkpoint_file.cpp)
+    checkpoint_file.cpp job_environment.cpp)
 add_library(emnav_agent_formats STATIC ${_formats})
 target_include_directories(emnav_agent_formats PUBLIC ${PROJECT_SOURCE_DIR})
 find_package(ZLIB REQUIRED)  # the checkpoints' seal (checkpoint_file.h)

@@ -3,6 +3,7 @@
 #include "agent/actor.h"
 #include "agent/checkpoint.h"
 #include "agent/learner.h"
+#include "agent/process_group.h"
 #include "agent/replicas.h"
 #include "agent/runtime.h"
 #include "agent/worker_threads.h"
@@ -27,6 +28,8 @@ struct Trainer::Impl {
   TrainConfig config;
   std::vector<Episode> pool;
   EnvFactory make_env;
+  std::shared_ptr<ProcessGroup> group;  // null: one process
+  std::vector<std::string> shared_rng;  // with a group: every worker's actor RNG, by shareState()
   std::unique_ptr<Learner> learner;
   std::vector<Worker> workers;
   std::int64_t iteration = 0;
@@ -74,20 +77,57 @@ struct Trainer::Impl {
 
   static std::string rngKey(std::size_t w) { return w == 0 ? "actor_rng" : "actor_rng_" + std::to_string(w); }
 
+  // The workers this process runs: all of them, or its rank's alone.
+  std::vector<std::size_t> localWorkers() const {
+    if (group) return {std::size_t(group->rank())};
+    std::vector<std::size_t> all(workers.size());
+    std::iota(all.begin(), all.end(), std::size_t(0));
+    return all;
+  }
+
+  // The master's gradient := the mean over the processes of worker rank's, as averageGradients
+  // takes it over replicas: a parameter no worker's batch reached keeps an undefined gradient
+  // (Adam skips it), one that some reached counts zero where it was not.
+  void allreduceGradients() {
+    const int n = group->size();
+    auto mine = learnerOf(std::size_t(group->rank())).model()->parameters();
+    auto master = learner->model()->parameters();
+    std::vector<torch::Tensor> bufs;
+    auto defined = torch::zeros({std::int64_t(mine.size())});
+    for (std::size_t i = 0; i < mine.size(); ++i) {
+      const auto& g = mine[i].grad();
+      bufs.push_back(g.defined() ? g.detach().clone() : torch::zeros_like(mine[i]));
+      if (g.defined()) defined[std::int64_t(i)] = 1.0f;
+    }
+    bufs.push_back(defined);
+    group->allreduceSum(bufs);
+    for (std::size_t i = 0; i < master.size(); ++i)
+      if (bufs.back()[std::int64_t(i)].item<float>() > 0) master[i].mutable_grad() = bufs[i].div_(double(n));
+  }
+
   CheckpointMeta meta() const {
     CheckpointMeta m;
     m.iteration = iteration;
-    for (std::size_t w = 0; w < workers.size(); ++w) m.strings[rngKey(w)] = workers[w].actor->rngState();
+    std::vector<std::string> rng = shared_rng;
+    if (!group)
+      for (const auto& wk : workers) rng.push_back(wk.actor->rngState());
+    if (rng.size() != workers.size()) throw std::logic_error("Trainer::save with a group needs shareState() first");
+    for (std::size_t w = 0; w < workers.size(); ++w) m.strings[rngKey(w)] = rng[w];
     m.strings["sampler"] = std::to_string(epoch) + " " + std::to_string(cursor);
     m.strings["config"] = toJson(config).dump();
     return m;
   }
 };
 
-Trainer::Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFactory make_env)
+Trainer::Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFactory make_env,
+                 std::shared_ptr<ProcessGroup> group)
     : impl_(std::make_unique<Impl>()) {
   auto& m = *impl_;
   m.config = config;
+  m.group = std::move(group);
+  if (m.group && m.group->size() != config.workers)
+    throw Error("train", "workers (" + std::to_string(config.workers) + ") must equal the job's processes (" +
+                             std::to_string(m.group->size()) + ")");
   m.pool = std::move(train);
   m.make_env = std::move(make_env);
   if (m.pool.empty()) throw Error("train", "no training episodes");
@@ -126,24 +166,28 @@ IterationStats Trainer::iterate() {
     const int n_teacher = int(std::lround(m.config.teacher_fraction * (hi - lo)));
     modes[w].assign(std::size_t(hi - lo), ActMode::kSample);
     std::fill(modes[w].begin(), modes[w].begin() + n_teacher, ActMode::kTeacher);
-    envs[w] = m.environments(w, shards[w].size());
   }
+  const std::vector<std::size_t> local = m.localWorkers();
+  for (const std::size_t w : local) envs[w] = m.environments(w, shards[w].size());
   std::vector<std::vector<Trajectory>> trajectories(W);
   std::vector<LearnStats> ls(W);
-  double actor_seconds = 0, learner_seconds = 0;  // worker 0's
+  double actor_seconds = 0, learner_seconds = 0;  // this process's first worker's
   m.learner->setIteration(m.iteration);
-  runOnWorkers(int(W), std::max(1, m.config.threads), [&](int w) {
+  runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
+    const std::size_t w = local[std::size_t(i)];
     auto t0 = std::chrono::steady_clock::now();
     trajectories[w] = m.workers[w].actor->run(envs[w], shards[w], modes[w], m.config.max_steps);
     auto t1 = std::chrono::steady_clock::now();
-    ls[w] = m.learnerOf(std::size_t(w)).backward(trajectories[w]);
-    if (w == 0) {
+    ls[w] = m.learnerOf(w).backward(trajectories[w]);
+    if (i == 0) {
       actor_seconds = std::chrono::duration<double>(t1 - t0).count();
       learner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
     }
   });
   auto t2 = std::chrono::steady_clock::now();
-  if (W > 1) {
+  if (m.group) {
+    m.allreduceGradients();
+  } else if (W > 1) {
     std::vector<RcmModel*> replicas;
     for (std::size_t w = 1; w < W; ++w) replicas.push_back(&m.workers[w].replica->model());
     averageGradients(m.learner->model(), replicas);
@@ -153,19 +197,34 @@ IterationStats Trainer::iterate() {
   learner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   ++m.iteration;
 
+  // The statistics of every worker's shard; with a group, summed over the processes.
+  std::vector<double> sums(11, 0.0);
+  for (const std::size_t w : local) {
+    const auto& l = ls[w];
+    for (const auto [k, v] : std::initializer_list<std::pair<int, double>>{{0, l.loss},
+                                                                           {1, l.bc_loss},
+                                                                           {2, l.sampled_bc_loss},
+                                                                           {3, l.pg_loss},
+                                                                           {4, l.value_loss},
+                                                                           {5, l.env_loss},
+                                                                           {6, l.env_accuracy},
+                                                                           {7, l.entropy}})
+      sums[std::size_t(k)] += v / double(W);
+    sums[8] += l.steps;
+    for (const auto& tr : trajectories[w])
+      if (tr.mode == ActMode::kSample) sums[9] += tr.total_reward, sums[10] += 1;
+  }
+  if (m.group) {
+    std::vector<torch::Tensor> t{torch::tensor(sums, torch::kFloat64)};
+    m.group->allreduceSum(t);
+    sums.assign(t[0].data_ptr<double>(), t[0].data_ptr<double>() + sums.size());
+  }
   IterationStats s;
   s.iteration = m.iteration;
-  for (const auto& l : ls) {
-    s.loss += l.loss / W, s.bc_loss += l.bc_loss / W, s.sampled_bc_loss += l.sampled_bc_loss / W;
-    s.pg_loss += l.pg_loss / W, s.value_loss += l.value_loss / W, s.env_loss += l.env_loss / W;
-    s.env_accuracy += l.env_accuracy / W, s.entropy += l.entropy / W, s.steps += l.steps;
-  }
+  s.loss = sums[0], s.bc_loss = sums[1], s.sampled_bc_loss = sums[2], s.pg_loss = sums[3], s.value_loss = sums[4];
+  s.env_loss = sums[5], s.env_accuracy = sums[6], s.entropy = sums[7], s.steps = int(sums[8]);
   s.episodes = B;
-  int n_sampled = 0;
-  for (const auto& shard : trajectories)
-    for (const auto& tr : shard)
-      if (tr.mode == ActMode::kSample) s.mean_reward += tr.total_reward, ++n_sampled;
-  if (n_sampled) s.mean_reward /= n_sampled;
+  if (sums[10] > 0) s.mean_reward = sums[9] / sums[10];
   s.actor_seconds = actor_seconds;
   s.learner_seconds = learner_seconds;
   return s;
@@ -196,7 +255,12 @@ std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, A
 
 void Trainer::save(const std::filesystem::path& path) {
   auto& m = *impl_;
-  saveCheckpoint(path, m.learner->model(), m.learner->optimizer(), m.meta());
+  if (!m.group || m.group->rank() == 0) saveCheckpoint(path, m.learner->model(), m.learner->optimizer(), m.meta());
+}
+
+void Trainer::shareState() {
+  auto& m = *impl_;
+  if (m.group) m.shared_rng = m.group->allgatherStrings(m.workers[std::size_t(m.group->rank())].actor->rngState());
 }
 
 void Trainer::load(const std::filesystem::path& path) {
@@ -205,8 +269,11 @@ void Trainer::load(const std::filesystem::path& path) {
   m.pullAll();
   m.iteration = meta.iteration;
   try {
-    for (std::size_t w = 0; w < m.workers.size(); ++w)
+    m.shared_rng.clear();
+    for (std::size_t w = 0; w < m.workers.size(); ++w) {
       m.workers[w].actor->setRngState(meta.strings.at(Impl::rngKey(w)));
+      if (m.group) m.shared_rng.push_back(meta.strings.at(Impl::rngKey(w)));
+    }
     std::istringstream is(meta.strings.at("sampler"));
     if (!(is >> m.epoch >> m.cursor)) throw std::invalid_argument("sampler");
   } catch (const std::exception& e) {

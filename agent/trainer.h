@@ -1,8 +1,11 @@
 // The training loop in one process: an Actor fills a batch (part teacher-forced, part sampled),
 // the Learner updates, the actor pulls the new parameters. With TrainConfig::workers > 1 each
 // worker thread runs a shard of the batch on its own actor and learner replica, and the
-// learner steps on the mean of their gradients. Plain header (pimpl) so that tools/ never
-// compile torch headers.
+// learner steps on the mean of their gradients. With a ProcessGroup (issue #20's synchronous
+// mode) process r of N runs worker r only, and the mean is taken over the processes
+// (all-reduced): N processes train exactly as `workers = N` in one (the same shards, actor
+// seeds and gradient mean), each holding the same parameters after every step. Plain header
+// (pimpl) so that tools/ never compile torch headers.
 #pragma once
 
 #include "agent/config.h"
@@ -15,6 +18,8 @@
 #include <vector>
 
 namespace emnav::agent {
+
+class ProcessGroup;
 
 struct IterationStats {
   std::int64_t iteration = 0;  // after this update
@@ -30,7 +35,10 @@ class Trainer {
   using EnvFactory = std::function<std::unique_ptr<Environment>()>;
   // Seeds torch and the samplers from config.seed, then builds the model. `train` is the pool
   // episodes are drawn from (shuffled per epoch, so each batch mixes the tasks in the pool).
-  Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFactory make_env);
+  // With `group`, config.workers must equal its size, and the constructor, iterate(), load()
+  // and shareState() are collective: every process makes them, in the same order.
+  Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFactory make_env,
+          std::shared_ptr<ProcessGroup> group = nullptr);
   ~Trainer();
   Trainer(const Trainer&) = delete;
   Trainer& operator=(const Trainer&) = delete;
@@ -39,7 +47,12 @@ class Trainer {
   // Runs the current policy on `episodes` (in batches of batch_size).
   std::vector<Trajectory> rollout(const std::vector<Episode>& episodes, ActMode mode);
 
+  // With a group, rank 0 alone writes, and the other processes' actor RNG states in the file
+  // are those of the last shareState() (after load(), the loaded ones).
   void save(const std::filesystem::path& path);
+  // Collective with a group (a no-op without): gathers every process's actor RNG state for
+  // the saves that follow. Call it on every process after an iteration that saves.
+  void shareState();
   void load(const std::filesystem::path& path);            // resumes exactly: parameters, Adam, RNGs, sampler
   void loadParameters(const std::filesystem::path& path);  // evaluation only
   std::int64_t iteration() const;

@@ -2,6 +2,7 @@
 
 #include "agent/best_checkpoints.h"
 #include "agent/graph_environment.h"
+#include "agent/process_group.h"
 #include "agent/run_dir.h"
 #include "agent/runtime.h"
 #include "agent/selected_checkpoint.h"
@@ -367,6 +368,7 @@ struct Training {
   BestCheckpoints& best;
   SelectedCheckpoint& selected;
   RunSummary& summary;
+  bool writer = true;  // false: a follower process of a job (writes and evaluates nothing)
 };
 
 // Greedy decoding of every eval slice at iteration `it`: predictions, metrics.jsonl lines and
@@ -424,7 +426,7 @@ std::string statusLine(const Training& t, double loss, double eps) {
 // writing last.pt every checkpoint_every (all three at the last iteration too).
 void trainIterations(Training& t, const RunSpec& spec) {
   const std::int64_t first = t.trainer.iteration();
-  Progress bar("train", std::size_t(std::max<std::int64_t>(0, spec.iterations - first)), spec.progress);
+  Progress bar("train", std::size_t(std::max<std::int64_t>(0, spec.iterations - first)), spec.progress && t.writer);
   double loss_avg = NAN;
   std::int64_t it = first;
   while (it < spec.iterations) {
@@ -434,13 +436,15 @@ void trainIterations(Training& t, const RunSpec& spec) {
     it = s.iteration;
     loss_avg = std::isnan(loss_avg) ? s.loss : 0.9 * loss_avg + 0.1 * s.loss;
     const double eps = s.episodes / std::max(secs, 1e-9);
-    if (spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations))
+    if (t.writer && spec.log_every > 0 && (it % spec.log_every == 0 || it == spec.iterations))
       t.dir.appendTrain(trainLine(s, secs, eps));
-    if (spec.eval_every > 0 && !t.world.eval.empty() && (it % spec.eval_every == 0 || it == spec.iterations))
-      evaluateAt(t, it);
+    const bool evaluate =
+        spec.eval_every > 0 && !t.world.eval.empty() && (it % spec.eval_every == 0 || it == spec.iterations);
+    const bool checkpoint = (spec.checkpoint_every > 0 && it % spec.checkpoint_every == 0) || it == spec.iterations;
+    if (evaluate || checkpoint) t.trainer.shareState();  // every process: the saves' actor RNG states
+    if (t.writer && evaluate) evaluateAt(t, it);
     // After the evaluation, so that a resumed run knows the best checkpoints up to here.
-    if ((spec.checkpoint_every > 0 && it % spec.checkpoint_every == 0) || it == spec.iterations)
-      t.trainer.save(t.dir.lastCheckpoint());
+    if (checkpoint) t.trainer.save(t.dir.lastCheckpoint());
     bar.setStatus(statusLine(t, loss_avg, eps));
     bar.tick();
   }
@@ -465,11 +469,15 @@ SelectionCriterion selectionCriterion(const RunSpec& spec, const std::string& sp
 // ---------------------------------------------------------------------------------------------
 // trainRun
 
-RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume) {
+RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume, const JobEnvironment* job) {
   const auto t_start = std::chrono::steady_clock::now();
   RunSpec spec = checkedSpec(spec_in);
+  const bool writer = !job || job->rank == 0;
+  if (job && spec.train.workers != job->world_size)
+    throw Error("run spec", "workers (" + std::to_string(spec.train.workers) + ") must equal WORLD_SIZE (" +
+                                std::to_string(job->world_size) + ") in a distributed run");
   RunDir dir(run_dir);
-  dir.checkStart(resume);
+  if (writer) dir.checkStart(resume);
   if (spec.finetune_vision) useFinetunedVision(spec);
 
   // Everything is read and checked before anything is written.
@@ -485,28 +493,40 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   // After the input checks, so that a bad input gives one line (the BLAS check may warn).
   const BlasInfo blas = configureTorch(spec.train.threads);
   tuneAllocator(AllocatorTuning::kKeepHeap);
-  Trainer trainer(spec.train, pool, w.factory());
+  // Collectives wait this long for a peer: rank 0's evaluations run while the others wait.
+  constexpr std::chrono::seconds kJobTimeout{3600};
+  std::shared_ptr<ProcessGroup> group = job ? std::make_shared<ProcessGroup>(*job, kJobTimeout) : nullptr;
+  Trainer trainer(spec.train, pool, w.factory(), group);
   std::int64_t resumed_from = -1;
+  std::error_code ec;
   if (resume) {
-    std::error_code ec;
     if (fs::is_regular_file(dir.lastCheckpoint(), ec)) trainer.load(dir.lastCheckpoint());
-    dir.keepLogsUpTo(trainer.iteration());
+    if (writer) dir.keepLogsUpTo(trainer.iteration());
     resumed_from = trainer.iteration();
   }
-  dir.write(spec, vocab, runInfo(blas, w, vocab, trainer, pool));
+  // Decided before any process can write last.pt, so that all make the same (collective) save.
+  const bool had_last = fs::is_regular_file(dir.lastCheckpoint(), ec);
+  if (writer) dir.write(spec, vocab, runInfo(blas, w, vocab, trainer, pool));
 
   BestCheckpoints best(spec.eval_splits, dir);
-  SelectedCheckpoint selected(selectionCriterion(spec, best.split()), best.split(), dir);
+  SelectedCheckpoint selected(writer ? selectionCriterion(spec, best.split()) : SelectionCriterion{}, best.split(),
+                              dir);
   RunSummary summary;
   summary.resumed_from = resumed_from;
-  best.restore(dir.metricsLog());
-  selected.restore(dir.metricsLog());
-  for (const auto& l : dir.metricsLog())  // the status line shows a resumed run's evaluations so far
-    if (l.value("split", "") == best.split()) summary.last_metrics[best.split()][l.value("task", "")] = l.at("metrics");
-  Training t{w, dir, trainer, best, selected, summary};
+  if (writer) {
+    best.restore(dir.metricsLog());
+    selected.restore(dir.metricsLog());
+    for (const auto& l : dir.metricsLog())  // the status line shows a resumed run's evaluations so far
+      if (l.value("split", "") == best.split())
+        summary.last_metrics[best.split()][l.value("task", "")] = l.at("metrics");
+  }
+  Training t{w, dir, trainer, best, selected, summary, writer};
+  const std::int64_t first = trainer.iteration();
   trainIterations(t, spec);
-  std::error_code ec;
-  if (!fs::exists(dir.lastCheckpoint(), ec)) trainer.save(dir.lastCheckpoint());  // iterations == 0: initial parameters
+  if (trainer.iteration() == first && !had_last) {  // no iteration ran: the initial parameters
+    trainer.shareState();
+    trainer.save(dir.lastCheckpoint());
+  }
   summary.best = best.files();
   if (selected.iteration() >= 0 && fs::exists(dir.selectedCheckpoint(), ec))
     summary.selected = dir.selectedCheckpoint(), summary.selected_iteration = selected.iteration();

@@ -20,6 +20,7 @@
 // best_checkpoints.h. Plain header: tools/ includes it.
 #pragma once
 
+#include "agent/job_environment.h"
 #include "agent/run_spec.h"
 #include "agent/task_episodes.h"
 #include "sim/eval/metrics_eval.h"
@@ -50,7 +51,13 @@ struct RunSummary {
 // bad input, before anything is written; a run_dir that already holds a run without `resume`
 // is an error. Model sizes the data decide (vocab_size, feature_dim, num_houses) are filled in
 // and stored in RUN/config.json.
-RunSummary trainRun(const RunSpec& spec, const std::filesystem::path& run_dir, bool resume = false);
+// With `job` (issue #20's synchronous mode, `emnav train --distributed sync`): this process is
+// one of job->world_size, each running one worker (spec.train.workers must equal world_size),
+// the gradients all-reduced; rank 0 alone writes RUN/ and evaluates, the others follow its
+// iterations. The processes read the same inputs (a shared or copied folder) and, to resume,
+// the same RUN/checkpoints/last.pt.
+RunSummary trainRun(const RunSpec& spec, const std::filesystem::path& run_dir, bool resume = false,
+                    const JobEnvironment* job = nullptr);
 
 struct RunEvaluation {
   std::map<std::string, sim::EvalReport> reports;            // by task name ("vln", "ndh")

@@ -13,6 +13,7 @@
 
 #include <cstdio>
 #include <memory>
+#include <optional>
 
 namespace emnav::tools {
 namespace {
@@ -27,6 +28,7 @@ const char* const kAbout =
 struct TrainOptions {
   std::string out, config;
   bool resume = false;
+  std::string distributed;  // "" | "sync"
 };
 
 // What a run without --config or --resume starts from, and what --help shows: RunSpec's
@@ -61,7 +63,14 @@ void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags,
                                     {"--features", &spec.features}})
     if (value->empty()) throw CLI::ValidationError(name, "required (or give --config FILE)");
 
-  const agent::RunSummary s = agent::trainRun(spec, o.out, o.resume);
+  std::optional<agent::JobEnvironment> job;
+  if (!o.distributed.empty()) {
+    job = agent::JobEnvironment::fromEnvironment();
+    // One worker per process: the job trains as `--workers WORLD_SIZE` does in one process.
+    if (!given("--workers")) spec.train.workers = job->world_size;
+  }
+  const agent::RunSummary s = agent::trainRun(spec, o.out, o.resume, job ? &*job : nullptr);
+  if (job && job->rank != 0) return;  // rank 0 reports
   if (s.resumed_from >= 0)
     std::printf("resumed from iteration %lld (%s)\n", (long long)s.resumed_from,
                 (std::filesystem::path(o.out) / "checkpoints" / "last.pt").c_str());
@@ -84,6 +93,11 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "run folder")->required();
   cmd->add_option("--config", o->config, "RunSpec JSON (e.g. an earlier RUN/config.json); flags override it");
   cmd->add_flag("--resume", o->resume, "continue RUN from checkpoints/last.pt (the inputs must match RUN/config.json)");
+  cmd->add_option("--distributed", o->distributed,
+                  "sync: one of WORLD_SIZE processes (MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE; `emnav launch`), "
+                  "each running one worker's shard, gradients all-reduced: the same run as --workers WORLD_SIZE in "
+                  "one process; rank 0 writes RUN")
+      ->check(CLI::IsMember({"sync"}));
   auto flags = std::make_shared<FlagOverrides<agent::RunSpec>>(*cmd, trainDefaults());
   cmd->callback([o, flags, cmd] { runTrain(*o, *flags, *cmd); });
 }

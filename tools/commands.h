@@ -21,6 +21,7 @@ void addTrainCommand(CLI::App& app);       // tools/cmd_train.cpp
 void addEvaluateCommand(CLI::App& app);    // tools/cmd_evaluate.cpp
 void addDemoCommand(CLI::App& app);        // tools/cmd_demo.cpp
 void addExperimentCommand(CLI::App& app);  // tools/cmd_experiment.cpp
+void addLaunchCommand(CLI::App& app);      // tools/cmd_launch.cpp (agent-free: it runs emnav)
 void addRolloutCommand(CLI::App& app);
 void addBenchCommand(CLI::App& app);  // `emnav bench`, which hosts the hooks below
 // `emnav bench X`, one per tools/bench_X.cpp, each adding its subcommand to `bench`.

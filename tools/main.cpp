@@ -35,6 +35,7 @@ int main(int argc, char** argv) {
   emnav::tools::addEvaluateCommand(app);
   emnav::tools::addExperimentCommand(app);
 #endif
+  emnav::tools::addLaunchCommand(app);
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);
   try {

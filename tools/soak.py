@@ -209,6 +209,9 @@ class Soak:
             for p in problems:
                 stats["failures"].append(f"kill {k + 1} at {at:.2f} s: {p}")
                 print(f"{name}: kill {k + 1} at {at:.2f} s: {p}", flush=True)
+            if (k + 1) % 10 == 0:  # a long soak stopped early still tells its counts
+                print(f"{name}: {k + 1} runs so far, {stats['kills']} killed, {len(stats['failures'])} failures",
+                      flush=True)
         print(f"{name}: {k + 1} runs, {stats['kills']} killed, {len(stats['failures'])} failures", flush=True)
         return stats
 

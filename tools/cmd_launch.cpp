@@ -1,0 +1,137 @@
+// `emnav launch`: starts the processes of a multi-process job on this machine (issue #20), each
+// an `emnav` with PyTorch's job variables set (agent/job_environment.h), as torchrun does:
+//   emnav launch --nprocs 2 -- train --distributed sync --out RUN ...
+// On several machines, each runs its share of the ranks against rank 0's address:
+//   machine A: emnav launch --nprocs 2 --world-size 4 --rank-offset 0 --master-addr A -- train ...
+//   machine B: emnav launch --nprocs 2 --world-size 4 --rank-offset 2 --master-addr A -- train ...
+// A process that fails ends the job (the synchronous mode cannot go on without a peer): the
+// launcher stops the others (SIGTERM, then SIGKILL after 10 s) and exits with its status.
+#include "assets/core/error.h"
+#include "tools/commands.h"
+
+#include <netinet/in.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <map>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace emnav::tools {
+namespace {
+
+struct LaunchOptions {
+  int nprocs = 2;
+  int world_size = 0;  // 0: nprocs
+  int rank_offset = 0;
+  std::string master_addr = "127.0.0.1";
+  int master_port = 0;  // 0: a free port (one machine only)
+  std::vector<std::string> command;
+};
+
+// A port nothing listens on now (the kernel's pick); rank 0's store binds it a moment later.
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  if (fd < 0) throw Error("emnav launch", std::string("cannot open a socket: ") + std::strerror(errno));
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t n = sizeof a;
+  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
+      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) {
+    ::close(fd);
+    throw Error("emnav launch", std::string("cannot find a free port: ") + std::strerror(errno));
+  }
+  ::close(fd);
+  return ntohs(a.sin_port);
+}
+
+pid_t start(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw Error("emnav launch", std::string("fork failed: ") + std::strerror(errno));
+  if (pid > 0) return pid;
+  for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  ::execv("/proc/self/exe", args.data());
+  std::fprintf(stderr, "emnav launch: cannot run emnav: %s\n", std::strerror(errno));
+  ::_exit(127);
+}
+
+int statusOf(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st); }
+
+void runLaunch(const LaunchOptions& o) {
+  const int world = o.world_size > 0 ? o.world_size : o.nprocs;
+  if (o.rank_offset < 0 || o.rank_offset + o.nprocs > world)
+    throw CLI::ValidationError("--rank-offset", "ranks " + std::to_string(o.rank_offset) + ".." +
+                                                    std::to_string(o.rank_offset + o.nprocs - 1) +
+                                                    " do not fit --world-size " + std::to_string(world));
+  if (o.command.empty()) throw CLI::ValidationError("COMMAND", "give the emnav command after --, e.g. -- train ...");
+  if (world > o.nprocs && o.master_port == 0)
+    throw CLI::ValidationError("--master-port", "required when the job spans machines (--world-size > --nprocs)");
+  const int port = o.master_port > 0 ? o.master_port : freePort();
+  std::vector<std::string> argv{"emnav"};
+  argv.insert(argv.end(), o.command.begin(), o.command.end());
+  // Children die with the launcher's group on Ctrl-C; a failure is handled below.
+  std::map<pid_t, int> ranks;
+  for (int i = 0; i < o.nprocs; ++i) {
+    const int rank = o.rank_offset + i;
+    ranks[start(argv, {{"MASTER_ADDR", o.master_addr},
+                       {"MASTER_PORT", std::to_string(port)},
+                       {"RANK", std::to_string(rank)},
+                       {"LOCAL_RANK", std::to_string(i)},
+                       {"WORLD_SIZE", std::to_string(world)}})] = rank;
+  }
+  int failed = 0;
+  while (!ranks.empty()) {
+    int st = 0;
+    const pid_t pid = ::waitpid(-1, &st, 0);
+    if (pid < 0) break;
+    const auto it = ranks.find(pid);
+    if (it == ranks.end()) continue;
+    const int rank = it->second, code = statusOf(st);
+    ranks.erase(it);
+    if (code == 0 || failed) continue;
+    failed = code;
+    std::fprintf(stderr, "emnav launch: rank %d exited with status %d; stopping the other %zu process(es)\n", rank,
+                 code, ranks.size());
+    for (const auto& [p, r] : ranks) ::kill(p, SIGTERM);
+    // Those still running after 10 s are killed.
+    std::thread([pids = ranks] {
+      std::this_thread::sleep_for(std::chrono::seconds(10));
+      for (const auto& [p, r] : pids) ::kill(p, SIGKILL);
+    }).detach();
+  }
+  if (failed) std::exit(failed);
+}
+
+}  // namespace
+
+void addLaunchCommand(CLI::App& app) {
+  auto o = std::make_shared<LaunchOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "launch",
+      "Start the processes of a multi-process training job on this machine, with MASTER_ADDR, MASTER_PORT, RANK and "
+      "WORLD_SIZE set (e.g. emnav launch --nprocs 2 -- train --distributed sync --out RUN ...)");
+  cmd->add_option("--nprocs", o->nprocs, "processes on this machine")->capture_default_str()->check(CLI::Range(1, 256));
+  cmd->add_option("--world-size", o->world_size, "processes of the whole job, on every machine (default: --nprocs)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--rank-offset", o->rank_offset, "rank of this machine's first process (default 0)")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--master-addr", o->master_addr, "address of rank 0's machine")->capture_default_str();
+  cmd->add_option("--master-port", o->master_port, "rank 0's port (default: a free one; required across machines)")
+      ->check(CLI::Range(1, 65535));
+  cmd->add_option("command", o->command, "the emnav command every process runs, after --")->expected(-1);
+  cmd->callback([o] { runLaunch(*o); });
+}
+
+}  // namespace emnav::tools
