@@ -380,7 +380,24 @@ std::vector<RegionShape> regionShapes(const fs::path& path, const std::string& e
   return spaces;
 }
 
+// The one assimp read of a mesh, shared by loadScene and its trial (trialReadMesh).
+const aiScene* readWithAssimp(Assimp::Importer& importer, const fs::path& path) {
+  // ValidateDataStructure runs first: without it a face index beyond the vertices (a corrupt
+  // binary PLY, found by fuzzing) reaches the later steps, which crash on it.
+  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                         aiProcess_GenSmoothNormals | aiProcess_SortByPType;
+  importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
+  // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
+  if (lowerExt(path) == ".ifc") importer.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
+  return importer.ReadFile(path.string(), flags);
+}
+
 }  // namespace
+
+void trialReadMesh(const fs::path& path) {
+  Assimp::Importer importer;
+  readWithAssimp(importer, path);
+}
 
 Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std::string>* warnings_out) {
   const std::string file = path.string();
@@ -398,28 +415,12 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   const bool has_sidecar = opt.load_sidecar && fs::exists(sc_path, ec);
   if (has_sidecar) sidecar = readJson(sc_path);
 
-  const std::string ext = lowerExt(path);
-  // ValidateDataStructure runs first: without it a face index beyond the vertices (a corrupt
-  // binary PLY, found by fuzzing) reaches the later steps, which crash on it.
-  const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                         aiProcess_GenSmoothNormals | aiProcess_SortByPType;
-  auto configure = [&](Assimp::Importer& importer) {
-    importer.SetPropertyFloat(AI_CONFIG_PP_GSN_MAX_SMOOTHING_ANGLE, 60.0f);
-    // IFC spaces' volumes give the rooms (kept out of the rendered triangles by the Loader).
-    if (ext == ".ifc") importer.SetPropertyBool(AI_CONFIG_IMPORT_IFC_SKIP_SPACE_REPRESENTATIONS, false);
-  };
   // Malformed files assimp would hang or crash on: rejected, or read once in a child first.
   precheckMesh(
-      path,
-      [&] {
-        Assimp::Importer trial;
-        configure(trial);
-        trial.ReadFile(file, flags);
-      },
-      opt.assimp_timeout_s);
+      path, [&] { trialReadMesh(path); }, opt.assimp_timeout_s);
+  const std::string ext = lowerExt(path);
   Assimp::Importer imp;
-  configure(imp);
-  const aiScene* ai = imp.ReadFile(file, flags);
+  const aiScene* ai = readWithAssimp(imp, path);
   if (!ai) throw Error(file, "cannot read: " + oneLine(imp.GetErrorString()));
   if (!ai->mRootNode) throw Error(file, "cannot read: the file has no scene graph");
 

@@ -39,6 +39,10 @@ struct ImportOptions {
 // triangles, NaN/infinite vertices, or a scene larger than 10 km. Non-fatal problems (a
 // texture that cannot be read, suspected wrong units) are returned in `warnings` and
 // logged with spdlog.
+// The assimp read loadScene makes, its result thrown away: the trial of mesh_precheck.h, run in
+// a child process (emnav-mesh-trial).
+void trialReadMesh(const std::filesystem::path& path);
+
 Scene loadScene(const std::filesystem::path& path, const ImportOptions& opt = {},
                 std::vector<std::string>* warnings = nullptr);
 

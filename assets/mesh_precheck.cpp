@@ -8,13 +8,17 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <thread>
 
 namespace emnav::assets {
 namespace {
+
+constexpr int kExecFailed = 126;  // the trial program could not be started: no verdict
 
 // The first `n` bytes of the file.
 std::string head(const std::filesystem::path& path, std::size_t n) {
@@ -41,8 +45,25 @@ void precheckPly(const std::filesystem::path& path) {
   throw Error(path.string(), "PLY header has no end_header line (truncated or corrupt file)");
 }
 
-// Runs `read` in a forked child; throws when the child dies of a signal or runs too long.
+// The trial program (emnav-mesh-trial, tools/mesh_trial): $EMNAV_MESH_TRIAL, else the one next
+// to this executable; empty when there is none (the fuzz targets, Python).
+std::string trialProgram() {
+  if (const char* env = std::getenv("EMNAV_MESH_TRIAL"); env && *env && ::access(env, X_OK) == 0) return env;
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return {};
+  const auto next = exe.parent_path() / "emnav-mesh-trial";
+  return ::access(next.c_str(), X_OK) == 0 ? next.string() : std::string();
+}
+
+// Runs the trial read in a child; throws when the child dies of a signal or runs too long.
+// The child execs the trial program when there is one: a forked child of a process with
+// other threads may only make async-signal-safe calls, and one that went on into assimp hung
+// on an allocator lock another thread held at the fork (AddressSanitizer's, in
+// `tools/test.sh --sanitize`). Without the program the child runs `read` itself (fine in a
+// single-threaded process, such as a fuzz target).
 void trialInChild(const std::filesystem::path& path, const std::function<void()>& read, double timeout_s) {
+  const std::string program = trialProgram(), file = path.string();
   const pid_t pid = ::fork();
   if (pid < 0) return;  // cannot fork (resource limits): read without the net rather than fail
   if (pid == 0) {
@@ -52,6 +73,10 @@ void trialInChild(const std::filesystem::path& path, const std::function<void()>
     // Silent: what assimp prints as it fails (an ai_assert's message) would break the CLI's
     // one-line error; the parent says what happened.
     if (const int null = ::open("/dev/null", O_WRONLY); null >= 0) ::dup2(null, 1), ::dup2(null, 2);
+    if (!program.empty()) {
+      ::execl(program.c_str(), program.c_str(), file.c_str(), static_cast<char*>(nullptr));
+      ::_exit(kExecFailed);
+    }
     try {
       read();
     } catch (...) {}
@@ -74,6 +99,7 @@ void trialInChild(const std::filesystem::path& path, const std::function<void()>
     std::this_thread::sleep_for(pause);
     pause = std::min(pause * 2, std::chrono::microseconds(20000));
   }
+  if (WIFEXITED(status) && WEXITSTATUS(status) == kExecFailed && !program.empty()) return;
   if (WIFSIGNALED(status) || (WIFEXITED(status) && WEXITSTATUS(status) != 0))
     throw Error(path.string(), "assimp crashed reading it (" +
                                    (WIFSIGNALED(status) ? std::string(::strsignal(WTERMSIG(status)))

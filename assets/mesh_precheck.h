@@ -4,7 +4,9 @@
 //      PLY without an `end_header` line: the ASCII reader seeks forever.
 //      (A face index beyond the vertices crashed assimp's post-processing: the importer asks
 //      assimp to validate the data structure first, importer.cpp.)
-//   2. A trial read in a child process (fork): the same read, its result thrown away. A child
+//   2. A trial read in a child process: the same read, its result thrown away, by the program
+//      emnav-mesh-trial (tools/mesh_trial; found through $EMNAV_MESH_TRIAL or next to the
+//      executable), or by the forked child itself where there is no such program. A child
 //      that dies of a signal (an ai_assert abort in the triangulation on a malformed binary
 //      PLY, a segfault) or outlives the time limit becomes emnav's error in the caller, which
 //      then never hands the file to assimp itself. It costs a second parse (a generated

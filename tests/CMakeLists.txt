@@ -26,8 +26,10 @@ foreach(src ${_tests})
     target_link_libraries(${name} PRIVATE emnav_agent)
   endif()
   add_dependencies(${name} emnav)
+  # EMNAV_MESH_TRIAL: the mesh precheck's trial program (assets/mesh_precheck.h), which the
+  # tests, not next to it, would otherwise go without.
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-                       DISCOVERY_TIMEOUT 60)
+                       DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "EMNAV_MESH_TRIAL=$<TARGET_FILE:emnav-mesh-trial>")
 endforeach()
 
 # The tree's structure (layering, file sizes, LibTorch only in agent/), and that the check

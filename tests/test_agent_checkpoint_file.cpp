@@ -13,6 +13,10 @@
 
 #include <gtest/gtest.h>
 
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#endif
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -172,6 +176,12 @@ TEST(CheckpointFile, UnsealedCheckpointLoadsAndItsDataIsStillChecked) {
   for (std::size_t i = bytes.size() - 400; i < bytes.size(); ++i) {
     std::string damaged = bytes;
     damaged[i] = char(damaged[i] ^ 0x21);
+#if defined(__SANITIZE_ADDRESS__)
+    // LibTorch's PyTorchStreamReader leaks miniz's reader state (4.6 KB, all of it allocated in
+    // libtorch_cpu's miniz) when its constructor throws on a damaged archive (tools/test.sh
+    // --sanitize, 2026-12-18): not emnav's, and what the seal keeps LibTorch from seeing.
+    __lsan::ScopedDisabler libtorch_leaks_on_damaged_archives;
+#endif
     const Outcome d = load(damaged, "old_flip.pt");
     SCOPED_TRACE("byte " + std::to_string(i));
     if (d.result == "ok") continue;

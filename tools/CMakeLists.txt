@@ -4,6 +4,8 @@ if(NOT TARGET emnav_agent)
   list(FILTER _tool_src EXCLUDE REGEX "(bench_train|cmd_train|cmd_evaluate|cmd_features|cmd_demo|cmd_experiment|demo_training|experiment_runs)\\.cpp$")
 endif()
 add_executable(emnav ${_tool_src})
+add_subdirectory(mesh_trial)
+add_dependencies(emnav emnav-mesh-trial)  # the mesh precheck's trial program, next to emnav
 target_include_directories(emnav PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(emnav PRIVATE emnav_render CLI11::CLI11 spdlog::spdlog)
 foreach(lib emnav_scenes emnav_sim emnav_agent)
