@@ -5,7 +5,8 @@ rerun or resume, check the result.
   tools/soak.py --work DIR [--kills N] [--commands gen-houses,graph,...] [--emnav BIN] [--seed S]
 
 For each command (toy sizes; each one's inputs are the previous ones' reference outputs):
-  1. a reference run to completion, timed (T);
+  1. a reference run to completion, then a second one that must end equal to it; T is the
+     shorter of their times;
   2. until N runs were killed: a fresh output folder, the command killed (SIGKILL, its whole
      process group) at a moment drawn uniformly from [0, T]; then every file it left must be
        - a temporary (a name with ".tmp."), which the rerun must remove, or
@@ -186,6 +187,17 @@ class Soak:
         shutil.move(str(self.out), str(ref))
         stats = {"reference_seconds": round(seconds, 2), "kills": 0, "finished_before_kill": 0, "temporaries_left": 0,
                  "partial_outputs_checked": 0, "failures": []}
+        # A second uninterrupted run: it must end equal to the first, and the kill moments are
+        # drawn over the faster of the two (a first run on a busy machine drew most moments after
+        # the end: the experiment soak's 57 of 80).
+        shutil.rmtree(self.out, ignore_errors=True)
+        t0 = time.monotonic()
+        self.run(argv)
+        seconds = min(seconds, time.monotonic() - t0)
+        problems = []
+        self.check_final(ref, problems)
+        stats["failures"] += [f"second uninterrupted run: {p}" for p in problems]
+        stats["reference_seconds"] = round(seconds, 2)
         k = -1
         while stats["kills"] < self.kills and k < 3 * self.kills:
             k += 1
