@@ -12,6 +12,7 @@
 // them (EnvLoss in config.h). Plain header: tools/ includes it.
 #pragma once
 
+#include "assets/core/error.h"
 #include "assets/core/json_fields.h"
 
 #include <nlohmann/json.hpp>
@@ -110,7 +111,17 @@ class JsonReader {
     if constexpr (std::is_enum_v<T>) {
       std::string name = fieldText(field);
       fields_.get(key, name);
-      deferred_.push_back([&field, name] { parseField(name, field); });
+      // An unknown name is an error naming the file and the key (parseField's names the flag:
+      // found by fuzz_run_config).
+      deferred_.push_back([&field, name, where = fields_.where() + ": " + key] {
+        try {
+          parseField(name, field);
+        } catch (const Error&) {
+          std::string choices;
+          for (const auto& c : fieldChoices(field)) choices += (choices.empty() ? "" : ", ") + c;
+          throw Error(where, "expected one of " + choices + ", got '" + name + "'");
+        }
+      });
     } else if constexpr (std::is_same_v<T, std::filesystem::path>) {
       std::string text = field.string();
       fields_.get(key, text);

@@ -21,7 +21,14 @@ ZipArchive::ZipArchive(const std::filesystem::path& path) : path_(path) {
       unzClose(zip_);
       throw Error(path.string(), "corrupt zip directory");
     }
-    entries_.emplace_back(name);
+    // minizip does not terminate a name that fills the buffer (an overread, found by
+    // fuzz_checkpoint): the name's length comes from the directory.
+    if (info.size_filename >= sizeof(name)) {
+      unzClose(zip_);
+      throw Error(path.string(),
+                  "corrupt zip directory (an entry name of " + std::to_string(info.size_filename) + " bytes)");
+    }
+    entries_.emplace_back(name, std::size_t(info.size_filename));
   }
   std::sort(entries_.begin(), entries_.end());
 }

@@ -367,8 +367,9 @@ TEST(AgentConfigJson, BadFilesGiveTheOldErrors) {
   EXPECT_EQ(errorOf(read(patched("/train/learner/gamma", "high"))),
             "run/config.json: train: learner: entry 'gamma': [json.exception.type_error.302] type must be number, "
             "but is string");
+  // It named the flag, not the file, until fuzz_run_config found it (2026-12-18).
   EXPECT_EQ(errorOf(read(patched("/train/model/env_loss", "sometimes"))),
-            "--env-loss: expected agnostic, aware or none, got 'sometimes'");
+            "run/config.json: train: model: env_loss: expected one of agnostic, aware, none, got 'sometimes'");
   EXPECT_EQ(errorOf(read(patched("/train/model/dropout", 1.0))),
             "run/config.json: train: model: dropout must be in [0, 1)");
   EXPECT_EQ(errorOf(read(patched("/train/workers", 64))),

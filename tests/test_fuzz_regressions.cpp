@@ -6,6 +6,7 @@
 #include "assets/core/error.h"
 #include "assets/importer.h"
 #include "assets/sweethome_home.h"
+#include "assets/zip_archive.h"
 #include "sim/nav/connectivity.h"
 #include "sim/tasks/r2r.h"
 #include "sim/tasks/task_predictions.h"
@@ -193,4 +194,49 @@ TEST(FuzzRegressions, RunConfigUnknownPresetNamesTheFile) {
   const std::string m = test::errorOf([&] { agent::runSpecFromJson(readJson(file), file.string()); });
   expectOneLineNaming(m, file);
   EXPECT_NE(m.find("preset: expected small or paper, got 'sm`ll'"), std::string::npos) << m;
+}
+
+// The same for an unknown environment loss (`"env_loss": "agnostitc"`): "--env-loss: expected
+// ..." (fuzz_run_config in the test command's smoke run).
+TEST(FuzzRegressions, RunConfigUnknownEnvLossNamesTheFile) {
+  const fs::path dir = testkit::scratchDir("fuzz_run_env_loss");
+  const fs::path file = dir / "config.json";
+  nlohmann::json j = agent::toJson(agent::RunSpec{});
+  j["train"]["model"]["env_loss"] = "agnostitc";
+  testkit::writeText(file, j.dump());
+  const std::string m = test::errorOf([&] { agent::runSpecFromJson(readJson(file), file.string()); });
+  expectOneLineNaming(m, file);
+  EXPECT_NE(m.find("env_loss: expected one of agnostic, aware, none, got 'agnostitc'"), std::string::npos) << m;
+}
+
+// A zip entry name of 4,096 bytes or more: minizip fills the 4,096-byte buffer without a
+// terminating NUL and ZipArchive read past it (AddressSanitizer, fuzz_checkpoint in the test
+// command's smoke run). The zip here is made by hand: one empty stored entry.
+TEST(FuzzRegressions, ZipEntryNameLongerThanTheBufferIsAnError) {
+  const fs::path dir = testkit::scratchDir("fuzz_zip_name");
+  auto le = [](std::string& out, std::uint32_t v, int bytes) {
+    for (int i = 0; i < bytes; ++i) out += char((v >> (8 * i)) & 0xff);
+  };
+  auto zipWithName = [&](const std::string& name) {
+    std::string z;
+    le(z, 0x04034b50, 4), le(z, 20, 2), le(z, 0, 2), le(z, 0, 2), le(z, 0, 2), le(z, 0, 2);  // local header
+    le(z, 0, 4), le(z, 0, 4), le(z, 0, 4), le(z, std::uint32_t(name.size()), 2), le(z, 0, 2);
+    z += name;
+    const std::size_t central = z.size();
+    le(z, 0x02014b50, 4), le(z, 20, 2), le(z, 20, 2), le(z, 0, 2), le(z, 0, 2), le(z, 0, 2), le(z, 0, 2);
+    le(z, 0, 4), le(z, 0, 4), le(z, 0, 4), le(z, std::uint32_t(name.size()), 2), le(z, 0, 2), le(z, 0, 2);
+    le(z, 0, 2), le(z, 0, 2), le(z, 0, 4), le(z, 0, 4);
+    z += name;
+    const std::size_t central_size = z.size() - central;
+    le(z, 0x06054b50, 4), le(z, 0, 2), le(z, 0, 2), le(z, 1, 2), le(z, 1, 2);  // end record
+    le(z, std::uint32_t(central_size), 4), le(z, std::uint32_t(central), 4), le(z, 0, 2);
+    return z;
+  };
+  const fs::path ok = dir / "short.zip", bad = dir / "long.zip";
+  testkit::writeText(ok, zipWithName("archive/version"));
+  EXPECT_EQ(assets::ZipArchive(ok).entries(), std::vector<std::string>{"archive/version"});
+  testkit::writeText(bad, zipWithName("archive/" + std::string(5000, 'x')));
+  const std::string m = test::errorOf([&] { assets::ZipArchive z(bad); });
+  expectOneLineNaming(m, bad);
+  EXPECT_NE(m.find("an entry name of 5008 bytes"), std::string::npos) << m;
 }
