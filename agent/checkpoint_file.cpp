@@ -75,7 +75,7 @@ void checkTorchArchive(const std::filesystem::path& path, const std::string& wha
   const auto fail = [&](const std::string& why) { throw Error(file, "not an emnav " + what + ": " + why); };
   std::error_code ec;
   if (!std::filesystem::is_regular_file(path, ec)) throw Error(file, "no such file (" + what + ")");
-  checkSeal(path, fail);
+  const bool sealed = checkSeal(path, fail);
   std::unique_ptr<assets::ZipArchive> zip;
   try {
     zip = std::make_unique<assets::ZipArchive>(path);
@@ -98,6 +98,9 @@ void checkTorchArchive(const std::filesystem::path& path, const std::string& wha
   if (version.empty() || version.size() > 3 ||
       !std::all_of(version.begin(), version.end(), [](unsigned char c) { return std::isdigit(c); }))
     fail("record 'version' is not a small integer");
+  // A matching seal already covers every byte: the entries' own CRCs are read through only in
+  // a file without one, instead of reading a sealed file (100 MB at paper size) twice.
+  if (sealed) return;
   for (const auto& e : entries) {
     try {
       zip->verify(e);

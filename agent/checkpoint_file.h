@@ -8,8 +8,9 @@
 // - the seal: emnav sets the zip's comment to "emnav crc32 XXXXXXXX", the CRC-32 (zlib) of every
 //   byte before it; a file damaged anywhere else (a flipped byte, cut short) fails the check;
 // - the check: the seal, when the file has one (files written before 2026-12-18 have none),
-//   then the structure read through with minizip (assets/zip_archive.h): the directory parses,
-//   every entry's CRC matches, the records LibTorch needs are there, `version` is a number.
+//   then the structure read with minizip (assets/zip_archive.h): the directory parses, the
+//   records LibTorch needs are there, `version` is a number, and, in a file without a seal,
+//   every entry's CRC matches.
 // Torch-free (emnav_agent_formats).
 #pragma once
 
