@@ -1,8 +1,9 @@
 # Two libraries. emnav_agent_formats: the agent's parts without LibTorch (its file formats:
 # feature and view-image files, RUN/config.json, the vocabulary, the checkpoint container's
-# check; a job's environment variables), built even without the agent, so that the fuzz build
-# (tools/fuzz.sh) reads them. emnav_agent: the rest, every .cpp of this folder not listed here.
+# check; a job's environment variables; the actor-learner's messages and their replay), built
+# even without the agent, so that the fuzz build (tools/fuzz.sh) reads them. emnav_agent: the rest, every .cpp of this folder not listed here.
 set(_formats config.cpp vocabulary.cpp task_episodes.cpp run_spec.cpp tensor_file.cpp feature_file.cpp view_images.cpp
+    training_messages.cpp trajectory_replay.cpp
     checkpoint_file.cpp job_environment.cpp)
 add_library(emnav_agent_formats STATIC ${_formats})
 target_include_directories(emnav_agent_formats PUBLIC ${PROJECT_SOURCE_DIR})

@@ -25,4 +25,28 @@ struct JobEnvironment {
   static JobEnvironment fromEnvironment();
 };
 
+// `emnav train --distributed sync|async`: how the job's processes share the work.
+enum class JobMode {
+  kSync,   // every process acts and learns; gradients all-reduced (DDP-style)
+  kAsync,  // rank 0 learns, the others act (async_training.h)
+};
+
+struct AsyncOptions {
+  int publish_every = 1;  // the learner publishes its parameters every K updates
+  int max_queue = 2;      // an actor waits while this many of its messages wait unread
+  // Deterministic: update j learns on every actor's batch j, which acted with the parameters of
+  // update j-1 (exactly one update of staleness); publish_every must be 1. For tests of the
+  // correction: the learner waits for every actor (up to the job's timeout), so no faults.
+  bool lockstep = false;
+};
+
+struct DistributedJob {
+  JobEnvironment env;
+  JobMode mode = JobMode::kSync;
+  AsyncOptions async;
+  // How long a process waits for a peer (a collective, a message, a learner restarting)
+  // before it fails: rank 0's evaluations run while the others wait.
+  int timeout_seconds = 3600;
+};
+
 }  // namespace emnav::agent

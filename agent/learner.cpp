@@ -47,7 +47,8 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
 
   torch::Tensor bc = torch::zeros({}), sbc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}),
                 env = torch::zeros({}), entropy = torch::zeros({});
-  double n_bc = 0, n_sbc = 0, n_pg = 0, n_env = 0, env_correct = 0;
+  torch::Tensor rho_total = torch::zeros({});  // Monte Carlo returns' importance weights
+  double n_bc = 0, n_sbc = 0, n_pg = 0, n_env = 0, env_correct = 0, vt_rho_total = 0;
   // V-trace needs every step's value before any target: the policy-gradient and value terms
   // are then built after the loop from these (per step, [B]).
   std::vector<torch::Tensor> vt_logp, vt_value, vt_weight, vt_behaviour;
@@ -91,6 +92,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
         auto adv = ret - out.value.detach();
         auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
         pg = pg - (sample_w * rho * adv * logp_a).sum();
+        rho_total = rho_total + (sample_w * rho).sum();
         value = value + (sample_w * (out.value - ret).pow(2)).sum();
       }
       auto p = out.log_probs.exp();
@@ -122,8 +124,10 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
       for (int t = 0; t < len; ++t) r[t] = batch[b].steps[t].reward, v[t] = vd[t][b], l[t] = lr[t][b];
       const VTraceTargets vt =
           vtrace(r, v, l, 0.0f, float(config_.gamma), float(config_.max_importance), float(config_.trace_clip));
-      for (int t = 0; t < len; ++t)
+      for (int t = 0; t < len; ++t) {
         adv[std::size_t(t) * B + b] = vt.pg_advantages[t], target[std::size_t(t) * B + b] = vt.vs[t];
+        vt_rho_total += vt.rhos[t];
+      }
     }
     const auto advantages = torch::from_blob(adv.data(), {S, B}).clone(),
                targets = torch::from_blob(target.data(), {S, B}).clone();
@@ -149,6 +153,8 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
     stats->entropy = entropy.item<double>();
     stats->env_accuracy = n_env > 0 ? env_correct / n_env : 0;
     stats->steps = int(n_bc + n_pg);
+    stats->sampled_steps = int(n_pg);
+    stats->rho_sum = vt_logp.empty() ? rho_total.item<double>() : vt_rho_total;
   }
   return total;
 }

@@ -16,6 +16,10 @@ struct LearnStats {
   double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, entropy = 0;
   double env_accuracy = 0;  // how often the classifier names the house (chance = 1 / houses)
   int steps = 0;            // decisions in the batch
+  // The clipped importance weights min(rho_bar, pi/mu) of the sampled steps: their sum and
+  // count (1 each when the actor's policy is the learner's).
+  double rho_sum = 0;
+  int sampled_steps = 0;
 };
 
 class Learner {

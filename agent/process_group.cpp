@@ -1,6 +1,6 @@
 #include "agent/process_group.h"
 
-#include "assets/core/error.h"
+#include "agent/c10d_errors.h"
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>
@@ -18,21 +18,6 @@ namespace {
 std::string where(const JobEnvironment& env) {
   return "training job (rank " + std::to_string(env.rank) + " of " + std::to_string(env.world_size) + ", " +
          env.master_addr + ":" + std::to_string(env.master_port) + ")";
-}
-
-// c10d reports a peer that is gone, a timeout or a refused connection as c10::Error or
-// std::runtime_error, with a backtrace: the first line.
-template <class F>
-auto guarded(const std::string& what, F f) {
-  try {
-    return f();
-  } catch (const c10::Error& e) {
-    const std::string m = e.what_without_backtrace();
-    throw Error(what, m.substr(0, m.find('\n')));
-  } catch (const std::exception& e) {
-    const std::string m = e.what();
-    throw Error(what, m.substr(0, m.find('\n')));
-  }
 }
 
 }  // namespace

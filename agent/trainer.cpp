@@ -33,6 +33,7 @@ struct Trainer::Impl {
   std::unique_ptr<Learner> learner;
   std::vector<Worker> workers;
   std::int64_t iteration = 0;
+  int only_worker = -1;  // restrictToWorker(); -1: every worker
   // Sampler: epoch e visits the pool in the order shuffled by (seed, e); state = (e, cursor).
   std::int64_t epoch = 0, cursor = 0;
   std::vector<std::size_t> order;
@@ -59,6 +60,52 @@ struct Trainer::Impl {
 
   Learner& learnerOf(std::size_t w) { return w == 0 ? *learner : *workers[w].replica; }
 
+  // Worker w takes a contiguous shard, each with its own teacher-forced part, so every shard
+  // weighs BC and REINFORCE as the whole batch does.
+  struct Shards {
+    std::vector<std::vector<Episode>> episodes;
+    std::vector<std::vector<ActMode>> modes;
+    std::size_t batch_size = 0;
+  };
+  Shards shards(const std::vector<Episode>& batch) const {
+    const std::size_t W = workers.size(), B = batch.size();
+    Shards sh;
+    sh.episodes.resize(W), sh.modes.resize(W), sh.batch_size = B;
+    for (std::size_t w = 0; w < W; ++w) {
+      const std::size_t lo = B * w / W, hi = B * (w + 1) / W;
+      sh.episodes[w].assign(batch.begin() + std::ptrdiff_t(lo), batch.begin() + std::ptrdiff_t(hi));
+      const int n_teacher = int(std::lround(config.teacher_fraction * double(hi - lo)));
+      sh.modes[w].assign(hi - lo, ActMode::kSample);
+      std::fill(sh.modes[w].begin(), sh.modes[w].begin() + n_teacher, ActMode::kTeacher);
+    }
+    return sh;
+  }
+
+  // Iteration statistics as sums (so that processes can add theirs): the losses weighted by
+  // 1 / shards, then steps, the sampled trajectories' reward and count, the importance weights'
+  // sum and count.
+  static constexpr std::size_t kSums = 13;
+  static void addStats(std::vector<double>& sums, const LearnStats& l, const std::vector<Trajectory>& trajectories,
+                       double shards) {
+    const double per[] = {l.loss,       l.bc_loss,  l.sampled_bc_loss, l.pg_loss,
+                          l.value_loss, l.env_loss, l.env_accuracy,    l.entropy};
+    for (std::size_t k = 0; k < 8; ++k) sums[k] += per[k] / shards;
+    sums[8] += l.steps;
+    for (const auto& tr : trajectories)
+      if (tr.mode == ActMode::kSample) sums[9] += tr.total_reward, sums[10] += 1;
+    sums[11] += l.rho_sum, sums[12] += l.sampled_steps;
+  }
+  IterationStats statsOf(const std::vector<double>& sums, int episodes) const {
+    IterationStats s;
+    s.iteration = iteration;
+    s.loss = sums[0], s.bc_loss = sums[1], s.sampled_bc_loss = sums[2], s.pg_loss = sums[3], s.value_loss = sums[4];
+    s.env_loss = sums[5], s.env_accuracy = sums[6], s.entropy = sums[7], s.steps = int(sums[8]);
+    s.episodes = episodes;
+    if (sums[10] > 0) s.mean_reward = sums[9] / sums[10];
+    if (sums[12] > 0) s.mean_rho = sums[11] / sums[12];
+    return s;
+  }
+
   // Environments are made here, on the calling thread, before any worker runs.
   std::vector<Environment*> environments(std::size_t w, std::size_t n) {
     auto& envs = workers[w].envs;
@@ -80,6 +127,7 @@ struct Trainer::Impl {
   // The workers this process runs: all of them, or its rank's alone.
   std::vector<std::size_t> localWorkers() const {
     if (group) return {std::size_t(group->rank())};
+    if (only_worker >= 0) return {std::size_t(only_worker)};
     std::vector<std::size_t> all(workers.size());
     std::iota(all.begin(), all.end(), std::size_t(0));
     return all;
@@ -152,23 +200,11 @@ Trainer::~Trainer() = default;
 
 IterationStats Trainer::iterate() {
   auto& m = *impl_;
-  auto batch = m.nextBatch();
-  const int B = int(batch.size());
+  const Impl::Shards sh = m.shards(m.nextBatch());
   const std::size_t W = m.workers.size();
-  // Worker w takes a contiguous shard, each with its own teacher-forced part, so every shard
-  // weighs BC and REINFORCE as the whole batch does.
-  std::vector<std::vector<Episode>> shards(W);
-  std::vector<std::vector<ActMode>> modes(W);
-  std::vector<std::vector<Environment*>> envs(W);
-  for (std::size_t w = 0; w < W; ++w) {
-    const int lo = int(B * w / W), hi = int(B * (w + 1) / W);
-    shards[w].assign(batch.begin() + lo, batch.begin() + hi);
-    const int n_teacher = int(std::lround(m.config.teacher_fraction * (hi - lo)));
-    modes[w].assign(std::size_t(hi - lo), ActMode::kSample);
-    std::fill(modes[w].begin(), modes[w].begin() + n_teacher, ActMode::kTeacher);
-  }
   const std::vector<std::size_t> local = m.localWorkers();
-  for (const std::size_t w : local) envs[w] = m.environments(w, shards[w].size());
+  std::vector<std::vector<Environment*>> envs(W);
+  for (const std::size_t w : local) envs[w] = m.environments(w, sh.episodes[w].size());
   std::vector<std::vector<Trajectory>> trajectories(W);
   std::vector<LearnStats> ls(W);
   double actor_seconds = 0, learner_seconds = 0;  // this process's first worker's
@@ -176,7 +212,7 @@ IterationStats Trainer::iterate() {
   runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
     const std::size_t w = local[std::size_t(i)];
     auto t0 = std::chrono::steady_clock::now();
-    trajectories[w] = m.workers[w].actor->run(envs[w], shards[w], modes[w], m.config.max_steps);
+    trajectories[w] = m.workers[w].actor->run(envs[w], sh.episodes[w], sh.modes[w], m.config.max_steps);
     auto t1 = std::chrono::steady_clock::now();
     ls[w] = m.learnerOf(w).backward(trajectories[w]);
     if (i == 0) {
@@ -198,37 +234,89 @@ IterationStats Trainer::iterate() {
   ++m.iteration;
 
   // The statistics of every worker's shard; with a group, summed over the processes.
-  std::vector<double> sums(11, 0.0);
-  for (const std::size_t w : local) {
-    const auto& l = ls[w];
-    for (const auto [k, v] : std::initializer_list<std::pair<int, double>>{{0, l.loss},
-                                                                           {1, l.bc_loss},
-                                                                           {2, l.sampled_bc_loss},
-                                                                           {3, l.pg_loss},
-                                                                           {4, l.value_loss},
-                                                                           {5, l.env_loss},
-                                                                           {6, l.env_accuracy},
-                                                                           {7, l.entropy}})
-      sums[std::size_t(k)] += v / double(W);
-    sums[8] += l.steps;
-    for (const auto& tr : trajectories[w])
-      if (tr.mode == ActMode::kSample) sums[9] += tr.total_reward, sums[10] += 1;
-  }
+  std::vector<double> sums(Impl::kSums, 0.0);
+  for (const std::size_t w : local) Impl::addStats(sums, ls[w], trajectories[w], double(W));
   if (m.group) {
     std::vector<torch::Tensor> t{torch::tensor(sums, torch::kFloat64)};
     m.group->allreduceSum(t);
     sums.assign(t[0].data_ptr<double>(), t[0].data_ptr<double>() + sums.size());
   }
-  IterationStats s;
-  s.iteration = m.iteration;
-  s.loss = sums[0], s.bc_loss = sums[1], s.sampled_bc_loss = sums[2], s.pg_loss = sums[3], s.value_loss = sums[4];
-  s.env_loss = sums[5], s.env_accuracy = sums[6], s.entropy = sums[7], s.steps = int(sums[8]);
-  s.episodes = B;
-  if (sums[10] > 0) s.mean_reward = sums[9] / sums[10];
+  IterationStats s = m.statsOf(sums, int(sh.batch_size));
   s.actor_seconds = actor_seconds;
   s.learner_seconds = learner_seconds;
   return s;
 }
+
+void Trainer::restrictToWorker(int w) {
+  auto& m = *impl_;
+  if (m.group || w < 0 || w >= int(m.workers.size())) throw std::logic_error("Trainer::restrictToWorker");
+  m.only_worker = w;
+}
+
+std::vector<Trajectory> Trainer::act() {
+  auto& m = *impl_;
+  const Impl::Shards sh = m.shards(m.nextBatch());
+  const std::vector<std::size_t> local = m.localWorkers();
+  std::vector<std::vector<Environment*>> envs(m.workers.size());
+  for (const std::size_t w : local) envs[w] = m.environments(w, sh.episodes[w].size());
+  std::vector<std::vector<Trajectory>> parts(m.workers.size());
+  runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
+    const std::size_t w = local[std::size_t(i)];
+    parts[w] = m.workers[w].actor->run(envs[w], sh.episodes[w], sh.modes[w], m.config.max_steps);
+  });
+  std::vector<Trajectory> out;
+  for (const std::size_t w : local)
+    for (auto& t : parts[w]) out.push_back(std::move(t));
+  return out;
+}
+
+IterationStats Trainer::learnOn(const std::vector<Trajectory>& batch, double policy_lag) {
+  auto& m = *impl_;
+  if (batch.empty()) throw std::logic_error("Trainer::learnOn: an empty batch");
+  const auto t0 = std::chrono::steady_clock::now();
+  m.learner->setIteration(m.iteration);
+  const LearnStats ls = m.learner->backward(batch);
+  m.learner->step();
+  m.pullAll();
+  ++m.iteration;
+  std::vector<double> sums(Impl::kSums, 0.0);
+  Impl::addStats(sums, ls, batch, 1.0);
+  IterationStats s = m.statsOf(sums, int(batch.size()));
+  s.policy_lag = policy_lag;
+  s.learner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+ParameterMessage Trainer::parameterMessage() const {
+  ParameterMessage msg;
+  msg.policy_version = impl_->iteration;
+  for (const auto& p : impl_->learner->model()->named_parameters()) {
+    auto t = p.value().detach().contiguous();
+    msg.tensors.push_back(
+        {p.key(), t.sizes().vec(), std::vector<float>(t.data_ptr<float>(), t.data_ptr<float>() + t.numel())});
+  }
+  return msg;
+}
+
+void Trainer::setParameters(const ParameterMessage& msg, const std::string& source) {
+  auto& m = *impl_;
+  auto named = m.learner->model()->named_parameters();
+  if (msg.tensors.size() != named.size())
+    throw Error(source, std::to_string(msg.tensors.size()) + " tensors, but the model has " +
+                            std::to_string(named.size()) + " (another model configuration?)");
+  torch::NoGradGuard no_grad;
+  for (std::size_t i = 0; i < named.size(); ++i) {
+    const NamedTensor& t = msg.tensors[i];
+    auto& p = named[i].value();
+    if (t.name != named[i].key() || t.shape != p.sizes().vec())
+      throw Error(source, "tensor " + std::to_string(i) + " is '" + t.name +
+                              "' of another shape or name than the model's '" + named[i].key() + "'");
+    p.copy_(torch::from_blob(const_cast<float*>(t.values.data()), p.sizes()));
+  }
+  m.pullAll();
+}
+
+const std::vector<Episode>& Trainer::pool() const { return impl_->pool; }
 
 std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, ActMode mode) {
   auto& m = *impl_;

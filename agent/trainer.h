@@ -9,6 +9,7 @@
 #pragma once
 
 #include "agent/config.h"
+#include "agent/training_messages.h"
 #include "agent/trajectory.h"
 
 #include <filesystem>
@@ -26,8 +27,11 @@ struct IterationStats {
   double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, env_accuracy = 0,
          entropy = 0;
   double mean_reward = 0;  // of the sampled trajectories
+  double mean_rho = 1;     // the learner's clipped importance weight min(rho_bar, pi/mu), mean over sampled steps
+  double policy_lag = 0;   // updates between the policy that acted and the learner's (asynchronous mode)
   int episodes = 0, steps = 0;
   double actor_seconds = 0, learner_seconds = 0;
+  double actor_wait_seconds = 0;  // asynchronous mode: the actors' mean wait for parameters per batch
 };
 
 class Trainer {
@@ -44,6 +48,21 @@ class Trainer {
   Trainer& operator=(const Trainer&) = delete;
 
   IterationStats iterate();
+
+  // The asynchronous actor-learner's halves (issue #20, async_training.h). An actor process
+  // runs worker `w` only: act() draws the next batch, as iterate() does, and returns the
+  // trajectories of its local workers' shards without learning. A learner process steps on
+  // trajectories that came from elsewhere: learnOn() is iterate()'s update on `batch`
+  // (policy_lag is reported as given).
+  void restrictToWorker(int w);
+  std::vector<Trajectory> act();
+  IterationStats learnOn(const std::vector<Trajectory>& batch, double policy_lag);
+  // The learner's parameters (tensors by name, version = iteration()), and their inverse:
+  // throws emnav::Error naming `source` when a name or shape is not this model's.
+  ParameterMessage parameterMessage() const;
+  void setParameters(const ParameterMessage& m, const std::string& source);
+  // The episode pool, as given to the constructor (its ids fingerprint the pool).
+  const std::vector<Episode>& pool() const;
   // Runs the current policy on `episodes` (in batches of batch_size).
   std::vector<Trajectory> rollout(const std::vector<Episode>& episodes, ActMode mode);
 

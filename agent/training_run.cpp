@@ -1,5 +1,6 @@
 #include "agent/training_run.h"
 
+#include "agent/async_training.h"
 #include "agent/best_checkpoints.h"
 #include "agent/graph_environment.h"
 #include "agent/process_group.h"
@@ -368,7 +369,8 @@ struct Training {
   BestCheckpoints& best;
   SelectedCheckpoint& selected;
   RunSummary& summary;
-  bool writer = true;  // false: a follower process of a job (writes and evaluates nothing)
+  bool writer = true;                       // false: a follower process of a job (writes and evaluates nothing)
+  std::function<IterationStats()> iterate;  // the trainer's, or the asynchronous learner's
 };
 
 // Greedy decoding of every eval slice at iteration `it`: predictions, metrics.jsonl lines and
@@ -408,6 +410,9 @@ nlohmann::json trainLine(const IterationStats& s, double secs, double eps) {
           {"ms_per_iteration", 1000 * secs},
           {"actor_ms", 1000 * s.actor_seconds},
           {"learner_ms", 1000 * s.learner_seconds},
+          {"mean_rho", s.mean_rho},
+          {"policy_lag", s.policy_lag},
+          {"actor_wait_ms", 1000 * s.actor_wait_seconds},
           {"episodes_per_second", eps}};
 }
 
@@ -431,7 +436,7 @@ void trainIterations(Training& t, const RunSpec& spec) {
   std::int64_t it = first;
   while (it < spec.iterations) {
     const auto t0 = std::chrono::steady_clock::now();
-    const IterationStats s = t.trainer.iterate();
+    const IterationStats s = t.iterate();
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     it = s.iteration;
     loss_avg = std::isnan(loss_avg) ? s.loss : 0.9 * loss_avg + 0.1 * s.loss;
@@ -469,13 +474,22 @@ SelectionCriterion selectionCriterion(const RunSpec& spec, const std::string& sp
 // ---------------------------------------------------------------------------------------------
 // trainRun
 
-RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume, const JobEnvironment* job) {
+RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume, const DistributedJob* job) {
   const auto t_start = std::chrono::steady_clock::now();
   RunSpec spec = checkedSpec(spec_in);
-  const bool writer = !job || job->rank == 0;
-  if (job && spec.train.workers != job->world_size)
-    throw Error("run spec", "workers (" + std::to_string(spec.train.workers) + ") must equal WORLD_SIZE (" +
-                                std::to_string(job->world_size) + ") in a distributed run");
+  const bool async = job && job->mode == JobMode::kAsync;
+  const bool writer = !job || job->env.rank == 0;
+  const int workers = !job ? spec.train.workers : async ? job->env.world_size - 1 : job->env.world_size;
+  if (async && workers < 1)
+    throw Error("training job", "--distributed async needs a learner and at least one actor (WORLD_SIZE >= 2)");
+  if (async && spec.finetune_vision)
+    throw Error("training job", "--distributed async does not fine-tune the CNN (--finetune-vision): use sync");
+  if (job && spec.train.workers != workers)
+    throw Error("run spec", "workers (" + std::to_string(spec.train.workers) + ") must equal " +
+                                (async ? "the job's actors, WORLD_SIZE - 1 (" : "WORLD_SIZE (") +
+                                std::to_string(workers) + ") in a distributed run");
+  // The learner corrects for its actors' lag.
+  if (async) spec.train.learner.vtrace = true;
   RunDir dir(run_dir);
   if (writer) dir.checkStart(resume);
   if (spec.finetune_vision) useFinetunedVision(spec);
@@ -493,10 +507,14 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
   // After the input checks, so that a bad input gives one line (the BLAS check may warn).
   const BlasInfo blas = configureTorch(spec.train.threads);
   tuneAllocator(AllocatorTuning::kKeepHeap);
-  // Collectives wait this long for a peer: rank 0's evaluations run while the others wait.
-  constexpr std::chrono::seconds kJobTimeout{3600};
-  std::shared_ptr<ProcessGroup> group = job ? std::make_shared<ProcessGroup>(*job, kJobTimeout) : nullptr;
+  const std::chrono::seconds timeout{job ? job->timeout_seconds : 0};
+  std::shared_ptr<ProcessGroup> group = job && !async ? std::make_shared<ProcessGroup>(job->env, timeout) : nullptr;
   Trainer trainer(spec.train, pool, w.factory(), group);
+  if (async && !writer) {  // an actor: acts until the learner has finished, writes nothing
+    trainer.restrictToWorker(job->env.rank - 1);
+    runActor(job->env, job->async, trainer, timeout);
+    return {};
+  }
   std::int64_t resumed_from = -1;
   std::error_code ec;
   if (resume) {
@@ -520,9 +538,13 @@ RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume
       if (l.value("split", "") == best.split())
         summary.last_metrics[best.split()][l.value("task", "")] = l.at("metrics");
   }
-  Training t{w, dir, trainer, best, selected, summary, writer};
+  std::unique_ptr<AsyncLearner> learner =
+      async ? std::make_unique<AsyncLearner>(job->env, job->async, trainer, w.factory(), timeout) : nullptr;
+  Training t{w,        dir,     trainer, best,
+             selected, summary, writer,  [&] { return learner ? learner->iterate() : trainer.iterate(); }};
   const std::int64_t first = trainer.iteration();
   trainIterations(t, spec);
+  if (learner) learner->finish();
   if (trainer.iteration() == first && !had_last) {  // no iteration ran: the initial parameters
     trainer.shareState();
     trainer.save(dir.lastCheckpoint());

@@ -56,8 +56,11 @@ struct RunSummary {
 // the gradients all-reduced; rank 0 alone writes RUN/ and evaluates, the others follow its
 // iterations. The processes read the same inputs (a shared or copied folder) and, to resume,
 // the same RUN/checkpoints/last.pt.
+// With an asynchronous job (`--distributed async`, async_training.h), rank 0 learns and writes
+// RUN/ (spec.train.workers = WORLD_SIZE - 1 actors, V-trace on), the other ranks act and return
+// an empty summary when the learner has finished.
 RunSummary trainRun(const RunSpec& spec, const std::filesystem::path& run_dir, bool resume = false,
-                    const JobEnvironment* job = nullptr);
+                    const DistributedJob* job = nullptr);
 
 struct RunEvaluation {
   std::map<std::string, sim::EvalReport> reports;            // by task name ("vln", "ndh")

@@ -1,8 +1,12 @@
-// Multi-process training, synchronous mode (issue #20; agent/process_group.h, `emnav launch`,
-// `emnav train --distributed sync`): 2 processes over loopback (c10d Gloo, a TCPStore) train
-// exactly as `--workers 2` in one process, and a resumed job equals an uninterrupted one; a
-// process that dies ends the job with an error instead of a hang; missing job variables are a
-// one-line error. Inputs: 3 generated houses, their tasks and untrained 8-d features (the CLI).
+// Multi-process training (issue #20; `emnav launch`, `emnav train --distributed sync|async`).
+// Synchronous mode (agent/process_group.h): 2 processes over loopback (c10d Gloo, a TCPStore)
+// train exactly as `--workers 2` in one process, and a resumed job equals an uninterrupted
+// one; a process that dies ends the job with an error instead of a hang; missing job variables
+// are a one-line error. Asynchronous mode (agent/async_training.h): lock-step runs have
+// exactly one update of staleness, weights below 1, and repeat exactly; 3 processes train the
+// loss down; a killed actor leaves the learner training; a restarted learner resumes and the
+// actors reconnect; the launcher starts a dead actor again. Inputs: 3 generated houses, their tasks and untrained 8-d
+// features (the CLI).
 #include "agent/checkpoint.h"
 #include "agent/model.h"
 #include "agent/training_run.h"
@@ -21,6 +25,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -119,6 +124,74 @@ void expectSameRun(const fs::path& a, const fs::path& b) {
   for (std::size_t i = 0; i < ma.size(); ++i) EXPECT_EQ(ma[i]["metrics"], mb[i]["metrics"]) << "metrics line " << i;
 }
 
+// Starts `emnav ARGS` with `env` added, its stderr to err_file; returns its pid.
+pid_t spawn(const std::string& args, const std::map<std::string, std::string>& env, const fs::path& err_file) {
+  std::vector<std::string> argv{EMNAV_BINARY};
+  std::istringstream words(args);
+  for (std::string a; words >> a;) argv.push_back(a);
+  const pid_t pid = ::fork();
+  if (pid != 0) return pid;
+  for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
+  std::FILE* e = std::fopen(err_file.c_str(), "w");
+  if (e) ::dup2(::fileno(e), 2);
+  std::FILE* o = std::fopen("/dev/null", "w");
+  if (o) ::dup2(::fileno(o), 1);
+  std::vector<char*> ptrs;
+  for (auto& a : argv) ptrs.push_back(a.data());
+  ptrs.push_back(nullptr);
+  ::execv(ptrs[0], ptrs.data());
+  ::_exit(127);
+}
+
+// The exit status of `pid` within `seconds` (then it is killed: -1).
+int waitExit(pid_t pid, int seconds) {
+  int st = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (::waitpid(pid, &st, WNOHANG) == 0) {
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(seconds)) {
+      ::kill(pid, SIGKILL);
+      ::waitpid(pid, &st, 0);
+      return -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+// Waits until `f` has at least n lines (false after `seconds`).
+bool waitLines(const fs::path& f, std::size_t n, int seconds) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (lines(f).size() < n) {
+    if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(seconds)) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  return true;
+}
+
+// The launcher's child whose RANK is `rank` (0: none).
+pid_t childWithRank(pid_t launcher, int rank) {
+  const std::string var = "RANK=" + std::to_string(rank);
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string stat_text, env;
+    try {  // a process may end while it is read
+      stat_text = emnav::readFile(e.path() / "stat");
+      env = emnav::readFile(e.path() / "environ");
+    } catch (const emnav::Error&) {
+      continue;
+    }
+    std::istringstream stat(stat_text);
+    std::string pid, comm, state;
+    pid_t ppid = 0;
+    stat >> pid >> comm >> state >> ppid;
+    if (ppid != launcher) continue;
+    if (env.find('\0' + var + '\0') != std::string::npos || env.rfind(var + '\0', 0) == 0)
+      return pid_t(std::stol(name));
+  }
+  return 0;
+}
+
 }  // namespace
 
 TEST(Distributed, TwoProcessesTrainAsTwoWorkersInOneProcess) {
@@ -160,60 +233,20 @@ TEST(Distributed, ResumedJobEqualsUninterruptedJob) {
 
 TEST(Distributed, ADeadProcessEndsTheJobInsteadOfHanging) {
   const fs::path out = root() / "killed", err_file = root() / "killed.err";
-  std::vector<std::string> args{EMNAV_BINARY, "launch", "--nprocs", "2", "--", "train"};
-  std::istringstream flags(
-      inputs() + " --iterations 100000 --eval-every 0 --checkpoint-every 0 --distributed sync --out " + out.string());
-  for (std::string a; flags >> a;) args.push_back(a);
-  const pid_t launcher = ::fork();
-  ASSERT_GE(launcher, 0);
-  if (launcher == 0) {
-    std::FILE* e = std::fopen(err_file.c_str(), "w");
-    if (e) ::dup2(::fileno(e), 2);
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
+  const pid_t launcher =
+      spawn("launch --nprocs 2 -- train " + inputs() +
+                " --iterations 100000 --eval-every 0 --checkpoint-every 0 --distributed sync --out " + out.string(),
+            {}, err_file);
+  ASSERT_GT(launcher, 0);
   // Wait until the job trains, then kill rank 1: the launcher's child whose RANK is 1.
-  const auto t0 = std::chrono::steady_clock::now();
-  while (lines(out / "train.jsonl").size() < 3 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  ASSERT_GE(lines(out / "train.jsonl").size(), 3u) << "the job did not start training";
-  pid_t rank1 = 0;
-  for (const auto& e : fs::directory_iterator("/proc")) {
-    const std::string name = e.path().filename().string();
-    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
-    std::string stat_text, env;
-    try {  // a process may end while it is read
-      stat_text = emnav::readFile(e.path() / "stat");
-      env = emnav::readFile(e.path() / "environ");
-    } catch (const emnav::Error&) {
-      continue;
-    }
-    std::istringstream stat(stat_text);
-    std::string pid, comm, state;
-    pid_t ppid = 0;
-    stat >> pid >> comm >> state >> ppid;
-    if (ppid != launcher) continue;
-    if (env.find(std::string("\0RANK=1\0", 8)) != std::string::npos || env.rfind("RANK=1", 0) == 0)
-      rank1 = pid_t(std::stol(name));
-  }
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 3, 120)) << "the job did not start training";
+  const pid_t rank1 = childWithRank(launcher, 1);
   ASSERT_GT(rank1, 0) << "no process with RANK=1 under the launcher";
   ::kill(rank1, SIGKILL);
   // The launcher must end within the collective's failure and its 10 s grace, with an error.
-  int st = 0;
-  pid_t done = 0;
-  const auto t1 = std::chrono::steady_clock::now();
-  while ((done = ::waitpid(launcher, &st, WNOHANG)) == 0 &&
-         std::chrono::steady_clock::now() - t1 < std::chrono::seconds(90))
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  if (done == 0) {
-    ::kill(launcher, SIGKILL);
-    ::waitpid(launcher, &st, 0);
-    FAIL() << "the job hung after a process died";
-  }
-  EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0);
+  const int code = waitExit(launcher, 90);
+  ASSERT_NE(code, -1) << "the job hung after a process died";
+  EXPECT_NE(code, 0);
   const std::string err = emnav::readFile(err_file);
   // Usually rank 1 (SIGKILL: 137) is reaped first; rank 0, whose collective failed, may be.
   EXPECT_NE(err.find("emnav launch: rank "), std::string::npos) << err;
@@ -231,4 +264,156 @@ TEST(Distributed, MissingJobVariablesAreOneLineErrors) {
                 &err),
             1);
   EXPECT_NE(err.find("must equal WORLD_SIZE (2)"), std::string::npos) << err;
+}
+
+// ---------------------------------------------------------------------------------------------
+// The asynchronous actor-learner (agent/async_training.h): rank 0 learns, ranks 1.. act.
+
+namespace {
+
+// A process of a job started by hand (as a cluster scheduler would), not by the launcher.
+std::map<std::string, std::string> jobVars(int rank, int world, int port) {
+  return {{"MASTER_ADDR", "127.0.0.1"},
+          {"MASTER_PORT", std::to_string(port)},
+          {"RANK", std::to_string(rank)},
+          {"WORLD_SIZE", std::to_string(world)}};
+}
+
+// A port for a hand-started job: the test's pid spreads parallel test processes apart.
+int testPort(int k) { return 20000 + (::getpid() * 7 + k * 101) % 20000; }
+
+double meanOf(const std::vector<nlohmann::json>& ls, std::size_t from, std::size_t to, const char* key) {
+  double s = 0;
+  for (std::size_t i = from; i < to; ++i) s += ls[i][key].get<double>();
+  return s / double(to - from);
+}
+
+}  // namespace
+
+TEST(Distributed, AsyncLockstepLearnsWithExactlyOneUpdateOfStalenessCorrected) {
+  const fs::path a = root() / "lockstep_a", b = root() / "lockstep_b";
+  for (const auto& out : {a, b}) {
+    std::string err;
+    ASSERT_EQ(run("launch --nprocs 3 -- train " + inputs() + kSchedule +
+                      " --iterations 6 --distributed async --lockstep --out " + out.string(),
+                  &err),
+              0)
+        << err;
+  }
+  EXPECT_EQ(readRunSpec(a).train.workers, 2);  // the actors
+  EXPECT_TRUE(readRunSpec(a).train.learner.vtrace);
+  // Deterministic: the same parameters, losses and evaluations.
+  expectSameRun(a, b);
+  const auto ls = lines(a / "train.jsonl");
+  ASSERT_EQ(ls.size(), 6u);
+  // Update 1 learns on batches of the initial parameters (no lag: the weights are 1); update j
+  // on batches of update j-1's parameters.
+  EXPECT_EQ(ls[0]["policy_lag"].get<double>(), 0.0);
+  EXPECT_NEAR(ls[0]["mean_rho"].get<double>(), 1.0, 1e-5);
+  double lowest = 1;
+  for (std::size_t i = 1; i < ls.size(); ++i) {
+    EXPECT_EQ(ls[i]["policy_lag"].get<double>(), 1.0) << "update " << i + 1;
+    lowest = std::min(lowest, ls[i]["mean_rho"].get<double>());
+  }
+  // The learner's policy differs from the actors': some importance weights fall below 1.
+  EXPECT_LT(lowest, 1.0 - 1e-4);
+}
+
+TEST(Distributed, AsyncThreeProcessesTrainTheLossDown) {
+  const fs::path out = root() / "async3";
+  std::string err;
+  ASSERT_EQ(run("launch --nprocs 3 -- train " + inputs() +
+                    " --iterations 80 --lr 0.005 --eval-every 0 --checkpoint-every 40 --distributed async --out " +
+                    out.string(),
+                &err),
+            0)
+      << err;
+  const auto ls = lines(out / "train.jsonl");
+  ASSERT_EQ(ls.size(), 80u);
+  // Behaviour cloning on the teacher-forced half: the first ten updates against the last ten
+  // (one process, --workers 2, goes from 1.27 to 1.08 in 60 updates at lr 0.003).
+  const double first = meanOf(ls, 0, 10, "bc_loss"), last = meanOf(ls, 70, 80, "bc_loss");
+  EXPECT_LT(last, 0.9 * first) << "bc_loss " << first << " -> " << last;
+  EXPECT_EQ(ls.back()["iteration"], 80);
+}
+
+TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {
+  const fs::path out = root() / "async_kill";
+  const int port = testPort(1);
+  const std::string train = "train " + inputs() +
+                            " --iterations 120 --eval-every 0 --checkpoint-every 0 --distributed async --out " +
+                            out.string();
+  std::vector<pid_t> pids;
+  for (int r = 0; r < 3; ++r)
+    pids.push_back(spawn(train, jobVars(r, 3, port), root() / ("async_kill_" + std::to_string(r) + ".err")));
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 5, 120)) << emnav::readFile(root() / "async_kill_0.err");
+  ::kill(pids[2], SIGKILL);
+  int st = 0;
+  ::waitpid(pids[2], &st, 0);
+  const std::size_t at_kill = lines(out / "train.jsonl").size();
+  // The learner trains on actor 1's trajectories to its last iteration, and both end well.
+  EXPECT_EQ(waitExit(pids[0], 240), 0) << emnav::readFile(root() / "async_kill_0.err");
+  EXPECT_EQ(waitExit(pids[1], 60), 0) << emnav::readFile(root() / "async_kill_1.err");
+  const auto ls = lines(out / "train.jsonl");
+  ASSERT_EQ(ls.size(), 120u);
+  EXPECT_LT(at_kill, 100u) << "the actor died too late to show anything";
+  EXPECT_TRUE(fs::is_regular_file(out / "checkpoints" / "last.pt"));
+}
+
+TEST(Distributed, AsyncRestartedLearnerResumesAndActorsReconnect) {
+  const fs::path out = root() / "async_restart";
+  const int port = testPort(2);
+  const std::string train = "train " + inputs() +
+                            " --iterations 40 --eval-every 0 --checkpoint-every 5 --distributed async --out " +
+                            out.string();
+  std::vector<pid_t> pids;
+  for (int r = 0; r < 3; ++r)
+    pids.push_back(spawn(train, jobVars(r, 3, port), root() / ("async_restart_" + std::to_string(r) + ".err")));
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 12, 120)) << emnav::readFile(root() / "async_restart_0.err");
+  ::kill(pids[0], SIGKILL);
+  int st = 0;
+  ::waitpid(pids[0], &st, 0);
+  // A new learner resumes from last.pt; the actors, still running, reconnect to it.
+  const pid_t learner = spawn("train --resume --iterations 40 --distributed async --out " + out.string(),
+                              jobVars(0, 3, port), root() / "async_restart_0b.err");
+  EXPECT_EQ(waitExit(learner, 240), 0) << emnav::readFile(root() / "async_restart_0b.err");
+  for (int r = 1; r < 3; ++r)
+    EXPECT_EQ(waitExit(pids[std::size_t(r)], 60), 0)
+        << emnav::readFile(root() / ("async_restart_" + std::to_string(r) + ".err"));
+  // The log is whole: every iteration once, as an uninterrupted run's.
+  const auto ls = lines(out / "train.jsonl");
+  ASSERT_EQ(ls.size(), 40u);
+  for (std::size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(ls[i]["iteration"], int(i) + 1);
+  EXPECT_NE(emnav::readFile(root() / "async_restart_1.err").find("reconnecting"), std::string::npos)
+      << emnav::readFile(root() / "async_restart_1.err");
+}
+
+TEST(Distributed, LauncherStartsADeadActorAgain) {
+  const fs::path out = root() / "async_relaunch", err_file = root() / "async_relaunch.err";
+  const pid_t launcher =
+      spawn("launch --nprocs 3 --max-restarts 1 -- train " + inputs() +
+                " --iterations 80 --eval-every 0 --checkpoint-every 0 --distributed async --out " + out.string(),
+            {}, err_file);
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 5, 120)) << emnav::readFile(err_file);
+  const pid_t actor = childWithRank(launcher, 2);
+  ASSERT_GT(actor, 0);
+  ::kill(actor, SIGKILL);
+  EXPECT_EQ(waitExit(launcher, 240), 0) << emnav::readFile(err_file);
+  const std::string err = emnav::readFile(err_file);
+  EXPECT_NE(err.find("emnav launch: rank 2 exited with status 137; starting it again (restart 1 of 1)"),
+            std::string::npos)
+      << err;
+  EXPECT_EQ(lines(out / "train.jsonl").size(), 80u);
+}
+
+TEST(Distributed, AsyncNeedsAnActor) {
+  std::string err;
+  EXPECT_EQ(run("launch --nprocs 1 -- train " + inputs() + " --iterations 1 --distributed async --out " +
+                    (root() / "no_actor").string(),
+                &err),
+            1);
+  EXPECT_NE(err.find("needs a learner and at least one actor (WORLD_SIZE >= 2)"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(root() / "no_actor"));
+  EXPECT_EQ(run("train " + inputs() + " --iterations 1 --lockstep --out " + (root() / "no_job").string(), &err), 2);
+  EXPECT_NE(err.find("--lockstep: only with --distributed"), std::string::npos) << err;
 }

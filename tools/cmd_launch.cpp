@@ -5,7 +5,10 @@
 //   machine A: emnav launch --nprocs 2 --world-size 4 --rank-offset 0 --master-addr A -- train ...
 //   machine B: emnav launch --nprocs 2 --world-size 4 --rank-offset 2 --master-addr A -- train ...
 // A process that fails ends the job (the synchronous mode cannot go on without a peer): the
-// launcher stops the others (SIGTERM, then SIGKILL after 10 s) and exits with its status.
+// launcher stops the others (SIGTERM, then SIGKILL after 10 s) and exits with its status. With
+// --max-restarts N (for `--distributed async`, whose learner trains on without an actor), a
+// failed process of rank >= 1 is started again instead, up to N times in all; it rejoins its
+// queue.
 #include "assets/core/error.h"
 #include "tools/commands.h"
 
@@ -34,6 +37,7 @@ struct LaunchOptions {
   int rank_offset = 0;
   std::string master_addr = "127.0.0.1";
   int master_port = 0;  // 0: a free port (one machine only)
+  int max_restarts = 0;
   std::vector<std::string> command;
 };
 
@@ -83,15 +87,16 @@ void runLaunch(const LaunchOptions& o) {
   argv.insert(argv.end(), o.command.begin(), o.command.end());
   // Children die with the launcher's group on Ctrl-C; a failure is handled below.
   std::map<pid_t, int> ranks;
-  for (int i = 0; i < o.nprocs; ++i) {
-    const int rank = o.rank_offset + i;
+  auto startRank = [&](int rank) {
     ranks[start(argv, {{"MASTER_ADDR", o.master_addr},
                        {"MASTER_PORT", std::to_string(port)},
                        {"RANK", std::to_string(rank)},
-                       {"LOCAL_RANK", std::to_string(i)},
+                       {"LOCAL_RANK", std::to_string(rank - o.rank_offset)},
                        {"WORLD_SIZE", std::to_string(world)}})] = rank;
-  }
-  int failed = 0;
+  };
+  for (int i = 0; i < o.nprocs; ++i) startRank(o.rank_offset + i);
+  int failed = 0, restarts = 0;
+  bool rank0_ended = false;  // a restarted actor would wait for a learner that has finished
   while (!ranks.empty()) {
     int st = 0;
     const pid_t pid = ::waitpid(-1, &st, 0);
@@ -100,7 +105,15 @@ void runLaunch(const LaunchOptions& o) {
     if (it == ranks.end()) continue;
     const int rank = it->second, code = statusOf(st);
     ranks.erase(it);
+    rank0_ended = rank0_ended || rank == 0;
     if (code == 0 || failed) continue;
+    if (rank != 0 && restarts < o.max_restarts && !rank0_ended) {
+      ++restarts;
+      std::fprintf(stderr, "emnav launch: rank %d exited with status %d; starting it again (restart %d of %d)\n", rank,
+                   code, restarts, o.max_restarts);
+      startRank(rank);
+      continue;
+    }
     failed = code;
     std::fprintf(stderr, "emnav launch: rank %d exited with status %d; stopping the other %zu process(es)\n", rank,
                  code, ranks.size());
@@ -130,6 +143,11 @@ void addLaunchCommand(CLI::App& app) {
   cmd->add_option("--master-addr", o->master_addr, "address of rank 0's machine")->capture_default_str();
   cmd->add_option("--master-port", o->master_port, "rank 0's port (default: a free one; required across machines)")
       ->check(CLI::Range(1, 65535));
+  cmd->add_option("--max-restarts", o->max_restarts,
+                  "start a failed process of rank >= 1 again, up to N times in all (for --distributed async, "
+                  "whose learner trains on without an actor); 0: a failure ends the job")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000000));
   cmd->add_option("command", o->command, "the emnav command every process runs, after --")->expected(-1);
   cmd->callback([o] { runLaunch(*o); });
 }

@@ -28,7 +28,9 @@ const char* const kAbout =
 struct TrainOptions {
   std::string out, config;
   bool resume = false;
-  std::string distributed;  // "" | "sync"
+  std::string distributed;  // "" | "sync" | "async"
+  agent::AsyncOptions async;
+  int job_timeout = 3600;
 };
 
 // What a run without --config or --resume starts from, and what --help shows: RunSpec's
@@ -63,14 +65,22 @@ void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags,
                                     {"--features", &spec.features}})
     if (value->empty()) throw CLI::ValidationError(name, "required (or give --config FILE)");
 
-  std::optional<agent::JobEnvironment> job;
+  std::optional<agent::DistributedJob> job;
   if (!o.distributed.empty()) {
-    job = agent::JobEnvironment::fromEnvironment();
-    // One worker per process: the job trains as `--workers WORLD_SIZE` does in one process.
-    if (!given("--workers")) spec.train.workers = job->world_size;
+    job.emplace();
+    job->env = agent::JobEnvironment::fromEnvironment();
+    job->mode = o.distributed == "async" ? agent::JobMode::kAsync : agent::JobMode::kSync;
+    job->async = o.async;
+    job->timeout_seconds = o.job_timeout;
+    // One worker per process (sync: the job trains as `--workers WORLD_SIZE` does in one
+    // process), or per actor (async: rank 0 learns).
+    if (!given("--workers")) spec.train.workers = job->env.world_size - (job->mode == agent::JobMode::kAsync ? 1 : 0);
+  } else {
+    for (const char* f : {"--publish-every", "--max-queue", "--lockstep", "--job-timeout"})
+      if (given(f)) throw CLI::ValidationError(f, "only with --distributed");
   }
   const agent::RunSummary s = agent::trainRun(spec, o.out, o.resume, job ? &*job : nullptr);
-  if (job && job->rank != 0) return;  // rank 0 reports
+  if (job && job->env.rank != 0) return;  // rank 0 reports
   if (s.resumed_from >= 0)
     std::printf("resumed from iteration %lld (%s)\n", (long long)s.resumed_from,
                 (std::filesystem::path(o.out) / "checkpoints" / "last.pt").c_str());
@@ -94,10 +104,24 @@ void addTrainCommand(CLI::App& app) {
   cmd->add_option("--config", o->config, "RunSpec JSON (e.g. an earlier RUN/config.json); flags override it");
   cmd->add_flag("--resume", o->resume, "continue RUN from checkpoints/last.pt (the inputs must match RUN/config.json)");
   cmd->add_option("--distributed", o->distributed,
-                  "sync: one of WORLD_SIZE processes (MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE; `emnav launch`), "
-                  "each running one worker's shard, gradients all-reduced: the same run as --workers WORLD_SIZE in "
-                  "one process; rank 0 writes RUN")
-      ->check(CLI::IsMember({"sync"}));
+                  "one of WORLD_SIZE processes (MASTER_ADDR, MASTER_PORT, RANK, WORLD_SIZE; `emnav launch`). "
+                  "sync: each runs one worker's shard, gradients all-reduced: the same run as --workers WORLD_SIZE "
+                  "in one process. async: rank 0 learns (V-trace), ranks 1.. act with the parameters last "
+                  "published and stream trajectories; an actor may die and rejoin. Rank 0 writes RUN")
+      ->check(CLI::IsMember({"sync", "async"}));
+  cmd->add_option("--publish-every", o->async.publish_every,
+                  "async: the learner publishes its parameters every K updates")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
+  cmd->add_option("--max-queue", o->async.max_queue, "async: an actor waits while this many of its batches wait unread")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cmd->add_flag("--lockstep", o->async.lockstep,
+                "async, deterministic: update j learns on every actor's batch j, which acted with update j-1's "
+                "parameters (exactly one update of staleness; no fault tolerance)");
+  cmd->add_option("--job-timeout", o->job_timeout, "seconds a process waits for a peer or the learner before failing")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 86400));
   auto flags = std::make_shared<FlagOverrides<agent::RunSpec>>(*cmd, trainDefaults());
   cmd->callback([o, flags, cmd] { runTrain(*o, *flags, *cmd); });
 }

@@ -2,8 +2,8 @@
 # libFuzzer runs of emnav's readers (issue #22), with ASan + UBSan, the corpus kept between runs.
 #   tools/fuzz.sh TARGET SECONDS   fuzz one target (r2r, ndh, predictions, connectivity, sidecar,
 #                                  mesh, home_xml, sh3d, ifc_spaces; features, run_config,
-#                                  checkpoint) or `all` (tools/test.sh runs `all 60`), each for
-#                                  SECONDS
+#                                  checkpoint, training_messages) or `all` (tools/test.sh runs
+#                                  `all 60`), each for SECONDS
 #   tools/fuzz.sh --list           the targets
 #   tools/fuzz.sh --report         per target: runs, seconds, executions, coverage, corpus, crashes
 # Layout of $EMNAV_FUZZ_DIR (default build-fuzz, the clang build tree itself):
@@ -21,10 +21,12 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 dir=${EMNAV_FUZZ_DIR:-$root/build-fuzz}
-targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces features run_config checkpoint)
+targets=(r2r ndh predictions connectivity sidecar mesh home_xml sh3d ifc_spaces features run_config checkpoint
+  training_messages)
 # Issue #22's budgets: 10 million executions, or 30 minutes for a reader of user files and 10
-# minutes for the rest (emnav's own run files: features, run_config, checkpoint).
-budget_awk='function budget(t) { return (t == "features" || t == "run_config" || t == "checkpoint") ? 600 : 1800 }
+# minutes for the rest (emnav's own run files: features, run_config, checkpoint; the
+# actor-learner's messages).
+budget_awk='function budget(t) { return (t == "features" || t == "run_config" || t == "checkpoint" || t == "training_messages") ? 600 : 1800 }
 '
 python=/usr/bin/python3  # Debian's (json, zipfile): the first python3 on PATH may be another
 
@@ -100,6 +102,8 @@ make_seeds() {
     for f in "$shared"/tasks/NDH/NDH_val_*.json; do trim "$f" "$s/ndh/real_$(basename "$f")" 2; done
     ls -S "$shared"/connectivity/*_connectivity.json | tail -3 | while read -r f; do cp "$f" "$s/connectivity/real_$(basename "$f")"; done
   fi
+  # The actor-learner's messages: one valid message of each kind, written by the target itself.
+  "$dir/tests/fuzz/fuzz_training_messages" -emnav_write_seeds="$s/training_messages" >/dev/null 2>&1
   # Predictions: each R2R seed's reference paths as a trajectory; one NDH-style file.
   for f in "$s"/r2r/*.json; do
     "$python" -c 'import json,sys
