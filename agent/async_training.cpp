@@ -36,7 +36,13 @@ AsyncLearner::AsyncLearner(const JobEnvironment& env, const AsyncOptions& option
       silent_(std::size_t(env.world_size), false) {
   if (options.lockstep && options.publish_every != 1)
     throw Error("--lockstep", "needs --publish-every 1 (one update of staleness)");
-  channel_.publish(trainer_.iteration(), encodeParameters(trainer_.parameterMessage()));
+  publish();
+}
+
+void AsyncLearner::publish() {
+  const std::string m = encodeParameters(trainer_.parameterMessage());
+  parameter_bytes_ = m.size();
+  channel_.publish(trainer_.iteration(), m);
 }
 
 // The next batch's messages, by actor rank. Free running: whatever arrives, round robin over
@@ -100,9 +106,10 @@ IterationStats AsyncLearner::iterate() {
   const auto t0 = Clock::now();
   const auto messages = collect();
   const double waited = since(t0);
+  const auto t1 = Clock::now();
   const auto& pool = trainer_.pool();
   std::vector<Trajectory> batch;
-  double lag = 0, actor_wait = 0;
+  double lag = 0, actor_wait = 0, actor_act = 0;
   for (const auto& [actor, bytes] : messages) {
     const std::string source = "trajectory message from actor " + std::to_string(actor);
     const TrajectoryMessage m = decodeTrajectories(bytes, source);
@@ -116,6 +123,8 @@ IterationStats AsyncLearner::iterate() {
       continue;
     }
     actor_wait += m.wait_seconds / double(messages.size());
+    actor_act += m.act_seconds / double(messages.size());
+    bytes_received_ += bytes.size();
     for (const auto& r : m.records) {
       if (r.pool_index >= pool.size())
         throw Error(source, "episode " + std::to_string(r.pool_index) + " of a pool of " + std::to_string(pool.size()));
@@ -128,8 +137,10 @@ IterationStats AsyncLearner::iterate() {
   IterationStats s = trainer_.learnOn(batch, lag / double(batch.size()));
   s.actor_seconds = waited;
   s.actor_wait_seconds = actor_wait;
-  if (s.iteration % options_.publish_every == 0)
-    channel_.publish(s.iteration, encodeParameters(trainer_.parameterMessage()));
+  s.actor_act_seconds = actor_act;
+  episodes_received_ += batch.size();
+  if (s.iteration % options_.publish_every == 0) publish();
+  s.learner_seconds = since(t1);  // decoding and replaying too, and publishing
   return s;
 }
 

@@ -29,9 +29,15 @@ class AsyncLearner {
   IterationStats iterate();
   // Tells the actors to stop (after the last iteration).
   void finish();
+  // Traffic so far (emnav bench train --processes): trajectory bytes and episodes received,
+  // and the size of one parameter message.
+  std::size_t bytesReceived() const { return bytes_received_; }
+  std::size_t episodesReceived() const { return episodes_received_; }
+  std::size_t parameterBytes() const { return parameter_bytes_; }
 
  private:
   std::vector<std::pair<int, std::string>> collect();
+  void publish();
   const AsyncOptions options_;
   const std::chrono::seconds timeout_;
   Trainer& trainer_;
@@ -41,6 +47,7 @@ class AsyncLearner {
   std::uint64_t fingerprint_ = 0;
   int next_actor_ = 1;        // where collect()'s round starts (fairness)
   std::vector<bool> silent_;  // by rank: reported silent, not heard since
+  std::size_t bytes_received_ = 0, episodes_received_ = 0, parameter_bytes_ = 0;
 };
 
 // An actor's whole life: from connecting to the learner until it has finished. `trainer` runs

@@ -5,6 +5,8 @@
 #include "agent/synthetic_world.h"
 #include "agent/trainer.h"
 
+#include "agent/async_training.h"
+
 #include <algorithm>
 #include <chrono>
 
@@ -49,10 +51,16 @@ double timeGemm(std::int64_t m, std::int64_t k, std::int64_t n) {
   return t[t.size() / 2];
 }
 
-}  // namespace
+// The bench's inputs and trainer configuration, the same in every process of a job.
+struct BenchSetup {
+  std::shared_ptr<const SyntheticWorld> world;
+  TrainConfig cfg;
+  Trainer::EnvFactory factory() const {
+    return [w = world] { return w->makeEnvironment(); };
+  }
+};
 
-TrainBenchResult benchTrain(const TrainBenchOptions& o) {
-  const auto blas = configureTorch(o.threads, true);
+BenchSetup benchSetup(const TrainBenchOptions& o) {
   SyntheticWorldConfig wc;
   wc.houses = 2;
   wc.grid = 8;
@@ -63,11 +71,11 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   wc.vln_length = o.vln_tokens;
   wc.ndh_length = o.ndh_tokens;
   wc.seed = o.seed;
-  auto world = SyntheticWorld::create(wc);
-
-  TrainConfig cfg;
+  BenchSetup b;
+  b.world = SyntheticWorld::create(wc);
+  TrainConfig& cfg = b.cfg;
   cfg.model = ModelConfig::fromPreset(o.preset);
-  cfg.model.vocab_size = world->vocabulary().size();
+  cfg.model.vocab_size = b.world->vocabulary().size();
   cfg.model.num_houses = wc.houses;
   cfg.batch_size = o.batch;
   cfg.teacher_fraction = o.teacher_fraction;
@@ -75,7 +83,16 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   cfg.seed = o.seed;
   cfg.threads = o.threads;
   cfg.workers = o.workers;
-  Trainer trainer(cfg, world->episodes(), [world] { return world->makeEnvironment(); });
+  return b;
+}
+
+}  // namespace
+
+TrainBenchResult benchTrain(const TrainBenchOptions& o) {
+  const auto blas = configureTorch(o.threads, true);
+  const BenchSetup setup = benchSetup(o);
+  const TrainConfig& cfg = setup.cfg;
+  Trainer trainer(cfg, setup.world->episodes(), setup.factory());
 
   TrainBenchResult r;
   r.preset = o.preset, r.batch = o.batch, r.iterations = o.iterations, r.threads = o.threads, r.workers = o.workers;
@@ -119,6 +136,63 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   const double macs = 4.0 * stepMultiplyAdds(m, 5, (o.vln_tokens + o.ndh_tokens) / 2) * B * r.steps_per_episode;
   r.ideal_ms = 1e3 * 2.0 * macs / (r.gemm_gflops * 1e9);
   return r;
+}
+
+nlohmann::json AsyncBenchResult::toJson() const {
+  return {{"processes", processes},
+          {"actors", actors},
+          {"iterations", iterations},
+          {"episodes_per_second", episodes_per_second},
+          {"ms_per_iteration", ms_per_iteration},
+          {"learner_ms", learner_ms},
+          {"wait_ms", wait_ms},
+          {"learner_utilisation", learner_utilisation},
+          {"actor_act_ms", actor_act_ms},
+          {"actor_wait_ms", actor_wait_ms},
+          {"policy_lag", policy_lag},
+          {"parameter_bytes", parameter_bytes},
+          {"trajectory_bytes_per_episode", trajectory_bytes_per_episode}};
+}
+
+AsyncBenchResult benchAsyncLearner(const TrainBenchOptions& o, const AsyncOptions& async, const JobEnvironment& env) {
+  configureTorch(o.threads, false);
+  BenchSetup setup = benchSetup(o);
+  setup.cfg.workers = env.world_size - 1;
+  setup.cfg.learner.vtrace = true;
+  Trainer trainer(setup.cfg, setup.world->episodes(), setup.factory());
+  AsyncLearner learner(env, async, trainer, setup.factory(), std::chrono::seconds(600));
+  learner.iterate();  // warm-up: the actors start, connect and fill their queues
+  const std::size_t bytes0 = learner.bytesReceived(), episodes0 = learner.episodesReceived();
+  AsyncBenchResult r;
+  r.processes = env.world_size, r.actors = env.world_size - 1, r.iterations = o.iterations;
+  double learn = 0, wait = 0, act = 0, actor_wait = 0, lag = 0, episodes = 0;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < o.iterations; ++i) {
+    const IterationStats s = learner.iterate();
+    learn += s.learner_seconds, wait += s.actor_seconds, act += s.actor_act_seconds;
+    actor_wait += s.actor_wait_seconds, lag += s.policy_lag, episodes += s.episodes;
+  }
+  const double total = seconds(t0);
+  learner.finish();
+  const double n = o.iterations;
+  r.ms_per_iteration = 1e3 * total / n;
+  r.episodes_per_second = episodes / total;
+  r.learner_ms = 1e3 * learn / n, r.wait_ms = 1e3 * wait / n;
+  r.learner_utilisation = learn / total;
+  r.actor_act_ms = 1e3 * act / n, r.actor_wait_ms = 1e3 * actor_wait / n, r.policy_lag = lag / n;
+  r.parameter_bytes = learner.parameterBytes();
+  r.trajectory_bytes_per_episode = double(learner.bytesReceived() - bytes0) /
+                                   double(std::max<std::size_t>(1, learner.episodesReceived() - episodes0));
+  return r;
+}
+
+void benchAsyncActor(const TrainBenchOptions& o, const AsyncOptions& async, const JobEnvironment& env) {
+  configureTorch(o.threads, false);
+  BenchSetup setup = benchSetup(o);
+  setup.cfg.workers = env.world_size - 1;
+  Trainer trainer(setup.cfg, setup.world->episodes(), setup.factory());
+  trainer.restrictToWorker(env.rank - 1);
+  runActor(env, async, trainer, std::chrono::seconds(600));
 }
 
 }  // namespace emnav::agent

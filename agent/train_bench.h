@@ -41,4 +41,29 @@ struct TrainBenchResult {
 
 TrainBenchResult benchTrain(const TrainBenchOptions& options);
 
+// `emnav bench train --processes 1,2,3`: the asynchronous actor-learner (async_training.h) on
+// loopback, one learner (this process, rank 0) and WORLD_SIZE-1 actor processes, on the same
+// synthetic inputs (made alike in every process from the seed).
+struct AsyncBenchResult {
+  int processes = 0, actors = 0, iterations = 0;
+  double episodes_per_second = 0;  // consumed by the learner
+  double ms_per_iteration = 0;
+  double learner_ms = 0;            // per update, computing (replay + forward + backward + step)
+  double wait_ms = 0;               // per update, waiting for trajectories
+  double learner_utilisation = 0;   // learner_ms / ms_per_iteration
+  double actor_act_ms = 0;          // per batch shard, an actor's rollout
+  double actor_wait_ms = 0;         // per batch shard, an actor's wait for parameters
+  double policy_lag = 0;            // mean updates between acting and learning
+  std::size_t parameter_bytes = 0;  // one parameter message
+  double trajectory_bytes_per_episode = 0;
+  nlohmann::json toJson() const;
+};
+struct JobEnvironment;
+struct AsyncOptions;
+// Rank 0: learns for one warm-up and options.iterations timed updates, then stops the actors.
+AsyncBenchResult benchAsyncLearner(const TrainBenchOptions& options, const AsyncOptions& async,
+                                   const JobEnvironment& env);
+// Ranks >= 1: acts until the learner has finished.
+void benchAsyncActor(const TrainBenchOptions& options, const AsyncOptions& async, const JobEnvironment& env);
+
 }  // namespace emnav::agent

@@ -31,7 +31,9 @@ struct IterationStats {
   double policy_lag = 0;   // updates between the policy that acted and the learner's (asynchronous mode)
   int episodes = 0, steps = 0;
   double actor_seconds = 0, learner_seconds = 0;
-  double actor_wait_seconds = 0;  // asynchronous mode: the actors' mean wait for parameters per batch
+  // Asynchronous mode, means over the update's messages: an actor's time waiting for
+  // parameters before its batch, and running it.
+  double actor_wait_seconds = 0, actor_act_seconds = 0;
 };
 
 class Trainer {

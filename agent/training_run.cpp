@@ -413,6 +413,7 @@ nlohmann::json trainLine(const IterationStats& s, double secs, double eps) {
           {"mean_rho", s.mean_rho},
           {"policy_lag", s.policy_lag},
           {"actor_wait_ms", 1000 * s.actor_wait_seconds},
+          {"actor_act_ms", 1000 * s.actor_act_seconds},
           {"episodes_per_second", eps}};
 }
 

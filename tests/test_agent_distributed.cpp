@@ -417,3 +417,32 @@ TEST(Distributed, AsyncNeedsAnActor) {
   EXPECT_EQ(run("train " + inputs() + " --iterations 1 --lockstep --out " + (root() / "no_job").string(), &err), 2);
   EXPECT_NE(err.find("--lockstep: only with --distributed"), std::string::npos) << err;
 }
+
+TEST(Distributed, BenchTrainMeasuresTheAsynchronousJobPerProcessCount) {
+  const fs::path out = root() / "bench";
+  fs::create_directories(root());
+  std::string err;
+  ASSERT_EQ(
+      run("bench train --presets small --batch 4 --iterations 2 --threads 1 --processes 1,2 --out " + out.string(),
+          &err),
+      0)
+      << err;
+  const auto j = nlohmann::json::parse(emnav::readFile(out / "bench_train.json"));
+  ASSERT_EQ(j["processes"].size(), 2u);
+  const auto& one = j["processes"][0];
+  const auto& two = j["processes"][1];
+  EXPECT_EQ(one["processes"], 1);
+  EXPECT_EQ(two["processes"], 2);
+  EXPECT_EQ(two["actors"], 1);
+  EXPECT_GT(one["episodes_per_second"].get<double>(), 0);
+  EXPECT_GT(two["episodes_per_second"].get<double>(), 0);
+  EXPECT_GT(two["learner_utilisation"].get<double>(), 0);
+  EXPECT_LE(two["learner_utilisation"].get<double>(), 1.0 + 1e-9);
+  // A parameter message holds every float of the model, plus names and shapes.
+  const auto params = j["results"][0]["parameters"].get<std::int64_t>();
+  EXPECT_GE(two["parameter_bytes"].get<std::int64_t>(), 4 * params);
+  EXPECT_LT(two["parameter_bytes"].get<std::int64_t>(), 4 * params + 100000);
+  // A trajectory is a few bytes a step (no observations): well under a kilobyte an episode.
+  EXPECT_GT(two["trajectory_bytes_per_episode"].get<double>(), 12);
+  EXPECT_LT(two["trajectory_bytes_per_episode"].get<double>(), 1024);
+}

@@ -2,13 +2,18 @@
 // update) for the small and paper presets on synthetic inputs of realistic shapes (30-token
 // VLN / 80-token NDH instructions, 36 views, ~5 candidates, 6-15 steps), next to one dense
 // matrix product of the model's largest layer measured in the same run (the ceiling).
+#include "agent/job_environment.h"
 #include "agent/runtime.h"
 #include "agent/train_bench.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "tools/child_processes.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
+
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <cstdio>
 #include <sstream>
@@ -22,6 +27,8 @@ struct BenchTrainConfig {
   int iterations = 5;
   int threads = 2;
   std::string workers = "1";
+  std::string processes;  // "": no asynchronous job
+  int publish_every = 1;
   std::string allocator = "keep-heap";
   int seed = 1;
   std::string out;
@@ -39,12 +46,106 @@ void visitFields(V& v, BenchTrainConfig& c) {
     Flag("--workers",
          "data-parallel worker counts, comma separated, each timed in turn (e.g. 1,2: the ratio is "
          "printed)"));
+  v("processes", c.processes,
+    Flag("--processes",
+         "process counts of the asynchronous actor-learner on loopback, comma separated (e.g. 1,2,3: 1 is one "
+         "process acting and learning in turn; N > 1 is 1 learner + N-1 actor processes)")
+        .noDefault());
+  v("publish_every", c.publish_every,
+    Flag("--publish-every", "asynchronous jobs: parameters published every K updates"));
   v("allocator", c.allocator, Flag("--allocator", "keep-heap (mallopt: freed memory stays mapped) or default"));
   v("seed", c.seed, Flag("--seed", "seed of the synthetic inputs and the model"));
   v("out", c.out, Flag("--out", "folder for bench_train.json and config.json (none: print only)").noDefault());
 }
 
-void runBenchTrain(const BenchTrainConfig& cfg) {
+agent::TrainBenchOptions optionsOf(const BenchTrainConfig& cfg, const std::string& preset, int workers) {
+  agent::TrainBenchOptions o;
+  o.preset = preset;
+  o.batch = cfg.batch;
+  o.iterations = cfg.iterations;
+  o.threads = cfg.threads;
+  o.workers = workers;
+  o.seed = std::uint64_t(cfg.seed);
+  return o;
+}
+
+// The asynchronous job per process count: this process learns, children act. Returns the rows.
+nlohmann::json benchProcesses(const BenchTrainConfig& cfg, const std::string& preset) {
+  const std::vector<int> counts = parseIntList("--processes", cfg.processes);
+  agent::AsyncOptions async;
+  async.publish_every = cfg.publish_every;
+  nlohmann::json rows = nlohmann::json::array();
+  std::printf(
+      "\nasynchronous actor-learner, preset %s, batch %d, %d thread(s) a process, parameters every %d "
+      "update(s)\n",
+      preset.c_str(), cfg.batch, cfg.threads, cfg.publish_every);
+  std::printf("%9s %6s %8s %8s %9s %9s %8s %10s %10s %6s %9s %9s\n", "processes", "ep/s", "speed-up", "ms/upd",
+              "learn ms", "wait ms", "learner%", "act ms", "actor wait", "lag", "params KB", "B/episode");
+  double base = 0;
+  for (const int n : counts) {
+    if (n < 1 || n - 1 > cfg.batch) throw Error("--processes", "counts must be 1 .. batch + 1");
+    agent::AsyncBenchResult r;
+    if (n == 1) {
+      const agent::TrainBenchResult one = agent::benchTrain(optionsOf(cfg, preset, 1));
+      r.processes = 1, r.iterations = cfg.iterations, r.episodes_per_second = one.episodes_per_second;
+      r.ms_per_iteration = one.ms_per_iteration, r.learner_ms = one.learner_ms, r.actor_act_ms = one.actor_ms;
+      r.learner_utilisation = one.learner_ms / one.ms_per_iteration;
+    } else {
+      const int port = freePort();
+      std::vector<std::string> argv{"emnav",
+                                    "bench",
+                                    "train",
+                                    "--presets",
+                                    preset,
+                                    "--batch",
+                                    std::to_string(cfg.batch),
+                                    "--iterations",
+                                    std::to_string(cfg.iterations),
+                                    "--threads",
+                                    std::to_string(cfg.threads),
+                                    "--seed",
+                                    std::to_string(cfg.seed),
+                                    "--publish-every",
+                                    std::to_string(cfg.publish_every),
+                                    "--bench-actor"};
+      std::vector<pid_t> actors;
+      for (int rank = 1; rank < n; ++rank) actors.push_back(startEmnav(argv, jobVariables(rank, rank, n, port)));
+      agent::JobEnvironment env;
+      env.master_port = port, env.rank = 0, env.world_size = n;
+      try {
+        r = agent::benchAsyncLearner(optionsOf(cfg, preset, n - 1), async, env);
+      } catch (...) {
+        for (const pid_t p : actors) ::kill(p, SIGKILL);
+        for (const pid_t p : actors) ::waitpid(p, nullptr, 0);
+        throw;
+      }
+      for (const pid_t p : actors) {
+        int st = 0;
+        ::waitpid(p, &st, 0);
+        if (exitStatusOf(st) != 0)
+          throw Error("bench train", "an actor process exited with status " + std::to_string(exitStatusOf(st)));
+      }
+    }
+    if (base == 0) base = r.episodes_per_second;
+    std::printf("%9d %6.1f %7.2fx %8.1f %9.1f %9.1f %7.0f%% %10.1f %10.1f %6.2f %9.1f %9.0f\n", n,
+                r.episodes_per_second, r.episodes_per_second / base, r.ms_per_iteration, r.learner_ms, r.wait_ms,
+                100 * r.learner_utilisation, r.actor_act_ms, r.actor_wait_ms, r.policy_lag, r.parameter_bytes / 1024.0,
+                r.trajectory_bytes_per_episode);
+    nlohmann::json j = r.toJson();
+    j["preset"] = preset;
+    rows.push_back(j);
+  }
+  return rows;
+}
+
+void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
+  if (bench_actor) {  // a child of benchProcesses: one actor of its job
+    agent::AsyncOptions async;
+    async.publish_every = cfg.publish_every;
+    agent::benchAsyncActor(optionsOf(cfg, splitCommas(cfg.presets).at(0), 1), async,
+                           agent::JobEnvironment::fromEnvironment());
+    return;
+  }
   if (cfg.allocator != "keep-heap" && cfg.allocator != "default")
     throw Error("--allocator", "expected keep-heap or default, got '" + cfg.allocator + "'");
   if (cfg.batch < 1 || cfg.iterations < 1 || cfg.threads < 1)
@@ -63,14 +164,7 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
   for (const auto& p : presets) {
     double first_ms = 0;
     for (int nw : workers) {
-      agent::TrainBenchOptions o;
-      o.preset = p;
-      o.batch = cfg.batch;
-      o.iterations = cfg.iterations;
-      o.threads = cfg.threads;
-      o.workers = nw;
-      o.seed = std::uint64_t(cfg.seed);
-      auto r = agent::benchTrain(o);
+      auto r = agent::benchTrain(optionsOf(cfg, p, nw));
       std::ostringstream shape;
       shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
       std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f", p.c_str(), nw,
@@ -83,11 +177,17 @@ void runBenchTrain(const BenchTrainConfig& cfg) {
     }
   }
   if (!results.empty()) std::printf("BLAS: %s\n", results[0]["blas"].get<std::string>().c_str());
+  nlohmann::json processes = nlohmann::json::array();
+  if (!cfg.processes.empty())
+    for (const auto& p : presets)
+      for (auto& row : benchProcesses(cfg, p)) processes.push_back(std::move(row));
   if (!cfg.out.empty()) {
     const std::filesystem::path dir(cfg.out);
     std::filesystem::create_directories(dir);
-    writeJsonAtomic(dir / "bench_train.json",
-                    {{"results", results}, {"allocator", cfg.allocator}, {"glibc_tunables", agent::glibcTunables()}});
+    writeJsonAtomic(dir / "bench_train.json", {{"results", results},
+                                               {"processes", processes},
+                                               {"allocator", cfg.allocator},
+                                               {"glibc_tunables", agent::glibcTunables()}});
     writeConfig(dir, "bench train", agent::fieldsToJson(cfg));
     std::printf("wrote %s\n", (dir / "bench_train.json").c_str());
   }
@@ -102,7 +202,9 @@ void addBenchTrain(CLI::App& bench) {
       "Training episodes/s and ms per iteration (actor + learner) per preset on synthetic inputs of "
       "realistic shapes, next to one dense product of the model's largest layer");
   addFlags(*c, *cfg);
-  c->callback([cfg] { runBenchTrain(*cfg); });
+  auto actor = std::make_shared<bool>(false);
+  c->add_flag("--bench-actor", *actor, "(internal) run as an actor of --processes' job")->group("");
+  c->callback([cfg, actor] { runBenchTrain(*cfg, *actor); });
 }
 
 }  // namespace emnav::tools

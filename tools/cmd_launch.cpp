@@ -10,11 +10,10 @@
 // failed process of rank >= 1 is started again instead, up to N times in all; it rejoins its
 // queue.
 #include "assets/core/error.h"
+#include "tools/child_processes.h"
 #include "tools/commands.h"
 
-#include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -41,38 +40,6 @@ struct LaunchOptions {
   std::vector<std::string> command;
 };
 
-// A port nothing listens on now (the kernel's pick); rank 0's store binds it a moment later.
-int freePort() {
-  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) throw Error("emnav launch", std::string("cannot open a socket: ") + std::strerror(errno));
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  socklen_t n = sizeof a;
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
-      ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) != 0) {
-    ::close(fd);
-    throw Error("emnav launch", std::string("cannot find a free port: ") + std::strerror(errno));
-  }
-  ::close(fd);
-  return ntohs(a.sin_port);
-}
-
-pid_t start(const std::vector<std::string>& argv, const std::map<std::string, std::string>& env) {
-  const pid_t pid = ::fork();
-  if (pid < 0) throw Error("emnav launch", std::string("fork failed: ") + std::strerror(errno));
-  if (pid > 0) return pid;
-  for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  ::execv("/proc/self/exe", args.data());
-  std::fprintf(stderr, "emnav launch: cannot run emnav: %s\n", std::strerror(errno));
-  ::_exit(127);
-}
-
-int statusOf(int st) { return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st); }
-
 void runLaunch(const LaunchOptions& o) {
   const int world = o.world_size > 0 ? o.world_size : o.nprocs;
   if (o.rank_offset < 0 || o.rank_offset + o.nprocs > world)
@@ -88,11 +55,7 @@ void runLaunch(const LaunchOptions& o) {
   // Children die with the launcher's group on Ctrl-C; a failure is handled below.
   std::map<pid_t, int> ranks;
   auto startRank = [&](int rank) {
-    ranks[start(argv, {{"MASTER_ADDR", o.master_addr},
-                       {"MASTER_PORT", std::to_string(port)},
-                       {"RANK", std::to_string(rank)},
-                       {"LOCAL_RANK", std::to_string(rank - o.rank_offset)},
-                       {"WORLD_SIZE", std::to_string(world)}})] = rank;
+    ranks[startEmnav(argv, jobVariables(rank, rank - o.rank_offset, world, port, o.master_addr))] = rank;
   };
   for (int i = 0; i < o.nprocs; ++i) startRank(o.rank_offset + i);
   int failed = 0, restarts = 0;
@@ -103,7 +66,7 @@ void runLaunch(const LaunchOptions& o) {
     if (pid < 0) break;
     const auto it = ranks.find(pid);
     if (it == ranks.end()) continue;
-    const int rank = it->second, code = statusOf(st);
+    const int rank = it->second, code = exitStatusOf(st);
     ranks.erase(it);
     rank0_ended = rank0_ended || rank == 0;
     if (code == 0 || failed) continue;
