@@ -1,5 +1,9 @@
 // Language encoder: word embeddings (random init) and a 2-layer bidirectional LSTM over the
-// instruction or dialog history; padded positions are packed away, not encoded.
+// instruction or dialog history; padded positions are not encoded. Each direction of each
+// layer runs on the padded batch (the backward one on each row's tokens reversed in place), as
+// a packed sequence would give, but without its per-step slices: their backward pass zeroed
+// and added the whole packed gradient once per token, 40 % of a training iteration
+// (`emnav bench train --profile`). The parameters are torch::nn::LSTM's, under its names.
 #pragma once
 
 #include <torch/torch.h>
@@ -20,7 +24,10 @@ class LanguageEncoderImpl : public torch::nn::Module {
   int outputDim() const { return 2 * hidden_; }
 
  private:
+  // One direction of one layer on [B, L, in]: outputs [B, L, H].
+  torch::Tensor runDirection(const torch::Tensor& input, int layer, bool reverse);
   int hidden_;
+  double dropout_p_;
   torch::nn::Embedding embedding_{nullptr};
   torch::nn::LSTM lstm_{nullptr};
   torch::nn::Dropout dropout_{nullptr};

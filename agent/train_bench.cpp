@@ -7,8 +7,11 @@
 
 #include "agent/async_training.h"
 
+#include <torch/csrc/autograd/profiler_legacy.h>
+
 #include <algorithm>
 #include <chrono>
+#include <optional>
 
 namespace emnav::agent {
 
@@ -100,6 +103,8 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   r.blas = blas.kind + " (" + blas.library + ", " + std::to_string(int(blas.gflops)) + " GFLOP/s at 512^2)";
   trainer.iterate();  // warm-up: first-touch of every buffer
   double total = 0, actor = 0, learner = 0, steps = 0;
+  std::optional<torch::autograd::profiler::RecordProfile> profile;
+  if (!o.profile.empty()) profile.emplace(o.profile);
   for (int i = 0; i < o.iterations; ++i) {
     auto t0 = std::chrono::steady_clock::now();
     auto s = trainer.iterate();
@@ -107,6 +112,7 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
     actor += s.actor_seconds, learner += s.learner_seconds;
     steps += double(s.steps) / s.episodes;
   }
+  profile.reset();  // writes the trace
   r.ms_per_iteration = 1e3 * total / o.iterations;
   r.actor_ms = 1e3 * actor / o.iterations;
   r.learner_ms = 1e3 * learner / o.iterations;

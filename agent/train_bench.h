@@ -19,6 +19,7 @@ struct TrainBenchOptions {
   int min_steps = 6, max_steps = 15;
   double teacher_fraction = 0.5;
   std::uint64_t seed = 1;
+  std::string profile;  // non-empty: LibTorch's profiler over the timed iterations, a Chrome trace here
 };
 
 struct TrainBenchResult {

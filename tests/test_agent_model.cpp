@@ -304,3 +304,46 @@ TEST(AgentModel, CandidateContextReachesOnlyTheScores) {
   EXPECT_GT((scores[0][1] - out2.logits[0][1]).abs().item<float>(), 1e-6);
   EXPECT_FLOAT_EQ(scores[0][0].item<float>(), out2.logits[0][0].item<float>());  // stop: no arrangement
 }
+
+// The encoder runs each LSTM direction on the padded batch (language_encoder.h); it must equal
+// torch::nn::LSTM on the packed sequence, with the same parameters: outputs, final states, and
+// the gradients of both.
+TEST(AgentModel, LanguageEncoderEqualsThePackedLstm) {
+  torch::manual_seed(3);
+  LanguageEncoder enc(50, 12, 10, 0.0);
+  enc->train();
+  const auto tokens = torch::randint(2, 50, {5, 9}, torch::kLong);
+  const auto lengths = torch::tensor(std::vector<std::int64_t>{9, 4, 1, 7, 3});
+  for (std::int64_t b = 0; b < 5; ++b)
+    tokens[b].narrow(0, lengths[b].item<std::int64_t>(), 9 - lengths[b].item<std::int64_t>()).zero_();
+  const EncodedText mine = enc->forward(tokens, lengths);
+
+  auto lstm = std::dynamic_pointer_cast<torch::nn::LSTMImpl>(enc->named_children()["lstm"]);
+  auto embedding = std::dynamic_pointer_cast<torch::nn::EmbeddingImpl>(enc->named_children()["embedding"]);
+  ASSERT_TRUE(lstm && embedding);
+  namespace rnn = torch::nn::utils::rnn;
+  auto packed = rnn::pack_padded_sequence(embedding->forward(tokens), lengths, true, false);
+  auto [out, state] = lstm->forward_with_packed_input(packed);
+  const auto ref_states = std::get<0>(rnn::pad_packed_sequence(out, true, 0.0, 9));
+  const auto& h_n = std::get<0>(state);
+  const auto ref_summary = torch::cat({h_n[2], h_n[3]}, 1);
+  EXPECT_LT((mine.states - ref_states).abs().max().item<double>(), 1e-6);
+  EXPECT_LT((mine.summary - ref_summary).abs().max().item<double>(), 1e-6);
+  EXPECT_EQ(mine.states.narrow(1, 4, 5)[1].abs().max().item<double>(), 0.0);  // padding is zero
+
+  // The same loss through both: the same gradient on every parameter.
+  const auto weight = torch::randn_like(ref_states);
+  auto grads = [&](const torch::Tensor& states, const torch::Tensor& summary) {
+    enc->zero_grad();
+    ((states * weight).sum() + summary.pow(2).sum()).backward();
+    std::vector<torch::Tensor> g;
+    for (const auto& p : enc->parameters()) g.push_back(p.grad().clone());
+    return g;
+  };
+  const auto g_ref = grads(ref_states, ref_summary);
+  const EncodedText again = enc->forward(tokens, lengths);
+  const auto g_mine = grads(again.states, again.summary);
+  ASSERT_EQ(g_ref.size(), g_mine.size());
+  for (std::size_t i = 0; i < g_ref.size(); ++i)
+    EXPECT_LT((g_ref[i] - g_mine[i]).abs().max().item<double>(), 1e-5) << "parameter " << i;
+}

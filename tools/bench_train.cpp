@@ -29,6 +29,7 @@ struct BenchTrainConfig {
   std::string workers = "1";
   std::string processes;  // "": no asynchronous job
   int publish_every = 1;
+  std::string profile;
   std::string allocator = "keep-heap";
   int seed = 1;
   std::string out;
@@ -53,6 +54,10 @@ void visitFields(V& v, BenchTrainConfig& c) {
         .noDefault());
   v("publish_every", c.publish_every,
     Flag("--publish-every", "asynchronous jobs: parameters published every K updates"));
+  v("profile", c.profile,
+    Flag("--profile",
+         "LibTorch's profiler over the first run's timed iterations: a Chrome trace (chrome://tracing) here")
+        .noDefault());
   v("allocator", c.allocator, Flag("--allocator", "keep-heap (mallopt: freed memory stays mapped) or default"));
   v("seed", c.seed, Flag("--seed", "seed of the synthetic inputs and the model"));
   v("out", c.out, Flag("--out", "folder for bench_train.json and config.json (none: print only)").noDefault());
@@ -164,7 +169,9 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
   for (const auto& p : presets) {
     double first_ms = 0;
     for (int nw : workers) {
-      auto r = agent::benchTrain(optionsOf(cfg, p, nw));
+      agent::TrainBenchOptions o = optionsOf(cfg, p, nw);
+      if (results.empty()) o.profile = cfg.profile;
+      auto r = agent::benchTrain(o);
       std::ostringstream shape;
       shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
       std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f", p.c_str(), nw,
