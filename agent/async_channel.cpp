@@ -1,6 +1,6 @@
 #include "agent/async_channel.h"
 
-#include "agent/c10d_errors.h"
+#include "agent/torch_errors.h"
 
 #include <spdlog/spdlog.h>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>

@@ -1,6 +1,7 @@
 #include "agent/checkpoint.h"
 
 #include "agent/checkpoint_file.h"
+#include "agent/torch_errors.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 
@@ -25,34 +26,12 @@ void setTorchRngState(const torch::Tensor& state) {
   gen.set_state(state);
 }
 
-// LibTorch's messages can run to several lines (a backtrace, a TorchScript excerpt): the first.
-std::string firstLine(const std::string& s) { return s.substr(0, s.find('\n')); }
-
 // The archive, its container checked first (checkpoint_file.h).
 void openArchive(torch::serialize::InputArchive& in, const std::filesystem::path& path) {
   checkTorchArchive(path, "checkpoint");
-  try {
-    in.load_from(path.string());
-  } catch (const c10::Error& e) {
-    throw Error(path.string(), "cannot read checkpoint: " + firstLine(e.what_without_backtrace()));
-  } catch (const std::exception& e) {  // torch::jit::ErrorReport (a damaged entry name), ...
-    throw Error(path.string(), "cannot read checkpoint: " + firstLine(e.what()));
-  }
-}
-
-// Runs `read`, turning what LibTorch throws on a wrong record (a missing key, a value of
-// another type) into emnav's error naming the file.
-template <class Read>
-auto guarded(const std::string& file, Read read) {
-  try {
-    return read();
-  } catch (const Error&) {
-    throw;
-  } catch (const c10::Error& e) {
-    throw Error(file, "not an emnav checkpoint: " + firstLine(e.what_without_backtrace()));
-  } catch (const std::exception& e) {
-    throw Error(file, "not an emnav checkpoint: " + firstLine(e.what()));
-  }
+  // torch::jit::ErrorReport for a damaged entry name, c10::Error for the rest.
+  guarded(
+      path.string(), [&] { in.load_from(path.string()); }, "cannot read checkpoint: ");
 }
 
 CheckpointMeta readModel(torch::serialize::InputArchive& in, RcmModel& model, const std::string& file) {
@@ -103,22 +82,26 @@ void saveCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::o
 CheckpointMeta loadCheckpoint(const std::filesystem::path& path, RcmModel& model, torch::optim::Optimizer& optimizer) {
   torch::serialize::InputArchive in;
   openArchive(in, path);
-  return guarded(path.string(), [&] {
-    auto meta = readModel(in, model, path.string());
-    torch::serialize::InputArchive opt;
-    in.read("optimizer", opt);
-    optimizer.load(opt);
-    torch::Tensor rng;
-    in.read("torch_rng", rng);
-    setTorchRngState(rng);
-    return meta;
-  });
+  return guarded(
+      path.string(),
+      [&] {
+        auto meta = readModel(in, model, path.string());
+        torch::serialize::InputArchive opt;
+        in.read("optimizer", opt);
+        optimizer.load(opt);
+        torch::Tensor rng;
+        in.read("torch_rng", rng);
+        setTorchRngState(rng);
+        return meta;
+      },
+      "not an emnav checkpoint: ");
 }
 
 CheckpointMeta loadCheckpointParameters(const std::filesystem::path& path, RcmModel& model) {
   torch::serialize::InputArchive in;
   openArchive(in, path);
-  return guarded(path.string(), [&] { return readModel(in, model, path.string()); });
+  return guarded(
+      path.string(), [&] { return readModel(in, model, path.string()); }, "not an emnav checkpoint: ");
 }
 
 }  // namespace emnav::agent

@@ -1,6 +1,6 @@
 #include "agent/process_group.h"
 
-#include "agent/c10d_errors.h"
+#include "agent/torch_errors.h"
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
 #include <torch/csrc/distributed/c10d/TCPStore.hpp>

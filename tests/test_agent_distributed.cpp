@@ -282,6 +282,23 @@ std::map<std::string, std::string> jobVars(int rank, int world, int port) {
 // A port for a hand-started job: the test's pid spreads parallel test processes apart.
 int testPort(int k) { return 20000 + (::getpid() * 7 + k * 101) % 20000; }
 
+// Ranks 0..world-1 of `emnav ARGS` started by hand; rank r's stderr in root()/NAME_r.err.
+struct HandJob {
+  std::string name;
+  int port = 0;
+  std::vector<pid_t> pids;
+  HandJob(const std::string& job_name, const std::string& args, int world, int port_index)
+      : name(job_name), port(testPort(port_index)) {
+    for (int r = 0; r < world; ++r) pids.push_back(spawn(args, jobVars(r, world, port), err(r)));
+  }
+  fs::path err(int r) const { return root() / (name + "_" + std::to_string(r) + ".err"); }
+  std::string errText(int r) const { return emnav::readFile(err(r)); }
+  void kill(int r) {
+    ::kill(pids[std::size_t(r)], SIGKILL);
+    ::waitpid(pids[std::size_t(r)], nullptr, 0);
+  }
+};
+
 double meanOf(const std::vector<nlohmann::json>& ls, std::size_t from, std::size_t to, const char* key) {
   double s = 0;
   for (std::size_t i = from; i < to; ++i) s += ls[i][key].get<double>();
@@ -339,21 +356,16 @@ TEST(Distributed, AsyncThreeProcessesTrainTheLossDown) {
 
 TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {
   const fs::path out = root() / "async_kill";
-  const int port = testPort(1);
-  const std::string train = "train " + inputs() +
-                            " --iterations 120 --eval-every 0 --checkpoint-every 0 --distributed async --out " +
-                            out.string();
-  std::vector<pid_t> pids;
-  for (int r = 0; r < 3; ++r)
-    pids.push_back(spawn(train, jobVars(r, 3, port), root() / ("async_kill_" + std::to_string(r) + ".err")));
-  ASSERT_TRUE(waitLines(out / "train.jsonl", 5, 120)) << emnav::readFile(root() / "async_kill_0.err");
-  ::kill(pids[2], SIGKILL);
-  int st = 0;
-  ::waitpid(pids[2], &st, 0);
+  HandJob job("async_kill",
+              "train " + inputs() + " --iterations 120 --eval-every 0 --checkpoint-every 0 --distributed async --out " +
+                  out.string(),
+              3, 1);
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 5, 120)) << job.errText(0);
+  job.kill(2);
   const std::size_t at_kill = lines(out / "train.jsonl").size();
   // The learner trains on actor 1's trajectories to its last iteration, and both end well.
-  EXPECT_EQ(waitExit(pids[0], 240), 0) << emnav::readFile(root() / "async_kill_0.err");
-  EXPECT_EQ(waitExit(pids[1], 60), 0) << emnav::readFile(root() / "async_kill_1.err");
+  EXPECT_EQ(waitExit(job.pids[0], 240), 0) << job.errText(0);
+  EXPECT_EQ(waitExit(job.pids[1], 60), 0) << job.errText(1);
   const auto ls = lines(out / "train.jsonl");
   ASSERT_EQ(ls.size(), 120u);
   EXPECT_LT(at_kill, 100u) << "the actor died too late to show anything";
@@ -362,30 +374,23 @@ TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {
 
 TEST(Distributed, AsyncRestartedLearnerResumesAndActorsReconnect) {
   const fs::path out = root() / "async_restart";
-  const int port = testPort(2);
-  const std::string train = "train " + inputs() +
-                            " --iterations 40 --eval-every 0 --checkpoint-every 5 --distributed async --out " +
-                            out.string();
-  std::vector<pid_t> pids;
-  for (int r = 0; r < 3; ++r)
-    pids.push_back(spawn(train, jobVars(r, 3, port), root() / ("async_restart_" + std::to_string(r) + ".err")));
-  ASSERT_TRUE(waitLines(out / "train.jsonl", 12, 120)) << emnav::readFile(root() / "async_restart_0.err");
-  ::kill(pids[0], SIGKILL);
-  int st = 0;
-  ::waitpid(pids[0], &st, 0);
+  HandJob job("async_restart",
+              "train " + inputs() + " --iterations 40 --eval-every 0 --checkpoint-every 5 --distributed async --out " +
+                  out.string(),
+              3, 2);
+  ASSERT_TRUE(waitLines(out / "train.jsonl", 12, 120)) << job.errText(0);
+  job.kill(0);
   // A new learner resumes from last.pt; the actors, still running, reconnect to it.
-  const pid_t learner = spawn("train --resume --iterations 40 --distributed async --out " + out.string(),
-                              jobVars(0, 3, port), root() / "async_restart_0b.err");
-  EXPECT_EQ(waitExit(learner, 240), 0) << emnav::readFile(root() / "async_restart_0b.err");
-  for (int r = 1; r < 3; ++r)
-    EXPECT_EQ(waitExit(pids[std::size_t(r)], 60), 0)
-        << emnav::readFile(root() / ("async_restart_" + std::to_string(r) + ".err"));
+  const fs::path err = root() / "async_restart_learner.err";
+  const pid_t learner =
+      spawn("train --resume --iterations 40 --distributed async --out " + out.string(), jobVars(0, 3, job.port), err);
+  EXPECT_EQ(waitExit(learner, 240), 0) << emnav::readFile(err);
+  for (int r = 1; r < 3; ++r) EXPECT_EQ(waitExit(job.pids[std::size_t(r)], 60), 0) << job.errText(r);
   // The log is whole: every iteration once, as an uninterrupted run's.
   const auto ls = lines(out / "train.jsonl");
   ASSERT_EQ(ls.size(), 40u);
   for (std::size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(ls[i]["iteration"], int(i) + 1);
-  EXPECT_NE(emnav::readFile(root() / "async_restart_1.err").find("reconnecting"), std::string::npos)
-      << emnav::readFile(root() / "async_restart_1.err");
+  EXPECT_NE(job.errText(1).find("reconnecting"), std::string::npos) << job.errText(1);
 }
 
 TEST(Distributed, LauncherStartsADeadActorAgain) {
