@@ -124,7 +124,8 @@ void expectSameRun(const fs::path& a, const fs::path& b) {
   for (std::size_t i = 0; i < ma.size(); ++i) EXPECT_EQ(ma[i]["metrics"], mb[i]["metrics"]) << "metrics line " << i;
 }
 
-// Starts `emnav ARGS` with `env` added, its stderr to err_file; returns its pid.
+// Starts `emnav ARGS` with `env` added, its stderr and stdout (spdlog's warnings) to err_file;
+// returns its pid.
 pid_t spawn(const std::string& args, const std::map<std::string, std::string>& env, const fs::path& err_file) {
   std::vector<std::string> argv{EMNAV_BINARY};
   std::istringstream words(args);
@@ -133,9 +134,7 @@ pid_t spawn(const std::string& args, const std::map<std::string, std::string>& e
   if (pid != 0) return pid;
   for (const auto& [k, v] : env) ::setenv(k.c_str(), v.c_str(), 1);
   std::FILE* e = std::fopen(err_file.c_str(), "w");
-  if (e) ::dup2(::fileno(e), 2);
-  std::FILE* o = std::fopen("/dev/null", "w");
-  if (o) ::dup2(::fileno(o), 1);
+  if (e) ::dup2(::fileno(e), 2), ::dup2(::fileno(e), 1);
   std::vector<char*> ptrs;
   for (auto& a : argv) ptrs.push_back(a.data());
   ptrs.push_back(nullptr);

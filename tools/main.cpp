@@ -3,7 +3,6 @@
 #include "assets/core/error.h"
 #include "tools/commands.h"
 
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <csignal>
@@ -16,8 +15,6 @@ int main(int argc, char** argv) {
   CLI::App app{"emnav: a headless 3D indoor navigation simulator with a language-following agent"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "emnav 0.1");
-  // Warnings and progress notes go to stderr, so that a command's output stays its own.
-  spdlog::set_default_logger(spdlog::stderr_color_mt("emnav"));
   spdlog::set_pattern("%^%l%$: %v");
   // A file-size limit (ulimit -f) makes a write fail, which every writer reports naming its file,
   // instead of killing the process half-way.
