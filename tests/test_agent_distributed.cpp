@@ -15,7 +15,9 @@
 
 #include <gtest/gtest.h>
 
+#include <netinet/in.h>
 #include <signal.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -278,16 +280,26 @@ std::map<std::string, std::string> jobVars(int rank, int world, int port) {
           {"WORLD_SIZE", std::to_string(world)}};
 }
 
-// A port for a hand-started job: the test's pid spreads parallel test processes apart.
-int testPort(int k) { return 20000 + (::getpid() * 7 + k * 101) % 20000; }
+// A free port for a hand-started job, the kernel's pick (as `emnav launch` picks one).
+int freePort() {
+  const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t n = sizeof a;
+  const bool ok = fd >= 0 && ::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+                  ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &n) == 0;
+  if (fd >= 0) ::close(fd);
+  if (!ok) throw std::runtime_error("no free port");
+  return ntohs(a.sin_port);
+}
 
 // Ranks 0..world-1 of `emnav ARGS` started by hand; rank r's stderr in root()/NAME_r.err.
 struct HandJob {
   std::string name;
   int port = 0;
   std::vector<pid_t> pids;
-  HandJob(const std::string& job_name, const std::string& args, int world, int port_index)
-      : name(job_name), port(testPort(port_index)) {
+  HandJob(const std::string& job_name, const std::string& args, int world) : name(job_name), port(freePort()) {
     for (int r = 0; r < world; ++r) pids.push_back(spawn(args, jobVars(r, world, port), err(r)));
   }
   fs::path err(int r) const { return root() / (name + "_" + std::to_string(r) + ".err"); }
@@ -358,7 +370,7 @@ TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {
   HandJob job("async_kill",
               "train " + inputs() + " --iterations 120 --eval-every 0 --checkpoint-every 0 --distributed async --out " +
                   out.string(),
-              3, 1);
+              3);
   ASSERT_TRUE(waitLines(out / "train.jsonl", 5, 120)) << job.errText(0);
   job.kill(2);
   const std::size_t at_kill = lines(out / "train.jsonl").size();
@@ -376,7 +388,7 @@ TEST(Distributed, AsyncRestartedLearnerResumesAndActorsReconnect) {
   HandJob job("async_restart",
               "train " + inputs() + " --iterations 40 --eval-every 0 --checkpoint-every 5 --distributed async --out " +
                   out.string(),
-              3, 2);
+              3);
   ASSERT_TRUE(waitLines(out / "train.jsonl", 12, 120)) << job.errText(0);
   job.kill(0);
   // A new learner resumes from last.pt; the actors, still running, reconnect to it.
