@@ -120,6 +120,13 @@ struct Trainer::Impl {
       wk.actor->pull(learner->model());
       if (wk.replica) copyParameters(learner->model(), wk.replica->model());
     }
+    stale = false;
+  }
+  // learnOn() and setParameters() leave the copies stale instead of pulling: an asynchronous
+  // learner's own actors only act in evaluations, and a copy of the paper preset is 64 MB.
+  bool stale = false;
+  void syncActors() {
+    if (stale) pullAll();
   }
 
   static std::string rngKey(std::size_t w) { return w == 0 ? "actor_rng" : "actor_rng_" + std::to_string(w); }
@@ -200,6 +207,7 @@ Trainer::~Trainer() = default;
 
 IterationStats Trainer::iterate() {
   auto& m = *impl_;
+  m.syncActors();
   const Impl::Shards sh = m.shards(m.nextBatch());
   const std::size_t W = m.workers.size();
   const std::vector<std::size_t> local = m.localWorkers();
@@ -255,6 +263,7 @@ void Trainer::restrictToWorker(int w) {
 
 std::vector<Trajectory> Trainer::act() {
   auto& m = *impl_;
+  m.syncActors();
   const Impl::Shards sh = m.shards(m.nextBatch());
   const std::vector<std::size_t> local = m.localWorkers();
   std::vector<std::vector<Environment*>> envs(m.workers.size());
@@ -277,7 +286,7 @@ IterationStats Trainer::learnOn(const std::vector<Trajectory>& batch, double pol
   m.learner->setIteration(m.iteration);
   const LearnStats ls = m.learner->backward(batch);
   m.learner->step();
-  m.pullAll();
+  m.stale = true;
   ++m.iteration;
   std::vector<double> sums(Impl::kSums, 0.0);
   Impl::addStats(sums, ls, batch, 1.0);
@@ -313,13 +322,14 @@ void Trainer::setParameters(const ParameterMessage& msg, const std::string& sour
                               "' of another shape or name than the model's '" + named[i].key() + "'");
     p.copy_(torch::from_blob(const_cast<float*>(t.values.data()), p.sizes()));
   }
-  m.pullAll();
+  m.stale = true;
 }
 
 const std::vector<Episode>& Trainer::pool() const { return impl_->pool; }
 
 std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, ActMode mode) {
   auto& m = *impl_;
+  m.syncActors();
   const std::size_t W = m.workers.size(), chunk = std::size_t(m.config.batch_size);
   const std::size_t n_chunks = (episodes.size() + chunk - 1) / chunk;
   std::vector<std::vector<Environment*>> envs(W);
