@@ -18,10 +18,10 @@ ActionPredictorImpl::ActionPredictorImpl(int context_dim, int feature_dim, int a
 }
 
 torch::Tensor ActionPredictorImpl::withStop(const torch::Tensor& candidates) const {
-  const auto K = candidates.size(1);
-  auto onehot = torch::zeros({1, K, 1}, candidates.options());
-  onehot.index_put_({0, 0, 0}, 1.0);
-  return candidates + onehot * stop_.view({1, 1, -1});
+  const auto K = candidates.size(-2);
+  auto onehot = torch::zeros({K, 1}, candidates.options());
+  onehot.index_put_({0, 0}, 1.0);
+  return candidates + onehot * stop_.view({1, -1});
 }
 
 torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const torch::Tensor& candidates,
@@ -31,8 +31,8 @@ torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const t
     EMNAV_CHECK(arrangement.defined(), "ActionPredictor: the model has candidate_context but got no arrangement");
     u = u + arrangement_proj_->forward(arrangement);
   }
-  auto q = context_proj_->forward(context).unsqueeze(2);  // [B, A, 1]
-  auto logits = torch::bmm(u, q).squeeze(2);              // [B, K]
+  auto q = context_proj_->forward(context).unsqueeze(-2);  // [..., 1, A]
+  auto logits = (u * q).sum(-1);                           // [..., K] (not bmm: see attention.cpp)
   return logits.masked_fill(mask.logical_not(), -std::numeric_limits<float>::infinity());
 }
 

@@ -12,8 +12,9 @@ namespace emnav::agent {
 class ActionPredictorImpl : public torch::nn::Module {
  public:
   ActionPredictorImpl(int context_dim, int feature_dim, int attention_dim, int arrangement_dim = 0);
-  // context [B, C], candidates [B, K, F], mask [B, K] bool (true = navigable), arrangement
-  // [B, K, arrangement_dim] (undefined when arrangement_dim is 0). Returns masked logits [B, K].
+  // context [..., C], candidates [..., K, F], mask [..., K] bool (true = navigable),
+  // arrangement [..., K, arrangement_dim] (undefined when arrangement_dim is 0). Returns masked
+  // logits [..., K]; the leading dimensions are [B] for one decision, [T, B] for the learner's.
   torch::Tensor forward(const torch::Tensor& context, const torch::Tensor& candidates, const torch::Tensor& mask,
                         const torch::Tensor& arrangement = {});
   // Candidate features with the stop embedding added to candidate 0: what the chosen

@@ -8,15 +8,16 @@
 namespace emnav::agent {
 
 struct AttentionResult {
-  torch::Tensor context;  // [B, Dv] weighted sum of the values
-  torch::Tensor weights;  // [B, N]
+  torch::Tensor context;  // [..., Dv] weighted sum of the values
+  torch::Tensor weights;  // [..., N]
 };
 
 class DotAttentionImpl : public torch::nn::Module {
  public:
   DotAttentionImpl(int query_dim, int attention_dim);
-  // query [B, Dq], keys [B, N, A] (already projected), values [B, N, Dv], mask [B, N] bool
-  // (true = may be attended; undefined = all).
+  // query [..., Dq], keys [..., N, A] (already projected), values [..., N, Dv], mask [..., N]
+  // bool (true = may be attended; undefined = all). The leading dimensions broadcast: one
+  // decision is [B], the learner's whole trajectories [T, B] against per-episode keys [1, B].
   AttentionResult forward(const torch::Tensor& query, const torch::Tensor& keys, const torch::Tensor& values,
                           const torch::Tensor& mask = {});
 

@@ -1,5 +1,6 @@
 #include "agent/language_encoder.h"
 
+#include "agent/fused_lstm.h"
 #include "agent/vocabulary.h"
 
 namespace emnav::agent {
@@ -17,14 +18,15 @@ LanguageEncoderImpl::LanguageEncoderImpl(int vocab_size, int embedding_dim, int 
   dropout_ = register_module("dropout", torch::nn::Dropout(dropout));
 }
 
-torch::Tensor LanguageEncoderImpl::runDirection(const torch::Tensor& input, int layer, bool reverse) {
-  const std::string suffix = "_l" + std::to_string(layer) + (reverse ? "_reverse" : "");
+torch::Tensor LanguageEncoderImpl::runLayer(const torch::Tensor& forward_input, const torch::Tensor& reversed_input,
+                                            const torch::Tensor& lengths, int layer) {
   const auto& p = lstm_->named_parameters(false);
-  const std::vector<torch::Tensor> params{p["weight_ih" + suffix], p["weight_hh" + suffix], p["bias_ih" + suffix],
-                                          p["bias_hh" + suffix]};
-  auto zero = torch::zeros({1, input.size(0), hidden_}, input.options());
-  return std::get<0>(torch::lstm(input, {zero, zero}, params, /*has_biases=*/true, /*num_layers=*/1,
-                                 /*dropout=*/0.0, is_training(), /*bidirectional=*/false, /*batch_first=*/true));
+  auto both = [&](const std::string& name) {
+    const std::string l = "_l" + std::to_string(layer);
+    return torch::stack({p[name + l], p[name + l + "_reverse"]});
+  };
+  return fusedLstm(torch::stack({forward_input, reversed_input}), lengths, both("weight_ih"), both("weight_hh"),
+                   both("bias_ih"), both("bias_hh"));
 }
 
 EncodedText LanguageEncoderImpl::forward(const torch::Tensor& tokens, const torch::Tensor& lengths) {
@@ -39,8 +41,8 @@ EncodedText LanguageEncoderImpl::forward(const torch::Tensor& tokens, const torc
   torch::Tensor input = x, h_forward, h_backward;
   for (int l = 0; l < 2; ++l) {
     if (l > 0 && dropout_p_ > 0) input = torch::dropout(input, dropout_p_, is_training());  // as nn::LSTM
-    auto forward = runDirection(input, l, false);
-    auto backward_rev = runDirection(input.gather(1, reversed.expand({B, L, input.size(2)})), l, true);
+    auto out = runLayer(input, input.gather(1, reversed.expand({B, L, input.size(2)})), lengths, l);
+    auto forward = out[0], backward_rev = out[1];
     auto backward = backward_rev.gather(1, reversed.expand({B, L, hidden_}));
     // The final states: forward's at the last token, backward's after its last step (token 0).
     h_forward = forward.gather(1, last).squeeze(1);

@@ -1,9 +1,10 @@
 // Language encoder: word embeddings (random init) and a 2-layer bidirectional LSTM over the
-// instruction or dialog history; padded positions are not encoded. Each direction of each
-// layer runs on the padded batch (the backward one on each row's tokens reversed in place), as
-// a packed sequence would give, but without its per-step slices: their backward pass zeroed
-// and added the whole packed gradient once per token, 40 % of a training iteration
-// (`emnav bench train --profile`). The parameters are torch::nn::LSTM's, under its names.
+// instruction or dialog history; padded positions are not encoded. Both directions of a layer
+// run together as one autograd node on a packed sequence (fused_lstm.h), the backward one on
+// each row's tokens reversed in place. LibTorch's own packed LSTM undid its per-token slices in
+// the backward pass by zeroing and adding the whole packed gradient once per token, 40 % of a
+// training iteration (`emnav bench train --profile`). The parameters are torch::nn::LSTM's,
+// under its names.
 #pragma once
 
 #include <torch/torch.h>
@@ -24,8 +25,11 @@ class LanguageEncoderImpl : public torch::nn::Module {
   int outputDim() const { return 2 * hidden_; }
 
  private:
-  // One direction of one layer on [B, L, in]: outputs [B, L, H].
-  torch::Tensor runDirection(const torch::Tensor& input, int layer, bool reverse);
+  // Both directions of one layer (fused_lstm.h), on [B, L, in] each (the backward direction's
+  // rows already reversed, so both have their real tokens first): outputs [2, B, L, H], the
+  // forward direction's first, zero at padding.
+  torch::Tensor runLayer(const torch::Tensor& forward_input, const torch::Tensor& reversed_input,
+                         const torch::Tensor& lengths, int layer);
   int hidden_;
   double dropout_p_;
   torch::nn::Embedding embedding_{nullptr};

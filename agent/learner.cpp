@@ -42,97 +42,91 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   }
   auto text = collateText(eps);
   auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
-  auto state = model_->initialState(enc);
-  auto prev = model_->noAction(B);
 
-  torch::Tensor bc = torch::zeros({}), sbc = torch::zeros({}), pg = torch::zeros({}), value = torch::zeros({}),
-                env = torch::zeros({}), entropy = torch::zeros({});
-  torch::Tensor rho_total = torch::zeros({});  // Monte Carlo returns' importance weights
-  double n_bc = 0, n_sbc = 0, n_pg = 0, n_env = 0, env_correct = 0, vt_rho_total = 0;
-  // V-trace needs every step's value before any target: the policy-gradient and value terms
-  // are then built after the loop from these (per step, [B]).
-  std::vector<torch::Tensor> vt_logp, vt_value, vt_weight, vt_behaviour;
-  for (int t = 0; t < T; ++t) {
-    std::vector<const Observation*> ptrs(B, nullptr);
-    std::vector<int64_t> act(B, 0), demo(B, 0);
-    std::vector<float> tw(B, 0), sw(B, 0), dw(B, 0), vw(B, 0), rt(B, 0), mu(B, 0);
+  // Every step of every trajectory at once, row t * B + b; a finished episode's rows are
+  // collated as "only stop allowed" and weigh nothing.
+  const std::size_t N = std::size_t(T) * B;
+  std::vector<const Observation*> ptrs(N, nullptr);
+  std::vector<int64_t> act(N, 0), demo(N, 0);
+  std::vector<float> tw(N, 0), sw(N, 0), dw(N, 0), vw(N, 0), rt(N, 0), mu(N, 0);
+  double n_bc = 0, n_sbc = 0, n_pg = 0;
+  for (int t = 0; t < T; ++t)
     for (int b = 0; b < B; ++b) {
       if (t >= int(batch[b].steps.size())) continue;
+      const std::size_t i = std::size_t(t) * B + b;
       const auto& s = batch[b].steps[t];
-      ptrs[b] = &s.observation;
-      act[b] = s.action;
-      demo[b] = std::max(0, s.observation.teacher_action);
-      vw[b] = 1;
+      ptrs[i] = &s.observation;
+      act[i] = s.action;
+      demo[i] = std::max(0, s.observation.teacher_action);
+      vw[i] = 1;
       if (batch[b].mode == ActMode::kTeacher) {
-        tw[b] = 1, ++n_bc;
+        tw[i] = 1, ++n_bc;
       } else {
-        sw[b] = 1, ++n_pg;
-        if (s.observation.teacher_action >= 0) dw[b] = 1, ++n_sbc;
-        rt[b] = returns[b][t];
-        mu[b] = s.behaviour_logp;
+        sw[i] = 1, ++n_pg;
+        if (s.observation.teacher_action >= 0) dw[i] = 1, ++n_sbc;
+        rt[i] = returns[b][t];
+        mu[i] = s.behaviour_logp;
       }
     }
-    auto vec = [](std::vector<float>& v) { return torch::from_blob(v.data(), {int64_t(v.size())}).clone(); };
-    auto actions = torch::from_blob(act.data(), {B}, torch::kLong).clone();
-    auto teacher_w = vec(tw), sample_w = vec(sw), valid = vec(vw), ret = vec(rt), behaviour = vec(mu);
-    auto ob = collateObservations(ptrs, F, model_->config().finetune_vision);
-    auto in = view_inputs(ob);
-    auto out = model_->step(enc, state, prev, in.views, in.candidates, ob.mask);
-    auto logp_a = out.log_probs.gather(1, actions.unsqueeze(1)).squeeze(1);
-    bc = bc - (teacher_w * logp_a).sum();
-    if (n_pg > 0) {
-      if (config_.sampled_bc_weight != 0) {
-        auto demos = torch::from_blob(demo.data(), {B}, torch::kLong).clone();
-        sbc = sbc - (vec(dw) * out.log_probs.gather(1, demos.unsqueeze(1)).squeeze(1)).sum();
+  auto grid = [T, B](auto& v, torch::Dtype type) { return torch::from_blob(v.data(), {T, B}, type).clone(); };
+  const auto actions = grid(act, torch::kLong), teacher_w = grid(tw, torch::kFloat), sample_w = grid(sw, torch::kFloat),
+             valid = grid(vw, torch::kFloat);
+  auto ob = collateObservations(ptrs, F, model_->config().finetune_vision);
+  auto in = view_inputs(ob);
+  const int64_t K = ob.mask.size(1);
+  auto out = model_->unroll(enc, in.views.unflatten(0, {T, B}), in.candidates.unflatten(0, {T, B}),
+                            ob.mask.view({T, B, K}), actions);
+  auto logp_a = out.log_probs.gather(2, actions.unsqueeze(2)).squeeze(2);  // [T, B]
+
+  torch::Tensor bc = -(teacher_w * logp_a).sum(), sbc = torch::zeros({}), pg = torch::zeros({}),
+                value = torch::zeros({}), env = torch::zeros({}), entropy = torch::zeros({});
+  double n_env = 0, env_correct = 0, rho_sum = 0;
+  if (n_pg > 0) {
+    if (config_.sampled_bc_weight != 0)
+      sbc =
+          -(grid(dw, torch::kFloat) * out.log_probs.gather(2, grid(demo, torch::kLong).unsqueeze(2)).squeeze(2)).sum();
+    const auto behaviour = grid(mu, torch::kFloat);
+    if (config_.vtrace) {
+      // An episode's end is terminal (bootstrap 0), as the Monte Carlo returns treat it.
+      const auto log_rho = (logp_a.detach() - behaviour).contiguous();
+      const auto v_detached = out.value.detach().contiguous();
+      const auto lr = log_rho.accessor<float, 2>(), vd = v_detached.accessor<float, 2>();
+      std::vector<float> adv(N, 0.0f), target(N, 0.0f);
+      for (int b = 0; b < B; ++b) {
+        if (batch[b].mode == ActMode::kTeacher) continue;
+        const int len = int(batch[b].steps.size());
+        std::vector<float> r(len), v(len), l(len);
+        for (int t = 0; t < len; ++t) r[t] = batch[b].steps[t].reward, v[t] = vd[t][b], l[t] = lr[t][b];
+        const VTraceTargets vt =
+            vtrace(r, v, l, 0.0f, float(config_.gamma), float(config_.max_importance), float(config_.trace_clip));
+        for (int t = 0; t < len; ++t) {
+          adv[std::size_t(t) * B + b] = vt.pg_advantages[t], target[std::size_t(t) * B + b] = vt.vs[t];
+          rho_sum += vt.rhos[t];
+        }
       }
-      if (config_.vtrace) {
-        vt_logp.push_back(logp_a), vt_value.push_back(out.value), vt_weight.push_back(sample_w);
-        vt_behaviour.push_back(behaviour);
-      } else {
-        auto adv = ret - out.value.detach();
-        auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
-        pg = pg - (sample_w * rho * adv * logp_a).sum();
-        rho_total = rho_total + (sample_w * rho).sum();
-        value = value + (sample_w * (out.value - ret).pow(2)).sum();
-      }
-      auto p = out.log_probs.exp();
-      auto safe_logp = out.log_probs.masked_fill(ob.mask.logical_not(), 0.0);
-      entropy = entropy + (sample_w * -(p * safe_logp).sum(1)).sum();
+      pg = -(sample_w * grid(adv, torch::kFloat) * logp_a).sum();
+      value = (sample_w * (out.value - grid(target, torch::kFloat)).pow(2)).sum();
+    } else {
+      const auto ret = grid(rt, torch::kFloat);
+      auto adv = ret - out.value.detach();
+      auto rho = torch::exp(logp_a.detach() - behaviour).clamp_max(config_.max_importance);
+      pg = -(sample_w * rho * adv * logp_a).sum();
+      rho_sum = (sample_w * rho).sum().item<double>();
+      value = (sample_w * (out.value - ret).pow(2)).sum();
     }
-    if (out.env_logits.defined()) {
-      auto ce = torch::nn::functional::cross_entropy(
-          out.env_logits, text.houses, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
-      env = env + (valid * ce).sum();
-      env_correct += (valid * (out.env_logits.argmax(1) == text.houses).to(torch::kFloat)).sum().item<double>();
-      n_env += valid.sum().item<double>();
-    }
-    prev = model_->actionFeature(in.candidates, actions);
+    auto p = out.log_probs.exp();
+    auto safe_logp = out.log_probs.masked_fill(ob.mask.view({T, B, K}).logical_not(), 0.0);
+    entropy = (sample_w * -(p * safe_logp).sum(2)).sum();
   }
-  if (!vt_logp.empty()) {
-    // Steps of one episode are rows t of column b; an episode's end is terminal (bootstrap 0),
-    // as the Monte Carlo returns treat it.
-    const int S = int(vt_logp.size());
-    const auto logp = torch::stack(vt_logp), values = torch::stack(vt_value), weight = torch::stack(vt_weight);
-    const auto log_rho = (logp.detach() - torch::stack(vt_behaviour)).contiguous();
-    const auto v_detached = values.detach().contiguous();
-    const auto lr = log_rho.accessor<float, 2>(), vd = v_detached.accessor<float, 2>();
-    std::vector<float> adv(std::size_t(S) * B, 0.0f), target(std::size_t(S) * B, 0.0f);
-    for (int b = 0; b < B; ++b) {
-      if (batch[b].mode == ActMode::kTeacher) continue;
-      const int len = std::min<int>(S, int(batch[b].steps.size()));
-      std::vector<float> r(len), v(len), l(len);
-      for (int t = 0; t < len; ++t) r[t] = batch[b].steps[t].reward, v[t] = vd[t][b], l[t] = lr[t][b];
-      const VTraceTargets vt =
-          vtrace(r, v, l, 0.0f, float(config_.gamma), float(config_.max_importance), float(config_.trace_clip));
-      for (int t = 0; t < len; ++t) {
-        adv[std::size_t(t) * B + b] = vt.pg_advantages[t], target[std::size_t(t) * B + b] = vt.vs[t];
-        vt_rho_total += vt.rhos[t];
-      }
-    }
-    const auto advantages = torch::from_blob(adv.data(), {S, B}).clone(),
-               targets = torch::from_blob(target.data(), {S, B}).clone();
-    pg = -(weight * advantages * logp).sum();
-    value = (weight * (values - targets).pow(2)).sum();
+  if (out.env_logits.defined()) {
+    const auto logits = out.env_logits.flatten(0, 1);
+    const auto houses = text.houses.repeat({T});  // row t * B + b is episode b's house
+    auto ce = torch::nn::functional::cross_entropy(
+        logits, houses, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
+    const auto v = valid.flatten();
+    env = (v * ce).sum();
+    env_correct = (v * (logits.argmax(1) == houses).to(torch::kFloat)).sum().item<double>();
+    n_env = n_bc + n_pg;
   }
   bc = bc / std::max(1.0, n_bc);
   pg = pg / std::max(1.0, n_pg);
@@ -154,7 +148,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
     stats->env_accuracy = n_env > 0 ? env_correct / n_env : 0;
     stats->steps = int(n_bc + n_pg);
     stats->sampled_steps = int(n_pg);
-    stats->rho_sum = vt_logp.empty() ? rho_total.item<double>() : vt_rho_total;
+    stats->rho_sum = rho_sum;
   }
   return total;
 }
@@ -166,25 +160,31 @@ LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
     loss(batch, &stats).backward();
     return stats;
   }
-  // Gradient checkpointing of the CNN: the policy sees the CNN's features as leaves computed
-  // without a graph; after the policy's backward each step's CNN runs again with a graph and
-  // back-propagates the gradient its leaf received. The CNN is in inference mode, so the
-  // recomputation gives the same features; it costs one more CNN forward per step and keeps
-  // one step's activations (B * 36 views) in memory instead of every step's.
-  std::vector<std::pair<torch::Tensor, torch::Tensor>> steps;  // (images, feature leaf)
+  // Gradient checkpointing of the CNN: the policy sees the CNN's features as a leaf computed
+  // without a graph; after the policy's backward the CNN runs again with a graph, a chunk of
+  // `chunk` viewpoints at a time, and back-propagates the gradient its part of the leaf
+  // received. The CNN is in inference mode, so the recomputation gives the same features; it
+  // costs one more CNN forward and keeps one chunk's activations (at most a batch's worth of
+  // viewpoints, 36 views each) in memory instead of every step's.
+  const int64_t chunk = std::max<int64_t>(1, int64_t(batch.size()));
+  auto chunks = [chunk](const torch::Tensor& images) { return images.split(chunk, 0); };
+  torch::Tensor images, leaf;
   auto total = lossWith(batch, &stats, [&](const ObservationBatch& ob) {
-    torch::Tensor leaf;
     {
       torch::NoGradGuard no_grad;
-      leaf = model_->visionFeatures(ob.images);
+      std::vector<torch::Tensor> parts;
+      for (const auto& part : chunks(ob.images)) parts.push_back(model_->visionFeatures(part));
+      leaf = parts.empty() ? model_->visionFeatures(ob.images) : torch::cat(parts, 0);
     }
     leaf.requires_grad_(true);
-    steps.emplace_back(ob.images, leaf);
+    images = ob.images;
     return model_->viewInputs(ob, leaf);
   });
   total.backward();
-  for (auto& [images, leaf] : steps)
-    if (leaf.grad().defined() && leaf.numel() > 0) model_->visionFeatures(images).backward(leaf.grad());
+  if (!leaf.grad().defined() || leaf.numel() == 0) return stats;
+  const auto parts = chunks(images);
+  const auto grads = leaf.grad().split(chunk, 0);
+  for (std::size_t i = 0; i < parts.size(); ++i) model_->visionFeatures(parts[i]).backward(grads[i]);
   return stats;
 }
 

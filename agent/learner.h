@@ -31,9 +31,9 @@ class Learner {
   // The learning rate of the steps from now on: config().learningRateAt(iteration).
   void setIteration(std::int64_t iteration);
   // learn() without the step: zeroes and fills the gradients. With finetune_vision and
-  // checkpoint_vision the CNN part is recomputed step by step (see learner.cpp), so memory
-  // holds one step's CNN activations instead of the whole trajectory's; the gradients equal
-  // loss().backward()'s.
+  // checkpoint_vision the CNN part is recomputed a batch's worth of viewpoints at a time (see
+  // learner.cpp), so memory holds that much of the CNN's activations instead of the whole
+  // trajectory's; the gradients equal loss().backward()'s.
   LearnStats backward(const std::vector<Trajectory>& batch);
   // learn() after backward(): clips the gradient norm and takes the Adam step.
   void step();

@@ -122,28 +122,80 @@ LstmState RcmModelImpl::initialState(const EncodedInstructions& text) {
   return s;
 }
 
-StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
-                              const torch::Tensor& views_in, const torch::Tensor& candidates_in,
-                              const torch::Tensor& mask) {
-  auto views = feature_dropout_->forward(repeatOrientation(views_in));
-  auto candidates = repeatOrientation(candidates_in);
-  auto keys = view_keys_->forward(views);  // [B, 36, A], shared by both visual attentions
+RcmModelImpl::Views RcmModelImpl::prepare(const torch::Tensor& views_in, const torch::Tensor& candidates_in) {
+  Views v;
+  v.views = feature_dropout_->forward(repeatOrientation(views_in));
+  v.keys = view_keys_->forward(v.views);  // [..., 36, A], shared by both visual attentions
+  v.candidates = repeatOrientation(candidates_in);
+  return v;
+}
+
+void RcmModelImpl::advance(LstmState& state, const torch::Tensor& prev_action, const torch::Tensor& keys,
+                           const torch::Tensor& views) {
   auto attended = view_attention_->forward(state.top(), keys, views).context;
   auto input = config_.prev_action_input ? torch::cat({attended, prev_action}, 1) : attended;
   state = trajectory_->forward(input, state);
-  const auto& h = state.top();
-  auto c_text = text_attention_->forward(h, text.keys, text.states, text.mask).context;
-  auto c_visual = visual_attention_->forward(c_text, keys, views).context;
+}
+
+StepOutput RcmModelImpl::readout(const EncodedInstructions& text, const torch::Tensor& h, const Views& v,
+                                 const torch::Tensor& candidates_in, const torch::Tensor& mask) {
+  // Per-episode tensors [B, ...] broadcast over the steps of [T, B, ...].
+  const bool over_time = h.dim() == 3;
+  auto per_episode = [&](const torch::Tensor& x) { return over_time ? x.unsqueeze(0) : x; };
+  auto c_text =
+      text_attention_->forward(h, per_episode(text.keys), per_episode(text.states), per_episode(text.mask)).context;
+  auto c_visual = visual_attention_->forward(c_text, v.keys, v.views).context;
   StepOutput out;
   torch::Tensor arrangement;
-  if (config_.candidate_context)
-    arrangement = candidateArrangement(candidates_in.narrow(2, candidates_in.size(2) - 4, 2), mask);
-  out.logits = predictor_->forward(torch::cat({h, c_text, c_visual}, 1), candidates, mask, arrangement);
-  out.log_probs = torch::log_softmax(out.logits, 1);
+  if (config_.candidate_context) {
+    const auto K = candidates_in.size(-2);
+    auto orientation = candidates_in.narrow(-1, candidates_in.size(-1) - 4, 2).reshape({-1, K, 2});
+    auto shape = candidates_in.sizes().vec();
+    shape.back() = 4;
+    arrangement = candidateArrangement(orientation, mask.reshape({-1, K})).view(shape);
+  }
+  out.logits = predictor_->forward(torch::cat({h, c_text, c_visual}, -1), v.candidates, mask, arrangement);
+  out.log_probs = torch::log_softmax(out.logits, -1);
   out.h = h;
-  out.value = value_->forward(h.detach()).squeeze(1);
+  out.value = value_->forward(h.detach()).squeeze(-1);
   if (env_classifier_) out.env_logits = env_classifier_->forward(h);
   return out;
+}
+
+StepOutput RcmModelImpl::step(const EncodedInstructions& text, LstmState& state, const torch::Tensor& prev_action,
+                              const torch::Tensor& views_in, const torch::Tensor& candidates_in,
+                              const torch::Tensor& mask) {
+  const Views v = prepare(views_in, candidates_in);
+  advance(state, prev_action, v.keys, v.views);
+  return readout(text, state.top(), v, candidates_in, mask);
+}
+
+UnrolledOutput RcmModelImpl::unroll(const EncodedInstructions& text, const torch::Tensor& views_in,
+                                    const torch::Tensor& candidates_in, const torch::Tensor& mask,
+                                    const torch::Tensor& actions) {
+  const int64_t T = views_in.size(0), B = views_in.size(1);
+  EMNAV_CHECK(T >= 1, "unroll: no steps");
+  EMNAV_CHECK(candidates_in.size(0) == T && mask.size(0) == T && actions.size(0) == T && actions.size(1) == B,
+              "unroll: views, candidates, mask and actions disagree on [T, B]");
+  const Views v = prepare(views_in, candidates_in);
+  // Step t's previous action is step t-1's choice; step 0's is noAction().
+  torch::Tensor prev;
+  if (config_.prev_action_input) {
+    auto chosen = actionFeature(candidates_in.flatten(0, 1), actions.flatten()).view({T, B, -1});
+    prev = torch::cat({noAction(B).unsqueeze(0), chosen.narrow(0, 0, T - 1)}, 0);
+  }
+  // unbind, not indexing: its backward stacks the steps' gradients once, where each index's
+  // backward would zero and add a tensor the size of all steps.
+  const auto keys = v.keys.unbind(0), views = v.views.unbind(0);
+  const auto prevs = config_.prev_action_input ? prev.unbind(0) : std::vector<torch::Tensor>(std::size_t(T));
+  LstmState state = initialState(text);
+  std::vector<torch::Tensor> tops;
+  for (int64_t t = 0; t < T; ++t) {
+    advance(state, prevs[t], keys[t], views[t]);
+    tops.push_back(state.top());
+  }
+  const StepOutput r = readout(text, torch::stack(tops), v, candidates_in, mask);
+  return {r.log_probs, r.value, r.env_logits};
 }
 
 torch::Tensor RcmModelImpl::actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const {

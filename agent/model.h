@@ -32,6 +32,13 @@ struct StepOutput {
   torch::Tensor env_logits;  // [B, houses]; undefined when env_loss == none
 };
 
+// unroll()'s outputs: StepOutput's over [T, B] instead of [B].
+struct UnrolledOutput {
+  torch::Tensor log_probs;   // [T, B, K]
+  torch::Tensor value;       // [T, B]
+  torch::Tensor env_logits;  // [T, B, houses]; undefined when env_loss == none
+};
+
 struct ViewInputs {
   torch::Tensor views;       // [B, 36, F]
   torch::Tensor candidates;  // [B, K, F]
@@ -56,6 +63,15 @@ class RcmModelImpl : public torch::nn::Module {
                   const torch::Tensor& views, const torch::Tensor& candidates, const torch::Tensor& mask);
   // The feature fed back after choosing `actions` [B] int64 (the stop embedding included).
   torch::Tensor actionFeature(const torch::Tensor& candidates, const torch::Tensor& actions) const;
+  // The learner's replay of recorded trajectories: step() T times from initialState(text),
+  // feeding back actionFeature() of `actions` [T, B] int64. views [T, B, 36, F], candidates
+  // [T, B, K, F], mask [T, B, K]. Only the recurrence (the view attention, whose query is the
+  // previous state, and the trajectory LSTM) runs step by step; the view keys, the previous
+  // actions' features and everything that only reads the states (text and visual attention,
+  // action scores, value, environment classifier) run once over all T * B rows, so an
+  // iteration has far fewer, larger operators.
+  UnrolledOutput unroll(const EncodedInstructions& text, const torch::Tensor& views, const torch::Tensor& candidates,
+                        const torch::Tensor& mask, const torch::Tensor& actions);
 
   // What step() gets as views and candidates. Cached features: the batch's tensors as they are.
   // finetune_vision: the first D values of every view and candidate replaced by the CNN's
@@ -74,6 +90,17 @@ class RcmModelImpl : public torch::nn::Module {
  private:
   // [..., F] -> [..., inputDim()]: the orientation values repeated (identity when 1).
   torch::Tensor repeatOrientation(const torch::Tensor& x) const;
+  // step() in three parts, shared with unroll(). Leading dimensions [B] or [T, B].
+  struct Views {
+    torch::Tensor views, keys, candidates;  // inside the model: repeated orientation, dropout
+  };
+  Views prepare(const torch::Tensor& views, const torch::Tensor& candidates);
+  // The recurrence: one decision's LSTM update from the previous state (leading dims [B]).
+  void advance(LstmState& state, const torch::Tensor& prev_action, const torch::Tensor& keys,
+               const torch::Tensor& views);
+  // What reads the top state h [..., H]: scores, value, environment logits.
+  StepOutput readout(const EncodedInstructions& text, const torch::Tensor& h, const Views& v,
+                     const torch::Tensor& candidates_in, const torch::Tensor& mask);
 
   ModelConfig config_;
   std::vector<LanguageEncoder> encoders_;  // one, or one per task when separate_encoders

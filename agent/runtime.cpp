@@ -71,6 +71,10 @@ void tuneAllocator(AllocatorTuning t) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 30);
   mallopt(M_TOP_PAD, 64 << 20);
+  // Larger blocks (the paper preset's 33.6 MB LSTM weight gradient, made afresh at every step)
+  // would still be mapped and unmapped each time: 200,000 page faults an iteration. None are
+  // mapped now; they come from the heap and stay there.
+  mallopt(M_MMAP_MAX, 0);
 }
 
 std::string glibcTunables() {

@@ -1,5 +1,7 @@
 #include "agent/trajectory_encoder.h"
 
+#include "agent/fused_lstm.h"
+
 namespace emnav::agent {
 
 TrajectoryEncoderImpl::TrajectoryEncoderImpl(int input_dim, int hidden, double dropout) : hidden_(hidden) {
@@ -13,7 +15,8 @@ LstmState TrajectoryEncoderImpl::forward(const torch::Tensor& input, const LstmS
   LstmState next;
   torch::Tensor x = input;
   for (int l = 0; l < kLayers; ++l) {
-    auto [h, c] = cells_[l]->forward(x, std::make_tuple(state.h[l], state.c[l]));
+    const auto& cell = *cells_[l];
+    auto [h, c] = fusedLstmCell(x, state.h[l], state.c[l], cell.weight_ih, cell.weight_hh, cell.bias_ih, cell.bias_hh);
     next.h.push_back(h);
     next.c.push_back(c);
     x = l + 1 < kLayers ? dropout_->forward(h) : h;

@@ -1,5 +1,6 @@
 // Trajectory encoder: a 2-layer LSTM stepped once per decision. Its input at step t is the
-// attended view feature (query h_{t-1}) and, as in RCM, the previous action's feature.
+// attended view feature (query h_{t-1}) and, as in RCM, the previous action's feature. The
+// cells are torch::nn::LSTMCell's parameters (and names), run by fusedLstmCell.
 #pragma once
 
 #include <torch/torch.h>

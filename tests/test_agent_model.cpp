@@ -347,3 +347,63 @@ TEST(AgentModel, LanguageEncoderEqualsThePackedLstm) {
   for (std::size_t i = 0; i < g_ref.size(); ++i)
     EXPECT_LT((g_ref[i] - g_mine[i]).abs().max().item<double>(), 1e-5) << "parameter " << i;
 }
+
+// The learner's unroll() is step() T times: the same log-probabilities, values and classifier
+// logits, and the same gradients, with candidate counts that differ between steps (padded to
+// the largest) and finished rows that only allow stop.
+TEST(AgentModel, UnrollEqualsSteppingOneDecisionAtATime) {
+  for (const bool arrangement : {false, true}) {
+    auto c = tiny();
+    c.candidate_context = arrangement;
+    torch::manual_seed(7);
+    RcmModel m(c);
+    m->eval();  // no dropout: both paths must see the same function
+    const int T = 4, B = 3, K = 5;
+    auto in = inputs(B, K);
+    auto views = torch::randn({T, B, 36, 12}), cands = torch::randn({T, B, K, 12});
+    auto mask = torch::ones({T, B, K}, torch::kBool);
+    mask.index_put_({0, 0, torch::indexing::Slice(3)}, false);  // step 0, row 0: 3 candidates
+    mask.index_put_({2, 1, 2}, false);
+    mask.index_put_({3, 2, torch::indexing::Slice(1)}, false);  // finished: stop only
+    const auto actions = torch::tensor(std::vector<std::int64_t>{1, 2, 4, 3, 0, 1, 4, 1, 2, 2, 3, 0}).view({T, B});
+
+    auto loss = [&](const torch::Tensor& logp, const torch::Tensor& value, const torch::Tensor& env) {
+      return logp.gather(2, actions.unsqueeze(2)).sum() + 0.3 * value.sum() + 0.1 * env.pow(2).sum();
+    };
+    auto grads = [&] {
+      std::vector<torch::Tensor> g;
+      for (const auto& p : m->parameters()) g.push_back(p.grad().defined() ? p.grad().clone() : torch::zeros_like(p));
+      m->zero_grad();
+      return g;
+    };
+    m->zero_grad();
+    auto enc = m->encode(in.tokens, in.lengths, in.tasks);
+    auto state = m->initialState(enc);
+    auto prev = m->noAction(B);
+    std::vector<torch::Tensor> logps, values, envs;
+    for (int t = 0; t < T; ++t) {
+      auto out = m->step(enc, state, prev, views[t], cands[t], mask[t]);
+      logps.push_back(out.log_probs), values.push_back(out.value), envs.push_back(out.env_logits);
+      prev = m->actionFeature(cands[t], actions[t]);
+    }
+    const auto ref_logp = torch::stack(logps), ref_value = torch::stack(values), ref_env = torch::stack(envs);
+    loss(ref_logp, ref_value, ref_env).backward();
+    const auto g_ref = grads();
+
+    auto enc2 = m->encode(in.tokens, in.lengths, in.tasks);
+    const UnrolledOutput u = m->unroll(enc2, views, cands, mask, actions);
+    ASSERT_EQ(u.log_probs.sizes(), ref_logp.sizes());
+    const auto finite = torch::isfinite(ref_logp);
+    EXPECT_TRUE(torch::equal(finite, torch::isfinite(u.log_probs)));  // the same candidates masked
+    EXPECT_LT((u.log_probs - ref_logp).masked_fill(finite.logical_not(), 0).abs().max().item<double>(), 1e-5);
+    EXPECT_LT((u.value - ref_value).abs().max().item<double>(), 1e-5);
+    EXPECT_LT((u.env_logits - ref_env).abs().max().item<double>(), 1e-5);
+    loss(u.log_probs, u.value, u.env_logits).backward();
+    const auto g_mine = grads();
+    ASSERT_EQ(g_ref.size(), g_mine.size());
+    for (std::size_t i = 0; i < g_ref.size(); ++i)
+      EXPECT_LT((g_ref[i] - g_mine[i]).abs().max().item<double>(), 1e-4 * (1 + g_ref[i].abs().max().item<double>()))
+          << "parameter " << i << (arrangement ? " with the arrangement" : "");
+    EXPECT_GT(g_mine[0].abs().max().item<double>(), 0.0);  // the gradient reaches the encoder
+  }
+}
