@@ -219,4 +219,10 @@ double stepMultiplyAdds(const ModelConfig& c, int K, int L) {
   return m;
 }
 
+double encoderMultiplyAdds(const ModelConfig& c, double tokens) {
+  const double E = c.embedding_dim, H = c.encoder_hidden, A = c.attention_dim;
+  const double layer0 = 2 * 4 * H * (E + H), layer1 = 2 * 4 * H * (2 * H + H);  // both directions
+  return tokens * (layer0 + layer1 + 2 * H * A);
+}
+
 }  // namespace emnav::agent

@@ -117,5 +117,9 @@ TORCH_MODULE(RcmModel);
 
 // Multiply-adds of one decision step for one sample (the bench's FLOP accounting).
 double stepMultiplyAdds(const ModelConfig& c, int num_candidates, int text_length);
+// Multiply-adds of encoding one instruction of `tokens` real tokens: the 2-layer biLSTM
+// (input and recurrent products) and the text keys. Per episode, not per step: with 80-token
+// dialogs it is more than all of an episode's decisions.
+double encoderMultiplyAdds(const ModelConfig& c, double tokens);
 
 }  // namespace emnav::agent

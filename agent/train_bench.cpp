@@ -30,6 +30,8 @@ nlohmann::json TrainBenchResult::toJson() const {
           {"largest_layer", largest_layer},
           {"gemm", {{"m", gemm_m}, {"k", gemm_k}, {"n", gemm_n}, {"ms", gemm_ms}, {"gflops", gemm_gflops}}},
           {"ideal_ms", ideal_ms},
+          {"decoder_ideal_ms", decoder_ideal_ms},
+          {"mean_tokens", mean_tokens},
           {"blas", blas}};
 }
 
@@ -138,9 +140,15 @@ TrainBenchResult benchTrain(const TrainBenchOptions& o) {
   const double g = timeGemm(big.m, big.k, big.n);
   r.gemm_ms = 1e3 * g;
   r.gemm_gflops = 2.0 * big.m * big.k * big.n / g / 1e9;
-  // Per iteration: actor forward (1x) + learner forward (1x) + backward (~2x) over every step.
-  const double macs = 4.0 * stepMultiplyAdds(m, 5, (o.vln_tokens + o.ndh_tokens) / 2) * B * r.steps_per_episode;
-  r.ideal_ms = 1e3 * 2.0 * macs / (r.gemm_gflops * 1e9);
+  // Per iteration: actor forward (1x) + learner forward (1x) + backward (~2x) over every step,
+  // and as much for the instructions' encoding.
+  double tokens = 0;
+  for (const auto& e : setup.world->episodes()) tokens += double(std::max<std::size_t>(1, e.tokens.size()));
+  r.mean_tokens = tokens / double(std::max<std::size_t>(1, setup.world->episodes().size()));
+  const double decoder = 4.0 * stepMultiplyAdds(m, 5, (o.vln_tokens + o.ndh_tokens) / 2) * B * r.steps_per_episode;
+  const double encoder = 4.0 * encoderMultiplyAdds(m, r.mean_tokens) * B;
+  r.decoder_ideal_ms = 1e3 * 2.0 * decoder / (r.gemm_gflops * 1e9);
+  r.ideal_ms = 1e3 * 2.0 * (decoder + encoder) / (r.gemm_gflops * 1e9);
   return r;
 }
 

@@ -35,7 +35,10 @@ struct TrainBenchResult {
   double gemm_ms = 0, gemm_gflops = 0;
   // Multiply-adds of one iteration (actor forward + learner forward and ~2x for backward) at
   // the measured GEMM rate: what the iteration would cost if it were all dense products.
-  double ideal_ms = 0;
+  // ideal_ms counts the language encoder too; decoder_ideal_ms is the count before
+  // 2026-12-18, the decisions only, kept so that figures stay comparable.
+  double ideal_ms = 0, decoder_ideal_ms = 0;
+  double mean_tokens = 0;  // real tokens of the bench's instructions, on average
   std::string blas;
   nlohmann::json toJson() const;
 };

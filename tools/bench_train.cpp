@@ -164,8 +164,9 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
     if (w > cfg.batch) throw Error("--workers", "a worker count exceeds the batch size " + std::to_string(cfg.batch));
   std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads per worker, batch %d, %d timed iterations\n",
               cfg.allocator.c_str(), agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
-  std::printf("%-6s %7s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s\n", "preset", "workers", "params", "ms/iter",
-              "ep/s", "actor ms", "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s", "ideal ms");
+  std::printf("%-6s %7s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s %9s %13s\n", "preset", "workers", "params",
+              "ms/iter", "ep/s", "actor ms", "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s",
+              "ideal ms", "of ideal", "decoder ideal");
   for (const auto& p : presets) {
     double first_ms = 0;
     for (int nw : workers) {
@@ -174,9 +175,11 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
       auto r = agent::benchTrain(o);
       std::ostringstream shape;
       shape << r.gemm_m << "x" << r.gemm_k << " * " << r.gemm_k << "x" << r.gemm_n;
-      std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f", p.c_str(), nw,
-                  (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms, r.learner_ms,
-                  r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms);
+      std::printf("%-6s %7d %10lld %8.1f %8.1f %9.1f %9.1f %7.1f  %-44s %9.3f %8.1f %9.1f %8.1f%% %8.1f (%.1f%%)",
+                  p.c_str(), nw, (long long)r.parameters, r.ms_per_iteration, r.episodes_per_second, r.actor_ms,
+                  r.learner_ms, r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms,
+                  100 * r.ideal_ms / r.ms_per_iteration, r.decoder_ideal_ms,
+                  100 * r.decoder_ideal_ms / r.ms_per_iteration);
       if (first_ms > 0) std::printf("  speed-up %.2fx over %d worker(s)", first_ms / r.ms_per_iteration, workers[0]);
       std::printf("\n");
       if (first_ms == 0) first_ms = r.ms_per_iteration;
