@@ -79,7 +79,7 @@ ObservationBatch collateObservations(const std::vector<const Observation*>& obs,
   for (const auto* o : obs)
     if (o) K = std::max<int64_t>(K, o->num_candidates);
   ObservationBatch r;
-  r.views = torch::zeros({B, kNumViews, F});
+  r.views = torch::empty({B, kNumViews, F});  // every row written below: copied, or zero when finished
   r.candidates = torch::zeros({B, K, F});
   r.mask = torch::zeros({B, K}, torch::kBool);
   r.teacher = torch::full({B}, -1, torch::kLong);
@@ -90,6 +90,7 @@ ObservationBatch collateObservations(const std::vector<const Observation*>& obs,
   for (int64_t b = 0; b < B; ++b) {
     const Observation* o = obs[b];
     if (!o) {
+      std::memset(views + b * kNumViews * F, 0, sizeof(float) * kNumViews * F);
       mask[b * K] = true;
       continue;
     }

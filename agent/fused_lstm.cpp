@@ -65,18 +65,20 @@ torch::Tensor toPadded(const torch::Tensor& packed, const Packing& p, int64_t B,
   return out;
 }
 
-// The per-element part of one step, shared by the cell: activations in place in `gates` [n, 4H]
-// given the pre-activations, then c = f * c_prev + i * g (c_prev null: zero) and h = o * tanh(c).
-void cellForward(torch::Tensor& gates, const float* c_prev, torch::Tensor& c, torch::Tensor& tc, torch::Tensor& h) {
-  const int64_t n = gates.size(0), H = gates.size(1) / 4;
-  gates.narrow(1, 0, 2 * H).sigmoid_();
-  gates.narrow(1, 2 * H, H).tanh_();
-  gates.narrow(1, 3 * H, H).sigmoid_();
-  const float* gp = gates.data_ptr<float>();
-  float* cp = c.data_ptr<float>();
+// One step's per-element part, in three pieces so that a sequence's step runs the ATen calls
+// once for all its directions. activate: the activations in place, on any [..., 4H] view.
+void activate(const torch::Tensor& gates) {
+  const int64_t H = gates.size(-1) / 4;
+  gates.narrow(-1, 0, 2 * H).sigmoid_();  // i, f
+  gates.narrow(-1, 2 * H, H).tanh_();     // g
+  gates.narrow(-1, 3 * H, H).sigmoid_();  // o
+}
+
+// c = f * c_prev + i * g over n contiguous rows (c_prev null: zero).
+void cellState(int64_t n, int64_t H, const float* gates, const float* c_prev, float* c) {
   for (int64_t r = 0; r < n; ++r) {
-    const float *i = gp + r * 4 * H, *f = i + H, *g = i + 2 * H;
-    float* cr = cp + r * H;
+    const float *i = gates + r * 4 * H, *f = i + H, *g = i + 2 * H;
+    float* cr = c + r * H;
     if (c_prev) {
       const float* pr = c_prev + r * H;
       for (int64_t j = 0; j < H; ++j) cr[j] = f[j] * pr[j] + i[j] * g[j];
@@ -84,12 +86,13 @@ void cellForward(torch::Tensor& gates, const float* c_prev, torch::Tensor& c, to
       for (int64_t j = 0; j < H; ++j) cr[j] = i[j] * g[j];
     }
   }
-  at::tanh_out(tc, c);
-  const float* tp = tc.data_ptr<float>();
-  float* hp = h.data_ptr<float>();
+}
+
+// h = o * tanh(c), from tc = tanh(c).
+void cellOutput(int64_t n, int64_t H, const float* gates, const float* tc, float* h) {
   for (int64_t r = 0; r < n; ++r) {
-    const float* o = gp + r * 4 * H + 3 * H;
-    for (int64_t j = 0; j < H; ++j) hp[r * H + j] = o[j] * tp[r * H + j];
+    const float* o = gates + r * 4 * H + 3 * H;
+    for (int64_t j = 0; j < H; ++j) h[r * H + j] = o[j] * tc[r * H + j];
   }
 }
 
@@ -128,7 +131,10 @@ struct FusedLstmCellFn : torch::autograd::Function<FusedLstmCellFn> {
     gemm(false, true, B, G, H, 1.0f, h.data_ptr<float>(), H, w_hh.data_ptr<float>(), H, 1.0f, gates.data_ptr<float>(),
          G);
     auto c_next = torch::empty({B, H}), tc = torch::empty({B, H}), h_next = torch::empty({B, H});
-    cellForward(gates, c.data_ptr<float>(), c_next, tc, h_next);
+    activate(gates);
+    cellState(B, H, gates.data_ptr<float>(), c.data_ptr<float>(), c_next.data_ptr<float>());
+    at::tanh_out(tc, c_next);
+    cellOutput(B, H, gates.data_ptr<float>(), tc.data_ptr<float>(), h_next.data_ptr<float>());
     ctx->save_for_backward({x, h, c, w_ih, w_hh, gates, tc});
     return {h_next, c_next};
   }
@@ -171,8 +177,8 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
            gates[d].data_ptr<float>(), G);
     gates.add_((b_ih + b_hh).unsqueeze(1));
     auto hs = torch::empty({D, P, H}), cs = torch::empty({D, P, H}), tcs = torch::empty({D, P, H});
-    float *gp = gates.data_ptr<float>(), *hp = hs.data_ptr<float>();
-    const float* cp = cs.data_ptr<float>();
+    float *gp = gates.data_ptr<float>(), *hp = hs.data_ptr<float>(), *cp = cs.data_ptr<float>();
+    const float* tp = tcs.data_ptr<float>();
     for (int64_t t = 0; t < L; ++t) {
       const int64_t n = p.n[t], o = p.offset[t];
       if (n == 0) break;
@@ -181,11 +187,14 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
         for (int64_t d = 0; d < D; ++d)
           gemm(false, true, n, G, H, 1.0f, hp + (d * P + p.offset[t - 1]) * H, H, w_hh[d].data_ptr<float>(), H, 1.0f,
                gp + (d * P + o) * G, G);
-      for (int64_t d = 0; d < D; ++d) {
-        auto g = gates[d].narrow(0, o, n), c = cs[d].narrow(0, o, n), tc = tcs[d].narrow(0, o, n);
-        auto h = hs[d].narrow(0, o, n);
-        cellForward(g, t > 0 ? cp + (d * P + p.offset[t - 1]) * H : nullptr, c, tc, h);
-      }
+      activate(gates.narrow(1, o, n));  // [D, n, 4H]: every direction at once
+      for (int64_t d = 0; d < D; ++d)
+        cellState(n, H, gp + (d * P + o) * G, t > 0 ? cp + (d * P + p.offset[t - 1]) * H : nullptr,
+                  cp + (d * P + o) * H);
+      auto tc = tcs.narrow(1, o, n);
+      at::tanh_out(tc, cs.narrow(1, o, n));
+      for (int64_t d = 0; d < D; ++d)
+        cellOutput(n, H, gp + (d * P + o) * G, tp + (d * P + o) * H, hp + (d * P + o) * H);
     }
     ctx->save_for_backward({xp, w_ih, w_hh, gates, cs, tcs, hs, lengths});
     ctx->saved_data["B"] = B;
