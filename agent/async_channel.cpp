@@ -154,6 +154,8 @@ struct ActorChannel::Impl {
     for (;;) {
       try {
         if (!store) reconnect();
+        if (lost) spdlog::info("{}: reconnected to the learner", where);
+        lost.reset();
         return f(*store);
       } catch (const std::exception& e) {
         const auto now = Clock::now();
@@ -181,6 +183,7 @@ ActorChannel::ActorChannel(const JobEnvironment& env, std::chrono::seconds timeo
   impl_->timeout = timeout;
   impl_->where = where(env);
   impl_->withStore([](c10d::TCPStore&) { return 0; });
+  spdlog::info("{}: connected to the learner", impl_->where);
 }
 
 ActorChannel::~ActorChannel() = default;

@@ -159,14 +159,20 @@ int waitExit(pid_t pid, int seconds) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
 }
 
-// Waits until `f` has at least n lines (false after `seconds`).
-bool waitLines(const fs::path& f, std::size_t n, int seconds) {
+// Polls `done` every 100 ms; false if it is still not done after `seconds`.
+template <class F>
+bool waitFor(F done, int seconds) {
   const auto t0 = std::chrono::steady_clock::now();
-  while (lines(f).size() < n) {
+  while (!done()) {
     if (std::chrono::steady_clock::now() - t0 > std::chrono::seconds(seconds)) return false;
     std::this_thread::sleep_for(std::chrono::milliseconds(100));
   }
   return true;
+}
+
+// Waits until `f` has at least n lines (false after `seconds`).
+bool waitLines(const fs::path& f, std::size_t n, int seconds) {
+  return waitFor([&] { return lines(f).size() >= n; }, seconds);
 }
 
 // The launcher's child whose RANK is `rank` (0: none).
@@ -384,24 +390,36 @@ TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {
 }
 
 TEST(Distributed, AsyncRestartedLearnerResumesAndActorsReconnect) {
+  // Enough updates that the learner is still training when it is killed: at the tiny model's
+  // 10-20 ms an update, 40 could all pass between two polls on a loaded machine (CI saw it).
   const fs::path out = root() / "async_restart";
+  const std::size_t updates = 300;
   HandJob job("async_restart",
-              "train " + inputs() + " --iterations 40 --eval-every 0 --checkpoint-every 5 --distributed async --out " +
-                  out.string(),
+              "train " + inputs() + " --iterations " + std::to_string(updates) +
+                  " --eval-every 0 --checkpoint-every 5 --distributed async --out " + out.string(),
               3);
   ASSERT_TRUE(waitLines(out / "train.jsonl", 12, 120)) << job.errText(0);
+  // Both actors connected first: on a loaded machine one may still be starting after 12
+  // updates, and would then never lose the learner (CI saw it).
+  for (int r = 1; r < 3; ++r)
+    ASSERT_TRUE(waitFor([&] { return job.errText(r).find("connected to the learner") != std::string::npos; }, 120))
+        << job.errText(r);
   job.kill(0);
+  ASSERT_LT(lines(out / "train.jsonl").size(), updates) << "the job ended before the learner was killed";
   // A new learner resumes from last.pt; the actors, still running, reconnect to it.
   const fs::path err = root() / "async_restart_learner.err";
   const pid_t learner =
-      spawn("train --resume --iterations 40 --distributed async --out " + out.string(), jobVars(0, 3, job.port), err);
+      spawn("train --resume --iterations " + std::to_string(updates) + " --distributed async --out " + out.string(),
+            jobVars(0, 3, job.port), err);
   EXPECT_EQ(waitExit(learner, 240), 0) << emnav::readFile(err);
   for (int r = 1; r < 3; ++r) EXPECT_EQ(waitExit(job.pids[std::size_t(r)], 60), 0) << job.errText(r);
   // The log is whole: every iteration once, as an uninterrupted run's.
   const auto ls = lines(out / "train.jsonl");
-  ASSERT_EQ(ls.size(), 40u);
+  ASSERT_EQ(ls.size(), updates);
   for (std::size_t i = 0; i < ls.size(); ++i) EXPECT_EQ(ls[i]["iteration"], int(i) + 1);
-  EXPECT_NE(job.errText(1).find("reconnecting"), std::string::npos) << job.errText(1);
+  EXPECT_NE(job.errText(1).find("reconnecting"), std::string::npos) << job.errText(1) << "\n-- actor 2:\n"
+                                                                    << job.errText(2) << "\n-- learner:\n"
+                                                                    << emnav::readFile(err);
 }
 
 TEST(Distributed, LauncherStartsADeadActorAgain) {
