@@ -37,31 +37,28 @@ Packing pack(const torch::Tensor& lengths, int64_t L) {
   return p;
 }
 
-// Padded [D, B, L, W] <-> packed [D, P, W] (padding is zero in the padded form).
-torch::Tensor toPacked(const torch::Tensor& padded, const Packing& p) {
-  const auto x = padded.contiguous();
-  const int64_t D = x.size(0), B = x.size(1), L = x.size(2), W = x.size(3);
-  auto out = torch::empty({D, p.rows(), W});
-  const float* src = x.data_ptr<float>();
-  float* dst = out.data_ptr<float>();
+// Copies every real token's row between padded [D, B, L, W] and packed [D, P, W].
+void copyRows(const Packing& p, int64_t D, int64_t B, int64_t L, int64_t W, float* padded, float* packed,
+              bool to_packed) {
   for (int64_t d = 0; d < D; ++d)
     for (int64_t t = 0; t < L; ++t)
-      for (int64_t r = 0; r < p.n[t]; ++r)
-        std::memcpy(dst + (d * p.rows() + p.offset[t] + r) * W, src + ((d * B + p.order[r]) * L + t) * W,
-                    sizeof(float) * W);
+      for (int64_t r = 0; r < p.n[t]; ++r) {
+        float* a = padded + ((d * B + p.order[r]) * L + t) * W;
+        float* q = packed + (d * p.rows() + p.offset[t] + r) * W;
+        std::memcpy(to_packed ? q : a, to_packed ? a : q, sizeof(float) * W);
+      }
+}
+
+torch::Tensor toPacked(const torch::Tensor& padded, const Packing& p) {
+  auto x = padded.contiguous();
+  auto out = torch::empty({x.size(0), p.rows(), x.size(3)});
+  copyRows(p, x.size(0), x.size(1), x.size(2), x.size(3), x.data_ptr<float>(), out.data_ptr<float>(), true);
   return out;
 }
 
 torch::Tensor toPadded(const torch::Tensor& packed, const Packing& p, int64_t B, int64_t L) {
-  const int64_t D = packed.size(0), W = packed.size(2);
-  auto out = torch::zeros({D, B, L, W});
-  const float* src = packed.data_ptr<float>();
-  float* dst = out.data_ptr<float>();
-  for (int64_t d = 0; d < D; ++d)
-    for (int64_t t = 0; t < L; ++t)
-      for (int64_t r = 0; r < p.n[t]; ++r)
-        std::memcpy(dst + ((d * B + p.order[r]) * L + t) * W, src + (d * p.rows() + p.offset[t] + r) * W,
-                    sizeof(float) * W);
+  auto out = torch::zeros({packed.size(0), B, L, packed.size(2)});  // padding stays zero
+  copyRows(p, packed.size(0), B, L, packed.size(2), out.data_ptr<float>(), packed.data_ptr<float>(), false);
   return out;
 }
 

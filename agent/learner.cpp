@@ -32,14 +32,6 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
     T = std::max<int>(T, int(tr.steps.size()));
     eps.push_back(&tr.episode);
   }
-  // Discounted returns of the shaped rewards, per step.
-  std::vector<std::vector<float>> returns(B);
-  for (int b = 0; b < B; ++b) {
-    const auto& s = batch[b].steps;
-    returns[b].resize(s.size());
-    double g = 0;
-    for (int t = int(s.size()) - 1; t >= 0; --t) returns[b][t] = float(g = s[t].reward + config_.gamma * g);
-  }
   auto text = collateText(eps);
   auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
 
@@ -64,10 +56,16 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
       } else {
         sw[i] = 1, ++n_pg;
         if (s.observation.teacher_action >= 0) dw[i] = 1, ++n_sbc;
-        rt[i] = returns[b][t];
         mu[i] = s.behaviour_logp;
       }
     }
+  // Discounted returns of the shaped rewards, the sampled rows' Monte Carlo targets.
+  for (int b = 0; b < B; ++b) {
+    if (batch[b].mode == ActMode::kTeacher) continue;
+    double g = 0;
+    for (int t = int(batch[b].steps.size()) - 1; t >= 0; --t)
+      rt[std::size_t(t) * B + b] = float(g = batch[b].steps[t].reward + config_.gamma * g);
+  }
   auto grid = [T, B](auto& v, torch::Dtype type) { return torch::from_blob(v.data(), {T, B}, type).clone(); };
   const auto actions = grid(act, torch::kLong), teacher_w = grid(tw, torch::kFloat), sample_w = grid(sw, torch::kFloat),
              valid = grid(vw, torch::kFloat);
@@ -174,7 +172,7 @@ LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
       torch::NoGradGuard no_grad;
       std::vector<torch::Tensor> parts;
       for (const auto& part : chunks(ob.images)) parts.push_back(model_->visionFeatures(part));
-      leaf = parts.empty() ? model_->visionFeatures(ob.images) : torch::cat(parts, 0);
+      leaf = torch::cat(parts, 0);  // split gives at least one part, empty when there are no images
     }
     leaf.requires_grad_(true);
     images = ob.images;
