@@ -115,6 +115,33 @@ void cellBackward(int64_t n, int64_t H, const float* gates, const float* tc, con
   }
 }
 
+// A cell's per-element part on its pre-activations [B, 4H] (left holding the activations).
+struct CellOutput {
+  torch::Tensor h, c, tc;  // h', c', tanh(c')
+};
+CellOutput finishCell(const torch::Tensor& gates, const torch::Tensor& c_prev) {
+  const int64_t B = gates.size(0), H = gates.size(1) / 4;
+  CellOutput out{torch::empty({B, H}), torch::empty({B, H}), torch::empty({B, H})};
+  activate(gates);
+  cellState(B, H, gates.data_ptr<float>(), c_prev.data_ptr<float>(), out.c.data_ptr<float>());
+  at::tanh_out(out.tc, out.c);
+  cellOutput(B, H, gates.data_ptr<float>(), out.tc.data_ptr<float>(), out.h.data_ptr<float>());
+  return out;
+}
+
+// {the gate gradients [B, 4H], the gradient reaching c_prev} from a cell node's incoming
+// gradients {dh', dc'} (undefined: zero).
+std::pair<torch::Tensor, torch::Tensor> cellGradients(const variable_list& grads, const torch::Tensor& gates,
+                                                      const torch::Tensor& tc, const torch::Tensor& c_prev) {
+  const int64_t B = gates.size(0), H = gates.size(1) / 4;
+  const auto dh = grads[0].defined() ? grads[0].contiguous() : torch::zeros({B, H});
+  auto dc = grads[1].defined() ? grads[1].contiguous().clone() : torch::zeros({B, H});
+  auto dgates = torch::empty({B, 4 * H});
+  cellBackward(B, H, gates.data_ptr<float>(), tc.data_ptr<float>(), c_prev.data_ptr<float>(), nullptr,
+               dh.data_ptr<float>(), dc.data_ptr<float>(), dgates.data_ptr<float>());
+  return {dgates, dc};
+}
+
 struct FusedLstmCellFn : torch::autograd::Function<FusedLstmCellFn> {
   static variable_list forward(AutogradContext* ctx, const torch::Tensor& x_in, const torch::Tensor& h_in,
                                const torch::Tensor& c_in, const torch::Tensor& w_ih_in, const torch::Tensor& w_hh_in,
@@ -127,24 +154,16 @@ struct FusedLstmCellFn : torch::autograd::Function<FusedLstmCellFn> {
          G);
     gemm(false, true, B, G, H, 1.0f, h.data_ptr<float>(), H, w_hh.data_ptr<float>(), H, 1.0f, gates.data_ptr<float>(),
          G);
-    auto c_next = torch::empty({B, H}), tc = torch::empty({B, H}), h_next = torch::empty({B, H});
-    activate(gates);
-    cellState(B, H, gates.data_ptr<float>(), c.data_ptr<float>(), c_next.data_ptr<float>());
-    at::tanh_out(tc, c_next);
-    cellOutput(B, H, gates.data_ptr<float>(), tc.data_ptr<float>(), h_next.data_ptr<float>());
-    ctx->save_for_backward({x, h, c, w_ih, w_hh, gates, tc});
-    return {h_next, c_next};
+    const CellOutput out = finishCell(gates, c);
+    ctx->save_for_backward({x, h, c, w_ih, w_hh, gates, out.tc});
+    return {out.h, out.c};
   }
 
   static variable_list backward(AutogradContext* ctx, variable_list grads) {
     const auto s = ctx->get_saved_variables();
     const auto &x = s[0], &h = s[1], &c = s[2], &w_ih = s[3], &w_hh = s[4], &gates = s[5], &tc = s[6];
     const int64_t B = x.size(0), I = x.size(1), H = h.size(1), G = 4 * H;
-    const auto dh = grads[0].defined() ? grads[0].contiguous() : torch::zeros({B, H});
-    auto dc = grads[1].defined() ? grads[1].contiguous().clone() : torch::zeros({B, H});
-    auto dgates = torch::empty({B, G});
-    cellBackward(B, H, gates.data_ptr<float>(), tc.data_ptr<float>(), c.data_ptr<float>(), nullptr,
-                 dh.data_ptr<float>(), dc.data_ptr<float>(), dgates.data_ptr<float>());
+    const auto [dgates, dc] = cellGradients(grads, gates, tc, c);
     auto dx = torch::empty({B, I}), dh_prev = torch::empty({B, H});
     auto d_w_ih = torch::empty_like(w_ih), d_w_hh = torch::empty_like(w_hh);
     const float* dg = dgates.data_ptr<float>();
@@ -245,6 +264,88 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
   }
 };
 
+// DeferredLstmCell's node made before the first step: every step's gate offsets [T, B, 4H]
+// (the biases and x_fixed's part) from the weights. Its input gradient is every step's gate
+// gradients, so it runs after all the steps' backward, and computes the weights' gradients
+// from them and the rows the steps recorded (xs, hs).
+struct DeferredWeightsFn : torch::autograd::Function<DeferredWeightsFn> {
+  static torch::Tensor forward(AutogradContext* ctx, const torch::Tensor& x_fixed, const torch::Tensor& w_ih_in,
+                               const torch::Tensor& /*w_hh: an input for its gradient*/, const torch::Tensor& b_ih,
+                               const torch::Tensor& b_hh, const torch::Tensor& xs, const torch::Tensor& hs) {
+    const auto w_ih = w_ih_in.contiguous();
+    const int64_t T = x_fixed.size(0), B = x_fixed.size(1), F = x_fixed.size(2), G = w_ih.size(0);
+    const int64_t I = w_ih.size(1) - F;
+    auto offsets = (b_ih + b_hh).expand({T, B, G}).contiguous();
+    if (F > 0)
+      gemm(false, true, T * B, G, F, 1.0f, x_fixed.data_ptr<float>(), F, w_ih.data_ptr<float>() + I, w_ih.size(1), 1.0f,
+           offsets.data_ptr<float>(), G);
+    ctx->save_for_backward({x_fixed, w_ih});
+    // Written by the steps after this forward: kept out of save_for_backward's version checks.
+    ctx->saved_data["xs"] = xs;
+    ctx->saved_data["hs"] = hs;
+    return offsets;
+  }
+
+  static variable_list backward(AutogradContext* ctx, variable_list grads) {
+    const auto s = ctx->get_saved_variables();
+    const auto &x_fixed = s[0], &w_ih = s[1];
+    const auto xs = ctx->saved_data["xs"].toTensor(), hs = ctx->saved_data["hs"].toTensor();
+    const int64_t T = x_fixed.size(0), B = x_fixed.size(1), F = x_fixed.size(2), G = w_ih.size(0);
+    const int64_t W = w_ih.size(1), I = W - F, H = hs.size(2), R = T * B;
+    const auto dg = grads[0].contiguous();  // [T, B, 4H]: every step's gate gradients
+    const float* dgp = dg.data_ptr<float>();
+    auto d_w_ih = torch::empty_like(w_ih), d_w_hh = torch::empty({G, H});
+    gemm(true, false, G, I, R, 1.0f, dgp, G, xs.data_ptr<float>(), I, 0.0f, d_w_ih.data_ptr<float>(), W);
+    if (F > 0)
+      gemm(true, false, G, F, R, 1.0f, dgp, G, x_fixed.data_ptr<float>(), F, 0.0f, d_w_ih.data_ptr<float>() + I, W);
+    gemm(true, false, G, H, R, 1.0f, dgp, G, hs.data_ptr<float>(), H, 0.0f, d_w_hh.data_ptr<float>(), H);
+    torch::Tensor d_fixed;
+    if (F > 0 && ctx->needs_input_grad(0)) {
+      d_fixed = torch::empty({T, B, F});
+      gemm(false, false, R, F, G, 1.0f, dgp, G, w_ih.data_ptr<float>() + I, W, 0.0f, d_fixed.data_ptr<float>(), F);
+    }
+    auto d_bias = dg.view({R, G}).sum(0);
+    return {d_fixed, d_w_ih, d_w_hh, d_bias, d_bias.clone(), torch::Tensor(), torch::Tensor()};
+  }
+};
+
+// One DeferredLstmCell step: records x and h for the deferred node, and returns the gradients
+// of x, h, c and the step's gate offsets (its gate gradients, which reach the deferred node).
+struct DeferredStepFn : torch::autograd::Function<DeferredStepFn> {
+  static variable_list forward(AutogradContext* ctx, const torch::Tensor& x_in, const torch::Tensor& h_in,
+                               const torch::Tensor& c_in, const torch::Tensor& offsets, const torch::Tensor& w_ih,
+                               const torch::Tensor& w_hh, const torch::Tensor& x_row, const torch::Tensor& h_row) {
+    const auto x = x_in.contiguous(), h = h_in.contiguous(), c = c_in.contiguous();
+    const int64_t B = x.size(0), I = x.size(1), H = h.size(1), G = 4 * H;
+    std::memcpy(x_row.data_ptr<float>(), x.data_ptr<float>(), sizeof(float) * B * I);
+    std::memcpy(h_row.data_ptr<float>(), h.data_ptr<float>(), sizeof(float) * B * H);
+    auto gates = offsets.clone(at::MemoryFormat::Contiguous);
+    gemm(false, true, B, G, I, 1.0f, x.data_ptr<float>(), I, w_ih.data_ptr<float>(), w_ih.size(1), 1.0f,
+         gates.data_ptr<float>(), G);
+    gemm(false, true, B, G, H, 1.0f, h.data_ptr<float>(), H, w_hh.data_ptr<float>(), H, 1.0f, gates.data_ptr<float>(),
+         G);
+    const CellOutput out = finishCell(gates, c);
+    ctx->save_for_backward({c, gates, out.tc});
+    ctx->saved_data["w_ih"] = w_ih;
+    ctx->saved_data["w_hh"] = w_hh;
+    ctx->saved_data["I"] = I;
+    return {out.h, out.c};
+  }
+
+  static variable_list backward(AutogradContext* ctx, variable_list grads) {
+    const auto s = ctx->get_saved_variables();
+    const auto &c = s[0], &gates = s[1], &tc = s[2];
+    const auto w_ih = ctx->saved_data["w_ih"].toTensor(), w_hh = ctx->saved_data["w_hh"].toTensor();
+    const int64_t B = gates.size(0), G = gates.size(1), H = G / 4, I = ctx->saved_data["I"].toInt();
+    auto [dgates, dc] = cellGradients(grads, gates, tc, c);
+    auto dx = torch::empty({B, I}), dh_prev = torch::empty({B, H});
+    const float* dg = dgates.data_ptr<float>();
+    gemm(false, false, B, I, G, 1.0f, dg, G, w_ih.data_ptr<float>(), w_ih.size(1), 0.0f, dx.data_ptr<float>(), I);
+    gemm(false, false, B, H, G, 1.0f, dg, G, w_hh.data_ptr<float>(), H, 0.0f, dh_prev.data_ptr<float>(), H);
+    return {dx, dh_prev, dc, dgates, torch::Tensor(), torch::Tensor(), torch::Tensor(), torch::Tensor()};
+  }
+};
+
 }  // namespace
 
 torch::Tensor fusedLstm(const torch::Tensor& x, const torch::Tensor& lengths, const torch::Tensor& w_ih,
@@ -279,6 +380,41 @@ std::pair<torch::Tensor, torch::Tensor> fusedLstmCell(const torch::Tensor& x, co
       w_hh.size(1) != h.size(1) || b_ih.dim() != 1 || b_ih.size(0) != w_ih.size(0) || b_hh.sizes() != b_ih.sizes())
     fail("inconsistent shapes");
   const auto out = FusedLstmCellFn::apply(x, h, c, w_ih, w_hh, b_ih, b_hh);
+  return {out[0], out[1]};
+}
+
+DeferredLstmCell::DeferredLstmCell(int64_t steps, int64_t batch, const torch::Tensor& x_fixed_in,
+                                   const torch::Tensor& w_ih, const torch::Tensor& w_hh, const torch::Tensor& b_ih,
+                                   const torch::Tensor& b_hh) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("DeferredLstmCell: " + what); };
+  const auto x_fixed = x_fixed_in.defined() ? x_fixed_in : torch::zeros({steps, batch, 0});
+  for (const auto* t : {&x_fixed, &w_ih, &w_hh, &b_ih, &b_hh})
+    if (t->scalar_type() != torch::kFloat) fail("float tensors only");
+  if (steps < 1 || batch < 1) fail("no steps or no rows");
+  if (x_fixed.dim() != 3 || x_fixed.size(0) != steps || x_fixed.size(1) != batch || w_ih.dim() != 2 ||
+      w_hh.dim() != 2 || w_ih.size(0) != 4 * w_hh.size(1) || w_hh.size(0) != w_ih.size(0) ||
+      w_ih.size(1) <= x_fixed.size(2) || b_ih.dim() != 1 || b_ih.size(0) != w_ih.size(0) ||
+      b_hh.sizes() != b_ih.sizes())
+    fail("inconsistent shapes");
+  const int64_t I = w_ih.size(1) - x_fixed.size(2), H = w_hh.size(1);
+  w_ih_ = w_ih.detach().contiguous(), w_hh_ = w_hh.detach().contiguous();
+  // Zeros: the rows of steps never run then add nothing (their gate gradients are zero too).
+  xs_ = torch::zeros({steps, batch, I}), hs_ = torch::zeros({steps, batch, H});
+  offsets_ = DeferredWeightsFn::apply(x_fixed.contiguous(), w_ih, w_hh, b_ih, b_hh, xs_, hs_).unbind(0);
+}
+
+std::pair<torch::Tensor, torch::Tensor> DeferredLstmCell::step(const torch::Tensor& x, const torch::Tensor& h,
+                                                               const torch::Tensor& c) {
+  auto fail = [](const std::string& what) { throw std::invalid_argument("DeferredLstmCell::step: " + what); };
+  if (step_ >= int64_t(offsets_.size())) fail("more steps than the replay has");
+  const int64_t B = xs_.size(1), I = xs_.size(2), H = hs_.size(2);
+  for (const auto* t : {&x, &h, &c})
+    if (t->scalar_type() != torch::kFloat) fail("float tensors only");
+  if (x.dim() != 2 || x.size(0) != B || x.size(1) != I || h.dim() != 2 || h.size(0) != B || h.size(1) != H ||
+      c.sizes() != h.sizes())
+    fail("inconsistent shapes");
+  const auto out = DeferredStepFn::apply(x, h, c, offsets_[std::size_t(step_)], w_ih_, w_hh_, xs_[step_], hs_[step_]);
+  ++step_;
   return {out[0], out[1]};
 }
 

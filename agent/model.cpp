@@ -185,13 +185,14 @@ UnrolledOutput RcmModelImpl::unroll(const EncodedInstructions& text, const torch
     prev = torch::cat({noAction(B).unsqueeze(0), chosen.narrow(0, 0, T - 1)}, 0);
   }
   // unbind, not indexing: its backward stacks the steps' gradients once, where each index's
-  // backward would zero and add a tensor the size of all steps.
+  // backward would zero and add a tensor the size of all steps. The previous actions go to the
+  // replay whole: their part of the cells' input is one product over all steps.
   const auto keys = v.keys.unbind(0), views = v.views.unbind(0);
-  const auto prevs = config_.prev_action_input ? prev.unbind(0) : std::vector<torch::Tensor>(std::size_t(T));
   LstmState state = initialState(text);
+  auto cells = trajectory_->replay(T, B, prev);
   std::vector<torch::Tensor> tops;
   for (int64_t t = 0; t < T; ++t) {
-    advance(state, prevs[t], keys[t], views[t]);
+    state = cells.step(view_attention_->forward(state.top(), keys[t], views[t]).context, state);
     tops.push_back(state.top());
   }
   const StepOutput r = readout(text, torch::stack(tops), v, candidates_in, mask);

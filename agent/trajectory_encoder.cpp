@@ -24,4 +24,27 @@ LstmState TrajectoryEncoderImpl::forward(const torch::Tensor& input, const LstmS
   return next;
 }
 
+TrajectoryEncoderImpl::Replay TrajectoryEncoderImpl::replay(int64_t steps, int64_t batch, const torch::Tensor& fixed) {
+  Replay r;
+  for (int l = 0; l < kLayers; ++l) {
+    const auto& cell = *cells_[l];
+    r.cells_.emplace_back(steps, batch, l == 0 ? fixed : torch::Tensor(), cell.weight_ih, cell.weight_hh, cell.bias_ih,
+                          cell.bias_hh);
+  }
+  r.dropout_ = dropout_;
+  return r;
+}
+
+LstmState TrajectoryEncoderImpl::Replay::step(const torch::Tensor& input, const LstmState& state) {
+  LstmState next;
+  torch::Tensor x = input;
+  for (int l = 0; l < kLayers; ++l) {
+    auto [h, c] = cells_[std::size_t(l)].step(x, state.h[l], state.c[l]);
+    next.h.push_back(h);
+    next.c.push_back(c);
+    x = l + 1 < kLayers ? dropout_->forward(h) : h;
+  }
+  return next;
+}
+
 }  // namespace emnav::agent

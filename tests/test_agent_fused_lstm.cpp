@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+#include <tuple>
+
 using namespace emnav::agent;
 
 namespace {
@@ -127,4 +130,65 @@ TEST(FusedLstm, CellEqualsLibTorchCell) {
   EXPECT_NO_THROW(h2.sum().backward());
   EXPECT_THROW(fusedLstmCell(x, h, c.narrow(1, 0, 2), cell->weight_ih, cell->weight_hh, cell->bias_ih, cell->bias_hh),
                std::invalid_argument);
+}
+
+// The deferred replay equals fusedLstmCell step by step, with a real recurrence (each step's
+// input depends on the previous state, as the view attention's does) and a fixed part of the
+// input known ahead, or none: the same states, and the same gradients of the weights, the
+// biases, the fixed inputs, the initial state and what made the inputs (1e-5).
+TEST(FusedLstm, DeferredCellEqualsFusedCellStepByStep) {
+  for (const int64_t F : {int64_t(3), int64_t(0)}) {
+    torch::manual_seed(11);
+    const int64_t T = 4, B = 3, I = 5, H = 6;
+    torch::nn::LSTMCell cell(I + F, H);
+    auto mix = torch::randn({H, I}, torch::requires_grad());  // x_t = tanh(h_{t-1} mix) + u_t
+    auto u = torch::randn({T, B, I});
+    auto fixed = F > 0 ? torch::randn({T, B, F}, torch::requires_grad()) : torch::Tensor();
+    auto h0 = torch::randn({B, H}, torch::requires_grad()), c0 = torch::randn({B, H}, torch::requires_grad());
+    const auto wh = torch::randn({T, B, H});
+    auto run = [&](bool deferred) {
+      cell->zero_grad();
+      for (auto* t : {&mix, &fixed, &h0, &c0})
+        if (t->defined() && t->grad().defined()) t->grad().zero_();
+      std::optional<DeferredLstmCell> replay;
+      if (deferred) replay.emplace(T, B, fixed, cell->weight_ih, cell->weight_hh, cell->bias_ih, cell->bias_hh);
+      torch::Tensor h = h0, c = c0;
+      std::vector<torch::Tensor> hs;
+      for (int64_t t = 0; t < T; ++t) {
+        const auto x = torch::tanh(h.matmul(mix)) + u[t];
+        std::tie(h, c) = deferred ? replay->step(x, h, c)
+                                  : fusedLstmCell(F > 0 ? torch::cat({x, fixed[t]}, 1) : x, h, c, cell->weight_ih,
+                                                  cell->weight_hh, cell->bias_ih, cell->bias_hh);
+        hs.push_back(h);
+      }
+      const auto out = torch::stack(hs);
+      ((out * wh).sum() + c.pow(2).sum()).backward();
+      std::vector<torch::Tensor> g{out.detach(), mix.grad().clone(), h0.grad().clone(), c0.grad().clone()};
+      if (F > 0) g.push_back(fixed.grad().clone());
+      for (const auto& p : cell->parameters()) g.push_back(p.grad().clone());
+      return g;
+    };
+    const auto ref = run(false), mine = run(true);
+    ASSERT_EQ(ref.size(), mine.size());
+    for (std::size_t i = 0; i < ref.size(); ++i) {
+      EXPECT_GT(ref[i].abs().max().item<double>(), 1e-3) << "tensor " << i << ", F " << F;
+      EXPECT_LT((mine[i] - ref[i]).abs().max().item<double>(), 1e-5) << "tensor " << i << ", F " << F;
+    }
+  }
+}
+
+TEST(FusedLstm, DeferredCellRejectsBadInputs) {
+  const int64_t T = 2, B = 3, I = 4, F = 2, H = 5;
+  torch::nn::LSTMCell cell(I + F, H);
+  const auto w_ih = cell->weight_ih, w_hh = cell->weight_hh, b_ih = cell->bias_ih, b_hh = cell->bias_hh;
+  EXPECT_THROW(DeferredLstmCell(T, B, torch::zeros({T + 1, B, F}), w_ih, w_hh, b_ih, b_hh), std::invalid_argument);
+  EXPECT_THROW(DeferredLstmCell(0, B, torch::Tensor(), w_ih, w_hh, b_ih, b_hh), std::invalid_argument);
+  EXPECT_THROW(DeferredLstmCell(T, B, torch::zeros({T, B, I + F}), w_ih, w_hh, b_ih, b_hh), std::invalid_argument);
+  DeferredLstmCell replay(T, B, torch::zeros({T, B, F}), w_ih, w_hh, b_ih, b_hh);
+  const auto h = torch::zeros({B, H});
+  EXPECT_THROW(replay.step(torch::zeros({B, I + F}), h, h), std::invalid_argument);  // x has only I columns
+  EXPECT_THROW(replay.step(torch::zeros({B, I}), h, h.narrow(1, 0, 2)), std::invalid_argument);
+  EXPECT_NO_THROW(replay.step(torch::zeros({B, I}), h, h));
+  EXPECT_NO_THROW(replay.step(torch::zeros({B, I}), h, h));
+  EXPECT_THROW(replay.step(torch::zeros({B, I}), h, h), std::invalid_argument);  // a third step of two
 }

@@ -352,9 +352,10 @@ TEST(AgentModel, LanguageEncoderEqualsThePackedLstm) {
 // logits, and the same gradients, with candidate counts that differ between steps (padded to
 // the largest) and finished rows that only allow stop.
 TEST(AgentModel, UnrollEqualsSteppingOneDecisionAtATime) {
-  for (const bool arrangement : {false, true}) {
+  for (const auto& [arrangement, prev_action] : {std::pair{false, true}, {true, true}, {false, false}}) {
     auto c = tiny();
     c.candidate_context = arrangement;
+    c.prev_action_input = prev_action;
     torch::manual_seed(7);
     RcmModel m(c);
     m->eval();  // no dropout: both paths must see the same function
@@ -403,7 +404,8 @@ TEST(AgentModel, UnrollEqualsSteppingOneDecisionAtATime) {
     ASSERT_EQ(g_ref.size(), g_mine.size());
     for (std::size_t i = 0; i < g_ref.size(); ++i)
       EXPECT_LT((g_ref[i] - g_mine[i]).abs().max().item<double>(), 1e-4 * (1 + g_ref[i].abs().max().item<double>()))
-          << "parameter " << i << (arrangement ? " with the arrangement" : "");
+          << "parameter " << i << (arrangement ? " with the arrangement" : "")
+          << (prev_action ? "" : ", no previous action input");
     EXPECT_GT(g_mine[0].abs().max().item<double>(), 0.0);  // the gradient reaches the encoder
   }
 }
