@@ -1,5 +1,6 @@
 #include "agent/action_predictor.h"
 
+#include "agent/batched_matmul.h"
 #include "assets/core/check.h"
 
 #include <limits>
@@ -31,8 +32,12 @@ torch::Tensor ActionPredictorImpl::forward(const torch::Tensor& context, const t
     EMNAV_CHECK(arrangement.defined(), "ActionPredictor: the model has candidate_context but got no arrangement");
     u = u + arrangement_proj_->forward(arrangement);
   }
-  auto q = context_proj_->forward(context).unsqueeze(-2);  // [..., 1, A]
-  auto logits = (u * q).sum(-1);                           // [..., K] (not bmm: see attention.cpp)
+  auto q = context_proj_->forward(context);  // [..., A]
+  const auto K = u.size(-2), A = u.size(-1);
+  auto lead = q.sizes().vec();
+  lead.back() = K;
+  // [K x A] * [A x 1] per row, straight into the BLAS (batched_matmul.h).
+  auto logits = batchedMatmul(u.reshape({-1, K, A}), q.reshape({-1, A, 1})).view(lead);  // [..., K]
   return logits.masked_fill(mask.logical_not(), -std::numeric_limits<float>::infinity());
 }
 
