@@ -62,8 +62,8 @@ torch::Tensor toPadded(const torch::Tensor& packed, const Packing& p, int64_t B,
   return out;
 }
 
-// One step's per-element part, in three pieces so that a sequence's step runs the ATen calls
-// once for all its directions. activate: the activations in place, on any [..., 4H] view.
+// A cell step's per-element part, in three pieces. activate: the activations in place, on any
+// [..., 4H] view.
 void activate(const torch::Tensor& gates) {
   const int64_t H = gates.size(-1) / 4;
   gates.narrow(-1, 0, 2 * H).sigmoid_();  // i, f
@@ -90,6 +90,35 @@ void cellOutput(int64_t n, int64_t H, const float* gates, const float* tc, float
   for (int64_t r = 0; r < n; ++r) {
     const float* o = gates + r * 4 * H + 3 * H;
     for (int64_t j = 0; j < H; ++j) h[r * H + j] = o[j] * tc[r * H + j];
+  }
+}
+
+// The sequence's tokens take tanh(x) as 2 sigmoid(2x) - 1, so that a token's activations are
+// one sigmoid over every gate of every direction and its tanh(c) another: 4 ATen calls a token
+// instead of 12, each a few microseconds at the encoder's sizes (against 1e-7 of rounding).
+// cellStateFromSigmoids: gates holds sigmoids, g's of the doubled pre-activation; writes g back
+// as tanh (the backward reads it), c = f * c_prev + i * g, and c2 = 2c for the next sigmoid.
+void cellStateFromSigmoids(int64_t n, int64_t H, float* gates, const float* c_prev, float* c, float* c2) {
+  for (int64_t r = 0; r < n; ++r) {
+    const float *i = gates + r * 4 * H, *f = i + H;
+    float *g = gates + r * 4 * H + 2 * H, *cr = c + r * H, *c2r = c2 + r * H;
+    const float* pr = c_prev ? c_prev + r * H : nullptr;
+    for (int64_t j = 0; j < H; ++j) {
+      g[j] = 2.0f * g[j] - 1.0f;
+      cr[j] = (pr ? f[j] * pr[j] : 0.0f) + i[j] * g[j];
+      c2r[j] = 2.0f * cr[j];
+    }
+  }
+}
+
+// tc: the sigmoids of 2c, replaced by tanh(c) = 2s - 1; h = o * tanh(c).
+void cellOutputFromSigmoids(int64_t n, int64_t H, const float* gates, float* tc, float* h) {
+  for (int64_t r = 0; r < n; ++r) {
+    const float* o = gates + r * 4 * H + 3 * H;
+    for (int64_t j = 0; j < H; ++j) {
+      tc[r * H + j] = 2.0f * tc[r * H + j] - 1.0f;
+      h[r * H + j] = o[j] * tc[r * H + j];
+    }
   }
 }
 
@@ -184,33 +213,38 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
     const Packing p = pack(lengths, L);
     const int64_t P = p.rows();
     const auto w_ih = w_ih_in.contiguous(), w_hh = w_hh_in.contiguous();
+    // The recurrence reads W_hh^T [D, H, 4H]: rows in order, about 1.4x faster than through the
+    // transpose at 32 x 64 by 64 x 256. Its g columns are doubled (the sigmoid form of tanh).
+    auto w_hh_t = w_hh.transpose(1, 2).contiguous();
+    w_hh_t.narrow(2, 2 * H, H).mul_(2);
     const auto xp = toPacked(x, p);  // [D, P, I]
-    // Every token's input part of the gates at once, then the biases; the activations replace
-    // the pre-activations in place.
+    // Every token's input part of the gates at once, then the biases (g doubled); the
+    // activations replace the pre-activations in place.
     auto gates = torch::empty({D, P, G});
     for (int64_t d = 0; d < D; ++d)
       gemm(false, true, P, G, I, 1.0f, xp[d].data_ptr<float>(), I, w_ih[d].data_ptr<float>(), I, 0.0f,
            gates[d].data_ptr<float>(), G);
     gates.add_((b_ih + b_hh).unsqueeze(1));
+    gates.narrow(2, 2 * H, H).mul_(2);
     auto hs = torch::empty({D, P, H}), cs = torch::empty({D, P, H}), tcs = torch::empty({D, P, H});
     float *gp = gates.data_ptr<float>(), *hp = hs.data_ptr<float>(), *cp = cs.data_ptr<float>();
-    const float* tp = tcs.data_ptr<float>();
+    float* tp = tcs.data_ptr<float>();
+    const float* wt = w_hh_t.data_ptr<float>();
     for (int64_t t = 0; t < L; ++t) {
       const int64_t n = p.n[t], o = p.offset[t];
       if (n == 0) break;
       // The running rows' recurrent part: their previous states are the first n of token t-1.
       if (t > 0)
         for (int64_t d = 0; d < D; ++d)
-          gemm(false, true, n, G, H, 1.0f, hp + (d * P + p.offset[t - 1]) * H, H, w_hh[d].data_ptr<float>(), H, 1.0f,
+          gemm(false, false, n, G, H, 1.0f, hp + (d * P + p.offset[t - 1]) * H, H, wt + d * H * G, G, 1.0f,
                gp + (d * P + o) * G, G);
-      activate(gates.narrow(1, o, n));  // [D, n, 4H]: every direction at once
+      gates.narrow(1, o, n).sigmoid_();  // [D, n, 4H]: every direction at once
       for (int64_t d = 0; d < D; ++d)
-        cellState(n, H, gp + (d * P + o) * G, t > 0 ? cp + (d * P + p.offset[t - 1]) * H : nullptr,
-                  cp + (d * P + o) * H);
-      auto tc = tcs.narrow(1, o, n);
-      at::tanh_out(tc, cs.narrow(1, o, n));
+        cellStateFromSigmoids(n, H, gp + (d * P + o) * G, t > 0 ? cp + (d * P + p.offset[t - 1]) * H : nullptr,
+                              cp + (d * P + o) * H, tp + (d * P + o) * H);
+      tcs.narrow(1, o, n).sigmoid_();
       for (int64_t d = 0; d < D; ++d)
-        cellOutput(n, H, gp + (d * P + o) * G, tp + (d * P + o) * H, hp + (d * P + o) * H);
+        cellOutputFromSigmoids(n, H, gp + (d * P + o) * G, tp + (d * P + o) * H, hp + (d * P + o) * H);
     }
     ctx->save_for_backward({xp, w_ih, w_hh, gates, cs, tcs, hs, lengths});
     ctx->saved_data["B"] = B;
@@ -229,6 +263,7 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
     const float *gp = gates.data_ptr<float>(), *tp = tcs.data_ptr<float>(), *op = go.data_ptr<float>();
     const float* cp = cs.data_ptr<float>();
     float *dgp = dgates.data_ptr<float>(), *dhp = dh.data_ptr<float>(), *dcp = dc.data_ptr<float>();
+    const float* whp = w_hh.data_ptr<float>();
     // Going back from the last token, a row joins at its own last token with zero state
     // gradients: rows beyond n[t+1] were never written.
     for (int64_t t = L - 1; t >= 0; --t) {
@@ -240,8 +275,7 @@ struct FusedLstmFn : torch::autograd::Function<FusedLstmFn> {
                      op + row * H, dhp + d * B * H, dcp + d * B * H, dgp + row * G);
         // The gradient reaching h_{t-1} of the running rows: dgates_t * W_hh.
         if (t > 0)
-          gemm(false, false, n, H, G, 1.0f, dgp + (d * P + o) * G, G, w_hh[d].data_ptr<float>(), H, 0.0f,
-               dhp + d * B * H, H);
+          gemm(false, false, n, H, G, 1.0f, dgp + (d * P + o) * G, G, whp + d * G * H, H, 0.0f, dhp + d * B * H, H);
       }
     }
     // h_{t-1} aligned with token t's packed rows (token 0's recurrent input is zero), so that

@@ -16,6 +16,9 @@
 
 namespace emnav::agent {
 
+// rollout()'s largest chunk. 128 rows of the paper preset's views are 38 MB a step.
+constexpr std::size_t kRolloutRows = 128;
+
 // One data-parallel worker: an actor with its own RNG and environments, and (except worker 0,
 // which uses the trainer's learner) a learner replica that only computes gradients.
 struct Worker {
@@ -330,18 +333,23 @@ const std::vector<Episode>& Trainer::pool() const { return impl_->pool; }
 std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, ActMode mode) {
   auto& m = *impl_;
   m.syncActors();
-  const std::size_t W = m.workers.size(), chunk = std::size_t(m.config.batch_size);
-  const std::size_t n_chunks = (episodes.size() + chunk - 1) / chunk;
+  // Chunks of up to kRolloutRows episodes, as many per worker: acting costs mostly per step, not
+  // per row, so the fewer the chunks the faster (the training batch is no bound here).
+  const std::size_t W = m.workers.size(), n = episodes.size();
+  const std::size_t rounds = (n + W * kRolloutRows - 1) / (W * kRolloutRows);
+  const std::size_t n_chunks = std::max<std::size_t>(1, rounds * W), chunk = (n + n_chunks - 1) / n_chunks;
   std::vector<std::vector<Environment*>> envs(W);
-  for (std::size_t w = 0; w < W; ++w) envs[w] = m.environments(w, std::min(chunk, episodes.size()));
+  for (std::size_t w = 0; w < W; ++w) envs[w] = m.environments(w, std::min(chunk, n));
   // Chunk c runs on worker c mod W, so a run's rollouts do not depend on thread timing.
   std::vector<std::vector<Trajectory>> parts(n_chunks);
   runOnWorkers(int(std::min(W, n_chunks)), std::max(1, m.config.threads), [&](int w) {
     for (std::size_t c = std::size_t(w); c < n_chunks; c += W) {
-      const std::size_t i = c * chunk, n = std::min(chunk, episodes.size() - i);
-      std::vector<Episode> part(episodes.begin() + i, episodes.begin() + i + n);
-      envs[w].resize(n);
-      parts[c] = m.workers[w].actor->run(envs[w], part, std::vector<ActMode>(n, mode), m.config.max_steps);
+      const std::size_t i = c * chunk;
+      if (i >= n) break;
+      const std::size_t rows = std::min(chunk, n - i);
+      std::vector<Episode> part(episodes.begin() + i, episodes.begin() + i + rows);
+      envs[w].resize(rows);
+      parts[c] = m.workers[w].actor->run(envs[w], part, std::vector<ActMode>(rows, mode), m.config.max_steps);
     }
   });
   std::vector<Trajectory> out;

@@ -65,7 +65,8 @@ class Trainer {
   void setParameters(const ParameterMessage& m, const std::string& source);
   // The episode pool, as given to the constructor (its ids fingerprint the pool).
   const std::vector<Episode>& pool() const;
-  // Runs the current policy on `episodes` (in batches of batch_size).
+  // Runs the current policy on `episodes`, in as few chunks as the workers and a chunk's
+  // largest size (128 episodes) allow: the results do not depend on thread timing.
   std::vector<Trajectory> rollout(const std::vector<Episode>& episodes, ActMode mode);
 
   // With a group, rank 0 alone writes, and the other processes' actor RNG states in the file
