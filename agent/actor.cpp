@@ -24,7 +24,7 @@ void Actor::setRngState(const std::string& state) {
 }
 
 std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const std::vector<Episode>& episodes,
-                                   const std::vector<ActMode>& modes, int max_steps) {
+                                   const std::vector<ActMode>& modes, int max_steps, const EncodedInstructions* text) {
   torch::NoGradGuard no_grad;
   const int B = int(episodes.size());
   const int F = model_->config().feature_dim;
@@ -37,8 +37,14 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
     obs[b] = envs[b]->reset(episodes[b]);
     eps.push_back(&episodes[b]);
   }
-  auto text = collateText(eps);
-  auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
+  EncodedInstructions enc;
+  if (text) {
+    if (text->summary.size(0) != B) throw std::logic_error("Actor::run: the encoded text is not the episodes'");
+    enc = {text->states.detach(), text->keys.detach(), text->mask, text->summary.detach()};
+  } else {
+    const auto tokens = collateText(eps);
+    enc = model_->encode(tokens.tokens, tokens.lengths, tokens.tasks);
+  }
   auto state = model_->initialState(enc);
   auto prev = model_->noAction(B);
   std::vector<bool> active(B, true);

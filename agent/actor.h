@@ -17,9 +17,12 @@ class Actor {
   Actor(const ModelConfig& config, std::uint64_t seed);
   // Copies the learner's parameters (in one process a memcpy; across processes a broadcast).
   void pull(RcmModel& learner_model);
-  // envs[b] runs episodes[b] with modes[b]; at most max_steps decisions each.
+  // envs[b] runs episodes[b] with modes[b]; at most max_steps decisions each. `text`: the
+  // episodes' instructions already encoded with this policy's parameters (Trainer::iterate
+  // shares the learner's encoding), or null to encode them here.
   std::vector<Trajectory> run(const std::vector<Environment*>& envs, const std::vector<Episode>& episodes,
-                              const std::vector<ActMode>& modes, int max_steps);
+                              const std::vector<ActMode>& modes, int max_steps,
+                              const EncodedInstructions* text = nullptr);
   RcmModel& model() { return model_; }
   std::string rngState() const;
   void setRngState(const std::string& state);

@@ -17,12 +17,19 @@ void Learner::setIteration(std::int64_t iteration) {
   for (auto& group : optimizer_->param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
 }
 
-torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* stats) {
-  return lossWith(batch, stats, [this](const ObservationBatch& ob) { return model_->viewInputs(ob); });
+torch::Tensor Learner::loss(const std::vector<Trajectory>& batch, LearnStats* stats, const EncodedInstructions* text) {
+  return lossWith(
+      batch, stats, [this](const ObservationBatch& ob) { return model_->viewInputs(ob); }, text);
 }
 
-torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats* stats,
-                                const ViewInputFn& view_inputs) {
+EncodedInstructions Learner::encode(const std::vector<const Episode*>& episodes) {
+  model_->train();
+  const auto text = collateText(episodes);
+  return model_->encode(text.tokens, text.lengths, text.tasks);
+}
+
+torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats* stats, const ViewInputFn& view_inputs,
+                                const EncodedInstructions* text) {
   model_->train();
   const int B = int(batch.size());
   const int F = model_->config().feature_dim;
@@ -32,8 +39,10 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
     T = std::max<int>(T, int(tr.steps.size()));
     eps.push_back(&tr.episode);
   }
-  auto text = collateText(eps);
-  auto enc = model_->encode(text.tokens, text.lengths, text.tasks);
+  const TextBatch text_batch = collateText(eps);
+  const EncodedInstructions enc =
+      text ? *text : model_->encode(text_batch.tokens, text_batch.lengths, text_batch.tasks);
+  if (enc.summary.size(0) != B) throw std::logic_error("Learner::loss: the encoded text is not the batch's");
 
   // Every step of every trajectory at once, row t * B + b; a finished episode's rows are
   // collated as "only stop allowed" and weigh nothing.
@@ -118,7 +127,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   }
   if (out.env_logits.defined()) {
     const auto logits = out.env_logits.flatten(0, 1);
-    const auto houses = text.houses.repeat({T});  // row t * B + b is episode b's house
+    const auto houses = text_batch.houses.repeat({T});  // row t * B + b is episode b's house
     auto ce = torch::nn::functional::cross_entropy(
         logits, houses, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone));
     const auto v = valid.flatten();
@@ -151,11 +160,11 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   return total;
 }
 
-LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
+LearnStats Learner::backward(const std::vector<Trajectory>& batch, const EncodedInstructions* text) {
   LearnStats stats;
   optimizer_->zero_grad();
   if (!model_->config().finetune_vision || !config_.checkpoint_vision) {
-    loss(batch, &stats).backward();
+    loss(batch, &stats, text).backward();
     return stats;
   }
   // Gradient checkpointing of the CNN: the policy sees the CNN's features as a leaf computed
@@ -167,17 +176,20 @@ LearnStats Learner::backward(const std::vector<Trajectory>& batch) {
   const int64_t chunk = std::max<int64_t>(1, int64_t(batch.size()));
   auto chunks = [chunk](const torch::Tensor& images) { return images.split(chunk, 0); };
   torch::Tensor images, leaf;
-  auto total = lossWith(batch, &stats, [&](const ObservationBatch& ob) {
-    {
-      torch::NoGradGuard no_grad;
-      std::vector<torch::Tensor> parts;
-      for (const auto& part : chunks(ob.images)) parts.push_back(model_->visionFeatures(part));
-      leaf = torch::cat(parts, 0);  // split gives at least one part, empty when there are no images
-    }
-    leaf.requires_grad_(true);
-    images = ob.images;
-    return model_->viewInputs(ob, leaf);
-  });
+  auto total = lossWith(
+      batch, &stats,
+      [&](const ObservationBatch& ob) {
+        {
+          torch::NoGradGuard no_grad;
+          std::vector<torch::Tensor> parts;
+          for (const auto& part : chunks(ob.images)) parts.push_back(model_->visionFeatures(part));
+          leaf = torch::cat(parts, 0);  // split gives at least one part, empty when there are no images
+        }
+        leaf.requires_grad_(true);
+        images = ob.images;
+        return model_->viewInputs(ob, leaf);
+      },
+      text);
   total.backward();
   if (!leaf.grad().defined() || leaf.numel() == 0) return stats;
   const auto parts = chunks(images);

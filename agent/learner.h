@@ -25,8 +25,13 @@ struct LearnStats {
 class Learner {
  public:
   Learner(RcmModel model, const LearnerConfig& config);
-  // Builds the loss graph without stepping (tests inspect gradients through it).
-  torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr);
+  // Builds the loss graph without stepping (tests inspect gradients through it). `text`: the
+  // batch's instructions as encode() gave them (with their graph), or null to encode them here.
+  torch::Tensor loss(const std::vector<Trajectory>& batch, LearnStats* stats = nullptr,
+                     const EncodedInstructions* text = nullptr);
+  // The episodes' instructions through the model in training mode, as loss() encodes a batch
+  // of trajectories of these episodes, in this order.
+  EncodedInstructions encode(const std::vector<const Episode*>& episodes);
   LearnStats learn(const std::vector<Trajectory>& batch);  // one Adam step
   // The learning rate of the steps from now on: config().learningRateAt(iteration).
   void setIteration(std::int64_t iteration);
@@ -34,7 +39,7 @@ class Learner {
   // checkpoint_vision the CNN part is recomputed a batch's worth of viewpoints at a time (see
   // learner.cpp), so memory holds that much of the CNN's activations instead of the whole
   // trajectory's; the gradients equal loss().backward()'s.
-  LearnStats backward(const std::vector<Trajectory>& batch);
+  LearnStats backward(const std::vector<Trajectory>& batch, const EncodedInstructions* text = nullptr);
   // learn() after backward(): clips the gradient norm and takes the Adam step.
   void step();
   RcmModel& model() { return model_; }
@@ -43,7 +48,8 @@ class Learner {
 
  private:
   using ViewInputFn = std::function<ViewInputs(const ObservationBatch&)>;
-  torch::Tensor lossWith(const std::vector<Trajectory>& batch, LearnStats* stats, const ViewInputFn& view_inputs);
+  torch::Tensor lossWith(const std::vector<Trajectory>& batch, LearnStats* stats, const ViewInputFn& view_inputs,
+                         const EncodedInstructions* text);
   RcmModel model_;
   LearnerConfig config_;
   std::unique_ptr<torch::optim::Adam> optimizer_;

@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 namespace emnav::agent {
 
@@ -220,12 +221,24 @@ IterationStats Trainer::iterate() {
   std::vector<LearnStats> ls(W);
   double actor_seconds = 0, learner_seconds = 0;  // this process's first worker's
   m.learner->setIteration(m.iteration);
+  // The actors act with exactly their learners' parameters (pulled after every step), so the
+  // learner's forward of the language encoder would recompute the actor's. Without dropout,
+  // the only difference between the two modes there, it runs once, with its graph, and the
+  // actor acts on its values.
+  const bool share_text = m.config.model.dropout == 0;
   runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
     const std::size_t w = local[std::size_t(i)];
     auto t0 = std::chrono::steady_clock::now();
-    trajectories[w] = m.workers[w].actor->run(envs[w], sh.episodes[w], sh.modes[w], m.config.max_steps);
+    std::optional<EncodedInstructions> text;
+    if (share_text) {
+      std::vector<const Episode*> eps;
+      for (const auto& e : sh.episodes[w]) eps.push_back(&e);
+      text = m.learnerOf(w).encode(eps);
+    }
+    trajectories[w] =
+        m.workers[w].actor->run(envs[w], sh.episodes[w], sh.modes[w], m.config.max_steps, text ? &*text : nullptr);
     auto t1 = std::chrono::steady_clock::now();
-    ls[w] = m.learnerOf(w).backward(trajectories[w]);
+    ls[w] = m.learnerOf(w).backward(trajectories[w], text ? &*text : nullptr);
     if (i == 0) {
       actor_seconds = std::chrono::duration<double>(t1 - t0).count();
       learner_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();

@@ -219,3 +219,29 @@ TEST(AgentTraining, TwoWorkersAreRepeatableResumableAndRollOutLikeOne) {
   EXPECT_GT(steps, int(eps.size()));
   fs::remove_all(dir);
 }
+
+// iterate() encodes each batch's instructions once, with the learner's graph, and the actor
+// acts on those values (no dropout: the actor's and the learner's encodings are then the same
+// function of the same parameters). The same run with the actor encoding for itself, act()
+// then learnOn(), ends with the same parameters and the same losses.
+TEST(AgentTraining, SharedEncodingTrainsAsTheActorEncodingItself) {
+  SyntheticWorldConfig wc;
+  wc.episodes_per_house = 20;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  ASSERT_EQ(cfg.model.dropout, 0.0);
+  Trainer shared(cfg, world->episodes(), factory(world)), separate(cfg, world->episodes(), factory(world));
+  for (int i = 0; i < 4; ++i) {
+    const IterationStats a = shared.iterate();
+    const IterationStats b = separate.learnOn(separate.act(), 0.0);
+    EXPECT_NEAR(a.loss, b.loss, 1e-5 * (1 + std::abs(b.loss))) << "iteration " << i;
+    EXPECT_EQ(a.steps, b.steps) << "iteration " << i;
+  }
+  EXPECT_LE(maxDifference(shared, separate), 1e-6);
+  // Not vacuous: another seed's run ends elsewhere.
+  auto other = cfg;
+  other.seed += 1;
+  Trainer elsewhere(other, world->episodes(), factory(world));
+  for (int i = 0; i < 4; ++i) elsewhere.iterate();
+  EXPECT_GT(maxDifference(shared, elsewhere), 1e-4);
+}
