@@ -90,7 +90,8 @@ class RcmModelImpl : public torch::nn::Module {
  private:
   // [..., F] -> [..., inputDim()]: the orientation values repeated (identity when 1).
   torch::Tensor repeatOrientation(const torch::Tensor& x) const;
-  // step() in three parts, shared with unroll(). Leading dimensions [B] or [T, B].
+  // step() in three parts; unroll() shares prepare() and readout(), and runs the recurrence
+  // through the trajectory encoder's replay. Leading dimensions [B] or [T, B].
   struct Views {
     torch::Tensor views, keys, candidates;  // inside the model: repeated orientation, dropout
   };

@@ -26,6 +26,7 @@ LstmState TrajectoryEncoderImpl::forward(const torch::Tensor& input, const LstmS
 
 TrajectoryEncoderImpl::Replay TrajectoryEncoderImpl::replay(int64_t steps, int64_t batch, const torch::Tensor& fixed) {
   Replay r;
+  r.cells_.reserve(kLayers);
   for (int l = 0; l < kLayers; ++l) {
     const auto& cell = *cells_[l];
     r.cells_.emplace_back(steps, batch, l == 0 ? fixed : torch::Tensor(), cell.weight_ih, cell.weight_hh, cell.bias_ih,
