@@ -62,40 +62,10 @@ torch::Tensor toPadded(const torch::Tensor& packed, const Packing& p, int64_t B,
   return out;
 }
 
-// A cell step's per-element part, in three pieces. activate: the activations in place, on any
-// [..., 4H] view.
-void activate(const torch::Tensor& gates) {
-  const int64_t H = gates.size(-1) / 4;
-  gates.narrow(-1, 0, 2 * H).sigmoid_();  // i, f
-  gates.narrow(-1, 2 * H, H).tanh_();     // g
-  gates.narrow(-1, 3 * H, H).sigmoid_();  // o
-}
-
-// c = f * c_prev + i * g over n contiguous rows (c_prev null: zero).
-void cellState(int64_t n, int64_t H, const float* gates, const float* c_prev, float* c) {
-  for (int64_t r = 0; r < n; ++r) {
-    const float *i = gates + r * 4 * H, *f = i + H, *g = i + 2 * H;
-    float* cr = c + r * H;
-    if (c_prev) {
-      const float* pr = c_prev + r * H;
-      for (int64_t j = 0; j < H; ++j) cr[j] = f[j] * pr[j] + i[j] * g[j];
-    } else {
-      for (int64_t j = 0; j < H; ++j) cr[j] = i[j] * g[j];
-    }
-  }
-}
-
-// h = o * tanh(c), from tc = tanh(c).
-void cellOutput(int64_t n, int64_t H, const float* gates, const float* tc, float* h) {
-  for (int64_t r = 0; r < n; ++r) {
-    const float* o = gates + r * 4 * H + 3 * H;
-    for (int64_t j = 0; j < H; ++j) h[r * H + j] = o[j] * tc[r * H + j];
-  }
-}
-
-// The sequence's tokens take tanh(x) as 2 sigmoid(2x) - 1, so that a token's activations are
-// one sigmoid over every gate of every direction and its tanh(c) another: 4 ATen calls a token
-// instead of 12, each a few microseconds at the encoder's sizes (against 1e-7 of rounding).
+// A step's per-element part takes tanh(x) as 2 sigmoid(2x) - 1, so that its activations are
+// one sigmoid over every gate (of every direction, in a sequence) and its tanh(c) another: 4
+// ATen calls a token instead of 12, each a few microseconds at the encoder's sizes (against
+// 1e-7 of rounding).
 // cellStateFromSigmoids: gates holds sigmoids, g's of the doubled pre-activation; writes g back
 // as tanh (the backward reads it), c = f * c_prev + i * g, and c2 = 2c for the next sigmoid.
 void cellStateFromSigmoids(int64_t n, int64_t H, float* gates, const float* c_prev, float* c, float* c2) {
@@ -151,10 +121,12 @@ struct CellOutput {
 CellOutput finishCell(const torch::Tensor& gates, const torch::Tensor& c_prev) {
   const int64_t B = gates.size(0), H = gates.size(1) / 4;
   CellOutput out{torch::empty({B, H}), torch::empty({B, H}), torch::empty({B, H})};
-  activate(gates);
-  cellState(B, H, gates.data_ptr<float>(), c_prev.data_ptr<float>(), out.c.data_ptr<float>());
-  at::tanh_out(out.tc, out.c);
-  cellOutput(B, H, gates.data_ptr<float>(), out.tc.data_ptr<float>(), out.h.data_ptr<float>());
+  gates.narrow(1, 2 * H, H).mul_(2);
+  gates.sigmoid_();
+  cellStateFromSigmoids(B, H, gates.data_ptr<float>(), c_prev.data_ptr<float>(), out.c.data_ptr<float>(),
+                        out.tc.data_ptr<float>());
+  out.tc.sigmoid_();
+  cellOutputFromSigmoids(B, H, gates.data_ptr<float>(), out.tc.data_ptr<float>(), out.h.data_ptr<float>());
   return out;
 }
 
