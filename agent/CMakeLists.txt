@@ -27,4 +27,6 @@ endif()
 target_precompile_headers(emnav_agent PRIVATE <torch/torch.h>)
 # Sources without torch skip it (loading the 570 MB header image costs more than they do).
 set_source_files_properties(synthetic_world.cpp vision_config.cpp vision_dataset.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# The optimiser's element loop vectorises only without errno (adam_kernel.h); torch-free.
+set_source_files_properties(adam_kernel.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -fno-math-errno)
 set_source_files_properties(run_dir.cpp training_pool.cpp best_checkpoints.cpp selected_checkpoint.cpp bootstrap.cpp experiment_plan.cpp experiment_results.cpp experiment_tables.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

@@ -9,7 +9,7 @@ namespace emnav::agent {
 
 Actor::Actor(const ModelConfig& config, std::uint64_t seed) : model_(config), rng_(seed) { model_->eval(); }
 
-void Actor::pull(RcmModel& learner_model) { copyParameters(learner_model, model_); }
+void Actor::pull(RcmModel& learner_model) { shareParameters(learner_model, model_); }
 
 std::string Actor::rngState() const {
   std::ostringstream os;

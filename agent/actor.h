@@ -1,6 +1,6 @@
-// The actor of the actor-learner split (DESIGN.md): owns a copy of the policy, runs a batch of
+// The actor of the actor-learner split (DESIGN.md): owns a model of the policy, runs a batch of
 // episodes in lock-step against Environments (teacher-forced, sampled or greedy) and emits
-// plain Trajectories. It never touches the learner's parameters except through pull().
+// plain Trajectories. It reads the learner's parameters, after pull(), and never writes them.
 #pragma once
 
 #include "agent/model.h"
@@ -15,7 +15,9 @@ namespace emnav::agent {
 class Actor {
  public:
   Actor(const ModelConfig& config, std::uint64_t seed);
-  // Copies the learner's parameters (in one process a memcpy; across processes a broadcast).
+  // Acts with the learner's parameters from now on: its model reads them in place
+  // (shareParameters), so the learner's later steps reach it too. Across processes the
+  // learner's parameters are a copy (Trainer::setParameters).
   void pull(RcmModel& learner_model);
   // envs[b] runs episodes[b] with modes[b]; at most max_steps decisions each. `text`: the
   // episodes' instructions already encoded with this policy's parameters (Trainer::iterate

@@ -1,7 +1,9 @@
 #include "agent/learner.h"
 
+#include "agent/adam_update.h"
 #include "agent/batch.h"
 #include "agent/vtrace.h"
+#include "agent/worker_threads.h"
 
 #include <algorithm>
 
@@ -198,9 +200,13 @@ LearnStats Learner::backward(const std::vector<Trajectory>& batch, const Encoded
   return stats;
 }
 
-void Learner::step() {
-  if (config_.max_grad_norm > 0) torch::nn::utils::clip_grad_norm_(model_->parameters(), config_.max_grad_norm);
-  optimizer_->step();
+void Learner::step(const std::vector<Learner*>& replicas, WorkerThreads* threads) {
+  std::vector<std::vector<torch::Tensor>> others;
+  for (Learner* r : replicas) others.push_back(r->model()->parameters());
+  AdamUpdate update(*optimizer_, others, config_.max_grad_norm, threads ? threads->size() : 1);
+  if (!threads) return update.run();
+  threads->run(update.parts(), [&](int p) { update.reduce(p); });
+  threads->run(update.parts(), [&](int p) { update.apply(p); });
 }
 
 LearnStats Learner::learn(const std::vector<Trajectory>& batch) {

@@ -12,6 +12,8 @@
 
 namespace emnav::agent {
 
+class WorkerThreads;
+
 struct LearnStats {
   double loss = 0, bc_loss = 0, sampled_bc_loss = 0, pg_loss = 0, value_loss = 0, env_loss = 0, entropy = 0;
   double env_accuracy = 0;  // how often the classifier names the house (chance = 1 / houses)
@@ -40,8 +42,10 @@ class Learner {
   // learner.cpp), so memory holds that much of the CNN's activations instead of the whole
   // trajectory's; the gradients equal loss().backward()'s.
   LearnStats backward(const std::vector<Trajectory>& batch, const EncodedInstructions* text = nullptr);
-  // learn() after backward(): clips the gradient norm and takes the Adam step.
-  void step();
+  // learn() after backward(): averages in the replicas' gradients (the other data-parallel
+  // workers' learners, of the same configuration), clips the gradient norm and takes the
+  // Adam step, fused (agent/adam_update.h); with `threads`, each pass split over all of them.
+  void step(const std::vector<Learner*>& replicas = {}, WorkerThreads* threads = nullptr);
   RcmModel& model() { return model_; }
   torch::optim::Adam& optimizer() { return *optimizer_; }
   const LearnerConfig& config() const { return config_; }

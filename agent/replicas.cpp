@@ -1,30 +1,18 @@
 #include "agent/replicas.h"
 
+#include <stdexcept>
+
 namespace emnav::agent {
 
-void copyParameters(RcmModel& from, RcmModel& to) {
+void shareParameters(RcmModel& from, RcmModel& to) {
   torch::NoGradGuard no_grad;
   auto src = from->named_parameters();
-  for (auto& p : to->named_parameters()) p.value().copy_(src[p.key()]);
-}
-
-void averageGradients(RcmModel& master, const std::vector<RcmModel*>& replicas) {
-  auto params = master->parameters();
-  for (RcmModel* r : replicas) {
-    auto other = (*r)->parameters();
-    for (std::size_t i = 0; i < params.size(); ++i) {
-      const auto& g = other[i].grad();
-      if (!g.defined()) continue;
-      auto& mg = params[i].mutable_grad();
-      if (mg.defined())
-        mg.add_(g);
-      else
-        mg = g.clone();
-    }
+  for (auto& p : to->named_parameters()) {
+    const torch::Tensor* s = src.find(p.key());
+    if (!s || s->sizes() != p.value().sizes())
+      throw std::logic_error("shareParameters: another model configuration (" + p.key() + ")");
+    if (p.value().data_ptr() != s->data_ptr()) p.value().set_data(s->detach());
   }
-  const double n = double(1 + replicas.size());
-  for (auto& p : params)
-    if (p.grad().defined()) p.mutable_grad().div_(n);
 }
 
 }  // namespace emnav::agent

@@ -1,5 +1,7 @@
 #include "agent/runtime.h"
 
+#include "agent/block_cache.h"
+
 #include <spdlog/spdlog.h>
 #include <torch/torch.h>
 
@@ -75,6 +77,8 @@ void tuneAllocator(AllocatorTuning t) {
   // would still be mapped and unmapped each time: 200,000 page faults an iteration. None are
   // mapped now; they come from the heap and stay there.
   mallopt(M_MMAP_MAX, 0);
+  // A thread's own arena still returns tens of MiB blocks to the kernel (agent/block_cache.h).
+  LargeBlockCache::install();
 }
 
 std::string glibcTunables() {

@@ -36,6 +36,7 @@ struct Trainer::Impl {
   std::vector<std::string> shared_rng;  // with a group: every worker's actor RNG, by shareState()
   std::unique_ptr<Learner> learner;
   std::vector<Worker> workers;
+  std::unique_ptr<WorkerThreads> threads;  // one per worker
   std::int64_t iteration = 0;
   int only_worker = -1;  // restrictToWorker(); -1: every worker
   // Sampler: epoch e visits the pool in the order shuffled by (seed, e); state = (e, cursor).
@@ -119,18 +120,13 @@ struct Trainer::Impl {
     return out;
   }
 
+  // The actors and replicas read the learner's parameters in place (shareParameters), so they
+  // act and learn with its latest step without a copy. Cheap: O(parameters), no data moves.
   void pullAll() {
     for (auto& wk : workers) {
       wk.actor->pull(learner->model());
-      if (wk.replica) copyParameters(learner->model(), wk.replica->model());
+      if (wk.replica) shareParameters(learner->model(), wk.replica->model());
     }
-    stale = false;
-  }
-  // learnOn() and setParameters() leave the copies stale instead of pulling: an asynchronous
-  // learner's own actors only act in evaluations, and a copy of the paper preset is 64 MB.
-  bool stale = false;
-  void syncActors() {
-    if (stale) pullAll();
   }
 
   static std::string rngKey(std::size_t w) { return w == 0 ? "actor_rng" : "actor_rng_" + std::to_string(w); }
@@ -203,6 +199,7 @@ Trainer::Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFacto
     m.workers[w].actor = std::make_unique<Actor>(config.model, actor_seed + w * 0x9E3779B97F4A7C15ull);
     if (w > 0) m.workers[w].replica = std::make_unique<Learner>(RcmModel(config.model), config.learner);
   }
+  m.threads = std::make_unique<WorkerThreads>(config.workers, std::max(1, config.threads));
   m.pullAll();
   m.shuffle();
 }
@@ -211,7 +208,7 @@ Trainer::~Trainer() = default;
 
 IterationStats Trainer::iterate() {
   auto& m = *impl_;
-  m.syncActors();
+  m.pullAll();
   const Impl::Shards sh = m.shards(m.nextBatch());
   const std::size_t W = m.workers.size();
   const std::vector<std::size_t> local = m.localWorkers();
@@ -226,7 +223,7 @@ IterationStats Trainer::iterate() {
   // the only difference between the two modes there, it runs once, with its graph, and the
   // actor acts on its values.
   const bool share_text = m.config.model.dropout == 0;
-  runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
+  m.threads->run(int(local.size()), [&](int i) {
     const std::size_t w = local[std::size_t(i)];
     auto t0 = std::chrono::steady_clock::now();
     std::optional<EncodedInstructions> text;
@@ -247,13 +244,13 @@ IterationStats Trainer::iterate() {
   auto t2 = std::chrono::steady_clock::now();
   if (m.group) {
     m.allreduceGradients();
-  } else if (W > 1) {
-    std::vector<RcmModel*> replicas;
-    for (std::size_t w = 1; w < W; ++w) replicas.push_back(&m.workers[w].replica->model());
-    averageGradients(m.learner->model(), replicas);
+    m.learner->step();
+  } else {
+    // The replicas' gradients are averaged in by the step, on every worker's thread.
+    std::vector<Learner*> replicas;
+    for (std::size_t w = 1; w < W; ++w) replicas.push_back(m.workers[w].replica.get());
+    m.learner->step(replicas, W > 1 ? m.threads.get() : nullptr);
   }
-  m.learner->step();
-  m.pullAll();
   learner_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
   ++m.iteration;
 
@@ -279,13 +276,13 @@ void Trainer::restrictToWorker(int w) {
 
 std::vector<Trajectory> Trainer::act() {
   auto& m = *impl_;
-  m.syncActors();
+  m.pullAll();
   const Impl::Shards sh = m.shards(m.nextBatch());
   const std::vector<std::size_t> local = m.localWorkers();
   std::vector<std::vector<Environment*>> envs(m.workers.size());
   for (const std::size_t w : local) envs[w] = m.environments(w, sh.episodes[w].size());
   std::vector<std::vector<Trajectory>> parts(m.workers.size());
-  runOnWorkers(int(local.size()), std::max(1, m.config.threads), [&](int i) {
+  m.threads->run(int(local.size()), [&](int i) {
     const std::size_t w = local[std::size_t(i)];
     parts[w] = m.workers[w].actor->run(envs[w], sh.episodes[w], sh.modes[w], m.config.max_steps);
   });
@@ -302,7 +299,6 @@ IterationStats Trainer::learnOn(const std::vector<Trajectory>& batch, double pol
   m.learner->setIteration(m.iteration);
   const LearnStats ls = m.learner->backward(batch);
   m.learner->step();
-  m.stale = true;
   ++m.iteration;
   std::vector<double> sums(Impl::kSums, 0.0);
   Impl::addStats(sums, ls, batch, 1.0);
@@ -338,14 +334,13 @@ void Trainer::setParameters(const ParameterMessage& msg, const std::string& sour
                               "' of another shape or name than the model's '" + named[i].key() + "'");
     p.copy_(torch::from_blob(const_cast<float*>(t.values.data()), p.sizes()));
   }
-  m.stale = true;
 }
 
 const std::vector<Episode>& Trainer::pool() const { return impl_->pool; }
 
 std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, ActMode mode) {
   auto& m = *impl_;
-  m.syncActors();
+  m.pullAll();
   // Chunks of up to kRolloutRows episodes, as many per worker: acting costs mostly per step, not
   // per row, so the fewer the chunks the faster (the training batch is no bound here).
   const std::size_t W = m.workers.size(), n = episodes.size();
@@ -355,7 +350,7 @@ std::vector<Trajectory> Trainer::rollout(const std::vector<Episode>& episodes, A
   for (std::size_t w = 0; w < W; ++w) envs[w] = m.environments(w, std::min(chunk, n));
   // Chunk c runs on worker c mod W, so a run's rollouts do not depend on thread timing.
   std::vector<std::vector<Trajectory>> parts(n_chunks);
-  runOnWorkers(int(std::min(W, n_chunks)), std::max(1, m.config.threads), [&](int w) {
+  m.threads->run(int(std::min(W, n_chunks)), [&](int w) {
     for (std::size_t c = std::size_t(w); c < n_chunks; c += W) {
       const std::size_t i = c * chunk;
       if (i >= n) break;

@@ -4,13 +4,48 @@
 // replica per core does.
 #pragma once
 
+#include <condition_variable>
+#include <cstdint>
+#include <exception>
 #include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
 
 namespace emnav::agent {
 
-// Each thread first sets LibTorch's intra-op threads to `torch_threads`: OpenMP's thread
-// count is per thread, and a fresh std::thread would otherwise default to every core.
-// Waits for all tasks; rethrows the first task's exception (by index) after every task ended.
-void runOnWorkers(int n, int torch_threads, const std::function<void(int)>& task);
+// The threads live as long as the object: a thread made afresh for every iteration starts
+// with none of its predecessor's thread-local state (its malloc cache, OpenBLAS's and
+// LibTorch's buffers), and refilling it cost the paper preset's second worker tens of
+// thousands of page faults an iteration.
+class WorkerThreads {
+ public:
+  // Starts `n` - 1 threads (task 0 runs on the caller), each of which first sets LibTorch's
+  // intra-op threads to `torch_threads`: OpenMP's thread count is per thread, and a fresh
+  // std::thread would otherwise default to every core.
+  WorkerThreads(int n, int torch_threads);
+  ~WorkerThreads();
+  WorkerThreads(const WorkerThreads&) = delete;
+  WorkerThreads& operator=(const WorkerThreads&) = delete;
+
+  int size() const { return int(threads_.size()) + 1; }
+
+  // Runs task(w) for w = 0..n-1 (n <= size()), waits for all of them, then rethrows the first
+  // task's exception (by index). Not reentrant: call it from one thread at a time.
+  void run(int n, const std::function<void(int)>& task);
+
+ private:
+  void loop(int w, int torch_threads);
+
+  std::vector<std::thread> threads_;
+  std::mutex mutex_;
+  std::condition_variable start_, done_;
+  const std::function<void(int)>* task_ = nullptr;
+  std::vector<std::exception_ptr> errors_;
+  std::uint64_t generation_ = 0;
+  int active_ = 0;   // tasks 1..active_-1 of this generation run on the threads
+  int pending_ = 0;  // of those, how many have not finished
+  bool stop_ = false;
+};
 
 }  // namespace emnav::agent

@@ -1,10 +1,11 @@
 // The learner's imitation terms: behaviour cloning on sampled trajectories scores the
 // demonstrated action at each state the policy reached, not the action it took. And the
-// data-parallel workers' gradient averaging: the gradient of the mean of the shard losses.
+// data-parallel workers' step: the gradient of the mean of the shard losses, clipped, stepped.
 #include "agent/actor.h"
 #include "agent/learner.h"
 #include "agent/replicas.h"
 #include "agent/synthetic_world.h"
+#include "agent/worker_threads.h"
 
 #include <gtest/gtest.h>
 
@@ -97,45 +98,71 @@ TEST(AgentLearner, VTraceEqualsMonteCarloOnPolicyAndCorrectsAStaleActor) {
   EXPECT_GT(std::abs(stale_vt.first - stale_mc.first), 1e-4);
 }
 
-TEST(AgentLearner, AveragedReplicaGradientsAreTheMeanShardLossGradient) {
+TEST(AgentLearner, ReplicasStepTheMeanShardLossGradient) {
   Fixture f;
   const auto teacher = f.run(ActMode::kTeacher), sampled = f.run(ActMode::kSample);
   // Two shards, each half teacher-forced and half sampled, as the trainer splits a batch.
   std::vector<Trajectory> a(teacher.begin(), teacher.begin() + 4), b(teacher.begin() + 4, teacher.end());
   a.insert(a.end(), sampled.begin(), sampled.begin() + 4);
   b.insert(b.end(), sampled.begin() + 4, sampled.end());
-  const LearnerConfig lc;  // every term: BC, REINFORCE, value, environment classifier
+  LearnerConfig lc;        // every term: BC, REINFORCE, value, environment classifier
+  lc.max_grad_norm = 0.5;  // small enough to clip: the norm is of the averaged gradient
   torch::manual_seed(21);
   Learner master(RcmModel(f.mc), lc);
-  auto replica_of = [&] {
-    torch::manual_seed(99);  // other initial values, overwritten: the copy must be complete
-    auto l = std::make_unique<Learner>(RcmModel(f.mc), lc);
-    copyParameters(master.model(), l->model());
-    return l;
+  auto other = [&] {
+    torch::manual_seed(99);  // other initial values, replaced: the sharing must be complete
+    return std::make_unique<Learner>(RcmModel(f.mc), lc);
   };
-  auto replica = replica_of(), reference = replica_of(), untouched = replica_of();
+  auto replica = other(), untouched = other(), reference = other();
+  shareParameters(master.model(), replica->model());
+  shareParameters(master.model(), untouched->model());
+  {
+    torch::NoGradGuard no_grad;  // the reference is a copy, stepped on its own
+    auto src = master.model()->named_parameters();
+    for (auto& p : reference->model()->named_parameters()) p.value().copy_(src[p.key()]);
+  }
+  std::vector<torch::Tensor> before;
+  for (const auto& p : master.model()->parameters()) before.push_back(p.detach().clone());
 
   master.backward(a);
   replica->backward(b);
   std::vector<torch::Tensor> shard_a;
   for (const auto& p : master.model()->parameters()) shard_a.push_back(p.grad().clone());
-  averageGradients(master.model(), {&replica->model()});
+  reference->optimizer().zero_grad();
   ((reference->loss(a) + reference->loss(b)) / 2).backward();
+  WorkerThreads threads(2, 1);
+  master.step({replica.get()}, &threads);
+  reference->step();
 
   const auto got = master.model()->parameters(), want = reference->model()->parameters();
-  double max_diff = 0, max_grad = 0, moved = 0;
+  const auto shared = replica->model()->parameters();
+  double max_diff = 0, max_grad = 0, moved = 0, stepped = 0, param_diff = 0;
   for (std::size_t i = 0; i < got.size(); ++i) {
     ASSERT_TRUE(want[i].grad().defined());
     max_diff = std::max(max_diff, (got[i].grad() - want[i].grad()).abs().max().item<double>());
     max_grad = std::max(max_grad, want[i].grad().abs().max().item<double>());
     moved = std::max(moved, (got[i].grad() - shard_a[i]).abs().max().item<double>());
+    stepped = std::max(stepped, (got[i] - before[i]).abs().max().item<double>());
+    param_diff = std::max(param_diff, (got[i] - want[i]).abs().max().item<double>());
+    EXPECT_EQ(shared[i].data_ptr(), got[i].data_ptr());  // the replica reads the stepped values
   }
+  double norm = 0;
+  for (const auto& p : want) norm += p.grad().pow(2).sum().item<double>();
+  EXPECT_NEAR(std::sqrt(norm), 0.5, 1e-4);  // clipped
   EXPECT_GT(max_grad, 1e-3);
   EXPECT_LE(max_diff, 1e-5 * max_grad);
-  EXPECT_GT(moved, 1e-4 * max_grad);  // the other shard did change the gradient
+  EXPECT_GT(moved, 1e-4 * max_grad);      // the other shard did change the gradient
+  EXPECT_GT(stepped, 1e-4);               // Adam moved the parameters (lr 1e-3)...
+  EXPECT_LE(param_diff, 1e-2 * stepped);  // ...as the single learner on the whole batch did
 
   // A replica that computed nothing counts as a zero gradient: the mean halves.
-  averageGradients(master.model(), {&untouched->model()});
+  master.backward(a);
+  for (std::size_t i = 0; i < got.size(); ++i) shard_a[i] = got[i].grad().clone();
+  master.step({untouched.get()});
+  double half = 0, unclipped = 0;
+  for (std::size_t i = 0; i < got.size(); ++i) unclipped += (shard_a[i] / 2).pow(2).sum().item<double>();
+  const double scale = std::min(1.0, 0.5 / (std::sqrt(unclipped) + 1e-6));
   for (std::size_t i = 0; i < got.size(); ++i)
-    EXPECT_LE((got[i].grad() * 2 - want[i].grad()).abs().max().item<double>(), 1e-5 * max_grad);
+    half = std::max(half, (got[i].grad() - shard_a[i] / 2 * scale).abs().max().item<double>());
+  EXPECT_LE(half, 1e-5 * max_grad);
 }
