@@ -14,10 +14,10 @@
 
 namespace emnav::agent {
 
-// The threads live as long as the object: a thread made afresh for every iteration starts
-// with none of its predecessor's thread-local state (its malloc cache, OpenBLAS's and
-// LibTorch's buffers), and refilling it cost the paper preset's second worker tens of
-// thousands of page faults an iteration.
+// The threads live as long as the object, instead of one made afresh every iteration. Unlike
+// render::ThreadPool, which hands items to whichever thread comes first (a late thread can
+// leave both items to the caller), task w always has a thread of its own: the replicas must
+// run on both cores at once.
 class WorkerThreads {
  public:
   // Starts `n` - 1 threads (task 0 runs on the caller), each of which first sets LibTorch's
