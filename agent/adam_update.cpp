@@ -49,7 +49,7 @@ AdamUpdate::AdamUpdate(torch::optim::Adam& adam, const std::vector<std::vector<t
       auto& state = static_cast<torch::optim::AdamParamState&>(*slot);
       state.step(state.step() + 1);
       const auto [beta1, beta2] = o.betas();
-      Tensor t;
+      Param t;
       t.param = floats(p, "a parameter");
       t.grad = floats(p.grad(), "a gradient");
       t.replica_grads = std::move(others);
@@ -59,7 +59,7 @@ AdamUpdate::AdamUpdate(torch::optim::Adam& adam, const std::vector<std::vector<t
       t.step_size = o.lr() / (1 - std::pow(beta1, double(state.step())));
       t.bias_correction2_sqrt = std::sqrt(1 - std::pow(beta2, double(state.step())));
       t.beta1 = beta1, t.beta2 = beta2, t.eps = o.eps(), t.weight_decay = o.weight_decay();
-      tensors_.push_back(std::move(t));
+      params_.push_back(std::move(t));
       numels.push_back(p.numel());
     }
   }
@@ -86,7 +86,7 @@ AdamUpdate::AdamUpdate(torch::optim::Adam& adam, const std::vector<std::vector<t
 void AdamUpdate::reduce(int part) {
   double sum = 0;
   for (const Slice& s : slices_[std::size_t(part)]) {
-    const Tensor& t = tensors_[s.t];
+    const Param& t = params_[s.t];
     float* g = t.grad;
     if (terms_ > 1) {
       // The mean over the learner and its replicas: the defined terms' sum, in their order,
@@ -116,7 +116,7 @@ void AdamUpdate::apply(int part) {
   const double coef = max_norm_ > 0 ? max_norm_ / (gradNorm() + 1e-6) : 1.0;
   const float c = coef < 1.0 ? float(coef) : 1.0f;
   for (const Slice& s : slices_[std::size_t(part)]) {
-    const Tensor& t = tensors_[s.t];
+    const Param& t = params_[s.t];
     float *p = t.param, *g = t.grad, *m = t.exp_avg, *v = t.exp_avg_sq;
     const float b1 = float(t.beta1), b2 = float(t.beta2), one_b1 = float(1 - t.beta1), one_b2 = float(1 - t.beta2);
     const float eps = float(t.eps), wd = float(t.weight_decay), bc2 = float(t.bias_correction2_sqrt);

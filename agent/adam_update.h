@@ -35,7 +35,7 @@ class AdamUpdate {
   double gradNorm() const;
 
  private:
-  struct Tensor {  // one parameter's pointers, all contiguous float of `numel`
+  struct Param {  // one parameter's pointers, all contiguous float of `numel`
     float* param;
     float* grad;
     std::vector<const float*> replica_grads;  // the defined ones
@@ -44,12 +44,12 @@ class AdamUpdate {
     float* exp_avg_sq;
     double step_size, bias_correction2_sqrt, beta1, beta2, eps, weight_decay;
   };
-  struct Slice {  // elements [begin, end) of tensor t
+  struct Slice {  // elements [begin, end) of params_[t]
     std::size_t t;
     std::int64_t begin, end;
   };
 
-  std::vector<Tensor> tensors_;
+  std::vector<Param> params_;
   std::vector<std::vector<Slice>> slices_;  // by part
   std::vector<double> part_sums_;
   int terms_;  // 1 + replicas
