@@ -28,6 +28,7 @@ class Actor {
   RcmModel& model() { return model_; }
   std::string rngState() const;
   void setRngState(const std::string& state);
+  void seed(std::uint64_t s) { rng_.seed(s); }
 
  private:
   RcmModel model_;

@@ -80,6 +80,7 @@ void LearnerChannel::publish(std::int64_t version, const std::string& message) {
   guarded(impl_->where + ": publish", [&] {
     auto& m = *impl_;
     m.store->set(key("params/" + std::to_string(version)), bytesOf(message));
+    if (m.published.empty()) m.store->set(key("params/first"), bytesOf(std::to_string(version)));
     m.store->set(key("params/latest"), bytesOf(std::to_string(version)));
     m.published.push_back(version);
     // Three kept: a lock-step actor may still need the one before the newest.
@@ -211,6 +212,21 @@ std::optional<std::string> ActorChannel::parameters(std::int64_t have, std::int6
         }
       }
       if (exact < 0 && have >= 0) return std::nullopt;
+      std::this_thread::sleep_for(kPoll);
+    }
+  });
+}
+
+std::int64_t ActorChannel::firstVersion() {
+  auto& m = *impl_;
+  return m.withStore([&](c10d::TCPStore& s) -> std::int64_t {
+    for (;;) {
+      m.beat(s);
+      if (s.check({key("done")})) {
+        finished_ = true;
+        return -1;
+      }
+      if (s.check({key("params/first")})) return std::stoll(stringOf(s.get(key("params/first"))));
       std::this_thread::sleep_for(kPoll);
     }
   });

@@ -6,6 +6,7 @@
 //   traj/<a>/<n>    actor a's n-th trajectory message; traj/<a>/count  messages it wrote
 //   traj/<a>/taken  messages the learner has read (the actor's back-pressure)
 //   params/<v>      the parameter message of version v (the last 3 kept); params/latest  v
+//   params/first    the version this learner process published first (its resumed iteration)
 //   alive/<a>       bumped by actor a about once a second; bye/<a> when it leaves
 //   done            the learner has finished
 // Bytes are training_messages.h's; this layer does not look inside them.
@@ -58,6 +59,8 @@ class ActorChannel {
   // (have < 0: waits for one; an older one comes from a learner that restarted). Waits; nullopt when there is nothing
   // newer (have >= 0) or the learner has finished (then finished() is true).
   std::optional<std::string> parameters(std::int64_t have, std::int64_t exact = -1);
+  // The version the learner published first (waits for it; -1 when the learner has finished).
+  std::int64_t firstVersion();
   // Appends to this actor's queue, first waiting while max_queue messages wait unread; false
   // (nothing sent) when the learner has finished.
   bool send(const std::string& message, int max_queue);

@@ -153,13 +153,20 @@ void runActor(const JobEnvironment& env, const AsyncOptions& options, Trainer& t
   for (std::uint64_t i = 0; i < pool.size(); ++i) index.emplace(pool[i].id, i);
   const std::uint64_t fingerprint = fingerprintOf(pool);
   const std::string source = "parameter message from the learner";
-  std::int64_t have = -1, first_version = -1, first_sequence = 0;
+  // The queue's message k is the sampler's batch first + k: a restarted actor (its queue
+  // already holds messages) goes on where the one it replaces stopped.
+  const std::int64_t first = channel.firstVersion();
+  if (channel.finished()) return channel.leave();
+  if (const std::int64_t n = first + channel.nextSequence(); n > 0) {
+    trainer.seekBatch(n);
+    spdlog::info("training job (actor {}): continuing at batch {}", env.rank, n);
+  }
+  std::int64_t have = -1;
   for (;;) {
     const auto t0 = Clock::now();
     std::optional<std::string> p;
-    if (options.lockstep && have >= 0)  // batch k acts with version first + k - 1
-      p = channel.parameters(have,
-                             first_version + std::max<std::int64_t>(0, channel.nextSequence() - first_sequence - 1));
+    if (options.lockstep)  // message k acts with version first + k - 1 (the first two with `first`)
+      p = channel.parameters(have, channel.firstVersion() + std::max<std::int64_t>(0, channel.nextSequence() - 1));
     else
       p = channel.parameters(have);
     if (channel.finished()) break;
@@ -167,7 +174,6 @@ void runActor(const JobEnvironment& env, const AsyncOptions& options, Trainer& t
       const ParameterMessage m = decodeParameters(*p, source);
       if (m.policy_version != have) trainer.setParameters(m, source);
       have = m.policy_version;
-      if (first_version < 0) first_version = have, first_sequence = channel.nextSequence();
     }
     const double wait = since(t0);
     const auto t1 = Clock::now();

@@ -40,7 +40,8 @@ struct Trainer::Impl {
   std::int64_t iteration = 0;
   int only_worker = -1;  // restrictToWorker(); -1: every worker
   // Sampler: epoch e visits the pool in the order shuffled by (seed, e); state = (e, cursor).
-  std::int64_t epoch = 0, cursor = 0;
+  // `batches`: how many it has drawn (an actor process's batch index, seekBatch()).
+  std::int64_t epoch = 0, cursor = 0, batches = 0;
   std::vector<std::size_t> order;
 
   void shuffle() {
@@ -60,7 +61,22 @@ struct Trainer::Impl {
       }
       batch.push_back(pool[order[cursor++]]);
     }
+    ++batches;
     return batch;
+  }
+
+  // The state nextBatch() leaves after n batches from the start: draw k (0-based) is epoch
+  // k / P's entry k % P, and an epoch's end is left for the next draw to turn.
+  void seekBatch(std::int64_t n) {
+    const std::int64_t draws = n * config.batch_size, P = std::int64_t(pool.size());
+    epoch = draws == 0 ? 0 : (draws - 1) / P;
+    cursor = draws == 0 ? 0 : (draws - 1) % P + 1;
+    batches = n;
+    shuffle();
+  }
+
+  std::uint64_t actorSeed(std::size_t w) const {
+    return (config.seed ^ 0xA5A5A5A5ull) + std::uint64_t(w) * 0x9E3779B97F4A7C15ull;
   }
 
   Learner& learnerOf(std::size_t w) { return w == 0 ? *learner : *workers[w].replica; }
@@ -194,9 +210,8 @@ Trainer::Trainer(const TrainConfig& config, std::vector<Episode> train, EnvFacto
   // one worker, then the other workers.
   m.learner = std::make_unique<Learner>(RcmModel(config.model), config.learner);
   m.workers.resize(std::size_t(config.workers));
-  const std::uint64_t actor_seed = config.seed ^ 0xA5A5A5A5ull;
   for (std::size_t w = 0; w < m.workers.size(); ++w) {
-    m.workers[w].actor = std::make_unique<Actor>(config.model, actor_seed + w * 0x9E3779B97F4A7C15ull);
+    m.workers[w].actor = std::make_unique<Actor>(config.model, m.actorSeed(w));
     if (w > 0) m.workers[w].replica = std::make_unique<Learner>(RcmModel(config.model), config.learner);
   }
   m.threads = std::make_unique<WorkerThreads>(config.workers, std::max(1, config.threads));
@@ -274,11 +289,20 @@ void Trainer::restrictToWorker(int w) {
   m.only_worker = w;
 }
 
+void Trainer::seekBatch(std::int64_t n) {
+  if (n < 0) throw std::logic_error("Trainer::seekBatch");
+  impl_->seekBatch(n);
+}
+
 std::vector<Trajectory> Trainer::act() {
   auto& m = *impl_;
   m.pullAll();
-  const Impl::Shards sh = m.shards(m.nextBatch());
   const std::vector<std::size_t> local = m.localWorkers();
+  // An actor process's batch n samples from its own seed: (the worker's seed, n).
+  if (m.only_worker >= 0)
+    for (const std::size_t w : local)
+      m.workers[w].actor->seed(m.actorSeed(w) ^ (std::uint64_t(m.batches + 1) * 0xD1B54A32D192ED03ull));
+  const Impl::Shards sh = m.shards(m.nextBatch());
   std::vector<std::vector<Environment*>> envs(m.workers.size());
   for (const std::size_t w : local) envs[w] = m.environments(w, sh.episodes[w].size());
   std::vector<std::vector<Trajectory>> parts(m.workers.size());

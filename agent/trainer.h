@@ -56,7 +56,12 @@ class Trainer {
   // trajectories of its local workers' shards without learning. A learner process steps on
   // trajectories that came from elsewhere: learnOn() is iterate()'s update on `batch`
   // (policy_lag is reported as given).
+  // After restrictToWorker(), act() seeds the worker's sampling from its seed and the batch's
+  // index, so that a batch is a function of that index and the parameters alone, and
+  // seekBatch(n) makes the next act() draw the sampler's batch n: a restarted actor process
+  // acts exactly as the one it replaces would have.
   void restrictToWorker(int w);
+  void seekBatch(std::int64_t n);
   std::vector<Trajectory> act();
   IterationStats learnOn(const std::vector<Trajectory>& batch, double policy_lag);
   // The learner's parameters (tensors by name, version = iteration()), and their inverse:

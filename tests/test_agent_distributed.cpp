@@ -3,7 +3,8 @@
 // train exactly as `--workers 2` in one process, and a resumed job equals an uninterrupted
 // one; a process that dies ends the job with an error instead of a hang; missing job variables
 // are a one-line error. Asynchronous mode (agent/async_training.h): lock-step runs have
-// exactly one update of staleness, weights below 1, and repeat exactly; 3 processes train the
+// exactly one update of staleness, weights below 1, and repeat exactly, also when an actor is
+// killed and started again; 3 processes train the
 // loss down; a killed actor leaves the learner training; a restarted learner resumes and the
 // actors reconnect; the launcher starts a dead actor again. Inputs: 3 generated houses, their tasks and untrained 8-d
 // features (the CLI).
@@ -353,22 +354,48 @@ TEST(Distributed, AsyncLockstepLearnsWithExactlyOneUpdateOfStalenessCorrected) {
   EXPECT_LT(lowest, 1.0 - 1e-4);
 }
 
+// An actor killed mid-run and started again (the same rank) continues its queue, its sampler
+// and its sampling where the dead one stopped: the lock-step job ends exactly as an
+// uninterrupted one.
+TEST(Distributed, AsyncLockstepWithARestartedActorEqualsAnUninterruptedRun) {
+  const fs::path straight = root() / "lockstep_straight", restarted = root() / "lockstep_restarted";
+  const std::string args =
+      inputs() + " --iterations 150 --eval-every 50 --checkpoint-every 50 --distributed async " + "--lockstep --out ";
+  std::string err;
+  ASSERT_EQ(run("launch --nprocs 3 -- train " + args + straight.string(), &err), 0) << err;
+  HandJob job("lockstep_restart", "train " + args + restarted.string(), 3);
+  ASSERT_TRUE(waitLines(restarted / "train.jsonl", 10, 120)) << job.errText(0);
+  job.kill(2);
+  const std::size_t at_kill = lines(restarted / "train.jsonl").size();
+  const fs::path err_again = root() / "lockstep_restart_2_again.err";
+  const pid_t again = spawn("train " + args + restarted.string(), jobVars(2, 3, job.port), err_again);
+  EXPECT_EQ(waitExit(job.pids[0], 240), 0) << job.errText(0);
+  EXPECT_EQ(waitExit(job.pids[1], 60), 0) << job.errText(1);
+  EXPECT_EQ(waitExit(again, 60), 0) << emnav::readFile(err_again);
+  EXPECT_LT(at_kill, 140u) << "the actor died too late to show anything";
+  const std::string again_text = emnav::readFile(err_again);
+  EXPECT_NE(again_text.find("continuing at batch "), std::string::npos) << again_text;
+  expectSameRun(straight, restarted);
+}
+
 TEST(Distributed, AsyncThreeProcessesTrainTheLossDown) {
   const fs::path out = root() / "async3";
   std::string err;
   ASSERT_EQ(run("launch --nprocs 3 -- train " + inputs() +
-                    " --iterations 80 --lr 0.005 --eval-every 0 --checkpoint-every 40 --distributed async --out " +
+                    " --iterations 160 --lr 0.005 --eval-every 0 --checkpoint-every 40 --distributed async --out " +
                     out.string(),
                 &err),
             0)
       << err;
   const auto ls = lines(out / "train.jsonl");
-  ASSERT_EQ(ls.size(), 80u);
+  ASSERT_EQ(ls.size(), 160u);
   // Behaviour cloning on the teacher-forced half: the first ten updates against the last ten
-  // (one process, --workers 2, goes from 1.27 to 1.08 in 60 updates at lr 0.003).
-  const double first = meanOf(ls, 0, 10, "bc_loss"), last = meanOf(ls, 70, 80, "bc_loss");
+  // (one process, --workers 2, goes from 1.27 to 1.08 in 60 updates at lr 0.003). Five runs
+  // gave ratios of 0.71-0.78. At 80 updates they gave 0.76-0.91: the margin was too thin when
+  // an actor started late and the learner trained on the other alone.
+  const double first = meanOf(ls, 0, 10, "bc_loss"), last = meanOf(ls, 150, 160, "bc_loss");
   EXPECT_LT(last, 0.9 * first) << "bc_loss " << first << " -> " << last;
-  EXPECT_EQ(ls.back()["iteration"], 80);
+  EXPECT_EQ(ls.back()["iteration"], 160);
 }
 
 TEST(Distributed, AsyncKilledActorLeavesTheLearnerTraining) {

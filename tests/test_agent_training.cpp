@@ -1,7 +1,7 @@
 // Training on the synthetic world: a resumed run ends with exactly the parameters of an
 // uninterrupted one; a short run drives the loss down and beats a random policy's success;
 // with two data-parallel workers, runs are repeatable and resumable, and rollouts match one
-// worker's.
+// worker's; an actor process that seeks batch n acts as one that drew the batches before.
 #include "agent/synthetic_world.h"
 #include "agent/trainer.h"
 #include "assets/core/error.h"
@@ -244,4 +244,53 @@ TEST(AgentTraining, SharedEncodingTrainsAsTheActorEncodingItself) {
   Trainer elsewhere(other, world->episodes(), factory(world));
   for (int i = 0; i < 4; ++i) elsewhere.iterate();
   EXPECT_GT(maxDifference(shared, elsewhere), 1e-4);
+}
+
+// An actor process (restrictToWorker) that starts at batch n (seekBatch) acts as one that drew
+// the n batches before: the same episodes, modes, sampled actions and behaviour
+// log-probabilities, past the end of an epoch. A restarted asynchronous actor relies on it.
+TEST(AgentTraining, ActorSeekingBatchNActsAsOneThatDrewTheBatchesBefore) {
+  SyntheticWorldConfig wc;
+  wc.episodes_per_house = 10;
+  auto world = SyntheticWorld::create(wc);
+  auto cfg = tinyConfig(*world);
+  cfg.workers = 2;
+  const std::size_t pool = world->episodes().size();
+  const int before = int(2 * pool / std::size_t(cfg.batch_size)) + 1;  // into the third epoch
+  Trainer straight(cfg, world->episodes(), factory(world)), seeking(cfg, world->episodes(), factory(world));
+  straight.restrictToWorker(1), seeking.restrictToWorker(1);
+  std::vector<Trajectory> first;
+  for (int i = 0; i < before; ++i) {
+    auto t = straight.act();
+    if (i == 0) first = std::move(t);
+  }
+  seeking.seekBatch(before);
+  for (int k = 0; k < 2; ++k) {
+    const auto a = straight.act(), b = seeking.act();
+    ASSERT_EQ(a.size(), std::size_t(cfg.batch_size / 2));
+    ASSERT_EQ(a.size(), b.size());
+    int sampled_steps = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      EXPECT_EQ(a[i].episode.id, b[i].episode.id) << "batch " << before + k << ", episode " << i;
+      EXPECT_EQ(a[i].mode, b[i].mode);
+      ASSERT_EQ(a[i].steps.size(), b[i].steps.size()) << i;
+      for (std::size_t t = 0; t < a[i].steps.size(); ++t) {
+        EXPECT_EQ(a[i].steps[t].action, b[i].steps[t].action);
+        EXPECT_EQ(a[i].steps[t].behaviour_logp, b[i].steps[t].behaviour_logp);
+        sampled_steps += a[i].mode == ActMode::kSample;
+      }
+    }
+    EXPECT_GT(sampled_steps, 4) << "nothing was sampled";
+  }
+  // Not vacuous: batch 0 holds other episodes, and a trainer that did not seek draws it.
+  Trainer fresh(cfg, world->episodes(), factory(world));
+  fresh.restrictToWorker(1);
+  const auto again = fresh.act();
+  std::vector<std::string> ids_first, ids_again, ids_late;
+  for (const auto& t : first) ids_first.push_back(t.episode.id);
+  for (const auto& t : again) ids_again.push_back(t.episode.id);
+  seeking.seekBatch(before);
+  for (const auto& t : seeking.act()) ids_late.push_back(t.episode.id);
+  EXPECT_EQ(ids_first, ids_again);
+  EXPECT_NE(ids_first, ids_late);
 }

@@ -8,7 +8,7 @@
 // launcher stops the others (SIGTERM, then SIGKILL after 10 s) and exits with its status. With
 // --max-restarts N (for `--distributed async`, whose learner trains on without an actor), a
 // failed process of rank >= 1 is started again instead, up to N times in all; it rejoins its
-// queue.
+// queue. After rank 0 has finished well, the others get 30 s to end before they are stopped.
 #include "assets/core/error.h"
 #include "tools/child_processes.h"
 #include "tools/commands.h"
@@ -23,6 +23,7 @@
 #include <cstring>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -39,6 +40,15 @@ struct LaunchOptions {
   int max_restarts = 0;
   std::vector<std::string> command;
 };
+
+// SIGTERM to each process, then SIGKILL to those still running after 10 s.
+void stopAll(const std::map<pid_t, int>& ranks) {
+  for (const auto& [p, r] : ranks) ::kill(p, SIGTERM);
+  std::thread([pids = ranks] {
+    std::this_thread::sleep_for(std::chrono::seconds(10));
+    for (const auto& [p, r] : pids) ::kill(p, SIGKILL);
+  }).detach();
+}
 
 void runLaunch(const LaunchOptions& o) {
   const int world = o.world_size > 0 ? o.world_size : o.nprocs;
@@ -60,16 +70,33 @@ void runLaunch(const LaunchOptions& o) {
   for (int i = 0; i < o.nprocs; ++i) startRank(o.rank_offset + i);
   int failed = 0, restarts = 0;
   bool rank0_ended = false;  // a restarted actor would wait for a learner that has finished
+  // After rank 0 has finished well, the others have kGrace to end: an actor started again just
+  // before it finished, and slow to start, would otherwise wait --job-timeout for it.
+  constexpr auto kGrace = std::chrono::seconds(30);
+  std::optional<std::chrono::steady_clock::time_point> rank0_done;
+  bool stopping = false;  // the rest were stopped after rank 0's end: their status is not a failure
   while (!ranks.empty()) {
     int st = 0;
-    const pid_t pid = ::waitpid(-1, &st, 0);
+    const pid_t pid = ::waitpid(-1, &st, rank0_done ? WNOHANG : 0);
     if (pid < 0) break;
+    if (pid == 0) {
+      if (!stopping && std::chrono::steady_clock::now() - *rank0_done > kGrace) {
+        stopping = true;
+        std::fprintf(stderr,
+                     "emnav launch: rank 0 has finished; stopping the %zu process(es) still running after %lld s\n",
+                     ranks.size(), static_cast<long long>(kGrace.count()));
+        stopAll(ranks);
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      continue;
+    }
     const auto it = ranks.find(pid);
     if (it == ranks.end()) continue;
     const int rank = it->second, code = exitStatusOf(st);
     ranks.erase(it);
     rank0_ended = rank0_ended || rank == 0;
-    if (code == 0 || failed) continue;
+    if (rank == 0 && code == 0) rank0_done = std::chrono::steady_clock::now();
+    if (code == 0 || failed || stopping) continue;
     if (rank != 0 && restarts < o.max_restarts && !rank0_ended) {
       ++restarts;
       std::fprintf(stderr, "emnav launch: rank %d exited with status %d; starting it again (restart %d of %d)\n", rank,
@@ -80,12 +107,7 @@ void runLaunch(const LaunchOptions& o) {
     failed = code;
     std::fprintf(stderr, "emnav launch: rank %d exited with status %d; stopping the other %zu process(es)\n", rank,
                  code, ranks.size());
-    for (const auto& [p, r] : ranks) ::kill(p, SIGTERM);
-    // Those still running after 10 s are killed.
-    std::thread([pids = ranks] {
-      std::this_thread::sleep_for(std::chrono::seconds(10));
-      for (const auto& [p, r] : pids) ::kill(p, SIGKILL);
-    }).detach();
+    stopAll(ranks);
   }
   if (failed) std::exit(failed);
 }
