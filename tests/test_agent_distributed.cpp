@@ -467,6 +467,22 @@ TEST(Distributed, LauncherStartsADeadActorAgain) {
   EXPECT_EQ(lines(out / "train.jsonl").size(), 80u);
 }
 
+// Launching a finished job again: its learner resumes, has nothing to do and ends at once,
+// perhaps before an actor has connected, which would then wait --job-timeout (an hour) for it.
+// The launcher stops what still runs 30 s after rank 0 has finished well.
+TEST(Distributed, LaunchingAFinishedAsyncJobAgainEnds) {
+  const fs::path out = root() / "async_finished";
+  const std::string cmd = "launch --nprocs 3 -- train " + inputs() +
+                          " --iterations 4 --eval-every 0 --checkpoint-every 2 --distributed async --out " +
+                          out.string();
+  std::string err;
+  ASSERT_EQ(run(cmd, &err), 0) << err;
+  const fs::path err_file = root() / "async_finished.err";
+  const pid_t again = spawn(cmd + " --resume", {}, err_file);
+  EXPECT_EQ(waitExit(again, 90), 0) << emnav::readFile(err_file);
+  EXPECT_EQ(lines(out / "train.jsonl").size(), 4u);
+}
+
 TEST(Distributed, AsyncNeedsAnActor) {
   std::string err;
   EXPECT_EQ(run("launch --nprocs 1 -- train " + inputs() + " --iterations 1 --distributed async --out " +
