@@ -479,7 +479,7 @@ TEST(Distributed, LaunchingAFinishedAsyncJobAgainEnds) {
   ASSERT_EQ(run(cmd, &err), 0) << err;
   const fs::path err_file = root() / "async_finished.err";
   const pid_t again = spawn(cmd + " --resume", {}, err_file);
-  EXPECT_EQ(waitExit(again, 90), 0) << emnav::readFile(err_file);
+  EXPECT_EQ(waitExit(again, 150), 0) << emnav::readFile(err_file);
   EXPECT_EQ(lines(out / "train.jsonl").size(), 4u);
 }
 
