@@ -495,6 +495,27 @@ TEST(Distributed, AsyncNeedsAnActor) {
   EXPECT_NE(err.find("--lockstep: only with --distributed"), std::string::npos) << err;
 }
 
+// --total-threads T: worker count N runs T / N threads a worker, in one invocation, so that its
+// ratio compares the same total threads (issue #20's 2 x 1 against 1 x 2).
+TEST(Distributed, BenchTrainSplitsTheTotalThreadsOverTheWorkers) {
+  const fs::path out = root() / "bench_total";
+  fs::create_directories(root());
+  std::string err;
+  ASSERT_EQ(
+      run("bench train --presets small --batch 4 --iterations 1 --workers 1,2 --total-threads 2 --out " + out.string(),
+          &err),
+      0)
+      << err;
+  const auto j = nlohmann::json::parse(emnav::readFile(out / "bench_train.json"));
+  ASSERT_EQ(j["results"].size(), 2u);
+  EXPECT_EQ(j["results"][0]["workers"], 1);
+  EXPECT_EQ(j["results"][0]["threads"], 2);
+  EXPECT_EQ(j["results"][1]["workers"], 2);
+  EXPECT_EQ(j["results"][1]["threads"], 1);
+  EXPECT_NE(run("bench train --presets small --batch 4 --iterations 1 --workers 1,2 --total-threads 3", &err), 0);
+  EXPECT_NE(err.find("--total-threads: 3 is not a positive multiple of the worker count 2"), std::string::npos) << err;
+}
+
 TEST(Distributed, BenchTrainMeasuresTheAsynchronousJobPerProcessCount) {
   const fs::path out = root() / "bench";
   fs::create_directories(root());

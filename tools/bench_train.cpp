@@ -26,6 +26,7 @@ struct BenchTrainConfig {
   int batch = 32;
   int iterations = 5;
   int threads = 2;
+  int total_threads = 0;  // > 0: each worker count N runs total_threads / N threads a worker
   std::string workers = "1";
   std::string processes;  // "": no asynchronous job
   int publish_every = 1;
@@ -43,6 +44,11 @@ void visitFields(V& v, BenchTrainConfig& c) {
   v("batch", c.batch, Flag("--batch", "episodes per iteration"));
   v("iterations", c.iterations, Flag("--iterations", "timed iterations (after one warm-up)"));
   v("threads", c.threads, Flag("--threads", "torch threads per worker"));
+  v("total_threads", c.total_threads,
+    Flag("--total-threads",
+         "T: each worker count N runs T / N threads a worker instead of --threads, so that the ratio compares "
+         "the same total threads (e.g. --workers 1,2 --total-threads 2)")
+        .noDefault());
   v("workers", c.workers,
     Flag("--workers",
          "data-parallel worker counts, comma separated, each timed in turn (e.g. 1,2: the ratio is "
@@ -68,7 +74,7 @@ agent::TrainBenchOptions optionsOf(const BenchTrainConfig& cfg, const std::strin
   o.preset = preset;
   o.batch = cfg.batch;
   o.iterations = cfg.iterations;
-  o.threads = cfg.threads;
+  o.threads = cfg.total_threads > 0 ? cfg.total_threads / workers : cfg.threads;
   o.workers = workers;
   o.seed = std::uint64_t(cfg.seed);
   return o;
@@ -160,10 +166,17 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
   const std::vector<std::string> presets = splitCommas(cfg.presets);
   nlohmann::json results = nlohmann::json::array();
   const std::vector<int> workers = parseIntList("--workers", cfg.workers);
-  for (int w : workers)
+  for (int w : workers) {
     if (w > cfg.batch) throw Error("--workers", "a worker count exceeds the batch size " + std::to_string(cfg.batch));
-  std::printf("allocator %s, GLIBC_TUNABLES='%s', %d threads per worker, batch %d, %d timed iterations\n",
-              cfg.allocator.c_str(), agent::glibcTunables().c_str(), cfg.threads, cfg.batch, cfg.iterations);
+    if (cfg.total_threads < 0 || (cfg.total_threads > 0 && cfg.total_threads % w != 0))
+      throw Error("--total-threads", std::to_string(cfg.total_threads) +
+                                         " is not a positive multiple of the worker count " + std::to_string(w));
+  }
+  const std::string threads = cfg.total_threads > 0
+                                  ? std::to_string(cfg.total_threads) + " threads in all (T / workers each)"
+                                  : std::to_string(cfg.threads) + " threads per worker";
+  std::printf("allocator %s, GLIBC_TUNABLES='%s', %s, batch %d, %d timed iterations\n", cfg.allocator.c_str(),
+              agent::glibcTunables().c_str(), threads.c_str(), cfg.batch, cfg.iterations);
   std::printf("%-6s %7s %10s %8s %8s %9s %9s %7s  %-44s %9s %8s %9s %9s %13s\n", "preset", "workers", "params",
               "ms/iter", "ep/s", "actor ms", "learn ms", "steps", "largest layer (one GEMM)", "gemm ms", "GFLOP/s",
               "ideal ms", "of ideal", "decoder ideal");
@@ -180,7 +193,9 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
                   r.learner_ms, r.steps_per_episode, shape.str().c_str(), r.gemm_ms, r.gemm_gflops, r.ideal_ms,
                   100 * r.ideal_ms / r.ms_per_iteration, r.decoder_ideal_ms,
                   100 * r.decoder_ideal_ms / r.ms_per_iteration);
-      if (first_ms > 0) std::printf("  speed-up %.2fx over %d worker(s)", first_ms / r.ms_per_iteration, workers[0]);
+      if (first_ms > 0)
+        std::printf("  speed-up %.2fx over %d worker(s) x %d thread(s)", first_ms / r.ms_per_iteration, workers[0],
+                    optionsOf(cfg, p, workers[0]).threads);
       std::printf("\n");
       if (first_ms == 0) first_ms = r.ms_per_iteration;
       results.push_back(r.toJson());
