@@ -40,8 +40,7 @@ struct Trainer::Impl {
   std::int64_t iteration = 0;
   int only_worker = -1;  // restrictToWorker(); -1: every worker
   // Sampler: epoch e visits the pool in the order shuffled by (seed, e); state = (e, cursor).
-  // `batches`: how many it has drawn (an actor process's batch index, seekBatch()).
-  std::int64_t epoch = 0, cursor = 0, batches = 0;
+  std::int64_t epoch = 0, cursor = 0;
   std::vector<std::size_t> order;
 
   void shuffle() {
@@ -61,9 +60,11 @@ struct Trainer::Impl {
       }
       batch.push_back(pool[order[cursor++]]);
     }
-    ++batches;
     return batch;
   }
+
+  // The batches drawn so far (an actor process's batch index): e * P + cursor entries.
+  std::int64_t batchesDrawn() const { return (epoch * std::int64_t(pool.size()) + cursor) / config.batch_size; }
 
   // The state nextBatch() leaves after n batches from the start: draw k (0-based) is epoch
   // k / P's entry k % P, and an epoch's end is left for the next draw to turn.
@@ -71,7 +72,6 @@ struct Trainer::Impl {
     const std::int64_t draws = n * config.batch_size, P = std::int64_t(pool.size());
     epoch = draws == 0 ? 0 : (draws - 1) / P;
     cursor = draws == 0 ? 0 : (draws - 1) % P + 1;
-    batches = n;
     shuffle();
   }
 
@@ -301,7 +301,7 @@ std::vector<Trajectory> Trainer::act() {
   // An actor process's batch n samples from its own seed: (the worker's seed, n).
   if (m.only_worker >= 0)
     for (const std::size_t w : local)
-      m.workers[w].actor->seed(m.actorSeed(w) ^ (std::uint64_t(m.batches + 1) * 0xD1B54A32D192ED03ull));
+      m.workers[w].actor->seed(m.actorSeed(w) ^ (std::uint64_t(m.batchesDrawn() + 1) * 0xD1B54A32D192ED03ull));
   const Impl::Shards sh = m.shards(m.nextBatch());
   std::vector<std::vector<Environment*>> envs(m.workers.size());
   for (const std::size_t w : local) envs[w] = m.environments(w, sh.episodes[w].size());
