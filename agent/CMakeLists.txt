@@ -1,32 +1,57 @@
-# Two libraries. emnav_agent_formats: the agent's parts without LibTorch (its file formats:
-# feature and view-image files, RUN/config.json, the vocabulary, the checkpoint container's
-# check; a job's environment variables; the actor-learner's messages and their replay), built
-# even without the agent, so that the fuzz build (tools/fuzz.sh) reads them. emnav_agent: the rest, every .cpp of this folder not listed here.
-set(_formats config.cpp vocabulary.cpp task_episodes.cpp run_spec.cpp tensor_file.cpp feature_file.cpp view_images.cpp
-    training_messages.cpp trajectory_replay.cpp
-    checkpoint_file.cpp job_environment.cpp)
-add_library(emnav_agent_formats STATIC ${_formats})
-target_include_directories(emnav_agent_formats PUBLIC ${PROJECT_SOURCE_DIR})
-find_package(ZLIB REQUIRED)  # the checkpoints' seal (checkpoint_file.h)
-target_link_libraries(emnav_agent_formats PUBLIC emnav_sim_tasks emnav_assets PRIVATE ZLIB::ZLIB)
+# agent/ by concern, each its own library with only the dependencies it needs (the layering is
+# also checked by tools/check-tree.sh):
+#   formats      plain structs and file formats, no LibTorch: configs, the run spec, feature and
+#                view-image files, the checkpoint container's check, the vocabulary, episodes,
+#                a job's environment, the actor-learner's messages and their replay. Built even
+#                without the agent, so that the fuzz build (tools/fuzz.sh) reads them.
+#   experiment   `emnav experiment`'s plan, result tables and bootstrap, no LibTorch
+#   model        the LibTorch model and its fused kernels
+#   train        the actor-learner training loop, its environments and checkpoints
+#   vision       the view CNN's dataset, pre-training and features
+#   distributed  the asynchronous actor-learner over processes
+#   run          a training run on disk: train, evaluate, decode, the demo's policy
+# emnav_agent is all of them, for tools/ and tests/.
+function(emnav_agent_library sub)
+  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/*.cpp)
+  add_library(emnav_agent_${sub} STATIC ${_src})
+  target_include_directories(emnav_agent_${sub} PUBLIC ${PROJECT_SOURCE_DIR})
+endfunction()
+
+emnav_agent_library(formats)
+find_package(ZLIB REQUIRED)  # the checkpoints' seal (formats/checkpoint_file.h)
+target_link_libraries(emnav_agent_formats PUBLIC emnav_sim_tasks emnav_assets emnav_core PRIVATE ZLIB::ZLIB)
+emnav_agent_library(experiment)
+target_link_libraries(emnav_agent_experiment PUBLIC emnav_core)
 if(NOT EMNAV_WITH_AGENT)
   return()
 endif()
 
-file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-list(TRANSFORM _formats PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
-list(REMOVE_ITEM _src ${_formats})
-add_library(emnav_agent STATIC ${_src})
-target_include_directories(emnav_agent PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(emnav_agent PUBLIC emnav_agent_formats emnav_render ${TORCH_LIBRARIES} PRIVATE ${CMAKE_DL_LIBS})
-if(TARGET emnav_sim)
-  target_link_libraries(emnav_agent PUBLIC emnav_sim)
-endif()
-# Every torch translation unit costs ~15 s and ~1 GB to compile; one precompiled header
-# shared by the library's sources cuts that to a few seconds each.
-target_precompile_headers(emnav_agent PRIVATE <torch/torch.h>)
-# Sources without torch skip it (loading the 570 MB header image costs more than they do).
-set_source_files_properties(synthetic_world.cpp vision_config.cpp vision_dataset.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
-# The optimiser's element loop vectorises only without errno (adam_kernel.h); torch-free.
-set_source_files_properties(adam_kernel.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -fno-math-errno)
-set_source_files_properties(run_dir.cpp training_pool.cpp best_checkpoints.cpp selected_checkpoint.cpp bootstrap.cpp experiment_plan.cpp experiment_results.cpp experiment_tables.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+emnav_agent_library(model)
+target_link_libraries(emnav_agent_model PUBLIC emnav_agent_formats ${TORCH_LIBRARIES})
+# Every torch translation unit costs ~15 s and ~1 GB to compile; one precompiled header,
+# built once here and reused by the other torch libraries, cuts that to a few seconds each.
+target_precompile_headers(emnav_agent_model PRIVATE <torch/torch.h>)
+
+emnav_agent_library(train)
+target_link_libraries(emnav_agent_train PUBLIC emnav_agent_model emnav_sim_nav emnav_sim_tasks PRIVATE ${CMAKE_DL_LIBS})
+emnav_agent_library(vision)
+target_link_libraries(emnav_agent_vision PUBLIC emnav_agent_model emnav_sim_episodes emnav_render emnav_assets)
+emnav_agent_library(distributed)
+target_link_libraries(emnav_agent_distributed PUBLIC emnav_agent_train)
+emnav_agent_library(run)
+target_link_libraries(emnav_agent_run PUBLIC emnav_agent_distributed emnav_agent_vision emnav_agent_train
+                      emnav_sim_eval emnav_sim_episodes emnav_sim_rollout)
+foreach(sub train vision distributed run)
+  target_precompile_headers(emnav_agent_${sub} REUSE_FROM emnav_agent_model)
+endforeach()
+
+# Sources without torch skip the header (loading the 570 MB header image costs more than they do).
+set_source_files_properties(
+  train/synthetic_world.cpp train/training_pool.cpp vision/vision_dataset.cpp
+  run/run_dir.cpp run/best_checkpoints.cpp run/selected_checkpoint.cpp
+  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+# The optimiser's element loop vectorises only without errno (train/adam_kernel.h); torch-free.
+set_source_files_properties(train/adam_kernel.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON COMPILE_OPTIONS -fno-math-errno)
+
+add_library(emnav_agent INTERFACE)
+target_link_libraries(emnav_agent INTERFACE emnav_agent_run emnav_agent_experiment)

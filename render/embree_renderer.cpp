@@ -341,13 +341,6 @@ std::unique_ptr<Renderer> makeEmbreeRenderer(assets::ScenePtr scene, int threads
   return std::make_unique<EmbreeRenderer>(std::move(scene), threads);
 }
 
-Vec3 equirectDirection(int width, int height, float px, float py) {
-  const float heading = (px / float(width) - 0.5f) * 2.0f * float(M_PI);
-  const float elevation = (0.5f - py / float(height)) * float(M_PI);
-  const float ce = std::cos(elevation);
-  return Vec3(std::sin(heading) * ce, std::cos(heading) * ce, std::sin(elevation));
-}
-
 struct RawTraceBench::Impl {
   const EmbreeRenderer* renderer = nullptr;
   Intrinsics k;

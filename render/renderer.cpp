@@ -1,9 +1,6 @@
 #include "render/renderer.h"
 
 #include "assets/core/error.h"
-#include "render/embree_renderer.h"
-#include "render/osmesa_renderer.h"
-#include "render/ray_tracer.h"
 
 namespace emnav::render {
 
@@ -25,17 +22,6 @@ void resolveSemantics(const assets::Scene& scene, Frame& f) {
     f.category.data[i] = scene.categoryOfTriangle(std::size_t(t));
     f.region.data[i] = scene.triangle_region[std::size_t(t)];
   }
-}
-
-std::unique_ptr<Renderer> makeRenderer(assets::ScenePtr scene, const RendererConfig& cfg) {
-  if (cfg.backend == "embree") return makeEmbreeRenderer(std::move(scene), cfg.threads);
-  if (cfg.backend == "osmesa") return makeOsmesaRenderer(std::move(scene), cfg.threads);
-  throw Error("--renderer " + cfg.backend, "unknown rendering backend (expected embree or osmesa)");
-}
-
-const RayTracer& requireRayTracer(const Renderer& r, const char* what) {
-  if (const RayTracer* t = r.rayTracer()) return *t;
-  throw Error(what, "needs a ray-tracing backend (embree), this renderer is '" + r.name() + "'");
 }
 
 }  // namespace emnav::render

@@ -1,6 +1,6 @@
 #include "scenes/furniture_geometry.h"
 
-#include "scenes/furniture_kinds.h"
+#include "scenes/furniture_parts.h"
 
 #include <algorithm>
 #include <cmath>
@@ -26,79 +26,6 @@ const Paint kGlass = fixedPaint("silver", 0.76f, 0.83f, 0.88f);
 const Paint kSoil = fixedPaint("brown", 0.25f, 0.17f, 0.10f);
 const Paint kWater = fixedPaint("white", 0.80f, 0.86f, 0.90f);
 }  // namespace
-
-// Emits an item's parts, turned by its quarter turns into the world, as one object, and
-// keeps the visible area per paint for the item's dominant colour.
-class Parts {
- public:
-  Parts(const Item& it, assets::SceneBuilder& b, int object, MaterialCache& mc)
-      : it_(it), b_(b), obj_(object), mc_(mc), c_(it.footprint.center()) {}
-
-  Vec3 world(float x, float y, float z) const {
-    float wx = x, wy = y;
-    switch (it_.quarter & 3) {
-      case 1: wx = -y, wy = x; break;
-      case 2: wx = -x, wy = -y; break;
-      case 3: wx = y, wy = -x; break;
-      default: break;
-    }
-    return {c_.x() + wx, c_.y() + wy, it_.z0 + z};
-  }
-
-  void box(float x0, float y0, float z0, float x1, float y1, float z1, const Paint& p) {
-    if (x1 <= x0 || y1 <= y0 || z1 <= z0) return;
-    const Vec3 a = world(x0, y0, z0), c = world(x1, y1, z1);
-    b_.box(a.cwiseMin(c), a.cwiseMax(c), mc_.get(p), obj_);
-    // Visible surface: top, front and sides (the back faces a wall, the bottom the floor).
-    const float dx = x1 - x0, dy = y1 - y0, dz = z1 - z0;
-    area_[p.name] += dx * dy + dx * dz + 2.0f * dy * dz;
-  }
-  // Vertical cylinder (cone when r_top differs) standing at local (x, y, z).
-  void cyl(float x, float y, float z, float r, float h, const Paint& p, int seg = 16, float r_top = -1.0f) {
-    if (r_top < 0) r_top = r;
-    b_.cylinder(world(x, y, z), r, h, mc_.get(p), obj_, seg, r_top);
-    area_[p.name] += float(M_PI) * (r + r_top) * h + float(M_PI) * r_top * r_top;
-  }
-  // Cylinder lying along local y (its axis points out of the front), from y0 to y1.
-  void cylFront(float x, float z, float y0, float y1, float r, const Paint& p, int seg = 20) {
-    const int m = mc_.get(p);
-    const Vec3 p0 = world(x, y0, z), p1 = world(x, y1, z);
-    const Vec3 axis = (p1 - p0).normalized();
-    const Vec3 u = Vec3(0, 0, 1), v = axis.cross(u);
-    for (int i = 0; i < seg; ++i) {
-      const float a0 = 2.0f * float(M_PI) * i / seg, a1 = 2.0f * float(M_PI) * (i + 1) / seg;
-      const Vec3 d0 = (u * std::cos(a0) + v * std::sin(a0)) * r, d1 = (u * std::cos(a1) + v * std::sin(a1)) * r;
-      tri(p0 + d0, p0 + d1, p1 + d1, d0 + d1, m);
-      tri(p0 + d0, p1 + d1, p1 + d0, d0 + d1, m);
-      tri(p1, p1 + d0, p1 + d1, axis, m);
-      tri(p0, p0 + d1, p0 + d0, -axis, m);
-    }
-    area_[p.name] += 2.0f * float(M_PI) * r * (y1 - y0) * 0.5f + float(M_PI) * r * r;
-  }
-
-  std::string dominant() const {
-    std::string best;
-    float ba = -1;
-    for (const auto& [name, a] : area_)
-      if (a > ba) ba = a, best = name;
-    return best;
-  }
-
- private:
-  // A triangle wound so that its normal points along `out`.
-  void tri(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& out, int m) {
-    if ((b - a).cross(c - a).dot(out) >= 0)
-      b_.triangle(a, b, c, m, obj_);
-    else
-      b_.triangle(a, c, b, m, obj_);
-  }
-  const Item& it_;
-  assets::SceneBuilder& b_;
-  int obj_;
-  MaterialCache& mc_;
-  Vec2 c_;
-  std::map<std::string, float> area_;
-};
 
 namespace {
 
@@ -676,19 +603,6 @@ void buildBench(const Item& it, Parts& p) {
     for (int sx : {-1, 1})
       p.box(sx * (hw - 0.06f) - 0.025f, -hd + 0.03f, 0, sx * (hw - 0.06f) + 0.025f, hd - 0.03f, h - 0.05f, M);
   }
-}
-
-std::string buildItem(const Item& item, assets::SceneBuilder& b, int object, MaterialCache& materials) {
-  const FurnitureKind& kind = furnitureKind(item.category);
-  // Handles, knobs and doors stick out of the front by up to 4 cm: build the body that much
-  // shallower, back still at the wall, so that the whole piece stays inside its footprint.
-  Item g = item;
-  const float m = kind.fronted ? std::min(0.04f, 0.3f * item.d) : 0.0f;
-  g.d = item.d - m;
-  g.footprint = footprintAt(item.footprint.center() - frontDir(item.quarter) * (0.5f * m), item.quarter, g.w, g.d);
-  Parts p(g, b, object, materials);
-  kind.build(g, p);
-  return p.dominant();
 }
 
 }  // namespace emnav::scenes

@@ -3,6 +3,7 @@
 #include "assets/core/check.h"
 #include "assets/furniture_categories.h"
 #include "scenes/furniture_geometry.h"
+#include "scenes/furniture_parts.h"
 
 #include <algorithm>
 
@@ -347,6 +348,19 @@ Item makeItem(const std::string& name, const FloorPlan& plan, const Room& room, 
   (preset ? preset->draw : kind.draw)(it, draws);
   if (it.second.name.empty()) it.second = it.main;
   return it;
+}
+
+std::string buildItem(const Item& item, assets::SceneBuilder& b, int object, MaterialCache& materials) {
+  const FurnitureKind& kind = furnitureKind(item.category);
+  // Handles, knobs and doors stick out of the front by up to 4 cm: build the body that much
+  // shallower, back still at the wall, so that the whole piece stays inside its footprint.
+  Item g = item;
+  const float m = kind.fronted ? std::min(0.04f, 0.3f * item.d) : 0.0f;
+  g.d = item.d - m;
+  g.footprint = footprintAt(item.footprint.center() - frontDir(item.quarter) * (0.5f * m), item.quarter, g.w, g.d);
+  Parts p(g, b, object, materials);
+  kind.build(g, p);
+  return p.dominant();
 }
 
 }  // namespace emnav::scenes

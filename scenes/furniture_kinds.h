@@ -15,7 +15,7 @@
 
 namespace emnav::scenes {
 
-class Parts;      // scenes/furniture_geometry.h: boxes and cylinders in an item's local frame
+class Parts;      // scenes/furniture_parts.h: boxes and cylinders in an item's local frame
 class ItemDraws;  // furniture_kinds.cpp: the random draws of a new item's variant, sizes, paints
 
 struct FurnitureKind {

@@ -288,247 +288,268 @@ void kitchenRun(Ctx& c) {
   }
 }
 
-void furnish(Ctx& c) {
+// One function per room type: its defining piece first (c.essential: placed even where the
+// room is tight), then what such a room may have, each drawn in a fixed order from c.rng.
+void furnishLivingRoom(Ctx& c) {
   auto maybe = [&](double p) { return c.rng.chance(p); };
-  switch (c.room.type) {
-    case RoomType::kLivingRoom: {
-      c.essential = true;
-      const Item* sofa = placeEssential(c, make(c, "sofa"), 1.3f);
-      c.essential = false;
-      if (sofa) {
-        const Item s = *sofa;
-        const Item* table =
-            maybe(0.9) ? placeInFront(c, s, make(c, "coffee table"), rnd(c, 0.35f, 0.5f), false) : nullptr;
-        if (table && maybe(0.6)) {
-          Item rug = make(c, "rug");
-          placeAt(c, rug, centerOf(*table), table->quarter);
-        }
-        if (maybe(0.85)) {
-          if (const Item* stand = placeOpposite(c, s, make(c, "tv stand"))) {
-            Item tv = make(c, "tv");
-            tv.w = std::min(tv.w, stand->w - 0.1f);
-            tv.z0 = stand->top();
-            placeAt(c, tv, centerOf(*stand), stand->quarter);
-          }
-        }
-        if (maybe(0.8)) {
-          Item art = make(c, "painting");
-          art.z0 = std::max(art.z0, s.top() + 0.3f);
-          placeAbove(c, s, art);
-        }
-        if (maybe(0.5)) placeBeside(c, s, make(c, "side table"), maybe(0.5) ? 1 : -1, 0.05f);
-      }
-      const int chairs = c.rng.uniformInt(0, 2);
-      for (int i = 0; i < chairs; ++i) placeWall(c, make(c, "armchair"));
-      if (maybe(0.6)) placeWall(c, make(c, "bookshelf"));
-      if (maybe(0.8)) placeWall(c, make(c, "plant"));
-      if (maybe(0.6)) placeWall(c, make(c, "lamp"));
-      placeHanging(c, "painting", c.rng.uniformInt(0, 2));
-      break;
+  c.essential = true;
+  const Item* sofa = placeEssential(c, make(c, "sofa"), 1.3f);
+  c.essential = false;
+  if (sofa) {
+    const Item s = *sofa;
+    const Item* table = maybe(0.9) ? placeInFront(c, s, make(c, "coffee table"), rnd(c, 0.35f, 0.5f), false) : nullptr;
+    if (table && maybe(0.6)) {
+      Item rug = make(c, "rug");
+      placeAt(c, rug, centerOf(*table), table->quarter);
     }
-    case RoomType::kKitchen: {
-      c.essential = true;
-      kitchenRun(c);
-      c.essential = false;
-      if (c.in.area() > 11.0f && maybe(0.5)) {
-        Item t = make(c, "dining table", 0);
-        t.w = rnd(c, 1.0f, 1.3f), t.d = rnd(c, 0.7f, 0.8f);
-        if (const Item* tp = placeCenter(c, t)) {
-          const Item table = *tp;
-          chairsAround(c, table, 2);
-        }
+    if (maybe(0.85)) {
+      if (const Item* stand = placeOpposite(c, s, make(c, "tv stand"))) {
+        Item tv = make(c, "tv");
+        tv.w = std::min(tv.w, stand->w - 0.1f);
+        tv.z0 = stand->top();
+        placeAt(c, tv, centerOf(*stand), stand->quarter);
       }
-      if (maybe(0.4)) placeWall(c, make(c, "plant"));
-      if (maybe(0.3)) placeHanging(c, "painting", 1);
-      break;
     }
-    case RoomType::kDiningRoom: {
-      if (const Item* tp = placeCenter(c, make(c, "dining table"))) {
-        const Item table = *tp;
-        chairsAround(c, table, 6);
-        if (maybe(0.4)) {
-          Item rug = make(c, "rug");
-          rug.w = table.w + 1.0f, rug.d = table.d + 1.0f;
-          placeAt(c, rug, centerOf(table), table.quarter);
-        }
-      }
-      if (maybe(0.7)) {
-        if (const Item* cab = placeWall(c, make(c, "cabinet", c.rng.chance(0.5) ? 0 : 2))) {
-          const Item cb = *cab;
-          if (maybe(0.6)) {
-            Item art = make(c, "painting");
-            art.z0 = std::max(art.z0, cb.top() + 0.3f);
-            placeAbove(c, cb, art);
-          }
-        }
-      }
-      placeHanging(c, "painting", c.rng.uniformInt(1, 2));
-      if (maybe(0.6)) placeWall(c, make(c, "plant"));
-      if (maybe(0.3)) placeWall(c, make(c, "lamp"));
-      break;
+    if (maybe(0.8)) {
+      Item art = make(c, "painting");
+      art.z0 = std::max(art.z0, s.top() + 0.3f);
+      placeAbove(c, s, art);
     }
-    case RoomType::kBedroom: {
-      c.essential = true;
-      Item bed = make(c, "bed");
-      const Item* bp = nullptr;
-      // Headboard against a wall, not in a corner first (room for nightstands).
-      for (int k = 0; k < 12 && !bp; ++k) {
-        onWall(c, bed, c.rng.uniformInt(0, 3), c.rng.uniform(0.3f, 0.7f));
-        if (tryAdd(c, bed)) bp = &c.items.back();
+    if (maybe(0.5)) placeBeside(c, s, make(c, "side table"), maybe(0.5) ? 1 : -1, 0.05f);
+  }
+  const int chairs = c.rng.uniformInt(0, 2);
+  for (int i = 0; i < chairs; ++i) placeWall(c, make(c, "armchair"));
+  if (maybe(0.6)) placeWall(c, make(c, "bookshelf"));
+  if (maybe(0.8)) placeWall(c, make(c, "plant"));
+  if (maybe(0.6)) placeWall(c, make(c, "lamp"));
+  placeHanging(c, "painting", c.rng.uniformInt(0, 2));
+}
+
+void furnishKitchen(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  c.essential = true;
+  kitchenRun(c);
+  c.essential = false;
+  if (c.in.area() > 11.0f && maybe(0.5)) {
+    Item t = make(c, "dining table", 0);
+    t.w = rnd(c, 1.0f, 1.3f), t.d = rnd(c, 0.7f, 0.8f);
+    if (const Item* tp = placeCenter(c, t)) {
+      const Item table = *tp;
+      chairsAround(c, table, 2);
+    }
+  }
+  if (maybe(0.4)) placeWall(c, make(c, "plant"));
+  if (maybe(0.3)) placeHanging(c, "painting", 1);
+}
+
+void furnishDiningRoom(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  if (const Item* tp = placeCenter(c, make(c, "dining table"))) {
+    const Item table = *tp;
+    chairsAround(c, table, 6);
+    if (maybe(0.4)) {
+      Item rug = make(c, "rug");
+      rug.w = table.w + 1.0f, rug.d = table.d + 1.0f;
+      placeAt(c, rug, centerOf(table), table.quarter);
+    }
+  }
+  if (maybe(0.7)) {
+    if (const Item* cab = placeWall(c, make(c, "cabinet", c.rng.chance(0.5) ? 0 : 2))) {
+      const Item cb = *cab;
+      if (maybe(0.6)) {
+        Item art = make(c, "painting");
+        art.z0 = std::max(art.z0, cb.top() + 0.3f);
+        placeAbove(c, cb, art);
       }
-      if (!bp) bp = placeEssential(c, bed, 0.9f);
-      c.essential = false;
-      if (bp) {
-        const Item b = *bp;
-        for (int s : {-1, 1})
-          if (maybe(0.85)) placeBeside(c, b, make(c, "nightstand"), s, 0.03f);
-        if (maybe(0.6)) {
-          Item art = make(c, "painting");
-          art.z0 = std::max(art.z0, b.top() + 0.25f);
-          placeAbove(c, b, art);
-        }
-        if (maybe(0.35)) placeInFront(c, b, make(c, "rug"), -0.6f, false);
-      }
-      if (maybe(0.9)) placeWall(c, make(c, "wardrobe"));
+    }
+  }
+  placeHanging(c, "painting", c.rng.uniformInt(1, 2));
+  if (maybe(0.6)) placeWall(c, make(c, "plant"));
+  if (maybe(0.3)) placeWall(c, make(c, "lamp"));
+}
+
+void furnishBedroom(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  c.essential = true;
+  Item bed = make(c, "bed");
+  const Item* bp = nullptr;
+  // Headboard against a wall, not in a corner first (room for nightstands).
+  for (int k = 0; k < 12 && !bp; ++k) {
+    onWall(c, bed, c.rng.uniformInt(0, 3), c.rng.uniform(0.3f, 0.7f));
+    if (tryAdd(c, bed)) bp = &c.items.back();
+  }
+  if (!bp) bp = placeEssential(c, bed, 0.9f);
+  c.essential = false;
+  if (bp) {
+    const Item b = *bp;
+    for (int s : {-1, 1})
+      if (maybe(0.85)) placeBeside(c, b, make(c, "nightstand"), s, 0.03f);
+    if (maybe(0.6)) {
+      Item art = make(c, "painting");
+      art.z0 = std::max(art.z0, b.top() + 0.25f);
+      placeAbove(c, b, art);
+    }
+    if (maybe(0.35)) placeInFront(c, b, make(c, "rug"), -0.6f, false);
+  }
+  if (maybe(0.9)) placeWall(c, make(c, "wardrobe"));
+  if (maybe(0.5)) {
+    if (const Item* dr = placeWall(c, make(c, "dresser"))) {
+      const Item d = *dr;
       if (maybe(0.5)) {
-        if (const Item* dr = placeWall(c, make(c, "dresser"))) {
-          const Item d = *dr;
-          if (maybe(0.5)) {
-            Item m = make(c, "mirror");
-            m.z0 = d.top() + 0.15f;
-            placeAbove(c, d, m);
-          }
-        }
-      }
-      if (maybe(0.3)) {
-        if (const Item* dk = placeWall(c, make(c, "desk"))) {
-          const Item d = *dk;
-          placeInFront(c, d, make(c, "chair"), 0.03f, true);
-        }
-      }
-      if (maybe(0.35)) placeWall(c, make(c, "plant"));
-      if (maybe(0.3)) placeWall(c, make(c, "lamp"));
-      if (maybe(0.4)) placeHanging(c, "painting", 1);
-      break;
-    }
-    case RoomType::kBathroom: {
-      c.essential = true;
-      placeWall(c, make(c, "toilet"));
-      c.essential = false;
-      if (const Item* s = placeEssential(c, make(c, "sink"), 0.45f)) {
-        const Item sk = *s;
         Item m = make(c, "mirror");
-        m.z0 = sk.top() + 0.2f;
-        placeAbove(c, sk, m);
+        m.z0 = d.top() + 0.15f;
+        placeAbove(c, d, m);
       }
-      const bool tub =
-          std::min(c.in.width(), c.in.height()) > 1.9f && std::max(c.in.width(), c.in.height()) > 2.2f && maybe(0.6);
-      Item wet = make(c, tub ? "bathtub" : "shower");
-      // Tubs and showers go in a corner.
-      const Item* wp = nullptr;
-      for (int side : allSides(c)) {
-        for (float t : {0.0f, 1.0f}) {
-          onWall(c, wet, side, t);
-          if (tryAdd(c, wet)) {
-            wp = &c.items.back();
-            break;
-          }
-        }
-        if (wp) break;
-      }
-      if (!wp && tub) placeWall(c, make(c, "shower"));
-      if (maybe(0.3)) placeWall(c, make(c, "washing machine"));
-      if (maybe(0.3)) placeWall(c, make(c, "laundry basket"));
-      if (maybe(0.3)) {  // a wall cabinet
-        Item cab = make(c, "cabinet", 1);
-        cab.z0 = 1.5f;
-        placeWall(c, cab);
-      }
-      if (maybe(0.2)) placeWall(c, make(c, "plant"));
-      break;
     }
-    case RoomType::kToilet: {
-      c.essential = true;
-      placeWall(c, make(c, "toilet"));
-      c.essential = false;
-      if (maybe(0.85)) {
-        Item s = make(c, "sink", 1);
-        s.w = rnd(c, 0.45f, 0.55f), s.d = 0.4f;
-        if (const Item* sp = placeWall(c, s)) {
-          const Item sk = *sp;
-          Item m = make(c, "mirror");
-          m.z0 = sk.top() + 0.2f;
-          m.w = std::min(m.w, 0.5f);
-          placeAbove(c, sk, m);
-        }
-      }
-      if (maybe(0.3)) placeHanging(c, "painting", 1);
-      if (maybe(0.3)) placeWall(c, make(c, "plant"));
-      break;
+  }
+  if (maybe(0.3)) {
+    if (const Item* dk = placeWall(c, make(c, "desk"))) {
+      const Item d = *dk;
+      placeInFront(c, d, make(c, "chair"), 0.03f, true);
     }
-    case RoomType::kOffice: {
-      if (const Item* dk = placeWall(c, make(c, "desk"))) {
-        const Item d = *dk;
-        placeInFront(c, d, make(c, "office chair"), 0.03f, true);
+  }
+  if (maybe(0.35)) placeWall(c, make(c, "plant"));
+  if (maybe(0.3)) placeWall(c, make(c, "lamp"));
+  if (maybe(0.4)) placeHanging(c, "painting", 1);
+}
+
+void furnishBathroom(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  c.essential = true;
+  placeWall(c, make(c, "toilet"));
+  c.essential = false;
+  if (const Item* s = placeEssential(c, make(c, "sink"), 0.45f)) {
+    const Item sk = *s;
+    Item m = make(c, "mirror");
+    m.z0 = sk.top() + 0.2f;
+    placeAbove(c, sk, m);
+  }
+  const bool tub =
+      std::min(c.in.width(), c.in.height()) > 1.9f && std::max(c.in.width(), c.in.height()) > 2.2f && maybe(0.6);
+  Item wet = make(c, tub ? "bathtub" : "shower");
+  // Tubs and showers go in a corner.
+  const Item* wp = nullptr;
+  for (int side : allSides(c)) {
+    for (float t : {0.0f, 1.0f}) {
+      onWall(c, wet, side, t);
+      if (tryAdd(c, wet)) {
+        wp = &c.items.back();
+        break;
       }
-      const int shelves = c.rng.uniformInt(1, 2);
-      for (int i = 0; i < shelves; ++i) placeWall(c, make(c, "bookshelf"));
-      if (maybe(0.5)) placeWall(c, make(c, "cabinet", 2));
-      if (maybe(0.3)) placeWall(c, make(c, "armchair"));
-      if (maybe(0.6)) placeWall(c, make(c, "plant"));
-      if (maybe(0.5)) placeWall(c, make(c, "lamp"));
-      if (maybe(0.5)) placeHanging(c, "painting", 1);
-      break;
     }
-    case RoomType::kHallway: {
-      placeHanging(c, "painting", c.rng.uniformInt(1, 3));
-      if (maybe(0.5)) {
-        Item p = make(c, "plant");
-        p.w = p.d = 0.35f;
-        placeWall(c, p);
-      }
-      if (maybe(0.4)) {
-        Item t = make(c, "side table");
-        t.w = rnd(c, 0.7f, 1.0f), t.d = 0.3f, t.variant = 0;
-        placeWall(c, t);
-      }
-      if (maybe(0.3)) placeWall(c, make(c, "shoe rack"));
-      if (maybe(0.3)) placeHanging(c, "mirror", 1);
-      break;
+    if (wp) break;
+  }
+  if (!wp && tub) placeWall(c, make(c, "shower"));
+  if (maybe(0.3)) placeWall(c, make(c, "washing machine"));
+  if (maybe(0.3)) placeWall(c, make(c, "laundry basket"));
+  if (maybe(0.3)) {  // a wall cabinet
+    Item cab = make(c, "cabinet", 1);
+    cab.z0 = 1.5f;
+    placeWall(c, cab);
+  }
+  if (maybe(0.2)) placeWall(c, make(c, "plant"));
+}
+
+void furnishToilet(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  c.essential = true;
+  placeWall(c, make(c, "toilet"));
+  c.essential = false;
+  if (maybe(0.85)) {
+    Item s = make(c, "sink", 1);
+    s.w = rnd(c, 0.45f, 0.55f), s.d = 0.4f;
+    if (const Item* sp = placeWall(c, s)) {
+      const Item sk = *sp;
+      Item m = make(c, "mirror");
+      m.z0 = sk.top() + 0.2f;
+      m.w = std::min(m.w, 0.5f);
+      placeAbove(c, sk, m);
     }
-    case RoomType::kLaundryRoom: {
-      if (const Item* wm = placeWall(c, make(c, "washing machine"))) {
-        const Item w = *wm;
-        if (maybe(0.8) && !placeBeside(c, w, make(c, "dryer"), maybe(0.5) ? 1 : -1, 0.02f))
-          placeWall(c, make(c, "dryer"));
-      }
-      if (maybe(0.5)) placeWall(c, make(c, "sink", 1));
-      if (maybe(0.6)) placeWall(c, make(c, "shelf"));
-      if (maybe(0.8)) placeWall(c, make(c, "laundry basket"));
-      if (maybe(0.5)) {
-        Item cab = make(c, "cabinet", 1);
-        cab.z0 = 1.5f;
-        placeWall(c, cab);
-      }
-      break;
-    }
-    case RoomType::kCloset: {
-      const int shelves = c.rng.uniformInt(1, 3);
-      for (int i = 0; i < shelves; ++i) placeWall(c, make(c, "shelf"));
-      if (maybe(0.5)) placeWall(c, make(c, "wardrobe"));
-      if (maybe(0.4)) placeWall(c, make(c, "laundry basket"));
-      if (maybe(0.3)) placeHanging(c, "mirror", 1);
-      break;
-    }
-    case RoomType::kEntryway: {
-      if (maybe(0.9)) placeWall(c, make(c, "shoe rack"));
-      if (maybe(0.8)) placeWall(c, make(c, "coat rack"));
-      if (maybe(0.5)) placeWall(c, make(c, "bench"));
-      if (maybe(0.6)) placeHanging(c, "mirror", 1);
-      if (maybe(0.5)) placeWall(c, make(c, "plant"));
-      if (maybe(0.3)) placeHanging(c, "painting", 1);
-      break;
-    }
+  }
+  if (maybe(0.3)) placeHanging(c, "painting", 1);
+  if (maybe(0.3)) placeWall(c, make(c, "plant"));
+}
+
+void furnishOffice(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  if (const Item* dk = placeWall(c, make(c, "desk"))) {
+    const Item d = *dk;
+    placeInFront(c, d, make(c, "office chair"), 0.03f, true);
+  }
+  const int shelves = c.rng.uniformInt(1, 2);
+  for (int i = 0; i < shelves; ++i) placeWall(c, make(c, "bookshelf"));
+  if (maybe(0.5)) placeWall(c, make(c, "cabinet", 2));
+  if (maybe(0.3)) placeWall(c, make(c, "armchair"));
+  if (maybe(0.6)) placeWall(c, make(c, "plant"));
+  if (maybe(0.5)) placeWall(c, make(c, "lamp"));
+  if (maybe(0.5)) placeHanging(c, "painting", 1);
+}
+
+void furnishHallway(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  placeHanging(c, "painting", c.rng.uniformInt(1, 3));
+  if (maybe(0.5)) {
+    Item p = make(c, "plant");
+    p.w = p.d = 0.35f;
+    placeWall(c, p);
+  }
+  if (maybe(0.4)) {
+    Item t = make(c, "side table");
+    t.w = rnd(c, 0.7f, 1.0f), t.d = 0.3f, t.variant = 0;
+    placeWall(c, t);
+  }
+  if (maybe(0.3)) placeWall(c, make(c, "shoe rack"));
+  if (maybe(0.3)) placeHanging(c, "mirror", 1);
+}
+
+void furnishLaundryRoom(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  if (const Item* wm = placeWall(c, make(c, "washing machine"))) {
+    const Item w = *wm;
+    if (maybe(0.8) && !placeBeside(c, w, make(c, "dryer"), maybe(0.5) ? 1 : -1, 0.02f)) placeWall(c, make(c, "dryer"));
+  }
+  if (maybe(0.5)) placeWall(c, make(c, "sink", 1));
+  if (maybe(0.6)) placeWall(c, make(c, "shelf"));
+  if (maybe(0.8)) placeWall(c, make(c, "laundry basket"));
+  if (maybe(0.5)) {
+    Item cab = make(c, "cabinet", 1);
+    cab.z0 = 1.5f;
+    placeWall(c, cab);
+  }
+}
+
+void furnishCloset(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  const int shelves = c.rng.uniformInt(1, 3);
+  for (int i = 0; i < shelves; ++i) placeWall(c, make(c, "shelf"));
+  if (maybe(0.5)) placeWall(c, make(c, "wardrobe"));
+  if (maybe(0.4)) placeWall(c, make(c, "laundry basket"));
+  if (maybe(0.3)) placeHanging(c, "mirror", 1);
+}
+
+void furnishEntryway(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  if (maybe(0.9)) placeWall(c, make(c, "shoe rack"));
+  if (maybe(0.8)) placeWall(c, make(c, "coat rack"));
+  if (maybe(0.5)) placeWall(c, make(c, "bench"));
+  if (maybe(0.6)) placeHanging(c, "mirror", 1);
+  if (maybe(0.5)) placeWall(c, make(c, "plant"));
+  if (maybe(0.3)) placeHanging(c, "painting", 1);
+}
+
+void furnish(Ctx& c) {
+  switch (c.room.type) {
+    case RoomType::kLivingRoom: furnishLivingRoom(c); break;
+    case RoomType::kKitchen: furnishKitchen(c); break;
+    case RoomType::kDiningRoom: furnishDiningRoom(c); break;
+    case RoomType::kBedroom: furnishBedroom(c); break;
+    case RoomType::kBathroom: furnishBathroom(c); break;
+    case RoomType::kToilet: furnishToilet(c); break;
+    case RoomType::kOffice: furnishOffice(c); break;
+    case RoomType::kHallway: furnishHallway(c); break;
+    case RoomType::kLaundryRoom: furnishLaundryRoom(c); break;
+    case RoomType::kCloset: furnishCloset(c); break;
+    case RoomType::kEntryway: furnishEntryway(c); break;
     case RoomType::kStairs: break;
   }
 }

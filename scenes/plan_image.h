@@ -5,7 +5,7 @@
 #pragma once
 
 #include "render/image.h"
-#include "scenes/house_generator.h"
+#include "scenes/house.h"
 
 namespace emnav::scenes {
 

@@ -32,10 +32,10 @@ foreach(src ${_tests})
                        DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "EMNAV_MESH_TRIAL=$<TARGET_FILE:emnav-mesh-trial>")
 endforeach()
 
-# The tree's structure (layering, file sizes, LibTorch only in agent/), and that the check
-# catches an upward include in a tree made for the purpose.
+# The tree's structure (layering, file and function sizes, include cycles, LibTorch only in
+# agent/), and that the check catches each in a tree made for the purpose.
 add_test(NAME tree_layering COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-tree.sh ${PROJECT_SOURCE_DIR})
-add_test(NAME tree_check_catches_upward_include
+add_test(NAME tree_check_catches_what_it_checks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_selftest.sh ${PROJECT_SOURCE_DIR}/tools/check-tree.sh)
 # The code follows .clang-format (tools/format.sh rewrites it; Debian's clang-format).
 find_program(CLANG_FORMAT clang-format)

@@ -1,7 +1,7 @@
-// The fused optimiser step (agent/adam_update.h) against what it replaced, torch's
+// The fused optimiser step (agent/train/adam_update.h) against what it replaced, torch's
 // clip_grad_norm_ and optim::Adam, on the same state; and the worker threads that run it.
-#include "agent/adam_update.h"
-#include "agent/worker_threads.h"
+#include "agent/train/adam_update.h"
+#include "agent/train/worker_threads.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // the attentions pass: contiguous, transposed views of either operand, views across the batch
 // (a transpose of the leading dimensions), single rows and columns, a batch broadcast with
 // stride 0, and a layout it must copy; bad shapes and types are errors.
-#include "agent/batched_matmul.h"
+#include "agent/model/batched_matmul.h"
 
 #include <gtest/gtest.h>
 

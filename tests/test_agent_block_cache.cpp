@@ -1,7 +1,7 @@
-// The large-block cache in front of LibTorch's CPU allocator (agent/block_cache.h): freed large
+// The large-block cache in front of LibTorch's CPU allocator (agent/train/block_cache.h): freed large
 // blocks come back, already mapped, for requests of their size class; small ones and what
 // exceeds the cap are freed at once.
-#include "agent/block_cache.h"
+#include "agent/train/block_cache.h"
 
 #include <c10/core/CPUAllocator.h>
 #include <gtest/gtest.h>

@@ -1,13 +1,13 @@
-// Damaged checkpoints (agent/checkpoint.h, agent/checkpoint_file.h): a checkpoint cut short
+// Damaged checkpoints (agent/train/checkpoint.h, agent/formats/checkpoint_file.h): a checkpoint cut short
 // anywhere, or with any one byte changed, either loads to exactly the saved parameters (the byte
 // was in the seal's own text, which nothing reads) or fails with emnav's one-line error naming
 // the file, and every such failure is emnav's own check, before LibTorch's reader sees the file.
 // Before the seal, a changed entry name reached LibTorch, which threw torch::jit::ErrorReport,
 // no c10::Error, and the load escaped as a multi-line exception.
-#include "agent/checkpoint.h"
-#include "agent/checkpoint_file.h"
-#include "agent/config.h"
-#include "agent/model.h"
+#include "agent/formats/checkpoint_file.h"
+#include "agent/formats/config.h"
+#include "agent/model/model.h"
+#include "agent/train/checkpoint.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 

@@ -1,11 +1,11 @@
-// Config JSON compatibility (agent/config_fields.h): toJson of a RunSpec (with its TrainConfig,
+// Config JSON compatibility (assets/core/config_fields.h): toJson of a RunSpec (with its TrainConfig,
 // ModelConfig and LearnerConfig) and of a VisionTrainConfig writes exactly what the code before
 // the field lists wrote, key for key and type for type (old runs must still load and resume, a
 // demo re-run must still find its stages up to date); reading it back gives the same config;
 // and bad files give the same errors, naming the file and the entry.
-#include "agent/config.h"
-#include "agent/training_run.h"
-#include "agent/vision_config.h"
+#include "agent/formats/config.h"
+#include "agent/formats/vision_config.h"
+#include "agent/run/training_run.h"
 #include "assets/core/error.h"
 #include "tests/support/error_of.h"
 
@@ -353,7 +353,7 @@ TEST(AgentConfigJson, VisionConfigWritesAndReadsTheOldJson) {
   }
 }
 
-TEST(AgentConfigJson, BadFilesGiveTheOldErrors) {
+TEST(AgentConfigJson, BadFilesGiveOneLineErrorsNamingTheFileAndTheKey) {
   const json spec = toJson(RunSpec{});
   auto patched = [&](const std::string& pointer, const json& v) {
     json j = spec;
@@ -371,17 +371,17 @@ TEST(AgentConfigJson, BadFilesGiveTheOldErrors) {
   EXPECT_EQ(errorOf(read(patched("/train/model/env_loss", "sometimes"))),
             "run/config.json: train: model: env_loss: expected one of agnostic, aware, none, got 'sometimes'");
   EXPECT_EQ(errorOf(read(patched("/train/model/dropout", 1.0))),
-            "run/config.json: train: model: dropout must be in [0, 1)");
+            "run/config.json: train: model: 'dropout' must be in [0, 0.95], got 1");
   EXPECT_EQ(errorOf(read(patched("/train/workers", 64))),
             "run/config.json: train: workers must be between 1 and batch_size");
   EXPECT_EQ(errorOf(read(patched("/houses", 3))),
             "run/config.json: entry 'houses': [json.exception.type_error.302] type must be string, but is number");
   EXPECT_EQ(errorOf(read(patched("/task_names", json::array({"vln", "vln"})))),
             "run/config.json: task_names (--task): 'vln' given twice");
-  EXPECT_EQ(errorOf(read(patched("/iterations", -1))), "run/config.json: iterations must be >= 0");
+  EXPECT_EQ(errorOf(read(patched("/iterations", -1))), "run/config.json: 'iterations' must be non-negative, got -1");
   EXPECT_EQ(errorOf(read(patched("/train", 5))), "run/config.json: train: expected a JSON object");
   EXPECT_EQ(errorOf(read(patched("/train/learner/lr_final_fraction", 0))),
-            "run/config.json: train: learner: lr_final_fraction must be in (0, 1]");
+            "run/config.json: train: learner: 'lr_final_fraction' must be in (0, 1], got 0");
   EXPECT_EQ(errorOf([] {
               visionTrainConfigFromJson({{"net", {{"widht", 3}}}}, "features/config.json");
             }),
@@ -389,7 +389,7 @@ TEST(AgentConfigJson, BadFilesGiveTheOldErrors) {
   EXPECT_EQ(errorOf([] {
               visionTrainConfigFromJson({{"views_per_node", 37}}, "features/config.json");
             }),
-            "features/config.json: views_per_node must be in [1, 36]");
+            "features/config.json: 'views_per_node' must be in [1, 36], got 37");
 }
 
 TEST(AgentConfigJson, PresetsSetTheirSizesOnly) {

@@ -1,16 +1,17 @@
 // Multi-process training (issue #20; `emnav launch`, `emnav train --distributed sync|async`).
-// Synchronous mode (agent/process_group.h): 2 processes over loopback (c10d Gloo, a TCPStore)
+// Synchronous mode (agent/train/process_group.h): 2 processes over loopback (c10d Gloo, a TCPStore)
 // train exactly as `--workers 2` in one process, and a resumed job equals an uninterrupted
 // one; a process that dies ends the job with an error instead of a hang; missing job variables
-// are a one-line error. Asynchronous mode (agent/async_training.h): lock-step runs have
+// are a one-line error. Asynchronous mode (agent/distributed/async_training.h): lock-step runs have
 // exactly one update of staleness, weights below 1, and repeat exactly, also when an actor is
 // killed and started again; 3 processes train the
 // loss down; a killed actor leaves the learner training; a restarted learner resumes and the
 // actors reconnect; the launcher starts a dead actor again. Inputs: 3 generated houses, their tasks and untrained 8-d
 // features (the CLI).
-#include "agent/checkpoint.h"
-#include "agent/model.h"
-#include "agent/training_run.h"
+#include "agent/model/model.h"
+#include "agent/run/run_dir.h"
+#include "agent/run/training_run.h"
+#include "agent/train/checkpoint.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 
@@ -275,7 +276,7 @@ TEST(Distributed, MissingJobVariablesAreOneLineErrors) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// The asynchronous actor-learner (agent/async_training.h): rank 0 learns, ranks 1.. act.
+// The asynchronous actor-learner (agent/distributed/async_training.h): rank 0 learns, ranks 1.. act.
 
 namespace {
 

@@ -1,11 +1,11 @@
-// `emnav experiment`'s statistics on their own (agent/bootstrap.h, experiment_tables.h,
+// `emnav experiment`'s statistics on their own (agent/experiment/bootstrap.h, experiment_tables.h,
 // experiment_plan.h): on synthetic replicates with a known difference, the 95 % house-and-seed
 // bootstrap interval covers the truth 90-99 % of the time; a cell is the mean ± sample standard
 // deviation over seeds with the per-seed values; verdicts follow the interval's side of 0; the
 // same settings name the same run folder whatever their order.
-#include "agent/bootstrap.h"
-#include "agent/experiment_plan.h"
-#include "agent/experiment_tables.h"
+#include "agent/experiment/bootstrap.h"
+#include "agent/experiment/experiment_plan.h"
+#include "agent/experiment/experiment_tables.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // run trains nothing and reuses every evaluation; a changed setting or changed data makes the
 // run folders refuse to resume, with one line naming the folder and what changed; tables.md is
 // what experimentTables computes from results.csv, and a cell recomputed by hand is in it.
-#include "agent/experiment_plan.h"
-#include "agent/experiment_results.h"
-#include "agent/experiment_tables.h"
+#include "agent/experiment/experiment_plan.h"
+#include "agent/experiment/experiment_results.h"
+#include "agent/experiment/experiment_tables.h"
 #include "assets/core/atomic_file.h"
 
 #include "tests/support/cli_runner.h"

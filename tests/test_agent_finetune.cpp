@@ -2,17 +2,17 @@
 // environment's images and candidate views, and the model that owns the CNN: the features it
 // uses are VisionNet::features of the views' images, a training step moves the CNN's
 // parameters, checkpoints carry them; without the flag the model has no CNN at all.
-#include "agent/actor.h"
-#include "agent/batch.h"
-#include "agent/checkpoint.h"
-#include "agent/feature_file.h"
-#include "agent/graph_environment.h"
-#include "agent/learner.h"
-#include "agent/model.h"
-#include "agent/tensor_file.h"
-#include "agent/trainer.h"
-#include "agent/view_images.h"
-#include "agent/vision_net.h"
+#include "agent/formats/feature_file.h"
+#include "agent/formats/tensor_file.h"
+#include "agent/formats/view_images.h"
+#include "agent/model/batch.h"
+#include "agent/model/model.h"
+#include "agent/model/vision_net.h"
+#include "agent/train/actor.h"
+#include "agent/train/checkpoint.h"
+#include "agent/train/graph_environment.h"
+#include "agent/train/learner.h"
+#include "agent/train/trainer.h"
 
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"

@@ -2,7 +2,7 @@
 // equal torch::lstm run on each direction and each row's real tokens alone, in outputs and in
 // the gradients of the inputs, weights and biases; padding is zero and gets no gradient; bad
 // shapes, types and lengths are errors.
-#include "agent/fused_lstm.h"
+#include "agent/model/fused_lstm.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The real environment adapter on a hand-built nav graph, and the feature file format:
 // candidates in MatterSim order, the teacher follows the reference path, rewards are the
 // analytic distance reductions, orientations are relative to the heading.
-#include "agent/feature_file.h"
-#include "agent/graph_environment.h"
+#include "agent/formats/feature_file.h"
+#include "agent/train/graph_environment.h"
 
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"

@@ -1,11 +1,11 @@
 // Gradient reversal and the environment classifier: the GRL's backward is exactly -lambda times
 // the incoming gradient; with env_loss aware the classifier's gradient reaches the encoder
 // unchanged (checked against a hand-derived gradient), with agnostic reversed and scaled.
-#include "agent/actor.h"
-#include "agent/env_classifier.h"
-#include "agent/grl.h"
-#include "agent/learner.h"
-#include "agent/synthetic_world.h"
+#include "agent/model/env_classifier.h"
+#include "agent/model/grl.h"
+#include "agent/train/actor.h"
+#include "agent/train/learner.h"
+#include "agent/train/synthetic_world.h"
 
 #include <gtest/gtest.h>
 

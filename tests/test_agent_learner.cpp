@@ -1,11 +1,11 @@
 // The learner's imitation terms: behaviour cloning on sampled trajectories scores the
 // demonstrated action at each state the policy reached, not the action it took. And the
 // data-parallel workers' step: the gradient of the mean of the shard losses, clipped, stepped.
-#include "agent/actor.h"
-#include "agent/learner.h"
-#include "agent/replicas.h"
-#include "agent/synthetic_world.h"
-#include "agent/worker_threads.h"
+#include "agent/train/actor.h"
+#include "agent/train/learner.h"
+#include "agent/train/replicas.h"
+#include "agent/train/synthetic_world.h"
+#include "agent/train/worker_threads.h"
 
 #include <gtest/gtest.h>
 

@@ -3,9 +3,9 @@
 // presets and configuration JSON; repeating the orientation values changes the
 // parametrisation, not the function; the candidates' arrangement (left/right neighbours) is
 // counted as the instructions mean it and reaches the scores only when asked for.
-#include "agent/candidate_arrangement.h"
-#include "agent/model.h"
-#include "agent/vocabulary.h"
+#include "agent/formats/vocabulary.h"
+#include "agent/model/candidate_arrangement.h"
+#include "agent/model/model.h"
 
 #include "assets/core/error.h"
 

@@ -1,18 +1,21 @@
-// Training runs on disk (agent/training_run.h, `emnav train`): on 4 generated houses (2 train,
+// Training runs on disk (agent/run/training_run.h, `emnav train`): on 4 generated houses (2 train,
 // 1 val_unseen, 1 test) with synthetic but informative features, a tiny run drives the loss down and
 // beats the random agent on its training paths; a killed and resumed run equals an
 // uninterrupted one; the --ndh-inputs variants read the expected tokens; the fixed-size
 // mixture picks the asked counts; bad inputs throw naming the file; the CLI exits 1 with one
 // line and leaves no run folder.
-#include "agent/checkpoint.h"
-#include "agent/config.h"
-#include "agent/feature_file.h"
-#include "agent/task_episodes.h"
-#include "agent/training_run.h"
-#include "agent/view_images.h"
-#include "agent/vision_features.h"
-#include "agent/vision_net.h"
-#include "agent/vocabulary.h"
+#include "agent/formats/config.h"
+#include "agent/formats/feature_file.h"
+#include "agent/formats/task_episodes.h"
+#include "agent/formats/view_images.h"
+#include "agent/formats/vocabulary.h"
+#include "agent/model/vision_net.h"
+#include "agent/run/run_baselines.h"
+#include "agent/run/run_dir.h"
+#include "agent/run/run_evaluation.h"
+#include "agent/run/training_run.h"
+#include "agent/train/checkpoint.h"
+#include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "sim/nav/connectivity.h"
@@ -192,30 +195,30 @@ TEST(AgentRun, NdhInputsSelectTheExpectedDialogParts) {
               {1, "navigator", "Upstairs?"},
               {1, "oracle", "No, the kitchen."}};
   using V = std::vector<std::string>;
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0"), 0}), (V{"<TAR>", "sofa"}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai"), 0}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("t0"), 0}), (V{"<TAR>", "sofa"}));
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("t0,ai"), 0}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("t0,ai,qi"), 0}),
             (V{"<TAR>", "sofa", "<NAV>", "upstairs", "?", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("all"), 0}),
             (V{"<TAR>", "sofa", "<NAV>", "where", "now", "?", "<ORA>", "go", "left", ".", "<NAV>", "upstairs", "?",
                "<ORA>", "no", ",", "the", "kitchen", "."}));
   // The cap keeps the target and the newest tokens.
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 6}), (V{"<TAR>", "sofa", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 1}), (V{"<TAR>"}));
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("all"), 6}), (V{"<TAR>", "sofa", ",", "the", "kitchen", "."}));
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("all"), 1}), (V{"<TAR>"}));
   // Newest first: the latest answer right after the target; a cap drops the oldest turns.
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 0, true}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("all"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?", "<ORA>", "go",
                "left", ".", "<NAV>", "where", "now", "?"}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("all"), 8, true}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("all"), 8, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", "."}));
-  EXPECT_EQ(taskTokens(t, {parseNdhInputs("t0,ai,qi"), 0, true}),
+  EXPECT_EQ(taskTokens(t, {sim::parseNdhInputs("t0,ai,qi"), 0, true}),
             (V{"<TAR>", "sofa", "<ORA>", "no", ",", "the", "kitchen", ".", "<NAV>", "upstairs", "?"}));
   // VLN ignores the NDH inputs and keeps the first tokens.
   sim::Task v;
   v.instruction = "Walk past the sofa. Stop.";
-  EXPECT_EQ(taskTokens(v, {parseNdhInputs("t0"), 4}), (V{"walk", "past", "the", "sofa"}));
-  EXPECT_NE(errorOf([] { parseNdhInputs("qi"); }).find("--ndh-inputs"), std::string::npos);
+  EXPECT_EQ(taskTokens(v, {sim::parseNdhInputs("t0"), 4}), (V{"walk", "past", "the", "sofa"}));
+  EXPECT_NE(errorOf([] { sim::parseNdhInputs("qi"); }).find("--ndh-inputs"), std::string::npos);
 }
 
 TEST(AgentRun, VocabularyIsTheUnionOfPerTaskCounts) {

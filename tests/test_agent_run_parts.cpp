@@ -1,14 +1,14 @@
-// The parts trainRun is made of, on their own (agent/run_dir.h, training_pool.h,
+// The parts trainRun is made of, on their own (agent/run/run_dir.h, training_pool.h,
 // best_checkpoints.h): a resumed run's logs keep the lines up to its checkpoint; a folder
 // with a run cannot be started again nor one without a run resumed; the mixture draws the
 // asked counts per task, in file order; best checkpoints are chosen on val_unseen (else the
 // last eval split) by SPL / goal progress, a tie keeping the earlier, and a resumed run
 // knows the best values logged so far; the one checkpoint of every task (best.pt) is chosen by
 // the mean of VLN SPL and NDH progress / shortest's on a known history, and survives a resume.
-#include "agent/best_checkpoints.h"
-#include "agent/run_dir.h"
-#include "agent/selected_checkpoint.h"
-#include "agent/training_pool.h"
+#include "agent/run/best_checkpoints.h"
+#include "agent/run/run_dir.h"
+#include "agent/run/selected_checkpoint.h"
+#include "agent/train/training_pool.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "tests/support/error_of.h"

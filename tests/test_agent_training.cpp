@@ -2,8 +2,8 @@
 // uninterrupted one; a short run drives the loss down and beats a random policy's success;
 // with two data-parallel workers, runs are repeatable and resumable, and rollouts match one
 // worker's; an actor process that seeks batch n acts as one that drew the batches before.
-#include "agent/synthetic_world.h"
-#include "agent/trainer.h"
+#include "agent/train/synthetic_world.h"
+#include "agent/train/trainer.h"
 #include "assets/core/error.h"
 
 #include <gtest/gtest.h>

@@ -1,12 +1,12 @@
 // The view CNN pipeline on three small generated houses (two train, one val_unseen) at tiny
 // view sizes: labels against independent renders, pre-training, the feature file, the
 // model archive, reuse and bad input.
-#include "agent/feature_file.h"
-#include "agent/view_images.h"
-#include "agent/vision_dataset.h"
-#include "agent/vision_features.h"
-#include "agent/vision_net.h"
-#include "agent/vision_pretrain.h"
+#include "agent/formats/feature_file.h"
+#include "agent/formats/view_images.h"
+#include "agent/model/vision_net.h"
+#include "agent/vision/vision_dataset.h"
+#include "agent/vision/vision_features.h"
+#include "agent/vision/vision_pretrain.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "render/panorama.h"

@@ -1,6 +1,6 @@
-// V-trace (agent/vtrace.h) against a case computed by hand, against n-step returns when the
+// V-trace (agent/train/vtrace.h) against a case computed by hand, against n-step returns when the
 // actor's policy is the learner's, and its clipping of stale actions.
-#include "agent/vtrace.h"
+#include "agent/train/vtrace.h"
 #include "assets/core/error.h"
 
 #include <gtest/gtest.h>

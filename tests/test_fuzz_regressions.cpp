@@ -1,7 +1,7 @@
 // Inputs that broke a reader under tools/fuzz.sh (issue #22), rebuilt from emnav's own files:
 // each must now be emnav's one-line error naming the file, not a crash, a hang or a message
 // broken over lines.
-#include "agent/run_spec.h"
+#include "agent/formats/run_spec.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/importer.h"

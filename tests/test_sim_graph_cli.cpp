@@ -5,6 +5,7 @@
 // one line on stderr and writes nothing; a usage error exits 2.
 #include "assets/core/atomic_file.h"
 #include "sim/episodes/task_house_io.h"
+#include "sim/nav/connectivity.h"
 
 #include "tests/support/cli_runner.h"
 

@@ -1,10 +1,10 @@
-// The asynchronous actor-learner's messages (agent/training_messages.h): what is encoded
+// The asynchronous actor-learner's messages (agent/formats/training_messages.h): what is encoded
 // decodes to the same values, and a damaged, cut or lying message is one emnav::Error naming
-// its source, never a crash or a huge allocation. The replay (agent/trajectory_replay.h) turns
+// its source, never a crash or a huge allocation. The replay (agent/formats/trajectory_replay.h) turns
 // a record back into the trajectory the actor ran, on a small environment made here, and
 // refuses a record of another episode or other rewards.
-#include "agent/training_messages.h"
-#include "agent/trajectory_replay.h"
+#include "agent/formats/training_messages.h"
+#include "agent/formats/trajectory_replay.h"
 #include "assets/core/error.h"
 
 #include <gtest/gtest.h>

@@ -2,9 +2,9 @@
 // update) for the small and paper presets on synthetic inputs of realistic shapes (30-token
 // VLN / 80-token NDH instructions, 36 views, ~5 candidates, 6-15 steps), next to one dense
 // matrix product of the model's largest layer measured in the same run (the ceiling).
-#include "agent/job_environment.h"
-#include "agent/runtime.h"
-#include "agent/train_bench.h"
+#include "agent/formats/job_environment.h"
+#include "agent/run/train_bench.h"
+#include "agent/train/runtime.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "tools/child_processes.h"
@@ -39,7 +39,6 @@ struct BenchTrainConfig {
 // The options, once: the key in OUT/config.json and the flag (config_flags.h).
 template <class V>
 void visitFields(V& v, BenchTrainConfig& c) {
-  using agent::Flag;
   v("presets", c.presets, Flag("--presets", "model presets, comma separated (small, paper)"));
   v("batch", c.batch, Flag("--batch", "episodes per iteration"));
   v("iterations", c.iterations, Flag("--iterations", "timed iterations (after one warm-up)"));
@@ -213,7 +212,7 @@ void runBenchTrain(const BenchTrainConfig& cfg, bool bench_actor) {
                                                {"processes", processes},
                                                {"allocator", cfg.allocator},
                                                {"glibc_tunables", agent::glibcTunables()}});
-    writeConfig(dir, "bench train", agent::fieldsToJson(cfg));
+    writeConfig(dir, "bench train", fieldsToJson(cfg));
     std::printf("wrote %s\n", (dir / "bench_train.json").c_str());
   }
 }

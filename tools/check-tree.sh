@@ -3,7 +3,12 @@
 #   1. no file includes a header of a layer above its own (the table below: each module and
 #      the modules it may include; DESIGN.md "Lower layers never include higher ones");
 #   2. no source file over 1,000 lines;
-#   3. <torch/torch.h> only in agent/ (every file that includes it costs ~15 s and 1 GB to build).
+#   3. <torch/torch.h> only in agent/ (every file that includes it costs ~15 s and 1 GB to build);
+#   4. no function or lambda over 150 lines outside tests/, counted brace to brace (DESIGN.md "A
+#      pipeline is stages, each a function");
+#   5. no include cycle between modules (a header and its .cpp), which the layering table cannot
+#      see inside one folder.
+#   Rules 4 and 5: tools/tree/tree_rules.py (Debian's python3).
 #   tools/check-tree.sh [ROOT]   (default: the checkout this script is in)
 set -euo pipefail
 root=${1:-$(cd "$(dirname "$0")/.." && pwd)}
@@ -19,7 +24,14 @@ declare -A allowed=(
   [sim/eval]="assets/core sim/nav sim/tasks sim/eval"
   [sim/episodes]="assets/core assets render sim/nav sim/tasks sim/eval sim/episodes"
   [sim/rollout]="assets/core assets render sim/nav sim/tasks sim/eval sim/episodes sim/rollout"
-  [agent]="assets/core assets render scenes sim/nav sim/tasks sim/eval sim/episodes sim/rollout agent"
+  [agent/formats]="assets/core assets sim/nav sim/tasks agent/formats"
+  [agent/experiment]="assets/core agent/experiment"
+  [agent/model]="assets/core agent/formats agent/model"
+  [agent/train]="assets/core assets sim/nav sim/tasks agent/formats agent/model agent/train"
+  [agent/vision]="assets/core assets render sim/nav sim/tasks sim/episodes agent/formats agent/model agent/vision"
+  [agent/distributed]="assets/core agent/formats agent/model agent/train agent/distributed"
+  [agent/run]="assets/core assets render sim/nav sim/tasks sim/eval sim/episodes sim/rollout agent/formats agent/model agent/train agent/vision agent/distributed agent/run"
+  [agent]="agent"
 )
 
 # The module a path belongs to: the longest key of `allowed` that prefixes it; "" = unrestricted
@@ -56,8 +68,15 @@ for f in "${files[@]}"; do
   fi
 done
 
+# 4 and 5.
+tree_rules=$(dirname "${BASH_SOURCE[0]}")/tree/tree_rules.py
+mapfile -t sources < <(for f in "${files[@]}"; do [[ -f $f ]] && printf '%s\n' "$f"; done)
+mapfile -t non_test < <(printf '%s\n' "${sources[@]}" | grep -v '^tests/')
+while IFS= read -r line; do fail "$line"; done < <(/usr/bin/python3 "$tree_rules" functions 150 "${non_test[@]}" || true)
+while IFS= read -r line; do fail "$line"; done < <(/usr/bin/python3 "$tree_rules" cycles "${sources[@]}" || true)
+
 if (( failures > 0 )); then
   echo "check-tree: $failures problem(s) in $root" >&2
   exit 1
 fi
-echo "check-tree: ${#files[@]} files: layering, sizes and LibTorch includes ok"
+echo "check-tree: ${#files[@]} files: layering, sizes, function lengths, include cycles and LibTorch includes ok"

@@ -4,15 +4,17 @@
 //                 experiment`'s data, so its MT-RCM + EnvAg runs are the demo's)
 //   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
 //   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
-//   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/training_run.h)
+//   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/run/training_run.h)
 //   DIR/summary.json  agent vs random vs shortest on val_seen, val_unseen and test, both tasks:
 //                 one agent (RUN/checkpoints/best.pt, chosen on val_unseen by the mean of VLN
 //                 SPL and NDH progress / shortest's), its targets checked on test, which no
 //                 selection or tuning reads
 // The first two stages run the very subcommands a user would (same code, same outputs).
-#include "agent/run_dir.h"
-#include "agent/training_run.h"
-#include "agent/vision_features.h"
+#include "agent/run/run_baselines.h"
+#include "agent/run/run_dir.h"
+#include "agent/run/run_evaluation.h"
+#include "agent/run/training_run.h"
+#include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
@@ -64,7 +66,6 @@ struct DemoOptions {
 // The demo's options, once: the key in DIR/config.json and the flag (config_flags.h).
 template <class V>
 void visitFields(V& v, DemoOptions& o) {
-  using agent::Flag;
   agent::RunSpec& run = o.run;
   v("out", o.out, Flag("--out", "output folder"));
   v("train_houses", o.houses.train, Flag("--train-houses", "generated train houses").range(1, 10000));
@@ -76,7 +77,7 @@ void visitFields(V& v, DemoOptions& o) {
   v("eval_every", run.eval_every,
     Flag("--eval-every", "evaluate (and keep the best checkpoint) every N iterations").positive());
   v("ndh_inputs", run.ndh_inputs,
-    Flag("--ndh-inputs", "dialog parts the agent reads (`emnav train --ndh-inputs`)").choices(agent::ndhInputsNames()));
+    Flag("--ndh-inputs", "dialog parts the agent reads (`emnav train --ndh-inputs`)").choices(sim::ndhInputsNames()));
   v("lr_final", run.train.learner.lr_final_fraction,
     Flag("--lr-final", "learning rate at the last iteration, as a fraction of the first (1 = constant)")
         .range(1e-6, 1.0));
@@ -237,7 +238,7 @@ void runDemo(const DemoOptions& o) {
                       {"metrics", (run / "metrics.jsonl").string()}};
   summary["run"] = run_args;
   writeJsonAtomic(dir / "summary.json", summary);
-  writeConfig(dir, "demo", agent::fieldsToJson(o));
+  writeConfig(dir, "demo", fieldsToJson(o));
 
   std::printf(
       "\ntime: houses %.0f s, tasks %.0f s, features %.0f s, training %.0f s, evaluation %.0f s, total %.0f s\n",

@@ -3,7 +3,8 @@
 // OUT/{<task>_predictions.json, metrics.json, baselines.json, table.md, config.json}, OUT =
 // RUN/eval/<split>_<checkpoint> by default. With --tasks/--features the episodes are another
 // task folder's (e.g. imported houses: a zero-shot evaluation, tools/zero_shot.sh).
-#include "agent/training_run.h"
+#include "agent/run/run_baselines.h"
+#include "agent/run/run_evaluation.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "sim/eval/metrics_eval.h"

@@ -8,11 +8,12 @@
 //   DIR/plots/*.png                    tools/plot_experiment.py (Debian's python3-matplotlib)
 // A rerun skips finished runs, resumes interrupted ones and refuses runs whose settings or data
 // changed; evaluations of finished runs are reused.
-#include "agent/experiment_plan.h"
-#include "agent/experiment_results.h"
-#include "agent/experiment_tables.h"
-#include "agent/training_run.h"
-#include "agent/vision_features.h"
+#include "agent/experiment/experiment_plan.h"
+#include "agent/experiment/experiment_results.h"
+#include "agent/experiment/experiment_tables.h"
+#include "agent/run/run_baselines.h"
+#include "agent/run/run_evaluation.h"
+#include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"

@@ -1,7 +1,7 @@
 // `emnav features`: render the 36 views of every nav-graph viewpoint, pre-train the view CNN
-// on the train houses and write the agent's view features (agent/vision_features.h); with
+// on the train houses and write the agent's view features (agent/vision/vision_features.h); with
 // --vision, apply a CNN trained before to other houses instead.
-#include "agent/vision_features.h"
+#include "agent/vision/vision_features.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"

@@ -11,8 +11,8 @@
 #include "sim/episodes/task_house_io.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_builder.h"
+#include "sim/nav/graph_image.h"
 #include "sim/nav/house_graph_settings.h"
-#include "sim/rollout/graph_image.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

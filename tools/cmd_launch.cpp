@@ -1,5 +1,5 @@
 // `emnav launch`: starts the processes of a multi-process job on this machine (issue #20), each
-// an `emnav` with PyTorch's job variables set (agent/job_environment.h), as torchrun does:
+// an `emnav` with PyTorch's job variables set (agent/formats/job_environment.h), as torchrun does:
 //   emnav launch --nprocs 2 -- train --distributed sync --out RUN ...
 // On several machines, each runs its share of the ranks against rank 0's address:
 //   machine A: emnav launch --nprocs 2 --world-size 4 --rank-offset 0 --master-addr A -- train ...

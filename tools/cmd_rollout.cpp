@@ -4,7 +4,7 @@
 // episode.json with the metrics `emnav eval` computes, an animated GIF, and static HTML pages.
 #include "assets/core/error.h"
 #ifdef EMNAV_WITH_AGENT
-#include "agent/run_policy.h"
+#include "agent/run/run_policy.h"
 #endif
 #include "sim/rollout/rollout.h"
 #include "tools/cli_util.h"

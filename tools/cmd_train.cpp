@@ -1,10 +1,10 @@
-// `emnav train`: trains the multitask RCM agent (agent/training_run.h) on `emnav gen-tasks`
+// `emnav train`: trains the multitask RCM agent (agent/run/training_run.h) on `emnav gen-tasks`
 // output and cached view features; RUN/ gets config.json (the RunSpec, reusable with
 // --config), vocab.json, checkpoints/, metrics.jsonl, train.jsonl and predictions/.
 // `--task vln|ndh|vln,ndh` picks the tasks trained on: the issue's `--tasks vln,ndh` would
 // clash with `--tasks DIR` (the task folder), so the task list is singular.
-#include "agent/config.h"
-#include "agent/training_run.h"
+#include "agent/formats/config.h"
+#include "agent/run/training_run.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
@@ -24,7 +24,7 @@ const char* const kAbout =
     "`emnav gen-tasks` output and view features; writes RUN/{config.json, vocab.json, checkpoints/, "
     "metrics.jsonl, train.jsonl, predictions/}";
 
-// The options that are no RunSpec field; the rest are RunSpec's flags (agent/training_run.h).
+// The options that are no RunSpec field; the rest are RunSpec's flags (agent/run/training_run.h).
 struct TrainOptions {
   std::string out, config;
   bool resume = false;

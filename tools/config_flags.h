@@ -1,11 +1,11 @@
-// The command-line flags of a config struct, from its field list (agent/config_fields.h): every
+// The command-line flags of a config struct, from its field list (assets/core/config_fields.h): every
 // field with a Flag becomes one CLI11 option with that flag's name, help and check, showing the
 // field's value as its default. Lists are comma lists ("vln,ndh", empty items dropped), enums
 // their names. addFlags binds the options to a config directly; FlagOverrides keeps them apart,
 // for flags that override a config file read after parsing (`emnav train --config F --lr X`).
 #pragma once
 
-#include "agent/config_fields.h"
+#include "assets/core/config_fields.h"
 #include "tools/cli_util.h"
 
 #include <CLI/CLI.hpp>
@@ -34,8 +34,8 @@ class FlagBinder {
     bound_.push_back({});
   }
   template <class T>
-  void operator()(const char*, T& field, const agent::Flag& flag) {
-    bound_.push_back({add(field, flag), &field});
+  void operator()(const char*, T& field, const Flag& flag) {
+    bound_.push_back({flag.hasFlag() ? add(field, flag) : nullptr, &field});
   }
   template <class C>
   void object(const char*, C& sub) {
@@ -45,7 +45,7 @@ class FlagBinder {
 
  private:
   template <class T>
-  CLI::Option* add(T& field, const agent::Flag& f) {
+  CLI::Option* add(T& field, const Flag& f) {
     if constexpr (std::is_same_v<T, bool>) {
       return cmd_.add_flag(f.name, field, f.help);
     } else {
@@ -68,11 +68,26 @@ class FlagBinder {
       }
       if (!f.member.empty()) o->check(CLI::IsMember(f.member));
       if constexpr (std::is_arithmetic_v<T>)
-        if (f.has_range) o->check(CLI::Range(T(f.min), T(f.max)));
-      if (f.sign == agent::Flag::Sign::kPositive) o->check(CLI::PositiveNumber);
-      if (f.sign == agent::Flag::Sign::kNonNegative) o->check(CLI::NonNegativeNumber);
+        if (f.bounded()) o->check(admitted(f));
       return o;
     }
+  }
+
+  // The flag's check as a CLI11 validator (the JSON reader enforces the same, config_fields.h).
+  static CLI::Validator admitted(const Flag& f) {
+    return CLI::Validator(
+        [f](std::string& text) -> std::string {
+          double v = 0;
+          try {
+            std::size_t used = 0;
+            v = std::stod(text, &used);
+            if (used != text.size()) return "not a number: " + text;
+          } catch (const std::exception&) {
+            return "not a number: " + text;
+          }
+          return f.admits(v) ? std::string() : "must be " + f.describe() + ", got " + text;
+        },
+        f.describe());
   }
 
   CLI::App& cmd_;
@@ -85,7 +100,7 @@ class FlagCopier {
  public:
   explicit FlagCopier(const std::vector<BoundField>& bound) : bound_(bound) {}
   template <class T>
-  void operator()(const char*, T& field, const agent::Flag& = {nullptr, ""}) {
+  void operator()(const char*, T& field, const Flag& = {nullptr, ""}) {
     const BoundField& b = bound_.at(next_++);
     if (b.option && b.option->count() > 0) field = *static_cast<const T*>(b.value);
   }

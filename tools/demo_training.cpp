@@ -22,7 +22,7 @@ agent::RunSpec demoTraining() {
   // of one worker on this idle machine (`emnav bench train --workers 1,2`, agent/README.md).
   s.train.workers = 2;
   // Not in the paper: the action scores also see where each direction lies among the others,
-  // for "take the leftmost way" (agent/candidate_arrangement.h). First moves right when the
+  // for "take the leftmost way" (agent/model/candidate_arrangement.h). First moves right when the
   // answer tells neighbours apart by side: 57-69 % -> 71-80 %, and 35-41 % -> 76-82 % after
   // "turn around"; NDH progress best 3.62 / 3.65 m (seeds 1 / 2) against 3.65 / 3.04
   // (agent/README.md "Tuning, round 4").

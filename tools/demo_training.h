@@ -2,7 +2,7 @@
 // measurement that chose it; `emnav experiment` trains every configuration with them too.
 #pragma once
 
-#include "agent/training_run.h"
+#include "agent/run/training_run.h"
 
 namespace emnav::tools {
 

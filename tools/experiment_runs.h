@@ -10,7 +10,7 @@
 // --jobs N runs train side by side and a killed plan leaves each run resumable.
 #pragma once
 
-#include "agent/training_run.h"
+#include "agent/run/training_run.h"
 
 #include <nlohmann/json.hpp>
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 
@@ -45,11 +46,15 @@ std::vector<Goal> goalCandidates(const TaskHouse& h) {
   return out;
 }
 
-}  // namespace
-
-bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const DialogConfig& cfg,
-                    std::mt19937_64& rng, std::mt19937_64& words, long long game_idx, long long first_inst_idx,
-                    GeneratedDialog& out) {
+// A game's start and goal: a goal room with a landmark (drawn from rng), a start among the
+// farthest quarter of the nodes that can reach it (drawn from rng), the goal region the start
+// can reach and a node of it the landmark is seen from. False when the house has none.
+struct GameStart {
+  Goal goal;
+  int start = -1;
+  int target_seen_at = -1;
+};
+bool chooseGame(const TaskHouse& h, const DialogConfig& cfg, std::mt19937_64& rng, GameStart& out) {
   const NavGraph& g = *h.graph;
   const std::vector<Goal> goals = goalCandidates(h);
   if (goals.empty()) return false;
@@ -59,7 +64,6 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     for (int e : goals_all_nodes.nodes) best = std::min(best, g.distance(v, e));
     return best;
   };
-  // Start: among the farthest third of the nodes that can reach the goal room.
   std::vector<std::pair<float, int>> far;
   for (int v = 0; v < g.size(); ++v) {
     const float d = regionDist(v);
@@ -67,18 +71,94 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
   }
   if (far.empty()) return false;
   std::sort(far.rbegin(), far.rend());
-  const int start = far[std::size_t(uniform(rng, 0, std::max(0, int(far.size()) / 4)))].second;
+  out.start = far[std::size_t(uniform(rng, 0, std::max(0, int(far.size()) / 4)))].second;
   // The goal region is the room's nodes the start can reach (islands without edges are not
   // nodes of a Matterport-format graph at all).
-  Goal goal = goals_all_nodes;
-  goal.nodes.clear();
+  out.goal = goals_all_nodes;
+  out.goal.nodes.clear();
   for (int v : goals_all_nodes.nodes)
-    if (g.distance(start, v) != kUnreachable) goal.nodes.push_back(v);
-  int target_seen_at = -1;  // a reachable goal node the target is rendered from
-  for (int v : goal.nodes)
+    if (g.distance(out.start, v) != kUnreachable) out.goal.nodes.push_back(v);
+  for (int v : out.goal.nodes)
     for (const auto& vo : h.visible[std::size_t(v)])
-      if (vo.object == goal.object) target_seen_at = v;
-  if (target_seen_at < 0) return false;
+      if (vo.object == out.goal.object) out.target_seen_at = v;
+  return out.target_seen_at >= 0;
+}
+
+// The navigator's question at `cur` (words drawn from `words`): open at the first turn, later
+// an open one or a yes/no guess about a neighbour, with the oracle's yes or no to open the answer.
+struct Question {
+  std::string text, yesno;
+};
+Question navigatorQuestion(const TaskHouse& h, int turn, int cur, double heading, const std::vector<int>& planner,
+                           const std::string& target_phrase, std::mt19937_64& words) {
+  const NavGraph& g = *h.graph;
+  Question q;
+  if (turn == 0) {
+    q.text = fill(pick(words, {"Hi, where should I go?", "Hello, which way do I go to find {t}?", "Where is {t}?",
+                               "Which room should I go to?", "Hi, where do I start?", "Which way to {t}?"}),
+                  "{t}", target_phrase);
+    return q;
+  }
+  const auto& nb = g.neighbors(cur);
+  const int guess = nb[std::size_t(uniform(words, 0, int(nb.size()) - 1))].node;
+  const bool right_guess = planner.size() > 1 && guess == planner[1];
+  const std::string gr = h.roomLabel(guess);
+  if (chance(words, 0.55)) {
+    if (!gr.empty() && h.node_room[std::size_t(guess)] != h.node_room[std::size_t(cur)])
+      q.text = fill(pick(words, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
+                                 "Should I head to the {r}?", "Is the way through the {r}?"}),
+                    "{r}", gr);
+    else {
+      const std::string side = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
+      if (side == "behind you")
+        q.text = pick(words, {"Should I go back?", "Should I turn around?", "Do I go back the way I came?"});
+      else
+        q.text = fill(pick(words, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
+                      side == "ahead" ? std::string("straight") : side);
+    }
+    q.yesno = right_guess ? pick(words, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
+                          : pick(words, {"No, ", "No. ", "Not that way, ", "Nope, "});
+  } else {
+    q.text = fill(pick(words, {"Where to now?", "Which way now?", "Where should I go next?",
+                               "Am I going the right way?", "What next?", "Now where?", "Should I turn left or right?",
+                               "Where do I go from here?", "I am lost, which way?", "Is {t} near here?",
+                               "Which direction should I take?", "Okay, what now?", "Where do I find {t} from here?"}),
+                  "{t}", target_phrase);
+  }
+  return q;
+}
+
+// Where the navigator goes after an answer: the first `follow` planner steps (drawn from rng),
+// sometimes wandering 1-3 random steps on; at the last turn, the shortest path to the goal.
+std::vector<int> navigatorMoves(const NavGraph& g, int cur, const std::vector<int>& planner, int heeded_edges,
+                                bool last_turn, int goal_node, const std::function<bool(int)>& in_goal, double wander,
+                                std::mt19937_64& rng) {
+  if (last_turn) return g.shortestPath(cur, goal_node);
+  std::vector<int> moves = {cur};
+  const int follow = heeded_edges > 0 ? uniform(rng, std::max(1, heeded_edges - 1), heeded_edges) : 0;
+  for (int k = 1; k <= follow; ++k) moves.push_back(planner[std::size_t(k)]);
+  if (!in_goal(moves.back()) && chance(rng, wander)) {
+    const int steps = uniform(rng, 1, 3);
+    for (int s = 0; s < steps; ++s) {
+      const auto& nb = g.neighbors(moves.back());
+      int next = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;
+      if (moves.size() >= 2 && next == moves[moves.size() - 2] && nb.size() > 1)
+        next = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;
+      moves.push_back(next);
+    }
+  }
+  return moves;
+}
+
+}  // namespace
+
+bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const DialogConfig& cfg,
+                    std::mt19937_64& rng, std::mt19937_64& words, long long game_idx, long long first_inst_idx,
+                    GeneratedDialog& out) {
+  const NavGraph& g = *h.graph;
+  GameStart game;
+  if (!chooseGame(h, cfg, rng, game)) return false;
+  const Goal& goal = game.goal;
   auto nearestGoal = [&](int v) {
     int best = goal.nodes.front();
     for (int e : goal.nodes)
@@ -90,7 +170,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
   const std::string target = h.category(goal.object);
   const std::string target_phrase = "the " + target;
   const std::string goal_label = h.regionLabel(goal.room).empty() ? "room" : h.regionLabel(goal.room);
-  std::vector<int> walked = {start};  // the navigator's whole path
+  std::vector<int> walked = {game.start};  // the navigator's whole path
   double heading = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
   std::vector<DialogTurn> history;
   out = GeneratedDialog{};
@@ -102,41 +182,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
     const int nav_idx = int(walked.size()) - 1;
     const std::vector<int> sp = g.shortestPath(cur, nearestGoal(cur));
     std::vector<int> planner(sp.begin(), sp.begin() + std::min<std::ptrdiff_t>(sp.size(), cfg.planner_steps + 1));
-    // The navigator's question: open, or a yes/no guess about a neighbour.
-    std::string question, yesno;
-    if (turn == 0) {
-      question = fill(pick(words, {"Hi, where should I go?", "Hello, which way do I go to find {t}?", "Where is {t}?",
-                                   "Which room should I go to?", "Hi, where do I start?", "Which way to {t}?"}),
-                      "{t}", target_phrase);
-    } else {
-      const auto& nb = g.neighbors(cur);
-      const int guess = nb[std::size_t(uniform(words, 0, int(nb.size()) - 1))].node;
-      const bool right_guess = planner.size() > 1 && guess == planner[1];
-      const std::string gr = h.roomLabel(guess);
-      if (chance(words, 0.55)) {
-        if (!gr.empty() && h.node_room[std::size_t(guess)] != h.node_room[std::size_t(cur)])
-          question = fill(pick(words, {"Should I go into the {r}?", "Do I enter the {r}?", "Do I go through the {r}?",
-                                       "Should I head to the {r}?", "Is the way through the {r}?"}),
-                          "{r}", gr);
-        else {
-          const std::string side = InstructionGrammar::sideOf(g.heading(cur, guess), heading);
-          if (side == "behind you")
-            question = pick(words, {"Should I go back?", "Should I turn around?", "Do I go back the way I came?"});
-          else
-            question = fill(pick(words, {"Should I go {s}?", "Do I keep going {s}?", "Is it to my {s}?"}), "{s}",
-                            side == "ahead" ? std::string("straight") : side);
-        }
-        yesno = right_guess ? pick(words, {"Yes, ", "Yes. ", "Right, ", "Correct, "})
-                            : pick(words, {"No, ", "No. ", "Not that way, ", "Nope, "});
-      } else {
-        question =
-            fill(pick(words, {"Where to now?", "Which way now?", "Where should I go next?", "Am I going the right way?",
-                              "What next?", "Now where?", "Should I turn left or right?", "Where do I go from here?",
-                              "I am lost, which way?", "Is {t} near here?", "Which direction should I take?",
-                              "Okay, what now?", "Where do I find {t} from here?"}),
-                 "{t}", target_phrase);
-      }
-    }
+    const Question question = navigatorQuestion(h, turn, cur, heading, planner, target_phrase, words);
     // The oracle describes all of the planner path it was shown (the NDH target and its trusted
     // supervision are that path; steps left unsaid would have to be guessed), unless terse; the
     // navigator takes only the first 1-3 of them before asking again.
@@ -145,6 +191,7 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
         cfg.terse_oracle ? std::vector<int>(planner.begin(), planner.begin() + heeded_edges + 1) : planner;
     GeneratedText answer = grammar.partial(described, heading, goal.room, target_phrase, words);
     std::string a = answer.text;
+    const std::string& yesno = question.yesno;
     if (!yesno.empty() && !a.empty()) {
       const bool sentence = yesno.back() == ' ' && yesno[yesno.size() - 2] == '.';  // "Yes. Turn ..."
       if (!sentence) a[0] = char(std::tolower(static_cast<unsigned char>(a[0])));
@@ -155,32 +202,15 @@ bool generateDialog(const TaskHouse& h, const InstructionGrammar& grammar, const
                goal_label) +
           a;
       a = fill(fill(a, "{T}", "The " + target), "{t}", target_phrase);
-      answer.landmarks.push_back({goal.object, target_seen_at, target_phrase});
+      answer.landmarks.push_back({goal.object, game.target_seen_at, target_phrase});
     }
-    history.push_back({nav_idx, "navigator", question});
+    history.push_back({nav_idx, "navigator", question.text});
     history.push_back({nav_idx, "oracle", a});
     out.landmarks.push_back(answer.landmarks);
 
     // The navigator follows part of the answer, and sometimes wanders.
-    std::vector<int> moves = {cur};
-    const bool last_turn = turn + 1 == cfg.max_turns;
-    if (last_turn) {
-      const auto home = g.shortestPath(cur, nearestGoal(cur));
-      moves = home;
-    } else {
-      const int follow = heeded_edges > 0 ? uniform(rng, std::max(1, heeded_edges - 1), heeded_edges) : 0;
-      for (int k = 1; k <= follow; ++k) moves.push_back(planner[std::size_t(k)]);
-      if (!inGoal(moves.back()) && chance(rng, cfg.wander)) {
-        const int steps = uniform(rng, 1, 3);
-        for (int s = 0; s < steps; ++s) {
-          const auto& nb = g.neighbors(moves.back());
-          int next = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;
-          if (moves.size() >= 2 && next == moves[moves.size() - 2] && nb.size() > 1)
-            next = nb[std::size_t(uniform(rng, 0, int(nb.size()) - 1))].node;
-          moves.push_back(next);
-        }
-      }
-    }
+    const std::vector<int> moves = navigatorMoves(g, cur, planner, heeded_edges, turn + 1 == cfg.max_turns,
+                                                  nearestGoal(cur), inGoal, cfg.wander, rng);
     for (std::size_t k = 1; k < moves.size(); ++k) heading = g.heading(moves[k - 1], moves[k]);
 
     NdhEntry e;

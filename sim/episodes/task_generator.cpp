@@ -3,6 +3,7 @@
 #include "assets/core/atomic_file.h"
 #include "sim/episodes/instruction_generator.h"
 #include "sim/eval/metrics.h"
+#include "sim/tasks/ndh_text.h"
 #include "sim/tasks/task.h"
 #include "sim/tasks/vocab.h"
 

@@ -14,13 +14,6 @@ namespace emnav::sim {
 
 namespace fs = std::filesystem;
 
-std::string scanNameOfMesh(const std::filesystem::path& mesh) {
-  const std::filesystem::path abs = std::filesystem::absolute(mesh).lexically_normal();
-  if (abs.stem() == "house" && abs.has_parent_path() && !abs.parent_path().filename().empty())
-    return abs.parent_path().filename().string();
-  return mesh.stem().string();
-}
-
 nlohmann::json mergeHousesIndex(const fs::path& dir, const std::vector<nlohmann::json>& added,
                                 const std::function<bool(const nlohmann::json& house)>& keep) {
   const fs::path file = dir / "houses.json";

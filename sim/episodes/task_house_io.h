@@ -27,10 +27,6 @@
 
 namespace emnav::sim {
 
-// The scan name of a mesh: the folder's name for a house folder's DIR/NAME/house.<ext> (the
-// layout gen-houses writes), else the file's stem ("scans/kitchen.obj" -> "kitchen").
-std::string scanNameOfMesh(const std::filesystem::path& mesh);
-
 struct HouseRef {
   std::string scan, split;
   std::filesystem::path dir;

@@ -53,6 +53,13 @@ std::string scanFromConnectivityFile(const fs::path& file) {
   return file.stem().string();
 }
 
+std::string scanNameOfMesh(const std::filesystem::path& mesh) {
+  const std::filesystem::path abs = std::filesystem::absolute(mesh).lexically_normal();
+  if (abs.stem() == "house" && abs.has_parent_path() && !abs.parent_path().filename().empty())
+    return abs.parent_path().filename().string();
+  return mesh.stem().string();
+}
+
 fs::path connectivityPath(const fs::path& dir, const std::string& scan) { return dir / (scan + kSuffix); }
 fs::path sidecarPath(const fs::path& dir, const std::string& scan) { return dir / (scan + "_graph.json"); }
 

@@ -37,6 +37,10 @@ struct GraphSidecar {
   std::vector<RoomInfo> rooms;
 };
 
+// The scan name of a mesh: the folder's name for a house folder's DIR/NAME/house.<ext> (the
+// layout gen-houses writes), else the file's stem ("scans/kitchen.obj" -> "kitchen").
+std::string scanNameOfMesh(const std::filesystem::path& mesh);
+
 // "path/to/17DRP5sb8fy_connectivity.json" -> "17DRP5sb8fy".
 std::string scanFromConnectivityFile(const std::filesystem::path& file);
 std::filesystem::path connectivityPath(const std::filesystem::path& dir, const std::string& scan);

@@ -205,15 +205,8 @@ struct EpisodeJob {
 
 int stepsOf(const EpisodeJob& j) { return int(j.policy.prediction.trajectory.size()); }
 
-void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::string& policy_name, Progress* bar) {
-  const Task& task = *job.task;
-  const House& h = *job.house;
-  const NavGraph& g = *h.graph;
-  const auto& traj = job.policy.prediction.trajectory;
-  fs::create_directories(job.dir);
-
-  std::vector<int> nodes;
-  for (const auto& s : traj) nodes.push_back(g.index(s.viewpoint));
+// The map's fixed marks: the reference path, the start and the goal (or the goal region).
+MapOverlay episodeOverlay(const Task& task, const NavGraph& g) {
   MapOverlay ov;
   for (const auto& id : task.path) ov.reference.push_back(g.index(id));
   ov.start = g.index(task.start);
@@ -222,7 +215,140 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
   } else if (!task.path.empty()) {
     ov.goal = g.index(task.path.back());
   }
+  return ov;
+}
 
+// Step t of a trajectory: where the agent is, its candidates sorted by angle from the view
+// centre (MatterSim's order), the policy's probabilities in that order, and the action taken.
+StepLog stepLog(const NavGraph& g, const PolicyEpisode& policy, const std::vector<int>& nodes, int t,
+                const Vec3& position) {
+  const auto& traj = policy.prediction.trajectory;
+  StepLog s;
+  s.step = t;
+  s.node = nodes[std::size_t(t)];
+  s.viewpoint = traj[std::size_t(t)].viewpoint;
+  s.heading = traj[std::size_t(t)].heading;
+  s.elevation = traj[std::size_t(t)].elevation;
+  s.position = position;
+  for (const auto& nb : g.neighbors(s.node)) {
+    const Vec3& q = g.node(nb.node).position;
+    Candidate c;
+    c.node = nb.node;
+    c.viewpoint = g.node(nb.node).id;
+    c.rel_heading = wrapAngle(headingTo(s.position, q) - float(s.heading));
+    c.rel_elevation = elevationTo(s.position, q) - float(s.elevation);
+    c.distance = (q - s.position).norm();
+    s.candidates.push_back(c);
+  }
+  std::stable_sort(s.candidates.begin(), s.candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return std::abs(a.rel_heading) < std::abs(b.rel_heading);
+  });
+  if (t < int(policy.probabilities.size())) {
+    const ActionProbabilities& p = policy.probabilities[std::size_t(t)];
+    s.probabilities.push_back(p.stop);
+    for (const Candidate& c : s.candidates) {
+      auto it = p.moves.find(c.viewpoint);
+      s.probabilities.push_back(it == p.moves.end() ? 0.0f : it->second);  // not offered: masked
+    }
+  }
+  if (t + 1 == int(traj.size())) {
+    s.action = "stop";
+    s.chosen = 0;
+  } else if (nodes[std::size_t(t + 1)] == s.node) {
+    s.action = "turn";
+  } else {
+    s.next_viewpoint = traj[std::size_t(t + 1)].viewpoint;
+    s.action = "jump";
+    for (std::size_t c = 0; c < s.candidates.size(); ++c)
+      if (s.candidates[c].node == nodes[std::size_t(t + 1)]) s.action = "forward", s.chosen = int(c) + 1;
+  }
+  return s;
+}
+
+// A step's images: the agent's view with its candidates beside the map (returned, for the
+// GIF), and the 12 horizon views with the one it faces framed (and their depth and semantics).
+render::ImageRGB writeStepImages(const House& h, const RolloutConfig& cfg, const fs::path& dir, MapOverlay& ov,
+                                 const std::vector<int>& nodes, StepLog& s) {
+  const render::Intrinsics k{cfg.width, cfg.height, cfg.vfov};
+  const render::Intrinsics pk{std::max(8, cfg.width / 2), std::max(6, cfg.height / 2), cfg.vfov};
+  const unsigned pano_out = render::kRGB | (cfg.depth ? render::kDepth : 0u) | (cfg.semantic ? render::kSemantic : 0u);
+  char name[64];
+  const int t = s.step;
+  const render::CameraPose pose{s.position, float(s.heading), float(s.elevation)};
+  render::Frame view;
+  h.renderer->render(pose, k, {render::kRGB, true}, view);
+  render::Canvas vc(std::move(view.rgb));
+  drawCandidates(vc, pose, k, *h.graph, s);
+  ov.agent.assign(nodes.begin(), nodes.begin() + t + 1);
+  ov.current = s.node;
+  ov.position = s.position;
+  ov.heading = float(s.heading);
+  const render::ImageRGB map = h.step_map->draw(ov);
+  render::Canvas step(cfg.width + cfg.height, cfg.height, render::colors::kWhite);
+  step.blit(vc.image(), 0, 0);
+  step.blit(map, cfg.width, 0, cfg.height, cfg.height);
+  s.image = stepName(name, sizeof name, "step", t);
+  render::writePngRGB(dir / s.image, step.image());
+
+  std::vector<render::CameraPose> poses;
+  for (int v = 0; v < render::kHeadings; ++v) poses.push_back({s.position, float(v) * render::kViewStep, 0.0f});
+  std::vector<render::Frame> pano;
+  h.renderer->renderViews(poses, pk, {pano_out, true}, pano);
+  render::Canvas strip(pk.width * render::kHeadings, pk.height, render::colors::kBlack);
+  for (int v = 0; v < render::kHeadings; ++v) strip.blit(pano[std::size_t(v)].rgb, v * pk.width, 0);
+  const int facing = int(std::lround(s.heading / render::kViewStep)) % render::kHeadings;
+  const int fv = (facing + render::kHeadings) % render::kHeadings;
+  strip.strokeRect(float(fv * pk.width) + 1, 1, float((fv + 1) * pk.width) - 1, float(pk.height) - 1,
+                   render::colors::kYellow, 2.0f);
+  s.panorama = stepName(name, sizeof name, "pano", t);
+  render::writePngRGB(dir / s.panorama, strip.image());
+  if (cfg.depth) {
+    s.depth = stepName(name, sizeof name, "depth", t);
+    render::writeDepthPng(dir / s.depth, horizonStrip(pano, &render::Frame::depth));
+  }
+  if (cfg.semantic) {
+    s.semantic = stepName(name, sizeof name, "semantic", t);
+    render::writeSemanticPng(dir / s.semantic, horizonStrip(pano, &render::Frame::object));
+  }
+  return step.take();
+}
+
+// Continuous mode: walks to `target` with collisions (turn to face it, then forward in short
+// calls so that the swept path follows any sliding), then puts the body there: the discrete
+// trajectory goes on from the next viewpoint (the metrics score it), so that a blocked move
+// does not shift every later step.
+void walkTo(ContinuousAgent& agent, const Vec3& target, float step_length, MapOverlay& ov, StepLog& s) {
+  const Vec3 from = agent.floorPoint();
+  agent.turn(wrapAngle(headingTo(from, target) - agent.heading()));
+  float left = Eigen::Vector2f(target.x() - from.x(), target.y() - from.y()).norm();
+  while (left > 1e-3f) {
+    const float d = std::min(step_length, left);
+    const MoveResult r = agent.moveForward(d);
+    s.swept.push_back(agent.camera());
+    ov.swept.push_back(agent.camera());
+    if (r.collided) {
+      s.collided = true;
+      ov.collisions.push_back(agent.floorPoint());
+    }
+    if (r.blocked || r.moved < 1e-4f) {
+      s.blocked = r.blocked || r.moved < 1e-4f;
+      break;
+    }
+    left -= r.moved;
+  }
+  agent.reset(target, agent.heading());
+  ov.swept.push_back(agent.camera());
+}
+
+void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::string& policy_name, Progress* bar) {
+  const Task& task = *job.task;
+  const House& h = *job.house;
+  const NavGraph& g = *h.graph;
+  const auto& traj = job.policy.prediction.trajectory;
+  fs::create_directories(job.dir);
+  std::vector<int> nodes;
+  for (const auto& s : traj) nodes.push_back(g.index(s.viewpoint));
+  MapOverlay ov = episodeOverlay(task, g);
   std::unique_ptr<PhysicsWorld> world;
   std::unique_ptr<ContinuousAgent> agent;
   if (cfg.continuous) {
@@ -235,129 +361,21 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
     }
     ov.swept.push_back(agent->camera());
   }
-
-  const render::Intrinsics k{cfg.width, cfg.height, cfg.vfov};
-  const render::Intrinsics pk{std::max(8, cfg.width / 2), std::max(6, cfg.height / 2), cfg.vfov};
-  unsigned pano_out = render::kRGB | (cfg.depth ? render::kDepth : 0u) | (cfg.semantic ? render::kSemantic : 0u);
-  render::Frame view;
-  std::vector<render::Frame> pano;
   std::vector<render::ImageRGB> frames;
   EpisodeLog log;
   log.policy = policy_name;
   log.continuous = cfg.continuous;
   log.metrics = job.metrics;
-  char name[64];
-
   for (int t = 0; t < int(traj.size()); ++t) {
-    StepLog s;
-    s.step = t;
-    s.node = nodes[std::size_t(t)];
-    s.viewpoint = traj[std::size_t(t)].viewpoint;
-    s.heading = traj[std::size_t(t)].heading;
-    s.elevation = traj[std::size_t(t)].elevation;
-    s.position = cfg.continuous ? agent->camera() : g.node(s.node).position;
-    for (const auto& nb : g.neighbors(s.node)) {
-      const Vec3& q = g.node(nb.node).position;
-      Candidate c;
-      c.node = nb.node;
-      c.viewpoint = g.node(nb.node).id;
-      c.rel_heading = wrapAngle(headingTo(s.position, q) - float(s.heading));
-      c.rel_elevation = elevationTo(s.position, q) - float(s.elevation);
-      c.distance = (q - s.position).norm();
-      s.candidates.push_back(c);
-    }
-    std::stable_sort(s.candidates.begin(), s.candidates.end(), [](const Candidate& a, const Candidate& b) {
-      return std::abs(a.rel_heading) < std::abs(b.rel_heading);
-    });
-    if (t < int(job.policy.probabilities.size())) {
-      const ActionProbabilities& p = job.policy.probabilities[std::size_t(t)];
-      s.probabilities.push_back(p.stop);
-      for (const Candidate& c : s.candidates) {
-        auto it = p.moves.find(c.viewpoint);
-        s.probabilities.push_back(it == p.moves.end() ? 0.0f : it->second);  // not offered: masked
-      }
-    }
-    if (t + 1 == int(traj.size())) {
-      s.action = "stop";
-      s.chosen = 0;
-    } else if (nodes[std::size_t(t + 1)] == s.node) {
-      s.action = "turn";
-    } else {
-      s.next_viewpoint = traj[std::size_t(t + 1)].viewpoint;
-      s.action = "jump";
-      for (std::size_t c = 0; c < s.candidates.size(); ++c)
-        if (s.candidates[c].node == nodes[std::size_t(t + 1)]) s.action = "forward", s.chosen = int(c) + 1;
-    }
-
-    // The view, the map, the step image.
-    const render::CameraPose pose{s.position, float(s.heading), float(s.elevation)};
-    h.renderer->render(pose, k, {render::kRGB, true}, view);
-    render::Canvas vc(std::move(view.rgb));
-    drawCandidates(vc, pose, k, g, s);
-    ov.agent.assign(nodes.begin(), nodes.begin() + t + 1);
-    ov.current = s.node;
-    ov.position = s.position;
-    ov.heading = float(s.heading);
-    const render::ImageRGB map = h.step_map->draw(ov);
-    render::Canvas step(cfg.width + cfg.height, cfg.height, render::colors::kWhite);
-    step.blit(vc.image(), 0, 0);
-    step.blit(map, cfg.width, 0, cfg.height, cfg.height);
-    s.image = stepName(name, sizeof name, "step", t);
-    render::writePngRGB(job.dir / s.image, step.image());
-    if (cfg.gif) frames.push_back(step.take());
-
-    // The 12 horizon views.
-    std::vector<render::CameraPose> poses;
-    for (int v = 0; v < render::kHeadings; ++v) poses.push_back({s.position, float(v) * render::kViewStep, 0.0f});
-    h.renderer->renderViews(poses, pk, {pano_out, true}, pano);
-    render::Canvas strip(pk.width * render::kHeadings, pk.height, render::colors::kBlack);
-    for (int v = 0; v < render::kHeadings; ++v) strip.blit(pano[std::size_t(v)].rgb, v * pk.width, 0);
-    const int facing = int(std::lround(s.heading / render::kViewStep)) % render::kHeadings;
-    const int fv = (facing + render::kHeadings) % render::kHeadings;
-    strip.strokeRect(float(fv * pk.width) + 1, 1, float((fv + 1) * pk.width) - 1, float(pk.height) - 1,
-                     render::colors::kYellow, 2.0f);
-    s.panorama = stepName(name, sizeof name, "pano", t);
-    render::writePngRGB(job.dir / s.panorama, strip.image());
-    if (cfg.depth) {
-      s.depth = stepName(name, sizeof name, "depth", t);
-      render::writeDepthPng(job.dir / s.depth, horizonStrip(pano, &render::Frame::depth));
-    }
-    if (cfg.semantic) {
-      s.semantic = stepName(name, sizeof name, "semantic", t);
-      render::writeSemanticPng(job.dir / s.semantic, horizonStrip(pano, &render::Frame::object));
-    }
-
-    // Continuous mode: walk to the next viewpoint with collisions (turn to face it, then
-    // forward in short calls so that the swept path follows any sliding).
-    if (cfg.continuous && t + 1 < int(traj.size()) && nodes[std::size_t(t + 1)] != s.node) {
-      const Vec3 target = g.node(nodes[std::size_t(t + 1)]).floorPoint();
-      const Vec3 from = agent->floorPoint();
-      agent->turn(wrapAngle(headingTo(from, target) - agent->heading()));
-      float left = Eigen::Vector2f(target.x() - from.x(), target.y() - from.y()).norm();
-      while (left > 1e-3f) {
-        const float d = std::min(cfg.continuous_step, left);
-        const MoveResult r = agent->moveForward(d);
-        s.swept.push_back(agent->camera());
-        ov.swept.push_back(agent->camera());
-        if (r.collided) {
-          s.collided = true;
-          ov.collisions.push_back(agent->floorPoint());
-        }
-        if (r.blocked || r.moved < 1e-4f) {
-          s.blocked = r.blocked || r.moved < 1e-4f;
-          break;
-        }
-        left -= r.moved;
-      }
-      // The discrete trajectory goes on from the next viewpoint (the metrics score it); the
-      // body is put there so that a blocked move does not shift every later step.
-      agent->reset(target, agent->heading());
-      ov.swept.push_back(agent->camera());
-    }
+    const int node = nodes[std::size_t(t)];
+    StepLog s = stepLog(g, job.policy, nodes, t, cfg.continuous ? agent->camera() : g.node(node).position);
+    render::ImageRGB step = writeStepImages(h, cfg, job.dir, ov, nodes, s);
+    if (cfg.gif) frames.push_back(std::move(step));
+    if (cfg.continuous && t + 1 < int(traj.size()) && nodes[std::size_t(t + 1)] != s.node)
+      walkTo(*agent, g.node(nodes[std::size_t(t + 1)]).floorPoint(), cfg.continuous_step, ov, s);
     log.steps.push_back(std::move(s));
     if (bar) bar->tick();
   }
-
   // Final map (larger), GIF, episode.json, the page.
   ov.agent = nodes;
   render::writePngRGB(job.dir / "map.png", h.big_map->draw(ov));
@@ -371,10 +389,10 @@ void runEpisode(const EpisodeJob& job, const RolloutConfig& cfg, const std::stri
 
 // ---------------------------------------------------------------- the run
 
-RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, const RolloutConfig& cfg,
-                           const fs::path& out, const std::function<void(const fs::path&)>& write_config) {
-  const TaskFile tf = loadTaskFile(in.tasks, in.ndh_path);
-  // Selection, in file order (or --ids order).
+namespace {
+
+// The episodes to roll out, in file order (or --ids order).
+std::vector<std::size_t> selectEpisodes(const TaskFile& tf, const RolloutInput& in, const RolloutPolicy& policy) {
   std::vector<std::size_t> sel;
   if (!in.ids.empty()) {
     std::unordered_map<std::string, std::size_t> idx;
@@ -390,6 +408,105 @@ RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, 
     if (in.episodes > 0 && sel.size() > std::size_t(in.episodes)) sel.resize(std::size_t(in.episodes));
   }
   if (sel.empty()) throw Error(in.tasks.string(), "no episodes to roll out");
+  return sel;
+}
+
+// Each house's scene, renderer and maps (and collision mesh for continuous motion).
+void loadHouses(const fs::path& houses_dir, const RolloutConfig& cfg, std::map<std::string, House>& houses) {
+  std::map<std::string, fs::path> house_dir;
+  for (const auto& r : listHouses(houses_dir)) house_dir[r.scan] = r.dir;
+  for (auto& [scan, h] : houses) {
+    auto it = house_dir.find(scan);
+    if (it == house_dir.end())
+      throw Error(houses_dir.string(), "no house for scan '" + scan + "' (no " + scan + "/house.glb)");
+    std::vector<std::string> warnings;
+    assets::ImportOptions io;
+    io.log_warnings = false;
+    h.scene = std::make_shared<const assets::Scene>(assets::loadScene(it->second / "house.glb", io, &warnings));
+    h.renderer = render::makeRenderer(h.scene, {"embree", 0});
+    h.step_map = std::make_unique<TopDownMap>(*h.scene, h.graph, cfg.height, cfg.height, it->second);
+    h.big_map = std::make_unique<TopDownMap>(*h.scene, h.graph, cfg.map_size, cfg.map_size, it->second);
+    if (cfg.continuous) h.collision = std::make_shared<const CollisionMesh>(*h.scene);
+  }
+}
+
+// The episodes over the workers; one renderer per house shared by all of them. The first
+// error stops the others and is rethrown.
+void runJobs(const std::vector<EpisodeJob>& jobs, const RolloutConfig& cfg, const std::string& policy_name,
+             int total_steps) {
+  Progress bar("rollout", std::size_t(total_steps), cfg.progress && isatty(2));
+  int workers = cfg.threads > 0 ? cfg.threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  workers = std::min<int>(workers, int(jobs.size()));
+  std::atomic<std::size_t> next{0};
+  std::mutex mu;
+  std::exception_ptr error;
+  auto work = [&] {
+    for (;;) {
+      const std::size_t e = next.fetch_add(1);
+      if (e >= jobs.size()) return;
+      {
+        std::lock_guard<std::mutex> lock(mu);
+        if (error) return;
+      }
+      try {
+        runEpisode(jobs[e], cfg, policy_name, &bar);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(mu);
+        if (!error) error = std::current_exception();
+        return;
+      }
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int w = 1; w < workers; ++w) pool.emplace_back(work);
+  work();
+  for (auto& th : pool) th.join();
+  if (error) std::rethrow_exception(error);
+}
+
+// OUT/index.html's rows: one per episode with its scores.
+std::vector<ReportRow> reportRows(const std::vector<Task>& tasks, const std::vector<EpisodeJob>& jobs,
+                                  const EvalReport& report) {
+  std::vector<ReportRow> rows;
+  for (std::size_t e = 0; e < jobs.size(); ++e) {
+    const EpisodeScore& s = report.episodes[e];
+    ReportRow r;
+    r.id = tasks[e].id;
+    r.folder = "episodes/" + jobs[e].dir.filename().string();
+    r.task = taskKindName(tasks[e].kind);
+    r.scan = tasks[e].scan;
+    r.steps = stepsOf(jobs[e]);
+    r.sr = s.sr, r.spl = s.spl, r.pl = s.pl, r.ne = s.ne;
+    r.ndh = s.ndh;
+    r.progress = s.ndh ? s.progress : 0.0;
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+nlohmann::json rolloutConfig(const RolloutInput& in, const RolloutConfig& cfg, const std::string& policy_name,
+                             std::size_t episodes) {
+  nlohmann::json config;
+  config["command"] = "rollout";
+  config["houses"] = in.houses.string();
+  config["graphs"] = in.graphs.string();
+  config["tasks"] = in.tasks.string();
+  config["policy"] = policy_name;
+  config["episodes"] = episodes;
+  config["size"] = std::to_string(cfg.width) + "x" + std::to_string(cfg.height);
+  config["continuous"] = cfg.continuous;
+  config["depth"] = cfg.depth;
+  config["semantic"] = cfg.semantic;
+  config["map_size"] = cfg.map_size;
+  return config;
+}
+
+}  // namespace
+
+RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, const RolloutConfig& cfg,
+                           const fs::path& out, const std::function<void(const fs::path&)>& write_config) {
+  const TaskFile tf = loadTaskFile(in.tasks, in.ndh_path);
+  const std::vector<std::size_t> sel = selectEpisodes(tf, in, policy);
 
   // Graphs, policies, metrics: every input error surfaces here, before anything is written.
   std::map<std::string, House> houses;
@@ -411,23 +528,7 @@ RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, 
   }
   const EvalReport report = evaluatePredictions(tasks, graphs, preds, policy.name(), cfg.metrics);
   const nlohmann::json rep_json = reportToJson(report);
-
-  // Houses: scenes, renderers, maps (and collision meshes for continuous motion).
-  std::map<std::string, fs::path> house_dir;
-  for (const auto& r : listHouses(in.houses)) house_dir[r.scan] = r.dir;
-  for (auto& [scan, h] : houses) {
-    auto it = house_dir.find(scan);
-    if (it == house_dir.end())
-      throw Error(in.houses.string(), "no house for scan '" + scan + "' (no " + scan + "/house.glb)");
-    std::vector<std::string> warnings;
-    assets::ImportOptions io;
-    io.log_warnings = false;
-    h.scene = std::make_shared<const assets::Scene>(assets::loadScene(it->second / "house.glb", io, &warnings));
-    h.renderer = render::makeRenderer(h.scene, {"embree", 0});
-    h.step_map = std::make_unique<TopDownMap>(*h.scene, h.graph, cfg.height, cfg.height, it->second);
-    h.big_map = std::make_unique<TopDownMap>(*h.scene, h.graph, cfg.map_size, cfg.map_size, it->second);
-    if (cfg.continuous) h.collision = std::make_shared<const CollisionMesh>(*h.scene);
-  }
+  loadHouses(in.houses, cfg, houses);
 
   AtomicPath dir(out);
   fs::create_directories(dir.tmp() / "episodes");
@@ -446,77 +547,21 @@ RolloutSummary runRollouts(const RolloutInput& in, const RolloutPolicy& policy, 
     j.dir = dir.tmp() / "episodes" / f;
     total_steps += stepsOf(j);
   }
-
-  // Episodes over the workers; one renderer per house shared by all of them.
   const auto t0 = std::chrono::steady_clock::now();
-  {
-    Progress bar("rollout", std::size_t(total_steps), cfg.progress && isatty(2));
-    int workers = cfg.threads > 0 ? cfg.threads : int(std::max(1u, std::thread::hardware_concurrency()));
-    workers = std::min<int>(workers, int(jobs.size()));
-    std::atomic<std::size_t> next{0};
-    std::mutex mu;
-    std::exception_ptr error;
-    auto work = [&] {
-      for (;;) {
-        const std::size_t e = next.fetch_add(1);
-        if (e >= jobs.size()) return;
-        {
-          std::lock_guard<std::mutex> lock(mu);
-          if (error) return;
-        }
-        try {
-          runEpisode(jobs[e], cfg, policy.name(), &bar);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(mu);
-          if (!error) error = std::current_exception();
-          return;
-        }
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int w = 1; w < workers; ++w) pool.emplace_back(work);
-    work();
-    for (auto& th : pool) th.join();
-    if (error) std::rethrow_exception(error);  // `dir` removes the temporary folder
-  }
+  runJobs(jobs, cfg, policy.name(), total_steps);  // on an error, `dir` removes the temporary folder
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  std::vector<ReportRow> rows;
-  for (std::size_t e = 0; e < jobs.size(); ++e) {
-    const EpisodeScore& s = report.episodes[e];
-    ReportRow r;
-    r.id = tasks[e].id;
-    r.folder = "episodes/" + jobs[e].dir.filename().string();
-    r.task = taskKindName(tasks[e].kind);
-    r.scan = tasks[e].scan;
-    r.steps = stepsOf(jobs[e]);
-    r.sr = s.sr, r.spl = s.spl, r.pl = s.pl, r.ne = s.ne;
-    r.ndh = s.ndh;
-    r.progress = s.ndh ? s.progress : 0.0;
-    rows.push_back(r);
-  }
   nlohmann::json metrics = rep_json;
   metrics["tasks"] = in.tasks.string();
   metrics["predictions"] = policy.name();
   writeJsonAtomic(dir.tmp() / "metrics.json", metrics);
   writeFileAtomic(dir.tmp() / "index.html",
-                  indexHtml(rows, "emnav rollout: " + in.tasks.filename().string() + " (" + policy.name() + ")"));
-  nlohmann::json config;
-  config["command"] = "rollout";
-  config["houses"] = in.houses.string();
-  config["graphs"] = in.graphs.string();
-  config["tasks"] = in.tasks.string();
-  config["policy"] = policy.name();
-  config["episodes"] = tasks.size();
-  config["size"] = std::to_string(cfg.width) + "x" + std::to_string(cfg.height);
-  config["continuous"] = cfg.continuous;
-  config["depth"] = cfg.depth;
-  config["semantic"] = cfg.semantic;
-  config["map_size"] = cfg.map_size;
+                  indexHtml(reportRows(tasks, jobs, report),
+                            "emnav rollout: " + in.tasks.filename().string() + " (" + policy.name() + ")"));
   if (write_config)
     write_config(dir.tmp());
   else
-    writeJsonAtomic(dir.tmp() / "config.json", config);
+    writeJsonAtomic(dir.tmp() / "config.json", rolloutConfig(in, cfg, policy.name(), tasks.size()));
   dir.commit();
 
   RolloutSummary sum;

@@ -21,6 +21,7 @@
 
 #include "sim/eval/baseline.h"
 #include "sim/eval/metrics_eval.h"
+#include "sim/tasks/policy_episode.h"
 #include "sim/tasks/task.h"
 #include "sim/tasks/task_predictions.h"
 
@@ -34,20 +35,6 @@
 #include <vector>
 
 namespace emnav::sim {
-
-// A policy's action distribution at one step: stop, and each neighbour it could move to,
-// keyed by viewpoint id so that a policy need not know the order a rollout lists them in.
-struct ActionProbabilities {
-  float stop = 0;
-  std::map<std::string, float> moves;
-};
-
-// What a policy produced for one episode.
-struct PolicyEpisode {
-  Prediction prediction;
-  // Optional, one per trajectory step (the last one: the decision to stop). Empty: none given.
-  std::vector<ActionProbabilities> probabilities;
-};
 
 // The seam between rollouts and whatever decides the actions: a baseline, a predictions file,
 // later a trained agent. Immutable; act() is called from several threads.

@@ -1,5 +1,7 @@
 #include "sim/tasks/task.h"
 
+#include "sim/tasks/ndh_text.h"
+
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "sim/nav/nav_graph.h"
@@ -36,12 +38,6 @@ std::vector<Task> tasksFromR2R(const std::vector<R2REntry>& entries) {
     }
   }
   return out;
-}
-
-std::string ndhInstructionText(const std::string& target, const std::vector<DialogTurn>& dialog) {
-  std::string s = "<TAR> " + target;
-  for (const auto& d : dialog) s += (d.role == "navigator" ? " <NAV> " : " <ORA> ") + d.message;
-  return s;
 }
 
 std::vector<Task> tasksFromNdh(const std::vector<NdhEntry>& entries, NdhPath ref) {

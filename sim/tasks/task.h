@@ -44,9 +44,6 @@ struct Task {
 
 std::vector<Task> tasksFromR2R(const std::vector<R2REntry>& entries);
 std::vector<Task> tasksFromNdh(const std::vector<NdhEntry>& entries, NdhPath ref = NdhPath::kPlanner);
-// The NDH text an agent reads: the target then the dialog turns in order, with CVDN's
-// separator tokens <TAR>, <NAV>, <ORA>.
-std::string ndhInstructionText(const std::string& target, const std::vector<DialogTurn>& dialog);
 
 // Supervision to the goal room instead of CVDN's planner segment (the issue's "mixed
 // supervision"): each NDH task's path becomes the navigator's path when that is a walk

@@ -5,7 +5,7 @@
 // (a change would change every generated vocabulary or every trained run's token ids):
 //   kEpisodeTokens  sim's task statistics and vocabularies (sim/tasks/vocab.h): '_' joins a
 //                   word, a separator is any '<' ... '>' of at most 4 characters inside;
-//   kAgentTokens    the agent's language encoder (agent/vocabulary.h): an apostrophe joins a
+//   kAgentTokens    the agent's language encoder (agent/formats/vocabulary.h): an apostrophe joins a
 //                   word ("don't" is one token), a separator is '<' 1-7 letters '>'.
 #pragma once
 

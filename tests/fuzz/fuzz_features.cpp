@@ -1,8 +1,8 @@
-// A view feature file (`emnav train --features`, agent/feature_file.h): a JSON header and raw
+// A view feature file (`emnav train --features`, agent/formats/feature_file.h): a JSON header and raw
 // float32, memory-mapped. Every row the index names is read, so that a header promising more
 // data than the file holds shows up as an out-of-bounds read.
-#include "agent/env_interface.h"
-#include "agent/feature_file.h"
+#include "agent/formats/env_interface.h"
+#include "agent/formats/feature_file.h"
 #include "tests/fuzz/fuzz_input.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

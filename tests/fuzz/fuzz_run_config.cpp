@@ -1,8 +1,8 @@
 // A training run's own files that `emnav train --resume` and `emnav evaluate` read back:
-// RUN/config.json (agent/run_spec.h, also `emnav train --config`) and RUN/vocab.json
-// (agent/vocabulary.h). The input is both, split at fuzz_input.h's separator.
-#include "agent/run_spec.h"
-#include "agent/vocabulary.h"
+// RUN/config.json (agent/formats/run_spec.h, also `emnav train --config`) and RUN/vocab.json
+// (agent/formats/vocabulary.h). The input is both, split at fuzz_input.h's separator.
+#include "agent/formats/run_spec.h"
+#include "agent/formats/vocabulary.h"
 #include "assets/core/atomic_file.h"
 #include "tests/fuzz/fuzz_input.h"
 

@@ -1,9 +1,9 @@
-// The asynchronous actor-learner's messages (agent/training_messages.h): the first byte picks
+// The asynchronous actor-learner's messages (agent/formats/training_messages.h): the first byte picks
 // trajectories or parameters, the rest is the message. Each is decoded twice: with its
 // checksum (what the learner and actors do) and without (so that the fuzzer, which cannot
 // forge CRCs, reaches the structure's checks). `-emnav_write_seeds=DIR` writes one valid
 // message of each kind (tools/fuzz.sh makes the seeds so).
-#include "agent/training_messages.h"
+#include "agent/formats/training_messages.h"
 #include "tests/fuzz/fuzz_input.h"
 
 #include <cstring>

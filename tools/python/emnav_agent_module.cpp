@@ -2,7 +2,7 @@
 // file in batches (the code `emnav rollout --run` and `emnav evaluate` decode with), inference
 // only. A module of its own because it loads LibTorch, which `import emnav` and `import
 // MatterSim` must not. emnav's bad-input errors (one line) become ValueError.
-#include "agent/training_run.h"
+#include "agent/run/run_evaluation.h"
 #include "assets/core/error.h"
 #include "tools/python/emnav_bindings.h"
 

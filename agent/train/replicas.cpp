@@ -1,0 +1,18 @@
+#include "agent/train/replicas.h"
+
+#include <stdexcept>
+
+namespace emnav::agent {
+
+void shareParameters(RcmModel& from, RcmModel& to) {
+  torch::NoGradGuard no_grad;
+  auto src = from->named_parameters();
+  for (auto& p : to->named_parameters()) {
+    const torch::Tensor* s = src.find(p.key());
+    if (!s || s->sizes() != p.value().sizes())
+      throw std::logic_error("shareParameters: another model configuration (" + p.key() + ")");
+    if (p.value().data_ptr() != s->data_ptr()) p.value().set_data(s->detach());
+  }
+}
+
+}  // namespace emnav::agent

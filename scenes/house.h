@@ -1,0 +1,45 @@
+// A generated house as data: the Scene (mesh, materials, procedural textures, objects, regions)
+// plus the floor plan, the appearance style, the placed furniture with colour names and one
+// camera view per room. house_generator.h makes and writes it; plan_image.h draws it.
+#pragma once
+
+#include "assets/scene.h"
+#include "scenes/floor_plan.h"
+#include "scenes/furniture.h"
+#include "scenes/house_style.h"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace emnav::scenes {
+
+struct HouseParams {
+  std::uint64_t seed = 1;
+  FloorPlanParams plan;
+  // Colour names from rendered views of each room (see house_generator.cpp); false keeps
+  // the largest-surface names and skips the renders (layout-only tests).
+  bool render_colors = true;
+};
+
+// A camera pose per room (MatterSim heading, clockwise from +y): at eye height on a free,
+// reachable cell nearest the room centre, facing the longest free direction.
+struct RoomView {
+  assets::Vec3 position;
+  float heading = 0.0f;
+};
+
+constexpr float kCameraHeight = 1.5f;
+
+struct House {
+  HouseParams params;
+  FloorPlan plan;
+  HouseStyle style;
+  std::vector<Item> furniture;
+  std::vector<int> furniture_object;      // object id of furniture[i]
+  std::vector<std::string> object_color;  // colour name per object (index id - 1)
+  std::vector<RoomView> views;            // per room
+  assets::Scene scene;
+};
+
+}  // namespace emnav::scenes
