@@ -7,6 +7,7 @@
 #include "agent/formats/vision_config.h"
 #include "agent/run/training_run.h"
 #include "assets/core/error.h"
+#include "tests/support/cli_runner.h"
 #include "tests/support/error_of.h"
 
 #include <gtest/gtest.h>
@@ -404,4 +405,29 @@ TEST(AgentConfigJson, PresetsSetTheirSizesOnly) {
   EXPECT_EQ(m.feature_dim, 132);
   EXPECT_EQ(m.preset, "small");
   EXPECT_EQ(errorOf([&] { m.applyPreset("huge"); }), "--preset: expected small or paper, got 'huge'");
+}
+
+// One range per setting, written in its field list: the flag, the JSON reader and a config made
+// in code give the same verdict (dropout's flag allowed [0, 0.95] and its reader [0, 1)).
+TEST(AgentConfigJson, EachRangeIsWrittenOnceAndEveryWayInEnforcesIt) {
+  const testkit::RunResult flag = testkit::runEmnav("train --houses h --tasks t --features f --out o --dropout 0.97");
+  EXPECT_EQ(flag.code, 2) << flag.err;
+  EXPECT_NE(flag.err.find("must be in [0, 0.95], got 0.97"), std::string::npos) << flag.err;
+  json j = toJson(RunSpec{});
+  j["train"]["model"]["dropout"] = 0.97;
+  EXPECT_EQ(errorOf([&] { runSpecFromJson(j, "run/config.json"); }),
+            "run/config.json: train: model: 'dropout' must be in [0, 0.95], got 0.97");
+  RunSpec s;
+  s.train.model.dropout = 0.97;
+  EXPECT_EQ(errorOf([&] { validateRunSpec(s, "run spec"); }),
+            "run spec: train: model: 'dropout' must be in [0, 0.95], got 0.97");
+  const testkit::RunResult jitter = testkit::runEmnav("features --houses h --graphs g --out o --color-jitter 0.97");
+  EXPECT_EQ(jitter.code, 2) << jitter.err;
+  EXPECT_EQ(errorOf([] {
+              visionTrainConfigFromJson({{"color_jitter", 0.97}}, "features/config.json");
+            }),
+            "features/config.json: 'color_jitter' must be in [0, 0.95], got 0.97");
+  // Every config's defaults pass their own checks.
+  EXPECT_NO_THROW(checkFields(RunSpec{}, "defaults"));
+  EXPECT_NO_THROW(checkFields(VisionTrainConfig{}, "defaults"));
 }

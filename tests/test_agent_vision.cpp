@@ -73,12 +73,11 @@ class VisionFixture : public ::testing::Test {
     houses_ = new std::vector<agent::VisionHouse>(agent::listVisionHouses(*dir_, *dir_ / "graphs"));
     agent::loadScenes(*houses_, 2);
     labels_ = new agent::LabelSpace(agent::labelSpace(*houses_));
-    agent::ViewSetConfig vc;
-    vc.width = 32;
-    vc.height = 24;
-    vc.keep_scenes = true;
+    agent::VisionTrainConfig vc;
+    vc.net.width = 32;
+    vc.net.height = 24;
     vc.progress = false;
-    views_ = new ViewSet(agent::renderViewSet(*houses_, *labels_, vc));
+    views_ = new ViewSet(agent::renderViewSet(*houses_, *labels_, vc, /*keep_scenes=*/true));
   }
   static void TearDownTestSuite() {
     delete views_;

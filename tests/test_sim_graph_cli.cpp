@@ -127,6 +127,11 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   EXPECT_EQ(run("graph", &out, &err, tmp), 2);
   EXPECT_EQ(run("graph --scene " + glb.string() + " --stats x", &out, &err, tmp), 2);
   EXPECT_EQ(run("graph --scene " + glb.string() + " --spacing -1", &out, &err, tmp), 2);
+  // The flag's range is the field list's, as house.json's and Python's (test_sim_graph_settings).
+  EXPECT_EQ(run("graph --scene " + glb.string() + " --spacing 0.2", &out, &err, tmp), 2);
+  EXPECT_NE(err.find("must be in [0.5, 10], got 0.2"), std::string::npos) << err;
+  EXPECT_EQ(run("graph --scene " + glb.string() + " --radius 2", &out, &err, tmp), 2);
+  EXPECT_NE(err.find("must be in [0.05, 1], got 2"), std::string::npos) << err;
   fs::remove_all(tmp);
 }
 

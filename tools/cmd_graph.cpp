@@ -15,6 +15,7 @@
 #include "sim/nav/house_graph_settings.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/config_flags.h"
 
 #include <spdlog/spdlog.h>
 #include <unistd.h>
@@ -32,10 +33,30 @@ namespace fs = std::filesystem;
 struct GraphOptions {
   std::string scene, stats, out = "graphs", scan, up = "auto";
   float scale = 1.0f;
-  sim::GraphBuilderConfig cfg;
-  std::set<std::string> given;  // graph settings given as flags (they win over house.json's)
   bool image = true;
 };
+
+using GraphFlags = FlagOverrides<sim::GraphBuilderConfig>;
+
+// The builder's settings: the defaults, then a house folder's house.json graph_settings, then
+// the flags given (they win). Prints the house's settings that took effect.
+sim::GraphBuilderConfig graphSettings(const GraphOptions& o, const GraphFlags& flags) {
+  sim::GraphBuilderConfig defaults;
+  defaults.scan = o.scan.empty() ? sim::scanNameOfMesh(o.scene) : o.scan;
+  sim::GraphBuilderConfig house = defaults;
+  sim::applyHouseGraphSettings(o.scene, house);
+  sim::GraphBuilderConfig cfg = house;
+  flags.applyTo(cfg);
+  const std::vector<std::string> from_house = sim::changedSettings(defaults, house),
+                                 in_effect = sim::changedSettings(defaults, cfg);
+  std::string list;
+  for (const auto& s : from_house)
+    if (std::find(in_effect.begin(), in_effect.end(), s) != in_effect.end()) list += (list.empty() ? "" : ", ") + s;
+  if (!list.empty())
+    std::printf("graph settings from %s: %s (flags override them)\n",
+                (fs::path(o.scene).parent_path() / "house.json").string().c_str(), list.c_str());
+  return cfg;
+}
 
 void printStats(const sim::NavGraph& g, const sim::GraphSidecar& side) {
   std::set<int> rooms;
@@ -75,7 +96,7 @@ void runStats(const GraphOptions& o) {
   printStats(sim::readConnectivity(p, &side), side);
 }
 
-void runBuild(GraphOptions& o) {
+void runBuild(const GraphOptions& o, const GraphFlags& flags) {
   assets::ImportOptions io;
   io.up = o.up;
   io.scale = o.scale;
@@ -83,33 +104,26 @@ void runBuild(GraphOptions& o) {
   Progress progress("graph", std::size_t(sim::kGraphStageCount + 2), isatty(2));
   progress.setStatus("import");
   const assets::Scene scene = assets::loadScene(o.scene, io);
-  if (o.cfg.scan.empty()) o.cfg.scan = o.scan.empty() ? sim::scanNameOfMesh(o.scene) : o.scan;
-  const auto house_settings = sim::applyHouseGraphSettings(o.scene, o.cfg, o.given);
-  if (!house_settings.empty()) {
-    std::string list;
-    for (const auto& s : house_settings) list += (list.empty() ? "" : ", ") + s;
-    std::printf("graph settings from %s: %s (flags override them)\n",
-                (fs::path(o.scene).parent_path() / "house.json").string().c_str(), list.c_str());
-  }
+  const sim::GraphBuilderConfig cfg = graphSettings(o, flags);
   progress.tick();
   progress.setStatus(sim::kGraphStages[0]);
   sim::GraphBuildReport rep;
   int stage = 0;
-  const sim::NavGraph g = sim::buildNavGraph(scene, o.cfg, &rep, nullptr, [&](const char*) {
+  const sim::NavGraph g = sim::buildNavGraph(scene, cfg, &rep, nullptr, [&](const char*) {
     ++stage;
     progress.setStatus(stage < sim::kGraphStageCount ? sim::kGraphStages[stage] : "write");
     progress.tick();
   });
   const fs::path out = o.out;
-  sim::writeGraph(g, out, sim::makeSidecar(scene, o.cfg));
+  sim::writeGraph(g, out, sim::makeSidecar(scene, cfg));
   writeJsonAtomic(out / (g.scan() + "_report.json"), rep.toJson());
   if (o.image) render::writePngRGB(out / (g.scan() + "_graph.png"), sim::drawGraph(scene, g));
-  nlohmann::json cfg = o.cfg.toJson();
-  cfg["scene"] = o.scene;
-  cfg["up"] = o.up;
-  cfg["scale"] = o.scale;
-  cfg["out"] = o.out;
-  writeConfig(out, "graph", cfg);
+  nlohmann::json used = cfg.toJson();
+  used["scene"] = o.scene;
+  used["up"] = o.up;
+  used["scale"] = o.scale;
+  used["out"] = o.out;
+  writeConfig(out, "graph", used);
   progress.tick();
   progress.finish();
   std::printf(
@@ -135,32 +149,7 @@ void addGraphCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory")->capture_default_str();
   cmd->add_option("--scan", o->scan,
                   "scan name (default: the house folder's name for DIR/NAME/house.glb, else the mesh file's stem)");
-  cmd->add_option("--spacing", o->cfg.spacing, "target distance between neighbouring nodes (m)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--max-edge", o->cfg.max_edge, "longest edge (m)")->check(CLI::PositiveNumber)->capture_default_str();
-  cmd->add_option("--seed", o->cfg.seed, "random seed (same seed, same graph)")->capture_default_str();
-  cmd->add_option("--sample-spacing", o->cfg.sample_spacing, "grid cell of the roadmap samples (m)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--cover-ratio", o->cfg.cover_ratio,
-                  "nodes are added until every walkable spot is within cover-ratio * spacing of one")
-      ->check(CLI::Range(0.2f, 2.0f))
-      ->capture_default_str();
-  cmd->add_option("--collinear-deg", o->cfg.collinear_deg,
-                  "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
-      ->check(CLI::Range(90.0f, 180.0f))
-      ->capture_default_str();
-  cmd->add_option("--radius", o->cfg.body.radius, "agent radius (m)")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  cmd->add_option("--max-step", o->cfg.body.max_step, "highest step the agent climbs (m)")->capture_default_str();
-  cmd->add_option("--indoor", o->cfg.indoor,
-                  "which spots are indoors: ceiling (a surface above), building (a ceiling, a room region or "
-                  "enclosed by walls: meshes without ceilings), any, or auto (ceiling unless most indoor spots have "
-                  "none)")
-      ->check(CLI::IsMember({"auto", "ceiling", "building", "any"}))
-      ->capture_default_str();
+  auto flags = std::make_shared<GraphFlags>(*cmd, sim::GraphBuilderConfig{});
   cmd->add_option("--up", o->up, "up axis of the mesh: auto, y or z")
       ->check(CLI::IsMember({"auto", "y", "z"}))
       ->capture_default_str();
@@ -168,14 +157,12 @@ void addGraphCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_flag("!--no-image", o->image, "do not draw <scan>_graph.png");
-  cmd->callback([o, cmd] {
+  cmd->callback([o, flags] {
     if (o->stats.empty() && o->scene.empty()) throw CLI::RequiredError("--scene or --stats");
-    for (const auto& [flag, key] : {std::pair{"--cover-ratio", "cover_ratio"}, {"--spacing", "spacing"}})
-      if (cmd->count(flag)) o->given.insert(key);
     if (!o->stats.empty())
       runStats(*o);
     else
-      runBuild(*o);
+      runBuild(*o, *flags);
   });
 }
 

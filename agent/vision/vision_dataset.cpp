@@ -133,12 +133,13 @@ std::vector<float> coarseLogDepth(const render::ImageF& depth, int rows, int col
   return out;
 }
 
-ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels, const ViewSetConfig& cfg) {
+ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels, const VisionTrainConfig& cfg,
+                      bool keep_scenes) {
   ViewSet vs;
-  vs.width = cfg.width;
-  vs.height = cfg.height;
-  vs.depth_rows = cfg.depth_rows;
-  vs.depth_cols = cfg.depth_cols;
+  vs.width = cfg.net.width;
+  vs.height = cfg.net.height;
+  vs.depth_rows = cfg.net.depth_rows;
+  vs.depth_cols = cfg.net.depth_cols;
   vs.labels = labels;
   std::vector<std::size_t> first(houses.size() + 1, 0);
   for (std::size_t h = 0; h < houses.size(); ++h) {
@@ -155,8 +156,8 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
   vs.depth.resize(n * 36 * vs.depthCells());
 
   render::Intrinsics k;
-  k.width = cfg.width;
-  k.height = cfg.height;
+  k.width = cfg.net.width;
+  k.height = cfg.net.height;
   k.vfov = float(cfg.vfov_degrees * M_PI / 180.0);
   render::RenderOptions opt;  // RGB + depth + semantics, textured
   Progress bar("render views", n, cfg.progress && isatty(2));
@@ -198,7 +199,7 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
           std::copy(vis.begin(), vis.end(), vs.objects.begin() + std::ptrdiff_t((node * 36 + v) * cats));
           const auto seen = visibleRoomTypes(f.region, *scene, labels.room_types, cfg.room_view_min_fraction);
           std::copy(seen.begin(), seen.end(), vs.view_rooms.begin() + std::ptrdiff_t((node * 36 + v) * types));
-          const auto d = coarseLogDepth(f.depth, cfg.depth_rows, cfg.depth_cols);
+          const auto d = coarseLogDepth(f.depth, cfg.net.depth_rows, cfg.net.depth_cols);
           std::copy(d.begin(), d.end(), vs.depth.begin() + std::ptrdiff_t((node * 36 + v) * vs.depthCells()));
         }
         bar.tick();
@@ -207,14 +208,14 @@ ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels
       std::lock_guard<std::mutex> lock(mu);
       load_s += std::chrono::duration<double>(t1 - t0).count();
       render_s += std::chrono::duration<double>(t2 - t1).count();
-      if (cfg.keep_scenes) house.scene = scene;
+      if (keep_scenes) house.scene = scene;
     } catch (...) {
       std::lock_guard<std::mutex> lock(mu);
       if (!failure) failure = std::current_exception();
     }
   });
   if (failure) std::rethrow_exception(failure);
-  if (!cfg.keep_scenes)
+  if (!keep_scenes)
     for (auto& h : houses) h.scene.reset();
   vs.load_seconds = load_s;
   vs.render_seconds = render_s;

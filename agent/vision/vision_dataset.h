@@ -22,6 +22,7 @@
 // Plain header (no torch): tests and tools can use it.
 #pragma once
 
+#include "agent/formats/vision_config.h"
 #include "assets/scene.h"
 #include "render/image.h"
 #include "sim/nav/nav_graph.h"
@@ -57,17 +58,6 @@ void loadScenes(std::vector<VisionHouse>& houses, int threads);
 // Sorted unions over the given houses (their scenes must be loaded).
 LabelSpace labelSpace(const std::vector<VisionHouse>& houses);
 
-struct ViewSetConfig {
-  int width = 64, height = 48;
-  double vfov_degrees = 60;
-  int depth_rows = 3, depth_cols = 4;
-  double object_min_fraction = 0.01;
-  double room_view_min_fraction = 0.05;
-  int threads = 2;
-  bool progress = true;
-  bool keep_scenes = false;  // keep loaded scenes in the houses (tests); else freed after rendering
-};
-
 struct ViewNode {
   int house = 0;          // index into ViewSet::scans
   std::string viewpoint;  // nav-graph node id
@@ -97,9 +87,11 @@ struct ViewSet {
   }
 };
 
-// Renders and labels every view (houses in parallel on cfg.threads threads, one Embree
-// thread each); loads the scenes that are not loaded yet.
-ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels, const ViewSetConfig& cfg);
+// Renders and labels every view at the net's size and cfg's field of view, labels and depth
+// grid (houses in parallel on cfg.threads threads, one Embree thread each); loads the scenes
+// that are not loaded yet, and frees them after rendering unless keep_scenes (tests).
+ViewSet renderViewSet(std::vector<VisionHouse>& houses, const LabelSpace& labels, const VisionTrainConfig& cfg,
+                      bool keep_scenes = false);
 
 // The labels of one rendered view, exposed for tests.
 // The scene region of a graph node: its own room when valid, else the region under its

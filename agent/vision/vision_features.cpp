@@ -90,20 +90,6 @@ std::vector<float> computeFeatures(VisionNet& net, const ViewSet& vs, const std:
   return out;
 }
 
-ViewSetConfig viewSetConfig(const VisionTrainConfig& cfg) {
-  ViewSetConfig vc;
-  vc.width = cfg.net.width;
-  vc.height = cfg.net.height;
-  vc.vfov_degrees = cfg.vfov_degrees;
-  vc.depth_rows = cfg.net.depth_rows;
-  vc.depth_cols = cfg.net.depth_cols;
-  vc.object_min_fraction = cfg.object_min_fraction;
-  vc.room_view_min_fraction = cfg.room_view_min_fraction;
-  vc.threads = cfg.threads;
-  vc.progress = cfg.progress;
-  return vc;
-}
-
 // A previous complete result with the same fingerprint in OUT, if any.
 bool reuse(const fs::path& out_dir, const nlohmann::json& fp, bool with_model, bool save_images,
            FeatureBuildResult& result) {
@@ -203,7 +189,7 @@ FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& gra
   cfg.net.num_categories = int(labels.categories.size());
 
   const auto t_render = Clock::now();
-  const ViewSet vs = renderViewSet(houses, labels, viewSetConfig(cfg));
+  const ViewSet vs = renderViewSet(houses, labels, cfg);
   const double render_s = since(t_render);
 
   torch::manual_seed(cfg.seed);
@@ -263,7 +249,7 @@ FeatureBuildResult applyVisionModel(const fs::path& houses_dir, const fs::path& 
   // The CNN's own label space: labels only matter for held-out metrics, none here.
   const LabelSpace labels{cfg.net.room_types, cfg.net.categories};
   const auto t_render = Clock::now();
-  const ViewSet vs = renderViewSet(houses, labels, viewSetConfig(cfg));
+  const ViewSet vs = renderViewSet(houses, labels, cfg);
   const double render_s = since(t_render);
   const auto t_feat = Clock::now();
   VisionOutput unused;

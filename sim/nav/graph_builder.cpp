@@ -14,32 +14,7 @@
 
 namespace emnav::sim {
 
-nlohmann::json GraphBuilderConfig::toJson() const {
-  return {{"scan", scan},
-          {"spacing", spacing},
-          {"cover_ratio", cover_ratio},
-          {"max_edge", max_edge},
-          {"sample_spacing", sample_spacing},
-          {"neighbors", neighbors},
-          {"seed", seed},
-          {"min_level_area", min_level_area},
-          {"min_island_area", min_island_area},
-          {"door_nodes", door_nodes},
-          {"collinear_deg", collinear_deg},
-          {"indoor", indoor},
-          {"passable", passable},
-          {"agent",
-           {{"radius", body.radius},
-            {"height", body.height},
-            {"camera_height", body.camera_height},
-            {"max_step", body.max_step},
-            {"max_slope_deg", body.max_slope_deg},
-            {"sample_step", body.sample_step},
-            {"stair_lift", body.stair_lift},
-            {"stair_radius", body.stair_radius},
-            {"stair_height", body.stair_height},
-            {"foot_reach", body.foot_reach}}}};
-}
+nlohmann::json GraphBuilderConfig::toJson() const { return fieldsToJson(*this); }
 
 nlohmann::json GraphBuildReport::toJson() const {
   return {{"spots", spots},
@@ -81,8 +56,7 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
 void checkConfig(const GraphBuilderConfig& cfg) {
-  if (cfg.spacing <= 0 || cfg.max_edge <= 0 || cfg.sample_spacing <= 0)
-    throw Error("graph builder: spacing, max_edge and sample_spacing must be positive");
+  checkFields(cfg, "graph builder");  // each field's range and choices, from the field list
   if (cfg.max_edge < cfg.spacing)
     throw Error("graph builder: max_edge (" + std::to_string(cfg.max_edge) + ") must be at least spacing (" +
                 std::to_string(cfg.spacing) + ")");

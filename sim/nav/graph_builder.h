@@ -24,6 +24,7 @@
 
 #include "assets/scene.h"
 #include "sim/nav/connectivity.h"
+#include "sim/nav/graph_stages.h"
 #include "sim/nav/nav_graph.h"
 #include "sim/nav/physics_world.h"
 
@@ -68,6 +69,40 @@ struct GraphBuilderConfig {
   std::vector<std::string> passable = {"door"};  // categories the agent walks through
   nlohmann::json toJson() const;
 };
+
+// GraphBuilderConfig's fields, once (assets/core/config_fields.h): the JSON key (the graph
+// sidecar's params, house.json's graph_settings), the `emnav graph` flag where it has one, and
+// the values each admits; the Python bindings take the same keys.
+template <class V>
+void visitFields(V& v, GraphBuilderConfig& c) {
+  v("scan", c.scan);
+  v("spacing", c.spacing, Flag("--spacing", "target distance between neighbouring nodes (m)").range(0.5, 10.0));
+  v("cover_ratio", c.cover_ratio,
+    Flag("--cover-ratio", "nodes are added until every walkable spot is within cover-ratio * spacing of one")
+        .range(0.2, 2.0));
+  v("max_edge", c.max_edge, Flag("--max-edge", "longest edge (m), at least --spacing").positive());
+  v("sample_spacing", c.sample_spacing,
+    Flag("--sample-spacing", "grid cell of the roadmap samples (m)").above(0.0).atMost(1.0));
+  v("neighbors", c.neighbors, Flag::jsonOnly().positive());
+  v("seed", c.seed, Flag("--seed", "random seed (same seed, same graph)"));
+  v("min_level_area", c.min_level_area, Flag::jsonOnly().nonNegative());
+  v("min_island_area", c.min_island_area, Flag::jsonOnly().nonNegative());
+  v("door_nodes", c.door_nodes);
+  v("collinear_deg", c.collinear_deg,
+    Flag("--collinear-deg", "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
+        .range(90.0, 180.0));
+  v("indoor", c.indoor,
+    Flag("--indoor",
+         "which spots are indoors: ceiling (a surface above), building (a ceiling, a room region or enclosed by "
+         "walls: meshes without ceilings), any, or auto (ceiling unless most indoor spots have none)")
+        .choices(indoorRules()));
+  v("passable", c.passable);
+  v.object("agent", c.body);
+}
+// Missing keys keep their values; unknown keys and bad values throw emnav::Error naming `where`.
+inline void fromJson(const nlohmann::json& j, const std::string& where, GraphBuilderConfig& c) {
+  readFields(j, where, c);
+}
 
 struct GraphBuildReport {
   std::size_t spots = 0, roadmap_vertices = 0, roadmap_edges = 0, dropped_vertices = 0;

@@ -68,9 +68,14 @@ Error noSpotsError(const assets::Scene& scene, const AgentBody& body, const Stan
 
 }  // namespace
 
+const std::vector<std::string>& indoorRules() {
+  static const std::vector<std::string> rules = {"auto", "ceiling", "building", "any"};
+  return rules;
+}
+
 StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& world, const assets::Aabb& box,
                                 float sample_spacing, const std::string& indoor, std::mt19937& rng) {
-  if (indoor != "auto" && indoor != "ceiling" && indoor != "building" && indoor != "any")
+  if (std::find(indoorRules().begin(), indoorRules().end(), indoor) == indoorRules().end())
     throw Error("graph builder: indoor must be auto, ceiling, building or any, got '" + indoor + "'");
   const AgentBody& body = world.body();
   const float cs = sample_spacing;

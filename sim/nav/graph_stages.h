@@ -32,6 +32,8 @@ struct StandingSpots {
   // What the columns found, for the errors' figures.
   std::size_t columns = 0, upward = 0, low_headroom = 0, no_fit = 0, with_ceiling = 0, in_building = 0;
 };
+// The indoor rules (GraphBuilderConfig::indoor): "auto", "ceiling", "building", "any".
+const std::vector<std::string>& indoorRules();
 // Casts a jittered grid of vertical columns (cell `sample_spacing`, jitter drawn from rng, two
 // draws per column) over `box`: every upward walkable surface (slope <= max_slope) with the
 // agent's headroom where it fits, or on a stair where a person stands; then the indoor rule

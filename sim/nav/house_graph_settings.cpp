@@ -1,7 +1,6 @@
 #include "sim/nav/house_graph_settings.h"
 
 #include "assets/core/error.h"
-#include "assets/core/json_fields.h"
 
 #include <fstream>
 #include <sstream>
@@ -10,10 +9,35 @@ namespace emnav::sim {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// "key value" for every leaf of `after` that differs from `before` ("agent.radius 0.2").
+void changedLeaves(const nlohmann::json& before, const nlohmann::json& after, const std::string& prefix,
+                   std::vector<std::string>& out) {
+  for (auto it = after.begin(); it != after.end(); ++it) {
+    const std::string key = prefix + it.key();
+    const nlohmann::json& was = before.contains(it.key()) ? before.at(it.key()) : nlohmann::json();
+    if (it->is_object()) {
+      changedLeaves(was.is_object() ? was : nlohmann::json::object(), *it, key + ".", out);
+    } else if (*it != was) {
+      std::ostringstream s;
+      s << key << " ";
+      if (it->is_string())
+        s << it->get<std::string>();
+      else if (it->is_number_float())
+        s << it->get<double>();  // 6 digits: the float fields' 0.44, not 0.4399999976158142
+      else
+        s << it->dump();
+      out.push_back(s.str());
+    }
+  }
+}
+
+}  // namespace
+
 nlohmann::json importedHouseGraphSettings() { return {{"cover_ratio", 0.44}}; }
 
-std::vector<std::string> applyHouseGraphSettings(const fs::path& mesh, GraphBuilderConfig& cfg,
-                                                 const std::set<std::string>& keep) {
+std::vector<std::string> applyHouseGraphSettings(const fs::path& mesh, GraphBuilderConfig& cfg) {
   if (mesh.filename() != "house.glb") return {};
   const fs::path info_path = mesh.parent_path() / "house.json";
   std::ifstream in(info_path);
@@ -25,29 +49,17 @@ std::vector<std::string> applyHouseGraphSettings(const fs::path& mesh, GraphBuil
     throw Error(info_path.string(), std::string("not valid JSON: ") + e.what());
   }
   if (!info.is_object() || !info.contains("graph_settings")) return {};
-  const std::string where = info_path.string() + ": graph_settings";
-  JsonFields f(info.at("graph_settings"), where);
-  std::vector<std::string> applied;
-  auto field = [&](const char* key, float& value, float lo, float hi) {
-    if (keep.count(key)) {
-      f.sub(key);  // known, but the flag wins
-      return;
-    }
-    const float before = value;
-    f.get(key, value);
-    if (!(value >= lo && value <= hi))
-      throw Error(where,
-                  std::string("'") + key + "' must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    if (value != before) {
-      std::ostringstream s;
-      s << key << " " << value;
-      applied.push_back(s.str());
-    }
-  };
-  field("cover_ratio", cfg.cover_ratio, 0.2f, 2.0f);
-  field("spacing", cfg.spacing, 0.5f, 10.0f);
-  f.finish();
+  GraphBuilderConfig read = cfg;
+  readFields(info.at("graph_settings"), info_path.string() + ": graph_settings", read);
+  std::vector<std::string> applied = changedSettings(cfg, read);
+  cfg = read;
   return applied;
+}
+
+std::vector<std::string> changedSettings(const GraphBuilderConfig& before, const GraphBuilderConfig& after) {
+  std::vector<std::string> out;
+  changedLeaves(before.toJson(), after.toJson(), "", out);
+  return out;
 }
 
 }  // namespace emnav::sim

@@ -13,7 +13,6 @@
 #include "sim/nav/graph_builder.h"
 
 #include <filesystem>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -23,10 +22,12 @@ namespace emnav::sim {
 nlohmann::json importedHouseGraphSettings();
 
 // Applies the "graph_settings" of the house.json beside `mesh` (when the mesh is a house
-// folder's house.glb and the file has them) to cfg, except the keys in `keep`. Returns the
-// settings applied as "key value" strings (empty when none). Unknown keys or wrong types
-// throw Error naming house.json.
-std::vector<std::string> applyHouseGraphSettings(const std::filesystem::path& mesh, GraphBuilderConfig& cfg,
-                                                 const std::set<std::string>& keep = {});
+// folder's house.glb and the file has them) to cfg: any keys of GraphBuilderConfig's field list
+// (graph_builder.h), "agent" for the body's. Returns the settings that changed as "key value"
+// strings (empty when none). Unknown keys, wrong types and values out of range throw Error
+// naming house.json; cfg is then unchanged. Flags a user gave are applied after it, so they win.
+std::vector<std::string> applyHouseGraphSettings(const std::filesystem::path& mesh, GraphBuilderConfig& cfg);
+// The settings of `after` that differ from `before`, as "key value" ("agent.radius 0.2").
+std::vector<std::string> changedSettings(const GraphBuilderConfig& before, const GraphBuilderConfig& after);
 
 }  // namespace emnav::sim

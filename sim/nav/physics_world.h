@@ -34,6 +34,7 @@
 // dispatcher's pools): use one per thread over the same CollisionMesh.
 #pragma once
 
+#include "assets/core/config_fields.h"
 #include "assets/scene.h"
 
 #include <Eigen/Core>
@@ -60,6 +61,25 @@ struct AgentBody {
   float stair_height = 1.4f;   // ... and ends this far above it (stooping)
   float foot_reach = 0.15f;    // the foot's support may lie this far from the body's centre (half a foot)
 };
+
+// AgentBody's fields, once (assets/core/config_fields.h): the JSON key (house.json's
+// graph_settings "agent", the graph sidecar's params), the `emnav graph` flag where it has one,
+// and the values each admits.
+template <class V>
+void visitFields(V& v, AgentBody& b) {
+  v("radius", b.radius, Flag("--radius", "agent radius (m)").range(0.05, 1.0));
+  v("height", b.height, Flag::jsonOnly().range(0.3, 3.0));
+  v("camera_height", b.camera_height, Flag::jsonOnly().range(0.1, 3.0));
+  v("max_step", b.max_step, Flag("--max-step", "highest step the agent climbs (m)").range(0.0, 0.5));
+  v("max_slope_deg", b.max_slope_deg, Flag::jsonOnly().range(0.0, 89.0));
+  v("sample_step", b.sample_step, Flag::jsonOnly().above(0.0).atMost(0.5));
+  v("stair_lift", b.stair_lift, Flag::jsonOnly().range(0.0, 2.0));
+  v("stair_radius", b.stair_radius, Flag::jsonOnly().positive());
+  v("stair_height", b.stair_height, Flag::jsonOnly().positive());
+  v("foot_reach", b.foot_reach, Flag::jsonOnly().nonNegative());
+}
+// Missing keys keep their values; unknown keys and bad values throw emnav::Error naming `where`.
+inline void fromJson(const nlohmann::json& j, const std::string& where, AgentBody& b) { readFields(j, where, b); }
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.
 // Triangles of objects whose category is in `passable` are left out: doors are modelled

@@ -7,6 +7,7 @@
 #include "sim/nav/nav_graph.h"
 
 #include <pybind11/pybind11.h>
+#include <nlohmann/json.hpp>
 
 #include <memory>
 
@@ -24,6 +25,19 @@ inline void translateErrors() {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
   });
+}
+
+// nlohmann::json to Python objects and back, through Python's json module (settings and
+// reports are small). fromPython: a value json.dumps cannot write is a ValueError.
+inline pybind11::object toPython(const nlohmann::json& j) {
+  return pybind11::module_::import("json").attr("loads")(j.dump());
+}
+inline nlohmann::json fromPython(const pybind11::handle& v, const std::string& where) {
+  try {
+    return nlohmann::json::parse(pybind11::module_::import("json").attr("dumps")(v).cast<std::string>());
+  } catch (const pybind11::error_already_set& e) {
+    throw Error(where, std::string("not a JSON value: ") + e.what());
+  }
 }
 
 // A frame's images as numpy arrays over its own buffers (no copy; each array keeps the frame

@@ -20,9 +20,6 @@ namespace py = pybind11;
 namespace emnav::python {
 namespace {
 
-// nlohmann::json to Python objects, through Python's json module (reports are small).
-py::object toPython(const nlohmann::json& j) { return py::module_::import("json").attr("loads")(j.dump()); }
-
 // emnav's feature file (agent/formats/feature_file.h) as numpy reads it: the header's shape and offset
 // for a read-only memmap, and the (scan, viewpoint) of each row.
 py::tuple loadFeatures(const std::filesystem::path& path) {

@@ -152,15 +152,21 @@ void bindScenes(py::module_& m) {
 
   m.def(
       "build_graph",
-      [](std::shared_ptr<assets::Scene> scene, const std::string& scan, float spacing, float cover_ratio,
-         unsigned seed) {
+      [](std::shared_ptr<assets::Scene> scene, const std::string& scan, const py::kwargs& settings) {
+        // The settings are GraphBuilderConfig's field list (its JSON keys, ranges and choices),
+        // as `emnav graph` and house.json's graph_settings take them.
         sim::GraphBuilderConfig cfg;
-        cfg.scan = scan, cfg.spacing = spacing, cfg.cover_ratio = cover_ratio, cfg.seed = seed;
+        readFields(fromPython(settings, "build_graph"), "build_graph", cfg);
+        cfg.scan = scan;
+        py::gil_scoped_release release;
         return std::make_shared<sim::NavGraph>(sim::buildNavGraph(*scene, cfg));
       },
-      py::arg("scene"), py::arg("scan"), py::arg("spacing") = sim::GraphBuilderConfig{}.spacing,
-      py::arg("cover_ratio") = sim::GraphBuilderConfig{}.cover_ratio, py::arg("seed") = 1u,
-      "the nav graph `emnav graph` extracts (same settings, same graph)", py::call_guard<py::gil_scoped_release>());
+      py::arg("scene"), py::arg("scan"),
+      "the nav graph `emnav graph` extracts (same settings, same graph); settings as keywords, e.g. "
+      "spacing=2.0, cover_ratio=0.44, agent={'radius': 0.2} (emnav.graph_settings() lists them)");
+  m.def(
+      "graph_settings", [] { return toPython(sim::GraphBuilderConfig{}.toJson()); },
+      "the graph builder's settings and their defaults, as build_graph and house.json's graph_settings take them");
   m.def(
       "save_graph", [](const sim::NavGraph& g, const std::filesystem::path& dir) { sim::writeGraph(g, dir); },
       py::arg("graph"), py::arg("dir"), "writes DIR/<scan>_connectivity.json (and emnav's sidecar)",

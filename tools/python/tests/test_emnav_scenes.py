@@ -59,6 +59,24 @@ def test_build_graph_equals_the_cli(generated, tmp_path):
     assert back.distance(a, b) == pytest.approx(g.distance(a, b), abs=1e-4)
 
 
+def test_build_graph_takes_the_field_lists_settings_and_ranges(generated):
+    graphs, scan, houses = generated
+    scene = emnav.load_scene(houses / scan / "house.glb")
+    defaults = emnav.graph_settings()
+    assert defaults["spacing"] == pytest.approx(2.25) and defaults["agent"]["radius"] == pytest.approx(0.25)
+    dense = emnav.build_graph(scene, scan, cover_ratio=0.44)
+    assert len(dense.ids) > len(emnav.load_graph(graphs / f"{scan}_connectivity.json").ids)
+    # The same range as `emnav graph --spacing` and house.json's graph_settings.
+    with pytest.raises(ValueError, match=r"'spacing' must be in \[0.5, 10\], got 0.2"):
+        emnav.build_graph(scene, scan, spacing=0.2)
+    with pytest.raises(ValueError, match=r"agent: 'radius' must be in \[0.05, 1\], got 2"):
+        emnav.build_graph(scene, scan, agent={"radius": 2.0})
+    with pytest.raises(ValueError, match="unknown entry 'spacin'"):
+        emnav.build_graph(scene, scan, spacin=2.0)
+    with pytest.raises(ValueError, match="'indoor' must be one of auto, ceiling, building, any"):
+        emnav.build_graph(scene, scan, indoor="roof")
+
+
 def test_missing_mesh_is_a_value_error(tmp_path):
     with pytest.raises(ValueError, match="nothing.glb"):
         emnav.load_scene(tmp_path / "nothing.glb")
