@@ -136,7 +136,8 @@ TEST(WorkerThreads, RunsEachTaskOnItsOwnLastingThread) {
   std::atomic<int> ran{0};
   threads.run(2, [&](int w) { ran += 1 << w; });  // fewer tasks than threads
   EXPECT_EQ(ran.load(), 3);
-  EXPECT_THROW(threads.run(4, [](int) {}), std::logic_error);
+  // More tasks than threads is a bug in the caller: an EMNAV_CHECK (exit 3), not bad input.
+  EXPECT_EXIT(threads.run(4, [](int) {}), ::testing::ExitedWithCode(3), "more tasks than threads");
 
   // Every task ends before the first task's (by index) exception is rethrown; the threads
   // stay usable.

@@ -10,6 +10,7 @@
 #include "agent/train/checkpoint.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "assets/core/exit_codes.h"
 
 #include <gtest/gtest.h>
 
@@ -226,4 +227,17 @@ TEST(CheckpointFile, ArchiveOfAnotherModelIsOneLineError) {
   }();
   expectOneLineNaming(message, "wider.pt");
   EXPECT_NE(message.find("different shape"), std::string::npos) << message;
+}
+
+// LibTorch's own errors never reach a user as bad input: the checkpoint readers above turn a
+// bad file into emnav::Error (exit 1); a c10::Error that escapes is a bug in emnav (exit 3).
+TEST(CheckpointFile, AnEscapedTorchErrorIsABugInEmnav) {
+  std::FILE* f = std::tmpfile();
+  const int code = emnav::runReportingErrors([] { (void)torch::zeros({2, 3}).view({4}); }, f);
+  std::rewind(f);
+  char buf[4096] = {};
+  const std::size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+  std::fclose(f);
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(std::string(buf, n).find("a bug in emnav"), std::string::npos);
 }

@@ -1,15 +1,11 @@
-// emnav: one executable, git-style subcommands. Exit codes: 0 ok, 1 bad input, 2 bad usage.
-#include "assets/core/atomic_file.h"
-#include "assets/core/error.h"
+// emnav: one executable, git-style subcommands. Exit codes: assets/core/exit_codes.h (0 done, 1 bad
+// input, 2 bad usage, 3 a bug in emnav).
+#include "assets/core/exit_codes.h"
 #include "tools/commands.h"
 
 #include <spdlog/spdlog.h>
 
 #include <csignal>
-#include <cstdio>
-#include <exception>
-#include <filesystem>
-#include <string>
 
 int main(int argc, char** argv) {
   CLI::App app{"emnav: a headless 3D indoor navigation simulator with a language-following agent"};
@@ -38,25 +34,13 @@ int main(int argc, char** argv) {
   emnav::tools::addLaunchCommand(app);
   emnav::tools::addRolloutCommand(app);
   emnav::tools::addBenchCommand(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int rc = app.exit(e);
-    return rc == 0 ? 0 : 2;
-  } catch (const emnav::Error& e) {
-    std::fprintf(stderr, "emnav: error: %s\n", e.what());
-    return 1;
-  } catch (const std::filesystem::filesystem_error& e) {
-    // "filesystem error: cannot create directories: Read-only file system [/x/y]" as
-    // "/x/y: cannot create directories: Read-only file system", the path first like every error.
-    std::string what = e.what();
-    if (what.rfind("filesystem error: ", 0) == 0) what = what.substr(18);
-    if (const auto cut = what.find(" ["); cut != std::string::npos) what.resize(cut);
-    std::fprintf(stderr, "emnav: error: %s: %s\n", emnav::finalPath(e.path1()).c_str(), what.c_str());
-    return 1;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "emnav: error: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+  int usage = 0;
+  const int rc = emnav::runReportingErrors([&] {
+    try {
+      app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      usage = app.exit(e) == 0 ? 0 : emnav::kUsageExitCode;  // --help, --version: 0
+    }
+  });
+  return rc != 0 ? rc : usage;
 }

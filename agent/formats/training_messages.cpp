@@ -1,5 +1,6 @@
 #include "agent/formats/training_messages.h"
 
+#include "assets/core/check.h"
 #include "assets/core/error.h"
 
 #include <zlib.h>
@@ -121,8 +122,8 @@ std::string encodeTrajectories(const TrajectoryMessage& m) {
   w.put(m.wait_seconds);
   w.put(std::uint32_t(m.records.size()));
   for (const auto& r : m.records) {
-    if (r.behaviour_logp.size() != r.actions.size() || r.rewards.size() != r.actions.size())
-      throw std::logic_error("encodeTrajectories: a record's lengths differ");
+    EMNAV_CHECK(r.behaviour_logp.size() == r.actions.size() && r.rewards.size() == r.actions.size(),
+                "encodeTrajectories: a record's lengths differ");
     w.put(r.pool_index);
     w.putString(r.episode_id);
     w.put(std::uint8_t(r.sampled ? 1 : 0));

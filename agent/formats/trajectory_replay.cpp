@@ -1,5 +1,6 @@
 #include "agent/formats/trajectory_replay.h"
 
+#include "assets/core/check.h"
 #include "assets/core/error.h"
 
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace emnav::agent {
 
 TrajectoryRecord recordOf(const Trajectory& t, std::uint64_t pool_index) {
-  if (t.mode == ActMode::kGreedy) throw std::logic_error("recordOf: greedy trajectories are not trained on");
+  EMNAV_CHECK(t.mode != ActMode::kGreedy, "recordOf: greedy trajectories are not trained on");
   TrajectoryRecord r;
   r.pool_index = pool_index;
   r.episode_id = t.episode.id;

@@ -2,6 +2,7 @@
 
 #include "agent/model/batch.h"
 #include "agent/train/replicas.h"
+#include "assets/core/check.h"
 
 #include <sstream>
 
@@ -39,7 +40,7 @@ std::vector<Trajectory> Actor::run(const std::vector<Environment*>& envs, const 
   }
   EncodedInstructions enc;
   if (text) {
-    if (text->summary.size(0) != B) throw std::logic_error("Actor::run: the encoded text is not the episodes'");
+    EMNAV_CHECK(text->summary.size(0) == B, "Actor::run: the encoded text is not the episodes'");
     enc = {text->states.detach(), text->keys.detach(), text->mask, text->summary.detach()};
   } else {
     const auto tokens = collateText(eps);

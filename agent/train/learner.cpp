@@ -4,6 +4,7 @@
 #include "agent/train/adam_update.h"
 #include "agent/train/vtrace.h"
 #include "agent/train/worker_threads.h"
+#include "assets/core/check.h"
 
 #include <algorithm>
 
@@ -44,7 +45,7 @@ torch::Tensor Learner::lossWith(const std::vector<Trajectory>& batch, LearnStats
   const TextBatch text_batch = collateText(eps);
   const EncodedInstructions enc =
       text ? *text : model_->encode(text_batch.tokens, text_batch.lengths, text_batch.tasks);
-  if (enc.summary.size(0) != B) throw std::logic_error("Learner::loss: the encoded text is not the batch's");
+  EMNAV_CHECK(enc.summary.size(0) == B, "Learner::loss: the encoded text is not the batch's");
 
   // Every step of every trajectory at once, row t * B + b; a finished episode's rows are
   // collated as "only stop allowed" and weigh nothing.

@@ -1,6 +1,6 @@
 #include "agent/train/replicas.h"
 
-#include <stdexcept>
+#include "assets/core/check.h"
 
 namespace emnav::agent {
 
@@ -9,8 +9,7 @@ void shareParameters(RcmModel& from, RcmModel& to) {
   auto src = from->named_parameters();
   for (auto& p : to->named_parameters()) {
     const torch::Tensor* s = src.find(p.key());
-    if (!s || s->sizes() != p.value().sizes())
-      throw std::logic_error("shareParameters: another model configuration (" + p.key() + ")");
+    EMNAV_CHECK(s && s->sizes() == p.value().sizes(), "shareParameters: another model configuration (" + p.key() + ")");
     if (p.value().data_ptr() != s->data_ptr()) p.value().set_data(s->detach());
   }
 }

@@ -7,6 +7,7 @@
 #include "agent/train/replicas.h"
 #include "agent/train/runtime.h"
 #include "agent/train/worker_threads.h"
+#include "assets/core/check.h"
 #include "assets/core/error.h"
 
 #include <algorithm>
@@ -182,7 +183,7 @@ struct Trainer::Impl {
     std::vector<std::string> rng = shared_rng;
     if (!group)
       for (const auto& wk : workers) rng.push_back(wk.actor->rngState());
-    if (rng.size() != workers.size()) throw std::logic_error("Trainer::save with a group needs shareState() first");
+    EMNAV_CHECK(rng.size() == workers.size(), "Trainer::save with a group needs shareState() first");
     for (std::size_t w = 0; w < workers.size(); ++w) m.strings[rngKey(w)] = rng[w];
     m.strings["sampler"] = std::to_string(epoch) + " " + std::to_string(cursor);
     m.strings["config"] = toJson(config).dump();
@@ -285,12 +286,12 @@ IterationStats Trainer::iterate() {
 
 void Trainer::restrictToWorker(int w) {
   auto& m = *impl_;
-  if (m.group || w < 0 || w >= int(m.workers.size())) throw std::logic_error("Trainer::restrictToWorker");
+  EMNAV_CHECK(!m.group && w >= 0 && w < int(m.workers.size()), "Trainer::restrictToWorker: no such worker");
   m.only_worker = w;
 }
 
 void Trainer::seekBatch(std::int64_t n) {
-  if (n < 0) throw std::logic_error("Trainer::seekBatch");
+  EMNAV_CHECK(n >= 0, "Trainer::seekBatch: a negative batch");
   impl_->seekBatch(n);
 }
 
@@ -318,7 +319,7 @@ std::vector<Trajectory> Trainer::act() {
 
 IterationStats Trainer::learnOn(const std::vector<Trajectory>& batch, double policy_lag) {
   auto& m = *impl_;
-  if (batch.empty()) throw std::logic_error("Trainer::learnOn: an empty batch");
+  EMNAV_CHECK(!batch.empty(), "Trainer::learnOn: an empty batch");
   const auto t0 = std::chrono::steady_clock::now();
   m.learner->setIteration(m.iteration);
   const LearnStats ls = m.learner->backward(batch);

@@ -1,8 +1,8 @@
 #include "agent/train/worker_threads.h"
 
-#include <torch/torch.h>
+#include "assets/core/check.h"
 
-#include <stdexcept>
+#include <torch/torch.h>
 
 namespace emnav::agent {
 
@@ -43,7 +43,7 @@ void WorkerThreads::loop(int w, int torch_threads) {
 }
 
 void WorkerThreads::run(int n, const std::function<void(int)>& task) {
-  if (n > size()) throw std::logic_error("WorkerThreads::run: more tasks than threads");
+  EMNAV_CHECK(n <= size(), "WorkerThreads::run: more tasks than threads");
   if (n <= 0) return;
   for (auto& e : errors_) e = nullptr;
   {
