@@ -37,6 +37,11 @@ endforeach()
 add_test(NAME tree_layering COMMAND bash ${PROJECT_SOURCE_DIR}/tools/check-tree.sh ${PROJECT_SOURCE_DIR})
 add_test(NAME tree_check_catches_what_it_checks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_tree_selftest.sh ${PROJECT_SOURCE_DIR}/tools/check-tree.sh)
+# The user documentation: README.md at most 200 lines, no history outside docs/results/, every
+# link and image path resolving (tools/docs/check-docs.py).
+add_test(NAME docs_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/docs/check-docs.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_check_catches_what_it_checks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check_selftest.sh ${PROJECT_SOURCE_DIR}/tools/docs/check-docs.py)
 # The code follows .clang-format (tools/format.sh rewrites it; Debian's clang-format).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

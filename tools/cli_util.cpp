@@ -91,7 +91,7 @@ int resolveThreads(int requested) {
 // glibc's malloc with transparent huge pages for its heap (GLIBC_TUNABLES is read at process
 // start only, hence the re-exec), for the training commands: measured on this machine with the in-process keep-heap
 // tuning already on, small preset, batch 32, 6 generated houses: 7 % less CPU per run
-// (agent/README.md). Skipped when GLIBC_TUNABLES is set at all (`GLIBC_TUNABLES= emnav train`
+// (docs/results/agent-notebook.md). Skipped when GLIBC_TUNABLES is set at all (`GLIBC_TUNABLES= emnav train`
 // opts out) or /proc/self is unavailable.
 void reexecWithHugePages() {
   if (std::getenv("GLIBC_TUNABLES")) return;

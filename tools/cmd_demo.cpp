@@ -44,7 +44,7 @@ struct DemoOptions {
   std::string out = "emnav-demo";
   // 60 train houses rather than the issue's example of 18: with 18 the agent and the view CNN
   // learnt the houses rather than the task (val_unseen VLN SR 0.26 with 18 train houses, 0.31
-  // with 48, same features and training; notes in agent/README.md). 20 val_unseen and 30 test
+  // with 48, same features and training; notes in docs/results/agent-notebook.md). 20 val_unseen and 30 test
   // houses rather than 6 and 6: on 6 the targets' check swung by more than their margin (the
   // experiment's 30 test houses, issue #19). Costs about 4 more minutes than 48/6/6.
   HouseCounts houses;
@@ -58,7 +58,7 @@ struct DemoOptions {
   int torch_threads = 1;   // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
   // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
   // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
-  // 0.367; agent/README.md "Tuning, round 3").
+  // 0.367; docs/results/agent-notebook.md "Tuning, round 3").
   int vln_per_house = 20, ndh_per_house = 8;
   bool force = false;
 };

@@ -1,6 +1,8 @@
 // `emnav features`: render the 36 views of every nav-graph viewpoint, pre-train the view CNN
 // on the train houses and write the agent's view features (agent/vision/vision_features.h); with
 // --vision, apply a CNN trained before to other houses instead.
+#include "agent/formats/feature_export.h"
+#include "agent/formats/feature_file.h"
 #include "agent/vision/vision_features.h"
 #include "assets/core/error.h"
 #include "tools/cli_util.h"
@@ -15,6 +17,8 @@ namespace {
 
 struct FeaturesOptions {
   std::string houses, graphs, out, vision;
+  std::string export_format, features;  // --export: convert a feature file instead
+  int pad_to = 0;
   agent::VisionTrainConfig cfg;
   bool save_images = false;
   bool no_progress = false;
@@ -92,6 +96,15 @@ void runFeatures(FeaturesOptions o) {
   std::printf("report:   %s\n", (std::filesystem::path(o.out) / "vision_report.json").string().c_str());
 }
 
+// --export: a feature file in a layout other VLN code reads (agent/formats/feature_export.h).
+void runExport(const FeaturesOptions& o) {
+  const auto features = agent::FeatureFile::open(o.features);
+  const agent::ExportSummary s =
+      agent::exportFeatures(*features, agent::parseFeatureExport(o.export_format), o.out, o.pad_to);
+  std::printf("wrote %s: %zu viewpoints x 36 views x %d floats (%s), %.1f MB\n", o.out.c_str(), s.viewpoints, s.dim,
+              o.export_format.c_str(), double(s.bytes) / 1e6);
+}
+
 }  // namespace
 
 void addFeaturesCommand(CLI::App& app) {
@@ -102,17 +115,31 @@ void addFeaturesCommand(CLI::App& app) {
                          "(room type, visible objects, coarse depth; optionally the room types each view sees) and "
                          "write OUT/features.bin, OUT/vision.pt, "
                          "OUT/vision_report.json (reused when inputs and options are unchanged)");
-  cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)")->required();
-  cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)")
-      ->required();
-  cmd->add_option("--out", o->out, "output folder (replaced)")->required();
+  auto* houses = cmd->add_option("--houses", o->houses, "`emnav gen-houses` output (houses.json with the splits)");
+  auto* graphs =
+      cmd->add_option("--graphs", o->graphs, "folder of <scan>_connectivity.json (e.g. `emnav gen-tasks` OUT/graphs)");
+  cmd->add_option("--out", o->out, "output folder (replaced); with --export, the file written")->required();
   addFlags(*cmd, o->cfg);
   cmd->add_option("--vision", o->vision,
                   "apply this trained CNN (a previous run's OUT/vision.pt) to the houses instead of pre-training "
                   "one: no vision.pt written, its path and hash recorded; view size and features from the model");
   cmd->add_flag("--save-images", o->save_images, "also write the views as OUT/views.bin (for --finetune-vision)");
   cmd->add_flag("--no-progress", o->no_progress, "no progress bars");
-  cmd->callback([o] { runFeatures(*o); });
+  auto* exp = cmd->add_option("--export", o->export_format,
+                              "instead: convert --features into r2r-tsv (MatterSim's precompute_img_features.py "
+                              "TSV) or hdf5 (a [36, D] dataset per {scan}_{viewpoint}), written to --out")
+                  ->check(CLI::IsMember(agent::featureExportNames()));
+  auto* from = cmd->add_option("--features", o->features, "--export: the feature file (OUT/features.bin)");
+  cmd->add_option("--pad-to", o->pad_to, "--export: zero-pad each view's vector to this width (e.g. 2048; 0 = D)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  exp->needs(from)->excludes(houses)->excludes(graphs);
+  from->needs(exp);
+  cmd->callback([o, exp] {
+    if (exp->count() > 0) return runExport(*o);
+    if (o->houses.empty() || o->graphs.empty()) throw CLI::RequiredError("--houses and --graphs (or --export)");
+    runFeatures(*o);
+  });
 }
 
 }  // namespace emnav::tools

@@ -35,7 +35,7 @@ struct TrainOptions {
 
 // What a run without --config or --resume starts from, and what --help shows: RunSpec's
 // defaults, but 1 LibTorch thread: under load 2 OpenMP threads were 5-12x slower here
-// (agent/README.md).
+// (docs/results/agent-notebook.md).
 agent::RunSpec trainDefaults() {
   agent::RunSpec s;
   s.train.threads = 1;

@@ -12,6 +12,7 @@ pkgs=(
   libgtest-dev libbenchmark-dev libpng-dev zlib1g-dev
   libgif-dev  # rollout GIFs (sim/gif_writer.cpp)
   libtinyxml2-dev libminizip-dev libglu1-mesa-dev  # Sweet Home 3D import (assets/sweethome_*)
+  libhdf5-dev  # `emnav features --export hdf5` (agent/formats/feature_export.h)
   # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
   # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
   libopenblas0-openmp
@@ -31,6 +32,7 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(sweethome3d)  # its jar: the 9 example homes and the default catalog's models (emnav import)
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
   pkgs+=(python3-pytest)  # tests: the Python modules' suites (tools/python/tests)
+  pkgs+=(python3-h5py)  # tests: exported HDF5 features read as VLN codebases read them
   pkgs+=(clang libclang-rt-14-dev)  # tools/fuzz.sh: libFuzzer, ASan and UBSan (the test command's smoke run)
 fi
 

@@ -4,7 +4,8 @@
 # The main job is `emnav demo`: 110 generated houses (60 train, 20 val_unseen, 30 test) -> nav graphs -> renders -> view CNN and
 # features -> VLN and NDH tasks -> the multitask environment-agnostic agent trained -> its
 # evaluation against the random and shortest-path agents (OUT/summary.json), then an image-log
-# rollout of the trained agent. Under 20 minutes on 2 cores; a second run reuses the work.
+# rollout of the trained agent. The demo takes about 4 minutes on 2 cores after the build; a
+# second run reuses the work.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash tools/install-deps.sh
@@ -12,7 +13,7 @@ BUILD=${EMNAV_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD" -j "$(nproc)" --target emnav
 # The Python modules into Debian's python3 (import emnav, MatterSim, emnav_agent), built in the
-# same build folder (README "Python"). Not fatal: the demo does not need them.
+# same build folder (docs/python.md). Not fatal: the demo does not need them.
 echo "== Python modules: pip install into /usr/bin/python3"
 EMNAV_CMAKE_BUILD_DIR="$(cd "$BUILD" && pwd)" /usr/bin/python3 -m pip install -q --no-build-isolation --no-deps --no-index \
   --break-system-packages . ||

@@ -97,7 +97,7 @@ struct LearnerConfig {
   double trace_clip = 1.0;
   // finetune_vision only: recompute each step's CNN in the backward pass instead of keeping
   // every step's CNN activations (learner.cpp). Batch 32, 64x48 views: 0.94 vs 1.36 GB peak
-  // RSS, 8-40 % slower per iteration (README); worth it for long episodes or big batches.
+  // RSS, 8-40 % slower per iteration (docs/results/agent-notebook.md); worth it for long episodes or big batches.
   bool checkpoint_vision = false;
 };
 

@@ -43,7 +43,7 @@ struct VisionTrainConfig {
   // scaled by a random factor in [1 - j, 1 + j], so that the net cannot tell rooms apart by a
   // house's palette alone (palettes are drawn per house, so they do not carry over to unseen
   // houses). 0 = off. 0.5 recognised unseen rooms better (per node 0.644 against 0.488) but
-  // the agent trained on those features did worse (agent/README.md "Tuning, round 4").
+  // the agent trained on those features did worse (docs/results/agent-notebook.md "Tuning, round 4").
   double color_jitter = 0.25;
   double object_min_fraction = 0.01;     // a category is "visible" from this share of the pixels
   double room_view_min_fraction = 0.05;  // a room type is "seen" from this share of the pixels
@@ -80,7 +80,8 @@ void visitFields(V& v, VisionTrainConfig& c) {
         .range(0.0, 0.95));
   v("view_room_weight", c.view_room_weight,
     Flag("--view-room-weight",
-         "pre-training weight of the room types each view sees, through doors too (0 = off; agent/README.md)")
+         "pre-training weight of the room types each view sees, through doors too (0 = off; "
+         "docs/results/agent-notebook.md)")
         .nonNegative());
   v("batch_size", c.batch_size, Flag("--batch-size", "pre-training minibatch").positive());
   v("learning_rate", c.learning_rate, Flag("--lr", "Adam learning rate").positive());

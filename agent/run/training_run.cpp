@@ -44,7 +44,7 @@ RunSpec checkedSpec(const RunSpec& in) {
   return spec;
 }
 
-// agent/README.md "Fine-tuning the CNN with the policy": the model loads the CNN from
+// agent/README.md, "The view CNN": the model loads the CNN from
 // vision_model, the environment adds the views' images.
 void useFinetunedVision(RunSpec& spec) {
   std::error_code ec;
@@ -209,12 +209,13 @@ SelectionCriterion selectionCriterion(const RunSpec& spec, const std::string& sp
 
 RunSummary trainRun(const RunSpec& spec_in, const fs::path& run_dir, bool resume, const DistributedJob* job) {
   const auto t_start = std::chrono::steady_clock::now();
-  RunSpec spec = checkedSpec(spec_in);
   const bool async = job && job->mode == JobMode::kAsync;
   const bool writer = !job || job->env.rank == 0;
-  const int workers = !job ? spec.train.workers : async ? job->env.world_size - 1 : job->env.world_size;
+  const int workers = !job ? spec_in.train.workers : async ? job->env.world_size - 1 : job->env.world_size;
+  // The job's shape first: it decides the workers the spec is then checked with.
   if (async && workers < 1)
     throw Error("training job", "--distributed async needs a learner and at least one actor (WORLD_SIZE >= 2)");
+  RunSpec spec = checkedSpec(spec_in);
   if (async && spec.finetune_vision)
     throw Error("training job", "--distributed async does not fine-tune the CNN (--finetune-vision): use sync");
   if (job && spec.train.workers != workers)

@@ -23,7 +23,7 @@ BlasInfo inspectBlas();
 // glibc malloc returns big blocks (>= 128 KiB, the dynamic mmap threshold) to the kernel
 // and every new one costs a page fault per 4 KiB on first touch (12-15 us here); autograd
 // allocates fresh gradient buffers every step. Keeping freed memory in the heap makes
-// reuse fault-free. See agent/README.md for the measurements behind the choice.
+// reuse fault-free. See docs/results/agent-notebook.md for the measurements behind the choice.
 enum class AllocatorTuning { kNone, kKeepHeap };
 void tuneAllocator(AllocatorTuning t);
 // What `GLIBC_TUNABLES` says (empty when unset), for the run's config.

@@ -1,6 +1,6 @@
 // Data-parallel helper of the trainer: runs task w = 0..n-1 on its own thread (task 0 on the
 // caller), so two cores can each run one model replica. The small preset is bound by per-op
-// overhead, not by GEMMs (agent/README.md), so intra-op threads do not help it, but one
+// overhead, not by GEMMs (docs/results/agent-notebook.md), so intra-op threads do not help it, but one
 // replica per core does.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The error contract, as the process's exit code (tools/main.cpp; README "Commands"):
+// The error contract, as the process's exit code (tools/main.cpp; docs/commands.md):
 //   0  done
 //   1  bad input: an emnav::Error (a file, flag or entry that is wrong, named in one line) or a
 //      filesystem error (a path that cannot be read or written)

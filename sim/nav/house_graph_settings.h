@@ -5,7 +5,7 @@
 // Why imported homes ask for denser nodes than generated ones: at the builder's cover_ratio
 // 0.7 (1.6 m of walking from any spot to a node; generated houses keep it, for their
 // Matterport-like degree) 74.9-90.3 % of the 9 Sweet Home 3D example homes' free floor is
-// within 1 m of a node; at 0.44 (0.99 m) 91.1-97.5 % is (`emnav audit`, README "Real homes").
+// within 1 m of a node; at 0.44 (0.99 m) 91.1-97.5 % is (`emnav audit`, docs/results/project-notebook.md "Real homes").
 // Real homes' rooms are larger and more open than generated ones, so the same ratio leaves
 // counters, corners and open-plan ends without a node an instruction could stop at.
 #pragma once

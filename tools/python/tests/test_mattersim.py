@@ -255,7 +255,7 @@ def test_rendering_on_a_generated_house(generated):
 
 
 def test_readme_greedy_loop_reaches_r2r_goals(matterport):
-    """The README's greedy MatterSim loop on the first 30 real R2R val_seen episodes: with the
+    """docs/python.md's greedy MatterSim loop on the first 30 real R2R val_seen episodes: with the
     geodesic distances of `emnav`, always moving to the navigable location nearest the goal
     (turning right when none is nearer) reaches every goal."""
     import emnav
@@ -277,3 +277,104 @@ def test_readme_greedy_loop_reaches_r2r_goals(matterport):
             sim.makeAction([best], [1.0 if best == 0 else 0.0], [0])
             s = sim.getState()[0]
         assert s.location.viewpointId == goal, ep["path_id"]
+
+
+# MatterSim's Room-to-Room baseline environment (tasks/R2R/env.py's EnvBatch, with its feature
+# reader), as R2R codebases carry it in Python 3: base64.decodebytes for decodestring and the
+# TSV opened as text. Nothing else changed: the default ./connectivity graph folder, the
+# (36, 2048) reshape, the batched API.
+R2R_TSV_FIELDNAMES = ["scanId", "viewpointId", "image_w", "image_h", "vfov", "features"]
+
+
+class EnvBatch:
+    """A simple wrapper for a batch of MatterSim environments, using discretized viewpoints
+    and pretrained features."""
+
+    def __init__(self, feature_store=None, batch_size=100):
+        import base64
+        import csv
+
+        csv.field_size_limit(sys.maxsize)
+        self.features = {}
+        with open(feature_store, "r") as tsv_in_file:
+            reader = csv.DictReader(tsv_in_file, delimiter="\t", fieldnames=R2R_TSV_FIELDNAMES)
+            for item in reader:
+                self.image_h = int(item["image_h"])
+                self.image_w = int(item["image_w"])
+                self.vfov = int(item["vfov"])
+                long_id = self._make_id(item["scanId"], item["viewpointId"])
+                self.features[long_id] = np.frombuffer(base64.decodebytes(item["features"].encode("ascii")),
+                                                       dtype=np.float32).reshape((36, 2048))
+        self.batch_size = batch_size
+        self.sim = MatterSim.Simulator()
+        self.sim.setRenderingEnabled(False)
+        self.sim.setDiscretizedViewingAngles(True)
+        self.sim.setBatchSize(self.batch_size)
+        self.sim.setCameraResolution(self.image_w, self.image_h)
+        self.sim.setCameraVFOV(math.radians(self.vfov))
+        self.sim.initialize()
+
+    def _make_id(self, scanId, viewpointId):
+        return scanId + "_" + viewpointId
+
+    def newEpisodes(self, scanIds, viewpointIds, headings):
+        self.sim.newEpisode(scanIds, viewpointIds, headings, [0] * self.batch_size)
+
+    def getStates(self):
+        feature_states = []
+        for state in self.sim.getState():
+            long_id = self._make_id(state.scanId, state.location.viewpointId)
+            feature_states.append((self.features[long_id][state.viewIndex, :], state))
+        return feature_states
+
+    def makeActions(self, actions):
+        ix, heading, elevation = [], [], []
+        for i, h, e in actions:
+            ix.append(int(i))
+            heading.append(float(h))
+            elevation.append(float(e))
+        self.sim.makeAction(ix, heading, elevation)
+
+
+def test_r2r_baseline_env_runs_on_exported_features(toy_run, tmp_path, monkeypatch):
+    """The R2R baseline's EnvBatch on an emnav run's houses, once `emnav features --export
+    r2r-tsv --pad-to 2048` has converted the features: it walks R2R episodes' reference paths by
+    navigable-location index, and every state's feature is the feature file's view, zero-padded."""
+    run, tasks, features = toy_run
+    tsv = tmp_path / "ResNet-152-imagenet.tsv"
+    subprocess.run([os.environ["EMNAV_BINARY"], "features", "--export", "r2r-tsv", "--features", str(features),
+                    "--out", str(tsv), "--pad-to", "2048"], check=True, capture_output=True)
+    (tmp_path / "connectivity").symlink_to(tasks / "graphs")
+    monkeypatch.chdir(tmp_path)  # MatterSim's default graph folder, ./connectivity
+    episodes = [e for e in json.loads((tasks / "R2R_val_unseen.json").read_text())][:4]
+    assert episodes
+    env = EnvBatch(feature_store=str(tsv), batch_size=len(episodes))
+    import emnav
+
+    x, index = emnav.load_features(str(features))
+    row = {f"{s}_{v}": i for i, (s, v) in enumerate(index)}
+    env.newEpisodes([e["scan"] for e in episodes], [e["path"][0] for e in episodes], [e["heading"] for e in episodes])
+    step = [1] * len(episodes)  # the next reference viewpoint of each episode
+    for _ in range(40):
+        states = env.getStates()
+        actions = []
+        for k, (feature, state) in enumerate(states):
+            want = x[row[f"{state.scanId}_{state.location.viewpointId}"], state.viewIndex]
+            assert feature.shape == (2048,)
+            np.testing.assert_array_equal(feature[: want.shape[0]], want)
+            assert not feature[want.shape[0]:].any()
+            path = episodes[k]["path"]
+            if step[k] >= len(path):
+                actions.append((0, 0.0, 0.0))  # at the goal: stay
+                continue
+            ids = [loc.viewpointId for loc in state.navigableLocations]
+            if path[step[k]] in ids:
+                actions.append((ids.index(path[step[k]]), 0.0, 0.0))
+                step[k] += 1
+            else:
+                actions.append((0, STEP, 0.0))  # turn right until the next viewpoint is in view
+        env.makeActions(actions)
+        if all(s >= len(e["path"]) for s, e in zip(step, episodes)):
+            break
+    final = [state.location.viewpointId for _, state in env.getStates()]
+    assert final == [e["path"][-1] for e in episodes]
