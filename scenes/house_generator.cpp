@@ -21,6 +21,12 @@ std::uint64_t houseSeed(std::uint64_t seed, int index) {
   return Rng::mix(Rng::mix(seed) ^ (0xD1B54A32D192ED03ull * std::uint64_t(index + 1)));
 }
 
+std::uint64_t houseSeed(std::uint64_t seed, const std::string& split, int index) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the split's name
+  for (unsigned char c : split) h = (h ^ c) * 1099511628211ull;
+  return houseSeed(Rng::mix(seed ^ h), index);
+}
+
 namespace {
 
 // A vertical quad from p to q (plan points) between heights z0 and z1, facing along n.

@@ -22,6 +22,10 @@ namespace emnav::scenes {
 // The seed of house `index` of a run seeded with `seed`: independent of how many houses
 // the run makes.
 std::uint64_t houseSeed(std::uint64_t seed, int index);
+// The seed of house `index` of split `split` ("train", "val_unseen", "test"): independent of how
+// many houses any split has, so that asking for more houses of a split only adds houses to it
+// and never moves or changes one (`emnav gen-houses`).
+std::uint64_t houseSeed(std::uint64_t seed, const std::string& split, int index);
 
 House generateHouse(const HouseParams& params);
 

@@ -42,6 +42,13 @@ add_test(NAME tree_check_catches_what_it_checks
 add_test(NAME docs_check COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tools/docs/check-docs.py ${PROJECT_SOURCE_DIR})
 add_test(NAME docs_check_catches_what_it_checks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/docs_check_selftest.sh ${PROJECT_SOURCE_DIR}/tools/docs/check-docs.py)
+# EXPERIMENTS.md's tables are what the committed results file gives (`emnav experiment
+# --update-doc`): every reported number recomputable.
+if(TARGET emnav_agent)
+  add_test(NAME experiments_doc
+           COMMAND $<TARGET_FILE:emnav> experiment --update-doc ${PROJECT_SOURCE_DIR}/EXPERIMENTS.md --results
+                   ${PROJECT_SOURCE_DIR}/docs/results/experiments/results.csv --check)
+endif()
 # The code follows .clang-format (tools/format.sh rewrites it; Debian's clang-format).
 find_program(CLANG_FORMAT clang-format)
 if(CLANG_FORMAT)

@@ -50,7 +50,7 @@ TEST(ExperimentCli, TrainsResumesSkipsRefusesAndTablesComeFromResults) {
   fs::remove_all(dir);
   const std::string toy =
       " --train-houses 3 --val-houses 1 --test-houses 1 --iterations 4 --eval-every 2 "
-      "--view-size 32x24 --vision-epochs 1 --vln-per-house 3 --ndh-per-house 1 --replicates 200";
+      "--view-size 32x24 --vision-epochs 1 --vln-per-house 3 --ndh-per-house 1";
   const std::string args = "experiment --plan table1 --seeds 1,2 --out " + dir.string() + toy;
   std::string out;
 
@@ -90,7 +90,7 @@ TEST(ExperimentCli, TrainsResumesSkipsRefusesAndTablesComeFromResults) {
   // test over seeds 1 and 2, in %.
   const auto rows = resultsFromCsv(csv, "results.csv");
   const std::string tables = emnav::readFile(dir / "tables.md");
-  EXPECT_EQ(experimentTables(rows, planNamed("table1"), {200, 1}), tables);
+  EXPECT_EQ(experimentTables(rows, planNamed("table1"), {(dir / "results.csv").string()}), tables);
   std::vector<double> sr;
   int baselines = 0;
   for (const auto& r : rows) {

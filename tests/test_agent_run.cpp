@@ -351,7 +351,7 @@ TEST(AgentRun, BadInputsNameTheFileAndWriteNothing) {
   EXPECT_FALSE(fs::exists(dir));
 
   // Features without one viewpoint of a graph.
-  const sim::NavGraph g = sim::readConnectivity(sim::connectivityPath(w.tasks / "graphs", "house_000"));
+  const sim::NavGraph g = sim::readConnectivity(sim::connectivityPath(w.tasks / "graphs", "train_000"));
   const std::string missing = g.node(g.size() / 2).id;
   const fs::path features = world().root / "features_missing.bin";
   writeSyntheticFeatures(w.tasks / "graphs", features, 32, missing);

@@ -49,7 +49,7 @@ std::vector<std::pair<std::string, std::string>> commands(const fs::path& out) {
   return {
       {"gen-houses", "gen-houses --count 2 --out " + q(out / "houses")},
       {"graph",
-       "graph --scene " + q(in.houses / "house_000" / "house.glb") + " --out " + q(out / "graphs") + " --no-image"},
+       "graph --scene " + q(in.houses / "train_000" / "house.glb") + " --out " + q(out / "graphs") + " --no-image"},
       {"gen-tasks",
        "gen-tasks --houses " + q(in.houses) + " --out " + q(out / "tasks") + " --vln-per-house 3 --ndh-per-house 1"},
       {"features", "features --houses " + q(in.houses) + " --graphs " + q(in.tasks / "graphs") + " --out " +

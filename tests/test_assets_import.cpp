@@ -75,7 +75,7 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   const auto both = readJson(houses / "houses.json");
   std::set<std::string> names;
   for (const auto& h : both["houses"]) names.insert(h["name"].get<std::string>());
-  EXPECT_EQ(names, (std::set<std::string>{"flat", "other", "house_000", "house_001", "house_002"}));
+  EXPECT_EQ(names, (std::set<std::string>{"flat", "other", "train_000", "val_unseen_000", "test_000"}));
   EXPECT_EQ(both["splits"]["test"].size() + both["splits"]["train"].size() + both["splits"]["val_unseen"].size(), 5u);
   fs::remove_all(dir);
 }

@@ -189,6 +189,40 @@ TEST(HouseOutput, ColourNamesMatchTheRenderedMaterials) {
   EXPECT_GT(double(agree) / total, 0.85) << agree << " of " << total;
 }
 
+// Splits that cannot leak: asking for more houses of one split only adds houses to it. Every house of
+// the smaller run is in the larger one, in the same split, byte for byte; the new ones are new.
+TEST(GenHousesCommand, AddingHousesToASplitNeverMovesOrChangesOne) {
+  const fs::path a = tempDir("split_a"), b = tempDir("split_b");
+  ASSERT_EQ(testkit::runEmnav("gen-houses --train 2 --val-unseen 1 --test 1 --seed 9 --min-rooms 4 --max-rooms 6 "
+                              "--out " +
+                              a.string())
+                .code,
+            0);
+  ASSERT_EQ(testkit::runEmnav("gen-houses --train 3 --val-unseen 2 --test 2 --seed 9 --min-rooms 4 --max-rooms 6 "
+                              "--out " +
+                              b.string())
+                .code,
+            0);
+  const auto small = readJson(a / "houses.json"), large = readJson(b / "houses.json");
+  std::map<std::string, std::string> split_of;
+  for (const auto& e : large["houses"]) split_of[e["name"].get<std::string>()] = e["split"].get<std::string>();
+  ASSERT_EQ(split_of.size(), 7u);
+  for (const auto& e : small["houses"]) {
+    const std::string name = e["name"].get<std::string>();
+    ASSERT_TRUE(split_of.count(name)) << name;
+    EXPECT_EQ(split_of[name], e["split"].get<std::string>()) << name;
+    EXPECT_EQ(filesOf(a / name), filesOf(b / name)) << name;
+  }
+  // The added houses differ from every house of the smaller run.
+  std::set<std::string> old_meshes;
+  for (const auto& e : small["houses"]) old_meshes.insert(readFile(a / e["name"].get<std::string>() / "house.glb"));
+  for (const char* name : {"train_002", "val_unseen_001", "test_001"})
+    EXPECT_FALSE(old_meshes.count(readFile(b / name / "house.glb"))) << name;
+  // Per-split counts and --count exclude each other.
+  EXPECT_EQ(testkit::runEmnav("gen-houses --count 3 --train 2 --out " + a.string()).code, 2);
+  for (const auto& d : {a, b}) fs::remove_all(d);
+}
+
 TEST(GenHousesCommand, WritesHousesWithSplitsIndependentOfCount) {
   const fs::path a = tempDir("cli_a"), b = tempDir("cli_b");
   ASSERT_EQ(testkit::runEmnav("gen-houses --count 3 --seed 5 --threads 2 --out " + a.string()).code, 0);
@@ -206,6 +240,9 @@ TEST(GenHousesCommand, WritesHousesWithSplitsIndependentOfCount) {
   EXPECT_TRUE(fs::exists(a / "config.json"));
   const auto big = readJson(b / "houses.json");
   EXPECT_EQ(big["splits"]["train"].size() + big["splits"]["val_unseen"].size() + big["splits"]["test"].size(), 4u);
+  // Names say the split: house i of split s is s_i.
+  for (const auto& e : index["houses"])
+    EXPECT_EQ(e["name"].get<std::string>(), e["split"].get<std::string>() + "_000") << e;
   // Bad input: exit 1 with a message; bad usage: exit 2.
   const fs::path c = tempDir("cli_c");
   EXPECT_EQ(testkit::runEmnav("gen-houses --count 2 --min-rooms 9 --max-rooms 6 --out " + c.string()).code, 1);
@@ -252,12 +289,12 @@ TEST(HouseOutput, TwoFloorHouseIsDeterministicAndDescribesItsStairs) {
 TEST(GenHousesCommand, TwoFloorsAndBadFloorCount) {
   const fs::path a = tempDir("cli_two"), c = tempDir("cli_two_bad");
   ASSERT_EQ(testkit::runEmnav("gen-houses --count 2 --seed 3 --floors 2 --out " + a.string()).code, 0);
-  for (const char* h : {"house_000", "house_001"}) {
+  for (const char* h : {"train_000", "train_001"}) {
     const auto info = readJson(a / h / "house.json");
     EXPECT_EQ(info["levels"], 2) << h;
     EXPECT_EQ(info["params"]["floors"], 2) << h;
   }
   EXPECT_EQ(testkit::runEmnav("gen-houses --count 1 --floors 3 --out " + c.string()).code, 2);
-  EXPECT_FALSE(fs::exists(c / "house_000"));
+  EXPECT_FALSE(fs::exists(c / "train_000"));
   for (const auto& d : {a, c}) fs::remove_all(d);
 }

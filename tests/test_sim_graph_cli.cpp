@@ -58,7 +58,7 @@ TEST(GraphCli, StatsMatchTheWrittenGraphAndBadInputWritesNothing) {
   fs::create_directories(tmp);
   const fs::path houses = tmp / "H", graphs = tmp / "G";
   ASSERT_EQ(run("gen-houses --count 1 --seed 4 --out " + houses.string(), nullptr, nullptr, tmp), 0);
-  const fs::path glb = houses / "house_000" / "house.glb";
+  const fs::path glb = houses / "train_000" / "house.glb";
   std::string out, err;
   ASSERT_EQ(run("graph --scene " + glb.string() + " --scan h4 --out " + graphs.string(), &out, &err, tmp), 0) << err;
   for (const char* f : {"h4_connectivity.json", "h4_graph.json", "h4_report.json", "h4_graph.png", "config.json"})
@@ -142,14 +142,14 @@ TEST(GraphCli, AHouseFoldersGraphSettingsApplyUnlessAFlagIsGiven) {
   fs::create_directories(tmp);
   const fs::path houses = tmp / "H";
   ASSERT_EQ(run("gen-houses --count 1 --seed 4 --out " + houses.string(), nullptr, nullptr, tmp), 0);
-  const fs::path dir = houses / "house_000", glb = dir / "house.glb";
+  const fs::path dir = houses / "train_000", glb = dir / "house.glb";
   auto info = readJson(dir / "house.json");
   ASSERT_FALSE(info.contains("graph_settings"));  // generated houses keep the builder's defaults
   auto nodes = [&](const std::string& flags, const std::string& name, std::string* out) {
     std::string err;
     EXPECT_EQ(run("graph --scene " + glb.string() + " --out " + (tmp / name).string() + flags, out, &err, tmp), 0)
         << err;
-    return int(readJson(tmp / name / "house_000_connectivity.json").size());
+    return int(readJson(tmp / name / "train_000_connectivity.json").size());
   };
   std::string out;
   const int plain = nodes("", "plain", &out);

@@ -228,7 +228,7 @@ void runDemo(const DemoOptions& o) {
   summary["checkpoint"] = (run / "checkpoints" / "best.pt").string();
   summary["timings_s"] = timings;
   summary["paths"] = {{"houses", houses.string()},
-                      {"plans", (houses / "house_*" / "plan.png").string()},
+                      {"plans", (houses / "*" / "plan.png").string()},
                       {"tasks", tasks.string()},
                       {"graphs", (tasks / "graphs").string()},
                       {"features", feats.features.string()},

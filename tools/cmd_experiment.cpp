@@ -1,4 +1,4 @@
-// `emnav experiment --plan NAME --out DIR [--seeds 1,2,3] [--jobs N]` (issue #19): the paper's
+// `emnav experiment --plan NAME --out DIR [--seeds 1,2,3] [--jobs N]`: the paper's
 // experiments with one protocol. Layout of DIR:
 //   DIR/data/{houses,tasks,features}  made once (as `emnav demo` makes them) and shared by every run
 //   DIR/runs/<settings>-seed<S>/       one training run per configuration x seed (experiment_runs.h)
@@ -8,6 +8,7 @@
 //   DIR/plots/*.png                    tools/plot_experiment.py (Debian's python3-matplotlib)
 // A rerun skips finished runs, resumes interrupted ones and refuses runs whose settings or data
 // changed; evaluations of finished runs are reused.
+#include "agent/experiment/experiment_doc.h"
 #include "agent/experiment/experiment_plan.h"
 #include "agent/experiment/experiment_results.h"
 #include "agent/experiment/experiment_tables.h"
@@ -37,19 +38,27 @@ namespace {
 namespace fs = std::filesystem;
 
 struct ExperimentOptions {
-  std::string plan, out, seeds = "1,2,3";
+  // Empty: the protocol's seeds, fixed before running (EXPERIMENTS.md): 1-5 for the
+  // configurations of the table1 and env plans, whose claims are the paper's headline, 1-3 for
+  // the others.
+  std::string plan, out, seeds;
   int jobs = 1;
   // data_stages.h's defaults, the demo's: 20 val_unseen and 30 test houses, so that the
   // house-resampling intervals can resolve differences of a few points (issue #19).
   HouseCounts houses;
-  std::uint64_t data_seed = 1;
+  // A data seed that neither the demo (seed 1) nor any tuning nor the generated world's
+  // development used (EXPERIMENTS.md lists those), so that the reported houses are unseen by
+  // every choice made; `--data-seed 1` gives the demo's development data.
+  std::uint64_t data_seed = 271828;
   int vln_per_house = 20, ndh_per_house = 8;  // the demo's
   std::string view_size = "64x48";
   int vision_epochs = -1;
   int threads = 2, torch_threads = 1, workers = 2;
   int iterations = 3000, eval_every = 250, batch_size = 32;
   int stop_after = 0;
-  int replicates = 2000;
+  // --update-doc: rewrite (or --check) a document's marked sections from a results file instead.
+  std::string update_doc, results;
+  bool check = false;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -165,9 +174,16 @@ void plot(const fs::path& dir) {
 void runExperiment(const ExperimentOptions& o) {
   reexecWithHugePages();
   const agent::Plan& plan = agent::planNamed(o.plan);
-  const std::vector<int> seeds = parseIntList("--seeds", o.seeds);
-  if (std::set<int>(seeds.begin(), seeds.end()).size() != seeds.size())
+  const std::vector<int> given = o.seeds.empty() ? std::vector<int>{} : parseIntList("--seeds", o.seeds);
+  if (std::set<int>(given.begin(), given.end()).size() != given.size())
     throw Error("--seeds", "a seed is given twice: '" + o.seeds + "'");
+  std::set<std::string> headline;  // the configurations the protocol gives 5 seeds
+  for (const char* p : {"table1", "env"})
+    for (const auto& c : agent::planNamed(p).configurations) headline.insert(c);
+  auto seedsOf = [&](const std::string& config) {
+    if (!given.empty()) return given;
+    return headline.count(config) ? std::vector<int>{1, 2, 3, 4, 5} : std::vector<int>{1, 2, 3};
+  };
   const fs::path dir = fs::absolute(o.out).lexically_normal();
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
   const auto t0 = Clock::now();
@@ -181,7 +197,7 @@ void runExperiment(const ExperimentOptions& o) {
   std::set<std::string> keys;
   for (const auto& name : plan.configurations) {
     const agent::Configuration& c = agent::configurationNamed(name);
-    for (int seed : seeds) {
+    for (int seed : seedsOf(c.name)) {
       ExperimentRun r;
       r.config = c.name, r.seed = seed, r.data = data.fingerprint;
       r.key = agent::configurationKey(c.flags) + "-seed" + std::to_string(seed);
@@ -191,8 +207,8 @@ void runExperiment(const ExperimentOptions& o) {
       runs.push_back(std::move(r));
     }
   }
-  std::printf("\n== 2/4 training: %zu runs (%zu configurations x %zu seeds), %d at a time\n", runs.size(),
-              plan.configurations.size(), seeds.size(), o.jobs);
+  std::printf("\n== 2/4 training: %zu runs (%zu configurations, %s seeds), %d at a time\n", runs.size(),
+              plan.configurations.size(), o.seeds.empty() ? "the protocol's" : o.seeds.c_str(), o.jobs);
   std::fflush(stdout);
   const auto finished = trainRuns(runs, o.jobs, o.stop_after);
 
@@ -208,11 +224,12 @@ void runExperiment(const ExperimentOptions& o) {
   std::printf("\n== 4/4 tables and plots\n");
   // The tables come from the file just written, so that they are what results.csv says.
   const auto read = agent::resultsFromCsv(readFile(dir / "results.csv"), (dir / "results.csv").string());
-  writeFileAtomic(dir / "tables.md", agent::experimentTables(read, plan, {o.replicates, 1}));
+  writeFileAtomic(dir / "tables.md", agent::experimentTables(read, plan, {(dir / "results.csv").string()}));
   plot(dir);
   writeConfig(dir, "experiment",
               {{"plan", o.plan},
-               {"seeds", seeds},
+               {"seeds", o.seeds.empty() ? nlohmann::json("protocol: 1-5 for table1 and env, 1-3 others")
+                                         : nlohmann::json(given)},
                {"jobs", o.jobs},
                {"train_houses", o.houses.train},
                {"val_houses", o.houses.val_unseen},
@@ -227,11 +244,26 @@ void runExperiment(const ExperimentOptions& o) {
                {"batch_size", o.batch_size},
                {"workers", o.workers},
                {"torch_threads", o.torch_threads},
-               {"stop_after_iterations", o.stop_after},
-               {"replicates", o.replicates}});
+               {"stop_after_iterations", o.stop_after}});
   std::printf("%zu of %zu runs finished%s; %.0f s\nwrote %s\n      %s\n", finished.size(), runs.size(),
               finished.size() < runs.size() ? " (rerun to continue the others)" : "", secondsSince(t0),
               (dir / "results.csv").c_str(), (dir / "tables.md").c_str());
+}
+
+// --update-doc: the document's marked sections recomputed from a results file.
+void updateDoc(const ExperimentOptions& o) {
+  const auto rows = agent::resultsFromCsv(readFile(o.results), o.results);
+  const std::string before = readFile(o.update_doc);
+  const std::string after = agent::renderMarkedTables(before, rows, o.update_doc, o.results);
+  if (o.check) {
+    if (after != before)
+      throw Error(o.update_doc, "its tables are not what " + o.results + " gives (run `emnav experiment --update-doc " +
+                                    o.update_doc + " --results " + o.results + "`)");
+    std::printf("%s: its tables are what %s gives\n", o.update_doc.c_str(), o.results.c_str());
+    return;
+  }
+  writeFileAtomic(o.update_doc, after);
+  std::printf("rewrote the tables of %s from %s\n", o.update_doc.c_str(), o.results.c_str());
 }
 
 }  // namespace
@@ -245,11 +277,14 @@ void addExperimentCommand(CLI::App& app) {
       "Run one of the paper's experiment plans: shared houses, tasks and features; each configuration x seed "
       "trained in its own folder (finished runs skipped, interrupted ones resumed); best.pt of each run on "
       "val_seen, val_unseen and test; DIR/results.csv, DIR/tables.md (mean ± std over seeds, the paper's "
-      "figures beside, claims with bootstrap intervals) and DIR/plots. Plans:" +
+      "figures beside, claims with intervals over seeds and houses) and DIR/plots; --update-doc FILE --results CSV "
+      "regenerates a document's marked tables from a results file. Plans:" +
           plans);
-  c->add_option("--plan", o->plan, "experiment plan")->required()->check(CLI::IsMember(agent::planNames()));
-  c->add_option("--out", o->out, "output folder (shared data, runs, results)")->required();
-  c->add_option("--seeds", o->seeds, "training seeds, comma-separated")->capture_default_str();
+  c->add_option("--plan", o->plan, "experiment plan")->check(CLI::IsMember(agent::planNames()));
+  c->add_option("--out", o->out, "output folder (shared data, runs, results)");
+  c->add_option("--seeds", o->seeds,
+                "training seeds, comma-separated (default: the protocol's, 1-5 for the table1 and env "
+                "configurations and 1-3 for the others)");
   c->add_option("--jobs", o->jobs, "runs trained at the same time (each uses --workers threads)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
@@ -293,10 +328,18 @@ void addExperimentCommand(CLI::App& app) {
                 "several invocations; 0 = no limit)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
-  c->add_option("--replicates", o->replicates, "bootstrap resamples per claim comparison")
-      ->capture_default_str()
-      ->check(CLI::Range(100, 1000000));
-  c->callback([o] { runExperiment(*o); });
+  auto* doc = c->add_option("--update-doc", o->update_doc,
+                            "instead of running: rewrite FILE's sections between '<!-- begin tables:PLAN -->' and "
+                            "'<!-- end tables:PLAN -->' with PLAN's tables computed from --results");
+  auto* results = c->add_option("--results", o->results, "--update-doc: the results.csv the tables come from");
+  c->add_flag("--check", o->check, "--update-doc: change nothing; exit 1 when FILE is not what the results give");
+  doc->needs(results);
+  results->needs(doc);
+  c->callback([o] {
+    if (!o->update_doc.empty()) return updateDoc(*o);
+    if (o->plan.empty() || o->out.empty()) throw CLI::RequiredError("--plan and --out (or --update-doc)");
+    runExperiment(*o);
+  });
 }
 
 }  // namespace emnav::tools

@@ -1,7 +1,9 @@
-// `emnav gen-houses`: N procedural houses, each in its own folder (house.glb, its semantics
-// sidecar with object colours, plan.png, house.json), and DIR/houses.json listing them with a
-// train / val_unseen / test split. House i is seeded from (--seed, i) only, so a house does
-// not depend on --count; the output is byte-identical for the same options.
+// `emnav gen-houses`: procedural houses, each in its own folder (house.glb, its semantics
+// sidecar with object colours, plan.png, house.json), and DIR/houses.json listing them with
+// their split. House i of split s is named s_i (train_007) and seeded from (--seed, s, i) only,
+// so that no house depends on how many houses any split has: asking for more houses of a split
+// adds houses to it and moves or changes none (an experiment's test houses stay its test houses
+// however many train houses it is given). The output is byte-identical for the same options.
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/core/progress.h"
@@ -13,6 +15,7 @@
 
 #include <unistd.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -26,6 +29,7 @@ namespace fs = std::filesystem;
 
 struct GenHousesOptions {
   int count = 10;
+  int train = -1, val_unseen = -1, test = -1;  // per split; -1: from --count and the fractions
   std::uint64_t seed = 1;
   std::string out;
   int floors = 1;
@@ -36,32 +40,39 @@ struct GenHousesOptions {
   int threads = 0;
 };
 
-std::string houseName(int i, int count) {
+constexpr const char* kSplits[] = {"train", "val_unseen", "test"};
+
+// Houses per split: as given, or --count split by the fractions (at least one house in each
+// held-out split once there are 3).
+std::array<int, 3> splitCounts(const GenHousesOptions& o) {
+  if (o.train >= 0 || o.val_unseen >= 0 || o.test >= 0)
+    return {std::max(o.train, 0), std::max(o.val_unseen, 0), std::max(o.test, 0)};
+  const int n = o.count;
+  int n_val = int(std::lround(o.val_fraction * n)), n_test = int(std::lround(o.test_fraction * n));
+  if (n >= 3) n_val = std::max(n_val, 1), n_test = std::max(n_test, 1);
+  n_val = std::min(n_val, n), n_test = std::min(n_test, n - n_val);
+  return {n - n_val - n_test, n_val, n_test};
+}
+
+// "train_007": at least 3 digits, more when the split has 1,000 houses or more.
+std::string houseName(const std::string& split, int i, int count) {
   int digits = 3;
   for (int n = count - 1; n >= 1000; n /= 10) ++digits;
   std::string num = std::to_string(i);
   if (int(num.size()) < digits) num.insert(0, std::size_t(digits) - num.size(), '0');
-  return "house_" + num;
+  return split + "_" + num;
 }
 
-// Shuffled by the seed; at least one house in each held-out split once there are 3.
-std::vector<std::string> makeSplit(int n, double val_f, double test_f, std::uint64_t seed) {
-  int n_val = int(std::lround(val_f * n)), n_test = int(std::lround(test_f * n));
-  if (n >= 3) n_val = std::max(n_val, 1), n_test = std::max(n_test, 1);
-  n_val = std::min(n_val, n), n_test = std::min(n_test, n - n_val);
-  std::vector<int> order(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) order[std::size_t(i)] = i;
-  scenes::Rng rng(scenes::Rng::mix(seed ^ 0x5EED5EED5EEDull));
-  rng.shuffle(order);
-  std::vector<std::string> split(static_cast<std::size_t>(n), "train");
-  for (int k = 0; k < n_test; ++k) split[std::size_t(order[std::size_t(k)])] = "test";
-  for (int k = n_test; k < n_test + n_val; ++k) split[std::size_t(order[std::size_t(k)])] = "val_unseen";
-  return split;
-}
+struct HouseJob {
+  std::string split, name;
+  int index = 0;
+};
 
 void run(const GenHousesOptions& o) {
   if (o.out.empty()) throw Error("--out", "an output folder is required");
-  if (o.val_fraction + o.test_fraction >= 1.0) throw Error("--val-fraction/--test-fraction", "must sum to less than 1");
+  const bool per_split = o.train >= 0 || o.val_unseen >= 0 || o.test >= 0;
+  if (!per_split && o.val_fraction + o.test_fraction >= 1.0)
+    throw Error("--val-fraction/--test-fraction", "must sum to less than 1");
   const fs::path out(o.out);
   fs::create_directories(out);
   scenes::HouseParams base;
@@ -72,33 +83,37 @@ void run(const GenHousesOptions& o) {
     scenes::Rng probe(1);
     scenes::generateFloorPlan(base.plan, probe);
   }
+  const std::array<int, 3> counts = splitCounts(o);
+  std::vector<HouseJob> jobs;
+  for (int s = 0; s < 3; ++s)
+    for (int i = 0; i < counts[std::size_t(s)]; ++i)
+      jobs.push_back({kSplits[s], houseName(kSplits[s], i, counts[s]), i});
+  if (jobs.empty()) throw Error("--train/--val-unseen/--test", "no houses asked for");
   writeConfig(out, "gen-houses",
-              {{"count", o.count},
+              {{"count", jobs.size()},
+               {"splits", {{"train", counts[0]}, {"val_unseen", counts[1]}, {"test", counts[2]}}},
                {"seed", o.seed},
                {"floors", o.floors},
                {"min_rooms", o.min_rooms},
-               {"max_rooms", o.max_rooms},
-               {"val_fraction", o.val_fraction},
-               {"test_fraction", o.test_fraction}});
-  const auto split = makeSplit(o.count, o.val_fraction, o.test_fraction, o.seed);
-  std::vector<nlohmann::json> entries(static_cast<std::size_t>(o.count));
-  Progress progress("gen-houses", std::size_t(o.count), isatty(2));
+               {"max_rooms", o.max_rooms}});
+  std::vector<nlohmann::json> entries(jobs.size());
+  Progress progress("gen-houses", jobs.size(), isatty(2));
   std::mutex mu;
   std::exception_ptr failure;
-  render::parallelFor(std::size_t(o.count), resolveThreads(o.threads), [&](std::size_t i, int) {
+  render::parallelFor(jobs.size(), resolveThreads(o.threads), [&](std::size_t i, int) {
     {
       std::lock_guard<std::mutex> lock(mu);
       if (failure) return;
     }
     try {
+      const HouseJob& job = jobs[i];
       scenes::HouseParams p = base;
-      p.seed = scenes::houseSeed(o.seed, int(i));
+      p.seed = scenes::houseSeed(o.seed, job.split, job.index);
       const scenes::House h = scenes::generateHouse(p);
-      const std::string name = houseName(int(i), o.count);
-      scenes::writeHouse(h, out / name);
-      entries[i] = {{"name", name},
-                    {"dir", name},
-                    {"split", split[i]},
+      scenes::writeHouse(h, out / job.name);
+      entries[i] = {{"name", job.name},
+                    {"dir", job.name},
+                    {"split", job.split},
                     {"seed", p.seed},
                     {"rooms", h.plan.rooms.size()},
                     {"area", h.plan.footprint.area()},
@@ -117,14 +132,14 @@ void run(const GenHousesOptions& o) {
   nlohmann::json index =
       sim::mergeHousesIndex(out, entries, [](const nlohmann::json& house) { return house.contains("source"); });
   index["seed"] = o.seed;
-  index["count"] = o.count;
+  index["count"] = jobs.size();
   const nlohmann::json& splits = index["splits"];
   writeJsonAtomic(out / "houses.json", index);
-  std::printf("wrote %d houses to %s (train %zu, val_unseen %zu, test %zu)\n", o.count, out.string().c_str(),
+  std::printf("wrote %zu houses to %s (train %zu, val_unseen %zu, test %zu)\n", jobs.size(), out.string().c_str(),
               splits["train"].size(), splits["val_unseen"].size(), splits["test"].size());
-  std::printf("plan images: %s\n", (out / "house_*" / "plan.png").string().c_str());
-  for (int i = 0; i < std::min(o.count, 3); ++i)
-    std::printf("  %s\n", (out / houseName(i, o.count) / "plan.png").string().c_str());
+  std::printf("plan images: %s\n", (out / "*" / "plan.png").string().c_str());
+  for (std::size_t i = 0; i < std::min<std::size_t>(jobs.size(), 3); ++i)
+    std::printf("  %s\n", (out / jobs[i].name / "plan.png").string().c_str());
 }
 
 }  // namespace
@@ -132,8 +147,18 @@ void run(const GenHousesOptions& o) {
 void addGenHousesCommand(CLI::App& app) {
   auto o = std::make_shared<GenHousesOptions>();
   CLI::App* c = app.add_subcommand("gen-houses", "generate procedural houses with room and object semantics");
-  c->add_option("--count", o->count, "number of houses")->check(CLI::Range(1, 100000))->capture_default_str();
-  c->add_option("--seed", o->seed, "random seed; house i is seeded from (seed, i)")->capture_default_str();
+  auto* count = c->add_option("--count", o->count, "number of houses, split by --val-fraction and --test-fraction")
+                    ->check(CLI::Range(1, 100000))
+                    ->capture_default_str();
+  auto* train = c->add_option("--train", o->train, "train houses (instead of --count and the fractions)")
+                    ->check(CLI::Range(0, 100000));
+  auto* val = c->add_option("--val-unseen", o->val_unseen, "val_unseen houses (with --train and --test)")
+                  ->check(CLI::Range(0, 100000));
+  auto* test =
+      c->add_option("--test", o->test, "test houses (with --train and --val-unseen)")->check(CLI::Range(0, 100000));
+  for (auto* split : {train, val, test}) split->excludes(count);
+  c->add_option("--seed", o->seed, "random seed; house i of split s is seeded from (seed, s, i)")
+      ->capture_default_str();
   c->add_option("--out", o->out, "output folder")->required();
   c->add_option("--floors", o->floors,
                 "floors per house (2: a walled stair in the hallway strip; each floor has 4..7 rooms within "
@@ -142,12 +167,13 @@ void addGenHousesCommand(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--min-rooms", o->min_rooms, "fewest rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--max-rooms", o->max_rooms, "most rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
-  c->add_option("--val-fraction", o->val_fraction, "share of houses in val_unseen")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  c->add_option("--test-fraction", o->test_fraction, "share of houses in test")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
+  auto* val_f = c->add_option("--val-fraction", o->val_fraction, "with --count: share of houses in val_unseen")
+                    ->check(CLI::Range(0.0, 1.0))
+                    ->capture_default_str();
+  auto* test_f = c->add_option("--test-fraction", o->test_fraction, "with --count: share of houses in test")
+                     ->check(CLI::Range(0.0, 1.0))
+                     ->capture_default_str();
+  for (auto* split : {train, val, test}) split->excludes(val_f)->excludes(test_f);
   c->add_option("--threads", o->threads, "worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();

@@ -1,28 +1,18 @@
 #include "tools/data_stages.h"
 
-#include <cstdio>
 #include <string>
 
 namespace emnav::tools {
-namespace {
-
-std::string fraction(int part, int total) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9f", double(part) / double(total));
-  return buf;
-}
-
-}  // namespace
 
 nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std::filesystem::path& out, int threads) {
   // Flag and value pairs, one pair a line.
   // clang-format off
   return {"gen-houses",
-          "--count", std::to_string(n.total()),
+          "--train", std::to_string(n.train),
+          "--val-unseen", std::to_string(n.val_unseen),
+          "--test", std::to_string(n.test),
           "--seed", std::to_string(seed),
           "--out", out.string(),
-          "--val-fraction", fraction(n.val_unseen, n.total()),
-          "--test-fraction", fraction(n.test, n.total()),
           "--threads", std::to_string(threads)};
   // clang-format on
 }

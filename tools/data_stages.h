@@ -15,7 +15,8 @@ struct HouseCounts {
   int total() const { return train + val_unseen + test; }
 };
 
-// `gen-houses` making exactly these counts (its split takes fractions of the total).
+// `gen-houses` making exactly these counts: house i of split s seeded from (seed, s, i), so that
+// more houses of one split add to it and leave every other house as it was.
 nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std::filesystem::path& out, int threads);
 
 nlohmann::json genTasksArgs(const std::filesystem::path& houses, const std::filesystem::path& out, std::uint64_t seed,

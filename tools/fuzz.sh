@@ -79,7 +79,7 @@ make_seeds() {
       { cat "$g"; printf '%s' "$sep"; cat "${g%_connectivity.json}_graph.json"; } >"$s/connectivity/emnav_$(basename "$g")"
     done
     "$python" -c 'import json,sys; d=json.load(open(sys.argv[1])); d["objects"]=d["objects"][:6]; json.dump(d,open(sys.argv[2],"w"))' \
-      "$gen/houses/house_000/house.glb.semantics.json" "$s/sidecar/emnav_house.json"
+      "$gen/houses/train_000/house.glb.semantics.json" "$s/sidecar/emnav_house.json"
     # The agent's files: tiny features (4 floats a view, no pre-training) and a one-iteration run
     # of a tiny model, so that its checkpoint (~120 KB) fits -max_len.
     if "$emnav" features --houses "$gen/houses" --graphs "$gen/tasks/graphs" --out "$gen/features" --epochs 0 \

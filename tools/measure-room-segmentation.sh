@@ -33,7 +33,7 @@ if [[ -f $jar ]]; then
   measure sh3d "$work"/sh3d_xml/*.xml
 fi
 "$emnav" gen-houses --count 20 --seed 1 --out "$work/gen1" >/dev/null 2>&1
-measure gen1 "$work"/gen1/house_*/house.glb
+measure gen1 "$work"/gen1/*/house.glb
 "$emnav" gen-houses --count 10 --seed 7 --floors 2 --out "$work/gen2" >/dev/null 2>&1
-measure gen2 "$work"/gen2/house_*/house.glb
+measure gen2 "$work"/gen2/*/house.glb
 echo "per room: $work/iou.txt"

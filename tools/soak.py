@@ -109,7 +109,7 @@ class Soak:
         o = str(self.out)
         return {
             "gen-houses": lambda: ["gen-houses", "--count", "3", "--out", o],
-            "graph": lambda: ["graph", "--scene", h + "/house_000/house.glb", "--out", o, "--no-image"],
+            "graph": lambda: ["graph", "--scene", h + "/train_000/house.glb", "--out", o, "--no-image"],
             "gen-tasks": lambda: ["gen-tasks", "--houses", h, "--out", o, "--vln-per-house", "3", "--ndh-per-house",
                                   "1"],
             "features": lambda: ["features", "--houses", h, "--graphs", t + "/graphs", "--out", o, "--width", "32",

@@ -1,5 +1,7 @@
 #include "agent/experiment/experiment_tables.h"
 
+#include "assets/core/error.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -32,22 +34,34 @@ std::vector<std::pair<std::string, double>> housesOf(const std::vector<ResultRow
   return {h.begin(), h.end()};
 }
 
-// A term's values [seed][house]; empty when the configuration has no rows.
-ContrastTerm term(const std::vector<ResultRow>& rows, const std::string& config, const std::string& split,
-                  const std::string& task, const std::string& metric, double weight, int house_group, int seed_group) {
+// A term's values [seed][house]; empty when the configuration has no rows. A seed without a
+// row for one of the split's houses, or a row without the metric, is an error naming them: a
+// missing value is never read as 0.
+ContrastTerm term(const std::vector<ResultRow>& rows, const std::string& source, const std::string& config,
+                  const std::string& split, const std::string& task, const std::string& metric, double weight,
+                  int house_group, int seed_group) {
   ContrastTerm t;
   t.weight = weight, t.house_group = house_group, t.seed_group = seed_group;
   const auto houses = housesOf(rows, split, task);
   std::map<std::string, std::size_t> index;
   for (const auto& [h, n] : houses) index[h] = t.episodes.size(), t.episodes.push_back(n);
   std::map<int, std::vector<double>> by_seed;
+  std::map<int, std::vector<bool>> seen;
+  const std::string what = "configuration " + config + ", " + split + " " + task;
   for (const auto& r : rows) {
     if (r.agent != "agent" || r.config != config || r.split != split || r.task != task || r.house == "*") continue;
     auto& v = by_seed[r.seed];
-    v.resize(houses.size(), 0.0);
+    auto& have = seen[r.seed];
+    v.resize(houses.size(), 0.0), have.resize(houses.size(), false);
     const auto m = r.metrics.find(metric);
-    v[index.at(r.house)] = m == r.metrics.end() ? 0.0 : shown(metric, m->second);
+    if (m == r.metrics.end())
+      throw Error(source, what + ", seed " + std::to_string(r.seed) + ", house " + r.house + ": no '" + metric + "'");
+    v[index.at(r.house)] = shown(metric, m->second);
+    have[index.at(r.house)] = true;
   }
+  for (const auto& [s, have] : seen)
+    for (std::size_t h = 0; h < have.size(); ++h)
+      if (!have[h]) throw Error(source, what + ", seed " + std::to_string(s) + ": no row for house " + houses[h].first);
   for (auto& [s, v] : by_seed) t.values.push_back(std::move(v));
   return t;
 }
@@ -79,24 +93,24 @@ std::string formatCell(const std::vector<std::pair<int, double>>& values, const 
   return fixed(mean, d) + " ± " + fixed(sd, d) + " (" + per + ")";
 }
 
-std::optional<BootstrapInterval> compare(const std::vector<ResultRow>& rows, const Comparison& c,
-                                         const TablesOptions& o) {
+std::optional<ContrastInterval> compare(const std::vector<ResultRow>& rows, const Comparison& c,
+                                        const TablesOptions& o) {
   // Seed groups: one per configuration; house groups: one per split.
   const int better = 0, worse = 1, seen = 0, test = 1;
   std::vector<ContrastTerm> terms;
   if (c.split == "gap") {
     // gap(worse) - gap(better), gap = val_seen - test: positive when `better` has the smaller gap.
-    terms = {term(rows, c.worse, "val_seen", c.task, c.metric, +1, seen, worse),
-             term(rows, c.worse, "test", c.task, c.metric, -1, test, worse),
-             term(rows, c.better, "val_seen", c.task, c.metric, -1, seen, better),
-             term(rows, c.better, "test", c.task, c.metric, +1, test, better)};
+    terms = {term(rows, o.source, c.worse, "val_seen", c.task, c.metric, +1, seen, worse),
+             term(rows, o.source, c.worse, "test", c.task, c.metric, -1, test, worse),
+             term(rows, o.source, c.better, "val_seen", c.task, c.metric, -1, seen, better),
+             term(rows, o.source, c.better, "test", c.task, c.metric, +1, test, better)};
   } else {
-    terms = {term(rows, c.better, c.split, c.task, c.metric, +1, test, better),
-             term(rows, c.worse, c.split, c.task, c.metric, -1, test, worse)};
+    terms = {term(rows, o.source, c.better, c.split, c.task, c.metric, +1, test, better),
+             term(rows, o.source, c.worse, c.split, c.task, c.metric, -1, test, worse)};
   }
   for (const auto& t : terms)
     if (t.values.empty() || t.episodes.empty()) return std::nullopt;
-  return bootstrapContrast(terms, o.replicates, o.seed);
+  return contrastInterval(terms);
 }
 
 std::string experimentTables(const std::vector<ResultRow>& rows, const Plan& plan, const TablesOptions& o) {
@@ -156,18 +170,19 @@ std::string experimentTables(const std::vector<ResultRow>& rows, const Plan& pla
   md += "## Claims\n\n";
   md +=
       "Difference of means (better minus worse; for the gap, the worse strategy's val_seen - test gap minus the "
-      "better one's), a 95 % bootstrap interval over test houses and seeds (" +
-      std::to_string(o.replicates) +
-      " resamples; agent/experiment/bootstrap.h) and the verdict: \"holds\" when the interval lies above 0, "
-      "\"reversed\" "
-      "below, else \"not resolved at this size\". SR and SPL in percentage points, progress in m.\n\n";
+      "better one's), a 95 % interval for new seeds on new houses (seeds, houses and their interaction, a t quantile "
+      "at Satterthwaite's degrees of freedom; agent/experiment/contrast.h) and the verdict: \"holds\" when the "
+      "interval lies above 0, \"reversed\" below, else \"not resolved\". A claim holds when every comparison "
+      "holds, is reversed when every one is reversed, is mixed when at least one holds and one is reversed, and is "
+      "otherwise not resolved. SR and SPL in percentage points, progress in m.\n\n";
   for (int id : plan.claims) {
     const Claim* claim = nullptr;
     for (const auto& c : claims())
       if (c.id == id) claim = &c;
     if (!claim) continue;
     std::string table, overall;
-    int held = 0, reversed = 0, missing = 0;
+    std::vector<std::string> verdicts;
+    int missing = 0;
     for (const auto& cmp : claim->comparisons) {
       const auto ci = compare(rows, cmp, o);
       const std::string what = configurationNamed(cmp.better).label + " vs " + configurationNamed(cmp.worse).label +
@@ -178,14 +193,13 @@ std::string experimentTables(const std::vector<ResultRow>& rows, const Plan& pla
         table += "| " + what + " | not yet run | | |\n";
         continue;
       }
-      const std::string v = verdict(*ci);
-      held += v == "holds", reversed += v == "reversed";
+      const std::string v = comparisonVerdict(*ci);
+      verdicts.push_back(v);
       const int d = digitsOf(cmp.metric);
       table += "| " + what + " | " + fixed(ci->estimate, d) + " | [" + fixed(ci->lo, d) + ", " + fixed(ci->hi, d) +
                "] | " + v + " |\n";
     }
-    const int n = int(claim->comparisons.size());
-    overall = missing ? "not yet run" : held == n ? "holds" : reversed == n ? "reversed" : "not resolved at this size";
+    overall = missing ? "not yet run" : claimVerdict(verdicts);
     md += "### Claim " + std::to_string(id) + ": " + claim->text + " — " + overall + "\n\n";
     md += "| comparison | difference | 95 % interval | verdict |\n|---|---|---|---|\n" + table + "\n";
   }
