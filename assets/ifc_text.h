@@ -1,7 +1,7 @@
-// What assimp does not hand over from an IFC (ISO 10303-21 "STEP") file, read from its text:
-// the spaces (IfcSpace: rooms) with their names, since assimp names a space's node
+// What assimp does not hand over from an IFC file, read from its STEP text (step_file.h): the
+// spaces (IfcSpace: rooms) with their names, since assimp names a space's node
 // "IfcSpace_<Name>_<GlobalId>" with the short Name ("1", "2", ...) while the room's name
-// ("Küche") is the LongName attribute; and STEP's string escapes decoded to UTF-8.
+// ("Küche") is the LongName attribute.
 #pragma once
 
 #include <filesystem>
@@ -9,11 +9,6 @@
 #include <string>
 
 namespace emnav::assets {
-
-// ISO 10303-21 string encoding to UTF-8: \S\c (c + 128, ISO 8859-1), \X\hh (one 8-bit
-// character), \X2\hhhh...\X0\ (UTF-16), \X4\hhhhhhhh...\X0\ (UTF-32), '' (a quote) and \\.
-// The FZK-Haus writes "Küche" as K\S\|che. Malformed escapes are kept as written.
-std::string decodeIfcString(const std::string& s);
 
 struct IfcSpace {
   std::string name;       // Name, decoded ("1")

@@ -8,6 +8,7 @@
 #include "assets/named_regions.h"
 #include "assets/node_names.h"
 #include "assets/semantics.h"
+#include "assets/step_file.h"
 #include "assets/texture_io.h"
 #include "assets/validate.h"
 
@@ -415,10 +416,19 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
   const bool has_sidecar = opt.load_sidecar && fs::exists(sc_path, ec);
   if (has_sidecar) sidecar = readJson(sc_path);
 
+  // assimp 5.2 reads IFC2x and IFC2x3 only; an IFC4 file fails deep inside with a message about
+  // one entity's field, which says nothing of what to do.
+  const std::string ext = lowerExt(path);
+  if (ext == ".ifc") {
+    const std::string schema = readStepSchema(path);
+    if (schema.rfind("IFC4", 0) == 0)
+      throw Error(file, "an " + schema +
+                            " file, which assimp 5.2 cannot read (it reads IFC2x and IFC2x3): export "
+                            "the model as IFC2x3 from the BIM tool that made it");
+  }
   // Malformed files assimp would hang or crash on: rejected, or read once in a child first.
   precheckMesh(
       path, [&] { trialReadMesh(path); }, opt.assimp_timeout_s);
-  const std::string ext = lowerExt(path);
   Assimp::Importer imp;
   const aiScene* ai = readWithAssimp(imp, path);
   if (!ai) throw Error(file, "cannot read: " + oneLine(imp.GetErrorString()));

@@ -179,3 +179,21 @@ TEST(AssetErrors, UsageErrorsExit2) {
   EXPECT_EQ(ok.code, 0) << ok.err;
   EXPECT_NE(ok.out.find("triangles  12"), std::string::npos) << ok.out;
 }
+
+// assimp 5.2 has no IFC4 schema: an IFC4 file is refused before assimp, in one line that says
+// what to do, instead of assimp's message about one entity's field.
+TEST(ImportErrors, AnIfc4FileSaysToExportIfc2x3) {
+  const fs::path dir = testkit::scratchDir("ifc4");
+  const fs::path f = dir / "house.ifc";
+  testkit::writeText(f, "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('ViewDefinition [ReferenceView]'),'2;1');\n"
+                        "FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n#1=IFCPROJECT('0aaaaaaaaaaaaaaaaaaaaa',$,'p',$,$,$,$,$,$);\n"
+                        "ENDSEC;\nEND-ISO-10303-21;\n");
+  EXPECT_EQ(loadError(f), f.string() +
+                              ": an IFC4 file, which assimp 5.2 cannot read (it reads IFC2x and IFC2x3): export the "
+                              "model as IFC2x3 from the BIM tool that made it");
+  const testkit::RunResult r = testkit::runEmnav("import " + f.string() + " --out " + (dir / "h" / "x").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "h" / "x"));
+  fs::remove_all(dir);
+}

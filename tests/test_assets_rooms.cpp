@@ -5,6 +5,7 @@
 #include "assets/importer.h"
 #include "assets/named_regions.h"
 #include "assets/room_types.h"
+#include "assets/step_file.h"
 #include "tests/support/asset_fixtures.h"
 
 #include <gtest/gtest.h>
@@ -54,12 +55,38 @@ TEST(RoomTypes, OutdoorRoomsAreMarkedAndTheGeneratorsTypesComeFirst) {
 }
 
 TEST(IfcText, StepStringEscapesDecodeToUtf8) {
-  EXPECT_EQ(decodeIfcString("K\\S\\|che"), "Küche");
-  EXPECT_EQ(decodeIfcString("Stra\\X\\DFe"), "Straße");
-  EXPECT_EQ(decodeIfcString("\\X2\\00FC00E4\\X0\\"), "üä");
-  EXPECT_EQ(decodeIfcString("\\X2\\D83DDE00\\X0\\"), "\xF0\x9F\x98\x80");  // a surrogate pair
-  EXPECT_EQ(decodeIfcString("It''s a \\\\ path"), "It's a \\ path");
-  EXPECT_EQ(decodeIfcString("broken \\X2\\00F"), "broken \\X2\\00F");  // kept as written
+  EXPECT_EQ(decodeStepString("K\\S\\|che"), "Küche");
+  EXPECT_EQ(decodeStepString("Stra\\X\\DFe"), "Straße");
+  EXPECT_EQ(decodeStepString("\\X2\\00FC00E4\\X0\\"), "üä");
+  EXPECT_EQ(decodeStepString("\\X2\\D83DDE00\\X0\\"), "\xF0\x9F\x98\x80");  // a surrogate pair
+  EXPECT_EQ(decodeStepString("It''s a \\\\ path"), "It's a \\ path");
+  EXPECT_EQ(decodeStepString("broken \\X2\\00F"), "broken \\X2\\00F");  // kept as written
+}
+
+// Exporters write STEP instances with spaces (Allplan's IFC2x: "IFCSPACE ("), line breaks inside
+// an instance and comments; the grammar allows them all, and the reader takes them all.
+TEST(IfcText, StepInstancesAreReadHoweverTheyAreSpaced) {
+  const std::string text =
+      "ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC2X_FINAL'));\nENDSEC;\nDATA;\n"
+      "#1=IFCSPACE('0aaaaaaaaaaaaaaaaaaaaa',#2,'1',$,$,#3,#4,'K\\S\\|che',.ELEMENT.,.INTERNAL.,$);\n"
+      "#10 = IFCSPACE ('0bbbbbbbbbbbbbbbbbbbbb', #2, 'Flur-1-H-1', $, $, #3, #4,\n  'Flur', .ELEMENT., .INTERNAL.);\n"
+      "/* a comment with #11=IFCSPACE('x'); inside */\n"
+      "#12= IFCSPACE(\n'0ccccccccccccccccccccc',#2,'T',$,$,#3,#4,$,.ELEMENT.,.EXTERNAL.);\n"
+      "#13=IFCRELAGGREGATES('r',#2,$,$,#1,(#10,#12));\nENDSEC;\nEND-ISO-10303-21;\n";
+  const StepFile f = parseStep(text);
+  EXPECT_EQ(f.schema, "IFC2X_FINAL");
+  ASSERT_EQ(f.ofType("IFCSPACE").size(), 3u);
+  EXPECT_EQ(stepString(f.entities.at(1).args[7]), "Küche");
+  EXPECT_EQ(stepString(f.entities.at(10).args[2]), "Flur-1-H-1");
+  EXPECT_EQ(stepString(f.entities.at(10).args[7]), "Flur");
+  EXPECT_EQ(f.entities.at(12).args[9], ".EXTERNAL.");
+  EXPECT_EQ(f.entities.count(11), 0u);  // inside the comment
+  EXPECT_EQ(stepList(f.entities.at(13).args[5]), (std::vector<std::string>{"#10", "#12"}));
+  EXPECT_EQ(stepReference("#10"), 10);
+  EXPECT_EQ(stepReference("$"), -1);
+  EXPECT_DOUBLE_EQ(stepNumber("2.75", 0), 2.75);
+  EXPECT_DOUBLE_EQ(stepNumber("$", -1), -1);
+  EXPECT_TRUE(parseStep("not a step file").entities.empty());
 }
 
 TEST(NamedRegions, RoomFloorNodesBecomeLabelledRegions) {
