@@ -29,10 +29,17 @@ std::string foldName(const std::string& s) {
   std::string out;
   for (std::size_t i = 0; i < s.size(); ++i) {
     const unsigned char c = static_cast<unsigned char>(s[i]);
-    if (c == 0xC3 && i + 1 < s.size()) {
-      const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+    const unsigned char d = i + 1 < s.size() ? static_cast<unsigned char>(s[i + 1]) : 0;
+    if (c == 0xC3 && d) {  // Latin-1: À..Þ -> à..þ (not ×)
       out += char(c);
-      out += char(d == 0x84 || d == 0x96 || d == 0x9C ? d + 0x20 : d);  // Ä Ö Ü -> ä ö ü
+      out += char(d >= 0x80 && d <= 0x9E && d != 0x97 ? d + 0x20 : d);
+      ++i;
+    } else if (c == 0xD0 && d >= 0x90 && d <= 0xAF) {  // Cyrillic А..Я -> а..я
+      out += d < 0xA0 ? char(0xD0) : char(0xD1);
+      out += char(d < 0xA0 ? d + 0x20 : d - 0x20);
+      ++i;
+    } else if (c == 0xD0 && d >= 0x80 && d <= 0x8F) {  // Ѐ..Џ -> ѐ..џ
+      out += char(0xD1), out += char(d + 0x10);
       ++i;
     } else if (std::isalpha(c) || c >= 0x80 || c == '-') {
       out += char(std::tolower(c));
@@ -47,14 +54,19 @@ std::string foldName(const std::string& s) {
 int matchName(const std::string& name, std::size_t rows, const std::vector<const char*>& (*names_of)(std::size_t)) {
   const std::string f = foldName(name);
   if (f.empty()) return -1;
-  // 1. The whole name; 2. a word of it, or two adjacent words ("living room"), longest first;
-  // 3. the end of a word, the longest ending first.
+  // 1. The whole name; 2. a word of it, or up to four adjacent words ("living room", "salle à
+  // manger"), longest first; 3. the end of a word, the longest ending first.
   for (std::size_t r = 0; r < rows; ++r)
     for (const char* n : names_of(r))
       if (f == n) return int(r);
   const std::vector<std::string> ws = words(f);
   std::vector<std::string> grams = ws;
-  for (std::size_t i = 0; i + 1 < ws.size(); ++i) grams.push_back(ws[i] + " " + ws[i + 1]);
+  for (std::size_t n = 2; n <= 4; ++n)
+    for (std::size_t i = 0; i + n <= ws.size(); ++i) {
+      std::string g = ws[i];
+      for (std::size_t k = 1; k < n; ++k) g += " " + ws[i + k];
+      grams.push_back(g);
+    }
   std::stable_sort(grams.begin(), grams.end(),
                    [](const std::string& a, const std::string& b) { return a.size() > b.size(); });
   for (const std::string& g : grams)

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -249,6 +250,8 @@ float footprintError(const SweetHomePiece& p, float base_cm, const SceneBuilder&
 }  // namespace
 
 fs::path defaultSweetHomeCatalog() {
+  // EMNAV_SWEETHOME_CATALOG overrides where the catalog is ("" for none: tests of its absence).
+  if (const char* env = std::getenv("EMNAV_SWEETHOME_CATALOG")) return env;
   const fs::path jar = "/usr/share/sweethome3d/sweethome3d.jar";
   std::error_code ec;
   return fs::is_regular_file(jar, ec) ? jar : fs::path();
@@ -290,6 +293,17 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
   const fs::path cat = catalog_path.empty() ? defaultSweetHomeCatalog() : catalog_path;
   std::unique_ptr<ZipArchive> catalog;
   if (!cat.empty()) catalog = std::make_unique<ZipArchive>(cat);
+  // A home's furniture is in its .sh3d or, for a bare Home.xml, in Sweet Home 3D's default
+  // catalog: without the catalog the home would lose its furniture, one warning a piece.
+  if (!catalog)
+    for (const auto& p : home.pieces) {
+      std::string entry = p.model;
+      while (!entry.empty() && entry.front() == '/') entry.erase(0, 1);
+      if (p.visible && !entry.empty() && !(archive && archive->has(entry)))
+        throw Error(file,
+                    "its furniture models are in Sweet Home 3D's default catalog, which is not installed: "
+                    "apt-get install sweethome3d (or give --catalog JAR)");
+    }
   ModelSource models(archive.get(), catalog.get());
 
   SweetHomeImport out;

@@ -45,7 +45,8 @@ struct SweetHomeImport {
   float footprint_worst = 0;       // metres, the largest deviation of any side
 };
 
-// Debian's sweethome3d jar (/usr/share/sweethome3d/sweethome3d.jar), or "" when absent.
+// Debian's sweethome3d jar (/usr/share/sweethome3d/sweethome3d.jar), or "" when absent;
+// EMNAV_SWEETHOME_CATALOG, when set, instead ("" for none).
 std::filesystem::path defaultSweetHomeCatalog();
 
 // True for a .sh3d file, or an .xml file whose root element is <home>.

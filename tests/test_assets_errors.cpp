@@ -185,9 +185,11 @@ TEST(AssetErrors, UsageErrorsExit2) {
 TEST(ImportErrors, AnIfc4FileSaysToExportIfc2x3) {
   const fs::path dir = testkit::scratchDir("ifc4");
   const fs::path f = dir / "house.ifc";
-  testkit::writeText(f, "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('ViewDefinition [ReferenceView]'),'2;1');\n"
-                        "FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n#1=IFCPROJECT('0aaaaaaaaaaaaaaaaaaaaa',$,'p',$,$,$,$,$,$);\n"
-                        "ENDSEC;\nEND-ISO-10303-21;\n");
+  testkit::writeText(
+      f,
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('ViewDefinition [ReferenceView]'),'2;1');\n"
+      "FILE_SCHEMA(('IFC4'));\nENDSEC;\nDATA;\n#1=IFCPROJECT('0aaaaaaaaaaaaaaaaaaaaa',$,'p',$,$,$,$,$,$);\n"
+      "ENDSEC;\nEND-ISO-10303-21;\n");
   EXPECT_EQ(loadError(f), f.string() +
                               ": an IFC4 file, which assimp 5.2 cannot read (it reads IFC2x and IFC2x3): export the "
                               "model as IFC2x3 from the BIM tool that made it");

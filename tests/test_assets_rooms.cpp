@@ -42,6 +42,67 @@ TEST(RoomTypes, NamesInEnglishAndGermanGiveTheirType) {
   for (const auto& [name, label] : cases) EXPECT_EQ(roomLabelFromName(name), label) << name;
 }
 
+// Names as homes in other languages write them, none taken from the development homes:
+// Italian, French, Spanish, Dutch, Russian and Chinese, with their accents and capitals, and
+// German compounds of a known name and "Raum".
+TEST(RoomTypes, NamesInOtherLanguagesAndCompoundsAreTyped) {
+  const std::vector<std::pair<std::string, std::string>> cases = {{"Salone", "living room"},
+                                                                  {"Cucina abitabile", "kitchen"},
+                                                                  {"Bagno padronale", "bathroom"},
+                                                                  {"Camera da letto 2", "bedroom"},
+                                                                  {"Cameretta", "bedroom"},
+                                                                  {"Ripostiglio", "storage"},
+                                                                  {"Sala da pranzo", "dining room"},
+                                                                  {"Corridoio", "hallway"},
+                                                                  {"Ingresso", "entryway"},
+                                                                  {"Lavanderia", "laundry room"},
+                                                                  {"Séjour", "living room"},
+                                                                  {"SÉJOUR", "living room"},
+                                                                  {"Cuisine américaine", "kitchen"},
+                                                                  {"Chambre 1", "bedroom"},
+                                                                  {"Salle de bains", "bathroom"},
+                                                                  {"Salle d'eau", "bathroom"},
+                                                                  {"Salle à manger", "dining room"},
+                                                                  {"Couloir", "hallway"},
+                                                                  {"Entrée", "entryway"},
+                                                                  {"Buanderie", "laundry room"},
+                                                                  {"Cellier", "storage"},
+                                                                  {"Bureau", "office"},
+                                                                  {"Dormitorio principal", "bedroom"},
+                                                                  {"Baño", "bathroom"},
+                                                                  {"Cocina", "kitchen"},
+                                                                  {"Pasillo", "hallway"},
+                                                                  {"Despacho", "office"},
+                                                                  {"Trastero", "storage"},
+                                                                  {"Terraza", "terrace"},
+                                                                  {"Woonkamer", "living room"},
+                                                                  {"Slaapkamer 2", "bedroom"},
+                                                                  {"Badkamer", "bathroom"},
+                                                                  {"Keuken", "kitchen"},
+                                                                  {"Berging", "storage"},
+                                                                  {"Zolder", "storage"},
+                                                                  {"Studeerkamer", "office"},
+                                                                  {"Гостиная", "living room"},
+                                                                  {"Кухня", "kitchen"},
+                                                                  {"КУХНЯ", "kitchen"},
+                                                                  {"Спальня 1", "bedroom"},
+                                                                  {"Ванная", "bathroom"},
+                                                                  {"Коридор", "hallway"},
+                                                                  {"Прихожая", "entryway"},
+                                                                  {"客厅", "living room"},
+                                                                  {"厨房", "kitchen"},
+                                                                  {"主卧室", "bedroom"},
+                                                                  {"次卧", "bedroom"},
+                                                                  {"卫生间", "toilet"},
+                                                                  {"书房", "office"},
+                                                                  {"阳台", "balcony"},
+                                                                  {"Heizungsraum", "storage"},
+                                                                  {"Technikraum", "storage"},
+                                                                  {"Kellerraum 3", "storage"},
+                                                                  {"Fahrradraum", ""}};
+  for (const auto& [name, label] : cases) EXPECT_EQ(roomLabelFromName(name), label) << name;
+}
+
 TEST(RoomTypes, OutdoorRoomsAreMarkedAndTheGeneratorsTypesComeFirst) {
   for (const char* l : {"terrace", "balcony", "garden", "roof", "outdoor"}) {
     ASSERT_NE(roomTypeOfLabel(l), nullptr) << l;

@@ -193,6 +193,28 @@ TEST(SweetHome, BadInputIsOneLineAndWritesNothing) {
   }
 }
 
+// A bare Home.xml takes its furniture from Sweet Home 3D's default catalog: without it, import
+// says in one line what to install instead of dropping every piece.
+TEST(SweetHome, AHomeWithoutItsCatalogSaysWhatToInstall) {
+  const fs::path dir = testkit::scratchDir("sh3d_no_catalog");
+  const fs::path xml = writeFile(
+      dir / "Home.xml",
+      "<?xml version='1.0'?>\n<home wallHeight='250'>\n"
+      "<wall xStart='0' yStart='0' xEnd='400' yEnd='0' height='250' thickness='10'/>\n"
+      "<room name='Kitchen'><point x='0' y='0'/><point x='400' y='0'/><point x='400' y='300'/><point x='0' "
+      "y='300'/></room>\n"
+      "<pieceOfFurniture catalogId='eTeks#fridge' name='Fridge' model='/com/eteks/sweethome3d/io/resources/fridge.obj' "
+      "x='50' y='50' width='60' depth='60' height='180'/>\n</home>\n");
+  const auto r = testkit::runEmnav("import '" + xml.string() + "' --out '" + (dir / "houses" / "h").string() + "'",
+                                   dir / "run", "EMNAV_SWEETHOME_CATALOG= ");
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "emnav: error: " + xml.string() +
+                       ": its furniture models are in Sweet Home 3D's default catalog, which is not installed: apt-get "
+                       "install sweethome3d (or give --catalog JAR)\n");
+  EXPECT_FALSE(fs::exists(dir / "houses" / "h"));
+  fs::remove_all(dir);
+}
+
 TEST(SweetHome, SvgCutOutShapes) {
   const auto loops = assets::parseSvgPath("M0,0 v1 h1 v-1 z", "test");
   ASSERT_EQ(loops.size(), 1u);

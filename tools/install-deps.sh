@@ -13,6 +13,7 @@ pkgs=(
   libgif-dev  # rollout GIFs (sim/gif_writer.cpp)
   libtinyxml2-dev libminizip-dev libglu1-mesa-dev  # Sweet Home 3D import (assets/sweethome_*)
   libhdf5-dev  # `emnav features --export hdf5` (agent/formats/feature_export.h)
+  sweethome3d  # its jar's default furniture catalog: `emnav import` of Sweet Home 3D homes
   # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
   # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
   libopenblas0-openmp
@@ -29,7 +30,6 @@ if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
   pkgs+=(chromium)  # tests/test_rollout_cli (RolloutHtml): rollout pages in a headless browser
   pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
-  pkgs+=(sweethome3d)  # its jar: the 9 example homes and the default catalog's models (emnav import)
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
   pkgs+=(python3-pytest)  # tests: the Python modules' suites (tools/python/tests)
   pkgs+=(python3-h5py)  # tests: exported HDF5 features read as VLN codebases read them
