@@ -5,40 +5,14 @@
 namespace emnav::assets {
 
 const std::vector<std::string>& furnitureCategoryNames() {
-  static const std::vector<std::string> v = {"bed",
-                                             "nightstand",
-                                             "wardrobe",
-                                             "dresser",
-                                             "desk",
-                                             "chair",
-                                             "sofa",
-                                             "armchair",
-                                             "coffee table",
-                                             "tv",
-                                             "tv stand",
-                                             "bookshelf",
-                                             "dining table",
-                                             "fridge",
-                                             "stove",
-                                             "sink",
-                                             "counter",
-                                             "toilet",
-                                             "bathtub",
-                                             "shower",
-                                             "washing machine",
-                                             "dryer",
-                                             "plant",
-                                             "lamp",
-                                             "rug",
-                                             "painting",
-                                             "mirror",
-                                             "cabinet",
-                                             "side table",
-                                             "shelf",
-                                             "laundry basket",
-                                             "shoe rack",
-                                             "coat rack",
-                                             "bench"};
+  static const std::vector<std::string> v = {
+      "bed", "nightstand", "wardrobe", "dresser", "desk", "chair", "sofa", "armchair", "coffee table", "tv", "tv stand",
+      "bookshelf", "dining table", "fridge", "stove", "sink", "counter", "toilet", "bathtub", "shower",
+      "washing machine", "dryer", "plant", "lamp", "rug", "painting", "mirror", "cabinet", "side table", "shelf",
+      "laundry basket", "shoe rack", "coat rack", "bench",
+      // Real homes have these; the generator does not draw them (yet).
+      "washbasin", "dishwasher", "kitchen cabinet", "fireplace", "piano", "stool", "exercise machine", "car",
+      "garage door", "radiator"};
   return v;
 }
 
@@ -68,10 +42,15 @@ const std::vector<Synonyms>& synonyms() {
       {"dining table", {"dining table", "table", "esstisch", "tisch", "esszimmertisch", "kuechentisch", "küchentisch"}},
       {"fridge", {"fridge", "refrigerator", "kuehlschrank", "kühlschrank"}},
       {"stove", {"stove", "cooker", "oven", "range", "herd", "backofen", "kochfeld"}},
-      {"sink", {"sink", "washbasin", "basin", "waschbecken", "spuele", "spüle", "waschtisch"}},
+      {"sink", {"sink", "kitchen sink", "spuele", "spüle", "evier", "évier", "lavello", "fregadero", "gootsteen"}},
       {"counter", {"counter", "worktop", "kitchen counter", "arbeitsplatte", "kuechenzeile", "küchenzeile"}},
+      {"washbasin",
+       {"washbasin", "wash basin", "basin", "hand basin", "vanity", "lavabo", "waschbecken", "waschtisch",
+        "handwaschbecken", "lavandino", "wastafel"}},
       {"toilet", {"toilet", "wc", "lavatory", "toilette", "klosett"}},
-      {"bathtub", {"bathtub", "bath tub", "tub", "badewanne", "wanne"}},
+      {"bathtub",
+       {"bathtub", "bath tub", "bath", "fitted bath", "tub", "badewanne", "wanne", "baignoire", "vasca", "bañera",
+        "bad kuip"}},
       {"shower", {"shower", "shower tray", "dusche", "duschwanne", "duschtasse"}},
       {"washing machine", {"washing machine", "washer", "waschmaschine"}},
       {"dryer", {"dryer", "tumble dryer", "trockner", "waeschetrockner", "wäschetrockner"}},
@@ -80,9 +59,25 @@ const std::vector<Synonyms>& synonyms() {
       {"rug", {"rug", "carpet", "teppich"}},
       {"painting", {"painting", "picture", "poster", "bild", "gemaelde", "gemälde"}},
       {"mirror", {"mirror", "spiegel"}},
-      {"cabinet",
-       {"cabinet", "cupboard", "kitchen cabinet", "kuechenschrank", "küchenschrank", "haengeschrank", "hängeschrank",
-        "unterschrank", "sideboard"}},
+      {"cabinet", {"cabinet", "cupboard", "haengeschrank", "hängeschrank", "unterschrank", "sideboard"}},
+      {"kitchen cabinet",
+       {"kitchen cabinet", "kitchen upper cabinet", "kitchen unit", "kuechenschrank", "küchenschrank",
+        "kuechenunterschrank", "küchenunterschrank", "kuechenoberschrank", "küchenoberschrank"}},
+      {"dishwasher",
+       {"dishwasher", "dish washer", "geschirrspueler", "geschirrspüler", "spuelmaschine", "spülmaschine",
+        "lave vaisselle", "lavastoviglie", "lavavajillas", "vaatwasser"}},
+      {"fireplace",
+       {"fireplace", "stove fireplace", "wood stove", "kamin", "kaminofen", "cheminee", "cheminée", "camino",
+        "chimenea", "open haard"}},
+      {"piano", {"piano", "grand piano", "upright piano", "klavier", "fluegel", "flügel"}},
+      {"stool", {"stool", "bar stool", "hocker", "barhocker", "tabouret", "sgabello", "taburete", "kruk"}},
+      {"exercise machine",
+       {"treadmill", "rowing machine", "exercise bike", "home trainer", "cross trainer", "laufband", "rudergeraet",
+        "rudergerät", "rudermaschine", "heimtrainer", "ergometer", "crosstrainer"}},
+      {"car", {"car", "auto", "pkw", "voiture", "coche", "automobile"}},
+      {"radiator",
+       {"radiator", "hot water radiator", "electric radiator", "heizkoerper", "heizkörper", "radiateur", "termosifone",
+        "radiador"}},
       {"side table", {"side table", "end table", "beistelltisch"}},
       {"shelf", {"shelf", "shelving", "rack", "regal", "wandregal"}},
       {"laundry basket", {"laundry basket", "waeschekorb", "wäschekorb"}},
@@ -96,10 +91,20 @@ const std::vector<Synonyms>& synonyms() {
 }  // namespace
 
 std::string furnitureCategoryFromName(const std::string& name) {
-  // "Kuechenschra..." (a name cut short by its exporter) matches nothing: a generic object.
   const int row = matchName(name, synonyms().size(),
                             [](std::size_t i) -> const std::vector<const char*>& { return synonyms()[i].names; });
-  return row < 0 ? "" : synonyms()[std::size_t(row)].category;
+  if (row >= 0) return synonyms()[std::size_t(row)].category;
+  // Exporters cut long names short with "..." (ArchiCAD: "Kuechenschra..."): the cut word is the
+  // start of a name, taken when it is long enough (6 letters) to say which.
+  const std::size_t dots = name.find("...");
+  if (dots == std::string::npos) return "";
+  const std::string head = foldName(name.substr(0, dots));
+  const std::string cut = head.substr(head.find_last_of(' ') == std::string::npos ? 0 : head.find_last_of(' ') + 1);
+  if (cut.size() < 6) return "";
+  for (const Synonyms& s : synonyms())
+    for (const char* n : s.names)
+      if (std::string(n).rfind(cut, 0) == 0) return s.category;
+  return "";
 }
 
 }  // namespace emnav::assets

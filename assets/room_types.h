@@ -17,7 +17,7 @@ struct RoomType {
 };
 
 // Every room type, the generator's twelve first (scenes/floor_plan.h roomLabel) and then
-// those real homes add (garage, landing, storage, terrace, balcony, garden, roof, outdoor).
+// those real homes add (garage, landing, storage, gym, terrace, balcony, garden, roof, outdoor).
 const std::vector<RoomType>& roomTypes();
 
 // The label of a room name: the type whose name equals the whole name, else one of its

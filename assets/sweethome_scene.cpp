@@ -170,8 +170,15 @@ bool contains(const std::string& haystack, const char* needle) {
   return foldName(haystack).find(needle) != std::string::npos;
 }
 
+// A staircase: it cuts the floor above, or its name says so in one of the catalog's languages.
 bool isStair(const SweetHomePiece& p) {
-  return !p.staircase_cutout.empty() || contains(p.name, "stair") || contains(p.catalog_id, "stair");
+  if (!p.staircase_cutout.empty() || contains(p.catalog_id, "stair")) return true;
+  const std::string name = " " + foldName(p.name) + " ";
+  for (const char* stem : {"stair", "treppe", "escalier", "escalera", "лестниц", "楼梯"})  // Wendeltreppe, Staircase
+    if (name.find(stem) != std::string::npos) return true;
+  for (const char* word : {" scala ", " trap "})  // not "Trapezoid table"
+    if (name.find(word) != std::string::npos) return true;
+  return false;
 }
 
 // A door, or a French window down to the floor: people walk through it.
@@ -184,6 +191,11 @@ bool isPassable(const SweetHomePiece& p) {
 std::string categoryOf(const SweetHomePiece& p) {
   if (isStair(p)) return "stairs";
   if (p.door_or_window) return contains(p.name, "window") || contains(p.catalog_id, "window") ? "window" : "door";
+  // Roofs and doors modelled as furniture ("Roof part", "Garage roof", "Garage door") are the
+  // building, not its contents.
+  if (contains(p.name, "roof") || contains(p.name, "dach")) return "roof";
+  for (const char* door : {"door", "tür", "garagentor", "porte", "puerta", "deur"})
+    if (contains(p.name, door)) return "door";
   std::string c = furnitureCategoryFromName(p.name);
   if (c.empty()) {  // "eTeks#bed140x190" -> "bed"
     std::string id = p.catalog_id.substr(p.catalog_id.find('#') == std::string::npos ? 0 : p.catalog_id.find('#') + 1);
@@ -268,43 +280,66 @@ bool isSweetHomeFile(const fs::path& path) {
   return head.find("<home") != std::string::npos;
 }
 
-SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path, std::vector<std::string>* warnings) {
+namespace {
+
+// A .sh3d (a zip with Home.xml and the home's own models) or a bare Home.xml.
+struct HomeFile {
+  std::unique_ptr<ZipArchive> archive;  // null for a bare Home.xml
+  std::string xml, xml_name;
+};
+
+HomeFile readHomeFile(const fs::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   if (!fs::is_regular_file(path, ec)) throw Error(file, "no such file");
-  std::unique_ptr<ZipArchive> archive;
-  std::string xml, xml_name = file;
+  HomeFile h;
+  h.xml_name = file;
   if (lower(path.extension().string()) == ".sh3d") {
-    archive = std::make_unique<ZipArchive>(path);
-    if (!archive->has("Home.xml"))
-      throw Error(file, archive->has("Home") ? "no Home.xml entry (saved by Sweet Home 3D older than 5.3: open and "
-                                               "save it again in a newer one)"
-                                             : "not a Sweet Home 3D file (no Home.xml entry)");
-    xml = archive->read("Home.xml");
-    xml_name = file + ":Home.xml";
+    h.archive = std::make_unique<ZipArchive>(path);
+    if (!h.archive->has("Home.xml"))
+      throw Error(file, h.archive->has("Home") ? "no Home.xml entry (saved by Sweet Home 3D older than 5.3: open and "
+                                                 "save it again in a newer one)"
+                                               : "not a Sweet Home 3D file (no Home.xml entry)");
+    h.xml = h.archive->read("Home.xml");
+    h.xml_name = file + ":Home.xml";
   } else {
     std::ifstream in(path, std::ios::binary);
-    xml.assign(std::istreambuf_iterator<char>(in), {});
+    h.xml.assign(std::istreambuf_iterator<char>(in), {});
   }
-  const SweetHome home = parseSweetHomeXml(xml, xml_name);
+  return h;
+}
+
+// A home's furniture is in its .sh3d or, for a bare Home.xml, in Sweet Home 3D's default
+// catalog: without the catalog the home would lose its furniture, one warning a piece.
+void requireModels(const SweetHome& home, const ZipArchive* archive, const ZipArchive* catalog,
+                   const std::string& file) {
+  if (catalog) return;
+  for (const auto& p : home.pieces) {
+    std::string entry = p.model;
+    while (!entry.empty() && entry.front() == '/') entry.erase(0, 1);
+    if (p.visible && !entry.empty() && !(archive && archive->has(entry)))
+      throw Error(file,
+                  "its furniture models are in Sweet Home 3D's default catalog, which is not installed: "
+                  "apt-get install sweethome3d (or give --catalog JAR)");
+  }
+}
+
+}  // namespace
+
+SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path, std::vector<std::string>* warnings) {
+  const std::string file = path.string();
+  const HomeFile hf = readHomeFile(path);
+  const std::string& xml_name = hf.xml_name;
+  const ZipArchive* archive = hf.archive.get();
+  const SweetHome home = parseSweetHomeXml(hf.xml, xml_name);
   if (home.walls.empty() && home.rooms.empty() && home.pieces.empty())
     throw Error(file, "the home is empty (no walls, rooms or furniture)");
 
   const fs::path cat = catalog_path.empty() ? defaultSweetHomeCatalog() : catalog_path;
   std::unique_ptr<ZipArchive> catalog;
   if (!cat.empty()) catalog = std::make_unique<ZipArchive>(cat);
-  // A home's furniture is in its .sh3d or, for a bare Home.xml, in Sweet Home 3D's default
-  // catalog: without the catalog the home would lose its furniture, one warning a piece.
-  if (!catalog)
-    for (const auto& p : home.pieces) {
-      std::string entry = p.model;
-      while (!entry.empty() && entry.front() == '/') entry.erase(0, 1);
-      if (p.visible && !entry.empty() && !(archive && archive->has(entry)))
-        throw Error(file,
-                    "its furniture models are in Sweet Home 3D's default catalog, which is not installed: "
-                    "apt-get install sweethome3d (or give --catalog JAR)");
-    }
-  ModelSource models(archive.get(), catalog.get());
+  requireModels(home, archive, catalog.get(), file);
+  ModelSource models(archive, catalog.get());
 
   SweetHomeImport out;
   out.rooms_in_file = home.rooms.size();

@@ -265,11 +265,12 @@ const FurniturePreset* findPreset(const std::string& name) {
   return nullptr;
 }
 
-// The rows must be the assets layer's categories, in its order.
+// The rows must be the assets layer's first categories, in its order (the categories after them
+// are ones only real homes have).
 std::vector<FurnitureKind> checkedAgainstAssets(std::vector<FurnitureKind> kinds) {
   const auto& names = assets::furnitureCategoryNames();
-  EMNAV_CHECK(kinds.size() == names.size(),
-              "the furniture kind table and assets::furnitureCategoryNames() differ in size");
+  EMNAV_CHECK(kinds.size() <= names.size(),
+              "the furniture kind table has more rows than assets::furnitureCategoryNames()");
   for (std::size_t i = 0; i < kinds.size(); ++i)
     EMNAV_CHECK(names[i] == kinds[i].name, "furniture kind " + std::to_string(i) + " is \"" + kinds[i].name +
                                                "\", assets::furnitureCategoryNames() has \"" + names[i] + "\"");

@@ -228,14 +228,15 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   cfg.net.num_room_types = int(labels_->room_types.size());
   cfg.net.num_categories = int(labels_->categories.size());
   cfg.view_room_weight = 1.0;  // off by default; this test checks that the head learns
+  cfg.epochs = 5;              // the fixture's few hundred views: enough steps to learn
   torch::manual_seed(1);
   agent::VisionNet net(cfg.net);
   const auto rep = agent::pretrainVisionNet(net, *views_, cfg);
   const auto& e = rep["epochs"];
-  ASSERT_EQ(e.size(), 3u);
-  EXPECT_LT(e[2]["loss"].get<double>(), 0.8 * e[0]["loss"].get<double>());
-  EXPECT_LT(e[2]["depth"].get<double>(), e[0]["depth"].get<double>());
-  EXPECT_LT(e[2]["view_rooms"].get<double>(), e[0]["view_rooms"].get<double>());
+  ASSERT_EQ(e.size(), 5u);
+  EXPECT_LT(e[4]["loss"].get<double>(), 0.8 * e[0]["loss"].get<double>());
+  EXPECT_LT(e[4]["depth"].get<double>(), e[0]["depth"].get<double>());
+  EXPECT_LT(e[4]["view_rooms"].get<double>(), e[0]["view_rooms"].get<double>());
   // Training views only count train houses' nodes x views_per_node.
   std::size_t train_nodes = 0;
   for (std::size_t i = 0; i < views_->nodes.size(); ++i) train_nodes += views_->isSplit(i, "train");

@@ -46,8 +46,9 @@ TEST(NodeNames, IfcClasses) {
                     // A furnishing element is what its name says, else generic furniture (#18).
                     {"IfcFurnishingElement_Doppelbett_3CF666a3P6svf9FiTvqQHX", "bed"},
                     {"IfcFurnishingElement_Buerostuhl_0fWxEqVqz4Hf9YMRmwBm1y", "chair"},
-                    {"IfcFurnishingElement_Waschbecken-2_1dDHWdmOfBdxSXZP82C8_A", "sink"},
-                    {"IfcFurnishingElement_Laufband_2xGkRbrIf7xQB6pDMSKVbd", "furniture"},
+                    {"IfcFurnishingElement_Waschbecken-2_1dDHWdmOfBdxSXZP82C8_A", "washbasin"},
+                    {"IfcFurnishingElement_Laufband_2xGkRbrIf7xQB6pDMSKVbd", "exercise machine"},
+                    {"IfcFurnishingElement_Gartenzwerg_2xGkRbrIf7xQB6pDMSKVbe", "furniture"},
                     {"IfcStair_Wendeltreppe_38a9vdh9bF5Qg28GWyHhlr", "stairs"}});
 }
 
@@ -56,10 +57,19 @@ TEST(NodeNames, FurnitureNamesInEnglishAndGerman) {
                                                        {"Sessel", "armchair"},
                                                        {"Badewanne", "bathtub"},
                                                        {"Duschwanne", "shower"},
-                                                       {"Kuechenschrank-3", "cabinet"},
+                                                       {"Kuechenschrank-3", "kitchen cabinet"},
+                                                       {"Kuechenschra...", "kitchen cabinet"},  // cut short
+                                                       {"Sch...", ""},  // too short to say which
+                                                       {"Washbasin with cabinet", "washbasin"},
+                                                       {"Kitchen sink", "sink"},
+                                                       {"Fitted bath", "bathtub"},
+                                                       {"Dishwasher", "dishwasher"},
+                                                       {"Clothes washer", "washing machine"},
+                                                       {"Cheminée", "fireplace"},
                                                        {"Office Chair 2", "chair"},
                                                        {"Kühlschrank", "fridge"},
-                                                       {"Laufband", ""},
+                                                       {"Laufband", "exercise machine"},
+                                                       {"Gartenzwerg", ""},
                                                        {"", ""}};
   for (const auto& [name, category] : cases)
     EXPECT_EQ(emnav::assets::furnitureCategoryFromName(name), category) << name;

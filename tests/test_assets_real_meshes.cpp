@@ -46,7 +46,10 @@ TEST(RealMeshes, FzkHausIsAHouseInMetres) {
   EXPECT_GT(b.min.z(), -2.0f);  // foundations just below ground
   EXPECT_LT(b.min.z(), 0.5f);
   const auto cats = categoryCounts(s);
-  for (const char* c : {"wall", "slab", "door", "window", "stairs", "furniture"})
+  for (const char* c : {"wall", "slab", "door", "window", "stairs"})
+    EXPECT_GT(cats.count(c) ? cats.at(c) : 0, 0) << "no " << c << " among the IFC objects";
+  // Its furnishing elements are what their German names say (Doppelbett, Sessel, Kamin).
+  for (const char* c : {"bed", "armchair", "fireplace", "kitchen cabinet", "washbasin"})
     EXPECT_GT(cats.count(c) ? cats.at(c) : 0, 0) << "no " << c << " among the IFC objects";
   EXPECT_GE(cats.at("wall"), 10);
   // Walls stand up: their bounding boxes are taller than thick.

@@ -14,6 +14,7 @@
 
 #include <filesystem>
 #include <map>
+#include <set>
 #include <string>
 
 using namespace emnav;
@@ -292,12 +293,23 @@ TEST(RoomSegmentation, SweetHomeExamplesWithTheirRoomsWithheld) {
   fs::remove_all(dir);
 }
 
-// A mesh that names no rooms: import segments them, and gen-tasks' instructions and dialogs
-// there speak of turns, doors and objects, never of "the unknown", and the stats say so.
+// A mesh that names no rooms: import segments them and types them by their contents where the
+// contents say (a bed: a bedroom); where nothing does (a crate, a bench, a table), gen-tasks'
+// instructions and dialogs speak of turns, doors and objects, never of "the unknown", and the
+// stats say so.
 TEST(RoomSegmentation, UnlabelledHouseGetsRoomsAndEpisodesThatDoNotNameThem) {
   const fs::path dir = testkit::scratchDir("segment_cli");
-  assets::saveScene(testkit::threeRoomFlat(), dir / "flat.glb");
-  auto r = testkit::runEmnav("import " + q(dir / "flat.glb") + " --out " + q(dir / "houses" / "flat"), dir);
+  assets::saveScene(testkit::threeRoomFlat(), dir / "furnished.glb");
+  auto r = testkit::runEmnav("import " + q(dir / "furnished.glb") + " --out " + q(dir / "typed" / "furnished"), dir);
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("room types: 0 from their names, 2 from their contents, 1 unknown"), std::string::npos) << r.out;
+  std::multiset<std::string> typed;
+  const auto typed_info = readJson(dir / "typed" / "furnished" / "house.json");
+  for (const auto& room : typed_info["rooms"]) typed.insert(room["label"]);
+  EXPECT_EQ(typed, (std::multiset<std::string>{"bedroom", "living room", "unknown"}));
+
+  assets::saveScene(testkit::threeRoomFlat("crate", "bench"), dir / "flat.glb");
+  r = testkit::runEmnav("import " + q(dir / "flat.glb") + " --out " + q(dir / "houses" / "flat"), dir);
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("rooms segmented from the walkable floor (the mesh names no rooms): 3 rooms"), std::string::npos)
       << r.out;
@@ -331,7 +343,7 @@ TEST(RoomSegmentation, UnlabelledHouseGetsRoomsAndEpisodesThatDoNotNameThem) {
         EXPECT_EQ(t.find("unknown"), std::string::npos) << t;
         EXPECT_EQ(t.find("the room_"), std::string::npos) << t;
         doors += t.find("door") != std::string::npos;
-        for (const char* o : {"bed", "table", "sofa", "couch"}) objects += t.find(o) != std::string::npos;
+        for (const char* o : {"crate", "table", "bench"}) objects += t.find(o) != std::string::npos;
       }
   EXPECT_GT(instructions, 30);
   EXPECT_GT(doors, instructions / 10) << doors << " of " << instructions;

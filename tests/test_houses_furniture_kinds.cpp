@@ -66,10 +66,12 @@ void expectInsideFootprint(const Item& it, const scenes::HouseStyle& style) {
 
 }  // namespace
 
-TEST(FurnitureKinds, TableRowsAreTheAssetsCategoriesInOrder) {
-  EXPECT_EQ(scenes::furnitureCategories(), assets::furnitureCategoryNames());
+TEST(FurnitureKinds, TableRowsAreTheAssetsFirstCategoriesInOrder) {
+  const auto& all = assets::furnitureCategoryNames();
   ASSERT_EQ(scenes::furnitureKinds().size(), 34u);
-  for (const std::string& name : assets::furnitureCategoryNames()) {
+  ASSERT_GT(all.size(), 34u);  // and the categories only real homes have after them
+  EXPECT_EQ(scenes::furnitureCategories(), std::vector<std::string>(all.begin(), all.begin() + 34));
+  for (const std::string& name : scenes::furnitureCategories()) {
     const scenes::FurnitureKind& k = scenes::furnitureKind(name);
     EXPECT_EQ(k.name, name);
     EXPECT_GE(k.variants, 1) << name;

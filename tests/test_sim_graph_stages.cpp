@@ -144,6 +144,26 @@ TEST(GraphStages, SpotsNeedHeadroomRoomForTheCapsuleAndByTheCeilingRuleACeiling)
   EXPECT_THROW(spotsOf(w, "roof"), Error);
 }
 
+// Stage 1: people stand beside a bed, not on it (its top is floor-like: level, 3 m², with
+// headroom), nor on a roof; a rug is floor.
+TEST(GraphStages, SpotsAreNotOnFurnitureOrRoofsButOnRugs) {
+  Builder h;
+  h.storey(0, 0, 6, 4);
+  h.b.box(Vec3(0.2f, 0.2f, 0), Vec3(2.2f, 1.8f, 0.5f), h.m, h.b.addObject("bed_0", "bed"));
+  h.b.box(Vec3(3.0f, 2.0f, 0), Vec3(5.0f, 3.8f, 0.01f), h.m, h.b.addObject("rug_0", "rug"));
+  h.b.box(Vec3(3.0f, 0.2f, 0), Vec3(4.5f, 1.5f, 0.3f), h.m, h.b.addObject("box_0", "furniture"));
+  h.b.box(Vec3(0.2f, 2.2f, 0.6f), Vec3(2.2f, 3.8f, 0.7f), h.m, h.b.addObject("roof_0", "roof"));  // a low roof slab
+  World w(h.build());
+  const StandingSpots s = spotsOf(w, "ceiling");
+  EXPECT_GT(s.not_floor, 100u);  // the bed's, the box's and the roof's tops: ~(3.2 + 2 + 3.2) m² / 0.04
+  std::size_t on_rug = 0;
+  for (const Vec3& p : s.spots) {
+    EXPECT_LT(p.z(), 0.05f) << "on a piece of furniture or a roof: " << p.transpose();
+    on_rug += p.z() > 0.005f;
+  }
+  EXPECT_GT(on_rug, 30u) << "the rug is floor";
+}
+
 TEST(GraphStages, ASceneWithNoIndoorSpotIsAnErrorThatSaysWhatToTry) {
   Builder h;
   h.storey(0, 0, 4, 4, /*ceiling=*/false);

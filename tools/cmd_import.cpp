@@ -11,7 +11,8 @@
 // assets/sweethome_scene.h, their rooms from the room polygons.
 // A mesh that names no rooms gets rooms segmented from its walkable floor (room_N, type unknown:
 // tools/import_rooms.h); --segment-rooms segments them even so, and scores the segments against
-// the rooms withheld.
+// the rooms withheld. A room whose name gives no type gets the type of its contents
+// (assets/room_contents.h); --withhold-room-names types them all so, and scores it.
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/exporter.h"
@@ -41,7 +42,7 @@ namespace fs = std::filesystem;
 struct ImportCmdOptions {
   std::string src, out, split = "train", up = "auto", regions, catalog;
   float scale = 1.0f;
-  bool force = false, segment_rooms = false;
+  bool force = false, segment_rooms = false, withhold_room_names = false;
 };
 
 void runImport(const ImportCmdOptions& o) {
@@ -87,6 +88,8 @@ void runImport(const ImportCmdOptions& o) {
     segmentation = segmentImportedRooms(
         loaded, o.segment_rooms ? "--segment-rooms: the file's own rooms withheld" : "the mesh names no rooms",
         &segmentation_lines);
+  std::vector<std::string> typing_lines;
+  const nlohmann::json room_types = typeRoomsByContents(loaded, o.withhold_room_names, &typing_lines);
   const assets::ScenePtr scene = std::make_shared<const assets::Scene>(std::move(loaded));
   std::size_t upward = 0;  // floors: faces that point up
   for (std::size_t t = 0; t < scene->triangleCount(); ++t) upward += scene->faceNormal(t).z() > 0.7f;
@@ -135,6 +138,7 @@ void runImport(const ImportCmdOptions& o) {
   if (!levels_info.is_null()) info["level_list"] = levels_info;
   if (!sh3d_info.is_null()) info["sweet_home_3d"] = sh3d_info;
   if (!segmentation.is_null()) info["segmentation"] = segmentation;
+  info["room_types"] = room_types;
   const nlohmann::json entry = {{"name", name}, {"dir", name}, {"split", o.split}, {"source", info["source"]}};
   const fs::path houses_dir = out.parent_path().empty() ? fs::path(".") : out.parent_path();
   nlohmann::json index = sim::mergeHousesIndex(houses_dir, {entry}, [](const nlohmann::json&) { return true; });
@@ -156,6 +160,7 @@ void runImport(const ImportCmdOptions& o) {
   for (const auto& r : scene->regions)
     std::printf("  %-14s %-20s level %d  %.1f m2\n", r.label.c_str(), r.name.c_str(), r.level, r.area());
   for (const auto& l : segmentation_lines) std::printf("%s\n", l.c_str());
+  for (const auto& l : typing_lines) std::printf("%s\n", l.c_str());
   for (const auto& w : warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
 }
 
@@ -191,6 +196,9 @@ void addImportCommand(CLI::App& app) {
                 "segment the rooms from the walkable floor (room_N, type unknown) even when the mesh or --regions "
                 "names them, and print each withheld room's best IoU with a segment (what a mesh that names no "
                 "rooms gets anyway)");
+  cmd->add_flag("--withhold-room-names", o->withhold_room_names,
+                "type every room by its contents alone (what a room that names nothing gets) and score it against "
+                "the type its name gives");
   cmd->add_flag("--force", o->force, "replace an existing DIR/NAME");
   cmd->callback([o] { runImport(*o); });
 }

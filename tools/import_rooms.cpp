@@ -1,7 +1,9 @@
 #include "tools/import_rooms.h"
 
 #include "assets/region_match.h"
+#include "assets/room_contents.h"
 #include "assets/room_segmentation.h"
+#include "assets/room_zones.h"
 
 #include <cstdio>
 #include <set>
@@ -45,6 +47,71 @@ nlohmann::json segmentImportedRooms(assets::Scene& scene, const std::string& why
   lines->push_back(buf);
   j["matches"] = m;
   j["share_iou_0.7"] = share;
+  return j;
+}
+
+nlohmann::json typeRoomsByContents(assets::Scene& scene, bool withhold_names, std::vector<std::string>* lines) {
+  nlohmann::json rooms = nlohmann::json::array();
+  int by_name = 0, by_contents = 0, unknown = 0, furnished = 0, correct = 0, unfurnished = 0, unfurnished_correct = 0;
+  for (std::size_t i = 0; i < scene.regions.size(); ++i) {
+    assets::Region& r = scene.regions[i];
+    const std::string named = r.label == "unknown" ? "" : r.label;
+    const std::string contents = assets::roomTypeFromContents(scene, int(i));
+    const int pieces = assets::furnitureCount(scene, int(i));
+    nlohmann::json room = {
+        {"name", r.name}, {"pieces", pieces}, {"contents", assets::furnitureCategoryCounts(scene, int(i))}};
+    if (withhold_names) {
+      room["by_name"] = named.empty() ? nlohmann::json(nullptr) : nlohmann::json(named);
+      room["by_contents"] = contents.empty() ? "unknown" : contents;
+      if (!named.empty()) {
+        (pieces > 0 ? furnished : unfurnished) += 1;
+        (pieces > 0 ? correct : unfurnished_correct) += contents == named;
+      }
+    }
+    std::string source = named.empty() || withhold_names ? "contents" : "name";
+    const std::string label = source == "name" ? named : contents;
+    if (label.empty()) source = "none";
+    r.label = label.empty() ? "unknown" : label;
+    room["label"] = r.label, room["by"] = source;
+    (source == "name" ? by_name : source == "contents" ? by_contents : unknown) += 1;
+    rooms.push_back(room);
+  }
+  // Open plans: a kitchen zone cut from each room that is also a living room.
+  nlohmann::json zones = nlohmann::json::array();
+  for (std::size_t i = 0, n = scene.regions.size(); i < n; ++i) {
+    const int zone = assets::splitOpenPlan(scene, int(i));
+    if (zone < 0) continue;
+    zones.push_back({{"room", scene.regions[i].name}, {"kitchen_zone", scene.regions[std::size_t(zone)].name}});
+    rooms.push_back({{"name", scene.regions[std::size_t(zone)].name},
+                     {"label", "kitchen"},
+                     {"by", "zone"},
+                     {"pieces", assets::furnitureCount(scene, zone)},
+                     {"contents", assets::furnitureCategoryCounts(scene, zone)}});
+    rooms[i]["label"] = scene.regions[i].label;
+  }
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "room types: %d from their names, %d from their contents, %d unknown", by_name,
+                by_contents, unknown);
+  lines->push_back(buf);
+  if (!zones.empty())
+    lines->push_back("open plans: " + std::to_string(zones.size()) +
+                     " room(s) cut into a living zone and a kitchen zone (assets/room_zones.h)");
+  nlohmann::json j = {{"by_name", by_name},
+                      {"by_contents", by_contents},
+                      {"unknown", unknown},
+                      {"rooms", rooms},
+                      {"open_plans", zones}};
+  if (withhold_names) {
+    std::snprintf(buf, sizeof buf,
+                  "--withhold-room-names: %d of %d furnished named rooms typed as their names say (%.1f %%); "
+                  "unfurnished %d of %d",
+                  correct, furnished, furnished ? 100.0 * correct / furnished : 0.0, unfurnished_correct, unfurnished);
+    lines->push_back(buf);
+    j["withheld"] = {{"furnished", furnished},
+                     {"correct", correct},
+                     {"unfurnished", unfurnished},
+                     {"unfurnished_correct", unfurnished_correct}};
+  }
   return j;
 }
 

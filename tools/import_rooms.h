@@ -19,4 +19,11 @@ namespace emnav::tools {
 // house.json's "segmentation" entry; `lines` gets the summary to print.
 nlohmann::json segmentImportedRooms(assets::Scene& scene, const std::string& why, std::vector<std::string>* lines);
 
+// Rooms whose name gives no type get the type of their contents (assets/room_contents.h). With
+// `withhold_names` every room is typed by its contents alone, and each room whose name gives a
+// type is scored against it: the measure of typing rooms that name nothing, on homes whose rooms
+// are named. Then every open plan is cut into a living and a kitchen zone (assets/room_zones.h).
+// Returns house.json's "room_types" entry; `lines` gets the summary to print.
+nlohmann::json typeRoomsByContents(assets::Scene& scene, bool withhold_names, std::vector<std::string>* lines);
+
 }  // namespace emnav::tools

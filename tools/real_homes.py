@@ -16,6 +16,9 @@ and OUT/real_homes.json (every figure) and OUT/table.md:
                statistics list units)
   storeys      storeys with rooms that the largest component reaches, of those the home has
   rooms        typed / unknown (a room whose type is "unknown" cannot be named in an episode)
+  by contents  of the furnished rooms whose names give a type, how many their contents alone
+               type the same (`emnav import --withhold-room-names`, in OUT/withheld/: how well
+               rooms that name nothing are typed); the rooms typed otherwise are listed
   free floor   share of free room floor within 1 m of a node (`emnav audit`); all floor too
   crossings    edges through wall triangles
   time         import + graph wall time (s), on this machine
@@ -87,6 +90,7 @@ def home_row(emnav, src, name, out, graph_flags, log):
         row["import"] = err or f"exit {code}"
         return row
     row["import"] = "ok"
+    row.update(typing_by_contents(emnav, src, name, out, log))
     graphs = os.path.join(out, "graphs")
     code, err, t_graph = run([emnav, "graph", "--scene", os.path.join(house, "house.glb"), "--out", graphs] +
                              shlex.split(graph_flags), log)
@@ -95,6 +99,19 @@ def home_row(emnav, src, name, out, graph_flags, log):
         row["graph"] = err or f"exit {code}"
         return row
     return audit_row(emnav, row, house, name, graphs, out, log)
+
+
+def typing_by_contents(emnav, src, name, out, log):
+    """The home imported again with its room names withheld: its rooms typed by contents alone."""
+    house = os.path.join(out, "withheld", name)
+    code, err, _ = run([emnav, "import", src, "--out", house, "--withhold-room-names", "--force"], log)
+    if code != 0:
+        return {"by_contents": err or f"exit {code}"}
+    typing = json.load(open(os.path.join(house, "house.json")))["room_types"]
+    w = typing["withheld"]
+    missed = [{"room": r["name"], "by_name": r["by_name"], "by_contents": r["by_contents"], "contents": r["contents"]}
+              for r in typing["rooms"] if r.get("by_name") and r["pieces"] > 0 and r["by_name"] != r["by_contents"]]
+    return {"by_contents": {"furnished": w["furnished"], "correct": w["correct"], "missed": missed}}
 
 
 def audit_row(emnav, row, house, name, graphs, out, log):
@@ -132,6 +149,13 @@ def largest_text(row):
     if units:
         return ", ".join(f"{100 * u['largest_share']:.0f} %" for u in units)
     return f"{100 * row['largest_share']:.0f} %"
+
+
+def contents_text(row):
+    b = row.get("by_contents")
+    if not isinstance(b, dict):
+        return "–"
+    return f"{b['correct']} of {b['furnished']}" if b["furnished"] else "–"
 
 
 def imported_row(emnav, house, name, out, graph_flags, log):
@@ -185,17 +209,26 @@ def zero_shot(emnav, run_dir, houses, out, log):
 
 def table(rows, zs, run_dir):
     md = ["| home | import | nodes | components | largest component | storeys reached | rooms typed / unknown "
-          "| free floor ≤1 m | all floor ≤1 m | edges through walls | import + graph s |",
-          "|---|---|---:|---:|---|---|---|---:|---:|---:|---:|"]
+          "| by contents | free floor ≤1 m | all floor ≤1 m | edges through walls | import + graph s |",
+          "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|"]
+    furnished = sum(r["by_contents"]["furnished"] for r in rows if isinstance(r.get("by_contents"), dict))
+    correct = sum(r["by_contents"]["correct"] for r in rows if isinstance(r.get("by_contents"), dict))
     for r in rows:
         if r.get("import") != "ok" or "nodes" not in r:
             why = r.get("import") if r.get("import") != "ok" else r.get("graph", r.get("audit", "?"))
-            md.append(f"| {r['home']} | {why} | | | | | | | | | {r.get('import_seconds', '')} |")
+            md.append(f"| {r['home']} | {why} | | | | | | | | | | {r.get('import_seconds', '')} |")
             continue
         md.append(f"| {r['home']} | ok | {r['nodes']} | {r['components']} | {largest_text(r)} | "
                   f"{r['storeys_reached']} of {r['storeys']} | {r['rooms'] - r['rooms_unknown']} / "
-                  f"{r['rooms_unknown']} | {100 * r['free_coverage']:.1f} % | {100 * r['coverage']:.1f} % | "
+                  f"{r['rooms_unknown']} | {contents_text(r)} | {100 * r['free_coverage']:.1f} % | "
+                  f"{100 * r['coverage']:.1f} % | "
                   f"{r['crossings']} of {r['edges']} | {r['import_seconds'] + r['graph_seconds']:.1f} |")
+    if furnished:
+        md += ["", f"Furnished named rooms typed as their names say by their contents alone: {correct} of "
+               f"{furnished} ({100 * correct / furnished:.1f} %). Typed otherwise:", ""]
+        md += [f"- {r['home']}: {m['room']} ({m['by_name']}) typed {m['by_contents']} from "
+               + ", ".join(f"{k} {v}" for k, v in m["contents"].items())
+               for r in rows if isinstance(r.get("by_contents"), dict) for m in r["by_contents"]["missed"]]
     islands = [f"- {r['home']}: {i}" for r in rows for i in r.get("islands", [])]
     if islands:
         md += ["", "Islands (every component but the largest, with its reason):", ""] + islands

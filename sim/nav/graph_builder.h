@@ -3,7 +3,9 @@
 // 1. Standing spots: a jittered grid of vertical columns over the scene; in each column,
 //    every upward walkable surface (slope <= max_slope) under a ceiling with the agent's
 //    headroom where the capsule fits, or on a stair where a person stands (the stair rule in
-//    physics_world.h: a foot on the tread, the upper body clear), all storeys at once.
+//    physics_world.h: a foot on the tread, the upper body clear), all storeys at once; not
+//    on furniture (a bed's or a table's top: people stand beside them; rugs are floor) or a
+//    roof.
 // 2. Levels: clusters of spot heights with at least `min_level_area` of floor and a quarter
 //    of the largest cluster's.
 // 3. Roadmap: OMPL PRM over R^3 whose valid-state sampler hands out the spots (shuffled with

@@ -99,6 +99,10 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
         if (!h) break;
         z = h->point.z() - 0.02f;
         if (h->normal.z() < min_nz) continue;
+        if (h->not_floor) {  // people stand beside the bed, not on it, and under the roof
+          ++out.not_floor;
+          continue;
+        }
         ++out.upward;
         const Vec3 p = h->point;
         auto up = world.ray(p + Vec3(0, 0, 0.02f), p + Vec3(0, 0, 30.0f));

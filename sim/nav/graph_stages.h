@@ -31,14 +31,15 @@ struct StandingSpots {
   std::string warning;                    // why "auto" chose "building" (empty: it did not)
   // What the columns found, for the errors' figures.
   std::size_t columns = 0, upward = 0, low_headroom = 0, no_fit = 0, with_ceiling = 0, in_building = 0;
+  std::size_t not_floor = 0;  // upward surfaces of furniture and roofs, not counted in `upward`
 };
 // The indoor rules (GraphBuilderConfig::indoor): "auto", "ceiling", "building", "any".
 const std::vector<std::string>& indoorRules();
 // Casts a jittered grid of vertical columns (cell `sample_spacing`, jitter drawn from rng, two
-// draws per column) over `box`: every upward walkable surface (slope <= max_slope) with the
-// agent's headroom where it fits, or on a stair where a person stands; then the indoor rule
-// (GraphBuilderConfig::indoor). Throws emnav::Error naming the scene when no spot is indoors,
-// with the figures and what to try.
+// draws per column) over `box`: every upward walkable surface (slope <= max_slope) not of
+// furniture or a roof with the agent's headroom where it fits, or on a stair where a person stands; then the indoor
+// rule (GraphBuilderConfig::indoor). Throws emnav::Error naming the scene when no spot is indoors, with the figures and
+// what to try.
 StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& world, const assets::Aabb& box,
                                 float sample_spacing, const std::string& indoor, std::mt19937& rng);
 // The candidates indoors by the "building" rule (the hint of a failed "ceiling" build).

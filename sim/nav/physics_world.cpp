@@ -1,6 +1,7 @@
 #include "sim/nav/physics_world.h"
 
 #include "assets/core/error.h"
+#include "assets/furniture_categories.h"
 
 #include <btBulletCollisionCommon.h>
 
@@ -73,12 +74,25 @@ struct TriangleRay : btCollisionWorld::ClosestRayResultCallback {
   }
 };
 
+// Per category of the scene: what people do not stand on, furniture (beds, tables, the
+// importers' generic "furniture"; rugs are floor) and roofs.
+std::vector<bool> notFloorCategories(const assets::Scene& scene) {
+  const auto& names = assets::furnitureCategoryNames();
+  std::vector<bool> is(scene.categories.size(), false);
+  for (std::size_t c = 0; c < scene.categories.size(); ++c) {
+    const std::string& n = scene.categories[c];
+    is[c] = n != "rug" && (n == "furniture" || n == "roof" || std::find(names.begin(), names.end(), n) != names.end());
+  }
+  return is;
+}
+
 }  // namespace
 
 struct CollisionMesh::Impl {
   std::vector<float> vertices;
   std::vector<int> indices;
-  std::vector<bool> stairs;  // per triangle: part of an object of category "stairs"
+  std::vector<bool> stairs;     // per triangle: part of an object of category "stairs"
+  std::vector<bool> not_floor;  // per triangle: part of a piece of furniture (not a rug) or a roof
   bool any_stairs = false;
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
@@ -99,6 +113,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
   }
   impl_->indices.reserve(scene.triangles.size() * 3);
   const int stairs = scene.categoryId("stairs");
+  const std::vector<bool> not_floor = notFloorCategories(scene);
   for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
     const auto& t = scene.triangles[i];
     if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
@@ -107,6 +122,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     if (n.squaredNorm() < 1e-16f) continue;
     impl_->indices.insert(impl_->indices.end(), {t[0], t[1], t[2]});
     impl_->stairs.push_back(stairs > 0 && !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs);
+    impl_->not_floor.push_back(!scene.triangle_object.empty() && not_floor[std::size_t(scene.categoryOfTriangle(i))]);
   }
   triangle_count_ = impl_->indices.size() / 3;
   impl_->any_stairs = std::find(impl_->stairs.begin(), impl_->stairs.end(), true) != impl_->stairs.end();
@@ -298,10 +314,11 @@ Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate) const {
 }
 
 std::optional<RayHit> PhysicsWorld::ray(const Vec3& from, const Vec3& to) const {
-  btCollisionWorld::ClosestRayResultCallback cb(bt(from), bt(to));
+  TriangleRay cb(bt(from), bt(to));
   impl_->world.rayTest(bt(from), bt(to), cb);
   if (!cb.hasHit()) return std::nullopt;
   RayHit h;
+  h.not_floor = cb.triangle >= 0 && mesh_->impl().not_floor[std::size_t(cb.triangle)];
   h.point = ev(cb.m_hitPointWorld);
   h.normal = ev(cb.m_hitNormalWorld).normalized();
   h.fraction = float(cb.m_closestHitFraction);

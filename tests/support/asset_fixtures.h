@@ -57,11 +57,10 @@ inline assets::Scene twoRoomScene() {
 }
 
 // Three rooms joined by 0.9 m doorways, walls 0.1 m thick and 2.5 m high (lintels at 2.05 m),
-// a floor, a bed, a table and a sofa, and no regions: room A [0, 3.95] x [0, 2.95] and room B
-// [4.05, 8] x [0, 2.95] side by side (door at y in [1, 1.9]), a long room C [0, 8] x [3.05, 5]
-// along their north side (doors at x in [1.5, 2.4] and [5.5, 6.4]). The true rooms, inside the
-// wall faces, are threeRoomTruth().
-inline assets::Scene threeRoomFlat() {
+// a floor, a bed, a table and a sofa (or pieces of the categories given), and no regions: room A [0, 3.95] x [0, 2.95]
+// and room B [4.05, 8] x [0, 2.95] side by side (door at y in [1, 1.9]), a long room C [0, 8] x [3.05, 5] along their
+// north side (doors at x in [1.5, 2.4] and [5.5, 6.4]). The true rooms, inside the wall faces, are threeRoomTruth().
+inline assets::Scene threeRoomFlat(const char* bed = "bed", const char* sofa = "sofa") {
   using assets::Vec3;
   assets::SceneBuilder b;
   const int wall_m = b.addMaterial("wall", Vec3(0.8f, 0.8f, 0.75f));
@@ -85,9 +84,9 @@ inline assets::Scene threeRoomFlat() {
   box(5.5f, y0, 6.4f, y1, 2.05f, 2.5f, wall);
   box(6.4f, y0, 8, y1, 0, 2.5f, wall);
   b.quad(Vec3(0, 0, 0), Vec3(8, 0, 0), Vec3(8, 5, 0), Vec3(0, 5, 0), floor_m, b.addObject("floor_0", "floor"));
-  b.box(Vec3(0.1f, 0.1f, 0), Vec3(1.7f, 2.1f, 0.5f), wall_m, b.addObject("bed_0", "bed"));
+  b.box(Vec3(0.1f, 0.1f, 0), Vec3(1.7f, 2.1f, 0.5f), wall_m, b.addObject(std::string(bed) + "_0", bed));
   b.box(Vec3(5.5f, 1.0f, 0), Vec3(6.7f, 1.8f, 0.75f), wall_m, b.addObject("table_0", "table"));
-  b.box(Vec3(3.0f, 4.1f, 0), Vec3(5.0f, 4.95f, 0.8f), wall_m, b.addObject("sofa_0", "sofa"));
+  b.box(Vec3(3.0f, 4.1f, 0), Vec3(5.0f, 4.95f, 0.8f), wall_m, b.addObject(std::string(sofa) + "_0", sofa));
   return b.build();
 }
 
