@@ -130,6 +130,7 @@ TEST(GraphStages, SpotsNeedHeadroomRoomForTheCapsuleAndByTheCeilingRuleACeiling)
   }
   EXPECT_GT(room.low_headroom, 0u);
   EXPECT_GT(room.no_fit, 0u);
+  EXPECT_EQ(room.passage, 0u) << "a pillar's edge is no passage";
   // Every spot of the room's free floor: about (3 x 4 m - the pillar's ring) / 0.04 m² per column.
   EXPECT_GT(double(room.spots.size()), 0.8 * (3.0 * 4.0 - 0.8) / 0.04);
 
@@ -162,6 +163,29 @@ TEST(GraphStages, SpotsAreNotOnFurnitureOrRoofsButOnRugs) {
     on_rug += p.z() > 0.005f;
   }
   EXPECT_GT(on_rug, 30u) << "the rug is floor";
+}
+
+// Stages 1 and 3: a gap 3 cm wider than the 0.50 m body, which a 0.2 m grid would put a spot in
+// by chance only (3 cm of 20), gets spots moved into it from beside it, and the roadmap joins
+// the two sides through it on every seed.
+TEST(GraphStages, SpotsAreMovedIntoANarrowPassageAndTheRoadmapPassesIt) {
+  Builder h;
+  h.storey(0, 0, 6, 4);
+  h.solid(2.95f, 0.0f, 0.0f, 3.05f, 1.735f, 2.5f);
+  h.solid(2.95f, 2.265f, 0.0f, 3.05f, 4.0f, 2.5f);
+  World w(h.build());
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    std::mt19937 rng(seed);
+    const StandingSpots s = findStandingSpots(w.scene, w.physics, w.mesh->bounds(), 0.2f, "ceiling", rng);
+    EXPECT_GT(s.passage, 0u) << "seed " << seed;
+    for (const Vec3& p : s.spots) EXPECT_TRUE(w.physics.fits(p)) << p.transpose();
+    Roadmap rm = buildRoadmap(s.spots, w.physics, w.mesh->bounds(), 0.2f, 12, rng);
+    keepFloorComponents(rm, findLevels(s.spots, 0.04f, 4.0f), 0.04f, 1.0f, w.physics.body().max_step);
+    const int a = vertexNear(rm, 1.0f, 2.0f), b = vertexNear(rm, 5.0f, 2.0f);
+    ASSERT_GE(a, 0);
+    ASSERT_GE(b, 0);
+    EXPECT_EQ(rm.comp[std::size_t(a)], rm.comp[std::size_t(b)]) << "seed " << seed << ": the gap is not passed";
+  }
 }
 
 TEST(GraphStages, ASceneWithNoIndoorSpotIsAnErrorThatSaysWhatToTry) {

@@ -386,6 +386,7 @@ TEST(TasksGeneration, TerseOracleKeepsTheGamesAndShortensTheAnswers) {
   cfg.dialog.terse_oracle = true;
   const GeneratedTasks terse = generateTasks(w.houses, cfg);
   int shorter = 0, longer = 0;
+  std::size_t chars_terse = 0, chars = 0;
   for (const char* split : {"train", "val_seen", "val_unseen", "test"}) {
     const auto& a = terse.splits.at(split).ndh;
     const auto& b = w.tasks.splits.at(split).ndh;
@@ -396,11 +397,16 @@ TEST(TasksGeneration, TerseOracleKeepsTheGamesAndShortensTheAnswers) {
       const std::size_t ta = a[i].dialog_history.back().message.size(), tb = b[i].dialog_history.back().message.size();
       shorter += ta < tb;
       longer += ta > tb;
+      chars_terse += ta, chars += tb;
     }
   }
-  std::printf("terse oracle: %d answers shorter, %d longer\n", shorter, longer);
+  std::printf("terse oracle: %d answers shorter, %d longer, %zu characters of %zu\n", shorter, longer, chars_terse,
+              chars);
+  // Most answers shorter (a terse answer can come out longer: its words are drawn apart), and
+  // the answers as a whole clearly so.
   EXPECT_GT(shorter, 5);
-  EXPECT_LT(longer, shorter / 4);
+  EXPECT_GT(shorter, 3 * longer);
+  EXPECT_LT(double(chars_terse), 0.85 * double(chars));
 }
 
 TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {

@@ -18,6 +18,7 @@ nlohmann::json GraphBuilderConfig::toJson() const { return fieldsToJson(*this); 
 
 nlohmann::json GraphBuildReport::toJson() const {
   return {{"spots", spots},
+          {"passage_spots", passage_spots},
           {"indoor", indoor},
           {"roadmap_vertices", roadmap_vertices},
           {"roadmap_edges", roadmap_edges},
@@ -68,13 +69,17 @@ void checkConfig(const GraphBuilderConfig& cfg) {
 void measureFloor(const assets::Scene& scene, const PhysicsWorld& world, const GraphBuilderConfig& cfg,
                   const StandingSpots& found, const Roadmap& rm, GraphBuildReport& rep) {
   const float cell_area = cfg.sample_spacing * cfg.sample_spacing;
-  rep.level_area.assign(rep.levels.size(), 0.0);
+  std::vector<std::vector<Vec3>> on_level(std::max<std::size_t>(rep.levels.size(), 1));
   for (std::size_t v = 0; v < rm.p.size(); ++v)
-    if (rm.kept[v]) {
-      rep.walkable_area += cell_area;
-      if (!rep.levels.empty())
-        rep.level_area[std::size_t(levelOf(rep.levels, rm.p[v].z(), cfg.body.max_step))] += cell_area;
-    }
+    if (rm.kept[v])
+      on_level[rep.levels.empty() ? 0 : std::size_t(levelOf(rep.levels, rm.p[v].z(), cfg.body.max_step))].push_back(
+          rm.p[v]);
+  rep.level_area.assign(rep.levels.size(), 0.0);
+  for (std::size_t l = 0; l < on_level.size(); ++l) {
+    const double a = floorAreaOf(on_level[l], cell_area);
+    rep.walkable_area += a;
+    if (l < rep.level_area.size()) rep.level_area[l] = a;
+  }
   if (rep.walkable_area > 0) return;
   std::string hint = "";
   const std::size_t building =
@@ -152,6 +157,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
   if (!found.warning.empty()) warn(found.warning);
   rep.indoor = found.indoor;
   rep.spots = found.spots.size();
+  rep.passage_spots = found.passage;
   rep.levels = findLevels(found.spots, cell_area, cfg.min_level_area);
   rep.seconds_spots = since(t_start);
   done(0);

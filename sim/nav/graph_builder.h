@@ -108,6 +108,7 @@ inline void fromJson(const nlohmann::json& j, const std::string& where, GraphBui
 
 struct GraphBuildReport {
   std::size_t spots = 0, roadmap_vertices = 0, roadmap_edges = 0, dropped_vertices = 0;
+  std::size_t passage_spots = 0;   // of `spots`, moved into narrow passages (graph_stages.h)
   std::vector<float> levels;       // floor heights, ascending
   std::vector<double> level_area;  // walkable m^2 per level (kept roadmap)
   double walkable_area = 0.0;      // m^2 (kept roadmap)

@@ -18,7 +18,10 @@
 #include <cstdio>
 #include <map>
 #include <numeric>
+#include <optional>
 #include <queue>
+#include <set>
+#include <tuple>
 
 namespace emnav::sim {
 
@@ -66,6 +69,82 @@ Error noSpotsError(const assets::Scene& scene, const AgentBody& body, const Stan
                                  " m, height " + std::to_string(body.height) + " m): " + why);
 }
 
+// A spot where the capsule touches something on one side only is moved off it (1 cm steps,
+// at most a cell) and kept where something on the other side is then within 12 cm: the centre
+// of a narrow passage (a doorway, between a wardrobe and a table), which a jittered grid hits
+// only by chance (a passage of slack s holds a cell's spot with odds s / cell). The push is
+// along the contacts' summed normal, then along each face touched alone (at a wall's end the
+// capsule touches its end and its face; the end's normal points into the gap). With it, a short
+// line of spots along the passage (through the doorway) that straight moves can link to the
+// spots on either side. Empty where the capsule fits nowhere near (the gap is narrower than
+// the body, or the spot is inside furniture).
+class PassageFinder {
+ public:
+  PassageFinder(const PhysicsWorld& world, float cell, float min_nz) : world_(world), reach_(cell), min_nz_(min_nz) {}
+
+  std::vector<Vec3> operator()(const Vec3& p) const {
+    float depth = 0.0f;
+    std::vector<PhysicsWorld::Contact> faces;
+    const Vec3 n = world_.contactNormal(p, 0.0f, &depth, &faces);
+    if (depth > reach_ || n.isZero()) return {};  // inside a wall or a piece of furniture
+    std::vector<Vec3> pushes{n};
+    for (const auto& f : faces)
+      if (f.normal.dot(n) < 0.985f) pushes.push_back(f.normal);
+    for (const Vec3& push : pushes) {
+      const Vec3 d = Vec3(push.x(), push.y(), 0.0f).normalized();
+      if (const auto c = centre(p, d, depth)) return along(*c, Vec3(-d.y(), d.x(), 0.0f));
+    }
+    return {};
+  }
+
+ private:
+  // The floor under q: walkable, not furniture, and within 2 cm of `level`.
+  std::optional<Vec3> floorAt(const Vec3& q, float level) const {
+    auto h = world_.ray(q + Vec3(0, 0, 0.05f), q - Vec3(0, 0, 0.1f));
+    if (!h || h->not_floor || h->normal.z() < min_nz_ || std::abs(h->point.z() - level) > 0.02f) return std::nullopt;
+    return h->point;
+  }
+  // From just past the deepest contact (contacts at an angle need a little more) to where the
+  // capsule fits, then on to where it touches the other side: the passage's middle.
+  std::optional<Vec3> centre(const Vec3& p, const Vec3& push, float depth) const {
+    float first = -1.0f;
+    for (float t = depth + 0.005f; t <= reach_ + 1e-4f && first < 0; t += 0.01f)
+      if (world_.fits(p + push * t)) first = t;
+    if (first < 0 || world_.fits(p + push * (first + 0.12f))) return std::nullopt;  // open beyond: no passage
+    float last = first;
+    while (last < first + 0.11f && world_.fits(p + push * (last + 0.01f))) last += 0.01f;
+    const auto c = floorAt(p + push * (0.5f * (first + last)), p.z());
+    if (!c || !world_.fits(*c)) return std::nullopt;
+    return c;
+  }
+  // c and up to 4 steps of 0.1 m each way along the passage, each moved back off what it
+  // touches (at most 5 cm), so that the line follows a passage entered at an angle.
+  std::vector<Vec3> along(const Vec3& c, const Vec3& axis) const {
+    std::vector<Vec3> out{c};
+    for (float sign : {-1.0f, 1.0f}) {
+      Vec3 at = c, dir = axis * sign;
+      for (int k = 0; k < 4; ++k) {
+        Vec3 q = at + dir * 0.1f;
+        if (!world_.fits(q)) {
+          float dq = 0.0f;
+          const Vec3 nq = world_.contactNormal(q, 0.0f, &dq);
+          if (dq > 0.05f || nq.isZero()) break;
+          q += Vec3(nq.x(), nq.y(), 0.0f).normalized() * (dq + 0.005f);
+        }
+        const auto f = floorAt(q, c.z());
+        if (!f || !world_.fits(*f)) break;
+        out.push_back(*f);
+        dir = Vec3(f->x() - at.x(), f->y() - at.y(), 0.0f).normalized();
+        at = *f;
+      }
+    }
+    return out;
+  }
+
+  const PhysicsWorld& world_;
+  float reach_, min_nz_;
+};
+
 }  // namespace
 
 const std::vector<std::string>& indoorRules() {
@@ -89,6 +168,16 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
   const int ny = std::max(1, int(std::ceil((box.max.y() - box.min.y()) / cs)));
   out.columns = std::size_t(nx) * std::size_t(ny);
   const float top = box.max.z() + 0.5f, bottom = box.min.z() - 0.5f;
+  // A candidate where the agent has headroom; false where it has none.
+  auto headroom = [&](const Vec3& p, bool& ceiling) {
+    auto up = world.ray(p + Vec3(0, 0, 0.02f), p + Vec3(0, 0, 30.0f));
+    ceiling = up.has_value();
+    return !up || up->point.z() - p.z() >= body.height;
+  };
+  const PassageFinder passages(world, cs, min_nz);
+  auto add = [&](const Vec3& p, bool ceiling) {
+    out.candidates.push_back({p, ceiling, ceiling || (weighs_building && enclosed(scene, world, p))});
+  };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
       const float x = box.min.x() + (float(i) + jitter(rng)) * cs;
@@ -105,17 +194,20 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
         }
         ++out.upward;
         const Vec3 p = h->point;
-        auto up = world.ray(p + Vec3(0, 0, 0.02f), p + Vec3(0, 0, 30.0f));
-        if (up && up->point.z() - p.z() < body.height) {
+        bool ceiling = false;
+        if (!headroom(p, ceiling)) {
           ++out.low_headroom;
           continue;
         }
-        if (!world.fits(p) && !world.fitsOnStair(p)) {
-          ++out.no_fit;
+        if (world.fits(p) || world.fitsOnStair(p)) {
+          add(p, ceiling);
           continue;
         }
-        const bool ceiling = up.has_value();
-        out.candidates.push_back({p, ceiling, ceiling || (weighs_building && enclosed(scene, world, p))});
+        ++out.no_fit;
+        for (const Vec3& q : passages(p)) {
+          bool c = false;
+          if (headroom(q, c)) add(q, c), ++out.passage;
+        }
       }
     }
   for (const auto& c : out.candidates) out.with_ceiling += c.ceiling, out.in_building += c.building;
@@ -285,6 +377,14 @@ Roadmap buildRoadmap(const std::vector<Vec3>& spots, const PhysicsWorld& world, 
   return rm;
 }
 
+double floorAreaOf(const std::vector<Vec3>& points, float cell_area) {
+  const float cell = std::sqrt(cell_area);
+  std::set<std::tuple<int, int, int>> cells;
+  for (const Vec3& p : points)
+    cells.emplace(int(std::floor(p.x() / cell)), int(std::floor(p.y() / cell)), int(std::floor(p.z() / 0.1f)));
+  return double(cells.size()) * cell_area;
+}
+
 std::size_t keepFloorComponents(Roadmap& rm, const std::vector<float>& levels, float cell_area, float min_island_area,
                                 float max_step) {
   const int nv = int(rm.p.size());
@@ -301,7 +401,9 @@ std::size_t keepFloorComponents(Roadmap& rm, const std::vector<float>& levels, f
         if (rm.comp[std::size_t(nb.node)] < 0) rm.comp[std::size_t(nb.node)] = ncomp, members.push_back(nb.node);
     int on_level = 0;
     for (int m : members) on_level += onLevel(levels, rm.p[std::size_t(m)].z(), max_step);
-    const bool keep = float(members.size()) * cell_area >= min_island_area && on_level * 2 >= int(members.size());
+    std::vector<Vec3> at;
+    for (int m : members) at.push_back(rm.p[std::size_t(m)]);
+    const bool keep = floorAreaOf(at, cell_area) >= min_island_area && on_level * 2 >= int(members.size());
     for (int m : members) rm.kept[std::size_t(m)] = keep;
     if (!keep) dropped += members.size();
     ++ncomp;

@@ -32,6 +32,7 @@ struct StandingSpots {
   // What the columns found, for the errors' figures.
   std::size_t columns = 0, upward = 0, low_headroom = 0, no_fit = 0, with_ceiling = 0, in_building = 0;
   std::size_t not_floor = 0;  // upward surfaces of furniture and roofs, not counted in `upward`
+  std::size_t passage = 0;    // candidates moved into a narrow passage from a spot that did not fit
 };
 // The indoor rules (GraphBuilderConfig::indoor): "auto", "ceiling", "building", "any".
 const std::vector<std::string>& indoorRules();
@@ -55,6 +56,10 @@ std::vector<float> findLevels(const std::vector<Vec3>& spots, float cell_area, f
 int levelOf(const std::vector<float>& levels, float z, float max_step);
 // Whether z is within max_step of a level.
 bool onLevel(const std::vector<float>& levels, float z, float max_step);
+
+// The floor the points stand for: distinct grid columns of `cell_area` (and 10 cm heights), so
+// that the extra spots on a passage's centre line count no more floor than the grid's.
+double floorAreaOf(const std::vector<Vec3>& points, float cell_area);
 
 // 3. Roadmap: OMPL PRM over the spots.
 struct Roadmap {

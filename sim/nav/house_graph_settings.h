@@ -8,6 +8,13 @@
 // within 1 m of a node; at 0.44 (0.99 m) 91.1-97.5 % is (`emnav audit`, docs/results/project-notebook.md "Real homes").
 // Real homes' rooms are larger and more open than generated ones, so the same ratio leaves
 // counters, corners and open-plan ends without a node an instruction could stop at.
+//
+// Why their body is narrower (radius 0.23 m, a 0.46 m capsule; generated houses keep 0.25 m):
+// a door of nominal width 0.60 m (Sweet Home 3D's width, IfcDoor.OverallWidth: the frame
+// included) with 4 cm jambs and its 4 cm leaf open against one leaves 0.48 m clear, which a
+// person passes (0.46 m is the mean adult shoulder breadth); a 0.45 m gap must not pass. The
+// clearance is exact contact (Bullet, 1 mm tolerance), so 2 cm of slack remain in such a
+// door; tests/test_sim_doorways.cpp builds each case.
 #pragma once
 
 #include "sim/nav/graph_builder.h"

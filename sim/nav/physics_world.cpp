@@ -38,6 +38,8 @@ struct NormalSum : btCollisionWorld::ContactResultCallback {
   const std::vector<int>* indices = nullptr;
   btVector3 centre{0, 0, 0};
   btVector3 sum{0, 0, 0};
+  btScalar deepest = 0;
+  std::vector<std::pair<btVector3, btScalar>>* faces = nullptr;  // distinct normals (10 degrees), deepest
   btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int, int index0,
                            const btCollisionObjectWrapper*, int, int index1) override {
     if (cp.getDistance() >= 0) return 0;
@@ -59,6 +61,15 @@ struct NormalSum : btCollisionWorld::ContactResultCallback {
     n.setZ(0);
     if (n.length2() < 1e-12) return 0;
     sum += n.normalized() * (-cp.getDistance() + btScalar(1e-4));
+    deepest = std::max(deepest, -cp.getDistance());
+    if (faces) {
+      const btVector3 u = n.normalized();
+      auto same = std::find_if(faces->begin(), faces->end(), [&](const auto& f) { return f.first.dot(u) > 0.985; });
+      if (same == faces->end())
+        faces->emplace_back(u, -cp.getDistance());
+      else
+        same->second = std::max(same->second, -cp.getDistance());
+    }
     return 0;
   }
 };
@@ -300,15 +311,22 @@ std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) 
   return std::nullopt;
 }
 
-Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate) const {
+Vec3 PhysicsWorld::contactNormal(const Vec3& p, float inflate, float* depth, std::vector<Contact>* faces) const {
   ++contact_tests_;
   placeAgent(p, inflate);
+  std::vector<std::pair<btVector3, btScalar>> found;
   NormalSum cb;
+  if (faces) cb.faces = &found;
   cb.agent = &impl_->agent;
   cb.vertices = &mesh_->impl().vertices;
   cb.indices = &mesh_->impl().indices;
   cb.centre = impl_->agent.getWorldTransform().getOrigin();
   impl_->world.contactTest(&impl_->agent, cb);
+  if (depth) *depth = float(cb.deepest);
+  if (faces) {
+    faces->clear();
+    for (const auto& [n, d] : found) faces->push_back({ev(n), float(d)});
+  }
   const Vec3 n = ev(cb.sum);
   return n.norm() > 1e-9f ? Vec3(n.normalized()) : Vec3::Zero();
 }

@@ -146,8 +146,14 @@ class PhysicsWorld {
   std::optional<RayHit> ray(const Vec3& from, const Vec3& to) const;
   // The horizontal unit normals of the surfaces the capsule on floor point p (radius +
   // inflate) touches, summed and normalised (pushes the capsule away); zero when it touches
-  // nothing. Used for sliding along walls.
-  Vec3 contactNormal(const Vec3& floor_point, float inflate) const;
+  // nothing. Used for sliding along walls. `depth`, when given, gets the deepest penetration (m);
+  // `faces` the distinct horizontal normals touched (within 10 degrees), each with its depth.
+  struct Contact {
+    Vec3 normal;
+    float depth;
+  };
+  Vec3 contactNormal(const Vec3& floor_point, float inflate, float* depth = nullptr,
+                     std::vector<Contact>* faces = nullptr) const;
   // Counts queries, for benchmarks.
   std::size_t contactTests() const { return contact_tests_; }
 
