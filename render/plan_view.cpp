@@ -4,7 +4,7 @@
 
 namespace emnav::render {
 
-ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z) {
+ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z, float max_depth) {
   RayImage rays;
   rays.width = T.width();
   rays.height = T.height();
@@ -20,7 +20,7 @@ ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z) {
   Frame f;
   requireRayTracer(r, "plan view").renderRays(rays, opt, f);
   for (std::size_t i = 0; i < f.depth.data.size(); ++i)
-    if (!(f.depth.data[i] > 0))
+    if (!(f.depth.data[i] > 0) || f.depth.data[i] > max_depth)
       for (int c = 0; c < 3; ++c) f.rgb.data[3 * i + std::size_t(c)] = 255;
   Canvas canvas(std::move(f.rgb));
   for (const auto& region : r.scene().regions) {

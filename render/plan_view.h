@@ -9,8 +9,9 @@
 
 namespace emnav::render {
 
-// Pixels whose ray hits nothing are white. Region outlines are drawn for regions whose floor
+// Pixels whose ray hits nothing (or nothing within `max_depth` below the cut: the storeys
+// below an upper storey's plan) are white. Region outlines are drawn for regions whose floor
 // lies within 2 m below the cut.
-ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z);
+ImageRGB renderPlanView(const Renderer& r, const MapTransform& T, float cut_z, float max_depth = 1e30f);
 
 }  // namespace emnav::render

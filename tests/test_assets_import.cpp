@@ -54,6 +54,14 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   for (std::size_t i = 0; i < plan.data.size(); i += 3) drawn += plan.data[i] < 250;
   EXPECT_GT(drawn, int(0.95 * 24 * 48 * 48));
   EXPECT_LT(drawn, int(1.15 * 24 * 48 * 48));
+  // plan_1.png: the gallery's storey alone (its 3 m^2, not the ground floor below it).
+  ASSERT_EQ(info["plan"]["storeys"].size(), 2u);
+  EXPECT_EQ(info["plan"]["storeys"][1]["file"], "plan_1.png");
+  const auto upper = render::readPngRGB(houses / "flat" / "plan_1.png");
+  drawn = 0;
+  for (std::size_t i = 0; i < upper.data.size(); i += 3) drawn += upper.data[i] < 250;
+  EXPECT_GT(drawn, int(0.8 * 3 * 48 * 48));
+  EXPECT_LT(drawn, int(1.3 * 3 * 48 * 48));
 
   // A second house joins the index; the same name again needs --force and replaces it.
   testkit::writeText(dir / "flat2.obj", testkit::kRoomNodesObj);

@@ -8,6 +8,8 @@
 #include "assets/importer.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_audit.h"
+#include "sim/nav/graph_image.h"
+#include "render/image_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -23,7 +25,7 @@ namespace fs = std::filesystem;
 
 struct AuditOptions {
   std::vector<std::string> houses;
-  std::string graphs = "graphs", json;
+  std::string graphs = "graphs", json, plans;
   float reach = 1.0f;
 };
 
@@ -31,6 +33,19 @@ std::string join(const std::vector<int>& v) {
   std::string s;
   for (int x : v) s += (s.empty() ? "" : ",") + std::to_string(x);
   return s;
+}
+
+// PLANS/NAME_plans.png: each storey's graph over its plan (one panel per storey the rooms or
+// the nodes stand on), nodes by component (the largest blue, islands ringed red), rooms under
+// half covered outlined red.
+void writePlans(const fs::path& plans, const std::string& name, const assets::Scene& scene, const sim::NavGraph& graph,
+                const sim::GraphAudit& a) {
+  sim::GraphImageOptions opt;
+  opt.by_component = true;
+  opt.marked_rooms = a.uncovered_rooms;
+  for (const auto& r : scene.regions) opt.storeys.push_back(r.floor_z);
+  fs::create_directories(plans);
+  render::writePngRGB(plans / (name + "_plans.png"), sim::drawGraph(scene, graph, opt));
 }
 
 void runAudit(const AuditOptions& o) {
@@ -76,6 +91,7 @@ void runAudit(const AuditOptions& o) {
                         ": " + k.reason);
     }
     for (const auto& r : a.uncovered_rooms) notes.push_back(name + ": room '" + r + "' is under half covered");
+    if (!o.plans.empty()) writePlans(o.plans, name, scene, graph, a);
     nlohmann::json crossings = nlohmann::json::array();
     for (const auto& x : a.crossings) {
       crossings.push_back({{"from", graph.node(x.a).id}, {"to", graph.node(x.b).id}, {"height", x.height}});
@@ -116,6 +132,9 @@ void addAuditCommand(CLI::App& app) {
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
   cmd->add_option("--json", o->json, "also write every figure to this JSON file");
+  cmd->add_option("--plans", o->plans,
+                  "also draw DIR/NAME_plans.png: each storey's graph over its plan, nodes by component (islands "
+                  "ringed red), rooms under half covered outlined red");
   cmd->callback([o] { runAudit(*o); });
 }
 

@@ -5,6 +5,7 @@
 //                      the mesh names itself (assets/named_regions.h) and its objects
 //   DIR/NAME/house.json  where it came from, its rooms, levels, footprint, warnings
 //   DIR/NAME/plan.png    a top-down view cut 1.5 m above the lowest floor, rooms outlined
+//   DIR/NAME/plan_<L>.png the same for each higher storey L (the rooms' levels)
 //   DIR/houses.json      the house added (or replaced) with its --split; other houses kept
 // --regions FILE gives the rooms instead (the sidecar's regions list, assets/semantics.h).
 // Sweet Home 3D homes (.sh3d, or a bare Home.xml with the catalog's models) are built by
@@ -29,6 +30,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <map>
+
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -44,6 +47,31 @@ struct ImportCmdOptions {
   float scale = 1.0f;
   bool force = false, segment_rooms = false, withhold_room_names = false;
 };
+
+// One plan per storey (the rooms' levels; one when there are no rooms), each cut 1.5 m above
+// its floor so that the storey above and the roof do not hide it: plan.png for the lowest (the
+// rollout maps' base), plan_<level>.png for the others.
+struct StoreyPlan {
+  std::string file;
+  float floor_z;
+  render::ImageRGB image;
+};
+std::vector<StoreyPlan> storeyPlans(const assets::Scene& scene, const render::Renderer& renderer,
+                                    const render::MapTransform& T) {
+  std::map<int, float> floors;  // level -> its lowest room floor
+  for (const auto& r : scene.regions) {
+    auto [it, fresh] = floors.emplace(r.level, r.floor_z);
+    if (!fresh) it->second = std::min(it->second, r.floor_z);
+  }
+  if (floors.empty()) floors.emplace(0, scene.bounds().min.z());
+  std::vector<StoreyPlan> out;
+  for (const auto& [level, z] : floors) {
+    const std::string file = out.empty() ? "plan.png" : "plan_" + std::to_string(level) + ".png";
+    // An upper storey's plan shows it alone: what lies more than 0.3 m below its floor is blank.
+    out.push_back({file, z, render::renderPlanView(renderer, T, z + 1.5f, out.empty() ? 1e30f : 1.8f)});
+  }
+  return out;
+}
 
 void runImport(const ImportCmdOptions& o) {
   const fs::path out(o.out);
@@ -108,13 +136,11 @@ void runImport(const ImportCmdOptions& o) {
   const float extent = std::max(hi.x() - lo.x(), hi.y() - lo.y());
   const float ppm = extent <= 60.0f ? 48.0f : 2400.0f / extent;
   const auto T = render::MapTransform::plan(lo, hi, ppm);
-  float floor_z = b.min.z();
-  if (!scene->regions.empty()) {
-    floor_z = scene->regions[0].floor_z;
-    for (const auto& r : scene->regions) floor_z = std::min(floor_z, r.floor_z);
-  }
   const auto renderer = render::makeRenderer(scene, {"embree", 0});
-  const render::ImageRGB plan = render::renderPlanView(*renderer, T, floor_z + 1.5f);
+  const std::vector<StoreyPlan> plans = storeyPlans(*scene, *renderer, T);
+  const float floor_z = plans.front().floor_z;
+  nlohmann::json plan_files = nlohmann::json::array();
+  for (const auto& p : plans) plan_files.push_back({{"file", p.file}, {"floor_z", p.floor_z}, {"cut_z", p.floor_z + 1.5f}});
 
   std::set<int> levels;
   nlohmann::json rooms = nlohmann::json::array();
@@ -132,7 +158,7 @@ void runImport(const ImportCmdOptions& o) {
                          {"rooms", rooms},
                          {"levels", std::max<std::size_t>(1, levels.size())},
                          {"footprint", {lo.x(), lo.y(), hi.x(), hi.y()}},
-                         {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}}},
+                         {"plan", {{"pixels_per_metre", ppm}, {"cut_z", floor_z + 1.5f}, {"storeys", plan_files}}},
                          {"graph_settings", sim::importedHouseGraphSettings()},
                          {"warnings", warnings}};
   if (!levels_info.is_null()) info["level_list"] = levels_info;
@@ -149,7 +175,7 @@ void runImport(const ImportCmdOptions& o) {
   fs::create_directories(dir.tmp());
   assets::saveScene(*scene, dir.tmp() / "house.glb");
   writeJsonAtomic(dir.tmp() / "house.json", info);
-  render::writePngRGB(dir.tmp() / "plan.png", plan);
+  for (const auto& p : plans) render::writePngRGB(dir.tmp() / p.file, p.image);
   if (fs::exists(out, ec)) fs::remove_all(out);  // --force
   dir.commit();
   writeJsonAtomic(houses_dir / "houses.json", index);

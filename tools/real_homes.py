@@ -9,6 +9,7 @@ random and shortest-path agents.
 HOME: a home file (.ifc, .sh3d, a Sweet Home 3D Home.xml or .xml, or any mesh emnav imports), or
 a folder holding one. Its name is the folder's (or the file's stem). Per home, in OUT:
   houses/NAME/   `emnav import` (split test)     graphs/   `emnav graph`     audit/NAME.json
+  plans/NAME_plans.png   each storey's graph over its plan, islands ringed red (`emnav audit --plans`)
 and OUT/real_homes.json (every figure) and OUT/table.md:
   import       ok, or the one-line error emnav gave
   nodes        graph nodes;  components  how many
@@ -118,7 +119,8 @@ def audit_row(emnav, row, house, name, graphs, out, log):
     """The audit's figures of a graphed home, added to its row."""
     audit_file = os.path.join(out, "audit", name + ".json")
     os.makedirs(os.path.dirname(audit_file), exist_ok=True)
-    code, err, _ = run([emnav, "audit", house, "--graphs", graphs, "--json", audit_file], log)
+    code, err, _ = run([emnav, "audit", house, "--graphs", graphs, "--json", audit_file, "--plans",
+                        os.path.join(out, "plans")], log)
     if code != 0:
         row["audit"] = err or f"exit {code}"
         return row

@@ -45,7 +45,20 @@ render::ImageRGB drawGraph(const assets::Scene& scene, const NavGraph& g, const 
     else
       it->second = std::min(it->second, z);
   }
+  // Storeys without a node get a panel of their own (keys past the graph's floors).
+  int extra = 1000;
+  for (float z : opt.storeys) {
+    bool drawn = false;
+    for (const auto& [f, z0] : floor_z) drawn |= std::abs(z0 - z) < 1.0f;
+    if (!drawn) floor_z.emplace(extra++, z);
+  }
   if (floor_z.empty()) floor_z.emplace(0, scene.bounds().min.z());
+  // The largest component, for by_component.
+  std::map<int, int> sizes;
+  for (int i = 0; i < g.size(); ++i) ++sizes[g.component(i)];
+  int largest = -1;
+  for (const auto& [c, n] : sizes)
+    if (largest < 0 || n > sizes[largest]) largest = c;
   const assets::Aabb box = scene.bounds();
   const Vec2 lo(box.min.x(), box.min.y()), hi(box.max.x(), box.max.y());
   const render::MapTransform one = render::MapTransform::fitScale(lo, hi, opt.pixels_per_metre, 20.0f);
@@ -78,11 +91,23 @@ render::ImageRGB drawGraph(const assets::Scene& scene, const NavGraph& g, const 
               stair ? render::Rgb{200, 80, 0} : render::Rgb{120, 120, 140}, 1.5f, 0.9f);
     }
     const float rad = std::max(3.0f, m.toPixels(0.15f));
-    for (const auto& n : g.nodes()) {
+    for (int i = 0; i < g.size(); ++i) {
+      const NavNode& n = g.node(i);
       if (n.floor != floor) continue;
       const Vec2 c = m.toPixel(n.position.x(), n.position.y());
+      const int comp = g.component(i);
+      if (opt.by_component && comp != largest) cv.disc(c, rad + 4.0f, render::Rgb{220, 0, 0});
       cv.disc(c, rad + 1.0f, render::colors::kBlack);
-      cv.disc(c, rad, n.room >= 0 ? render::idColor(n.room + 1) : render::Rgb{128, 128, 128});
+      const render::Rgb room = n.room >= 0 ? render::idColor(n.room + 1) : render::Rgb{128, 128, 128};
+      cv.disc(c, rad, !opt.by_component ? room : comp == largest ? render::Rgb{40, 90, 200} : render::idColor(comp + 7));
+    }
+    for (const auto& r : scene.regions) {
+      if (std::abs(r.floor_z - z0) > 1.0f ||
+          std::find(opt.marked_rooms.begin(), opt.marked_rooms.end(), r.name) == opt.marked_rooms.end())
+        continue;
+      std::vector<Vec2> poly;
+      for (const auto& q : r.polygon) poly.push_back(m.toPixel(q.x(), q.y()));
+      cv.polyline(poly, render::Rgb{220, 0, 0}, 3.0f, 1.0f, /*closed=*/true);
     }
     if (opt.labels)
       for (const auto& r : scene.regions) {
@@ -90,10 +115,15 @@ render::ImageRGB drawGraph(const assets::Scene& scene, const NavGraph& g, const 
         Vec2 c(0, 0);
         for (const auto& q : r.polygon) c += Vec2(q.x(), q.y()) / float(r.polygon.size());
         const Vec2 px = m.toPixel(c);
-        const Vec2 sz = render::Canvas::textSize(r.name, 1.2f);
-        cv.text(px - 0.5f * sz, r.name, render::colors::kBlack, 1.2f, 0.8f);
+        const bool marked =
+            std::find(opt.marked_rooms.begin(), opt.marked_rooms.end(), r.name) != opt.marked_rooms.end();
+        const std::string text = marked ? r.name + " (uncovered)" : r.name;
+        const Vec2 sz = render::Canvas::textSize(text, 1.2f);
+        cv.text(px - 0.5f * sz, text, marked ? render::Rgb{200, 0, 0} : render::colors::kBlack, 1.2f, 0.8f);
       }
-    const std::string title = g.scan() + (floor >= 0 ? "  floor " + std::to_string(floor) : "");
+    std::string title = g.scan() + (floor >= 1000 ? "  storey at " + std::to_string(z0).substr(0, 4) + " m: no node"
+                                    : floor >= 0  ? "  floor " + std::to_string(floor)
+                                                  : "");
     cv.text(Vec2(float(panel * pw) + 6.0f, 4.0f), title, render::colors::kBlack, 1.5f);
     ++panel;
   }
