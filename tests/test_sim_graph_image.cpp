@@ -25,8 +25,8 @@ assets::Scene twoStoreys() {
   b.box(Vec3(0, 0, -0.2f), Vec3(8, 4, 0), m, b.addObject("floor", "floor"));
   b.box(Vec3(0, 0, 2.8f), Vec3(8, 4, 3.0f), m, b.addObject("upper", "floor"));
   b.box(Vec3(3.9f, 0, 0), Vec3(4.1f, 4, 2.8f), m, b.addObject("wall", "wall"));
-  for (auto [name, x0, z] : {std::tuple{"west", 0.0f, 0.0f}, std::tuple{"east", 4.1f, 0.0f},
-                             std::tuple{"loft", 0.0f, 3.0f}}) {
+  for (auto [name, x0, z] :
+       {std::tuple{"west", 0.0f, 0.0f}, std::tuple{"east", 4.1f, 0.0f}, std::tuple{"loft", 0.0f, 3.0f}}) {
     assets::Region r;
     r.name = name;
     r.label = "bedroom";

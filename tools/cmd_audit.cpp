@@ -6,10 +6,10 @@
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
 #include "assets/importer.h"
+#include "render/image_io.h"
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_audit.h"
 #include "sim/nav/graph_image.h"
-#include "render/image_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 

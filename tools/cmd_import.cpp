@@ -140,7 +140,8 @@ void runImport(const ImportCmdOptions& o) {
   const std::vector<StoreyPlan> plans = storeyPlans(*scene, *renderer, T);
   const float floor_z = plans.front().floor_z;
   nlohmann::json plan_files = nlohmann::json::array();
-  for (const auto& p : plans) plan_files.push_back({{"file", p.file}, {"floor_z", p.floor_z}, {"cut_z", p.floor_z + 1.5f}});
+  for (const auto& p : plans)
+    plan_files.push_back({{"file", p.file}, {"floor_z", p.floor_z}, {"cut_z", p.floor_z + 1.5f}});
 
   std::set<int> levels;
   nlohmann::json rooms = nlohmann::json::array();

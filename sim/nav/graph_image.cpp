@@ -99,7 +99,10 @@ render::ImageRGB drawGraph(const assets::Scene& scene, const NavGraph& g, const 
       if (opt.by_component && comp != largest) cv.disc(c, rad + 4.0f, render::Rgb{220, 0, 0});
       cv.disc(c, rad + 1.0f, render::colors::kBlack);
       const render::Rgb room = n.room >= 0 ? render::idColor(n.room + 1) : render::Rgb{128, 128, 128};
-      cv.disc(c, rad, !opt.by_component ? room : comp == largest ? render::Rgb{40, 90, 200} : render::idColor(comp + 7));
+      cv.disc(c, rad,
+              !opt.by_component ? room
+              : comp == largest ? render::Rgb{40, 90, 200}
+                                : render::idColor(comp + 7));
     }
     for (const auto& r : scene.regions) {
       if (std::abs(r.floor_z - z0) > 1.0f ||

@@ -15,8 +15,8 @@ namespace emnav::sim {
 
 struct GraphImageOptions {
   float pixels_per_metre = 40.0f;
-  bool labels = true;         // room names
-  bool by_component = false;  // nodes coloured by component, those off the largest ringed red
+  bool labels = true;                     // room names
+  bool by_component = false;              // nodes coloured by component, those off the largest ringed red
   std::vector<std::string> marked_rooms;  // outlined red and labelled "(uncovered)"
   std::vector<float> storeys;             // floor heights drawn as panels even where no node stands
 };
