@@ -259,6 +259,29 @@ float footprintError(const SweetHomePiece& p, float base_cm, const SceneBuilder&
                    std::abs(lo.z() - z0), std::abs(hi.z() - z1)});
 }
 
+// A room drawn without its floor (floorVisible false) still has one where furniture stands on
+// it (a bed does not float) and no shown room's floor covers it already: users hide a floor to
+// see the plan, not to make a hole. A void over the storey below (a mezzanine's opening) has
+// no furniture standing in it.
+bool hiddenFloorCarriesFurniture(const SweetHome& home, const SweetHomeRoom& room) {
+  Region outline;
+  for (const Vec2& p : room.points) outline.polygon.push_back(p);
+  Vec2 c(0, 0);
+  for (const Vec2& p : room.points) c += p / float(room.points.size());
+  const int level = home.levelIndex(room.level);
+  for (const auto& other : home.rooms) {
+    if (&other == &room || !other.floor_visible || home.levelIndex(other.level) != level) continue;
+    Region shown;
+    for (const Vec2& p : other.points) shown.polygon.push_back(p);
+    if (shown.contains(c)) return false;
+  }
+  for (const auto& p : home.pieces)
+    if (p.visible && !p.door_or_window && home.levelIndex(p.level) == level && p.elevation < 5.0f &&
+        outline.contains(Vec2(p.x, p.y)))
+      return true;
+  return false;
+}
+
 }  // namespace
 
 fs::path defaultSweetHomeCatalog() {
@@ -391,7 +414,8 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
     if (signedArea(poly) < 0) std::reverse(poly.begin(), poly.end());
     const float z = home.levelElevation(r.level) * 0.01f, top = z + home.levelHeight(r.level) * 0.01f;
     const std::string name = r.name.empty() ? "room_" + std::to_string(i) : r.name;
-    if (r.floor_visible) {
+    const bool has_floor = r.floor_visible || hiddenFloorCarriesFurniture(home, r);
+    if (has_floor) {
       const int obj = b.addObject("floor_" + name, "floor");
       const int floor_mat = r.has_floor_color ? b.addMaterial("floor " + name, r.floor_color) : default_floor;
       for (const auto& t : tessellateDifference({poly}, cutsAt(stairs, z)))
@@ -405,7 +429,7 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
         b.triangle(Vec3(t[0].x(), t[0].y(), top), Vec3(t[2].x(), t[2].y(), top), Vec3(t[1].x(), t[1].y(), top),
                    ceiling_mat, obj);
     }
-    if (r.floor_visible)
+    if (has_floor)
       outlines.push_back({r.name, poly, z, top - z, false});
     else
       ++out.rooms_floorless;
@@ -426,6 +450,15 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
       frame.box(Vec3(-p.width / 2, 0, -d), Vec3(-p.width / 2 + j, p.height, d), 0, 1);
       frame.box(Vec3(p.width / 2 - j, 0, -d), Vec3(p.width / 2, p.height, d), 0, 1);
       b.appendInstance(frame.build(), place, obj, frame_mat);
+      // The floor through the wall: rooms' floors end at the wall's faces, and a thick wall
+      // would leave a gap under its door that nothing could cross.
+      if (p.elevation < 5.0f) {
+        SceneBuilder sill;
+        sill.addObject("threshold", "floor");
+        const float sd = std::min(p.depth, 50.0f) / 2;
+        sill.box(Vec3(-p.width / 2, -1.0f, -sd), Vec3(p.width / 2, 0, sd), 0, 1);
+        b.appendInstance(sill.build(), place, b.addObject(label + " threshold", "floor"), default_floor);
+      }
       continue;
     }
     std::string why;

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <set>
 
 using namespace emnav;
 namespace fs = std::filesystem;
@@ -162,6 +163,46 @@ TEST(SweetHome, Sh3dArchiveWithItsOwnModel) {
   for (const auto& o : h.scene.objects) category[o.name] = h.scene.categories[std::size_t(o.category)];
   EXPECT_EQ(category["Bed"], "bed");
   EXPECT_EQ(category["Mystery thing"], "furniture");  // no emnav category: a generic object
+}
+
+// Two rooms either side of a 40 cm wall with a 90 cm door: the bedroom drawn with its floor
+// hidden (floorVisible='false', as users hide floors to see the plan) but a bed standing in it,
+// and the door's floor through the wall's thickness, which no room's floor covers. Both are
+// floor: one component with nodes in both rooms. Without the bed the hidden floor is a void.
+TEST(SweetHome, AHiddenFloorUnderFurnitureAndADoorThroughAThickWallAreWalked) {
+  const fs::path dir = testkit::scratchDir("sh3d_thick_wall");
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  auto home = [](bool bed) {
+    return std::string("<?xml version='1.0'?>\n<home version='6000' wallHeight='250'>\n") +
+           (bed ? "<pieceOfFurniture name='Bed' model='0/cube.obj' x='100' y='150' width='140' depth='190' "
+                  "height='50'/>\n"
+                : "") +
+           "<doorOrWindow name='Door' x='320' y='150' angle='1.5707964' width='90' depth='40' height='210'/>\n"
+           "<wall xStart='320' yStart='0' xEnd='320' yEnd='300' thickness='40'/>\n"
+           "<room name='Bedroom' floorVisible='false'><point x='0' y='0'/><point x='300' y='0'/><point x='300' "
+           "y='300'/><point x='0' y='300'/></room>\n"
+           "<room name='Kitchen'><point x='340' y='0'/><point x='640' y='0'/><point x='640' y='300'/><point "
+           "x='340' y='300'/></room>\n</home>\n";
+  };
+  writeZip(dir / "flat.sh3d", {{"Home.xml", home(true)}, {"0/cube.obj", obj}});
+  writeZip(dir / "catalog.jar", {{"README", "empty"}});
+  const assets::Scene scene = assets::loadSweetHome(dir / "flat.sh3d", dir / "catalog.jar", nullptr).scene;
+  ASSERT_EQ(scene.regions.size(), 2u) << "the bedroom's hidden floor carries the bed";
+  sim::GraphBuilderConfig cfg;
+  cfg.scan = "flat";
+  const sim::NavGraph g = sim::buildNavGraph(scene, cfg);
+  std::set<int> rooms;
+  for (const auto& n : g.nodes()) rooms.insert(n.room);
+  EXPECT_EQ(rooms.size(), 2u);
+  EXPECT_EQ(g.componentCount(), 1) << "the door's floor through the 40 cm wall";
+
+  writeZip(dir / "void.sh3d", {{"Home.xml", home(false)}, {"0/cube.obj", obj}});
+  const assets::Scene empty = assets::loadSweetHome(dir / "void.sh3d", dir / "catalog.jar", nullptr).scene;
+  ASSERT_EQ(empty.regions.size(), 1u) << "a hidden floor with nothing on it is a void";
+  EXPECT_EQ(empty.regions[0].name, "Kitchen");
+  fs::remove_all(dir);
 }
 
 TEST(SweetHome, BadInputIsOneLineAndWritesNothing) {

@@ -10,6 +10,7 @@
 #include "render/image_io.h"
 #include "sim/episodes/task_house_io.h"
 #include "sim/nav/connectivity.h"
+#include "sim/nav/dwellings.h"
 #include "sim/nav/graph_builder.h"
 #include "sim/nav/graph_image.h"
 #include "sim/nav/house_graph_settings.h"
@@ -115,7 +116,9 @@ void runBuild(const GraphOptions& o, const GraphFlags& flags) {
     progress.tick();
   });
   const fs::path out = o.out;
-  sim::writeGraph(g, out, sim::makeSidecar(scene, cfg));
+  sim::GraphSidecar side = sim::makeSidecar(scene, cfg);
+  side.units = sim::unitStats(scene, g, sim::findDwellings(scene));
+  sim::writeGraph(g, out, side);
   writeJsonAtomic(out / (g.scan() + "_report.json"), rep.toJson());
   if (o.image) render::writePngRGB(out / (g.scan() + "_graph.png"), sim::drawGraph(scene, g));
   nlohmann::json used = cfg.toJson();

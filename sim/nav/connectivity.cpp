@@ -168,6 +168,7 @@ NavGraph readConnectivity(const fs::path& file, GraphSidecar* sidecar) {
       for (const auto& r : s["rooms"])
         sidecar->rooms.push_back({r.value("index", -1), r.value("name", std::string()), r.value("label", std::string()),
                                   r.value("level", 0)});
+    sidecar->units = s.value("units", nlohmann::json());
   }
   std::vector<std::pair<int, int>> edges;
   for (const auto& e : g.edges()) edges.emplace_back(e.a, e.b);
@@ -206,6 +207,7 @@ nlohmann::json sidecarToJson(const NavGraph& g, const GraphSidecar& extras) {
   for (const auto& r : extras.rooms)
     rooms.push_back({{"index", r.index}, {"name", r.name}, {"label", r.label}, {"level", r.level}});
   s["rooms"] = rooms;
+  if (!extras.units.is_null()) s["units"] = extras.units;
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& v : g.nodes()) nodes.push_back({{"image_id", v.id}, {"room", v.room}, {"floor", v.floor}});
   s["nodes"] = nodes;

@@ -35,6 +35,7 @@ struct GraphSidecar {
   std::string scene;                                 // mesh file the graph was extracted from
   nlohmann::json params = nlohmann::json::object();  // extraction parameters (spacing, seed, ...)
   std::vector<RoomInfo> rooms;
+  nlohmann::json units;  // the dwellings' nodes and largest shares (dwellings.h); null: not written
 };
 
 // The scan name of a mesh: the folder's name for a house folder's DIR/NAME/house.<ext> (the
