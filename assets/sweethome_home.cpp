@@ -119,6 +119,8 @@ class Reader {
     p.y = number(e, "y", 0, true);
     p.elevation = number(e, "elevation", 0);
     p.angle = number(e, "angle", 0);
+    p.pitch = number(e, "pitch", 0);
+    p.roll = number(e, "roll", 0);
     p.width = number(e, "width", 0, true);
     p.depth = number(e, "depth", 0, true);
     p.height = number(e, "height", 0, true);

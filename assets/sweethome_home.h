@@ -42,6 +42,7 @@ struct SweetHomeRoom {
 struct SweetHomePiece {
   std::string level, catalog_id, name, model;
   float x = 0, y = 0, elevation = 0, angle = 0;  // centre in plan cm; elevation above its level
+  float pitch = 0, roll = 0;                     // tilts about the width and depth axes (radians)
   float width = 0, depth = 0, height = 0;        // cm
   bool mirrored = false, visible = true, door_or_window = false;
   std::array<float, 9> model_rotation{1, 0, 0, 0, 1, 0, 0, 0, 1};  // row-major

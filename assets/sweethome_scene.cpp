@@ -62,8 +62,22 @@ Eigen::Affine3f toEmnav() {
 // Where a piece stands: its model frame (y up, cm, bottom centre at the origin) moved to the
 // piece's place: turned by -angle about y (the plan's angle is clockwise on screen), at x,
 // the level's elevation + its own, y.
+// The piece's frame (Sweet Home 3D's axes, cm; the model fitted with its base at y = 0): turned
+// by its angle and tilted by pitch and roll about its centre as Sweet Home 3D does, its
+// elevation then the bottom of the tilted box (a roof part is a thin box pitched to the slope).
 Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
-  return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation, p.y) * Eigen::AngleAxisf(-p.angle, Vec3::UnitY());
+  const Eigen::Matrix3f turn = Eigen::AngleAxisf(-p.angle, Vec3::UnitY()).toRotationMatrix();
+  if (p.pitch == 0 && p.roll == 0)
+    return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation, p.y) * Eigen::Affine3f(turn);
+  const Eigen::Matrix3f tilt = turn * Eigen::AngleAxisf(-p.pitch, Vec3::UnitX()).toRotationMatrix() *
+                               Eigen::AngleAxisf(p.roll, Vec3::UnitZ()).toRotationMatrix();
+  float half = 0;  // half the tilted box's height
+  for (float sx : {-1.0f, 1.0f})
+    for (float sy : {-1.0f, 1.0f})
+      for (float sz : {-1.0f, 1.0f})
+        half = std::max(half, (tilt * Vec3(sx * p.width, sy * p.height, sz * p.depth) / 2).y());
+  return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation + half, p.y) * Eigen::Affine3f(tilt) *
+         Eigen::Translation3f(0, -p.height / 2, 0);
 }
 
 // Writes an OBJ entry and what it needs, the material libraries it names and their texture
@@ -467,10 +481,12 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
     if (p.has_color) mat = b.addMaterial(label, p.color);
     if (model) {
       b.appendInstance(*model, place * fitModel(*model, p), obj, mat);
-      const float off = footprintError(p, base_cm, b, obj);
-      ++out.footprints_checked;
-      if (off > 0.02f) ++out.footprints_off;
-      out.footprint_worst = std::max(out.footprint_worst, off);
+      if (p.pitch == 0 && p.roll == 0) {  // a tilted piece's footprint is not its width x depth
+        const float off = footprintError(p, base_cm, b, obj);
+        ++out.footprints_checked;
+        if (off > 0.02f) ++out.footprints_off;
+        out.footprint_worst = std::max(out.footprint_worst, off);
+      }
     } else {
       ++out.models_missing;
       warn(xml_name + ":" + std::to_string(p.line) + ": '" + label + "': " + why + "; built as its " +

@@ -205,6 +205,40 @@ TEST(SweetHome, AHiddenFloorUnderFurnitureAndADoorThroughAThickWallAreWalked) {
   fs::remove_all(dir);
 }
 
+// Pieces tilted by pitch (Sweet Home 3D 5.5 and later): a roof as 3BedroomHouseWithAttic.xml
+// builds it, two 3 cm boxes 659 x 548 cm pitched 28 degrees and turned to face each other. The
+// ridge is between them (2.6 m above the eaves: the file's heightInPlan 260 cm), the eaves at
+// the outer edges, the bottom at the pieces' elevation.
+TEST(SweetHome, PitchedPiecesFormTheRoofTheFileDraws) {
+  const fs::path dir = testkit::scratchDir("sh3d_pitch");
+  const std::string obj =
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+      "f 1 2 3 4\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n";
+  const std::string part =
+      "name='Roof part' model='0/cube.obj' y='296.6' elevation='9.0' pitch='5.794493' width='659.0' depth='548.0' "
+      "height='3.0'";
+  writeZip(dir / "roof.sh3d",
+           {{"Home.xml", "<?xml version='1.0'?>\n<home version='6000' wallHeight='250'>\n<pieceOfFurniture " + part +
+                             " x='663.3' angle='4.712389'/>\n<pieceOfFurniture " + part +
+                             " x='180.76' angle='1.5707964'/>\n</home>\n"},
+            {"0/cube.obj", obj}});
+  writeZip(dir / "catalog.jar", {{"README", "empty"}});
+  const assets::SweetHomeImport h = assets::loadSweetHome(dir / "roof.sh3d", dir / "catalog.jar", nullptr);
+  EXPECT_EQ(h.footprints_checked, 0u) << "a tilted piece's footprint is not its width x depth";
+  const assets::Scene& s = h.scene;
+  float lo = 1e9f, hi = -1e9f, x_top = 0, x_min = 1e9f, x_max = -1e9f;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const assets::Vec3& p = s.positions[std::size_t(t[k])];
+      lo = std::min(lo, p.z()), x_min = std::min(x_min, p.x()), x_max = std::max(x_max, p.x());
+      if (p.z() > hi) hi = p.z(), x_top = p.x();
+    }
+  EXPECT_NEAR(lo, 0.09f, 0.01f);
+  EXPECT_NEAR(hi - lo, 2.60f, 0.03f);
+  EXPECT_NEAR(x_top, 0.5f * (x_min + x_max), 0.3f) << "the ridge in the middle, not a valley";
+  fs::remove_all(dir);
+}
+
 TEST(SweetHome, BadInputIsOneLineAndWritesNothing) {
   const fs::path dir = testkit::scratchDir("sh3d_bad");
   writeFile(dir / "corrupt.sh3d", "PK\x03\x04 this is not really a zip archive");

@@ -67,9 +67,27 @@ def run(cmd, log):
     return p.returncode, (lines[-1] if lines else ""), time.monotonic() - t0
 
 
+def storeys(sidecar):
+    """The file's storeys (room levels) a person can reach: the lowest, and each above it with an
+    interior room of 4 m² or more that a stair or ramp of the file climbs to (its top within
+    0.5 m of the storey's floor). Levels of only small rooms (a roof space, a stair's landing
+    box) or that nothing climbs to are not storeys."""
+    regions = sidecar.get("regions", [])
+    floor = {}
+    for r in regions:
+        if r.get("area", 0) >= 4.0:
+            floor[r.get("level", 0)] = min(floor.get(r.get("level", 0), 1e9), r.get("floor_z", 0.0))
+    if not floor:
+        return []
+    lowest = min(floor, key=floor.get)
+    climbs = [o["bbox"] for o in sidecar.get("objects", []) if o.get("category") in ("stairs", "ramp")]
+    return sorted(lvl for lvl, z in floor.items() if lvl == lowest or any(
+        b[0][2] < z - 0.5 and abs(b[1][2] - z) < 1.5 for b in climbs))
+
+
 def storeys_reached(sidecar, graph_extras, audit):
-    """(storeys with rooms the largest component reaches, storeys with rooms)."""
-    levels_with_rooms = sorted({r.get("level", 0) for r in sidecar.get("regions", [])})
+    """(storeys the largest component reaches, storeys: see storeys())."""
+    levels = storeys(sidecar)
     comps = audit.get("components", [])
     reached = set(comps[0]["levels"]) if comps else set()
     floor_of_level = {}
@@ -79,7 +97,7 @@ def storeys_reached(sidecar, graph_extras, audit):
         if 0 <= room < len(sidecar.get("regions", [])):
             floor_of_level.setdefault(sidecar["regions"][room].get("level", 0), set()).add(n.get("floor", 0))
     reached_levels = {lvl for lvl, floors in floor_of_level.items() if floors & reached}
-    return len([l for l in levels_with_rooms if l in reached_levels]), len(levels_with_rooms)
+    return len([l for l in levels if l in reached_levels]), len(levels)
 
 
 def home_row(emnav, src, name, out, graph_flags, log):
