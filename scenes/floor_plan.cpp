@@ -1,4 +1,5 @@
 #include "scenes/floor_plan.h"
+#include "assets/stair_rules.h"
 
 #include "assets/core/check.h"
 #include "assets/core/error.h"
@@ -477,8 +478,11 @@ void dealBands(const std::vector<Want>& rooms, float lower_target, float upper_t
   }
 }
 
-constexpr float kMaxRiser = 0.185f;   // building codes: <= 0.19 m
-constexpr float kTread = 0.28f;       // >= 0.26 m
+constexpr float kMaxRiser = 0.185f;  // building codes: <= 0.19 m
+constexpr float kTread = 0.28f;      // >= 0.26 m
+static_assert(kMaxRiser >= assets::kStairRiseMin && kMaxRiser <= assets::kStairRiseMax &&
+                  kTread >= assets::kStairGoingMin && kTread <= assets::kStairGoingMax,
+              "the generator's stairs are stairs by assets/stair_rules.h");
 constexpr float kFootLanding = 0.9f;  // clear floor between the foot door and the first riser
 constexpr float kStripPart = 2.2f;    // shortest hallway beside the stairwell (room for a door)
 

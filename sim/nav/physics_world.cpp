@@ -2,6 +2,7 @@
 
 #include "assets/core/error.h"
 #include "assets/furniture_categories.h"
+#include "sim/nav/stair_detection.h"
 
 #include <btBulletCollisionCommon.h>
 
@@ -125,6 +126,11 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
   impl_->indices.reserve(scene.triangles.size() * 3);
   const int stairs = scene.categoryId("stairs");
   const std::vector<bool> not_floor = notFloorCategories(scene);
+  // A mesh that names no stairs gets those its geometry shows (stair_detection.h).
+  bool named_stairs = false;
+  for (std::size_t i = 0; i < scene.triangles.size() && stairs > 0 && !named_stairs; ++i)
+    named_stairs = !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs;
+  const std::vector<bool> found_stairs = named_stairs ? std::vector<bool>() : detectStairTreads(scene);
   for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
     const auto& t = scene.triangles[i];
     if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
@@ -132,7 +138,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     const Vec3 n = (scene.positions[t[1]] - scene.positions[t[0]]).cross(scene.positions[t[2]] - scene.positions[t[0]]);
     if (n.squaredNorm() < 1e-16f) continue;
     impl_->indices.insert(impl_->indices.end(), {t[0], t[1], t[2]});
-    impl_->stairs.push_back(stairs > 0 && !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs);
+    impl_->stairs.push_back(named_stairs ? scene.categoryOfTriangle(i) == stairs : bool(found_stairs[i]));
     impl_->not_floor.push_back(!scene.triangle_object.empty() && not_floor[std::size_t(scene.categoryOfTriangle(i))]);
   }
   triangle_count_ = impl_->indices.size() / 3;

@@ -1,0 +1,107 @@
+// Stairs found by geometry alone (sim/nav/stair_detection.h), on scenes built for the rule: a
+// straight stair of solid steps and a spiral of wedge treads, each from the ground floor up
+// to the floor above through its opening, are found tread by tread; stepped shelving, whether
+// it stops short of the floor above or runs up under it, is not a stair. And the FZK-Haus with
+// its stair's name taken away is one graph as with it.
+#include "sim/nav/stair_detection.h"
+
+#include "assets/importer.h"
+#include "assets/scene_builder.h"
+#include "sim/nav/graph_builder.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+using namespace emnav;
+using assets::Vec3;
+
+namespace {
+
+constexpr float kStorey = 2.7f;
+
+struct TwoFloors {
+  assets::SceneBuilder b;
+  int m = b.addMaterial("grey", Vec3(0.6f, 0.6f, 0.6f));
+  int obj = b.addObject("things", "unknown");
+  void box(float x0, float y0, float z0, float x1, float y1, float z1) {
+    b.box(Vec3(x0, y0, z0), Vec3(x1, y1, z1), m, obj);
+  }
+  // Ground floor over [-3, 6] x [-3, 4]; the floor above the same less the opening
+  // [ox0, ox1] x [oy0, oy1] (none when ox0 >= ox1).
+  TwoFloors(float ox0, float oy0, float ox1, float oy1) {
+    box(-3, -3, -0.2f, 6, 4, 0);
+    if (ox0 >= ox1) {
+      box(-3, -3, kStorey - 0.2f, 6, 4, kStorey);
+      return;
+    }
+    box(-3, -3, kStorey - 0.2f, ox0, 4, kStorey);
+    box(ox1, -3, kStorey - 0.2f, 6, 4, kStorey);
+    box(ox0, -3, kStorey - 0.2f, ox1, oy0, kStorey);
+    box(ox0, oy1, kStorey - 0.2f, ox1, 4, kStorey);
+  }
+  // Solid steps along +x from x0: n risers of kStorey / n, going g, y in [y0, y0 + w].
+  void straight(float x0, float y0, float w, int n, float g) {
+    for (int k = 1; k < n; ++k)
+      box(x0 + g * float(k - 1), y0, 0, x0 + g * float(k), y0 + w, kStorey * float(k) / float(n));
+  }
+};
+
+int flagged(const assets::Scene& s) {
+  int n = 0;
+  for (bool f : sim::detectStairTreads(s)) n += f;
+  return n;
+}
+
+}  // namespace
+
+TEST(StairDetection, AStraightStairOfSolidStepsIsFoundTreadByTread) {
+  // 15 risers of 0.18 m at 0.27 m going from x = 1: the 14 treads' tops (2 triangles each), the
+  // last riser up to the floor above, whose opening ends where the top tread does.
+  TwoFloors h(1.0f, 0.5f, 1.0f + 0.27f * 14, 1.5f);
+  h.straight(1.0f, 0.5f, 1.0f, 15, 0.27f);
+  EXPECT_EQ(flagged(h.b.build()), 28);
+}
+
+TEST(StairDetection, ASpiralStairIsFound) {
+  // 15 wedges of 24 degrees round a post at the origin, radius 1 m, each 0.18 m above the last.
+  TwoFloors h(-0.95f, -0.95f, 0.95f, 0.95f);  // the top tread reaches the opening's edge
+  for (int k = 1; k < 15; ++k) {
+    const float a0 = float(k - 1) * 24.0f * float(M_PI) / 180.0f, a1 = a0 + 24.0f * float(M_PI) / 180.0f;
+    const float z = kStorey * float(k) / 15.0f;
+    const Vec3 c(0, 0, z), p(std::cos(a0), std::sin(a0), 0), q(std::cos(a1), std::sin(a1), 0);
+    h.b.triangle(c, c + p, c + q, h.m, h.obj);
+  }
+  EXPECT_EQ(flagged(h.b.build()), 14);
+}
+
+TEST(StairDetection, SteppedShelvingIsNoStair) {
+  // Boards 0.2 m apart, 0.25 m deep, 1 m wide: up to 2.0 m (short of the floor above) and up
+  // to 2.5 m, right under the floor above, which runs on over them.
+  for (int boards : {10, 12}) {
+    SCOPED_TRACE(boards);
+    TwoFloors h(0, 0, 0, 0);
+    for (int k = 1; k <= boards; ++k) {
+      const float z = 2.5f * float(k) / 12.5f;
+      h.box(2.0f + 0.25f * float(k - 1), 0.0f, z - 0.02f, 2.0f + 0.25f * float(k), 1.0f, z);
+    }
+    EXPECT_EQ(flagged(h.b.build()), 0);
+  }
+}
+
+TEST(StairDetection, TheFzkHausStairIsFoundWithoutItsName) {
+  const std::filesystem::path fzk = "/usr/share/assimp/models/IFC/AC14-FZK-Haus.ifc";
+  if (!std::filesystem::exists(fzk)) GTEST_SKIP() << fzk << " not installed (Debian assimp-testmodels)";
+  assets::Scene scene = assets::loadScene(fzk);
+  const int stairs = scene.categoryId("stairs");
+  ASSERT_GT(stairs, 0);
+  scene.categories[std::size_t(stairs)] = "object";  // a mesh that names nothing
+  EXPECT_GE(flagged(scene), 15 * 2) << "its 15 winder treads";
+  sim::GraphBuilderConfig cfg;
+  cfg.scan = "fzk";
+  sim::GraphBuildReport rep;
+  const sim::NavGraph g = sim::buildNavGraph(scene, cfg, &rep);
+  ASSERT_EQ(rep.levels.size(), 2u);
+  EXPECT_EQ(g.componentCount(), 1) << "both storeys joined by the stair found";
+}
