@@ -45,7 +45,8 @@ TEST(ImportCommand, WritesAHouseFolderAndMergesHousesJson) {
   EXPECT_EQ(info["levels"], 2);
   // Imported homes are graphed denser than generated ones, for a shoulder-wide body (a 0.60 m
   // door passes with its frame and open leaf; sim/nav/house_graph_settings.h).
-  EXPECT_EQ(info["graph_settings"], nlohmann::json({{"cover_ratio", 0.44}, {"agent", {{"radius", 0.23}}}}));
+  EXPECT_EQ(info["graph_settings"],
+            nlohmann::json({{"cover_ratio", 0.44}, {"passage_spots", true}, {"agent", {{"radius", 0.23}}}}));
   // plan.png: 48 px/m over the footprint grown by 0.3 m, 12 px margin; the 24 m^2 of ground
   // floor are drawn (the gallery 3 m up is above the cut), little else.
   const auto plan = render::readPngRGB(houses / "flat" / "plan.png");

@@ -110,7 +110,9 @@ int connectedSeeds(const DoorwayScene& d, sim::GraphBuilderConfig cfg, int seeds
 TEST(Doorways, TheImportedBodyIsAShoulderWideCapsule) {
   const sim::GraphBuilderConfig cfg = importedSettings();
   EXPECT_FLOAT_EQ(cfg.body.radius, 0.23f);
+  EXPECT_TRUE(cfg.passage_spots);
   EXPECT_FLOAT_EQ(sim::GraphBuilderConfig{}.body.radius, 0.25f) << "generated houses keep theirs";
+  EXPECT_FALSE(sim::GraphBuilderConfig{}.passage_spots);
 }
 
 TEST(Doorways, ASixtyCentimetreDoorWithFrameAndOpenLeafPasses) {
@@ -145,5 +147,7 @@ TEST(Doorways, ThresholdsRugsAndSkirtingDoNotBlockIt) {
 TEST(Doorways, NamedDoorPartsArePassableEvenAClosedLeaf) {
   DoorwayScene named;
   named.parts = "door", named.closed = true;
-  EXPECT_EQ(connectedSeeds(named, sim::GraphBuilderConfig{}), 8) << "the wall's 0.60 m opening, body 0.50 m";
+  sim::GraphBuilderConfig wide = importedSettings();
+  wide.body.radius = 0.25f;
+  EXPECT_EQ(connectedSeeds(named, wide), 8) << "the wall's 0.60 m opening, body 0.50 m";
 }

@@ -176,7 +176,7 @@ TEST(GraphStages, SpotsAreMovedIntoANarrowPassageAndTheRoadmapPassesIt) {
   World w(h.build());
   for (unsigned seed = 1; seed <= 6; ++seed) {
     std::mt19937 rng(seed);
-    const StandingSpots s = findStandingSpots(w.scene, w.physics, w.mesh->bounds(), 0.2f, "ceiling", rng);
+    const StandingSpots s = findStandingSpots(w.scene, w.physics, w.mesh->bounds(), 0.2f, "ceiling", rng, true);
     EXPECT_GT(s.passage, 0u) << "seed " << seed;
     for (const Vec3& p : s.spots) EXPECT_TRUE(w.physics.fits(p)) << p.transpose();
     Roadmap rm = buildRoadmap(s.spots, w.physics, w.mesh->bounds(), 0.2f, 12, rng);

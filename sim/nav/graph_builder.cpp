@@ -153,7 +153,8 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
   std::mt19937 rng(cfg.seed);  // the spots' jitter, then the roadmap's order
 
   // 1-2. Standing spots and levels.
-  const StandingSpots found = findStandingSpots(scene, world, box, cfg.sample_spacing, cfg.indoor, rng);
+  const StandingSpots found =
+      findStandingSpots(scene, world, box, cfg.sample_spacing, cfg.indoor, rng, cfg.passage_spots);
   if (!found.warning.empty()) warn(found.warning);
   rep.indoor = found.indoor;
   rep.spots = found.spots.size();

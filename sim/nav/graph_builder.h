@@ -58,6 +58,9 @@ struct GraphBuilderConfig {
   float min_level_area = 4.0f;   // m^2 of floor for a height to count as a level
   float min_island_area = 1.0f;  // m^2: smaller roadmap components are dropped
   bool door_nodes = true;        // a node in each doorway between rooms
+  // Spots moved onto narrow passages' centre lines (graph_stages.h): imported homes' doors
+  // leave a 0.46 m body 2 cm (house_graph_settings.h); generated houses' 0.9 m doors need none.
+  bool passage_spots = false;
   float collinear_deg = 170.0f;  // drop edge u-v when some w has u-w-v edges and angle >= this (180: keep)
   // Which spots are indoors (the graph covers the inside of the building only):
   //   "ceiling"  a surface above the spot (a ceiling, a roof or the storey above);
@@ -90,6 +93,7 @@ void visitFields(V& v, GraphBuilderConfig& c) {
   v("min_level_area", c.min_level_area, Flag::jsonOnly().nonNegative());
   v("min_island_area", c.min_island_area, Flag::jsonOnly().nonNegative());
   v("door_nodes", c.door_nodes);
+  v("passage_spots", c.passage_spots);
   v("collinear_deg", c.collinear_deg,
     Flag("--collinear-deg", "drop edge u-v when u-w-v is an edge pair at this angle or straighter (180: keep all)")
         .range(90.0, 180.0));

@@ -153,7 +153,7 @@ const std::vector<std::string>& indoorRules() {
 }
 
 StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& world, const assets::Aabb& box,
-                                float sample_spacing, const std::string& indoor, std::mt19937& rng) {
+                                float sample_spacing, const std::string& indoor, std::mt19937& rng, bool passages) {
   if (std::find(indoorRules().begin(), indoorRules().end(), indoor) == indoorRules().end())
     throw Error("graph builder: indoor must be auto, ceiling, building or any, got '" + indoor + "'");
   const AgentBody& body = world.body();
@@ -174,7 +174,7 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
     ceiling = up.has_value();
     return !up || up->point.z() - p.z() >= body.height;
   };
-  const PassageFinder passages(world, cs, min_nz);
+  const PassageFinder finder(world, cs, min_nz);
   auto add = [&](const Vec3& p, bool ceiling) {
     out.candidates.push_back({p, ceiling, ceiling || (weighs_building && enclosed(scene, world, p))});
   };
@@ -204,7 +204,8 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
           continue;
         }
         ++out.no_fit;
-        for (const Vec3& q : passages(p)) {
+        if (!passages) continue;
+        for (const Vec3& q : finder(p)) {
           bool c = false;
           if (headroom(q, c)) add(q, c), ++out.passage;
         }

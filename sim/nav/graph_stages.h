@@ -42,7 +42,8 @@ const std::vector<std::string>& indoorRules();
 // rule (GraphBuilderConfig::indoor). Throws emnav::Error naming the scene when no spot is indoors, with the figures and
 // what to try.
 StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& world, const assets::Aabb& box,
-                                float sample_spacing, const std::string& indoor, std::mt19937& rng);
+                                float sample_spacing, const std::string& indoor, std::mt19937& rng,
+                                bool passages = false);
 // The candidates indoors by the "building" rule (the hint of a failed "ceiling" build).
 std::size_t countBuildingSpots(const assets::Scene& scene, const PhysicsWorld& world,
                                const std::vector<SpotCandidate>& candidates);

@@ -35,7 +35,9 @@ void changedLeaves(const nlohmann::json& before, const nlohmann::json& after, co
 
 }  // namespace
 
-nlohmann::json importedHouseGraphSettings() { return {{"cover_ratio", 0.44}, {"agent", {{"radius", 0.23}}}}; }
+nlohmann::json importedHouseGraphSettings() {
+  return {{"cover_ratio", 0.44}, {"passage_spots", true}, {"agent", {{"radius", 0.23}}}};
+}
 
 std::vector<std::string> applyHouseGraphSettings(const fs::path& mesh, GraphBuilderConfig& cfg) {
   if (mesh.filename() != "house.glb") return {};
