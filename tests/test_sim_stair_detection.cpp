@@ -7,12 +7,16 @@
 
 #include "assets/importer.h"
 #include "assets/scene_builder.h"
+#include "sim/nav/graph_audit.h"
 #include "sim/nav/graph_builder.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 using namespace emnav;
 using assets::Vec3;
@@ -104,4 +108,25 @@ TEST(StairDetection, TheFzkHausStairIsFoundWithoutItsName) {
   const sim::NavGraph g = sim::buildNavGraph(scene, cfg, &rep);
   ASSERT_EQ(rep.levels.size(), 2u);
   EXPECT_EQ(g.componentCount(), 1) << "both storeys joined by the stair found";
+}
+
+// The audit names an island's cause by the stairs found too: a storey cut off over an unnamed
+// stair is "no edge climbs the stairs", over none "the scene has no stairs".
+TEST(StairDetection, TheAuditNamesTheCauseOfAStoreyCutOffByStairsFound) {
+  std::vector<sim::NavNode> nodes;
+  for (auto [x, z] : {std::pair{-2.0f, 0.0f}, {5.0f, 0.0f}, {-2.0f, kStorey}, {5.0f, kStorey}}) {
+    sim::NavNode n;
+    n.id = "n" + std::to_string(nodes.size());
+    n.position = Vec3(x, 3.0f, z + 1.5f);
+    n.floor = z > 1 ? 1 : 0;
+    nodes.push_back(n);
+  }
+  const sim::NavGraph g("two", nodes, {{0, 1}, {2, 3}});
+  TwoFloors stair(1.0f, 0.5f, 1.0f + 0.27f * 14, 1.5f);
+  stair.straight(1.0f, 0.5f, 1.0f, 15, 0.27f);
+  const auto with = sim::auditGraph(stair.b.build(), g);
+  ASSERT_EQ(with.components.size(), 2u);
+  EXPECT_EQ(with.components[1].reason, "a level of its own: no edge climbs the stairs to it");
+  TwoFloors none(1.0f, 0.5f, 4.78f, 1.5f);
+  EXPECT_EQ(sim::auditGraph(none.b.build(), g).components[1].reason, "a level of its own, and the scene has no stairs");
 }
