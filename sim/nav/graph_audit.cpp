@@ -79,6 +79,36 @@ class FloorHeights {
   std::map<std::pair<int, int>, std::vector<int>> cells_;
 };
 
+// Each island's cause (components sorted largest first): a level of its own, with or without
+// stairs in the scene (named, or for a mesh that names none, found by their geometry:
+// stair_detection.h, looked for only when needed), or cut off on a shared level.
+void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo>& comps) {
+  const int stairs = scene.categoryId("stairs");
+  const bool named_stairs = stairs >= 0 && std::any_of(scene.objects.begin(), scene.objects.end(),
+                                                       [&](const auto& o) { return o.category == stairs; });
+  std::optional<bool> found_stairs;
+  auto hasStairs = [&] {
+    if (named_stairs) return true;
+    if (!found_stairs) {
+      const std::vector<bool> treads = detectStairTreads(scene);
+      found_stairs = std::find(treads.begin(), treads.end(), true) != treads.end();
+    }
+    return *found_stairs;
+  };
+  for (std::size_t c = 1; c < comps.size(); ++c) {
+    std::vector<int> shared;
+    std::set_intersection(comps[c].levels.begin(), comps[c].levels.end(), comps[0].levels.begin(),
+                          comps[0].levels.end(), std::back_inserter(shared));
+    if (shared.empty())
+      comps[c].reason = hasStairs() ? "a level of its own: no edge climbs the stairs to it"
+                                    : "a level of its own, and the scene has no stairs";
+    else
+      comps[c].reason =
+          "on a level the largest component also covers, but cut off from it (a passage too narrow "
+          "for the agent, or blocked)";
+  }
+}
+
 }  // namespace
 
 GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float reach) {
@@ -203,32 +233,7 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
     comps[c].rooms.assign(rooms[c].begin(), rooms[c].end());
   }
   std::stable_sort(comps.begin(), comps.end(), [](const auto& a, const auto& b) { return a.nodes > b.nodes; });
-  const int stairs = scene.categoryId("stairs");
-  // Named stairs, or for a mesh that names none, stairs its geometry shows (stair_detection.h),
-  // looked for only when an island is on a level of its own.
-  const bool named_stairs = stairs >= 0 && std::any_of(scene.objects.begin(), scene.objects.end(),
-                                                       [&](const auto& o) { return o.category == stairs; });
-  std::optional<bool> found_stairs;
-  auto hasStairs = [&] {
-    if (named_stairs) return true;
-    if (!found_stairs) {
-      const std::vector<bool> treads = detectStairTreads(scene);
-      found_stairs = std::find(treads.begin(), treads.end(), true) != treads.end();
-    }
-    return *found_stairs;
-  };
-  for (std::size_t c = 1; c < comps.size(); ++c) {
-    std::vector<int> shared;
-    std::set_intersection(comps[c].levels.begin(), comps[c].levels.end(), comps[0].levels.begin(),
-                          comps[0].levels.end(), std::back_inserter(shared));
-    if (shared.empty())
-      comps[c].reason = hasStairs() ? "a level of its own: no edge climbs the stairs to it"
-                                    : "a level of its own, and the scene has no stairs";
-    else
-      comps[c].reason =
-          "on a level the largest component also covers, but cut off from it (a passage too narrow "
-          "for the agent, or blocked)";
-  }
+  nameIslandCauses(scene, comps);
   out.components = std::move(comps);
   return out;
 }
