@@ -1,5 +1,5 @@
 // Stairs found by geometry alone (sim/nav/stair_detection.h), on scenes built for the rule: a
-// straight stair of solid steps and a spiral of wedge treads, each from the ground floor up
+// straight stair of solid steps, a U stair with a landing and a spiral of wedge treads, each from the ground floor up
 // to the floor above through its opening, are found tread by tread; stepped shelving, whether
 // it stops short of the floor above or runs up under it, is not a stair. And the FZK-Haus with
 // its stair's name taken away is one graph as with it.
@@ -65,6 +65,17 @@ TEST(StairDetection, AStraightStairOfSolidStepsIsFoundTreadByTread) {
   // last riser up to the floor above, whose opening ends where the top tread does.
   TwoFloors h(1.0f, 0.5f, 1.0f + 0.27f * 14, 1.5f);
   h.straight(1.0f, 0.5f, 1.0f, 15, 0.27f);
+  EXPECT_EQ(flagged(h.b.build()), 28);
+}
+
+TEST(StairDetection, AUStairWithALandingIsFound) {
+  // 7 risers along +x, a 1 x 2 m landing at the 8th, 6 risers back along -x beside the first
+  // flight, the 15th up to the floor above: 14 treads and the landing (2 triangles each).
+  TwoFloors h(1.27f, 0.5f, 3.89f, 2.5f);
+  const float r = kStorey / 15.0f, g = 0.27f;
+  for (int k = 1; k <= 7; ++k) h.box(1.0f + g * float(k - 1), 0.5f, 0, 1.0f + g * float(k), 1.5f, r * float(k));
+  h.box(2.89f, 0.5f, 0, 3.89f, 2.5f, r * 8);
+  for (int j = 1; j <= 6; ++j) h.box(2.89f - g * float(j), 1.5f, 0, 2.89f - g * float(j - 1), 2.5f, r * float(8 + j));
   EXPECT_EQ(flagged(h.b.build()), 28);
 }
 
