@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -140,4 +141,31 @@ TEST(StairDetection, TheAuditNamesTheCauseOfAStoreyCutOffByStairsFound) {
   EXPECT_EQ(with.components[1].reason, "a level of its own: no edge climbs the stairs to it");
   TwoFloors none(1.0f, 0.5f, 4.78f, 1.5f);
   EXPECT_EQ(sim::auditGraph(none.b.build(), g).components[1].reason, "a level of its own, and the scene has no stairs");
+}
+
+// A ramp (IfcRamp's category "ramp"; a slope of 1:6) is floor the agent walks up: a raised
+// storey reached only by it is one graph with the ground floor.
+TEST(StairDetection, ARampIsWalked) {
+  assets::SceneBuilder b;
+  const int m = b.addMaterial("grey", Vec3(0.6f, 0.6f, 0.6f));
+  const int walls = b.addObject("walls", "wall");
+  b.box(Vec3(0, 0, -0.2f), Vec3(10, 4, 0), m, b.addObject("floor", "floor"));
+  b.box(Vec3(0, 0, 3.5f), Vec3(10, 4, 3.7f), m, b.addObject("ceiling", "ceiling"));
+  for (auto [x0, y0, x1, y1] :
+       {std::array<float, 4>{-0.1f, -0.1f, 10.1f, 0}, {-0.1f, 4, 10.1f, 4.1f}, {-0.1f, 0, 0, 4}, {10, 0, 10.1f, 4}})
+    b.box(Vec3(x0, y0, 0), Vec3(x1, y1, 3.5f), m, walls);
+  b.box(Vec3(6, 0, 0), Vec3(10, 4, 1.0f), m, b.addObject("platform", "slab"));  // 1 m up: no step
+  const int ramp = b.addObject("ramp", "ramp");
+  b.quad(Vec3(0, 0, 0.001f), Vec3(6, 0, 1.0f), Vec3(6, 1.5f, 1.0f), Vec3(0, 1.5f, 0.001f), m, ramp);
+  const assets::Scene scene = b.build();
+  sim::GraphBuilderConfig cfg;
+  cfg.scan = "ramp";
+  sim::GraphBuildReport rep;
+  const sim::NavGraph g = sim::buildNavGraph(scene, cfg, &rep);
+  int high = 0, low = 0;
+  for (const auto& n : g.nodes())
+    (n.floorPoint().z() > 0.9f ? high : low) += n.floorPoint().x() > 6 || n.floorPoint().z() < 0.1f;
+  EXPECT_GT(high, 0);
+  EXPECT_GT(low, 0);
+  EXPECT_EQ(g.componentCount(), 1) << "up the ramp";
 }

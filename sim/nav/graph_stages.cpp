@@ -234,9 +234,18 @@ std::size_t countBuildingSpots(const assets::Scene& scene, const PhysicsWorld& w
 // 2. Levels
 
 std::vector<float> findLevels(const std::vector<Vec3>& spots, float cell_area, float min_level_area) {
+  std::vector<float> all;
+  for (const auto& p : spots) all.push_back(p.z());
+  std::sort(all.begin(), all.end());
+  // Only heights that half a square metre of floor shares within 1 cm: a ramp's or a stair's
+  // spots spread over their rise and would otherwise join the floors at both ends into one.
+  const std::size_t dense = std::size_t(std::ceil(0.5f / cell_area));
   std::vector<float> zs;
-  for (const auto& p : spots) zs.push_back(p.z());
-  std::sort(zs.begin(), zs.end());
+  for (std::size_t k = 0, lo = 0, hi = 0; k < all.size(); ++k) {
+    while (all[lo] < all[k] - 0.01f) ++lo;
+    while (hi < all.size() && all[hi] <= all[k] + 0.01f) ++hi;
+    if (hi - lo >= dense) zs.push_back(all[k]);
+  }
   std::vector<std::pair<float, std::size_t>> clusters;  // median z, spots
   std::size_t s = 0, largest = 0;
   for (std::size_t k = 1; k <= zs.size(); ++k)

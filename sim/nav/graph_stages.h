@@ -50,8 +50,9 @@ std::size_t countBuildingSpots(const assets::Scene& scene, const PhysicsWorld& w
 
 // 2. Levels: clusters of spot heights (gaps under 5 cm) with at least min_level_area of floor
 // (a spot stands for cell_area) and a quarter of the largest cluster's, so that beds and tables
-// of one height across rooms do not add up to a floor. Floor heights (the clusters' medians),
-// ascending.
+// of one height across rooms do not add up to a floor; only heights shared by 0.5 m² of spots
+// within 1 cm count (a ramp's spread-out spots do not bridge two floors). Floor heights (the
+// clusters' medians), ascending.
 std::vector<float> findLevels(const std::vector<Vec3>& spots, float cell_area, float min_level_area);
 // The highest level at most max_step below z (0 when none is).
 int levelOf(const std::vector<float>& levels, float z, float max_step);
