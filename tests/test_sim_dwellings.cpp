@@ -5,6 +5,8 @@
 // dwelling's nodes and the largest share of them in one component.
 #include "sim/nav/dwellings.h"
 
+#include "sim/nav/graph_audit.h"
+
 #include "assets/scene_builder.h"
 
 #include <gtest/gtest.h>
@@ -96,4 +98,17 @@ TEST(Dwellings, OneKitchenIsOneHomeAndHalvesNoDoorJoinsStayApart) {
   EXPECT_DOUBLE_EQ(u[0]["largest_share"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(u[1]["largest_share"].get<double>(), 0.5);
   EXPECT_EQ(u[1]["rooms"], nlohmann::json({"livB", "kitB"}));
+
+  // The audit says why B's rooms are apart from A's: no door of the file leads there (reached
+  // from outside only), for both of B's islands.
+  const auto a = sim::auditGraph(semi, g);
+  ASSERT_EQ(a.components.size(), 3u);
+  for (std::size_t c = 1; c < 3; ++c) {
+    const bool b_only = a.components[c].rooms == std::vector<int>{2} || a.components[c].rooms == std::vector<int>{3};
+    EXPECT_TRUE(b_only);
+  }
+  int outside = 0;
+  for (std::size_t c = 1; c < 3; ++c)
+    outside += a.components[c].reason.find("reached from outside only") != std::string::npos;
+  EXPECT_EQ(outside, 2);
 }

@@ -39,6 +39,22 @@ bool reaches(const assets::Region& r, const Vec3& lo, const Vec3& hi) {
   return false;
 }
 
+// Is room r on either face of a door: a point 0.3 m out from the door's box across its thin
+// side (the wall's normal), at a third, half and two thirds of its width? A wide door at a
+// corner does not reach into the room round the corner, as a grown box would.
+bool onEitherFace(const assets::Region& r, const Box& b) {
+  const Vec3 size = b.hi - b.lo, c = 0.5f * (b.lo + b.hi);
+  const bool across_x = size.x() < size.y();  // the wall runs along y
+  const float out = 0.5f * (across_x ? size.x() : size.y()) + 0.3f, width = across_x ? size.y() : size.x();
+  for (float side : {-1.0f, 1.0f})
+    for (float f : {-1.0f / 6, 0.0f, 1.0f / 6}) {
+      const assets::Vec2 p = across_x ? assets::Vec2(c.x() + side * out, c.y() + f * width)
+                                      : assets::Vec2(c.x() + f * width, c.y() + side * out);
+      if (r.contains(p)) return true;
+    }
+  return false;
+}
+
 bool isCirculation(const std::string& label) {
   static const std::set<std::string> kinds = {"hallway", "landing", "stairs", "corridor", "lobby", "entryway"};
   return kinds.count(label) > 0;
@@ -61,7 +77,8 @@ std::vector<std::vector<int>> roomDoors(const assets::Scene& scene) {
       // A door joins the rooms whose floor it stands on; a stair the rooms at its foot and top.
       const bool at_height = climbs ? reg.floor_z >= box.lo.z() - 0.5f && reg.floor_z <= box.hi.z() + 0.5f
                                     : std::abs(reg.floor_z - box.lo.z()) < 0.5f;
-      if (at_height && reaches(reg, box.lo - grow, box.hi + grow)) touched.push_back(int(r));
+      if (at_height && (climbs ? reaches(reg, box.lo - grow, box.hi + grow) : onEitherFace(reg, box)))
+        touched.push_back(int(r));
     }
     for (int a : touched)
       for (int b : touched)

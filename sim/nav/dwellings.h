@@ -1,6 +1,6 @@
 // Dwellings: which rooms make one home, so that a building of flats is judged flat by flat.
-// Rooms are joined by the doors between them (objects of category "door" whose box, grown
-// 0.4 m, reaches both rooms at its floor) and by stairs and ramps (across storeys). A dwelling
+// Rooms are joined by the doors between them (objects of category "door" with a room 0.3 m out
+// from each face, at its floor) and by stairs and ramps (across storeys). A dwelling
 // has its own kitchen (what makes a dwelling, in building codes: its own cooking, with its own
 // entrance): with fewer than two kitchens the building is one dwelling of every room; with more,
 // each room belongs to the kitchen nearest it through doors (ties: to none), and a hallway,

@@ -2,6 +2,7 @@
 
 #include "assets/plan_grid.h"
 #include "assets/room_types.h"
+#include "sim/nav/dwellings.h"
 #include "sim/nav/stair_detection.h"
 
 #include <algorithm>
@@ -79,6 +80,30 @@ class FloorHeights {
   std::map<std::pair<int, int>, std::vector<int>> cells_;
 };
 
+// Whether a walk through doors (and stairs) leads from any of `from`'s rooms to one of `to`'s;
+// true when it cannot be told (no rooms, no doors in the file).
+bool doorsLeadTo(const std::vector<std::vector<int>>& doors, const std::vector<int>& from, const std::vector<int>& to) {
+  bool any_door = false;
+  for (const auto& d : doors) any_door |= !d.empty();
+  if (from.empty() || to.empty() || !any_door) return true;
+  std::vector<bool> seen(doors.size(), false), target(doors.size(), false);
+  for (int r : to) target[std::size_t(r)] = true;
+  std::vector<int> stack;
+  for (int r : from) {
+    if (target[std::size_t(r)]) return true;
+    seen[std::size_t(r)] = true, stack.push_back(r);
+  }
+  while (!stack.empty()) {
+    const int u = stack.back();
+    stack.pop_back();
+    for (int v : doors[std::size_t(u)]) {
+      if (target[std::size_t(v)]) return true;
+      if (!seen[std::size_t(v)]) seen[std::size_t(v)] = true, stack.push_back(v);
+    }
+  }
+  return false;
+}
+
 // Each island's cause (components sorted largest first): a level of its own, with or without
 // stairs in the scene (named, or for a mesh that names none, found by their geometry:
 // stair_detection.h, looked for only when needed), or cut off on a shared level.
@@ -95,6 +120,12 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
     }
     return *found_stairs;
   };
+  // The rooms' doors (dwellings.h), looked for only when needed; none known without door objects.
+  std::optional<std::vector<std::vector<int>>> room_doors;
+  auto doors = [&]() -> const std::vector<std::vector<int>>& {
+    if (!room_doors) room_doors = roomDoors(scene);
+    return *room_doors;
+  };
   for (std::size_t c = 1; c < comps.size(); ++c) {
     std::vector<int> shared;
     std::set_intersection(comps[c].levels.begin(), comps[c].levels.end(), comps[0].levels.begin(),
@@ -102,6 +133,10 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
     if (shared.empty())
       comps[c].reason = hasStairs() ? "a level of its own: no edge climbs the stairs to it"
                                     : "a level of its own, and the scene has no stairs";
+    else if (!doorsLeadTo(doors(), comps[c].rooms, comps[0].rooms))
+      comps[c].reason =
+          "on a level the largest component also covers, but no door of the file leads from its rooms to "
+          "the rest (reached from outside only)";
     else
       comps[c].reason =
           "on a level the largest component also covers, but cut off from it (a passage too narrow "
