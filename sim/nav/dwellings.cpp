@@ -10,21 +10,13 @@
 namespace emnav::sim {
 namespace {
 
-struct Box {
-  Vec3 lo = Vec3::Constant(1e30f), hi = Vec3::Constant(-1e30f);
-};
-
 // Each object's bounding box, from its triangles.
-std::map<int, Box> objectBoxes(const assets::Scene& scene) {
-  std::map<int, Box> out;
+std::map<int, assets::Aabb> objectBoxes(const assets::Scene& scene) {
+  std::map<int, assets::Aabb> out;
   for (std::size_t t = 0; t < scene.triangles.size() && t < scene.triangle_object.size(); ++t) {
     const int obj = scene.triangle_object[t];
     if (obj <= 0) continue;
-    Box& b = out[obj];
-    for (int k = 0; k < 3; ++k) {
-      const Vec3& p = scene.positions[std::size_t(scene.triangles[t][k])];
-      b.lo = b.lo.cwiseMin(p), b.hi = b.hi.cwiseMax(p);
-    }
+    for (int k = 0; k < 3; ++k) out[obj].extend(scene.positions[std::size_t(scene.triangles[t][k])]);
   }
   return out;
 }
@@ -42,8 +34,8 @@ bool reaches(const assets::Region& r, const Vec3& lo, const Vec3& hi) {
 // Is room r on either face of a door: a point 0.3 m out from the door's box across its thin
 // side (the wall's normal), at a third, half and two thirds of its width? A wide door at a
 // corner does not reach into the room round the corner, as a grown box would.
-bool onEitherFace(const assets::Region& r, const Box& b) {
-  const Vec3 size = b.hi - b.lo, c = 0.5f * (b.lo + b.hi);
+bool onEitherFace(const assets::Region& r, const assets::Aabb& b) {
+  const Vec3 size = b.max - b.min, c = 0.5f * (b.min + b.max);
   const bool across_x = size.x() < size.y();  // the wall runs along y
   const float out = 0.5f * (across_x ? size.x() : size.y()) + 0.3f, width = across_x ? size.y() : size.x();
   for (float side : {-1.0f, 1.0f})
@@ -75,9 +67,9 @@ std::vector<std::vector<int>> roomDoors(const assets::Scene& scene) {
     for (std::size_t r = 0; r < n; ++r) {
       const auto& reg = scene.regions[r];
       // A door joins the rooms whose floor it stands on; a stair the rooms at its foot and top.
-      const bool at_height = climbs ? reg.floor_z >= box.lo.z() - 0.5f && reg.floor_z <= box.hi.z() + 0.5f
-                                    : std::abs(reg.floor_z - box.lo.z()) < 0.5f;
-      if (at_height && (climbs ? reaches(reg, box.lo - grow, box.hi + grow) : onEitherFace(reg, box)))
+      const bool at_height = climbs ? reg.floor_z >= box.min.z() - 0.5f && reg.floor_z <= box.max.z() + 0.5f
+                                    : std::abs(reg.floor_z - box.min.z()) < 0.5f;
+      if (at_height && (climbs ? reaches(reg, box.min - grow, box.max + grow) : onEitherFace(reg, box)))
         touched.push_back(int(r));
     }
     for (int a : touched)
