@@ -112,3 +112,42 @@ TEST(Dwellings, OneKitchenIsOneHomeAndHalvesNoDoorJoinsStayApart) {
     outside += a.components[c].reason.find("reached from outside only") != std::string::npos;
   EXPECT_EQ(outside, 2);
 }
+
+// Maisonettes of a terrace entered each from outside, their kitchens unnamed (a kitchenette in
+// the living room): the groups of rooms doors join are the dwellings, each a room to live or
+// sleep in and one to wash in; a garage entered from the drive is in none. With one such group
+// the building is one dwelling of every room, its garage too.
+TEST(Dwellings, WithoutKitchensTheGroupsDoorsJoinAreTheHomes) {
+  const assets::Scene terrace = row(
+      {{"livA", "living room"}, {"bathA", "bathroom"}, {"bedB", "bedroom"}, {"wcB", "toilet"}, {"garage", "garage"}},
+      {0, 2});
+  const auto d = sim::findDwellings(terrace);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(names(terrace, d[0]), (std::vector<std::string>{"livA", "bathA"}));
+  EXPECT_EQ(names(terrace, d[1]), (std::vector<std::string>{"bedB", "wcB"}));
+  const assets::Scene house = row({{"liv", "living room"}, {"bath", "bathroom"}, {"garage", "garage"}}, {0});
+  ASSERT_EQ(sim::findDwellings(house).size(), 1u);
+  EXPECT_EQ(sim::findDwellings(house)[0].size(), 3u);
+}
+
+// A stair joins the rooms it arrives in, at its foot and its top: one against a party wall
+// does not join the next house's room, which its box grown by 0.4 m would reach.
+TEST(Dwellings, AStairJoinsTheRoomsItArrivesInNotTheNeighboursThroughTheWall) {
+  Plan p;
+  p.b.box(Vec3(0, 0, -0.2f), Vec3(6, 4, 0), p.m, p.b.addObject("floor", "floor"));
+  p.room("A", "hallway", 0.05f, 2.95f);
+  p.room("B", "living room", 3.05f, 5.95f);
+  assets::Region up;
+  up.name = "A upstairs", up.label = "landing", up.floor_z = 2.7f;
+  up.polygon = {{0.05f, 0}, {2.95f, 0}, {2.95f, 4}, {0.05f, 4}};
+  p.b.addRegion(up);
+  // 15 risers of 0.18 m along +y, the flight 0.9 m wide against the party wall at x = 3.
+  const int stair = p.b.addObject("stair", "stairs");
+  for (int k = 1; k < 15; ++k)
+    p.b.box(Vec3(2.05f, 0.2f + 0.25f * float(k - 1), 0), Vec3(2.95f, 0.2f + 0.25f * float(k), 0.18f * float(k)), p.m,
+            stair);
+  const assets::Scene s = p.b.build();
+  const auto doors = sim::roomDoors(s);
+  EXPECT_EQ(doors[0], (std::vector<int>{2})) << "the hall and its landing";
+  EXPECT_TRUE(doors[1].empty()) << "not the next house's living room";
+}

@@ -46,10 +46,12 @@ struct TwoFloors {
     box(ox0, -3, kStorey - 0.2f, ox1, oy0, kStorey);
     box(ox0, oy1, kStorey - 0.2f, ox1, 4, kStorey);
   }
-  // Solid steps along +x from x0: n risers of kStorey / n, going g, y in [y0, y0 + w].
-  void straight(float x0, float y0, float w, int n, float g) {
+  // Solid steps along +x from x0: n risers of kStorey / n, going g, y in [y0, y0 + w]; part
+  // of object `steps` (the scene's "things" when -1).
+  void straight(float x0, float y0, float w, int n, float g, int steps = -1) {
     for (int k = 1; k < n; ++k)
-      box(x0 + g * float(k - 1), y0, 0, x0 + g * float(k), y0 + w, kStorey * float(k) / float(n));
+      b.box(Vec3(x0 + g * float(k - 1), y0, 0), Vec3(x0 + g * float(k), y0 + w, kStorey * float(k) / float(n)), m,
+            steps < 0 ? obj : steps);
   }
 };
 
@@ -120,6 +122,40 @@ TEST(StairDetection, TheFzkHausStairIsFoundWithoutItsName) {
   const sim::NavGraph g = sim::buildNavGraph(scene, cfg, &rep);
   ASSERT_EQ(rep.levels.size(), 2u);
   EXPECT_EQ(g.componentCount(), 1) << "both storeys joined by the stair found";
+}
+
+// A stair the file names but draws with fewer, higher steps than were built (Allplan's IFC2x
+// stairs: 0.35 m risers) is climbed at its drawn riser; the same geometry unnamed is no stair
+// (its risers are above what codes allow), nor is a named one of 0.54 m risers.
+TEST(StairDetection, AStairTheFileNamesIsClimbedAtTheRiserItIsDrawnWith) {
+  auto build = [](int risers, const std::string& category) {
+    const float g = 0.3f;
+    TwoFloors h(1.0f, 0.5f, 1.0f + g * float(risers - 1), 1.5f);
+    h.box(-3, -3, 2 * kStorey, 6, 4, 2 * kStorey + 0.2f);  // a roof: the upper floor is indoors
+    h.straight(1.0f, 0.5f, 1.0f, risers, g, h.b.addObject("stair", category));
+    return h.b.build();
+  };
+  auto graph = [](const assets::Scene& s) {
+    sim::GraphBuilderConfig cfg;
+    cfg.scan = "stair";
+    sim::GraphBuildReport rep;
+    const sim::NavGraph g = sim::buildNavGraph(s, cfg, &rep);
+    EXPECT_EQ(rep.levels.size(), 2u);
+    int upstairs = 0;
+    for (const auto& n : g.nodes()) upstairs += n.floorPoint().z() > kStorey - 0.1f;
+    EXPECT_GT(upstairs, 0);
+    return g.componentCount();
+  };
+  const assets::Scene built = build(15, "stairs"), drawn = build(8, "stairs"), unnamed = build(8, "object"),
+                      too_high = build(5, "stairs");
+  EXPECT_EQ(sim::schematicStairRise(built), 0.0f) << "0.18 m risers: as built";
+  EXPECT_NEAR(sim::schematicStairRise(drawn), 0.34f, 0.005f);
+  EXPECT_EQ(sim::schematicStairRise(too_high), 0.0f);
+  EXPECT_EQ(graph(built), 1);
+  EXPECT_EQ(graph(drawn), 1) << "climbed at its drawn riser";
+  EXPECT_EQ(flagged(unnamed), 0);
+  EXPECT_EQ(graph(unnamed), 2);
+  EXPECT_EQ(graph(too_high), 2);
 }
 
 // The audit names an island's cause by the stairs found too: a storey cut off over an unnamed

@@ -3,6 +3,7 @@
 #include "assets/room_types.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <queue>
 #include <set>
@@ -21,13 +22,21 @@ std::map<int, assets::Aabb> objectBoxes(const assets::Scene& scene) {
   return out;
 }
 
-// Does room r's outline reach into the box's footprint (sampled on a 5 x 5 grid)?
-bool reaches(const assets::Region& r, const Vec3& lo, const Vec3& hi) {
-  for (int i = 0; i <= 4; ++i)
-    for (int j = 0; j <= 4; ++j)
-      if (r.contains(
-              assets::Vec2(lo.x() + (hi.x() - lo.x()) * float(i) / 4, lo.y() + (hi.y() - lo.y()) * float(j) / 4)))
-        return true;
+// Does a stair or ramp arrive in room r: a point of one of its walkable faces (the centroid,
+// or a corner pushed 0.1 m out from it: the top tread meets the floor above at its edge) in
+// the room's outline, the room's floor at most 0.5 m under the face or 0.3 m over it? Its
+// box grown would reach through a party wall into the next house's room.
+bool arrivesIn(const assets::Region& r, const std::vector<std::array<Vec3, 3>>& faces) {
+  for (const auto& f : faces) {
+    const Vec3 c = (f[0] + f[1] + f[2]) / 3.0f;
+    if (r.floor_z < c.z() - 0.5f || r.floor_z > c.z() + 0.3f) continue;
+    if (r.contains(assets::Vec2(c.x(), c.y()))) return true;
+    for (const Vec3& p : f) {
+      const assets::Vec2 d(p.x() - c.x(), p.y() - c.y());
+      const float len = d.norm();
+      if (len > 1e-6f && r.contains(assets::Vec2(assets::Vec2(p.x(), p.y()) + 0.1f * d / len))) return true;
+    }
+  }
   return false;
 }
 
@@ -52,24 +61,65 @@ bool isCirculation(const std::string& label) {
   return kinds.count(label) > 0;
 }
 
+// Rooms joined through doors, stairs and ramps: each group ascending, by its smallest room.
+std::vector<std::vector<int>> doorGroups(const std::vector<std::vector<int>>& doors) {
+  std::vector<int> group(doors.size(), -1);
+  std::vector<std::vector<int>> out;
+  for (std::size_t r = 0; r < doors.size(); ++r) {
+    if (group[r] >= 0) continue;
+    out.emplace_back();
+    std::queue<int> q;
+    q.push(int(r)), group[r] = int(out.size()) - 1;
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop();
+      out.back().push_back(u);
+      for (int v : doors[std::size_t(u)])
+        if (group[std::size_t(v)] < 0) group[std::size_t(v)] = group[r], q.push(v);
+    }
+    std::sort(out.back().begin(), out.back().end());
+  }
+  return out;
+}
+
+// Does a group of rooms make a home: a room to live or sleep in, and one to wash in?
+bool isHome(const assets::Scene& scene, const std::vector<int>& rooms) {
+  bool live = false, wash = false;
+  for (int r : rooms) {
+    const std::string& label = scene.regions[std::size_t(r)].label;
+    live = live || label == "living room" || label == "bedroom";
+    wash = wash || label == "bathroom" || label == "toilet";
+  }
+  return live && wash;
+}
+
 }  // namespace
 
 std::vector<std::vector<int>> roomDoors(const assets::Scene& scene) {
   const std::size_t n = scene.regions.size();
   std::vector<std::set<int>> adj(n);
   const int door = scene.categoryId("door"), stairs = scene.categoryId("stairs"), ramp = scene.categoryId("ramp");
+  auto climbs = [&](int cat) { return (cat == stairs && stairs >= 0) || (cat == ramp && ramp >= 0); };
+  // Stairs' and ramps' walkable faces, per object.
+  std::map<int, std::vector<std::array<Vec3, 3>>> walkable;
+  for (std::size_t t = 0; t < scene.triangles.size() && t < scene.triangle_object.size(); ++t) {
+    const int obj = scene.triangle_object[t];
+    if (obj <= 0 || !climbs(scene.objects[std::size_t(obj - 1)].category) || scene.faceNormal(t).z() < 0.7f) continue;
+    const auto& tri = scene.triangles[t];
+    walkable[obj].push_back({scene.positions[std::size_t(tri[0])], scene.positions[std::size_t(tri[1])],
+                             scene.positions[std::size_t(tri[2])]});
+  }
   for (const auto& [id, box] : objectBoxes(scene)) {
     const int cat = scene.objects[std::size_t(id - 1)].category;
-    const bool climbs = (cat == stairs && stairs >= 0) || (cat == ramp && ramp >= 0);
-    if (!climbs && !(cat == door && door >= 0)) continue;
-    const Vec3 grow(0.4f, 0.4f, 0.0f);
+    const bool climb = climbs(cat);
+    if (!climb && !(cat == door && door >= 0)) continue;
     std::vector<int> touched;
     for (std::size_t r = 0; r < n; ++r) {
       const auto& reg = scene.regions[r];
-      // A door joins the rooms whose floor it stands on; a stair the rooms at its foot and top.
-      const bool at_height = climbs ? reg.floor_z >= box.min.z() - 0.5f && reg.floor_z <= box.max.z() + 0.5f
-                                    : std::abs(reg.floor_z - box.min.z()) < 0.5f;
-      if (at_height && (climbs ? reaches(reg, box.min - grow, box.max + grow) : onEitherFace(reg, box)))
+      // A door joins the rooms whose floor it stands on, on either face; a stair the rooms it
+      // arrives in, at its foot and its top.
+      if (climb ? walkable.count(id) && arrivesIn(reg, walkable.at(id))
+                : std::abs(reg.floor_z - box.min.z()) < 0.5f && onEitherFace(reg, box))
         touched.push_back(int(r));
     }
     for (int a : touched)
@@ -86,12 +136,19 @@ std::vector<std::vector<int>> findDwellings(const assets::Scene& scene) {
   std::vector<int> kitchens;
   for (std::size_t r = 0; r < n; ++r)
     if (scene.regions[r].label == "kitchen") kitchens.push_back(int(r));
+  const auto doors = roomDoors(scene);
   if (kitchens.size() < 2) {
+    // Kitchens may go unnamed (a kitchenette in the living room): then homes are the groups
+    // of rooms doors join where two or more are homes, each with a room to live or sleep in
+    // and one to wash in (a terrace's maisonettes, entered each from outside).
+    std::vector<std::vector<int>> homes;
+    for (auto& group : doorGroups(doors))
+      if (isHome(scene, group)) homes.push_back(std::move(group));
+    if (homes.size() >= 2) return homes;
     std::vector<int> all(n);
     for (std::size_t r = 0; r < n; ++r) all[r] = int(r);
     return {all};
   }
-  const auto doors = roomDoors(scene);
   // Multi-source breadth-first search from the kitchens: each room's nearest kitchen(s).
   std::vector<int> dist(n, -1), owner(n, -1);
   std::queue<int> q;

@@ -106,6 +106,7 @@ struct CollisionMesh::Impl {
   std::vector<bool> stairs;     // per triangle: part of an object of category "stairs"
   std::vector<bool> not_floor;  // per triangle: part of a piece of furniture (not a rug) or a roof
   bool any_stairs = false;
+  float schematic_rise = 0.0f;  // the drawn riser of named stairs drawn with too few steps (0: none)
   std::unique_ptr<btTriangleIndexVertexArray> array;
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
@@ -131,6 +132,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
   for (std::size_t i = 0; i < scene.triangles.size() && stairs > 0 && !named_stairs; ++i)
     named_stairs = !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs;
   const std::vector<bool> found_stairs = named_stairs ? std::vector<bool>() : detectStairTreads(scene);
+  if (named_stairs) impl_->schematic_rise = schematicStairRise(scene);
   for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
     const auto& t = scene.triangles[i];
     if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
@@ -279,9 +281,18 @@ bool PhysicsWorld::fitsOnStair(const Vec3& p) const {
 
 std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) const {
   if (body_.stair_lift <= 0 || !mesh_->impl().any_stairs) return std::nullopt;
+  if (auto f = stairStep(from, x, y, body_.max_step)) return f;
+  // A stair drawn with fewer, higher steps than were built (stair_rules.h) is climbed at its
+  // drawn riser, only where the body's own step finds none (other stairs are not changed).
+  const float drawn = mesh_->impl().schematic_rise;
+  if (drawn > body_.max_step) return stairStep(from, x, y, drawn + 0.01f);
+  return std::nullopt;
+}
+
+std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y, float max_step) const {
   // The foot's supports: under the centre and at foot_reach around it, each within max_step
   // of the previous foot height.
-  const float probe = body_.max_step + 0.01f;
+  const float probe = max_step + 0.01f;
   const Vec3 c(x, y, from.z());
   std::vector<float> heights;
   auto support = [&](float dx, float dy) {

@@ -162,6 +162,7 @@ class PhysicsWorld {
   bool upperBodyFits(const Vec3& foot_at_centre) const;
   bool onStair(const Vec3& floor_point) const;
   std::optional<Vec3> stairStep(const Vec3& from, float x, float y) const;
+  std::optional<Vec3> stairStep(const Vec3& from, float x, float y, float max_step) const;
   struct Impl;
   CollisionMeshPtr mesh_;
   AgentBody body_;

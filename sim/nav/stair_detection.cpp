@@ -173,4 +173,35 @@ std::vector<bool> detectStairTreads(const assets::Scene& scene) {
   return out;
 }
 
+float schematicStairRise(const assets::Scene& scene) {
+  const int stairs = scene.categoryId("stairs");
+  if (stairs <= 0 || scene.triangle_object.empty()) return 0.0f;
+  // Per stairs object: its level faces by height (1 cm bins), area and area-weighted height.
+  std::map<int, std::map<int, std::pair<float, float>>> faces;
+  for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
+    if (scene.categoryOfTriangle(t) != stairs || scene.faceNormal(t).z() <= 0.97f) continue;
+    const auto& tri = scene.triangles[t];
+    const Vec3 &a = scene.positions[std::size_t(tri[0])], &b = scene.positions[std::size_t(tri[1])],
+               &c = scene.positions[std::size_t(tri[2])];
+    const float z = (a.z() + b.z() + c.z()) / 3, area = 0.5f * (b - a).cross(c - a).norm();
+    auto& [sum_area, sum_z] = faces[scene.triangle_object[t]][int(std::lround(z * 100))];
+    sum_area += area, sum_z += area * z;
+  }
+  float rise = 0.0f;
+  for (const auto& [object, by_height] : faces) {
+    std::vector<float> treads;
+    for (const auto& [bin, sums] : by_height)
+      if (sums.first >= 0.05f) treads.push_back(sums.second / sums.first);
+    std::map<int, int> seen;  // rise (cm) -> how often
+    for (std::size_t k = 1; k < treads.size(); ++k) ++seen[int(std::lround((treads[k] - treads[k - 1]) * 100))];
+    int best = 0, count = 0;
+    for (const auto& [r, n] : seen)
+      if (n > count) best = r, count = n;
+    const float drawn = float(best) / 100.0f;
+    if (count >= 3 && drawn > assets::kStairRiseMax + 0.005f && drawn <= assets::kStairDrawnRiseMax)
+      rise = std::max(rise, drawn);
+  }
+  return rise;
+}
+
 }  // namespace emnav::sim

@@ -15,4 +15,10 @@ namespace emnav::sim {
 // Per triangle of the scene: the top of a tread of a stair found by geometry.
 std::vector<bool> detectStairTreads(const assets::Scene& scene);
 
+// The drawn riser of the scene's schematic stairs (assets/stair_rules.h, kStairDrawnRiseMax):
+// per object of category "stairs", its riser is the most common rise (to 1 cm) between the
+// heights of its treads (level faces of 0.05 m2 or more), seen at least 3 times; the largest
+// such riser above kStairRiseMax and at most kStairDrawnRiseMax. 0 when no stair is drawn so.
+float schematicStairRise(const assets::Scene& scene);
+
 }  // namespace emnav::sim
