@@ -1,6 +1,5 @@
-// Floor plans: a rectangular footprint split into rectangular rooms (an optional hallway
-// strip, then a recursive area-weighted split), typed rooms, and door openings between
-// adjacent rooms forming a spanning tree plus a few loops.
+// Floor plans as data: rooms (rectangular cells with a type, a level and their doors), doors
+// and openings between rooms, stairs. The generators that make them: layouts.h.
 //
 // Geometry: a room's `cell` runs to the wall centrelines, so the cells of one level tile the
 // footprint and every floor point belongs to exactly one room (the semantics polygon is
@@ -8,11 +7,9 @@
 // `interior` is the cell shrunk by half a wall on every side. A door is a gap in one wall
 // line, `door_width` wide along it and `door_height` high.
 //
-// Two floors: the levels share the footprint and a hallway strip along x; the strip holds a
-// walled stairwell cell on both levels (a "stairs" room of level 0 whose region spans both
-// storeys), with the foot door on level 0 at one end and the top door on level 1 at the
-// other. The upper floor slab has no floor over the stairs cell: that is the stairwell
-// opening. The strip's two other parts are hallways on each level.
+// Storeys: a stairs room of the storey a flight rises from spans up to the storey it arrives
+// at (no floor of that storey over it: the stairwell opening), with a door or opening at its
+// foot and one where it arrives (classic_layout.h, home_layout.h say where).
 #pragma once
 
 #include "scenes/rng.h"
@@ -38,13 +35,17 @@ enum class RoomType {
   kLaundryRoom,
   kCloset,
   kEntryway,
-  kStairs
+  kStairs,
+  kTerrace,  // outdoor (the homes generator's): walkable, no ceiling, a railing round it
+  kBalcony
 };
-constexpr int kRoomTypeCount = 12;
+constexpr int kRoomTypeCount = 14;
 // R2R / Matterport-style region label: "living room", "kitchen", ...
 const char* roomLabel(RoomType t);
 // Rooms reached through one door only (a bathroom is not a corridor).
 bool isLeafRoom(RoomType t);
+// Terraces and balconies: no ceiling, a railing instead of walls.
+bool isOutdoorRoom(RoomType t);
 
 struct Rect {
   float x0 = 0, y0 = 0, x1 = 0, y1 = 0;
@@ -68,6 +69,9 @@ struct Door {
   float line = 0;
   float lo = 0, hi = 0;
   float height = 2.05f;
+  // An opening with no leaf, frame or lintel, wall to wall and floor to ceiling: the rooms of
+  // an open plan (each its own region, as Matterport's regions split one).
+  bool open = false;
   Vec2 center() const { return vertical ? Vec2(line, 0.5f * (lo + hi)) : Vec2(0.5f * (lo + hi), line); }
   // The opening through the wall band (thickness t), as a rectangle in plan.
   Rect opening(float t) const;
@@ -86,12 +90,23 @@ struct Room {
   Rect interior;  // walkable, inside the wall faces
   float floor_z = 0.0f;
   std::vector<int> doors;  // indices into FloorPlan::doors
+  // Floor to ceiling when set (the homes generator's stairwells: to the floor above when a flight
+  // rises from the storey above too, which then has no ceiling between); 0: by type
+  // (FloorPlan::roomHeight).
+  float height = 0.0f;
+  bool floor = true, ceiling = true;  // false: open to the stair's flights below or above
 };
 
 struct FloorPlanParams {
+  // "classic": a rectangle cut by a straight hallway, one door per room (the generator of the
+  // first experiments, kept so that they reproduce); "homes": laid out like real homes
+  // (home_layout.h).
+  std::string generator = "classic";
   int min_rooms = 5;
   int max_rooms = 12;
-  int floors = 1;  // 1 or 2; with 2, min/max rooms count per floor (at least 5)
+  // classic: 1 or 2 (with 2, min/max rooms count per floor, at least 5); homes: 1 to 3, or 0
+  // for a number drawn per house (home_layout.h).
+  int floors = 1;
 };
 
 // A straight stair climbing along x inside the stairs room's interior: a bottom landing
@@ -111,6 +126,16 @@ struct Stair {
   // Top of the walking surface at x: z0 before the first riser, z1 beyond the last.
   float heightAt(float x) const;
   Rect run() const;  // plan rectangle of the treads
+  // The homes generator's stairs (home_layout.h): "straight" or "U", each tread's plan
+  // rectangle and top (a landing is a tread), built as a sloped slab under the treads; empty
+  // for the classic straight stair above.
+  std::string shape = "straight";
+  struct Tread {
+    Rect r;
+    float top;
+  };
+  std::vector<Tread> treads;
+  Rect arrival;  // the floor at z1 inside the stairwell where the flight arrives (area 0: none)
 };
 
 struct FloorPlan {
@@ -124,16 +149,15 @@ struct FloorPlan {
   float storeyHeight() const { return wall_height + slab_thickness; }
   // Floor to ceiling of a room: the stairs room spans both storeys.
   float roomHeight(const Room& r) const {
+    if (r.height > 0) return r.height;
     return r.type == RoomType::kStairs ? storeyHeight() + wall_height : wall_height;
   }
   std::vector<Room> rooms;
   std::vector<Door> doors;
   std::vector<Stair> stairs;  // one per storey above the ground
-  int attempts = 0;           // layouts tried before one met every rule (for the record)
+  std::string generator = "classic";
+  std::string shape = "rectangle";  // the footprint: rectangle, L, T or U (homes)
+  int attempts = 0;                 // layouts tried before one met every rule (for the record)
 };
-
-// Throws emnav::Error when the parameters are out of range (rooms outside 1..12, min >
-// max, floors outside 1..2). Always returns a valid plan for valid parameters.
-FloorPlan generateFloorPlan(const FloorPlanParams& params, Rng& rng);
 
 }  // namespace emnav::scenes

@@ -488,6 +488,8 @@ void furnishOffice(Ctx& c) {
 void furnishHallway(Ctx& c) {
   auto maybe = [&](double p) { return c.rng.chance(p); };
   placeHanging(c, "painting", c.rng.uniformInt(1, 3));
+  // The homes generator's corridors (1.2-1.45 m) are kept clear: pictures on the walls only.
+  if (c.plan.generator == "homes" && std::min(c.in.width(), c.in.height()) < 1.5f) return;
   if (maybe(0.5)) {
     Item p = make(c, "plant");
     p.w = p.d = 0.35f;
@@ -537,6 +539,14 @@ void furnishEntryway(Ctx& c) {
   if (maybe(0.3)) placeHanging(c, "painting", 1);
 }
 
+void furnishOutdoors(Ctx& c) {
+  auto maybe = [&](double p) { return c.rng.chance(p); };
+  const int plants = c.rng.uniformInt(1, 3);
+  for (int i = 0; i < plants; ++i) placeWall(c, make(c, "plant"));
+  if (maybe(0.6)) placeWall(c, make(c, "bench"));
+  if (maybe(0.4)) placeWall(c, make(c, "chair"));
+}
+
 void furnish(Ctx& c) {
   switch (c.room.type) {
     case RoomType::kLivingRoom: furnishLivingRoom(c); break;
@@ -550,6 +560,8 @@ void furnish(Ctx& c) {
     case RoomType::kLaundryRoom: furnishLaundryRoom(c); break;
     case RoomType::kCloset: furnishCloset(c); break;
     case RoomType::kEntryway: furnishEntryway(c); break;
+    case RoomType::kTerrace:
+    case RoomType::kBalcony: furnishOutdoors(c); break;
     case RoomType::kStairs: break;
   }
 }

@@ -6,11 +6,15 @@
 #include "assets/semantics.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
+#include "scenes/layouts.h"
 #include "scenes/plan_image.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
+#include <utility>
+#include <vector>
 
 namespace emnav::scenes {
 
@@ -52,9 +56,19 @@ struct SideDoor {
   float lo, hi, z0, z1;  // span along the wall, bottom and top of the gap
 };
 
+// Do two of the (sorted) gaps share a stretch of wall?
+bool overlapping(const std::vector<SideDoor>& gaps) {
+  for (std::size_t k = 1; k < gaps.size(); ++k)
+    if (gaps[k].lo < gaps[k - 1].hi - 1e-5f) return true;
+  return false;
+}
+
 // The four wall faces of a room with their door gaps (wall below and above each gap: a
 // stairwell's walls run through both storeys and have a gap on each).
-void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj) {
+// `spans`, when given, keeps per side (0 south, 1 east, 2 north, 3 west) only the wall within
+// its intervals (an outdoor room's walls are the house's, where it touches a room).
+void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj,
+               const std::array<std::vector<std::pair<float, float>>, 4>* spans = nullptr) {
   const Rect& I = room.interior;
   const float z = room.floor_z, top = z + plan.roomHeight(room);
   for (int side = 0; side < 4; ++side) {
@@ -73,15 +87,91 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
     const float fixed = side == 0 ? I.y0 : side == 1 ? I.x1 : side == 2 ? I.y1 : I.x0;
     const Vec2 n = side == 0 ? Vec2(0, 1) : side == 1 ? Vec2(-1, 0) : side == 2 ? Vec2(0, -1) : Vec2(1, 0);
     auto pt = [&](float s) { return along_x ? Vec2(s, fixed) : Vec2(fixed, s); };
+    auto wall = [&](float s0, float s1, float z0, float z1) {
+      if (!spans) return wallQuad(b, pt(s0), pt(s1), z0, z1, n, m, obj);
+      for (const auto& [lo, hi] : (*spans)[std::size_t(side)])
+        if (std::min(s1, hi) > std::max(s0, lo))
+          wallQuad(b, pt(std::max(s0, lo)), pt(std::min(s1, hi)), z0, z1, n, m, obj);
+    };
     float a = along_x ? I.x0 : I.y0;
     const float end = along_x ? I.x1 : I.y1;
-    for (const auto& g : gaps) {
-      wallQuad(b, pt(a), pt(g.lo), z, top, n, m, obj);
-      wallQuad(b, pt(g.lo), pt(g.hi), z, g.z0, n, m, obj);
-      wallQuad(b, pt(g.lo), pt(g.hi), g.z1, top, n, m, obj);
-      a = g.hi;
+    if (!overlapping(gaps)) {
+      for (const auto& g : gaps) {
+        wall(a, g.lo, z, top);
+        wall(g.lo, g.hi, z, g.z0);
+        wall(g.lo, g.hi, g.z1, top);
+        a = g.hi;
+      }
+      wall(a, end, z, top);
+      continue;
     }
-    wallQuad(b, pt(a), pt(end), z, top, n, m, obj);
+    // Gaps over one another (a stairwell's openings at its foot and where it arrives): the wall
+    // between breakpoints, minus every gap over that stretch.
+    std::vector<float> at = {a, end};
+    for (const auto& g : gaps) at.insert(at.end(), {g.lo, g.hi});
+    std::sort(at.begin(), at.end());
+    for (std::size_t k = 0; k + 1 < at.size(); ++k) {
+      const float s0 = std::max(a, at[k]), s1 = std::min(end, at[k + 1]);
+      if (s1 - s0 < 1e-5f) continue;
+      std::vector<std::pair<float, float>> holes;
+      for (const auto& g : gaps)
+        if (g.lo <= s0 + 1e-5f && g.hi >= s1 - 1e-5f) holes.push_back({g.z0, g.z1});
+      std::sort(holes.begin(), holes.end());
+      float zb = z;
+      for (const auto& [h0, h1] : holes) {
+        if (h0 > zb) wall(s0, s1, zb, std::min(h0, top));
+        zb = std::max(zb, h1);
+      }
+      if (zb < top) wall(s0, s1, zb, top);
+    }
+  }
+}
+
+// Per side of room r (0 south, 1 east, 2 north, 3 west): the intervals along it that other
+// rooms of its level touch.
+std::array<std::vector<std::pair<float, float>>, 4> touchedSides(const FloorPlan& plan, const Room& r) {
+  std::array<std::vector<std::pair<float, float>>, 4> out;
+  const Rect& c = r.cell;
+  for (const Room& o : plan.rooms) {
+    if (o.index == r.index || o.level != r.level) continue;
+    const Rect& q = o.cell;
+    for (int side = 0; side < 4; ++side) {
+      const bool vertical = side == 1 || side == 3;
+      const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
+      const float other = side == 0 ? q.y1 : side == 1 ? q.x0 : side == 2 ? q.y0 : q.x1;
+      const float lo = vertical ? std::max(c.y0, q.y0) : std::max(c.x0, q.x0);
+      const float hi = vertical ? std::min(c.y1, q.y1) : std::min(c.x1, q.x1);
+      if (std::abs(other - line) < 1e-3f && hi > lo) out[std::size_t(side)].push_back({lo, hi});
+    }
+  }
+  return out;
+}
+
+// A terrace's or balcony's edges: the house's wall faces where it touches rooms (their doors
+// through them), a railing 1 m high elsewhere, inside its edge.
+void outdoorEdges(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int wall_m, int wall_obj,
+                  int rail_m, int rail_obj) {
+  const auto touched = touchedSides(plan, room);
+  roomWalls(b, plan, room, wall_m, wall_obj, &touched);
+  const Rect& c = room.cell;
+  const float z = room.floor_z, th = 0.05f;
+  for (int side = 0; side < 4; ++side) {
+    const bool vertical = side == 1 || side == 3;
+    auto free = touched[std::size_t(side)];
+    std::sort(free.begin(), free.end());
+    float at = vertical ? c.y0 : c.x0;
+    const float end = vertical ? c.y1 : c.x1;
+    free.push_back({end, end});
+    for (const auto& [lo, hi] : free) {
+      if (lo > at + 1e-3f) {
+        const float a0 = at, a1 = lo;
+        if (side == 0) b.box(Vec3(a0, c.y0, z), Vec3(a1, c.y0 + th, z + 1.0f), rail_m, rail_obj);
+        if (side == 2) b.box(Vec3(a0, c.y1 - th, z), Vec3(a1, c.y1, z + 1.0f), rail_m, rail_obj);
+        if (side == 1) b.box(Vec3(c.x1 - th, a0, z), Vec3(c.x1, a1, z + 1.0f), rail_m, rail_obj);
+        if (side == 3) b.box(Vec3(c.x0, a0, z), Vec3(c.x0 + th, a1, z + 1.0f), rail_m, rail_obj);
+      }
+      at = std::max(at, hi);
+    }
   }
 }
 
@@ -113,6 +203,42 @@ void stairGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& 
   face({x1, yi, zb}, {x1, yo, zb}, {x1, yo, zb + h}, {x1, yi, zb + h}, {float(st.dir), 0, 0});
 }
 
+// The homes generator's flights. On a stairwell's floor, solid from the floor up (no space
+// under the flight, where none could stand); over the flight below (a stacked stairwell), each
+// tread (a landing too) a slab sloping with the flight, its underside a riser and 12 cm below
+// its top, leaving a storey's headroom. The floor where the flight arrives, likewise.
+void flightGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& st, int m, int obj) {
+  const Room& well = plan.rooms[std::size_t(st.room)];
+  const bool solid = well.floor;
+  // A solid block as boxes at most 0.25 m wide: a closed box the body fits in would be free
+  // space to the graph builder (its underside a floor, its top a ceiling).
+  auto block = [&](const Rect& r, float z0, float z1) {
+    const bool along_x = r.width() >= r.height();
+    const float len = along_x ? r.width() : r.height();
+    const int n = std::max(1, int(std::ceil(len / 0.25f - 1e-4f)));
+    for (int k = 0; k < n; ++k) {
+      const float a = float(k) / float(n), c = float(k + 1) / float(n);
+      const Rect q = along_x ? Rect{r.x0 + a * r.width(), r.y0, r.x0 + c * r.width(), r.y1}
+                             : Rect{r.x0, r.y0 + a * r.height(), r.x1, r.y0 + c * r.height()};
+      b.box(Vec3(q.x0, q.y0, z0), Vec3(q.x1, q.y1, z1), m, obj);
+    }
+  };
+  for (const auto& t : st.treads) {
+    if (solid)
+      block(t.r, st.z0, t.top);
+    else
+      b.box(Vec3(t.r.x0, t.r.y0, std::max(st.z0, t.top - st.riser - 0.12f)), Vec3(t.r.x1, t.r.y1, t.top), m, obj);
+  }
+  if (st.arrival.area() <= 0) return;
+  // Under the arrival: solid where the well is a flight wide (a pocket no one reaches), else
+  // the well's floor goes on under it.
+  const float beside = well.interior.height() - st.width;
+  if (solid && beside < 0.6f && st.arrival.height() > 0.3f)
+    block(st.arrival, st.z0, st.z1);
+  else
+    flatQuad(b, st.arrival, st.z1, true, m, obj, 1.0f);
+}
+
 // Jambs and lintel underside through the wall band, and a trim around the opening on both faces.
 void doorGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Door& d, float floor_z, int wall_m, int trim_m,
                   int wall_obj, int door_obj) {
@@ -125,6 +251,7 @@ void doorGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Door& d,
     wallQuad(b, {d.lo, o.y0}, {d.lo, o.y1}, z, z + h, {1, 0}, wall_m, wall_obj);
     wallQuad(b, {d.hi, o.y0}, {d.hi, o.y1}, z, z + h, {-1, 0}, wall_m, wall_obj);
   }
+  if (d.open) return;  // wall to wall and floor to ceiling: no lintel, no frame
   flatQuad(b, o, z + h, false, wall_m, wall_obj, 1.0f);
   const float tw = 0.07f, tp = 0.015f;
   for (int s : {-1, 1}) {
@@ -292,25 +419,35 @@ House generateHouse(const HouseParams& params) {
     const std::size_t r = std::size_t(room.index);
     const Paint& fp = h.style.floorPaint(h.style.room_floors[r]);
     const int fo = addObject("floor_" + room.name, "floor", room.index, fp.name);
-    flatQuad(b, room.cell, room.floor_z, true, mats.get(fp), fo, fp.uv_metres);
-    const int co = addObject("ceiling_" + room.name, "ceiling", room.index, h.style.ceiling.name);
-    flatQuad(b, room.cell, room.floor_z + plan.roomHeight(room), false, mats.get(h.style.ceiling), co, 1.0f);
+    if (room.floor) flatQuad(b, room.cell, room.floor_z, true, mats.get(fp), fo, fp.uv_metres);
+    const bool outdoor = isOutdoorRoom(room.type);
+    if (!outdoor && room.ceiling) {
+      const int co = addObject("ceiling_" + room.name, "ceiling", room.index, h.style.ceiling.name);
+      flatQuad(b, room.cell, room.floor_z + plan.roomHeight(room), false, mats.get(h.style.ceiling), co, 1.0f);
+    }
     const Paint& wp = h.style.room_walls[r];
     wall_mat[r] = mats.get(wp);
     wall_obj[r] = addObject("wall_" + room.name, "wall", room.index, wp.name);
-    roomWalls(b, plan, room, wall_mat[r], wall_obj[r]);
+    if (outdoor)
+      outdoorEdges(b, plan, room, wall_mat[r], wall_obj[r], trim_m,
+                   addObject("railing_" + room.name, "railing", room.index, "white"));
+    else
+      roomWalls(b, plan, room, wall_mat[r], wall_obj[r]);
   }
   for (std::size_t i = 0; i < plan.doors.size(); ++i) {
     const Door& d = plan.doors[i];
     const int a = d.room_a;
-    const int door_obj = addObject("door_" + std::to_string(i), "door", a, "white");
+    const int door_obj = d.open ? -1 : addObject("door_" + std::to_string(i), "door", a, "white");
     doorGeometry(b, plan, d, float(d.level) * plan.storeyHeight(), wall_mat[std::size_t(a)], trim_m,
                  wall_obj[std::size_t(a)], door_obj);
   }
   for (const Stair& st : plan.stairs) {
     const int so =
         addObject("stairs_" + std::to_string(&st - plan.stairs.data()), "stairs", st.room, h.style.wood.name);
-    stairGeometry(b, plan, st, mats.get(h.style.wood), trim_m, so);
+    if (st.treads.empty())
+      stairGeometry(b, plan, st, mats.get(h.style.wood), trim_m, so);
+    else
+      flightGeometry(b, plan, st, mats.get(h.style.wood), so);
   }
   std::map<std::string, int> counts;
   for (const Room& room : plan.rooms) {
@@ -334,6 +471,11 @@ House generateHouse(const HouseParams& params) {
   // On the stairs: the middle of the foot landing, looking up the flight.
   for (const Stair& st : plan.stairs) {
     const Rect& in = plan.rooms[std::size_t(st.room)].interior;
+    if (!st.treads.empty()) {  // from the corridor at the well's opening, looking in
+      const float x = st.shape == "U" ? 0.5f * (in.x0 + in.x1) : st.dir > 0 ? in.x0 + 0.45f : in.x1 - 0.45f;
+      h.views[std::size_t(st.room)] = RoomView{Vec3(x, st.opening.y1 + 0.4f, st.z0 + kCameraHeight), float(M_PI)};
+      continue;
+    }
     const float x = st.dir > 0 ? 0.5f * (in.x0 + st.first_riser) : 0.5f * (in.x1 + st.first_riser);
     h.views[std::size_t(st.room)] = RoomView{Vec3(x, 0.5f * (in.y0 + in.y1), st.z0 + kCameraHeight),
                                              st.dir > 0 ? 0.5f * float(M_PI) : 1.5f * float(M_PI)};
@@ -360,6 +502,16 @@ nlohmann::json houseInfo(const House& h) {
   j["seed"] = h.params.seed;
   j["params"] = {
       {"floors", h.params.plan.floors}, {"min_rooms", h.params.plan.min_rooms}, {"max_rooms", h.params.plan.max_rooms}};
+  // The generator (floor_plan.h); houses without the key are the classic generator's (its
+  // house.json is as it was before there were two).
+  if (p.generator != "classic") {
+    j["params"]["generator"] = p.generator;
+    j["shape"] = p.shape;
+    // Terraces and balconies have no ceiling: the graph covers the house's rooms, outdoor ones
+    // too. Corridors of 1.2 m and stairwells a flight wide: spots onto narrow passages'
+    // centre lines, as for imported homes (graph_stages.h).
+    j["graph_settings"] = {{"indoor", "rooms"}, {"passage_spots", true}};
+  }
   j["rng"] = "mt19937_64 with emnav's own distributions (scenes/rng.h)";
   j["footprint"] = {p.footprint.x0, p.footprint.y0, p.footprint.x1, p.footprint.y1};
   j["area"] = p.footprint.area();
@@ -395,6 +547,8 @@ nlohmann::json houseInfo(const House& h) {
                      {"axis", d.vertical ? "x" : "y"},
                      {"span", {d.lo, d.hi}},
                      {"height", d.height}});
+  for (std::size_t i = 0; i < p.doors.size(); ++i)
+    if (p.doors[i].open) doors[i]["open"] = true;
   j["doors"] = doors;
   json furn = json::array();
   for (std::size_t i = 0; i < h.furniture.size(); ++i) {
@@ -419,6 +573,22 @@ nlohmann::json houseInfo(const House& h) {
     j["slab_thickness"] = p.slab_thickness;
     json stairs = json::array();
     for (const Stair& st : p.stairs) {
+      if (!st.treads.empty()) {  // the homes generator's: its shape and treads
+        json treads = json::array();
+        for (const auto& t : st.treads) treads.push_back({t.r.x0, t.r.y0, t.r.x1, t.r.y1, t.top});
+        stairs.push_back({{"shape", st.shape},
+                          {"room", st.room},
+                          {"foot_room", st.foot_room},
+                          {"top_room", st.top_room},
+                          {"doors", {st.foot_door, st.top_door}},
+                          {"risers", st.risers},
+                          {"riser", st.riser},
+                          {"tread", st.tread},
+                          {"width", st.width},
+                          {"z", {st.z0, st.z1}},
+                          {"treads", treads}});
+        continue;
+      }
       const Rect run = st.run();
       stairs.push_back({{"room", st.room},
                         {"foot_room", st.foot_room},

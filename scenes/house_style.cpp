@@ -213,7 +213,9 @@ void assignRoomPaints(HouseStyle& s, const FloorPlan& plan, Rng& rng) {
       case RoomType::kKitchen:
       case RoomType::kBathroom:
       case RoomType::kToilet:
-      case RoomType::kLaundryRoom: f = FloorKind::kTile; break;
+      case RoomType::kLaundryRoom:
+      case RoomType::kTerrace:
+      case RoomType::kBalcony: f = FloorKind::kTile; break;
       case RoomType::kEntryway: f = s.tile_living ? FloorKind::kTile : FloorKind::kWood; break;
       case RoomType::kBedroom:
       case RoomType::kOffice:

@@ -24,6 +24,8 @@ render::Rgb roomColor(RoomType t) {
     case RoomType::kCloset: return {235, 215, 200};
     case RoomType::kEntryway: return {240, 235, 190};
     case RoomType::kStairs: return {200, 200, 200};
+    case RoomType::kTerrace:
+    case RoomType::kBalcony: return {205, 225, 190};
   }
   return {230, 230, 230};
 }
@@ -46,7 +48,9 @@ render::ImageRGB drawPlan(const House& h, float ppm) {
     return std::array<float, 4>{a.x(), a.y(), b.x(), b.y()};
   };
   // The stairs room spans both storeys: drawn on every level (on the upper one as the well).
-  auto onLevel = [&](const Room& r) { return r.level == level || (r.type == RoomType::kStairs && level > 0); };
+  auto onLevel = [&](const Room& r) {
+    return r.level == level || (r.type == RoomType::kStairs && level == r.level + 1);
+  };
   for (level = 0; level < p.levels; ++level) {
     for (const Room& r : p.rooms) {
       if (!onLevel(r)) continue;
@@ -55,6 +59,17 @@ render::ImageRGB drawPlan(const House& h, float ppm) {
     }
     // Treads: a line per riser, the climbing direction as an arrow from the foot.
     for (const Stair& st : p.stairs) {
+      if (!st.treads.empty()) {  // the homes generator's: each tread outlined, an arrow up the flight
+        const int from = p.rooms[std::size_t(st.room)].level;
+        if (level != from && level != from + 1) continue;
+        for (const auto& tr : st.treads) {
+          const auto q = rect(tr.r);
+          cv.strokeRect(q[0], q[1], q[2], q[3], {90, 90, 90}, 1.0f);
+        }
+        const Vec2 a = st.treads.front().r.center(), b = st.treads.back().r.center();
+        cv.arrow(px(a.x(), a.y()), px(b.x(), b.y()), {60, 60, 60}, 1.5f, 8.0f);
+        continue;
+      }
       for (int k = 1; k <= st.risers; ++k) {
         const float x = st.first_riser + float(st.dir) * float(k - 1) * st.tread;
         cv.line(px(x, st.y0), px(x, st.y1), {90, 90, 90}, 1.0f);

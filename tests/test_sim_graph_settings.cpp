@@ -49,7 +49,7 @@ TEST(GraphSettings, TheReaderAndTheBuilderEnforceEachRange) {
   EXPECT_EQ(errorOf(read({{"spacing", 0.2}})), "settings.json: 'spacing' must be in [0.5, 10], got 0.2");
   EXPECT_EQ(errorOf(read({{"cover_ratio", 5}})), "settings.json: 'cover_ratio' must be in [0.2, 2], got 5");
   EXPECT_EQ(errorOf(read({{"indoor", "roof"}})),
-            "settings.json: 'indoor' must be one of auto, ceiling, building, any, got 'roof'");
+            "settings.json: 'indoor' must be one of auto, ceiling, building, rooms, any, got 'roof'");
   EXPECT_EQ(errorOf(read({{"agent", {{"radius", 2.0}}}})),
             "settings.json: agent: 'radius' must be in [0.05, 1], got 2");
   EXPECT_EQ(errorOf(read({{"agent", {{"radios", 0.2}}}})), "settings.json: agent: unknown entry 'radios'");

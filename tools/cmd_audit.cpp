@@ -10,6 +10,7 @@
 #include "sim/nav/connectivity.h"
 #include "sim/nav/graph_audit.h"
 #include "sim/nav/graph_image.h"
+#include "sim/nav/layout_stats.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -112,7 +113,8 @@ void runAudit(const AuditOptions& o) {
                    {"free_coverage", a.freeCoverage()},
                    {"wall_triangles", a.wall_triangles},
                    {"edges_through_walls", crossings},
-                   {"components", comps}});
+                   {"components", comps},
+                   {"layout", sim::toJson(sim::layoutStats(scene, graph))}});
   }
   for (const auto& n : notes) std::printf("- %s\n", n.c_str());
   if (!o.json.empty()) writeJsonAtomic(o.json, all);

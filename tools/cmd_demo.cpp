@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/layouts.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
@@ -72,6 +73,11 @@ void visitFields(V& v, DemoOptions& o) {
   v("val_houses", o.houses.val_unseen,
     Flag("--val-houses", "generated val_unseen houses (checkpoint selection)").range(1, 10000));
   v("test_houses", o.houses.test, Flag("--test-houses", "generated test houses (the targets)").range(1, 10000));
+  v("generator", o.houses.generator,
+    Flag("--generator",
+         "floor plans: classic (a rectangle cut by a straight hallway) or homes (L/T/U footprints, open plans, "
+         "turning corridors, 1-3 storeys with stairs; `emnav gen-houses --generator`)")
+        .choices(scenes::floorPlanGenerators()));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
   v("eval_every", run.eval_every,

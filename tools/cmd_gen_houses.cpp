@@ -9,6 +9,7 @@
 #include "assets/core/progress.h"
 #include "render/parallel.h"
 #include "scenes/house_generator.h"
+#include "scenes/layouts.h"
 #include "sim/episodes/task_house_io.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -32,6 +33,7 @@ struct GenHousesOptions {
   int train = -1, val_unseen = -1, test = -1;  // per split; -1: from --count and the fractions
   std::uint64_t seed = 1;
   std::string out;
+  std::string generator = "classic";
   int floors = 1;
   int min_rooms = 5;
   int max_rooms = 12;
@@ -73,12 +75,16 @@ void run(const GenHousesOptions& o) {
   const bool per_split = o.train >= 0 || o.val_unseen >= 0 || o.test >= 0;
   if (!per_split && o.val_fraction + o.test_fraction >= 1.0)
     throw Error("--val-fraction/--test-fraction", "must sum to less than 1");
+  if (o.generator == "classic" && (o.floors < 1 || o.floors > 2))
+    throw CLI::ValidationError("--floors",
+                               "the classic generator makes 1 or 2 floors, got " + std::to_string(o.floors));
   const fs::path out(o.out);
   fs::create_directories(out);
   scenes::HouseParams base;
   base.plan.min_rooms = o.min_rooms;
   base.plan.max_rooms = o.max_rooms;
   base.plan.floors = o.floors;
+  base.plan.generator = o.generator;
   {  // Fail on bad parameters before any work starts.
     scenes::Rng probe(1);
     scenes::generateFloorPlan(base.plan, probe);
@@ -89,13 +95,12 @@ void run(const GenHousesOptions& o) {
     for (int i = 0; i < counts[std::size_t(s)]; ++i)
       jobs.push_back({kSplits[s], houseName(kSplits[s], i, counts[s]), i});
   if (jobs.empty()) throw Error("--train/--val-unseen/--test", "no houses asked for");
-  writeConfig(out, "gen-houses",
-              {{"count", jobs.size()},
-               {"splits", {{"train", counts[0]}, {"val_unseen", counts[1]}, {"test", counts[2]}}},
-               {"seed", o.seed},
-               {"floors", o.floors},
-               {"min_rooms", o.min_rooms},
-               {"max_rooms", o.max_rooms}});
+  nlohmann::json config = {
+      {"count", jobs.size()},     {"splits", {{"train", counts[0]}, {"val_unseen", counts[1]}, {"test", counts[2]}}},
+      {"seed", o.seed},           {"floors", o.floors},
+      {"min_rooms", o.min_rooms}, {"max_rooms", o.max_rooms}};
+  if (o.generator != "classic") config["generator"] = o.generator;  // absent: classic, as before there were two
+  writeConfig(out, "gen-houses", config);
   std::vector<nlohmann::json> entries(jobs.size());
   Progress progress("gen-houses", jobs.size(), isatty(2));
   std::mutex mu;
@@ -160,10 +165,16 @@ void addGenHousesCommand(CLI::App& app) {
   c->add_option("--seed", o->seed, "random seed; house i of split s is seeded from (seed, s, i)")
       ->capture_default_str();
   c->add_option("--out", o->out, "output folder")->required();
+  c->add_option("--generator", o->generator,
+                "classic: a rectangle cut by a straight hallway (the first experiments'); homes: L, T and U "
+                "footprints, open plans, corridors that turn, en-suites, terraces (scenes/home_layout.h)")
+      ->check(CLI::IsMember(scenes::floorPlanGenerators()))
+      ->capture_default_str();
   c->add_option("--floors", o->floors,
-                "floors per house (2: a walled stair in the hallway strip; each floor has 4..7 rooms within "
-                "--min/--max-rooms besides its hallways and the stairs)")
-      ->check(CLI::Range(1, 2))
+                "floors per house (classic 1 or 2: a walled stair in the hallway strip; each floor has 4..7 rooms "
+                "within --min/--max-rooms besides its hallways and the stairs; homes: 1 to 3, 0 drawn per house: one "
+                "in 55 %, two in 33 %, three in 12 %)")
+      ->check(CLI::Range(0, 3))
       ->capture_default_str();
   c->add_option("--min-rooms", o->min_rooms, "fewest rooms per house")->check(CLI::Range(1, 12))->capture_default_str();
   c->add_option("--max-rooms", o->max_rooms, "most rooms per house")->check(CLI::Range(1, 12))->capture_default_str();

@@ -7,14 +7,18 @@ namespace emnav::tools {
 nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std::filesystem::path& out, int threads) {
   // Flag and value pairs, one pair a line.
   // clang-format off
-  return {"gen-houses",
-          "--train", std::to_string(n.train),
-          "--val-unseen", std::to_string(n.val_unseen),
-          "--test", std::to_string(n.test),
-          "--seed", std::to_string(seed),
-          "--out", out.string(),
-          "--threads", std::to_string(threads)};
+  nlohmann::json args = {"gen-houses",
+                         "--train", std::to_string(n.train),
+                         "--val-unseen", std::to_string(n.val_unseen),
+                         "--test", std::to_string(n.test),
+                         "--seed", std::to_string(seed),
+                         "--out", out.string(),
+                         "--threads", std::to_string(threads)};
   // clang-format on
+  // The classic generator's stage is as it was before there were two (its stage log reused).
+  if (n.generator != "classic")
+    for (const char* a : {"--generator", n.generator.c_str(), "--floors", "0"}) args.push_back(a);
+  return args;
 }
 
 nlohmann::json genTasksArgs(const std::filesystem::path& houses, const std::filesystem::path& out, std::uint64_t seed,

@@ -7,11 +7,14 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 
 namespace emnav::tools {
 
 struct HouseCounts {
   int train = 60, val_unseen = 20, test = 30;
+  // The floor-plan generator (scenes/layouts.h); "homes" draws the storeys per house.
+  std::string generator = "classic";
   int total() const { return train + val_unseen + test; }
 };
 

@@ -273,9 +273,20 @@ void InstructionGrammar::walk(const std::vector<int>& path, double start_heading
     return room(label, rng);
   };
   bool left_start = false;
-  double straight_run = 0.0;  // metres walked straight since the last clause
+  double straight_run = 0.0;               // metres walked straight since the last clause
+  int said_floor = g.node(path[0]).floor;  // the storey the text has the follower on
   for (std::size_t k = 0; k < n; ++k) {
     const int v = path[k], next = path[k + 1];
+    // A step onto another storey: the stairs, said once per flight.
+    if (const int to = g.node(next).floor; to != g.node(v).floor && to != said_floor) {
+      const bool up = to > said_floor;
+      out.text.push_back(
+          up ? pick(rng, {"go up the stairs", "climb the stairs", "take the stairs up", "walk up the stairs",
+                          "head upstairs"})
+             : pick(rng, {"go down the stairs", "walk down the stairs", "take the stairs down", "head downstairs"}));
+      said_floor = to, straight_run = 0.0;
+      continue;
+    }
     const double facing = k == 0 ? start_heading : head[k - 1];
     const double delta = wrapAngle(float(head[k] - facing));
     Turn t = classifyTurn(delta);

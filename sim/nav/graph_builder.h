@@ -67,6 +67,8 @@ struct GraphBuilderConfig {
   //   "building" a ceiling, or inside a room region that is not outdoor, or enclosed by the
   //              building: 12 of 16 level rays 1 m above the floor hit something within 50 m
   //              (meshes exported without ceilings, e.g. Sweet Home 3D's);
+  //   "rooms"    a ceiling, or inside a room region, outdoor ones too (generated houses'
+  //              terraces and balconies);
   //   "any"      every spot (a courtyard, a mesh that is all outdoors);
   //   "auto"     "ceiling" when at least half of the "building" spots have a ceiling above
   //              them, else "building" (the report says which it chose).
@@ -100,7 +102,8 @@ void visitFields(V& v, GraphBuilderConfig& c) {
   v("indoor", c.indoor,
     Flag("--indoor",
          "which spots are indoors: ceiling (a surface above), building (a ceiling, a room region or enclosed by "
-         "walls: meshes without ceilings), any, or auto (ceiling unless most indoor spots have none)")
+         "walls: meshes without ceilings), rooms (a ceiling or any room region, terraces too), any, or auto (ceiling "
+         "unless most indoor spots have none)")
         .choices(indoorRules()));
   v("passable", c.passable);
   v.object("agent", c.body);

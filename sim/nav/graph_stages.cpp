@@ -148,14 +148,14 @@ class PassageFinder {
 }  // namespace
 
 const std::vector<std::string>& indoorRules() {
-  static const std::vector<std::string> rules = {"auto", "ceiling", "building", "any"};
+  static const std::vector<std::string> rules = {"auto", "ceiling", "building", "rooms", "any"};
   return rules;
 }
 
 StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& world, const assets::Aabb& box,
                                 float sample_spacing, const std::string& indoor, std::mt19937& rng, bool passages) {
   if (std::find(indoorRules().begin(), indoorRules().end(), indoor) == indoorRules().end())
-    throw Error("graph builder: indoor must be auto, ceiling, building or any, got '" + indoor + "'");
+    throw Error("graph builder: indoor must be auto, ceiling, building, rooms or any, got '" + indoor + "'");
   const AgentBody& body = world.body();
   const float cs = sample_spacing;
   const float min_nz = std::cos(body.max_slope_deg * float(M_PI) / 180.0f);
@@ -217,8 +217,14 @@ StandingSpots findStandingSpots(const assets::Scene& scene, const PhysicsWorld& 
     out.warning = "only " + std::to_string(out.with_ceiling) + " of " + std::to_string(out.in_building) +
                   " indoor spots have a ceiling above them (a mesh without ceilings?): indoors is what the building "
                   "encloses";
+  // "rooms": under a ceiling or in a room of the file, outdoor ones too (a generated house's
+  // terrace); not on its roof, which no room reaches up to.
+  auto in_room = [&](const Vec3& p) { return scene.regionAt(p + Vec3(0, 0, 0.5f)) >= 0; };
   for (const auto& c : out.candidates)
-    if (out.indoor == "any" || (out.indoor == "ceiling" ? c.ceiling : c.building)) out.spots.push_back(c.p);
+    if (out.indoor == "any" || (out.indoor == "rooms"     ? c.ceiling || in_room(c.p)
+                                : out.indoor == "ceiling" ? c.ceiling
+                                                          : c.building))
+      out.spots.push_back(c.p);
   if (out.spots.empty()) throw noSpotsError(scene, body, out);
   return out;
 }

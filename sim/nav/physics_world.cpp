@@ -87,13 +87,14 @@ struct TriangleRay : btCollisionWorld::ClosestRayResultCallback {
 };
 
 // Per category of the scene: what people do not stand on, furniture (beds, tables, the
-// importers' generic "furniture"; rugs are floor) and roofs.
+// importers' generic "furniture"; rugs are floor), roofs and railings.
 std::vector<bool> notFloorCategories(const assets::Scene& scene) {
   const auto& names = assets::furnitureCategoryNames();
   std::vector<bool> is(scene.categories.size(), false);
   for (std::size_t c = 0; c < scene.categories.size(); ++c) {
     const std::string& n = scene.categories[c];
-    is[c] = n != "rug" && (n == "furniture" || n == "roof" || std::find(names.begin(), names.end(), n) != names.end());
+    is[c] = n != "rug" && (n == "furniture" || n == "roof" || n == "railing" ||
+                           std::find(names.begin(), names.end(), n) != names.end());
   }
   return is;
 }
@@ -104,7 +105,7 @@ struct CollisionMesh::Impl {
   std::vector<float> vertices;
   std::vector<int> indices;
   std::vector<bool> stairs;     // per triangle: part of an object of category "stairs"
-  std::vector<bool> not_floor;  // per triangle: part of a piece of furniture (not a rug) or a roof
+  std::vector<bool> not_floor;  // per triangle: part of a piece of furniture (not a rug), a roof or a railing
   bool any_stairs = false;
   float schematic_rise = 0.0f;  // the drawn riser of named stairs drawn with too few steps (0: none)
   std::unique_ptr<btTriangleIndexVertexArray> array;

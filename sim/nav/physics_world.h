@@ -108,7 +108,7 @@ struct RayHit {
   Vec3 point;
   Vec3 normal;  // unit, facing the ray's origin
   float fraction = 1.0f;
-  bool not_floor = false;  // the triangle is a piece of furniture's (not a rug's) or a roof's: no floor
+  bool not_floor = false;  // the triangle is a piece of furniture's (not a rug's), a roof's or a railing's: no floor
 };
 
 class PhysicsWorld {

@@ -73,7 +73,7 @@ def test_build_graph_takes_the_field_lists_settings_and_ranges(generated):
         emnav.build_graph(scene, scan, agent={"radius": 2.0})
     with pytest.raises(ValueError, match="unknown entry 'spacin'"):
         emnav.build_graph(scene, scan, spacin=2.0)
-    with pytest.raises(ValueError, match="'indoor' must be one of auto, ceiling, building, any"):
+    with pytest.raises(ValueError, match="'indoor' must be one of auto, ceiling, building, rooms, any"):
         emnav.build_graph(scene, scan, indoor="roof")
 
 
