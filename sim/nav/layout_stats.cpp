@@ -47,6 +47,14 @@ LayoutStats layoutStats(const assets::Scene& scene, const NavGraph& graph) {
   for (const auto& e : graph.edges()) {
     const int a = room_of[std::size_t(e.a)], b = room_of[std::size_t(e.b)];
     if (a < 0 || b < 0 || a == b) continue;
+    // An edge straight through a third room (through two doors in a line) links neither.
+    bool third = false;
+    const Vec3 p = graph.node(e.a).floorPoint(), q = graph.node(e.b).floorPoint();
+    for (int k = 1; k < 8 && !third; ++k) {
+      const int r = scene.regionAt(p + (q - p) * (float(k) / 8.0f) + Vec3(0, 0, 0.5f));
+      third = r >= 0 && r != a && r != b;
+    }
+    if (third) continue;
     const auto& da = doors[std::size_t(a)];
     if (std::find(da.begin(), da.end(), b) != da.end()) continue;
     open[std::size_t(a)].insert(b), open[std::size_t(b)].insert(a);
