@@ -126,16 +126,18 @@ struct Stair {
   // Top of the walking surface at x: z0 before the first riser, z1 beyond the last.
   float heightAt(float x) const;
   Rect run() const;  // plan rectangle of the treads
-  // The homes generator's stairs (home_layout.h): "straight" or "U", each tread's plan
-  // rectangle and top (a landing is a tread), built as a sloped slab under the treads; empty
-  // for the classic straight stair above.
+  // The homes generator's stairs (home_layout.h): "straight", "U" or "spiral", each tread's
+  // plan rectangle (a spiral's wedge: `poly`, convex, counter-clockwise, with `r` its bounds) and
+  // top (a landing is a tread); empty for the classic straight stair above.
   std::string shape = "straight";
   struct Tread {
     Rect r;
     float top;
+    std::vector<Vec2> poly;
   };
   std::vector<Tread> treads;
-  Rect arrival;  // the floor at z1 inside the stairwell where the flight arrives (area 0: none)
+  Rect arrival;                    // the floor at z1 inside the stairwell where the flight arrives (area 0: none)
+  std::vector<Vec2> arrival_poly;  // ... or this convex polygon (a spiral's)
 };
 
 struct FloorPlan {

@@ -53,12 +53,38 @@ StairFit fitStair(const std::string& shape, float storey, float t, Rng& rng) {
   if (shape == "straight") {
     f.sx = snap(2 * 0.9f + float(f.risers - 1) * kTread + t + 0.05f);  // landings at both ends
     f.sy = snap(f.width + t + 0.05f);
+  } else if (shape == "spiral") {  // wedges round a post in a square well, the width its radius
+    f.width = snap(rng.uniform(1.0f, 1.1f));
+    f.sx = f.sy = snap(2 * f.width + t + 0.05f);
   } else {  // U: up and back beside each other, a half landing at the far end
     const int up = (f.risers + 1) / 2;
     f.sx = snap(2 * f.width + 0.1f + t + 0.05f);
     f.sy = snap(float(up - 1) * kTread + f.width + t + 0.05f);
   }
   return f;
+}
+
+// A spiral's wedge from angle a to b (radians clockwise from north) between radii r0 and r1
+// round c, counter-clockwise.
+std::vector<Vec2> wedge(const Vec2& c, float r0, float r1, float a, float b) {
+  auto at = [&](float r, float phi) { return Vec2(c.x() + r * std::sin(phi), c.y() + r * std::cos(phi)); };
+  std::vector<Vec2> out = {at(r0, b), at(r0, a)};
+  const int n = std::max(2, int(std::ceil((b - a) / 0.12f)));
+  for (int k = 0; k <= n; ++k) out.push_back(at(r1, a + (b - a) * float(k) / float(n)));
+  float area2 = 0;
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const Vec2 &p = out[i], &q = out[(i + 1) % out.size()];
+    area2 += p.x() * q.y() - q.x() * p.y();
+  }
+  if (area2 < 0) std::reverse(out.begin(), out.end());
+  return out;
+}
+
+Rect boundsOf(const std::vector<Vec2>& poly) {
+  Rect b{1e30f, 1e30f, -1e30f, -1e30f};
+  for (const Vec2& p : poly)
+    b = Rect{std::min(b.x0, p.x()), std::min(b.y0, p.y()), std::max(b.x1, p.x()), std::max(b.y1, p.y())};
+  return b;
 }
 
 // Carves the stair cell (sx by sy, its north side on the line y = top, from x = x0) out of
@@ -565,6 +591,25 @@ void addFlight(FloorPlan& plan, const Frame& f, const StairFit& fit, int level, 
     st.top_door =
         dir > 0 ? opening(level + 1, last, in.x1, plan.wall_height) : opening(level + 1, in.x0, last, plan.wall_height);
     st.dir = dir, st.first_riser = first;
+  } else if (fit.shape == "spiral") {
+    // Clockwise from north (the corridor's side) round a post, 315 degrees in all: the foot
+    // and the arrival both in the well's north-west, the arrival's triangle over the foot's.
+    const Vec2 c = in.center();
+    const float R = fit.width, post = 0.1f, sweep = 1.75f * float(M_PI), step = sweep / float(fit.risers - 1);
+    const float a0 = 0.0f;
+    for (int k = 1; k < fit.risers; ++k) {
+      Stair::Tread tr;
+      tr.poly = wedge(c, post, R, a0 + float(k - 1) * step, a0 + float(k) * step);
+      tr.r = boundsOf(tr.poly), tr.top = st.z0 + float(k) * r;
+      st.treads.push_back(std::move(tr));
+    }
+    // The arrival: from the last tread's edge (north-west) to north, out to the well's walls,
+    // and on over the north wall's band to the corridor.
+    const float h = 0.5f * in.width();
+    st.arrival_poly = {c, Vec2(c.x(), f.stair.y1), Vec2(c.x() - h, f.stair.y1), Vec2(c.x() - h, c.y() + h)};
+    st.foot_door = opening(level, in.x0, in.x1, storey);
+    st.top_door = opening(level + 1, in.x0, in.x1, plan.wall_height);
+    st.dir = 1;
   } else {
     // U: up (away from the corridor) on one side, a half landing, back on the other side,
     // arriving at the corridor of the storey above.
@@ -605,7 +650,12 @@ bool tryHouse(FloorPlan& plan, const std::string& shape, int floors, int n, Rng&
   std::vector<Program> progs;
   for (int level = 0; level < floors; ++level) progs.push_back(drawProgram(level, floors, n, rng));
   StairFit fit;
-  if (floors > 1) fit = fitStair(floors > 2 || rng.chance(0.5) ? "U" : "straight", plan.storeyHeight(), t, rng);
+  if (floors > 1) {
+    // Stairs that stack (U, spiral) where a house has three storeys.
+    const std::vector<std::string> shapes = {"straight", "U", "spiral"};
+    const int k = rng.weighted(floors > 2 ? std::vector<double>{0, 0.6, 0.4} : std::vector<double>{0.4, 0.4, 0.2});
+    fit = fitStair(shapes[std::size_t(k)], plan.storeyHeight(), t, rng);
+  }
   // The frame is sized for the largest storey's rooms.
   float day = total(progs[0].day), night = total(progs[0].night);
   for (int level = 1; level < floors; ++level) night = std::max(night, total(progs[std::size_t(level)].night) - day);

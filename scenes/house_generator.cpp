@@ -203,6 +203,19 @@ void stairGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& 
   face({x1, yi, zb}, {x1, yo, zb}, {x1, yo, zb + h}, {x1, yi, zb + h}, {float(st.dir), 0, 0});
 }
 
+// A convex polygon (counter-clockwise) as a solid between heights z0 and z1.
+void prism(assets::SceneBuilder& b, const std::vector<Vec2>& poly, float z0, float z1, int m, int obj) {
+  auto at = [&](std::size_t i, float z) { return Vec3(poly[i].x(), poly[i].y(), z); };
+  for (std::size_t i = 1; i + 1 < poly.size(); ++i) {
+    b.triangle(at(0, z1), at(i, z1), at(i + 1, z1), m, obj);
+    b.triangle(at(0, z0), at(i + 1, z0), at(i, z0), m, obj);
+  }
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const std::size_t j = (i + 1) % poly.size();
+    b.quad(at(i, z0), at(j, z0), at(j, z1), at(i, z1), m, obj);
+  }
+}
+
 // The homes generator's flights. On a stairwell's floor, solid from the floor up (no space
 // under the flight, where none could stand); over the flight below (a stacked stairwell), each
 // tread (a landing too) a slab sloping with the flight, its underside a riser and 12 cm below
@@ -224,11 +237,19 @@ void flightGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Stair&
     }
   };
   for (const auto& t : st.treads) {
-    if (solid)
+    const float slab = std::max(st.z0, t.top - st.riser - 0.12f);
+    if (!t.poly.empty())  // a spiral's wedges: open underneath, on a post
+      prism(b, t.poly, slab, t.top, m, obj);
+    else if (solid)
       block(t.r, st.z0, t.top);
     else
-      b.box(Vec3(t.r.x0, t.r.y0, std::max(st.z0, t.top - st.riser - 0.12f)), Vec3(t.r.x1, t.r.y1, t.top), m, obj);
+      b.box(Vec3(t.r.x0, t.r.y0, slab), Vec3(t.r.x1, t.r.y1, t.top), m, obj);
   }
+  if (st.shape == "spiral") {
+    const Vec2 c = plan.rooms[std::size_t(st.room)].interior.center();
+    b.cylinder(Vec3(c.x(), c.y(), st.z0), 0.1f, st.z1 - st.z0, m, obj);
+  }
+  if (!st.arrival_poly.empty()) prism(b, st.arrival_poly, st.z1 - 0.12f, st.z1, m, obj);
   if (st.arrival.area() <= 0) return;
   // Under the arrival: solid where the well is a flight wide (a pocket no one reaches), else
   // the well's floor goes on under it.
@@ -575,7 +596,14 @@ nlohmann::json houseInfo(const House& h) {
     for (const Stair& st : p.stairs) {
       if (!st.treads.empty()) {  // the homes generator's: its shape and treads
         json treads = json::array();
-        for (const auto& t : st.treads) treads.push_back({t.r.x0, t.r.y0, t.r.x1, t.r.y1, t.top});
+        for (const auto& t : st.treads) {
+          treads.push_back({t.r.x0, t.r.y0, t.r.x1, t.r.y1, t.top});
+          if (!t.poly.empty()) {  // a spiral's wedge: its bounds, its top, then its corners
+            json corners = json::array();
+            for (const auto& q : t.poly) corners.push_back({q.x(), q.y()});
+            treads.back().push_back(corners);
+          }
+        }
         stairs.push_back({{"shape", st.shape},
                           {"room", st.room},
                           {"foot_room", st.foot_room},

@@ -63,6 +63,12 @@ render::ImageRGB drawPlan(const House& h, float ppm) {
         const int from = p.rooms[std::size_t(st.room)].level;
         if (level != from && level != from + 1) continue;
         for (const auto& tr : st.treads) {
+          if (!tr.poly.empty()) {
+            std::vector<render::Vec2> pts;
+            for (const auto& q : tr.poly) pts.push_back(px(q.x(), q.y()));
+            cv.polyline(pts, {90, 90, 90}, 1.0f, 1.0f, true, false);
+            continue;
+          }
           const auto q = rect(tr.r);
           cv.strokeRect(q[0], q[1], q[2], q[3], {90, 90, 90}, 1.0f);
         }
