@@ -126,8 +126,8 @@ struct Stair {
   // Top of the walking surface at x: z0 before the first riser, z1 beyond the last.
   float heightAt(float x) const;
   Rect run() const;  // plan rectangle of the treads
-  // The homes generator's stairs (home_layout.h): "straight", "U" or "spiral", each tread's
-  // plan rectangle (a spiral's wedge: `poly`, convex, counter-clockwise, with `r` its bounds) and
+  // The homes generator's stairs (home_layout.h): "straight", "U", "L", "winder" or "spiral",
+  // each tread's plan rectangle (a wedge: `poly`, convex, counter-clockwise, with `r` its bounds) and
   // top (a landing is a tread); empty for the classic straight stair above.
   std::string shape = "straight";
   struct Tread {

@@ -56,12 +56,30 @@ StairFit fitStair(const std::string& shape, float storey, float t, Rng& rng) {
   } else if (shape == "spiral") {  // wedges round a post in a square well, the width its radius
     f.width = snap(rng.uniform(1.0f, 1.1f));
     f.sx = f.sy = snap(2 * f.width + t + 0.05f);
+  } else if (shape == "L" || shape == "winder") {
+    // Away from the corridor, a quarter landing (or three winders) at the far corner, across
+    // the far side, and a walkway back to the corridor above the floor beside the flights.
+    const int up = (f.risers + 1) / 2;
+    const int first = shape == "L" ? up - 1 : up - 2, second = f.risers - 1 - first - (shape == "L" ? 1 : 3);
+    f.sy = snap(float(first) * kTread + f.width + t + 0.05f);
+    f.sx = snap(f.width + float(second) * kTread + 0.9f + t + 0.05f);
   } else {  // U: up and back beside each other, a half landing at the far end
     const int up = (f.risers + 1) / 2;
     f.sx = snap(2 * f.width + 0.1f + t + 0.05f);
     f.sy = snap(float(up - 1) * kTread + f.width + t + 0.05f);
   }
   return f;
+}
+
+// The polygon counter-clockwise.
+std::vector<Vec2> counterClockwise(std::vector<Vec2> poly) {
+  float area2 = 0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 &p = poly[i], &q = poly[(i + 1) % poly.size()];
+    area2 += p.x() * q.y() - q.x() * p.y();
+  }
+  if (area2 < 0) std::reverse(poly.begin(), poly.end());
+  return poly;
 }
 
 // A spiral's wedge from angle a to b (radians clockwise from north) between radii r0 and r1
@@ -71,13 +89,7 @@ std::vector<Vec2> wedge(const Vec2& c, float r0, float r1, float a, float b) {
   std::vector<Vec2> out = {at(r0, b), at(r0, a)};
   const int n = std::max(2, int(std::ceil((b - a) / 0.12f)));
   for (int k = 0; k <= n; ++k) out.push_back(at(r1, a + (b - a) * float(k) / float(n)));
-  float area2 = 0;
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    const Vec2 &p = out[i], &q = out[(i + 1) % out.size()];
-    area2 += p.x() * q.y() - q.x() * p.y();
-  }
-  if (area2 < 0) std::reverse(out.begin(), out.end());
-  return out;
+  return counterClockwise(std::move(out));
 }
 
 Rect boundsOf(const std::vector<Vec2>& poly) {
@@ -556,6 +568,47 @@ bool drawStorey(const Frame& f, int level, int floors, const Program& prog, floa
   return true;
 }
 
+// An L or winder stair in the well's interior `in` (the corridor north): up along one side
+// (west, east when mirrored) from the foot floor to the far corner, a quarter landing there (or
+// three winders round the inner corner), across the far (south) side, arriving on a walkway that
+// runs back to the corridor above the floor beside the flights (`arrival`, to `north`).
+void lFlights(Stair& st, const StairFit& fit, const Rect& in, float north) {
+  const float r = fit.riser, g = kTread, w = fit.width, ys = in.y0;
+  const bool winder = fit.shape == "winder";
+  const int up = (fit.risers + 1) / 2, first = winder ? up - 2 : up - 1;
+  const int second = fit.risers - 1 - first - (winder ? 3 : 1);
+  // In the unmirrored frame x runs from in.x0; mirrored, x' = in.x0 + in.x1 - x.
+  auto X = [&](float x) { return fit.east ? in.x0 + in.x1 - x : x; };
+  auto rect = [&](float x0, float y0, float x1, float y1) {
+    return Rect{std::min(X(x0), X(x1)), y0, std::max(X(x0), X(x1)), y1};
+  };
+  const float x0 = in.x0;
+  for (int k = 1; k <= first; ++k)
+    st.treads.push_back(
+        {rect(x0, ys + w + float(first - k) * g, x0 + w, ys + w + float(first - k + 1) * g), st.z0 + float(k) * r, {}});
+  int k = first;
+  if (winder) {
+    // Three winders round the inner corner P: risers radiating from it.
+    const Vec2 P(x0 + w, ys + w), A(x0, ys + w), B(x0, ys), C(x0 + w, ys);
+    const Vec2 Q1(x0, ys + 0.4f * w), Q2(x0 + 0.4f * w, ys);
+    for (const auto& poly :
+         {std::vector<Vec2>{P, A, Q1}, std::vector<Vec2>{P, Q1, B, Q2}, std::vector<Vec2>{P, Q2, C}}) {
+      Stair::Tread tr;
+      for (const Vec2& q : poly) tr.poly.push_back(Vec2(X(q.x()), q.y()));
+      tr.poly = counterClockwise(std::move(tr.poly));
+      tr.r = boundsOf(tr.poly), tr.top = st.z0 + float(++k) * r;
+      st.treads.push_back(std::move(tr));
+    }
+  } else {
+    st.treads.push_back({rect(x0, ys, x0 + w, ys + w), st.z0 + float(++k) * r, {}});
+  }
+  for (int j = 1; j <= second; ++j)
+    st.treads.push_back(
+        {rect(x0 + w + float(j - 1) * g, ys, x0 + w + float(j) * g, ys + w), st.z0 + float(++k) * r, {}});
+  const float walk = x0 + w + float(second) * g;
+  st.arrival = rect(walk, ys, in.x1, north);
+}
+
 // The flight from storey `level` up: its treads in the stairwell cell (whose north side opens
 // onto the corridor), the openings at its foot and where it arrives, the rooms' heights.
 void addFlight(FloorPlan& plan, const Frame& f, const StairFit& fit, int level, int room, int foot_corridor,
@@ -591,6 +644,12 @@ void addFlight(FloorPlan& plan, const Frame& f, const StairFit& fit, int level, 
     st.top_door =
         dir > 0 ? opening(level + 1, last, in.x1, plan.wall_height) : opening(level + 1, in.x0, last, plan.wall_height);
     st.dir = dir, st.first_riser = first;
+  } else if (fit.shape == "L" || fit.shape == "winder") {
+    lFlights(st, fit, in, f.stair.y1);
+    const Rect& walk = st.arrival;
+    st.foot_door = opening(level, in.x0, in.x1, storey);
+    st.top_door = opening(level + 1, walk.x0, walk.x1, plan.wall_height);
+    st.dir = fit.east ? -1 : 1;
   } else if (fit.shape == "spiral") {
     // Clockwise from north (the corridor's side) round a post, 315 degrees in all: the foot
     // and the arrival both in the well's north-west, the arrival's triangle over the foot's.
@@ -652,8 +711,9 @@ bool tryHouse(FloorPlan& plan, const std::string& shape, int floors, int n, Rng&
   StairFit fit;
   if (floors > 1) {
     // Stairs that stack (U, spiral) where a house has three storeys.
-    const std::vector<std::string> shapes = {"straight", "U", "spiral"};
-    const int k = rng.weighted(floors > 2 ? std::vector<double>{0, 0.6, 0.4} : std::vector<double>{0.4, 0.4, 0.2});
+    const std::vector<std::string> shapes = {"straight", "U", "spiral", "L", "winder"};
+    const int k = rng.weighted(floors > 2 ? std::vector<double>{0, 0.6, 0.4, 0, 0}
+                                          : std::vector<double>{0.25, 0.25, 0.15, 0.2, 0.15});
     fit = fitStair(shapes[std::size_t(k)], plan.storeyHeight(), t, rng);
   }
   // The frame is sized for the largest storey's rooms.

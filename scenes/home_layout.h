@@ -9,7 +9,12 @@
 //     main block and into each wing (L, T, U), or an L inside the night half of a rectangle;
 //   - rooms reached through rooms: an en-suite bathroom and a walk-in closet behind their
 //     bedroom, rooms chained off the day zone by the door tree;
-//   - a terrace on the living room (ground floor), walkable, railed, of its own region label.
+//   - a terrace on the living room (ground floor) and balconies on bedrooms above, walkable,
+//     railed, of their own region labels;
+//   - one to three storeys over the same corridors, joined by a stair in a well beside a
+//     corridor: straight, U, L, winder or spiral (U and spiral stack for three storeys), each
+//     with its foot and its arrival open to the corridor; risers and goings inside
+//     assets/stair_rules.h.
 // The door tree, room sizes and the split of a rectangle into rooms are the classic
 // generator's (plan_parts.h). Deterministic per rng.
 #pragma once

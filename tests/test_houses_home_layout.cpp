@@ -4,7 +4,7 @@
 // terraces and balconies outside with one door into a living room or a bedroom, stairs within
 // building codes' rise and going; across the seeds every footprint family, open plans in a
 // third of the houses or more, corridors that turn, en-suites, terraces, houses of 2 and 3
-// storeys (30 % or more with more than one), straight and U stairs. Built houses: the graph is
+// storeys (30 % or more with more than one), straight, U, L, winder and spiral stairs. Built houses: the graph is
 // one component over every room of every storey, terraces included (house.json's indoor rule
 // "rooms"), and the open plan's rooms have no wall between them. Same seed, same plan.
 #include "assets/core/error.h"
@@ -120,8 +120,7 @@ TEST(HomeLayout, PlansFollowTheRulesAndShowWhatRealHomesHave) {
   EXPECT_GE(terraces * 5, kSeeds * 2) << "terraces";
   EXPECT_GE((storeys[2] + storeys[3]) * 10, kSeeds * 3) << "more than one storey in 30 % or more";
   EXPECT_GT(storeys[3], 0);
-  EXPECT_GT(stairs["straight"], 0);
-  EXPECT_GT(stairs["U"], 0);
+  for (const char* shape : {"straight", "U", "L", "winder", "spiral"}) EXPECT_GT(stairs[shape], 0) << shape;
 }
 
 TEST(HomeLayout, SameSeedSamePlanAndBadParametersSaySo) {
@@ -201,4 +200,29 @@ TEST(HomeLayout, BuiltHousesAreOneGraphOverEveryRoomTerracesIncluded) {
   }
   EXPECT_GT(with_terrace, 0) << "terraces walked on";
   EXPECT_EQ(storeys, 2 + 3 + 1 + 2 + 3 + 1 + 2 + 3) << "every storey of the 8 houses built";
+}
+
+// Every stair shape climbed: a two-storey house with each (the first seeds that draw it) is one
+// graph over both storeys.
+TEST(HomeLayout, EveryStairShapeIsClimbed) {
+  std::set<std::string> climbed;
+  for (std::uint64_t seed = 100; seed < 160 && climbed.size() < 5; ++seed) {
+    scenes::HouseParams hp;
+    hp.seed = seed;
+    hp.plan.generator = "homes";
+    hp.plan.floors = 2;
+    hp.render_colors = false;
+    const scenes::House h = scenes::generateHouse(hp);
+    const std::string shape = h.plan.stairs.at(0).shape;
+    if (climbed.count(shape)) continue;
+    sim::GraphBuilderConfig cfg;
+    cfg.scan = "stair_" + shape;
+    cfg.indoor = "rooms", cfg.passage_spots = true;
+    sim::GraphBuildReport rep;
+    const sim::NavGraph g = sim::buildNavGraph(h.scene, cfg, &rep);
+    ASSERT_EQ(rep.levels.size(), 2u) << shape << " seed " << seed;
+    EXPECT_EQ(g.componentCount(), 1) << shape << " seed " << seed;
+    climbed.insert(shape);
+  }
+  EXPECT_EQ(climbed, (std::set<std::string>{"L", "U", "spiral", "straight", "winder"}));
 }
