@@ -18,6 +18,22 @@ std::map<std::string, IfcSpace> readIfcSpaces(const std::filesystem::path& file)
     s.external = e->args.size() > 9 && e->args[9] == ".EXTERNAL.";
     spaces[guid] = s;
   }
+  // IfcRelAssignsToGroup(GlobalId, OwnerHistory, Name, Description, RelatedObjects,
+  //                      RelatedObjectsType, RelatingGroup): spaces into an IfcZone.
+  for (const auto& [id, e] : step.ofType("IFCRELASSIGNSTOGROUP")) {
+    if (e->args.size() < 7) continue;
+    const long group = stepReference(e->args[6]);
+    const auto g = step.entities.find(group);
+    if (g == step.entities.end() || g->second.type != "IFCZONE") continue;
+    std::string zone = g->second.args.size() > 2 ? stepString(g->second.args[2]) : "";
+    if (zone.empty()) zone = "zone #" + std::to_string(group);
+    for (const std::string& item : stepList(e->args[4])) {
+      const auto o = step.entities.find(stepReference(item));
+      if (o == step.entities.end() || o->second.type != "IFCSPACE" || o->second.args.empty()) continue;
+      auto it = spaces.find(stepString(o->second.args[0]));
+      if (it != spaces.end() && it->second.zone.empty()) it->second.zone = zone;
+    }
+  }
   return spaces;
 }
 

@@ -356,6 +356,7 @@ std::vector<RegionShape> regionShapes(const fs::path& path, const std::string& e
       if (it != info.end()) {
         s.name = !it->second.long_name.empty() ? it->second.long_name : it->second.name;
         s.external = it->second.external;
+        s.zone = it->second.zone;
       } else {
         s.name = node.size() > 32 ? node.substr(9, node.size() - 32) : node.substr(9);
       }

@@ -134,6 +134,7 @@ void addRoomRegions(Scene& scene, const std::vector<RoomOutline>& rooms, std::ve
     r.floor_z = f->floor_z;
     if (f->height > 0) r.height = f->height;
     r.polygon = f->polygon;
+    r.zone = f->zone;
     scene.regions.push_back(std::move(r));
   }
 }
@@ -144,6 +145,7 @@ void addNamedRegions(Scene& scene, const std::vector<RegionShape>& shapes, std::
     RoomOutline room;
     room.name = s.name;
     room.external = s.external;
+    room.zone = s.zone;
     float top_z = 0;
     room.polygon = floorOutline(s.triangles, &room.floor_z, &top_z);
     if (s.volume && top_z > room.floor_z + 1.0f) room.height = top_z - room.floor_z;

@@ -23,6 +23,7 @@ struct RegionShape {
   std::vector<std::array<Vec3, 3>> triangles;
   bool volume = false;    // a space's volume (height from it) rather than a floor
   bool external = false;  // outdoor whatever its name says (IFC .EXTERNAL.)
+  std::string zone;       // the file's dwelling it belongs to (IfcZone), "" none
 };
 
 // "Kitchen" for a node named room_Kitchen / floor_Kitchen / Room-Kitchen (any case); "" for
@@ -42,6 +43,7 @@ struct RoomOutline {
   float floor_z = 0;
   float height = -1;  // floor to ceiling; -1: Region's default
   bool external = false;
+  std::string zone;
 };
 
 // Appends a region per outline of 0.25 m² or more (others are reported in `warnings`):

@@ -64,6 +64,7 @@ struct Region {
   int id = 0;         // index into Scene::regions
   std::string label;  // room type: "kitchen", "bedroom", ... (R2R/Matterport region labels)
   std::string name;   // unique name, e.g. "bedroom_2"
+  std::string zone;   // the file's grouping of rooms into a dwelling (an IfcZone); "" none
   int level = 0;      // floor level, 0 = ground floor
   float floor_z = 0.0f;
   float height = 2.7f;  // floor to ceiling

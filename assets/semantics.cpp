@@ -109,6 +109,7 @@ json semanticsToJson(const Scene& scene) {
     e["level"] = r.level;
     e["floor_z"] = r.floor_z;
     e["height"] = r.height;
+    if (!r.zone.empty()) e["zone"] = r.zone;  // only where the file groups its rooms
     json poly = json::array();
     for (const Vec2& p : r.polygon) poly.push_back(json::array({p.x(), p.y()}));
     e["polygon"] = std::move(poly);
@@ -136,6 +137,7 @@ std::vector<Region> readRegions(const json& arr, const std::string& file) {
     r.floor_z = e.number("floor_z", 0.0f);
     r.height = e.number("height", 2.7f);
     if (!(r.height > 0.0f)) e.fail("height", "must be positive");
+    r.zone = e.str("zone", "");
     if (!e.has("polygon")) e.fail("polygon", "missing (a list of at least 3 [x, y] points is required)");
     const json& poly = e.at("polygon");
     if (!poly.is_array() || poly.size() < 3) e.fail("polygon", "expected a list of at least 3 [x, y] points");

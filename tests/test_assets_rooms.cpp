@@ -150,6 +150,28 @@ TEST(IfcText, StepInstancesAreReadHoweverTheyAreSpaced) {
   EXPECT_TRUE(parseStep("not a step file").entities.empty());
 }
 
+// Exporters group a flat's spaces in an IfcZone (IfcRelAssignsToGroup): each space gets its
+// zone's name, or "zone #id" when it has none; a space in no zone, none; the first zone wins.
+TEST(IfcText, SpacesGetTheZoneTheFileAssignsThemTo) {
+  const fs::path dir = testkit::scratchDir("ifc_zones");
+  testkit::writeText(dir / "flats.ifc",
+                     "ISO-10303-21;\nHEADER;\nFILE_SCHEMA(('IFC2X3'));\nENDSEC;\nDATA;\n"
+                     "#1=IFCSPACE('0aaaaaaaaaaaaaaaaaaaaa',#9,'1',$,$,$,$,'Kitchen',.ELEMENT.,.INTERNAL.,$);\n"
+                     "#2=IFCSPACE('0bbbbbbbbbbbbbbbbbbbbb',#9,'2',$,$,$,$,'Bath',.ELEMENT.,.INTERNAL.,$);\n"
+                     "#3=IFCSPACE('0ccccccccccccccccccccc',#9,'3',$,$,$,$,'Stairwell',.ELEMENT.,.INTERNAL.,$);\n"
+                     "#4=IFCSPACE('0ddddddddddddddddddddd',#9,'4',$,$,$,$,'Living',.ELEMENT.,.INTERNAL.,$);\n"
+                     "#20=IFCZONE('z1',#9,'Flat 1',$,$);\n#21=IFCZONE('z2',#9,$,$,$);\n"
+                     "#30=IFCRELASSIGNSTOGROUP('g1',#9,$,$,(#1,#2),$,#20);\n"
+                     "#31=IFCRELASSIGNSTOGROUP('g2',#9,$,$,(#4,#2),$,#21);\n"
+                     "#32=IFCRELASSIGNSTOGROUP('g3',#9,$,$,(#3),$,#1);\nENDSEC;\nEND-ISO-10303-21;\n");
+  const auto spaces = readIfcSpaces(dir / "flats.ifc");
+  ASSERT_EQ(spaces.size(), 4u);
+  EXPECT_EQ(spaces.at("0aaaaaaaaaaaaaaaaaaaaa").zone, "Flat 1");
+  EXPECT_EQ(spaces.at("0bbbbbbbbbbbbbbbbbbbbb").zone, "Flat 1") << "the first zone wins";
+  EXPECT_EQ(spaces.at("0ddddddddddddddddddddd").zone, "zone #21");
+  EXPECT_EQ(spaces.at("0ccccccccccccccccccccc").zone, "") << "a group that is no IfcZone";
+}
+
 TEST(NamedRegions, RoomFloorNodesBecomeLabelledRegions) {
   const fs::path dir = testkit::scratchDir("named_regions");
   testkit::writeText(dir / "rooms.obj", testkit::kRoomNodesObj);

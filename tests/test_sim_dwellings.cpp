@@ -8,6 +8,7 @@
 #include "sim/nav/graph_audit.h"
 
 #include "assets/scene_builder.h"
+#include "assets/semantics.h"
 
 #include <gtest/gtest.h>
 
@@ -150,4 +151,29 @@ TEST(Dwellings, AStairJoinsTheRoomsItArrivesInNotTheNeighboursThroughTheWall) {
   const auto doors = sim::roomDoors(s);
   EXPECT_EQ(doors[0], (std::vector<int>{2})) << "the hall and its landing";
   EXPECT_TRUE(doors[1].empty()) << "not the next house's living room";
+}
+
+// Where the file groups its rooms (IfcZone) into homes, the groups are the dwellings, doors or
+// no doors between them; a zone that is no home (a plant room) and rooms in no zone are in none.
+TEST(Dwellings, TheFilesZonesAreTheDwellings) {
+  assets::Scene s = row({{"livA", "living room"},
+                         {"bathA", "bathroom"},
+                         {"hall", "hallway"},
+                         {"bedB", "bedroom"},
+                         {"wcB", "toilet"},
+                         {"plant", "storage"}},
+                        {0, 1, 2, 3, 4});
+  for (auto [r, zone] : {std::pair{0, "A"}, {1, "A"}, {3, "B"}, {4, "B"}, {5, "services"}})
+    s.regions[std::size_t(r)].zone = zone;
+  const auto d = sim::findDwellings(s);
+  ASSERT_EQ(d.size(), 2u);
+  EXPECT_EQ(names(s, d[0]), (std::vector<std::string>{"livA", "bathA"}));
+  EXPECT_EQ(names(s, d[1]), (std::vector<std::string>{"bedB", "wcB"}));
+  // The zones travel with the house's semantics sidecar.
+  const auto back = assets::readRegions(assets::semanticsToJson(s)["regions"], "sidecar");
+  EXPECT_EQ(back[0].zone, "A");
+  EXPECT_EQ(back[2].zone, "");
+  // One home zone: the rules without zones (here: one group of rooms, one dwelling of all).
+  s.regions[3].zone = s.regions[4].zone = "";
+  EXPECT_EQ(sim::findDwellings(s).size(), 1u);
 }

@@ -133,6 +133,17 @@ std::vector<std::vector<int>> roomDoors(const assets::Scene& scene) {
 
 std::vector<std::vector<int>> findDwellings(const assets::Scene& scene) {
   const std::size_t n = scene.regions.size();
+  // The file's own grouping (IfcZone), where two or more of its groups are homes.
+  std::map<std::string, std::vector<int>> zones;
+  for (std::size_t r = 0; r < n; ++r)
+    if (!scene.regions[r].zone.empty()) zones[scene.regions[r].zone].push_back(int(r));
+  std::vector<std::vector<int>> zoned;
+  for (auto& [name, rooms] : zones)
+    if (isHome(scene, rooms)) zoned.push_back(std::move(rooms));
+  if (zoned.size() >= 2) {
+    std::sort(zoned.begin(), zoned.end());  // by their smallest room
+    return zoned;
+  }
   std::vector<int> kitchens;
   for (std::size_t r = 0; r < n; ++r)
     if (scene.regions[r].label == "kitchen") kitchens.push_back(int(r));

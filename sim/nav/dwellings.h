@@ -6,10 +6,11 @@
 // each room belongs to the kitchen nearest it through doors (ties: to none), and a hallway,
 // landing or stair room whose doors lead into two dwellings is common space (a stairwell, a
 // gallery), in none. Dwellings no door joins (the halves of a semi-detached house) stay apart.
-// Where fewer than two rooms are kitchens (a kitchenette in the living room goes unnamed), the
-// groups of rooms doors join are the dwellings when two or more of them are homes (a room to
-// live or sleep in and one to wash in: a terrace of maisonettes entered each from outside);
-// rooms in other groups (a garage entered from the drive) are then in none.
+// Where the file groups its rooms (IfcZone: Region::zone) into two or more homes, those are the
+// dwellings (rooms in other zones or none are in none). Where fewer than two rooms are kitchens (a kitchenette in the
+// living room goes unnamed), the groups of rooms doors join are the dwellings when two or more of them are homes (a
+// room to live or sleep in and one to wash in: a terrace of maisonettes entered each from outside); rooms in other
+// groups (a garage entered from the drive) are then in none.
 #pragma once
 
 #include "assets/scene.h"
