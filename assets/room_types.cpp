@@ -134,6 +134,11 @@ std::string roomLabelFromName(const std::string& name) {
   return row < 0 ? "" : roomTypes()[std::size_t(row)].label;
 }
 
+bool isCirculationLabel(const std::string& label) {
+  return label == "hallway" || label == "landing" || label == "stairs" || label == "corridor" || label == "lobby" ||
+         label == "entryway";
+}
+
 const RoomType* roomTypeOfLabel(const std::string& label) {
   for (const RoomType& t : roomTypes())
     if (label == t.label) return &t;

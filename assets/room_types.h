@@ -25,6 +25,10 @@ const std::vector<RoomType>& roomTypes();
 // case, digits and punctuation ("Master Bedroom 2", "WC-1"); "" when nothing matches.
 std::string roomLabelFromName(const std::string& name);
 
+// Rooms people pass through to reach others (hallway, landing, stairs, corridor, lobby,
+// entryway): common space between dwellings, no part of an open plan.
+bool isCirculationLabel(const std::string& label);
+
 // The room type of a label, or nullptr for a label no type has.
 const RoomType* roomTypeOfLabel(const std::string& label);
 

@@ -56,11 +56,6 @@ bool onEitherFace(const assets::Region& r, const assets::Aabb& b) {
   return false;
 }
 
-bool isCirculation(const std::string& label) {
-  static const std::set<std::string> kinds = {"hallway", "landing", "stairs", "corridor", "lobby", "entryway"};
-  return kinds.count(label) > 0;
-}
-
 // Rooms joined through doors, stairs and ramps: each group ascending, by its smallest room.
 std::vector<std::vector<int>> doorGroups(const std::vector<std::vector<int>>& doors) {
   std::vector<int> group(doors.size(), -1);
@@ -183,7 +178,7 @@ std::vector<std::vector<int>> findDwellings(const assets::Scene& scene) {
   // Circulation rooms whose doors lead into two dwellings are common space.
   std::vector<int> unit = owner;
   for (std::size_t r = 0; r < n; ++r) {
-    if (!isCirculation(scene.regions[r].label)) continue;
+    if (!assets::isCirculationLabel(scene.regions[r].label)) continue;
     std::set<int> into;
     for (int v : doors[r])
       if (owner[std::size_t(v)] >= 0) into.insert(owner[std::size_t(v)]);

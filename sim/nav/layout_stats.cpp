@@ -10,10 +10,6 @@
 namespace emnav::sim {
 namespace {
 
-bool isCirculation(const std::string& label) {
-  return label == "hallway" || label == "landing" || label == "stairs" || label == "entryway" || label == "corridor";
-}
-
 // Four corners of 90° once vertices on a straight line (within 2°) are dropped.
 bool isRectangle(const std::vector<assets::Vec2>& poly) {
   const std::size_t n = poly.size();
@@ -78,8 +74,8 @@ LayoutStats layoutStats(const assets::Scene& scene, const NavGraph& graph) {
     room.rectangular = isRectangle(reg.polygon);
     room.doors = int(doors[r].size());
     for (int o : open[r])
-      room.open_plan =
-          room.open_plan || (!isCirculation(reg.label) && !isCirculation(scene.regions[std::size_t(o)].label));
+      room.open_plan = room.open_plan || (!assets::isCirculationLabel(reg.label) &&
+                                          !assets::isCirculationLabel(scene.regions[std::size_t(o)].label));
     s.indoor_area += area;
     if (room.open_plan) s.open_plan_area += area;
     if (area >= 4.0) levels.insert(reg.level);
