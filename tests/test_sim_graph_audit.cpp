@@ -1,7 +1,8 @@
 // emnav audit's wall check on stairs: the floor under a sloped edge is walked over the treads,
 // so a wall under a landing that the stair climbs over is not a crossing (the Sweet Home 3D
 // Mezzanine house's level-0 wall under its upper floor's edge), while a wall across the same
-// flight, and one across a level edge, still are.
+// flight, and one across a level edge, still are. Other geometry than walls and doors is
+// checked the same way.
 #include "assets/scene_builder.h"
 #include "sim/nav/graph_audit.h"
 
@@ -53,4 +54,31 @@ TEST(GraphAudit, AStairEdgeFollowsTheTreadsNotTheChord) {
   // Level edges on the landing: across the wall, and short of it.
   EXPECT_EQ(crossings(stairScene(2.5f), 1.2f, 1.0f, 3.2f, 1.0f), 1u);
   EXPECT_EQ(crossings(stairScene(2.5f), 1.2f, 1.0f, 1.8f, 1.0f), 0u);
+}
+
+// Geometry other than walls: an edge through a table is a crossing of "table" (a mesh that
+// names no walls is checked too), one through a door's leaf and frame is none, one passing
+// under a shelf at 1.6 m none (the check spans 0.3-1.5 m above the floor).
+TEST(GraphAudit, EdgesThroughOtherGeometryAreFoundButNotThroughDoors) {
+  auto scene = [](const std::string& category, float z0, float z1) {
+    assets::SceneBuilder b;
+    const int m = b.addMaterial("wood", Vec3(0.6f, 0.5f, 0.4f));
+    b.box({-1, -2, -0.2f}, {7, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
+    b.box({2.8f, -0.5f, z0}, {3.2f, 0.5f, z1}, m, b.addObject("thing", category));
+    return b.build();
+  };
+  auto other = [](const assets::Scene& s) {
+    const NavGraph g("s", {node("a", 0.5f, 0), node("b", 5.5f, 0)}, {{0, 1}});
+    return auditGraph(s, g).other_crossings;
+  };
+  const auto table = other(scene("table", 0, 0.75f));
+  ASSERT_EQ(table.size(), 1u);
+  EXPECT_EQ(table[0].category, "table");
+  EXPECT_FLOAT_EQ(table[0].height, 0.3f);
+  EXPECT_TRUE(other(scene("door", 0, 2.0f)).empty());
+  EXPECT_TRUE(other(scene("shelf", 1.6f, 1.7f)).empty());
+  EXPECT_EQ(auditGraph(scene("table", 0, 0.75f), NavGraph("s", {node("a", 0.5f, 0), node("b", 5.5f, 0)}, {{0, 1}}))
+                .crossings.size(),
+            0u)
+      << "no wall";
 }

@@ -93,11 +93,17 @@ void runAudit(const AuditOptions& o) {
     }
     for (const auto& r : a.uncovered_rooms) notes.push_back(name + ": room '" + r + "' is under half covered");
     if (!o.plans.empty()) writePlans(o.plans, name, scene, graph, a);
-    nlohmann::json crossings = nlohmann::json::array();
+    nlohmann::json crossings = nlohmann::json::array(), other = nlohmann::json::array();
     for (const auto& x : a.crossings) {
       crossings.push_back({{"from", graph.node(x.a).id}, {"to", graph.node(x.b).id}, {"height", x.height}});
       notes.push_back(name + ": edge " + graph.node(x.a).id + " - " + graph.node(x.b).id + " crosses a wall " +
                       std::to_string(x.height).substr(0, 3) + " m above the floor");
+    }
+    for (const auto& x : a.other_crossings) {
+      other.push_back(
+          {{"from", graph.node(x.a).id}, {"to", graph.node(x.b).id}, {"height", x.height}, {"category", x.category}});
+      notes.push_back(name + ": edge " + graph.node(x.a).id + " - " + graph.node(x.b).id + " passes through " +
+                      x.category + " " + std::to_string(x.height).substr(0, 3) + " m above the floor");
     }
     all.push_back({{"house", name},
                    {"regions", scene.regions.size()},
@@ -113,6 +119,7 @@ void runAudit(const AuditOptions& o) {
                    {"free_coverage", a.freeCoverage()},
                    {"wall_triangles", a.wall_triangles},
                    {"edges_through_walls", crossings},
+                   {"edges_through_other_geometry", other},
                    {"components", comps},
                    {"layout", sim::toJson(sim::layoutStats(scene, graph))}});
   }

@@ -21,7 +21,8 @@ and OUT/real_homes.json (every figure) and OUT/table.md:
                type the same (`emnav import --withhold-room-names`, in OUT/withheld/: how well
                rooms that name nothing are typed); the rooms typed otherwise are listed
   free floor   share of free room floor within 1 m of a node (`emnav audit`); all floor too
-  crossings    edges through wall triangles
+  crossings    edges through wall triangles; other: through any other geometry but doors
+               (0.3-1.5 m above the floor; `emnav audit` names what each crosses)
   time         import + graph wall time (s), on this machine
 With --run RUN (an `emnav train` / `emnav demo` run): `gen-tasks` on the imported homes,
 `features --vision` with the run's own CNN, `evaluate --tasks --features` on the test split, and
@@ -157,6 +158,9 @@ def audit_row(emnav, row, house, name, graphs, out, log):
         "free_coverage": audit["free_coverage"],
         "coverage": audit["coverage"],
         "crossings": len(audit["edges_through_walls"]),
+        "other_crossings": len(audit.get("edges_through_other_geometry", [])),
+        "other_crossed": sorted({f"{x['category']} at {x['height']:.1f} m"
+                                 for x in audit.get("edges_through_other_geometry", [])}),
         "edges": audit["edges"],
         "islands": [c["reason"] for c in comps[1:]],
     })
@@ -229,7 +233,7 @@ def zero_shot(emnav, run_dir, houses, out, log):
 
 def table(rows, zs, run_dir):
     md = ["| home | import | nodes | components | largest component | storeys reached | rooms typed / unknown "
-          "| by contents | free floor ≤1 m | all floor ≤1 m | edges through walls | import + graph s |",
+          "| by contents | free floor ≤1 m | all floor ≤1 m | edges through walls (other) | import + graph s |",
           "|---|---|---:|---:|---|---|---|---|---:|---:|---:|---:|"]
     furnished = sum(r["by_contents"]["furnished"] for r in rows if isinstance(r.get("by_contents"), dict))
     correct = sum(r["by_contents"]["correct"] for r in rows if isinstance(r.get("by_contents"), dict))
@@ -242,7 +246,8 @@ def table(rows, zs, run_dir):
                   f"{r['storeys_reached']} of {r['storeys']} | {r['rooms'] - r['rooms_unknown']} / "
                   f"{r['rooms_unknown']} | {contents_text(r)} | {100 * r['free_coverage']:.1f} % | "
                   f"{100 * r['coverage']:.1f} % | "
-                  f"{r['crossings']} of {r['edges']} | {r['import_seconds'] + r['graph_seconds']:.1f} |")
+                  f"{r['crossings']} of {r['edges']} ({r['other_crossings']}) | "
+                  f"{r['import_seconds'] + r['graph_seconds']:.1f} |")
     if furnished:
         md += ["", f"Furnished named rooms typed as their names say by their contents alone: {correct} of "
                f"{furnished} ({100 * correct / furnished:.1f} %). Typed otherwise:", ""]
@@ -252,6 +257,10 @@ def table(rows, zs, run_dir):
     islands = [f"- {r['home']}: {i}" for r in rows for i in r.get("islands", [])]
     if islands:
         md += ["", "Islands (every component but the largest, with its reason):", ""] + islands
+    crossed = [f"- {r['home']}: {r['other_crossings']} edge(s) through {', '.join(r['other_crossed'])}"
+               for r in rows if r.get("other_crossings")]
+    if crossed:
+        md += ["", "Edges through geometry other than walls and doors (0.3-1.5 m above the floor):", ""] + crossed
     if zs is not None:
         md += ["", f"Zero-shot: `{run_dir}` (its `best.pt`, its own CNN) on the homes' episodes.", ""]
         if "error" in zs:

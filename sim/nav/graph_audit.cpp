@@ -197,23 +197,51 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
     if (area > 0 && covered < 0.5 * area) out.uncovered_rooms.push_back(r.name);
   }
 
-  // Edges through walls.
+  // Edges through walls, and through any other geometry but doors: triangles in 1 m plan cells.
   struct Tri {
     Vec3 a, b, c;
     assets::Aabb box;
+    int category = 0;
   };
-  std::vector<Tri> walls;
-  const int wall_category = scene.categoryId("wall");
+  struct Index {
+    std::vector<Tri> tris;
+    std::map<std::pair<int, int>, std::vector<std::size_t>> cells;
+    void add(const Tri& t) {
+      for (int i = int(std::floor(t.box.min.x())); i <= int(std::floor(t.box.max.x())); ++i)
+        for (int j = int(std::floor(t.box.min.y())); j <= int(std::floor(t.box.max.y())); ++j)
+          cells[{i, j}].push_back(tris.size());
+      tris.push_back(t);
+    }
+    int hits(const Vec3& p, const Vec3& q) const {  // the category hit, -1 for none
+      const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
+      for (int i = int(std::floor(lo.x())); i <= int(std::floor(hi.x())); ++i)
+        for (int j = int(std::floor(lo.y())); j <= int(std::floor(hi.y())); ++j) {
+          const auto it = cells.find({i, j});
+          if (it == cells.end()) continue;
+          for (std::size_t k : it->second) {
+            const Tri& w = tris[k];
+            if ((w.box.min.array() <= hi.array()).all() && (lo.array() <= w.box.max.array()).all() &&
+                segmentHits(p, q, w.a, w.b, w.c))
+              return w.category;
+          }
+        }
+      return -1;
+    }
+  };
+  Index walls, others;
+  const int wall_category = scene.categoryId("wall"), door_category = scene.categoryId("door");
   for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
-    if (wall_category < 0 || scene.categoryOfTriangle(t) != wall_category) continue;
+    const int cat = scene.triangle_object.empty() ? 0 : scene.categoryOfTriangle(t);
+    if (door_category >= 0 && cat == door_category) continue;
     Tri w{scene.positions[std::size_t(scene.triangles[t][0])],
           scene.positions[std::size_t(scene.triangles[t][1])],
           scene.positions[std::size_t(scene.triangles[t][2])],
-          {}};
+          {},
+          cat};
     w.box.extend(w.a), w.box.extend(w.b), w.box.extend(w.c);
-    walls.push_back(w);
+    (wall_category >= 0 && cat == wall_category ? walls : others).add(w);
   }
-  out.wall_triangles = walls.size();
+  out.wall_triangles = walls.tris.size();
   const FloorHeights floors(scene);
   for (const auto& e : graph.edges()) {
     ++out.edges_checked;
@@ -237,21 +265,15 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
         floor = std::move(walk);
       }
     }
-    for (float h : {0.3f, 1.0f, 1.5f}) {
-      bool hit = false;
-      for (std::size_t k = 0; k + 1 < floor.size() && !hit; ++k) {
-        const Vec3 p = floor[k] + Vec3(0, 0, h), q = floor[k + 1] + Vec3(0, 0, h);
-        const Vec3 lo = p.cwiseMin(q), hi = p.cwiseMax(q);
-        hit = std::any_of(walls.begin(), walls.end(), [&](const Tri& w) {
-          return (w.box.min.array() <= hi.array()).all() && (lo.array() <= w.box.max.array()).all() &&
-                 segmentHits(p, q, w.a, w.b, w.c);
-        });
-      }
-      if (hit) {
-        out.crossings.push_back({e.a, e.b, h});
-        break;
-      }
-    }
+    auto crossing = [&](const Index& index) -> WallCrossing {
+      for (float h : {0.3f, 1.0f, 1.5f})
+        for (std::size_t k = 0; k + 1 < floor.size(); ++k)
+          if (const int c = index.hits(floor[k] + Vec3(0, 0, h), floor[k + 1] + Vec3(0, 0, h)); c >= 0)
+            return {e.a, e.b, h, scene.categories[std::size_t(c)]};
+      return {-1, -1, 0, ""};
+    };
+    if (const WallCrossing x = crossing(walls); x.a >= 0) out.crossings.push_back(x);
+    if (const WallCrossing x = crossing(others); x.a >= 0) out.other_crossings.push_back(x);
   }
 
   // Components, largest first, with a reason for each island.

@@ -29,8 +29,9 @@ struct GraphComponentInfo {
 };
 
 struct WallCrossing {
-  int a = 0, b = 0;  // node indices
-  float height = 0;  // above the floor, metres
+  int a = 0, b = 0;      // node indices
+  float height = 0;      // above the floor, metres
+  std::string category;  // of the geometry crossed
 };
 
 struct GraphAudit {
@@ -41,6 +42,10 @@ struct GraphAudit {
   std::vector<std::string> uncovered_rooms;  // under half covered
   std::size_t wall_triangles = 0, edges_checked = 0;
   std::vector<WallCrossing> crossings;
+  // Edges through any other geometry between 0.3 and 1.5 m above the floor (furniture, stairs'
+  // sides, railings, a mesh's unnamed walls): everything but walls (counted above) and the
+  // categories the agent walks through (doors).
+  std::vector<WallCrossing> other_crossings;
   std::vector<GraphComponentInfo> components;  // largest first
 };
 
