@@ -37,7 +37,7 @@ def figures(houses):
         "houses": f"{n}",
         "storeys (mean; share with 2 or more)":
             f"{statistics.mean(x['storeys'] for x in lay):.2f}; {100 * sum(x['storeys'] > 1 for x in lay) / n:.0f} %",
-        "rooms per house (median)": f"{statistics.median(len(x['rooms']) for x in lay):.0f}",
+        "rooms per house (median)": f"{statistics.median(len(x['rooms']) for x in lay):g}",
         "room area (median m²)": f"{statistics.median(r['area'] for r in rooms):.1f}" if rooms else "-",
         "doors per room (mean)": f"{statistics.mean(r['doors'] for r in rooms):.2f}" if rooms else "-",
         "open-plan floor": f"{100 * sum(x['open_plan_area'] for x in lay) / max(1e-9, sum(x['indoor_area'] for x in lay)):.0f} %",
