@@ -431,12 +431,12 @@ struct Stretch {
 std::vector<Stretch> exteriorSides(const Draft& d, int i, const std::vector<Rect>& others) {
   const Rect& c = d.cells[std::size_t(i)];
   std::vector<Stretch> out;
+  std::vector<Rect> all = d.cells;
+  all.insert(all.end(), others.begin(), others.end());
   for (int side = 0; side < 4; ++side) {
     const bool vertical = side == 1 || side == 3;
     const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
     std::vector<std::pair<float, float>> covered;
-    std::vector<Rect> all = d.cells;
-    all.insert(all.end(), others.begin(), others.end());
     for (std::size_t j = 0; j < all.size(); ++j) {
       if (int(j) == i) continue;
       const Rect& o = all[j];
@@ -484,15 +484,10 @@ void addOutdoor(Draft& d, int r, RoomType type, const std::vector<Rect>& others,
   }
 }
 
-// Room indices of a storey's cells in the plan, and the plan's running room-name counters.
-struct Names {
-  std::vector<int> per_type = std::vector<int>(kRoomTypeCount, 0);
-};
-
 // Adds a storey's draft to the plan at `level`: its rooms, the door tree over those not carved
 // (the stair cell, a carved room and the terrace outside it), openings for the open links, and
 // the fixed doors. Returns the plan index of the draft's first cell, -1 when no tree exists.
-int addStorey(const Draft& d, int level, int stair_cell, FloorPlan& plan, Names& names, Rng& rng) {
+int addStorey(const Draft& d, int level, int stair_cell, FloorPlan& plan, std::vector<int>& per_type, Rng& rng) {
   const float t = plan.wall_thickness, margin = 0.5f * t + 0.3f, door_len = plan.door_width + 2.0f * margin;
   std::vector<int> index;  // tree room -> draft cell
   std::vector<Rect> cells;
@@ -509,7 +504,7 @@ int addStorey(const Draft& d, int level, int stair_cell, FloorPlan& plan, Names&
   std::vector<Adjacency> chosen;
   if (!chooseDoors(cells, types, door_len, rng, chosen, joined)) return -1;
   const int base = int(plan.rooms.size());
-  for (std::size_t i = 0; i < d.cells.size(); ++i) addRoom(plan, d.types[i], d.cells[i], level, names.per_type);
+  for (std::size_t i = 0; i < d.cells.size(); ++i) addRoom(plan, d.types[i], d.cells[i], level, per_type);
   for (Adjacency ad : chosen) {
     ad.a = base + index[std::size_t(ad.a)], ad.b = base + index[std::size_t(ad.b)];
     addDoor(plan, ad, level, margin, rng);
@@ -526,8 +521,9 @@ int addStorey(const Draft& d, int level, int stair_cell, FloorPlan& plan, Names&
     ad.a += base, ad.b += base;
     addDoor(plan, ad, level, margin, rng);
   }
+  const auto walls = adjacencies(d.cells, 0.5f);
   for (const auto& [a, b] : d.open)
-    for (const auto& ad : adjacencies(d.cells, 0.5f))
+    for (const auto& ad : walls)
       if ((ad.a == a && ad.b == b) || (ad.a == b && ad.b == a)) {
         Door o;
         o.room_a = base + ad.a, o.room_b = base + ad.b, o.level = level, o.vertical = ad.vertical, o.line = ad.line;
@@ -726,7 +722,7 @@ bool tryHouse(FloorPlan& plan, const std::string& shape, int floors, int n, Rng&
     return false;
   plan.rooms.clear(), plan.doors.clear(), plan.stairs.clear();
   plan.levels = floors;
-  Names names;
+  std::vector<int> per_type(kRoomTypeCount, 0);  // room-name counters across the storeys
   std::vector<Rect> outdoors;
   std::vector<int> base(static_cast<std::size_t>(floors), 0), well(static_cast<std::size_t>(floors), -1);
   for (int level = 0; level < floors; ++level) {
@@ -734,7 +730,7 @@ bool tryHouse(FloorPlan& plan, const std::string& shape, int floors, int n, Rng&
     int stair_cell = -1;
     if (!drawStorey(f, level, floors, progs[std::size_t(level)], door_len, outdoors, rng, d, stair_cell)) return false;
     if (d.outdoor >= 0) outdoors.push_back(d.cells[std::size_t(d.outdoor)]);
-    base[std::size_t(level)] = addStorey(d, level, stair_cell, plan, names, rng);
+    base[std::size_t(level)] = addStorey(d, level, stair_cell, plan, per_type, rng);
     if (base[std::size_t(level)] < 0) return false;
     if (stair_cell >= 0) well[std::size_t(level)] = base[std::size_t(level)] + stair_cell;
   }
