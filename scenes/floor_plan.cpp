@@ -34,6 +34,33 @@ float Rect::distanceTo(const Vec2& p) const {
   return std::sqrt(dx * dx + dy * dy);
 }
 
+Stretches touchedStretches(const Rect& c, int side, const std::vector<Rect>& others) {
+  const bool vertical = side == 1 || side == 3;
+  const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
+  Stretches out;
+  for (const Rect& o : others) {
+    const float other = side == 0 ? o.y1 : side == 1 ? o.x0 : side == 2 ? o.y0 : o.x1;
+    const float lo = vertical ? std::max(c.y0, o.y0) : std::max(c.x0, o.x0);
+    const float hi = vertical ? std::min(c.y1, o.y1) : std::min(c.x1, o.x1);
+    if (std::abs(other - line) < 1e-3f && hi > lo) out.push_back({lo, hi});
+  }
+  return out;
+}
+
+Stretches untouchedStretches(const Rect& c, int side, Stretches touched) {
+  const bool vertical = side == 1 || side == 3;
+  std::sort(touched.begin(), touched.end());
+  float at = vertical ? c.y0 : c.x0;
+  const float end = vertical ? c.y1 : c.x1;
+  touched.push_back({end, end});
+  Stretches out;
+  for (const auto& [lo, hi] : touched) {
+    if (lo > at + 1e-3f) out.push_back({at, lo});
+    at = std::max(at, hi);
+  }
+  return out;
+}
+
 Rect Door::opening(float t) const {
   return vertical ? Rect{line - 0.5f * t, lo, line + 0.5f * t, hi} : Rect{lo, line - 0.5f * t, hi, line + 0.5f * t};
 }

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace emnav::scenes {
@@ -61,6 +62,13 @@ struct Rect {
   }
   float distanceTo(const Vec2& p) const;  // 0 inside
 };
+
+// The stretches of side `side` of c (0 south, 1 east, 2 north, 3 west) that rects in `others`
+// touch from across it (in their order), and the rest of that side (sorted): where a room meets
+// the house and where it is outside.
+using Stretches = std::vector<std::pair<float, float>>;
+Stretches touchedStretches(const Rect& c, int side, const std::vector<Rect>& others);
+Stretches untouchedStretches(const Rect& c, int side, Stretches touched);
 
 struct Door {
   int room_a = -1, room_b = -1;  // room indices; a is left/below of the wall line

@@ -430,30 +430,13 @@ struct Stretch {
 
 std::vector<Stretch> exteriorSides(const Draft& d, int i, const std::vector<Rect>& others) {
   const Rect& c = d.cells[std::size_t(i)];
-  std::vector<Stretch> out;
   std::vector<Rect> all = d.cells;
   all.insert(all.end(), others.begin(), others.end());
+  std::vector<Stretch> out;
   for (int side = 0; side < 4; ++side) {
-    const bool vertical = side == 1 || side == 3;
     const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
-    std::vector<std::pair<float, float>> covered;
-    for (std::size_t j = 0; j < all.size(); ++j) {
-      if (int(j) == i) continue;
-      const Rect& o = all[j];
-      const float other = side == 0 ? o.y1 : side == 1 ? o.x0 : side == 2 ? o.y0 : o.x1;
-      if (std::abs(other - line) > 1e-3f) continue;
-      const float lo = std::max(vertical ? c.y0 : c.x0, vertical ? o.y0 : o.x0);
-      const float hi = std::min(vertical ? c.y1 : c.x1, vertical ? o.y1 : o.x1);
-      if (hi > lo) covered.push_back({lo, hi});
-    }
-    std::sort(covered.begin(), covered.end());
-    float at = vertical ? c.y0 : c.x0;
-    const float end = vertical ? c.y1 : c.x1;
-    covered.push_back({end, end});
-    for (const auto& [lo, hi] : covered) {
-      if (lo > at + 1e-3f) out.push_back({side, line, at, lo});
-      at = std::max(at, hi);
-    }
+    for (const auto& [lo, hi] : untouchedStretches(c, side, touchedStretches(c, side, all)))
+      out.push_back({side, line, lo, hi});
   }
   return out;
 }

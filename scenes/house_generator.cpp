@@ -130,20 +130,11 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
 // Per side of room r (0 south, 1 east, 2 north, 3 west): the intervals along it that other
 // rooms of its level touch.
 std::array<std::vector<std::pair<float, float>>, 4> touchedSides(const FloorPlan& plan, const Room& r) {
+  std::vector<Rect> others;
+  for (const Room& o : plan.rooms)
+    if (o.index != r.index && o.level == r.level) others.push_back(o.cell);
   std::array<std::vector<std::pair<float, float>>, 4> out;
-  const Rect& c = r.cell;
-  for (const Room& o : plan.rooms) {
-    if (o.index == r.index || o.level != r.level) continue;
-    const Rect& q = o.cell;
-    for (int side = 0; side < 4; ++side) {
-      const bool vertical = side == 1 || side == 3;
-      const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
-      const float other = side == 0 ? q.y1 : side == 1 ? q.x0 : side == 2 ? q.y0 : q.x1;
-      const float lo = vertical ? std::max(c.y0, q.y0) : std::max(c.x0, q.x0);
-      const float hi = vertical ? std::min(c.y1, q.y1) : std::min(c.x1, q.x1);
-      if (std::abs(other - line) < 1e-3f && hi > lo) out[std::size_t(side)].push_back({lo, hi});
-    }
-  }
+  for (int side = 0; side < 4; ++side) out[std::size_t(side)] = touchedStretches(r.cell, side, others);
   return out;
 }
 
@@ -155,24 +146,13 @@ void outdoorEdges(assets::SceneBuilder& b, const FloorPlan& plan, const Room& ro
   roomWalls(b, plan, room, wall_m, wall_obj, &touched);
   const Rect& c = room.cell;
   const float z = room.floor_z, th = 0.05f;
-  for (int side = 0; side < 4; ++side) {
-    const bool vertical = side == 1 || side == 3;
-    auto free = touched[std::size_t(side)];
-    std::sort(free.begin(), free.end());
-    float at = vertical ? c.y0 : c.x0;
-    const float end = vertical ? c.y1 : c.x1;
-    free.push_back({end, end});
-    for (const auto& [lo, hi] : free) {
-      if (lo > at + 1e-3f) {
-        const float a0 = at, a1 = lo;
-        if (side == 0) b.box(Vec3(a0, c.y0, z), Vec3(a1, c.y0 + th, z + 1.0f), rail_m, rail_obj);
-        if (side == 2) b.box(Vec3(a0, c.y1 - th, z), Vec3(a1, c.y1, z + 1.0f), rail_m, rail_obj);
-        if (side == 1) b.box(Vec3(c.x1 - th, a0, z), Vec3(c.x1, a1, z + 1.0f), rail_m, rail_obj);
-        if (side == 3) b.box(Vec3(c.x0, a0, z), Vec3(c.x0 + th, a1, z + 1.0f), rail_m, rail_obj);
-      }
-      at = std::max(at, hi);
+  for (int side = 0; side < 4; ++side)
+    for (const auto& [a0, a1] : untouchedStretches(c, side, touched[std::size_t(side)])) {
+      if (side == 0) b.box(Vec3(a0, c.y0, z), Vec3(a1, c.y0 + th, z + 1.0f), rail_m, rail_obj);
+      if (side == 2) b.box(Vec3(a0, c.y1 - th, z), Vec3(a1, c.y1, z + 1.0f), rail_m, rail_obj);
+      if (side == 1) b.box(Vec3(c.x1 - th, a0, z), Vec3(c.x1, a1, z + 1.0f), rail_m, rail_obj);
+      if (side == 3) b.box(Vec3(c.x0, a0, z), Vec3(c.x0 + th, a1, z + 1.0f), rail_m, rail_obj);
     }
-  }
 }
 
 // The stair as solid steps (one box per tread, from the floor up), the threshold of the
