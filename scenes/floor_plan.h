@@ -167,7 +167,11 @@ struct FloorPlan {
   std::vector<Stair> stairs;  // one per storey above the ground
   std::string generator = "classic";
   std::string shape = "rectangle";  // the footprint: rectangle, L, T or U (homes)
-  int attempts = 0;                 // layouts tried before one met every rule (for the record)
+  // Clear width that furniture leaves between the doors of a room with more than one (a room
+  // walked through to reach another: a bedroom before its en-suite, a hallway). The classic
+  // generator's 0.6 m is what one-door rooms keep to their door too.
+  float route_width = 0.6f;
+  int attempts = 0;  // layouts tried before one met every rule (for the record)
 };
 
 }  // namespace emnav::scenes

@@ -22,7 +22,8 @@ struct Ctx {
   std::vector<Vec2> seeds;
   std::vector<Item> items;
   std::size_t base_free = 0;
-  bool essential = false;  // the room's defining pieces need only keep the doors connected
+  bool essential = false;           // the room's defining pieces need only keep the doors connected
+  float radius = kPlacementRadius;  // of the disc that must pass between the doors (route_width / 2)
 };
 
 float rnd(Ctx& c, float a, float b) { return c.rng.uniform(a, b); }
@@ -53,15 +54,26 @@ bool inside(const Rect& in, const Rect& r) {
   return r.x0 >= in.x0 - e && r.y0 >= in.y0 - e && r.x1 <= in.x1 + e && r.y1 <= in.y1 + e;
 }
 
-bool walkable(Ctx& c, const std::vector<Rect>& obstacles, std::size_t* reached_out = nullptr) {
-  const RoomGrid g = roomGrid(c.in, obstacles, kPlacementRadius);
-  if (c.seeds.empty()) return true;
-  const auto seen = floodFrom(g, c.seeds[0]);
-  if (seen.empty()) return false;
+// Every door's spot reached from the first's by a disc of `radius`; the flood, or empty if not.
+std::vector<std::uint8_t> doorsJoined(const Ctx& c, const std::vector<Rect>& obstacles, float radius, RoomGrid& g) {
+  g = roomGrid(c.in, obstacles, radius);
+  auto seen = floodFrom(g, c.seeds[0]);
+  if (seen.empty()) return seen;
   for (const Vec2& s : c.seeds) {
     int i, j;
-    if (!g.cellOf(s, i, j) || !seen[std::size_t(j) * g.nx + i]) return false;
+    if (!g.cellOf(s, i, j) || !seen[std::size_t(j) * g.nx + i]) return {};
   }
+  return seen;
+}
+
+// The doors joined (by the route's disc where the room is walked through) and no pocket of
+// floor the doors do not reach.
+bool walkable(Ctx& c, const std::vector<Rect>& obstacles, std::size_t* reached_out = nullptr) {
+  if (c.seeds.empty()) return true;
+  RoomGrid g;
+  if (c.radius > kPlacementRadius && doorsJoined(c, obstacles, c.radius, g).empty()) return false;
+  const auto seen = doorsJoined(c, obstacles, kPlacementRadius, g);
+  if (seen.empty()) return false;
   std::size_t n = 0;
   for (auto v : seen) n += v;
   if (reached_out) *reached_out = n;
@@ -575,6 +587,12 @@ std::vector<Item> furnishRoom(const FloorPlan& plan, int room, const HouseStyle&
     const Door& d = plan.doors[std::size_t(di)];
     c.zones.push_back(d.clearZone(room, plan.wall_thickness, kDoorClearDepth, 0.1f));
     c.seeds.push_back(doorSeed(plan, d, room));
+  }
+  // A room walked through keeps the plan's route between its doors, where its empty floor has
+  // one (a door beside a corner may not).
+  if (c.seeds.size() > 1 && plan.route_width > 2 * kPlacementRadius) {
+    c.radius = 0.5f * plan.route_width;
+    if (!walkable(c, {})) c.radius = kPlacementRadius;
   }
   walkable(c, {}, &c.base_free);
   furnish(c);

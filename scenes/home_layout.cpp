@@ -737,6 +737,10 @@ FloorPlan generateHomeLayout(const FloorPlanParams& p, Rng& rng) {
   plan.wall_height = roundTo(rng.uniform(2.5f, 2.8f), 0.05f);
   plan.wall_thickness = roundTo(rng.uniform(0.10f, 0.20f), 0.01f);
   plan.door_width = 0.9f;
+  // Passages between furniture are at least 0.75 m wide in German dwelling guidance (DIN 18011)
+  // and corridors 0.9 m; at 0.6 m a bed's foot and a wardrobe left gaps the agent's 0.5 m body
+  // could not be planned through (islands behind bedrooms in 3 of 110 houses).
+  plan.route_width = 0.8f;
   plan.door_height = roundTo(rng.uniform(2.0f, 2.1f), 0.01f);
   const int n = rng.uniformInt(std::max(p.min_rooms, 4), std::max(p.max_rooms, 4));
   // Storeys drawn per house: one in a little over half, two in a third, three in one of eight.

@@ -177,6 +177,7 @@ constexpr const char* kDefaultVision = R"json({
   "depth_weight": 1.0,
   "epochs": 15,
   "learning_rate": 0.002,
+  "max_views_per_epoch": 24000,
   "net": {
     "categories": [],
     "depth_cols": 4,
@@ -206,6 +207,7 @@ constexpr const char* kNonDefaultVision = R"json({
   "depth_weight": 0.5,
   "epochs": 3,
   "learning_rate": 0.001,
+  "max_views_per_epoch": 0,
   "net": {
     "categories": [
       "chair"
@@ -303,6 +305,7 @@ VisionTrainConfig nonDefaultVision() {
   c.net.categories = {"chair"};
   c.epochs = 3, c.batch_size = 16, c.learning_rate = 1e-3, c.vfov_degrees = 75.5;
   c.seed = 7, c.threads = 4, c.torch_threads = 2, c.progress = false, c.views_per_node = 36;
+  c.max_views_per_epoch = 0;
   c.color_jitter = 0.5, c.object_min_fraction = 0.02, c.room_view_min_fraction = 0.1;
   c.depth_weight = 0.5, c.object_weight = 2, c.room_weight = 0, c.view_room_weight = 1;
   return c;
@@ -352,6 +355,10 @@ TEST(AgentConfigJson, VisionConfigWritesAndReadsTheOldJson) {
     const json j = toJson(c);
     EXPECT_EQ(toJson(visionTrainConfigFromJson(j, "features/config.json")).dump(), j.dump());
   }
+  // A file from before the bound reads as bound by the default.
+  json old = toJson(nonDefaultVision());
+  old.erase("max_views_per_epoch");
+  EXPECT_EQ(visionTrainConfigFromJson(old, "features/config.json").max_views_per_epoch, 24000);
 }
 
 TEST(AgentConfigJson, BadFilesGiveOneLineErrorsNamingTheFileAndTheKey) {

@@ -605,7 +605,8 @@ TEST(AgentRun, EvaluatesAnotherTaskFolderLikeItsOwnWithUnknownWordsAsUnk) {
   const std::string table = readFile(out / "table.md");
   EXPECT_NE(table.find("| test | vln | agent (best_vln.pt @"), std::string::npos) << table;
   EXPECT_NE(table.find("| test | ndh | shortest |"), std::string::npos) << table;
-  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 2 + 6) << table;  // header, rule, 2 tasks x 3 agents
+  EXPECT_NE(table.find("| test | ndh | reference |"), std::string::npos) << table;
+  EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 2 + 8) << table;  // header, rule, 2 tasks x 4 agents
 
   // Two instructions of words the run's vocabulary lacks: both read as three <unk>, so the
   // agent walks the same path for each.

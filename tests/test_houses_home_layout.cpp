@@ -10,6 +10,7 @@
 #include "assets/core/error.h"
 #include "scenes/house_generator.h"
 #include "scenes/layouts.h"
+#include "scenes/room_grid.h"
 #include "sim/nav/graph_builder.h"
 
 #include <gtest/gtest.h>
@@ -225,4 +226,53 @@ TEST(HomeLayout, EveryStairShapeIsClimbed) {
     climbed.insert(shape);
   }
   EXPECT_EQ(climbed, (std::set<std::string>{"L", "U", "spiral", "straight", "winder"}));
+}
+
+// A room walked through to reach another (more than one door: a bedroom before its en-suite or
+// balcony, a hallway) keeps the plan's 0.8 m route between its doors: on the built furniture's
+// triangles (their plan bounds, rugs aside), a disc of radius 0.39 m joins every door of it.
+TEST(HomeLayout, FurnitureLeavesARouteThroughRoomsWalkedThrough) {
+  int rooms_checked = 0, rooms_without_route = 0;
+  for (std::uint64_t seed = 200; seed < 240; ++seed) {
+    scenes::HouseParams hp;
+    hp.seed = seed;
+    hp.plan.generator = "homes";
+    hp.plan.floors = 0;
+    hp.render_colors = false;
+    const scenes::House h = scenes::generateHouse(hp);
+    EXPECT_FLOAT_EQ(h.plan.route_width, 0.8f);
+    for (const auto& r : h.plan.rooms) {
+      if (r.doors.size() < 2 || r.type == RoomType::kStairs) continue;
+      std::vector<scenes::Rect> obstacles;
+      for (std::size_t i = 0; i < h.furniture.size(); ++i) {
+        if (h.furniture[i].room != r.index || h.furniture[i].category == "rug") continue;
+        const auto& b = h.scene.objects.at(std::size_t(h.furniture_object[i] - 1)).bounds;
+        obstacles.push_back({b.min.x(), b.min.y(), b.max.x(), b.max.y()});
+      }
+      // The doors a 0.78 m disc joins in the room as built, or, with `empty`, with no furniture.
+      auto missing = [&](bool empty) {
+        const scenes::RoomGrid g = scenes::roomGrid(r.interior, empty ? std::vector<scenes::Rect>{} : obstacles, 0.39f);
+        const auto& first = h.plan.doors[std::size_t(r.doors[0])];
+        const auto seen = scenes::floodFrom(g, scenes::doorSeed(h.plan, first, r.index));
+        std::vector<int> out;
+        for (int di : r.doors) {
+          int i = 0, j = 0;
+          const bool in = g.cellOf(scenes::doorSeed(h.plan, h.plan.doors[std::size_t(di)], r.index), i, j);
+          if (seen.empty() || !in || !seen[std::size_t(j) * g.nx + i]) out.push_back(di);
+        }
+        return out;
+      };
+      // A door beside a corner, or a narrow opening, leaves no such route even in the empty
+      // room: there the placement keeps the 0.6 m one (FloorPlan::route_width).
+      if (!missing(true).empty()) {
+        ++rooms_without_route;
+        continue;
+      }
+      EXPECT_EQ(missing(false), std::vector<int>{})
+          << "seed " << seed << " " << r.name << ": doors without a 0.78 m route";
+      ++rooms_checked;
+    }
+  }
+  EXPECT_GT(rooms_checked, 100) << "rooms walked through, over 40 houses";
+  EXPECT_LT(rooms_without_route * 10, rooms_checked) << "rooms whose empty floor has no 0.78 m route";
 }

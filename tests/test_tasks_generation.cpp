@@ -428,6 +428,15 @@ TEST(TasksGeneration, BaselinesOnGeneratedValUnseen) {
   const MetricsSummary sn = score(Baseline::kShortest, ndh), xn = score(Baseline::kStop, ndh);
   EXPECT_GT(sn.progress, 3.0);
   EXPECT_NEAR(xn.progress, 0.0, 1e-9);
+  // The reference agent walks each episode's own path: VLN's are shortest paths; NDH's is the
+  // oracle's planner path, at most 5 edges, so it ends where that path ends and makes less
+  // progress than the shortest agent where the goal lies further.
+  EXPECT_DOUBLE_EQ(score(Baseline::kReference, vln).sr, 1.0);
+  const auto ref = runBaseline(Baseline::kReference, ndh, w.graphs);
+  for (std::size_t i = 0; i < ndh.size(); ++i) ASSERT_EQ(ref[i].trajectory.back().viewpoint, ndh[i].path.back());
+  const MetricsSummary fn = score(Baseline::kReference, ndh);
+  EXPECT_GT(fn.progress, 0.5 * sn.progress);
+  EXPECT_LT(fn.progress, sn.progress) << "the planner path stops short of some goals";
   std::printf("val_unseen VLN: shortest SR %.3f SPL %.3f | stop SR %.3f | random SR %.3f SPL %.3f\n", sv.sr, sv.spl,
               xv.sr, rv.sr, rv.spl);
   std::printf("val_unseen NDH progress: shortest %.2f m, stop %.2f m, random %.2f m\n", sn.progress, xn.progress,

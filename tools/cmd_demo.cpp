@@ -5,7 +5,7 @@
 //   DIR/tasks     `emnav gen-tasks`: nav graphs (DIR/tasks/graphs), VLN and NDH episodes
 //   DIR/features  view CNN pre-trained on the train houses' renders, features of every view
 //   DIR/run       MT-RCM + EnvAg trained on VLN and NDH at once (agent/run/training_run.h)
-//   DIR/summary.json  agent vs random vs shortest on val_seen, val_unseen and test, both tasks:
+//   DIR/summary.json  agent vs random, shortest and reference on val_seen, val_unseen and test, both tasks:
 //                 one agent (RUN/checkpoints/best.pt, chosen on val_unseen by the mean of VLN
 //                 SPL and NDH progress / shortest's), its targets checked on test, which no
 //                 selection or tuning reads
@@ -75,8 +75,8 @@ void visitFields(V& v, DemoOptions& o) {
   v("test_houses", o.houses.test, Flag("--test-houses", "generated test houses (the targets)").range(1, 10000));
   v("generator", o.houses.generator,
     Flag("--generator",
-         "floor plans: classic (a rectangle cut by a straight hallway) or homes (L/T/U footprints, open plans, "
-         "turning corridors, 1-3 storeys with stairs; `emnav gen-houses --generator`)")
+         "floor plans: homes (L/T/U footprints, open plans, turning corridors, 1-3 storeys with stairs; `emnav "
+         "gen-houses --generator`) or classic (a rectangle cut by a straight hallway: the demo before 2026-12-25)")
         .choices(scenes::floorPlanGenerators()));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
@@ -228,6 +228,15 @@ void runDemo(const DemoOptions& o) {
         {"agent", a}, {"shortest", s}, {"ratio", s > 0 ? a / s : 0.0}, {"met", a >= 0.5 * s}};
     std::printf("NDH test goal progress: agent %.2f m, shortest %.2f m (target: at least half) %s\n", a, s,
                 a >= 0.5 * s ? "met" : "NOT met");
+    // Not a target: what walking the oracle's planner paths exactly gives, the most an agent
+    // trained on them reaches; where goals lie beyond the 5 edges an answer describes (other
+    // storeys), under half of the shortest agent's progress.
+    const double f = vu["ndh"]["reference"]["progress"];
+    summary["bounds"]["ndh_progress_vs_reference"] = {{"agent", a}, {"reference", f}, {"ratio", f > 0 ? a / f : 0.0}};
+    std::printf(
+        "  (walking the oracle's planner paths exactly: %.2f m, %.0f %% of the shortest agent's; the agent %.0f %% of "
+        "that)\n",
+        f, s > 0 ? 100 * f / s : 0.0, f > 0 ? 100 * a / f : 0.0);
   }
   targets["split"] = "test";
   summary["targets"] = targets;

@@ -90,8 +90,10 @@ void addEvalCommand(CLI::App& app) {
       ->required();
   cmd->add_option("--predictions", o->predictions,
                   "predictions file (R2R leaderboard format; NDH: instr_id or inst_idx)");
-  cmd->add_option("--baseline", o->baseline, "score a reference agent instead: shortest, random (R2R's) or stop")
-      ->check(CLI::IsMember({"shortest", "random", "stop"}));
+  cmd->add_option("--baseline", o->baseline,
+                  "score a reference agent instead: shortest, reference (walks the episode's path: NDH's planner "
+                  "path), random (R2R's) or stop")
+      ->check(CLI::IsMember({"shortest", "reference", "random", "stop"}));
   cmd->add_option("--out", o->out, "write mean and per-episode metrics as JSON here (config.json next to it)");
   cmd->add_option("--save-predictions", o->save_predictions, "write the baseline's predictions here");
   cmd->add_option("--seed", o->seed, "seed of the random baseline")->capture_default_str();

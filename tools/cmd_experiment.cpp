@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/layouts.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/config_flags.h"
@@ -297,6 +298,11 @@ void addExperimentCommand(CLI::App& app) {
   c->add_option("--test-houses", o->houses.test, "generated test houses (the headline figures)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
+  c->add_option("--generator", o->houses.generator,
+                "floor plans: homes (the default: laid out like real homes, 1-3 storeys) or classic (the experiments "
+                "before 2026-12-25)")
+      ->check(CLI::IsMember(scenes::floorPlanGenerators()))
+      ->capture_default_str();
   c->add_option("--data-seed", o->data_seed, "seed of houses, tasks and the view CNN")->capture_default_str();
   c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")
       ->capture_default_str()

@@ -4,6 +4,7 @@
 // OUT/graphs so that `emnav eval --graphs OUT/graphs` scores the tasks.
 #include "assets/core/atomic_file.h"
 #include "assets/core/progress.h"
+#include "render/parallel.h"
 #include "sim/episodes/task_generator.h"
 #include "sim/episodes/task_house_io.h"
 #include "sim/nav/connectivity.h"
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 
 namespace emnav::tools {
@@ -51,15 +53,25 @@ void runGenTasks(const GenTasksOptions& o) {
   sim::VisibilityConfig vis;
   vis.width = o.vis_size;
   vis.height = o.vis_size * 3 / 4;
-  vis.threads = resolveThreads(o.threads);
+  // One house per thread: building a graph is serial work, and a house's graph and visibility
+  // depend on the house alone, so the outputs are the same for any thread count.
+  const int threads = resolveThreads(o.threads);
+  vis.threads = refs.size() > 1 ? 1 : threads;
   std::vector<sim::TaskHouse> houses;
-  std::vector<sim::LoadedHouse> loaded;
+  std::vector<sim::LoadedHouse> loaded(refs.size());
   {
     Progress bar("houses", refs.size(), isatty(2));
-    for (const auto& r : refs) {
-      loaded.push_back(sim::loadTaskHouse(r, o.houses, o.graphs, vis));
+    std::vector<std::exception_ptr> failed(refs.size());
+    render::parallelFor(refs.size(), threads, [&](std::size_t i, int) {
+      try {
+        loaded[i] = sim::loadTaskHouse(refs[i], o.houses, o.graphs, vis);
+      } catch (...) {
+        failed[i] = std::current_exception();
+      }
       bar.tick();
-    }
+    });
+    for (const auto& e : failed)  // the first house's error in list order, whatever the timing
+      if (e) std::rethrow_exception(e);
   }
   for (const auto& l : loaded) houses.push_back(l.house);
   const sim::GeneratedTasks t = sim::generateTasks(houses, o.gen);

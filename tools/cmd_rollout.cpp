@@ -114,8 +114,9 @@ void addRolloutCommand(CLI::App& app) {
                   "HOUSES/graphs/, then the task file's graphs/ folder)");
   cmd->add_option("--run", o->run,
                   "a training run's folder: its best checkpoint decodes the tasks (agent builds only)");
-  cmd->add_option("--baseline", o->baseline, "a reference agent: shortest, random (R2R's) or stop")
-      ->check(CLI::IsMember({"shortest", "random", "stop"}));
+  cmd->add_option("--baseline", o->baseline,
+                  "a reference agent: shortest, reference (walks the episode's path), random (R2R's) or stop")
+      ->check(CLI::IsMember({"shortest", "reference", "random", "stop"}));
   cmd->add_option("--predictions", o->predictions, "predictions file (R2R leaderboard format)");
   cmd->add_option("--episodes", o->episodes, "roll out the first N episodes (0 = all)")
       ->check(CLI::NonNegativeNumber)

@@ -13,8 +13,9 @@ namespace emnav::tools {
 
 struct HouseCounts {
   int train = 60, val_unseen = 20, test = 30;
-  // The floor-plan generator (scenes/layouts.h); "homes" draws the storeys per house.
-  std::string generator = "classic";
+  // The floor-plan generator (scenes/layouts.h): "homes" (laid out like real homes, storeys
+  // drawn per house; the default since 2026-12-25) or "classic" (every result before it).
+  std::string generator = "homes";
   int total() const { return train + val_unseen + test; }
 };
 

@@ -39,6 +39,11 @@ struct VisionTrainConfig {
   // Pre-training sees this many of each train node's 36 views per epoch (fresh random ones
   // every epoch); 36 = all. Features are always computed for all 36.
   int views_per_node = 8;
+  // ... but at most this many views an epoch (0: no bound), drawn at random from those, so that
+  // pre-training costs the same on larger houses: the homes generator's 60 train houses have
+  // 1.8x the classic's viewpoints (4951 against 2689) and took 166 s against 91. The classic
+  // demo's 21,512 views an epoch are under the bound, and its pre-training is as it was.
+  int max_views_per_epoch = 24000;
   // Colour augmentation: each pre-training view's brightness and each of its channels are
   // scaled by a random factor in [1 - j, 1 + j], so that the net cannot tell rooms apart by a
   // house's palette alone (palettes are drawn per house, so they do not carry over to unseen
@@ -75,6 +80,9 @@ void visitFields(V& v, VisionTrainConfig& c) {
   v("epochs", c.epochs, Flag("--epochs", "pre-training epochs").nonNegative());
   v("views_per_node", c.views_per_node,
     Flag("--views-per-node", "random views of each train node per epoch (36 = all)").range(1, 36));
+  v("max_views_per_epoch", c.max_views_per_epoch,
+    Flag("--max-views-per-epoch", "at most this many of those views per epoch, drawn at random (0 = all)")
+        .nonNegative());
   v("color_jitter", c.color_jitter,
     Flag("--color-jitter", "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
         .range(0.0, 0.95));

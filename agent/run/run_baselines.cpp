@@ -27,7 +27,7 @@ std::map<std::string, std::map<std::string, sim::EvalReport>> evaluateBaselines(
     const sim::GraphMap graphs(loaded.begin(), loaded.end());
     sim::BaselineConfig bc;
     bc.seed = seed;
-    for (auto b : {sim::Baseline::kRandom, sim::Baseline::kShortest}) {
+    for (auto b : {sim::Baseline::kRandom, sim::Baseline::kShortest, sim::Baseline::kReference}) {
       auto rep = sim::evaluatePredictions(tf.tasks, graphs, sim::runBaseline(b, tf.tasks, graphs, bc),
                                           std::string("baseline ") + sim::baselineName(b));
       rep.split = split;

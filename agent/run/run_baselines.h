@@ -14,8 +14,9 @@ namespace emnav::agent {
 
 // The task file of a run's task ("vln" -> R2R_<split>.json, "ndh" -> NDH_<split>.json).
 std::filesystem::path runTaskFile(const RunSpec& spec, const std::string& task, const std::string& split);
-// The random (R2R's, seeded) and shortest-path reference agents on one split of the run's
-// tasks, scored as evaluateRun scores the agent: task -> {"random", "shortest"} -> report.
+// The random (R2R's, seeded), shortest-path and reference-path agents (sim/eval/baseline.h) on
+// one split of the run's tasks, scored as evaluateRun scores the agent:
+// task -> {"random", "shortest", "reference"} -> report.
 std::map<std::string, std::map<std::string, sim::EvalReport>> evaluateBaselines(const RunSpec& spec,
                                                                                 const std::string& split,
                                                                                 std::uint64_t seed = 1);

@@ -147,7 +147,9 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
   std::mt19937_64 rng(cfg.seed);
   torch::optim::Adam opt(net->parameters(), torch::optim::AdamOptions(cfg.learning_rate));
   const int per_node = std::clamp(cfg.views_per_node, 1, 36);
-  const std::size_t per_epoch = train.size() * std::size_t(per_node);
+  const std::size_t drawn = train.size() * std::size_t(per_node);
+  const std::size_t per_epoch =
+      cfg.max_views_per_epoch > 0 ? std::min(drawn, std::size_t(cfg.max_views_per_epoch)) : drawn;
   const std::size_t batches = (per_epoch + std::size_t(cfg.batch_size) - 1) / std::size_t(cfg.batch_size);
   nlohmann::json epochs = nlohmann::json::array();
   Progress bar("pre-train CNN", std::size_t(cfg.epochs) * batches, cfg.progress && isatty(2));
@@ -159,12 +161,13 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
     const auto t_epoch = Clock::now();
     net->train();
     std::vector<std::size_t> ids;
-    ids.reserve(per_epoch);
+    ids.reserve(drawn);
     for (std::size_t node : train) {
       if (per_node < 36) std::shuffle(all_views.begin(), all_views.end(), rng);
       for (int k = 0; k < per_node; ++k) ids.push_back(node * 36 + std::size_t(all_views[std::size_t(k)]));
     }
     std::shuffle(ids.begin(), ids.end(), rng);
+    ids.resize(per_epoch);
     double sum[5] = {0, 0, 0, 0, 0};
     std::size_t seen = 0;
     std::bernoulli_distribution coin(0.5);

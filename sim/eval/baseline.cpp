@@ -12,14 +12,16 @@ namespace emnav::sim {
 Baseline parseBaseline(const std::string& name) {
   if (name == "stop") return Baseline::kStop;
   if (name == "shortest") return Baseline::kShortest;
+  if (name == "reference") return Baseline::kReference;
   if (name == "random") return Baseline::kRandom;
-  throw Error("--baseline", "expected shortest, random or stop, got '" + name + "'");
+  throw Error("--baseline", "expected shortest, reference, random or stop, got '" + name + "'");
 }
 
 const char* baselineName(Baseline b) {
   switch (b) {
     case Baseline::kStop: return "stop";
     case Baseline::kShortest: return "shortest";
+    case Baseline::kReference: return "reference";
     case Baseline::kRandom: return "random";
   }
   return "?";
@@ -68,18 +70,27 @@ Prediction runBaseline(Baseline b, const Task& task, const NavGraph& g, std::siz
   double heading = task.heading;
   p.trajectory.push_back({task.start, heading, 0.0});
   auto record = [&] { p.trajectory.push_back({g.node(v).id, heading, 0.0}); };
+  auto walk = [&](const std::vector<int>& path) {
+    for (int next : path) {
+      if (next == v) continue;
+      heading = g.heading(v, next);
+      record();  // turn to face it
+      v = next;
+      record();  // and step
+    }
+  };
   switch (b) {
     case Baseline::kStop: break;
     case Baseline::kShortest: {
       int goal = g.index(task.path.back());
       if (task.kind == TaskKind::kNDH && !task.goal_region.empty()) goal = g.nearestAlongGraph(v, task.goal_region);
-      for (int next : g.shortestPath(v, goal)) {
-        if (next == v) continue;
-        heading = g.heading(v, next);
-        record();  // turn to face it
-        v = next;
-        record();  // and step
-      }
+      walk(g.shortestPath(v, goal));
+      break;
+    }
+    case Baseline::kReference: {
+      std::vector<int> path;
+      for (const std::string& id : task.path) path.push_back(g.index(id));
+      walk(path);
       break;
     }
     case Baseline::kRandom: {

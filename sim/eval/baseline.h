@@ -3,6 +3,10 @@
 //   shortest  walks the shortest path to the goal (VLN: the path's end; NDH: the nearest
 //             viewpoint of the goal region, the upper bound of goal progress), turning to
 //             face each next viewpoint first;
+//   reference walks the episode's reference path and stops at its end (VLN: the instruction's
+//             path; NDH: the oracle's planner path, which the answer describes: the progress an
+//             agent that follows what it was told reaches, at most 5 edges of the way), turning
+//             to face each next viewpoint first;
 //   random    R2R's RandomAgent: turn right a random number (0-11) of 30-degree steps, then
 //             go "forward" up to 5 times (the navigable neighbour nearest the view centre,
 //             within the horizontal field of view); when nothing is in view, turn right
@@ -19,8 +23,8 @@
 
 namespace emnav::sim {
 
-enum class Baseline { kStop, kShortest, kRandom };
-Baseline parseBaseline(const std::string& name);  // "stop" | "shortest" | "random"
+enum class Baseline { kStop, kShortest, kReference, kRandom };
+Baseline parseBaseline(const std::string& name);  // "stop" | "shortest" | "reference" | "random"
 const char* baselineName(Baseline b);
 
 struct BaselineConfig {
