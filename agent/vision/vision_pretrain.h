@@ -19,8 +19,8 @@ namespace emnav::agent {
 // the image); the object BCE weighs positives by sqrt((1 - p) / p) of each category's train
 // prevalence p (clamped to [1, 10]), as most categories are absent from most views. Each
 // epoch sees cfg.views_per_node random views of every train node, at most
-// cfg.max_views_per_epoch of them. Sets torch's thread count to cfg.torch_threads. Never reads a view of a non-train house (throws emnav::Error when
-// there is no train house). Returns {"epochs": [{"epoch", "loss", "room", "objects",
+// cfg.max_views_per_epoch of them. Sets torch's thread count to cfg.torch_threads. Never reads a view of a non-train
+// house (throws emnav::Error when there is no train house). Returns {"epochs": [{"epoch", "loss", "room", "objects",
 // "depth", "views", "seconds"}], "train_nodes", "train_views_per_epoch", "seconds"}; the net
 // is left in eval mode.
 nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const VisionTrainConfig& cfg);
