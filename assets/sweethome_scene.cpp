@@ -10,8 +10,8 @@
 #include "assets/sweethome_home.h"
 #include "assets/sweethome_walls.h"
 #include "assets/zip_archive.h"
+#include "assets/zip_models.h"
 
-#include <unistd.h>
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -31,24 +31,6 @@ std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
-
-// A folder under the system's temporary directory, removed with everything in it.
-class TempDir {
- public:
-  TempDir() {
-    static int counter = 0;  // several imports in one process
-    path_ = fs::temp_directory_path() / ("emnav_sh3d_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
 
 // Sweet Home 3D's plan -> emnav: (x, y up, z = plan y) in cm -> (x, -z, y) in metres.
 Eigen::Affine3f toEmnav() {
@@ -79,87 +61,6 @@ Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
   return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation + half, p.y) * Eigen::Affine3f(tilt) *
          Eigen::Translation3f(0, -p.height / 2, 0);
 }
-
-// Writes an OBJ entry and what it needs, the material libraries it names and their texture
-// maps (entries beside it), under `dest` with their names: not the whole folder around it (the
-// catalog's holds 188 files, 4 MB). Returns the OBJ's path.
-fs::path extractObj(const ZipArchive& zip, const std::string& entry, const fs::path& dest) {
-  const auto slash = entry.rfind('/');
-  const std::string dir = slash == std::string::npos ? "" : entry.substr(0, slash + 1);
-  // The names after `key` on the lines of `text` that start with one of `keys` (the last word:
-  // texture maps may carry options before the file name).
-  auto named = [](const std::string& text, std::initializer_list<const char*> keys) {
-    std::vector<std::string> names;
-    std::istringstream in(text);
-    for (std::string line; std::getline(in, line);) {
-      std::istringstream words(line);
-      std::string key, word, last;
-      words >> key;
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return key == k; })) continue;
-      while (words >> word) last = word;
-      if (!last.empty()) names.push_back(last);
-    }
-    return names;
-  };
-  fs::path obj = dest / entry.substr(dir.size());
-  if (obj.extension().empty()) obj += ".obj";  // .sh3d content entries ("0", "12") are OBJ text
-  zip.extract(entry, obj);
-  for (const auto& mtl : named(zip.read(entry), {"mtllib"})) {
-    if (!zip.has(dir + mtl)) continue;  // the importer reports a missing library
-    zip.extract(dir + mtl, dest / mtl);
-    for (const auto& tex : named(zip.read(dir + mtl), {"map_Kd", "map_Ka", "map_Ks", "map_d", "map_bump", "bump"}))
-      if (zip.has(dir + tex) && !fs::exists(dest / tex)) zip.extract(dir + tex, dest / tex);
-  }
-  return obj;
-}
-
-// Finds the models a home names, in its own .sh3d first, then in the catalog jar; loads each
-// once.
-class ModelSource {
- public:
-  ModelSource(const ZipArchive* home, const ZipArchive* catalog) : home_(home), catalog_(catalog) {}
-
-  // The model's scene in its own frame (as the file has it), or nullptr with `why` set.
-  std::shared_ptr<const Scene> get(const std::string& model, std::string& why) {
-    std::string entry = model;
-    while (!entry.empty() && entry.front() == '/') entry.erase(0, 1);
-    auto it = cache_.find(entry);
-    if (it != cache_.end()) {
-      why = it->second.second;
-      return it->second.first;
-    }
-    std::shared_ptr<const Scene> scene;
-    const ZipArchive* zip =
-        home_ && home_->has(entry) ? home_ : (catalog_ && catalog_->has(entry) ? catalog_ : nullptr);
-    if (entry.empty()) {
-      why = "the piece names no model";
-    } else if (!zip) {
-      why = "model " + entry + " is neither in the home nor in the catalog" +
-            (catalog_ ? " (" + catalog_->path().string() + ")" : std::string(" (no catalog jar found)"));
-    } else {
-      try {
-        // One folder per model: two models' libraries may share a name.
-        const fs::path file = extractObj(*zip, entry, tmp_.path() / std::to_string(cache_.size()));
-        ImportOptions io;
-        io.up = "z";  // keep the model's own frame: the piece's transform does the rest
-        io.load_sidecar = false;
-        io.log_warnings = false;
-        std::vector<std::string> ignored;  // unit guesses mean nothing for a model fitted to its box
-        scene = std::make_shared<const Scene>(loadScene(file, io, &ignored));
-      } catch (const std::exception& e) {
-        why = e.what();
-      }
-    }
-    cache_[entry] = {scene, why};
-    return scene;
-  }
-
- private:
-  const ZipArchive* home_;
-  const ZipArchive* catalog_;
-  TempDir tmp_;
-  std::map<std::string, std::pair<std::shared_ptr<const Scene>, std::string>> cache_;
-};
 
 // The transform that fits a model into the piece: rotated by modelRotation, its bounding box
 // scaled to width x height x depth with the bottom centre at the origin, mirrored in x.
@@ -376,7 +277,7 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
   std::unique_ptr<ZipArchive> catalog;
   if (!cat.empty()) catalog = std::make_unique<ZipArchive>(cat);
   requireModels(home, archive, catalog.get(), file);
-  ModelSource models(archive, catalog.get());
+  ZipModels models({archive, catalog.get()});
 
   SweetHomeImport out;
   out.rooms_in_file = home.rooms.size();

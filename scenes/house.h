@@ -9,10 +9,13 @@
 #include "scenes/house_style.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 namespace emnav::scenes {
+
+class CatalogFurniture;
 
 struct HouseParams {
   std::uint64_t seed = 1;
@@ -20,6 +23,9 @@ struct HouseParams {
   // Colour names from rendered views of each room (see house_generator.cpp); false keeps
   // the largest-surface names and skips the renders (layout-only tests).
   bool render_colors = true;
+  // Furniture models people made (catalog_furniture.h) where one fits an item; null: every
+  // item procedural (the houses before 2026-12-25).
+  std::shared_ptr<const CatalogFurniture> catalog;
 };
 
 // A camera pose per room (MatterSim heading, clockwise from +y): at eye height on a free,
@@ -37,6 +43,7 @@ struct House {
   HouseStyle style;
   std::vector<Item> furniture;
   std::vector<int> furniture_object;      // object id of furniture[i]
+  std::vector<int> furniture_model;       // catalog model of furniture[i], -1: procedural
   std::vector<std::string> object_color;  // colour name per object (index id - 1)
   std::vector<RoomView> views;            // per room
   assets::Scene scene;

@@ -1,5 +1,7 @@
 #include "scenes/house_generator.h"
 
+#include "scenes/catalog_furniture.h"
+
 #include "assets/core/atomic_file.h"
 #include "assets/exporter.h"
 #include "assets/scene_builder.h"
@@ -13,6 +15,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -451,13 +454,25 @@ House generateHouse(const HouseParams& params) {
       flightGeometry(b, plan, st, mats.get(h.style.wood), so);
   }
   std::map<std::string, int> counts;
+  std::optional<HouseModelChooser> chooser;
+  if (params.catalog) chooser.emplace(*params.catalog, rng.fork(4));
+  std::size_t model_triangles = 0;
   for (const Room& room : plan.rooms) {
     for (Item it : room_items[std::size_t(room.index)]) {
       it.z0 += room.floor_z;
       const int id = addObject(objName(it.category, counts), it.category, room.index, "");
-      h.object_color[std::size_t(id - 1)] = buildItem(it, b, id, mats);
+      const int model = chooser && model_triangles < kHouseModelTrianglesMax ? chooser->choose(it) : -1;
+      if (model >= 0) {
+        const CatalogFurniture::Mesh m = params.catalog->mesh(model);
+        b.appendInstance(*m.scene, params.catalog->placement(model, *m.scene, it), id);
+        h.object_color[std::size_t(id - 1)] = m.color;
+        model_triangles += m.scene->triangles.size();
+      } else {
+        h.object_color[std::size_t(id - 1)] = buildItem(it, b, id, mats);
+      }
       h.furniture.push_back(it);
       h.furniture_object.push_back(id);
+      h.furniture_model.push_back(model);
     }
   }
   h.scene = b.build();
@@ -563,8 +578,26 @@ nlohmann::json houseInfo(const House& h) {
                     {"footprint", {it.footprint.x0, it.footprint.y0, it.footprint.x1, it.footprint.y1}},
                     {"z", {it.z0, it.top()}},
                     {"facing", facingHeading(it.quarter)}});
+    if (h.params.catalog && h.furniture_model[i] >= 0) {
+      const auto& m = h.params.catalog->catalog().models[std::size_t(h.furniture_model[i])];
+      furn.back()["model"] = {{"id", m.id}, {"name", m.name}, {"creator", m.creator}, {"library", m.library}};
+    }
   }
   j["furniture"] = furn;
+  // Which catalogs furnished the house, by version and hash (the same house on every machine
+  // has the same ones), with their licences: the CC-BY models' creators are in "furniture".
+  if (h.params.catalog) {
+    json libs = json::array();
+    for (const auto& lib : h.params.catalog->catalog().libraries)
+      libs.push_back({{"name", lib.name},
+                      {"file", lib.path.filename().string()},
+                      {"version", lib.version},
+                      {"hash", lib.hash},
+                      {"license", lib.license}});
+    j["params"]["furniture"] = "catalog";
+    j["furniture_catalog"] = libs;
+    j["graph_settings"]["furniture_boxes"] = true;  // the models' boxes collide, not their triangles
+  }
   j["style"] = {{"wall", h.style.wall_base.name},
                 {"wood", h.style.wood.name},
                 {"fabrics", {h.style.fabrics[0].name, h.style.fabrics[1].name, h.style.fabrics[2].name}},

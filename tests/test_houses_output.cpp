@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -297,4 +298,16 @@ TEST(GenHousesCommand, TwoFloorsAndBadFloorCount) {
   EXPECT_EQ(testkit::runEmnav("gen-houses --count 1 --floors 3 --out " + c.string()).code, 2);
   EXPECT_FALSE(fs::exists(c / "train_000"));
   for (const auto& d : {a, c}) fs::remove_all(d);
+}
+
+// `--furniture catalog` without a catalog: one line saying what to install, exit 1, no house.
+TEST(GenHousesCommand, CatalogFurnitureWithoutACatalogSaysWhatToInstall) {
+  const fs::path a = tempDir("cli_no_catalog"), logs = tempDir("cli_no_catalog_logs");
+  const auto r = testkit::runEmnav("gen-houses --count 1 --generator homes --furniture catalog --out " + a.string(),
+                                   logs, "EMNAV_FURNITURE_CATALOGS= ");
+  EXPECT_EQ(r.code, 1) << r.err;
+  EXPECT_NE(r.err.find("apt-get install sweethome3d sweethome3d-furniture"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_FALSE(fs::exists(a / "train_000"));
+  for (const auto& d : {a, logs}) fs::remove_all(d);
 }

@@ -78,6 +78,11 @@ void visitFields(V& v, DemoOptions& o) {
          "floor plans: homes (L/T/U footprints, open plans, turning corridors, 1-3 storeys with stairs; `emnav "
          "gen-houses --generator`) or classic (a rectangle cut by a straight hallway: the demo before 2026-12-25)")
         .choices(scenes::floorPlanGenerators()));
+  v("furniture", o.houses.furniture,
+    Flag("--furniture",
+         "procedural (boxy pieces built from parts) or catalog (models people made, from Sweet Home 3D's catalogs; "
+         "`emnav gen-houses --furniture`)")
+        .choices({"procedural", "catalog"}));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
   v("eval_every", run.eval_every,

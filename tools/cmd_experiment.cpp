@@ -303,6 +303,10 @@ void addExperimentCommand(CLI::App& app) {
                 "before 2026-12-25)")
       ->check(CLI::IsMember(scenes::floorPlanGenerators()))
       ->capture_default_str();
+  c->add_option("--furniture", o->houses.furniture,
+                "procedural or catalog (models people made: `emnav gen-houses --furniture`)")
+      ->check(CLI::IsMember({"procedural", "catalog"}))
+      ->capture_default_str();
   c->add_option("--data-seed", o->data_seed, "seed of houses, tasks and the view CNN")->capture_default_str();
   c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")
       ->capture_default_str()

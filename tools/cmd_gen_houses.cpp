@@ -8,6 +8,7 @@
 #include "assets/core/error.h"
 #include "assets/core/progress.h"
 #include "render/parallel.h"
+#include "scenes/catalog_furniture.h"
 #include "scenes/house_generator.h"
 #include "scenes/layouts.h"
 #include "sim/episodes/task_house_io.h"
@@ -34,6 +35,7 @@ struct GenHousesOptions {
   std::uint64_t seed = 1;
   std::string out;
   std::string generator = "classic";
+  std::string furniture = "procedural";
   int floors = 1;
   int min_rooms = 5;
   int max_rooms = 12;
@@ -85,6 +87,9 @@ void run(const GenHousesOptions& o) {
   base.plan.max_rooms = o.max_rooms;
   base.plan.floors = o.floors;
   base.plan.generator = o.generator;
+  if (o.furniture == "catalog")  // once for every house: the models load once
+    base.catalog = std::make_shared<const scenes::CatalogFurniture>(
+        assets::loadFurnitureCatalog(assets::defaultFurnitureLibraries()));
   {  // Fail on bad parameters before any work starts.
     scenes::Rng probe(1);
     scenes::generateFloorPlan(base.plan, probe);
@@ -100,6 +105,7 @@ void run(const GenHousesOptions& o) {
       {"seed", o.seed},           {"floors", o.floors},
       {"min_rooms", o.min_rooms}, {"max_rooms", o.max_rooms}};
   if (o.generator != "classic") config["generator"] = o.generator;  // absent: classic, as before there were two
+  if (o.furniture != "procedural") config["furniture"] = o.furniture;
   writeConfig(out, "gen-houses", config);
   std::vector<nlohmann::json> entries(jobs.size());
   Progress progress("gen-houses", jobs.size(), isatty(2));
@@ -169,6 +175,11 @@ void addGenHousesCommand(CLI::App& app) {
                 "classic: a rectangle cut by a straight hallway (the first experiments'); homes: L, T and U "
                 "footprints, open plans, corridors that turn, en-suites, terraces (scenes/home_layout.h)")
       ->check(CLI::IsMember(scenes::floorPlanGenerators()))
+      ->capture_default_str();
+  c->add_option("--furniture", o->furniture,
+                "procedural: boxy furniture built from parts; catalog: models people made, from Sweet Home 3D's "
+                "catalogs (sweethome3d, sweethome3d-furniture), where one of the item's category fits its size")
+      ->check(CLI::IsMember({"procedural", "catalog"}))
       ->capture_default_str();
   c->add_option("--floors", o->floors,
                 "floors per house (classic 1 or 2: a walled stair in the hallway strip; each floor has 4..7 rooms "

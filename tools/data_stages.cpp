@@ -18,6 +18,8 @@ nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std
   // The classic generator's stage is as it was before there were two (its stage log reused).
   if (n.generator != "classic")
     for (const char* a : {"--generator", n.generator.c_str(), "--floors", "0"}) args.push_back(a);
+  if (n.furniture != "procedural")
+    for (const char* a : {"--furniture", n.furniture.c_str()}) args.push_back(a);
   return args;
 }
 

@@ -16,6 +16,8 @@ struct HouseCounts {
   // The floor-plan generator (scenes/layouts.h): "homes" (laid out like real homes, storeys
   // drawn per house; the default since 2026-12-25) or "classic" (every result before it).
   std::string generator = "homes";
+  // "procedural" or "catalog" (`gen-houses --furniture`: models people made, where one fits).
+  std::string furniture = "procedural";
   int total() const { return train + val_unseen + test; }
 };
 

@@ -14,6 +14,7 @@ pkgs=(
   libtinyxml2-dev libminizip-dev libglu1-mesa-dev  # Sweet Home 3D import (assets/sweethome_*)
   libhdf5-dev  # `emnav features --export hdf5` (agent/formats/feature_export.h)
   sweethome3d  # its jar's default furniture catalog: `emnav import` of Sweet Home 3D homes
+  sweethome3d-furniture  # 5 more libraries of models: `gen-houses --furniture catalog`
   # Debian's libtorch falls back to the netlib reference BLAS (30x slower) without this;
   # the pthread OpenBLAS build ignores torch's thread count, so the openmp one it is.
   libopenblas0-openmp
@@ -29,7 +30,7 @@ pkgs=(
 if [[ "${1:-}" == "--test" ]]; then
   pkgs+=(assimp-testmodels)
   pkgs+=(chromium)  # tests/test_rollout_cli (RolloutHtml): rollout pages in a headless browser
-  pkgs+=(sweethome3d-furniture unzip)  # real OBJ+MTL furniture for tests/test_assets_real_meshes
+  pkgs+=(unzip)  # real OBJ+MTL furniture unpacked for tests/test_assets_real_meshes
   pkgs+=(clang-format)  # tests: the code follows .clang-format (tools/format.sh --check)
   pkgs+=(python3-pytest)  # tests: the Python modules' suites (tools/python/tests)
   pkgs+=(python3-h5py)  # tests: exported HDF5 features read as VLN codebases read them

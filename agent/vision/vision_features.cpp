@@ -153,18 +153,6 @@ VisionTrainConfig appliedConfig(const fs::path& model, const VisionNetConfig& ne
 
 }  // namespace
 
-std::string fileHash(const fs::path& path) {
-  const std::string bytes = readFile(path);
-  std::uint64_t h = 1469598103934665603ull;
-  for (unsigned char c : bytes) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
-}
-
 FeatureBuildResult buildFeatures(const fs::path& houses_dir, const fs::path& graphs_dir, const fs::path& out_dir,
                                  const VisionTrainConfig& cfg_in, bool save_images) {
   const auto t_start = Clock::now();

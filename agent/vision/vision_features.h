@@ -6,6 +6,7 @@
 #pragma once
 
 #include "agent/formats/vision_config.h"
+#include "assets/core/file_hash.h"
 
 #include <nlohmann/json.hpp>
 
@@ -44,8 +45,7 @@ FeatureBuildResult applyVisionModel(const std::filesystem::path& houses_dir, con
                                     const std::filesystem::path& vision_model, const std::filesystem::path& out_dir,
                                     const VisionTrainConfig& cfg, bool save_images = false);
 
-// FNV-1a 64 of a file's bytes as 16 hex digits: how features name the CNN that made them
-// (training_run.cpp checks it against the run's CNN). Throws emnav::Error naming the file.
-std::string fileHash(const std::filesystem::path& path);
+// How features name the CNN that made them (training_run.cpp checks it against the run's CNN).
+using emnav::fileHash;
 
 }  // namespace emnav::agent

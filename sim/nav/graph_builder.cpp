@@ -134,7 +134,7 @@ NavGraph buildNavGraph(const assets::Scene& scene, const GraphBuilderConfig& cfg
                        CollisionMeshPtr mesh, const GraphStageCallback& on_stage) {
   const auto t_start = Clock::now();
   checkConfig(cfg);
-  if (!mesh) mesh = std::make_shared<const CollisionMesh>(scene, cfg.passable);
+  if (!mesh) mesh = std::make_shared<const CollisionMesh>(scene, cfg.passable, cfg.furniture_boxes);
   const PhysicsWorld world(mesh, cfg.body);
   const std::string scan =
       !cfg.scan.empty()

@@ -74,6 +74,11 @@ struct GraphBuilderConfig {
   //              them, else "building" (the report says which it chose).
   std::string indoor = "auto";
   std::vector<std::string> passable = {"door"};  // categories the agent walks through
+  // Furniture (assets/furniture_categories.h, rugs aside) collides as each object's bounding
+  // box: generated houses furnished with catalog models, whose thousands of small triangles
+  // made graph building 14x slower (Bullet's contact test near dense triangles), and whose
+  // boxes are what placement kept clear around them.
+  bool furniture_boxes = false;
   nlohmann::json toJson() const;
 };
 
@@ -106,6 +111,7 @@ void visitFields(V& v, GraphBuilderConfig& c) {
          "unless most indoor spots have none)")
         .choices(indoorRules()));
   v("passable", c.passable);
+  v("furniture_boxes", c.furniture_boxes);
   v.object("agent", c.body);
 }
 // Missing keys keep their values; unknown keys and bad values throw emnav::Error naming `where`.

@@ -112,13 +112,18 @@ struct CollisionMesh::Impl {
   std::unique_ptr<btBvhTriangleMeshShape> shape;
 };
 
-CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable)
+CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable, bool furniture_boxes)
     : impl_(std::make_unique<Impl>()) {
-  std::vector<bool> skip_category(scene.categories.size(), false);
+  std::vector<bool> skip_category(scene.categories.size(), false), boxed(scene.categories.size(), false);
   for (const auto& name : passable) {
     const int c = scene.categoryId(name);
     if (c > 0) skip_category[std::size_t(c)] = true;
   }
+  if (furniture_boxes && !scene.triangle_object.empty())
+    for (const auto& name : assets::furnitureCategoryNames()) {
+      const int c = scene.categoryId(name);
+      if (c > 0 && name != "rug") boxed[std::size_t(c)] = true;
+    }
   if (scene.triangles.empty()) throw Error(scene.source, "scene has no triangles to collide with");
   impl_->vertices.reserve(scene.positions.size() * 3);
   for (const auto& p : scene.positions) {
@@ -134,15 +139,36 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
     named_stairs = !scene.triangle_object.empty() && scene.categoryOfTriangle(i) == stairs;
   const std::vector<bool> found_stairs = named_stairs ? std::vector<bool>() : detectStairTreads(scene);
   if (named_stairs) impl_->schematic_rise = schematicStairRise(scene);
+  std::vector<bool> box_object(scene.objects.size(), false);
   for (std::size_t i = 0; i < scene.triangles.size(); ++i) {
     const auto& t = scene.triangles[i];
     if (!scene.triangle_object.empty() && skip_category[std::size_t(scene.categoryOfTriangle(i))]) continue;
+    if (!scene.triangle_object.empty() && boxed[std::size_t(scene.categoryOfTriangle(i))]) {
+      box_object[std::size_t(scene.triangle_object[i] - 1)] = true;
+      continue;
+    }
     // Degenerate triangles upset the BVH's quantisation and never block anything.
     const Vec3 n = (scene.positions[t[1]] - scene.positions[t[0]]).cross(scene.positions[t[2]] - scene.positions[t[0]]);
     if (n.squaredNorm() < 1e-16f) continue;
     impl_->indices.insert(impl_->indices.end(), {t[0], t[1], t[2]});
     impl_->stairs.push_back(named_stairs ? scene.categoryOfTriangle(i) == stairs : bool(found_stairs[i]));
     impl_->not_floor.push_back(!scene.triangle_object.empty() && not_floor[std::size_t(scene.categoryOfTriangle(i))]);
+  }
+  // The boxes: 8 corners after the scene's vertices, 12 triangles, no floor to stand on.
+  for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+    if (!box_object[o]) continue;
+    const assets::Aabb& b = scene.objects[o].bounds;
+    const int base = int(impl_->vertices.size() / 3);
+    for (int k = 0; k < 8; ++k)
+      impl_->vertices.insert(impl_->vertices.end(), {(k & 1) ? b.max.x() : b.min.x(), (k & 2) ? b.max.y() : b.min.y(),
+                                                     (k & 4) ? b.max.z() : b.min.z()});
+    static const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                                     {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& f : faces) {
+      impl_->indices.insert(impl_->indices.end(), {base + f[0], base + f[1], base + f[2]});
+      impl_->stairs.push_back(false);
+      impl_->not_floor.push_back(true);
+    }
   }
   triangle_count_ = impl_->indices.size() / 3;
   impl_->any_stairs = std::find(impl_->stairs.begin(), impl_->stairs.end(), true) != impl_->stairs.end();
@@ -151,7 +177,7 @@ CollisionMesh::CollisionMesh(const assets::Scene& scene, const std::vector<std::
   m.m_numTriangles = int(triangle_count_);
   m.m_triangleIndexBase = reinterpret_cast<const unsigned char*>(impl_->indices.data());
   m.m_triangleIndexStride = 3 * sizeof(int);
-  m.m_numVertices = int(scene.positions.size());
+  m.m_numVertices = int(impl_->vertices.size() / 3);
   m.m_vertexBase = reinterpret_cast<const unsigned char*>(impl_->vertices.data());
   m.m_vertexStride = 3 * sizeof(float);
   m.m_indexType = PHY_INTEGER;

@@ -83,10 +83,12 @@ inline void fromJson(const nlohmann::json& j, const std::string& where, AgentBod
 
 // The Bullet side of a scene: a btBvhTriangleMeshShape over a copy of the triangles.
 // Triangles of objects whose category is in `passable` are left out: doors are modelled
-// closed in most meshes (IFC, CAD exports) but the agent opens them.
+// closed in most meshes (IFC, CAD exports) but the agent opens them. With `furniture_boxes`,
+// each piece of furniture (rugs aside) collides as its bounding box (GraphBuilderConfig).
 class CollisionMesh {
  public:
-  explicit CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable = {"door"});
+  explicit CollisionMesh(const assets::Scene& scene, const std::vector<std::string>& passable = {"door"},
+                         bool furniture_boxes = false);
   ~CollisionMesh();
   CollisionMesh(const CollisionMesh&) = delete;
   CollisionMesh& operator=(const CollisionMesh&) = delete;
