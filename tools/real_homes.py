@@ -27,7 +27,9 @@ and OUT/real_homes.json (every figure) and OUT/table.md:
 With --run RUN (an `emnav train` / `emnav demo` run): `gen-tasks` on the imported homes,
 `features --vision` with the run's own CNN, `evaluate --tasks --features` on the test split, and
 per task the agent, random and shortest agents and the skill above chance,
-(agent - random) / (shortest - random), of VLN SR and NDH goal progress.
+(agent - random) / (shortest - random), of VLN SR and NDH goal progress; also per kind of home
+(Sweet Home 3D homes, which share the catalogs' models, apart from IFC ones), from per-episode
+scores (`emnav eval --out`).
 
 EMNAV: the binary (default build/tools/emnav). Exit status 1 when OUT cannot be written or no
 home imports; a home that fails to import is a row, not a failure."""
@@ -195,6 +197,41 @@ def imported_row(emnav, house, name, out, graph_flags, log):
     return audit_row(emnav, row, house, name, graphs, out, log)
 
 
+def home_kind(source):
+    """Sweet Home 3D homes share the look of the catalogs generated houses may be furnished
+    from; IFC homes share nothing with them."""
+    ext = os.path.splitext(source or "")[1].lower()
+    return "IFC" if ext == ".ifc" else "Sweet Home 3D" if ext in (".sh3d", ".xml") else "other"
+
+
+def by_kind(emnav, houses, tasks, evaluation, split, task, key, log):
+    """The split's skill per kind of home, from per-episode scores (`emnav eval --out`)."""
+    kinds = {h["name"]: home_kind(h.get("source")) for h in json.load(open(os.path.join(houses, "houses.json")))["houses"]}
+    file = os.path.join(tasks, f"{'R2R' if task == 'vln' else 'NDH'}_{split}.json")
+    scores = {}
+    for who in ("agent", "random", "shortest"):
+        dest = os.path.join(evaluation, f"{task}_{who}_episodes.json")
+        cmd = [emnav, "eval", "--tasks", file, "--graphs", os.path.join(tasks, "graphs"), "--out", dest]
+        cmd += ["--predictions", os.path.join(evaluation, f"{task}_predictions.json")] if who == "agent" else \
+            ["--baseline", who]
+        code, err, _ = run(cmd, log)
+        if code != 0:
+            return {"error": f"eval {task} {who}: {err or 'exit ' + str(code)}"}
+        scores[who] = json.load(open(dest))["per_episode"]
+    out = {}
+    for kind in sorted(set(kinds.values())):
+        mean = {}
+        for who, eps in scores.items():
+            mine = [e[key] for e in eps if kinds.get(e["scan"]) == kind]
+            mean[who] = sum(mine) / len(mine) if mine else None
+        if mean["agent"] is None:
+            continue
+        n = sum(1 for e in scores["agent"] if kinds.get(e["scan"]) == kind)
+        out[kind] = {"episodes": n, **mean, "skill": (mean["agent"] - mean["random"]) / (mean["shortest"] - mean["random"])
+                     if mean["shortest"] != mean["random"] else None}
+    return out
+
+
 def zero_shot(emnav, run_dir, houses, out, log):
     """Per split with episodes and task: agent, random and shortest figures, and the skill."""
     tasks, features = os.path.join(out, "tasks"), os.path.join(out, "features")
@@ -227,7 +264,8 @@ def zero_shot(emnav, run_dir, houses, out, log):
             result[f"{split} {task}"] = {
                 "metric": key, "agent": agent, "random": rnd, "shortest": best,
                 "episodes": metrics[task]["metrics"].get("episodes"),
-                "skill": (agent - rnd) / (best - rnd) if best != rnd else None}
+                "skill": (agent - rnd) / (best - rnd) if best != rnd else None,
+                "by_kind": by_kind(emnav, houses, tasks, evaluation, split, task, key, log)}
     return result
 
 
@@ -272,6 +310,12 @@ def table(rows, zs, run_dir):
                 skill = "–" if z["skill"] is None else f"{z['skill']:.3f}"
                 md.append(f"| {task} | {z['metric']} | {z['episodes']} | {z['random']:.3f} | {z['agent']:.3f} | "
                           f"{z['shortest']:.3f} | {skill} |")
+                for kind, k in sorted(z.get("by_kind", {}).items()):
+                    if "episodes" not in k:
+                        continue
+                    ks = "–" if k["skill"] is None else f"{k['skill']:.3f}"
+                    md.append(f"| {task}: {kind} homes | {z['metric']} | {k['episodes']} | {k['random']:.3f} | "
+                              f"{k['agent']:.3f} | {k['shortest']:.3f} | {ks} |")
     return "\n".join(md) + "\n"
 
 
