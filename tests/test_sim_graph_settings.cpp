@@ -28,14 +28,14 @@ TEST(GraphSettings, TheDefaultsPassTheirOwnChecksAndRoundTripThroughJson) {
   EXPECT_EQ(back.toJson(), d.toJson());
   // The sidecar's keys, as graphs written before the field list have them.
   const nlohmann::json j = d.toJson();
-  for (const char* key :
-       {"spacing", "cover_ratio", "max_edge", "sample_spacing", "neighbors", "seed", "min_level_area",
-        "min_island_area", "door_nodes", "passage_spots", "collinear_deg", "indoor", "passable", "scan"})
+  for (const char* key : {"spacing", "cover_ratio", "max_edge", "sample_spacing", "neighbors", "seed", "min_level_area",
+                          "min_island_area", "door_nodes", "passage_spots", "collinear_deg", "indoor", "passable",
+                          "furniture_boxes", "scan"})
     EXPECT_TRUE(j.contains(key)) << key;
   for (const char* key : {"radius", "height", "camera_height", "max_step", "max_slope_deg", "sample_step", "stair_lift",
                           "stair_radius", "stair_height", "foot_reach"})
     EXPECT_TRUE(j.at("agent").contains(key)) << key;
-  EXPECT_EQ(j.size(), 15u);
+  EXPECT_EQ(j.size(), 16u);
   EXPECT_EQ(j.at("agent").size(), 10u);
 }
 

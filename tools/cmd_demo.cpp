@@ -76,7 +76,8 @@ void visitFields(V& v, DemoOptions& o) {
   v("generator", o.houses.generator,
     Flag("--generator",
          "floor plans: homes (L/T/U footprints, open plans, turning corridors, 1-3 storeys with stairs; `emnav "
-         "gen-houses --generator`) or classic (a rectangle cut by a straight hallway: the demo before 2026-12-25)")
+         "gen-houses --generator`) or classic (a rectangle cut by a straight hallway: the earlier demos and "
+         "experiments)")
         .choices(scenes::floorPlanGenerators()));
   v("furniture", o.houses.furniture,
     Flag("--furniture",

@@ -300,7 +300,7 @@ void addExperimentCommand(CLI::App& app) {
       ->check(CLI::Range(1, 10000));
   c->add_option("--generator", o->houses.generator,
                 "floor plans: homes (the default: laid out like real homes, 1-3 storeys) or classic (the experiments "
-                "before 2026-12-25)")
+                "before the homes generator)")
       ->check(CLI::IsMember(scenes::floorPlanGenerators()))
       ->capture_default_str();
   c->add_option("--furniture", o->houses.furniture,
