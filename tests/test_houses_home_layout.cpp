@@ -42,6 +42,16 @@ std::vector<std::set<int>> neighbours(const scenes::FloorPlan& p) {
   return out;
 }
 
+// A built homes house (no colour renders) of `floors` storeys (0: drawn).
+scenes::House homesHouse(std::uint64_t seed, int floors) {
+  scenes::HouseParams hp;
+  hp.seed = seed;
+  hp.plan.generator = "homes";
+  hp.plan.floors = floors;
+  hp.render_colors = false;
+  return scenes::generateHouse(hp);
+}
+
 bool isOpenPlanRoom(RoomType t) {
   return t == RoomType::kLivingRoom || t == RoomType::kKitchen || t == RoomType::kDiningRoom;
 }
@@ -145,12 +155,7 @@ TEST(HomeLayout, SameSeedSamePlanAndBadParametersSaySo) {
 TEST(HomeLayout, BuiltHousesAreOneGraphOverEveryRoomTerracesIncluded) {
   int with_terrace = 0, storeys = 0;
   for (std::uint64_t seed : {1, 2, 3, 4, 5, 6, 7, 8}) {
-    scenes::HouseParams hp;
-    hp.seed = seed;
-    hp.plan.generator = "homes";
-    hp.plan.floors = int(seed % 3) + 1;  // 1, 2 and 3 storeys
-    hp.render_colors = false;
-    const scenes::House h = scenes::generateHouse(hp);
+    const scenes::House h = homesHouse(seed, int(seed % 3) + 1);  // 1, 2 and 3 storeys
     // house.json asks the graph for the house's rooms, outdoor ones too.
     const nlohmann::json info = scenes::houseInfo(h);
     ASSERT_EQ(info["graph_settings"]["indoor"], "rooms");
@@ -208,12 +213,7 @@ TEST(HomeLayout, BuiltHousesAreOneGraphOverEveryRoomTerracesIncluded) {
 TEST(HomeLayout, EveryStairShapeIsClimbed) {
   std::set<std::string> climbed;
   for (std::uint64_t seed = 100; seed < 160 && climbed.size() < 5; ++seed) {
-    scenes::HouseParams hp;
-    hp.seed = seed;
-    hp.plan.generator = "homes";
-    hp.plan.floors = 2;
-    hp.render_colors = false;
-    const scenes::House h = scenes::generateHouse(hp);
+    const scenes::House h = homesHouse(seed, 2);
     const std::string shape = h.plan.stairs.at(0).shape;
     if (climbed.count(shape)) continue;
     sim::GraphBuilderConfig cfg;
@@ -234,12 +234,7 @@ TEST(HomeLayout, EveryStairShapeIsClimbed) {
 TEST(HomeLayout, FurnitureLeavesARouteThroughRoomsWalkedThrough) {
   int rooms_checked = 0, rooms_without_route = 0;
   for (std::uint64_t seed = 200; seed < 240; ++seed) {
-    scenes::HouseParams hp;
-    hp.seed = seed;
-    hp.plan.generator = "homes";
-    hp.plan.floors = 0;
-    hp.render_colors = false;
-    const scenes::House h = scenes::generateHouse(hp);
+    const scenes::House h = homesHouse(seed, 0);
     EXPECT_FLOAT_EQ(h.plan.route_width, 0.8f);
     for (const auto& r : h.plan.rooms) {
       if (r.doors.size() < 2 || r.type == RoomType::kStairs) continue;
