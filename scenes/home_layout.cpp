@@ -614,7 +614,7 @@ void addFlight(FloorPlan& plan, const Frame& f, const StairFit& fit, int level, 
     const float first = dir > 0 ? in.x0 + 0.9f : in.x1 - 0.9f;  // the first riser, after the foot landing
     for (int k = 1; k < fit.risers; ++k) {
       const float a = first + float(dir) * float(k - 1) * g, b = a + float(dir) * g;
-      st.treads.push_back({Rect{std::min(a, b), in.y0, std::max(a, b), in.y0 + w}, st.z0 + float(k) * r});
+      st.treads.push_back({Rect{std::min(a, b), in.y0, std::max(a, b), in.y0 + w}, st.z0 + float(k) * r, {}});
     }
     const float last = first + float(dir) * float(fit.risers - 1) * g;
     st.arrival = dir > 0 ? Rect{last, in.y0, in.x1, f.stair.y1} : Rect{in.x0, in.y0, last, f.stair.y1};
@@ -658,12 +658,13 @@ void addFlight(FloorPlan& plan, const Frame& f, const StairFit& fit, int level, 
     const Rect& B = west_up ? b_side : a_side;
     const float v0 = in.y1, land = v0 - float(up - 1) * g;
     for (int k = 1; k < up; ++k)
-      st.treads.push_back({Rect{A.x0, v0 - float(k) * g, A.x1, v0 - float(k - 1) * g}, st.z0 + float(k) * r});
+      st.treads.push_back({Rect{A.x0, v0 - float(k) * g, A.x1, v0 - float(k - 1) * g}, st.z0 + float(k) * r, {}});
     // The half landing reaches the well's far wall (a stair hall deeper than the flights
     // leaves no pit beyond it).
-    st.treads.push_back({Rect{in.x0, in.y0, in.x1, land}, st.z0 + float(up) * r});
+    st.treads.push_back({Rect{in.x0, in.y0, in.x1, land}, st.z0 + float(up) * r, {}});
     for (int j = 1; j < back; ++j)
-      st.treads.push_back({Rect{B.x0, land + float(j - 1) * g, B.x1, land + float(j) * g}, st.z0 + float(up + j) * r});
+      st.treads.push_back(
+          {Rect{B.x0, land + float(j - 1) * g, B.x1, land + float(j) * g}, st.z0 + float(up + j) * r, {}});
     st.arrival = Rect{B.x0, land + float(back - 1) * g, B.x1, f.stair.y1};
     // Open to the corridor along the whole north side, floor to the floor above at the foot.
     st.foot_door = opening(level, in.x0, in.x1, storey);
