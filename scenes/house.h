@@ -26,6 +26,7 @@ struct HouseParams {
   // Furniture models people made (catalog_furniture.h) where one fits an item; null: every
   // item procedural (the houses before 2026-12-25).
   std::shared_ptr<const CatalogFurniture> catalog;
+  std::string walls = "saturated";  // wall paints (house_style.h wallPaletteNames)
 };
 
 // A camera pose per room (MatterSim heading, clockwise from +y): at eye height on a free,

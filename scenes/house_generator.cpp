@@ -379,6 +379,10 @@ House generateHouse(const HouseParams& params) {
   Rng rng(Rng::mix(params.seed));
   Rng plan_rng = rng.fork(1), style_rng = rng.fork(2), furn_rng = rng.fork(3);
   h.style = makeHouseStyle(style_rng);
+  if (params.walls != "saturated") {
+    Rng wall_rng(Rng::mix(Rng::mix(params.seed) ^ 0x77A115ull));  // not from `rng`: every other draw stays
+    paintWalls(h.style, params.walls, wall_rng);
+  }
   // A plan whose doors leave no wall for a room's defining piece (a bed, a stove) is drawn
   // again; after 20 tries the last one is kept.
   std::vector<std::vector<Item>> room_items;
@@ -584,6 +588,7 @@ nlohmann::json houseInfo(const House& h) {
     }
   }
   j["furniture"] = furn;
+  if (h.params.walls != "saturated") j["params"]["walls"] = h.params.walls;
   // Which catalogs furnished the house, by version and hash (the same house on every machine
   // has the same ones), with their licences: the CC-BY models' creators are in "furniture".
   if (h.params.catalog) {

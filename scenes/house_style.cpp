@@ -140,8 +140,43 @@ Paint namedPaint(const std::string& name, Rng& rng, float jitter) {
   return fromNamed(solidColors().front(), rng, jitter);
 }
 
-HouseStyle makeHouseStyle(Rng& rng) {
-  HouseStyle s;
+namespace {
+
+// Pale wall paints (the "homes" palette): whites, neutrals and tints, each a named colour.
+const std::vector<Named>& whiteWalls() {
+  static const std::vector<Named> v = {
+      {"white", {0.93f, 0.93f, 0.91f}}, {"white", {0.92f, 0.90f, 0.84f}}, {"white", {0.89f, 0.90f, 0.91f}}};
+  return v;
+}
+const std::vector<Named>& paleWalls() {
+  static const std::vector<Named> v = {{"grey", {0.80f, 0.80f, 0.80f}},   {"beige", {0.90f, 0.85f, 0.74f}},
+                                       {"blue", {0.79f, 0.85f, 0.91f}},   {"green", {0.81f, 0.88f, 0.79f}},
+                                       {"yellow", {0.95f, 0.91f, 0.75f}}, {"pink", {0.94f, 0.84f, 0.83f}}};
+  return v;
+}
+
+// The "homes" palette's base and accents (see house_style.h).
+void homesWalls(HouseStyle& s, Rng& rng) {
+  const int kind = rng.weighted({0.6, 0.35, 0.05});  // white, pale, a full colour
+  const auto& pale = paleWalls();
+  auto draw = [&](const std::vector<Named>& from) {
+    return fromNamed(from[std::size_t(rng.uniformInt(0, int(from.size()) - 1))], rng, 0.015f);
+  };
+  s.wall_base = kind == 0 ? draw(whiteWalls()) : kind == 1 ? draw(pale) : draw(wallColors());
+  s.wall_accent1 = draw(pale);
+  s.wall_accent2 = kind == 0 ? draw(whiteWalls()) : draw(pale);
+}
+
+}  // namespace
+
+const std::vector<std::string>& wallPaletteNames() {
+  static const std::vector<std::string> v = {"saturated", "homes"};
+  return v;
+}
+
+namespace {
+
+void saturatedWalls(HouseStyle& s, Rng& rng) {
   const auto& walls = wallColors();
   // White-ish walls are the most common; accents differ from the base.
   std::vector<double> w(walls.size(), 1.0);
@@ -154,6 +189,17 @@ HouseStyle makeHouseStyle(Rng& rng) {
   s.wall_base = fromNamed(walls[std::size_t(base)], rng, 0.03f);
   s.wall_accent1 = fromNamed(walls[std::size_t(a1)], rng, 0.03f);
   s.wall_accent2 = fromNamed(walls[std::size_t(a2)], rng, 0.03f);
+}
+
+}  // namespace
+
+void paintWalls(HouseStyle& style, const std::string& palette, Rng& rng) {
+  if (palette == "homes") homesWalls(style, rng);
+}
+
+HouseStyle makeHouseStyle(Rng& rng) {
+  HouseStyle s;
+  saturatedWalls(s, rng);
   s.ceiling = Paint{"white", Vec3::Constant(rng.uniform(0.88f, 0.96f)), -1, 1.0f};
 
   const auto& woods = woodColors();

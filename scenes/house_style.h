@@ -42,7 +42,15 @@ struct HouseStyle {
   const Paint& floorPaint(FloorKind k) const;
 };
 
+// Wall paints: "saturated" draws the base and two accents from eleven colours, white-ish ones
+// a little more often (the houses before there was a choice); "homes" paints as homes mostly
+// are: white or off-white in about three houses of five, pale neutrals or pale tints in most
+// of the rest, a full colour in one of twenty, and accent rooms in pale tints.
 HouseStyle makeHouseStyle(Rng& rng);
+// Repaints the style's walls from `palette` ("homes"; "saturated" leaves them): drawn from its own
+// rng, so that the rest of the style is the same draw.
+void paintWalls(HouseStyle& style, const std::string& palette, Rng& rng);
+const std::vector<std::string>& wallPaletteNames();  // "saturated", "homes"
 // Chooses each room's wall paint and floor material.
 void assignRoomPaints(HouseStyle& style, const FloorPlan& plan, Rng& rng);
 

@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/house_style.h"
 #include "scenes/layouts.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -84,6 +85,9 @@ void visitFields(V& v, DemoOptions& o) {
          "procedural (boxy pieces built from parts) or catalog (models people made, from Sweet Home 3D's catalogs; "
          "`emnav gen-houses --furniture`)")
         .choices({"procedural", "catalog"}));
+  v("walls", o.houses.walls,
+    Flag("--walls", "wall paints: saturated or homes (mostly white and pale; `emnav gen-houses --walls`)")
+        .choices(scenes::wallPaletteNames()));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
   v("eval_every", run.eval_every,

@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/house_style.h"
 #include "scenes/layouts.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -306,6 +307,9 @@ void addExperimentCommand(CLI::App& app) {
   c->add_option("--furniture", o->houses.furniture,
                 "procedural or catalog (models people made: `emnav gen-houses --furniture`)")
       ->check(CLI::IsMember({"procedural", "catalog"}))
+      ->capture_default_str();
+  c->add_option("--walls", o->houses.walls, "wall paints: saturated or homes (`emnav gen-houses --walls`)")
+      ->check(CLI::IsMember(scenes::wallPaletteNames()))
       ->capture_default_str();
   c->add_option("--data-seed", o->data_seed, "seed of houses, tasks and the view CNN")->capture_default_str();
   c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")

@@ -36,6 +36,7 @@ struct GenHousesOptions {
   std::string out;
   std::string generator = "classic";
   std::string furniture = "procedural";
+  std::string walls = "saturated";
   int floors = 1;
   int min_rooms = 5;
   int max_rooms = 12;
@@ -87,6 +88,7 @@ void run(const GenHousesOptions& o) {
   base.plan.max_rooms = o.max_rooms;
   base.plan.floors = o.floors;
   base.plan.generator = o.generator;
+  base.walls = o.walls;
   if (o.furniture == "catalog")  // once for every house: the models load once
     base.catalog = std::make_shared<const scenes::CatalogFurniture>(
         assets::loadFurnitureCatalog(assets::defaultFurnitureLibraries()));
@@ -106,6 +108,7 @@ void run(const GenHousesOptions& o) {
       {"min_rooms", o.min_rooms}, {"max_rooms", o.max_rooms}};
   if (o.generator != "classic") config["generator"] = o.generator;  // absent: classic, as before there were two
   if (o.furniture != "procedural") config["furniture"] = o.furniture;
+  if (o.walls != "saturated") config["walls"] = o.walls;
   writeConfig(out, "gen-houses", config);
   std::vector<nlohmann::json> entries(jobs.size());
   Progress progress("gen-houses", jobs.size(), isatty(2));
@@ -180,6 +183,12 @@ void addGenHousesCommand(CLI::App& app) {
                 "procedural: boxy furniture built from parts; catalog: models people made, from Sweet Home 3D's "
                 "catalogs (sweethome3d, sweethome3d-furniture), where one of the item's category fits its size")
       ->check(CLI::IsMember({"procedural", "catalog"}))
+      ->capture_default_str();
+  c->add_option(
+       "--walls", o->walls,
+       "wall paints: saturated (eleven colours, the earlier houses') or homes (mostly white and pale, as homes "
+       "are painted; scenes/house_style.h)")
+      ->check(CLI::IsMember(scenes::wallPaletteNames()))
       ->capture_default_str();
   c->add_option("--floors", o->floors,
                 "floors per house (classic 1 or 2: a walled stair in the hallway strip; each floor has 4..7 rooms "

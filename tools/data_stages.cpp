@@ -20,6 +20,8 @@ nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std
     for (const char* a : {"--generator", n.generator.c_str(), "--floors", "0"}) args.push_back(a);
   if (n.furniture != "procedural")
     for (const char* a : {"--furniture", n.furniture.c_str()}) args.push_back(a);
+  if (n.walls != "saturated")
+    for (const char* a : {"--walls", n.walls.c_str()}) args.push_back(a);
   return args;
 }
 

@@ -18,6 +18,7 @@ struct HouseCounts {
   std::string generator = "homes";
   // "procedural" or "catalog" (`gen-houses --furniture`: models people made, where one fits).
   std::string furniture = "procedural";
+  std::string walls = "saturated";  // `gen-houses --walls`
   int total() const { return train + val_unseen + test; }
 };
 
