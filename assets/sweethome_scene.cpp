@@ -62,23 +62,6 @@ Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
          Eigen::Translation3f(0, -p.height / 2, 0);
 }
 
-// The transform that fits a model into the piece: rotated by modelRotation, its bounding box
-// scaled to width x height x depth with the bottom centre at the origin, mirrored in x.
-Eigen::Affine3f fitModel(const Scene& model, const SweetHomePiece& p) {
-  Eigen::Matrix3f R;
-  R << p.model_rotation[0], p.model_rotation[1], p.model_rotation[2], p.model_rotation[3], p.model_rotation[4],
-      p.model_rotation[5], p.model_rotation[6], p.model_rotation[7], p.model_rotation[8];
-  Aabb box;
-  for (const Vec3& v : model.positions) box.extend(R * v);
-  const Vec3 size = box.size(), target(p.width, p.height, p.depth);
-  Vec3 s;
-  for (int k = 0; k < 3; ++k) s[k] = size[k] > 1e-6f ? target[k] / size[k] : 1.0f;
-  if (p.mirrored) s.x() = -s.x();
-  Eigen::Affine3f rotation = Eigen::Affine3f::Identity();
-  rotation.linear() = R;  // (Transform * Matrix3f would be a plain matrix product in Eigen)
-  return Eigen::Translation3f(0, p.height / 2, 0) * Eigen::Scaling(s) * Eigen::Translation3f(-box.center()) * rotation;
-}
-
 // A name or catalog id mentions `needle` (lower case), ignoring case as name_match.h does
 // (German capitals too: "TÜR").
 bool contains(const std::string& haystack, const char* needle) {
@@ -345,7 +328,7 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
                    ceiling_mat, obj);
     }
     if (has_floor)
-      outlines.push_back({r.name, poly, z, top - z, false});
+      outlines.push_back({r.name, poly, z, top - z, false, ""});
     else
       ++out.rooms_floorless;
   }
@@ -381,7 +364,9 @@ SweetHomeImport loadSweetHome(const fs::path& path, const fs::path& catalog_path
     int mat = -1;
     if (p.has_color) mat = b.addMaterial(label, p.color);
     if (model) {
-      b.appendInstance(*model, place * fitModel(*model, p), obj, mat);
+      b.appendInstance(*model,
+                       place * fitModelToBox(*model, p.model_rotation, Vec3(p.width, p.height, p.depth), p.mirrored),
+                       obj, mat);
       if (p.pitch == 0 && p.roll == 0) {  // a tilted piece's footprint is not its width x depth
         const float off = footprintError(p, base_cm, b, obj);
         ++out.footprints_checked;

@@ -50,6 +50,22 @@ fs::path extractObj(const ZipArchive& zip, const std::string& entry, const fs::p
 
 }  // namespace
 
+Eigen::Affine3f fitModelToBox(const Scene& model, const std::array<float, 9>& rotation, const Vec3& size,
+                              bool mirrored) {
+  Eigen::Matrix3f R;
+  R << rotation[0], rotation[1], rotation[2], rotation[3], rotation[4], rotation[5], rotation[6], rotation[7],
+      rotation[8];
+  Aabb box;
+  for (const Vec3& v : model.positions) box.extend(R * v);
+  const Vec3 have = box.size();
+  Vec3 s;
+  for (int k = 0; k < 3; ++k) s[k] = have[k] > 1e-6f ? size[k] / have[k] : 1.0f;
+  if (mirrored) s.x() = -s.x();
+  Eigen::Affine3f turn = Eigen::Affine3f::Identity();
+  turn.linear() = R;  // (Transform * Matrix3f would be a plain matrix product in Eigen)
+  return Eigen::Translation3f(0, size.y() / 2, 0) * Eigen::Scaling(s) * Eigen::Translation3f(-box.center()) * turn;
+}
+
 ZipModels::ZipModels(std::vector<const ZipArchive*> archives) {
   for (const ZipArchive* a : archives)
     if (a) archives_.push_back(a);

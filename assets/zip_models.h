@@ -6,6 +6,7 @@
 
 #include "assets/scene.h"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -17,6 +18,13 @@
 namespace emnav::assets {
 
 class ZipArchive;
+
+// The transform that fits a catalog model into a piece's box, in Sweet Home 3D's frame (y up,
+// the front towards +z): turned by `rotation` (row-major, the catalog's modelRotation), its
+// bounding box scaled to `size` (width, height, depth) with the bottom centre at the origin,
+// mirrored in x when asked.
+Eigen::Affine3f fitModelToBox(const Scene& model, const std::array<float, 9>& rotation, const Vec3& size,
+                              bool mirrored = false);
 
 class ZipModels {
  public:

@@ -167,19 +167,9 @@ CatalogFurniture::Mesh CatalogFurniture::mesh(int model) const {
 }
 
 Eigen::Affine3f CatalogFurniture::placement(int model, const assets::Scene& mesh, const Item& it) const {
-  const assets::CatalogModel& cm = catalog_.models[std::size_t(model)];
-  Eigen::Matrix3f R;
-  R << cm.model_rotation[0], cm.model_rotation[1], cm.model_rotation[2], cm.model_rotation[3], cm.model_rotation[4],
-      cm.model_rotation[5], cm.model_rotation[6], cm.model_rotation[7], cm.model_rotation[8];
-  assets::Aabb box;
-  for (const assets::Vec3& v : mesh.positions) box.extend(R * v);
   // Sweet Home 3D's model frame: x across the front, y up, z towards the viewer (its front).
-  const assets::Vec3 size = box.size(), target(it.w, it.h, it.d);
-  assets::Vec3 s;
-  for (int k = 0; k < 3; ++k) s[k] = size[k] > 1e-6f ? target[k] / size[k] : 1.0f;
-  Eigen::Affine3f fit = Eigen::Affine3f::Identity();
-  fit.linear() = R;
-  fit = Eigen::Translation3f(0, 0.5f * it.h, 0) * Eigen::Scaling(s) * Eigen::Translation3f(-box.center()) * fit;
+  const Eigen::Affine3f fit =
+      assets::fitModelToBox(mesh, catalog_.models[std::size_t(model)].model_rotation, assets::Vec3(it.w, it.h, it.d));
   // Into emnav's frame (x, -z, y): the model's front then faces -y; turned to the item's front.
   Eigen::Matrix3f axes;
   axes << 1, 0, 0, 0, 0, -1, 0, 1, 0;

@@ -379,10 +379,8 @@ House generateHouse(const HouseParams& params) {
   Rng rng(Rng::mix(params.seed));
   Rng plan_rng = rng.fork(1), style_rng = rng.fork(2), furn_rng = rng.fork(3);
   h.style = makeHouseStyle(style_rng);
-  if (params.walls != "saturated") {
-    Rng wall_rng(Rng::mix(Rng::mix(params.seed) ^ 0x77A115ull));  // not from `rng`: every other draw stays
-    paintWalls(h.style, params.walls, wall_rng);
-  }
+  Rng wall_rng(Rng::mix(Rng::mix(params.seed) ^ 0x77A115ull));  // not from `rng`: every other draw stays
+  paintWalls(h.style, params.walls, wall_rng);
   // A plan whose doors leave no wall for a room's defining piece (a bed, a stove) is drawn
   // again; after 20 tries the last one is kept.
   std::vector<std::vector<Item>> room_items;

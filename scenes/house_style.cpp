@@ -167,15 +167,7 @@ void homesWalls(HouseStyle& s, Rng& rng) {
   s.wall_accent2 = kind == 0 ? draw(whiteWalls()) : draw(pale);
 }
 
-}  // namespace
-
-const std::vector<std::string>& wallPaletteNames() {
-  static const std::vector<std::string> v = {"saturated", "homes"};
-  return v;
-}
-
-namespace {
-
+// The "saturated" palette's base and accents (the houses before there was a choice).
 void saturatedWalls(HouseStyle& s, Rng& rng) {
   const auto& walls = wallColors();
   // White-ish walls are the most common; accents differ from the base.
@@ -192,6 +184,11 @@ void saturatedWalls(HouseStyle& s, Rng& rng) {
 }
 
 }  // namespace
+
+const std::vector<std::string>& wallPaletteNames() {
+  static const std::vector<std::string> v = {"saturated", "homes"};
+  return v;
+}
 
 void paintWalls(HouseStyle& style, const std::string& palette, Rng& rng) {
   if (palette == "homes") homesWalls(style, rng);
