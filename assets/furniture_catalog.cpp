@@ -70,8 +70,8 @@ std::map<std::string, std::string> parseProperties(const std::string& text) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::size_t slashes = 0;
     while (slashes < line.size() && line[line.size() - 1 - slashes] == '\\') ++slashes;
-    const bool comment = logical.empty() && line.find_first_not_of(" \t\f") != std::string::npos &&
-                         (line[line.find_first_not_of(" \t\f")] == '#' || line[line.find_first_not_of(" \t\f")] == '!');
+    const std::size_t first = line.find_first_not_of(" \t\f");
+    const bool comment = logical.empty() && first != std::string::npos && (line[first] == '#' || line[first] == '!');
     if (!comment && slashes % 2 == 1) {  // continued: drop the backslash and the next line's indent
       logical += line.substr(0, line.size() - 1);
       continue;
