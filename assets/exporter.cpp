@@ -47,7 +47,7 @@ std::string encodePng(const Texture& t) {
 
 // A vertex of an exported mesh; identical ones are shared.
 struct VKey {
-  float v[8];
+  float v[11];  // position, normal, uv, light
   bool operator==(const VKey& o) const { return std::memcmp(v, o.v, sizeof v) == 0; }
 };
 struct VKeyHash {
@@ -131,6 +131,7 @@ ExportGeometry exportGeometry(const Scene& scene, const std::vector<std::uint32_
   const auto node_names = exportNodeNames(scene);
   const bool has_uv = scene.uvs.size() == scene.positions.size();
   const bool has_n = scene.normals.size() == scene.positions.size();
+  const bool has_light = scene.light.size() == scene.positions.size();
   ExportGeometry out;
   auto put = [&](std::vector<float>& dst, const Vec3& p) {
     if (y_up)
@@ -161,12 +162,14 @@ ExportGeometry exportGeometry(const Scene& scene, const std::vector<std::uint32_
           const Vec3& p = scene.positions[std::size_t(v)];
           const Vec3 n = has_n ? scene.normals[std::size_t(v)] : fn;
           const Vec2 u = has_uv ? scene.uvs[std::size_t(v)] : Vec2(0, 0);
-          const VKey key{{p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), u.x(), u.y()}};
+          const Vec3 l = has_light ? scene.light[std::size_t(v)] : Vec3::Zero();
+          const VKey key{{p.x(), p.y(), p.z(), n.x(), n.y(), n.z(), u.x(), u.y(), l.x(), l.y(), l.z()}};
           auto [it, fresh] = index.emplace(key, std::uint32_t(mesh.positions.size() / 3));
           if (fresh) {
             put(mesh.positions, p);
             put(mesh.normals, n);
             mesh.uvs.insert(mesh.uvs.end(), {u.x(), u.y()});
+            if (has_light) mesh.colors.insert(mesh.colors.end(), {l.x(), l.y(), l.z()});
           }
           mesh.indices.push_back(it->second);
         }
@@ -259,6 +262,7 @@ void writeOrderedSidecar(const Scene& scene, const std::vector<std::uint32_t>& o
   ordered.categories = scene.categories;
   ordered.regions = scene.regions;
   ordered.positions = scene.positions;
+  ordered.light = scene.light;  // only that there is some: "vertex_light"
   ordered.triangles.reserve(order.size());
   ordered.triangle_object.reserve(order.size());
   for (std::uint32_t t : order) {

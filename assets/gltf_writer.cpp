@@ -43,7 +43,8 @@ std::vector<std::pair<std::string, std::string>> writeGltf(const std::string& fi
   std::vector<std::pair<std::string, std::string>> files;
   files.emplace_back(file_name, std::string());
   std::size_t reserve = 0;
-  for (const auto& m : meshes) reserve += 4 * (m.positions.size() * 2 + m.uvs.size() + m.indices.size()) + 16;
+  for (const auto& m : meshes)
+    reserve += 4 * (m.positions.size() * 2 + m.uvs.size() + m.colors.size() + m.indices.size()) + 16;
   for (const auto& p : pngs) reserve += p.size() + 4;
   Bin bin;
   bin.bytes().reserve(reserve);
@@ -87,6 +88,13 @@ std::vector<std::pair<std::string, std::string>> writeGltf(const std::string& fi
                              {"count", nv},
                              {"type", "VEC2"}});
         attrs["TEXCOORD_0"] = accessors.size() - 1;
+      }
+      if (m.colors.size() == 3 * nv) {
+        accessors.push_back({{"bufferView", bin.view(m.colors.data(), m.colors.size() * 4, kArrayBuffer, views)},
+                             {"componentType", kFloat},
+                             {"count", nv},
+                             {"type", "VEC3"}});
+        attrs["COLOR_0"] = accessors.size() - 1;
       }
       accessors.push_back({{"bufferView", bin.view(m.indices.data(), m.indices.size() * 4, kElementArrayBuffer, views)},
                            {"componentType", kUint},

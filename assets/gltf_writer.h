@@ -17,6 +17,7 @@ struct ExportMesh {
   std::vector<float> positions;  // xyz per vertex
   std::vector<float> normals;    // xyz per vertex
   std::vector<float> uvs;        // uv per vertex, OpenGL convention (v up)
+  std::vector<float> colors;     // rgb per vertex (COLOR_0: baked light), or none
   std::vector<std::uint32_t> indices;
 };
 struct ExportNode {

@@ -109,8 +109,16 @@ std::string percentDecode(const std::string& s) {
 
 class Loader {
  public:
-  Loader(const aiScene* ai, const fs::path& path, const Mat3& axis, float scale, std::vector<std::string>& warnings)
-      : ai_(ai), path_(path), file_(path.string()), axis_(axis), scale_(scale), warnings_(warnings) {
+  // vertex_light: the file's vertex colours are baked light (Scene::light, emnav's sidecar says so).
+  Loader(const aiScene* ai, const fs::path& path, const Mat3& axis, float scale, std::vector<std::string>& warnings,
+         bool vertex_light = false)
+      : ai_(ai),
+        path_(path),
+        file_(path.string()),
+        axis_(axis),
+        scale_(scale),
+        warnings_(warnings),
+        vertex_light_(vertex_light) {
     out_.source = file_;
     out_.categories.push_back("unknown");
   }
@@ -210,9 +218,13 @@ class Loader {
       out_.normals.push_back(nn);
       out_.uvs.push_back(m->mTextureCoords[0] ? Vec2(m->mTextureCoords[0][v].x, m->mTextureCoords[0][v].y)
                                               : Vec2(0, 0));
+      if (vertex_light_) {
+        const aiColor4D c = m->HasVertexColors(0) ? m->mColors[0][v] : aiColor4D(1, 1, 1, 1);
+        out_.light.push_back(Vec3(c.r, c.g, c.b));
+      }
     }
     const int mat = material(m->mMaterialIndex, m);
-    const bool colours = m->HasVertexColors(0) && out_.materials[std::size_t(mat)].texture < 0;
+    const bool colours = !vertex_light_ && m->HasVertexColors(0) && out_.materials[std::size_t(mat)].texture < 0;
     for (unsigned f = 0; f < m->mNumFaces; ++f) {
       const aiFace& face = m->mFaces[f];
       if (face.mNumIndices != 3) continue;
@@ -334,6 +346,7 @@ class Loader {
   Mat3 axis_;
   float scale_;
   std::vector<std::string>& warnings_;
+  bool vertex_light_ = false;
   Scene out_;
   std::vector<std::string> node_of_triangle_;
   std::vector<RegionShape> spaces_;
@@ -454,7 +467,13 @@ Scene loadScene(const fs::path& path, const ImportOptions& opt, std::vector<std:
     if (metaNumber(ai->mMetaData, "UnitScaleFactor", usf) && usf > 0.0 && std::isfinite(usf)) unit = float(usf / 100.0);
   }
 
-  Loader loader(ai, path, axis, unit * opt.scale, warnings);
+  bool vertex_light = false;
+  if (has_sidecar && sidecar.is_object() && sidecar.contains("vertex_light")) {
+    if (!sidecar["vertex_light"].is_boolean())
+      throw Error(sc_path.string(), "vertex_light: expected true or false, got " + sidecar["vertex_light"].dump());
+    vertex_light = sidecar["vertex_light"].get<bool>();
+  }
+  Loader loader(ai, path, axis, unit * opt.scale, warnings, vertex_light);
   loader.run();
   Scene scene = std::move(loader.scene());
   if (scene.materials.empty()) scene.materials.push_back(Material{"default", Vec3(0.8f, 0.8f, 0.8f), -1});

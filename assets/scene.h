@@ -81,6 +81,9 @@ struct Scene {
   std::vector<Vec3> positions;
   std::vector<Vec3> normals;  // per vertex, unit length
   std::vector<Vec2> uvs;      // per vertex; (0,0) when the mesh has none
+  // Per vertex: baked light, the linear 0..1 multiplier of the albedo that replaces the
+  // renderers' headlight (render/light_bake.h); empty for a scene without baked light.
+  std::vector<Vec3> light;
 
   // Triangles and their per-triangle attributes (all the same length).
   std::vector<Eigen::Vector3i> triangles;

@@ -81,6 +81,8 @@ json semanticsToJson(const Scene& scene) {
   json j;
   j["version"] = 1;
   j["source"] = scene.source;
+  // The mesh's vertex colours are baked light (Scene::light), not material colours.
+  if (!scene.light.empty()) j["vertex_light"] = true;
   const auto nodes = exportNodeNames(scene);
   const auto runs = objectRuns(scene);
   json objects = json::array();

@@ -304,19 +304,26 @@ class EmbreeRenderer final : public Renderer, public RayTracer {
         out.region.data[px] = t.region;
       }
       if (rgb) {
-        const Vec3 d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
-        const float lambert = std::abs(t.normal.dot(d)) / std::sqrt(d.squaredNorm());
+        const auto& tv = scene_->triangles[tri];
+        const float u = rh.hit.u[i], v = rh.hit.v[i];
         Vec3 albedo = t.albedo;
         if (opt.textures && t.texture >= 0) {
-          const auto& tv = scene_->triangles[tri];
-          const float u = rh.hit.u[i], v = rh.hit.v[i];
           const assets::Vec2 uv = (1 - u - v) * scene_->uvs[std::size_t(tv[0])] + u * scene_->uvs[std::size_t(tv[1])] +
                                   v * scene_->uvs[std::size_t(tv[2])];
           albedo = albedo.cwiseProduct(sampleTexture(scene_->textures[std::size_t(t.texture)], uv.x(), uv.y()));
         }
-        const float shade = (kAmbient + (1.0f - kAmbient) * lambert) * 255.0f;
+        Vec3 shade;
+        if (!scene_->light.empty()) {  // baked light replaces the headlight
+          const auto& L = scene_->light;
+          shade =
+              ((1 - u - v) * L[std::size_t(tv[0])] + u * L[std::size_t(tv[1])] + v * L[std::size_t(tv[2])]) * 255.0f;
+        } else {
+          const Vec3 d(rh.ray.dir_x[i], rh.ray.dir_y[i], rh.ray.dir_z[i]);
+          const float lambert = std::abs(t.normal.dot(d)) / std::sqrt(d.squaredNorm());
+          shade = Vec3::Constant((kAmbient + (1.0f - kAmbient) * lambert) * 255.0f);
+        }
         std::uint8_t* p = out.rgb.data.data() + 3 * px;
-        for (int ch = 0; ch < 3; ++ch) p[ch] = std::uint8_t(std::clamp(albedo[ch] * shade + 0.5f, 0.0f, 255.0f));
+        for (int ch = 0; ch < 3; ++ch) p[ch] = std::uint8_t(std::clamp(albedo[ch] * shade[ch] + 0.5f, 0.0f, 255.0f));
       }
     }
   }

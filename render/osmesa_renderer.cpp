@@ -30,6 +30,7 @@ struct Vertex {
   float pos[3];
   float uv[2];
   std::int32_t tri;  // scene triangle index, flat
+  float light[3];    // baked light (Scene::light), 1 when the scene has none
 };
 
 struct Cluster {
@@ -95,7 +96,8 @@ Layout buildLayout(const Scene& s, int cluster_size) {
     for (int c = 0; c < 3; ++c) {
       const auto& p = s.positions[std::size_t(t[c])];
       const auto& uv = s.uvs.empty() ? assets::Vec2(0, 0) : s.uvs[std::size_t(t[c])];
-      L.vertices.push_back(Vertex{{p.x(), p.y(), p.z()}, {uv.x(), uv.y()}, std::int32_t(i)});
+      const assets::Vec3 li = s.light.empty() ? assets::Vec3::Ones() : s.light[std::size_t(t[c])];
+      L.vertices.push_back(Vertex{{p.x(), p.y(), p.z()}, {uv.x(), uv.y()}, std::int32_t(i), {li.x(), li.y(), li.z()}});
       cl.back().box.extend(p);
     }
     cl.back().count += 3;
@@ -103,14 +105,19 @@ Layout buildLayout(const Scene& s, int cluster_size) {
   return L;
 }
 
-// Two program variants: TEXTURED carries uv; the plain one has a single flat varying (the
-// triangle index), which keeps llvmpipe's per-vertex records small.
+// Program variants: TEXTURED carries uv, LIT the baked light (for scenes that have it); the
+// plain one has a single flat varying (the triangle index), which keeps llvmpipe's per-vertex
+// records small.
 const char* kVertexShader = R"(
 layout(location = 0) in vec3 a_pos;
 layout(location = 2) in int a_tri;
 #if TEXTURED
 layout(location = 1) in vec2 a_uv;
 out vec2 v_uv;
+#endif
+#if LIT
+layout(location = 3) in vec3 a_light;
+out vec3 v_light;
 #endif
 uniform mat4 u_proj;  // camera-relative world -> clip
 uniform vec3 u_cam;
@@ -119,6 +126,9 @@ void main() {
   v_tri = a_tri;
 #if TEXTURED
   v_uv = a_uv;
+#endif
+#if LIT
+  v_light = a_light;
 #endif
   gl_Position = u_proj * vec4(a_pos - u_cam, 1.0);
 }
@@ -134,6 +144,9 @@ uniform float u_ambient;
 uniform sampler2D u_tex;
 in vec2 v_uv;
 #endif
+#if LIT
+in vec3 v_light;
+#endif
 flat in int v_tri;
 layout(location = 0) out vec4 o_rgb;
 layout(location = 1) out int o_tri;
@@ -143,18 +156,23 @@ void main() {
 #if TEXTURED
   albedo *= texture(u_tex, vec2(v_uv.x, 1.0 - v_uv.y)).rgb;
 #endif
+#if LIT
+  o_rgb = vec4(clamp(albedo * v_light, 0.0, 1.0), 1.0);
+#else
   vec3 dir = u_ray0 + gl_FragCoord.x * u_ray_dx + gl_FragCoord.y * u_ray_dy;
   float lambert = abs(dot(n, normalize(dir)));
   o_rgb = vec4(clamp(albedo * (u_ambient + (1.0 - u_ambient) * lambert), 0.0, 1.0), 1.0);
+#endif
   o_tri = v_tri + 1;
 }
 )";
 
-GLuint compile(GLenum type, const char* src, bool textured) {
+GLuint compile(GLenum type, const char* src, bool textured, bool lit) {
   const GLuint s = glCreateShader(type);
-  const char* parts[2] = {
-      textured ? "#version 330 core\n#define TEXTURED 1\n" : "#version 330 core\n#define TEXTURED 0\n", src};
-  glShaderSource(s, 2, parts, nullptr);
+  const char* parts[3] = {
+      textured ? "#version 330 core\n#define TEXTURED 1\n" : "#version 330 core\n#define TEXTURED 0\n",
+      lit ? "#define LIT 1\n" : "#define LIT 0\n", src};
+  glShaderSource(s, 3, parts, nullptr);
   glCompileShader(s);
   GLint ok = 0;
   glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
@@ -254,9 +272,9 @@ class OsmesaRenderer final : public Renderer {
     int fb_w = 0, fb_h = 0;
   };
 
-  static Program makeProgram(bool textured) {
-    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, textured);
-    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, textured);
+  static Program makeProgram(bool textured, bool lit) {
+    const GLuint vs = compile(GL_VERTEX_SHADER, kVertexShader, textured, lit);
+    const GLuint fs = compile(GL_FRAGMENT_SHADER, kFragmentShader, textured, lit);
     Program p;
     p.id = glCreateProgram();
     glAttachShader(p.id, vs);
@@ -310,8 +328,9 @@ class OsmesaRenderer final : public Renderer {
       GlContext::Bind bind(*slot->ctx);
       if (first) upload();
       Slot& s = *slot;
-      s.prog[0] = makeProgram(false);
-      s.prog[1] = makeProgram(true);
+      const bool lit = !scene_->light.empty();
+      s.prog[0] = makeProgram(false, lit);
+      s.prog[1] = makeProgram(true, lit);
       glGenVertexArrays(1, &s.vao);
       glBindVertexArray(s.vao);
       glBindBuffer(GL_ARRAY_BUFFER, vbo_);
@@ -321,6 +340,8 @@ class OsmesaRenderer final : public Renderer {
       glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, uv)));
       glEnableVertexAttribArray(2);
       glVertexAttribIPointer(2, 1, GL_INT, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, tri)));
+      glEnableVertexAttribArray(3);
+      glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, sizeof(Vertex), reinterpret_cast<void*>(offsetof(Vertex, light)));
       glActiveTexture(GL_TEXTURE1);
       glBindTexture(GL_TEXTURE_BUFFER, tri_tex_);
       glActiveTexture(GL_TEXTURE0);

@@ -5,7 +5,9 @@
 // Light model, identical in every backend so that their images agree:
 //   albedo = material.diffuse * texture(uv)  (bilinear, texture optional)
 //   rgb    = 255 * clamp(albedo * (kAmbient + (1 - kAmbient) * |dot(n_face, ray_dir)|))
-// i.e. ambient plus a headlight at the camera, with the geometric face normal.
+// i.e. ambient plus a headlight at the camera, with the geometric face normal; or, for a scene
+// with baked light (Scene::light, render/light_bake.h),
+//   rgb    = 255 * clamp(albedo * light), light interpolated across the triangle from its vertices.
 // Pixels that hit nothing: rgb 0, depth 0 (MatterSim's "no depth"), object 0, category 0,
 // region -1.
 #pragma once

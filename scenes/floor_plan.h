@@ -70,6 +70,14 @@ using Stretches = std::vector<std::pair<float, float>>;
 Stretches touchedStretches(const Rect& c, int side, const std::vector<Rect>& others);
 Stretches untouchedStretches(const Rect& c, int side, Stretches touched);
 
+// A window in one of a room's walls (`gen-houses --light homes`, house_lighting.h).
+struct Window {
+  int room = -1;
+  int side = 0;          // of the room: 0 south, 1 east, 2 north, 3 west
+  float lo = 0, hi = 0;  // span along the wall line (x on south/north, y on east/west)
+  float z0 = 0, z1 = 0;  // sill and head, world heights
+};
+
 struct Door {
   int room_a = -1, room_b = -1;  // room indices; a is left/below of the wall line
   int level = 0;                 // the door's floor is at level * FloorPlan::storeyHeight()

@@ -27,6 +27,7 @@ struct HouseParams {
   // item procedural (the houses before 2026-12-25).
   std::shared_ptr<const CatalogFurniture> catalog;
   std::string walls = "saturated";  // wall paints (house_style.h wallPaletteNames)
+  std::string light = "flat";       // house_lighting.h lightNames: flat (the headlight) or homes (baked)
 };
 
 // A camera pose per room (MatterSim heading, clockwise from +y): at eye height on a free,
@@ -45,6 +46,7 @@ struct House {
   std::vector<Item> furniture;
   std::vector<int> furniture_object;      // object id of furniture[i]
   std::vector<int> furniture_model;       // catalog model of furniture[i], -1: procedural
+  std::vector<Window> windows;            // `light` homes: the windows made (house_lighting.h)
   std::vector<std::string> object_color;  // colour name per object (index id - 1)
   std::vector<RoomView> views;            // per room
   assets::Scene scene;

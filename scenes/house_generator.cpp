@@ -8,8 +8,10 @@
 #include "assets/semantics.h"
 #include "render/image_io.h"
 #include "render/renderer.h"
+#include "scenes/house_lighting.h"
 #include "scenes/layouts.h"
 #include "scenes/plan_image.h"
+#include "scenes/wall_quad.h"
 
 #include <algorithm>
 #include <array>
@@ -36,16 +38,6 @@ std::uint64_t houseSeed(std::uint64_t seed, const std::string& split, int index)
 
 namespace {
 
-// A vertical quad from p to q (plan points) between heights z0 and z1, facing along n.
-void wallQuad(assets::SceneBuilder& b, Vec2 p, Vec2 q, float z0, float z1, const Vec2& n, int m, int obj) {
-  if ((q - p).norm() < 1e-5f || z1 - z0 < 1e-5f) return;
-  // (q - p) x up points to the right of p->q; we want it along n.
-  const Vec2 d = q - p;
-  const float cross_x = d.y(), cross_y = -d.x();  // (d, 0) x (0, 0, 1)
-  if (cross_x * n.x() + cross_y * n.y() < 0) std::swap(p, q);
-  b.quad(Vec3(p.x(), p.y(), z0), Vec3(q.x(), q.y(), z0), Vec3(q.x(), q.y(), z1), Vec3(p.x(), p.y(), z1), m, obj);
-}
-
 // A horizontal rectangle at height z facing up or down.
 void flatQuad(assets::SceneBuilder& b, const Rect& r, float z, bool up, int m, int obj, float uv) {
   const Vec3 a(r.x0, r.y0, z), bb(r.x1, r.y0, z), c(r.x1, r.y1, z), d(r.x0, r.y1, z);
@@ -70,8 +62,10 @@ bool overlapping(const std::vector<SideDoor>& gaps) {
 // stairwell's walls run through both storeys and have a gap on each).
 // `spans`, when given, keeps per side (0 south, 1 east, 2 north, 3 west) only the wall within
 // its intervals (an outdoor room's walls are the house's, where it touches a room).
+// `windows` (house_lighting.h), of this room, are gaps too, with their panes drawn apart.
 void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj,
-               const std::array<std::vector<std::pair<float, float>>, 4>* spans = nullptr) {
+               const std::array<std::vector<std::pair<float, float>>, 4>* spans = nullptr,
+               const std::vector<Window>& windows = {}) {
   const Rect& I = room.interior;
   const float z = room.floor_z, top = z + plan.roomHeight(room);
   for (int side = 0; side < 4; ++side) {
@@ -85,6 +79,8 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
       const float dz = float(d.level) * plan.storeyHeight();
       gaps.push_back({d.lo, d.hi, dz, dz + d.height});
     }
+    for (const Window& w : windows)
+      if (w.room == room.index && w.side == side) gaps.push_back({w.lo, w.hi, w.z0, w.z1});
     std::sort(gaps.begin(), gaps.end(), [](const SideDoor& a, const SideDoor& c) { return a.lo < c.lo; });
     const bool along_x = side == 0 || side == 2;
     const float fixed = side == 0 ? I.y0 : side == 1 ? I.x1 : side == 2 ? I.y1 : I.x0;
@@ -420,6 +416,12 @@ House generateHouse(const HouseParams& params) {
     b.addRegion(reg);
   }
   const int trim_m = mats.get(Paint{"white", Vec3::Constant(0.95f), -1, 1.0f});
+  const bool lit = params.light == "homes";
+  std::vector<Window>& windows = h.windows;
+  if (lit) {
+    windows = planWindows(plan);
+    clearWindows(plan, windows, room_items);
+  }
   std::vector<int> wall_obj(plan.rooms.size()), wall_mat(plan.rooms.size());
   for (const Room& room : plan.rooms) {
     const std::size_t r = std::size_t(room.index);
@@ -438,7 +440,7 @@ House generateHouse(const HouseParams& params) {
       outdoorEdges(b, plan, room, wall_mat[r], wall_obj[r], trim_m,
                    addObject("railing_" + room.name, "railing", room.index, "white"));
     else
-      roomWalls(b, plan, room, wall_mat[r], wall_obj[r]);
+      roomWalls(b, plan, room, wall_mat[r], wall_obj[r], nullptr, windows);
   }
   for (std::size_t i = 0; i < plan.doors.size(); ++i) {
     const Door& d = plan.doors[i];
@@ -477,6 +479,16 @@ House generateHouse(const HouseParams& params) {
       h.furniture_model.push_back(model);
     }
   }
+  render::LightRig rig;
+  if (lit) {
+    const LightMaterials lm{b.addMaterial("white_glass", Vec3(0.92f, 0.96f, 1.0f)), trim_m,
+                            b.addMaterial("white_lamp_on", Vec3::Constant(0.97f)),
+                            b.addMaterial("white_lamp_off", Vec3::Constant(0.9f))};
+    Rng light_rng(Rng::mix(Rng::mix(params.seed) ^ 0x11647ull));  // not from `rng`: every other draw stays
+    rig = buildLights(b, plan, windows, lm, light_rng, [&](const std::string& name, const std::string& cat, int room) {
+      return addObject(name, cat, room, "white");
+    });
+  }
   h.scene = b.build();
   h.scene.source = "house_" + std::to_string(params.seed);
   // Regions are known exactly: every object belongs to the room it was built for.
@@ -499,6 +511,7 @@ House generateHouse(const HouseParams& params) {
                                              st.dir > 0 ? 0.5f * float(M_PI) : 1.5f * float(M_PI)};
   }
   if (params.render_colors) nameRenderedColours(h);
+  if (lit) bakeHouseLight(h.scene, rig);
   return h;
 }
 
@@ -587,6 +600,12 @@ nlohmann::json houseInfo(const House& h) {
   }
   j["furniture"] = furn;
   if (h.params.walls != "saturated") j["params"]["walls"] = h.params.walls;
+  if (h.params.light != "flat") {
+    j["params"]["light"] = h.params.light;
+    nlohmann::json ws = nlohmann::json::array();  // room, side (0 S, 1 E, 2 N, 3 W), span along it, sill, head
+    for (const Window& w : h.windows) ws.push_back({w.room, w.side, w.lo, w.hi, w.z0, w.z1});
+    j["windows"] = std::move(ws);
+  }
   // Which catalogs furnished the house, by version and hash (the same house on every machine
   // has the same ones), with their licences: the CC-BY models' creators are in "furniture".
   if (h.params.catalog) {

@@ -4,7 +4,9 @@
 // that differ lie on edges of the Embree image (checked by looking, within 2 px, for a
 // neighbour on another triangle or across a depth jump) or, in meshes with overlapping
 // faces, show the other of two coincident triangles.
+#include "assets/mesh_subdivide.h"
 #include "assets/scene_builder.h"
+#include "render/light_bake.h"
 #include "render/osmesa_renderer.h"
 #include "render/panorama.h"
 #include "render/renderer.h"
@@ -255,7 +257,40 @@ TEST(OsmesaParity, TexturedWallMatchesWhenMagnified) {
   EXPECT_GT(spread / double(fe.rgb.data.size()), 20.0);  // the texture is visible, not flat
 }
 
+TEST(OsmesaParity, BakedLightAllViews) {
+  // Baked light (Scene::light) replaces the headlight in both backends, interpolated across
+  // each triangle: a lamp and a window over the furnished room, its faces subdivided.
+  assets::Scene lit = *furnishedRoom();
+  assets::subdivideTriangles(lit, 0.5f, std::vector<bool>(lit.triangles.size(), true));
+  render::LightRig rig;
+  rig.lamps.push_back({Vec3(3, 3, 2.7f), Vec3(1, 0.9f, 0.8f), 2.5f});
+  rig.windows.push_back({Vec3(2, 0.001f, 1), Vec3(2, 0, 0), Vec3(0, 0, 1.2f), Vec3(0, 1, 0), Vec3(1, 1, 1.1f)});
+  render::bakeLight(lit, rig);
+  auto scene = std::make_shared<const assets::Scene>(std::move(lit));
+  auto embree = render::makeRenderer(scene, {"embree", 2});
+  auto gl = render::makeOsmesaRenderer(scene, 1);
+  const render::Intrinsics k{160, 120, float(M_PI) / 3.0f};
+  for (const Vec3& cam : {Vec3(3, 3, 1.5f), Vec3(6.2f, 2.2f, 1.2f)})
+    checkPanorama(*embree, *gl, cam, k, "lit room at " + std::to_string(cam.x()) + "," + std::to_string(cam.y()));
+}
+
 #ifdef EMNAV_HAVE_HOUSES
+TEST(OsmesaParity, GeneratedHouseWithBakedLight) {
+  // Windows, ceiling lamps and baked light (`gen-houses --light homes`) look alike in both.
+  scenes::HouseParams params;
+  params.seed = 3;
+  params.plan.generator = "homes";
+  params.light = "homes";
+  const scenes::House house = scenes::generateHouse(params);
+  ASSERT_FALSE(house.scene.light.empty());
+  auto scene = std::make_shared<const assets::Scene>(house.scene);
+  auto embree = render::makeRenderer(scene, {"embree", 2});
+  auto gl = render::makeOsmesaRenderer(scene, 1);
+  const render::Intrinsics k{128, 96, float(M_PI) / 3.0f};
+  checkPanorama(*embree, *gl, house.views[0].position, k,
+                "lit house 3 room 0 (" + std::to_string(scene->triangleCount()) + " triangles)");
+}
+
 TEST(OsmesaParity, GeneratedHouseAllViews) {
   // A generated house (walls, doors, furniture, procedural textures) from the camera spot of
   // its first rooms; textures off as the light model's parity is what is compared.

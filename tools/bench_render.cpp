@@ -5,6 +5,7 @@
 #include "assets/core/error.h"
 #include "assets/scene_builder.h"
 #include "render/embree_renderer.h"
+#include "render/light_bake.h"
 #include "render/osmesa_renderer.h"
 #include "render/panorama.h"
 #include "tools/cli_util.h"
@@ -12,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <random>
@@ -130,6 +132,55 @@ double rate(double seconds, int rounds, Fn&& fn) {
   return best;
 }
 
+// Baked light (render/light_bake.h) against the headlight, on the same triangles and poses,
+// measured back to back: what realistic light costs per view (a light interpolation instead of
+// a Lambert term), and what the bake itself costs once.
+nlohmann::json lightComparison(const assets::ScenePtr& flat, const std::vector<Vec3>& cams,
+                               const std::vector<std::pair<int, int>>& sizes, int t, const BenchRenderConfig& cfg) {
+  assets::Scene lit_scene = *flat;
+  render::LightRig rig;
+  for (const Vec3& c : cams) rig.lamps.push_back({Vec3(c.x(), c.y(), 2.5f), Vec3(1, 0.9f, 0.8f), 2.5f});
+  render::BakeOptions bo;
+  bo.threads = t;
+  const auto t0 = Clock::now();
+  render::bakeLight(lit_scene, rig, bo);
+  const double bake_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  auto lit = std::make_shared<const assets::Scene>(std::move(lit_scene));
+  std::printf("\nbaked light against the headlight (%d threads; bake %.2f s for %zu vertices):\n", t, bake_s,
+              lit->positions.size());
+  std::printf("%-9s %12s %12s %7s %14s %14s %7s\n", "view", "flat pano/s", "lit pano/s", "lit/flat", "osmesa flat",
+              "osmesa lit", "lit/flat");
+  nlohmann::json rows = nlohmann::json::array();
+  for (const auto& [w, h] : sizes) {
+    const render::Intrinsics k{w, h, float(M_PI) / 3.0f};
+    std::vector<std::vector<render::CameraPose>> poses;
+    for (const auto& c : cams) poses.push_back(render::panoramaPoses(c));
+    double e[2] = {0, 0}, g[2] = {0, 0};
+    for (int which = 0; which < 2; ++which) {
+      const assets::ScenePtr& sc = which ? lit : flat;
+      auto r = render::makeRenderer(sc, {"embree", t});
+      std::vector<render::Frame> frames;
+      r->renderViews(poses[0], k, {}, frames);
+      std::size_t next = 0;
+      e[which] = rate(cfg.seconds, cfg.rounds, [&] { r->renderViews(poses[next++ % poses.size()], k, {}, frames); });
+      if (!cfg.osmesa) continue;
+      auto gl = render::makeOsmesaRenderer(sc, t);
+      gl->renderViews(poses[0], k, {}, frames);
+      g[which] = rate(cfg.seconds, cfg.rounds, [&] { gl->renderViews(poses[next++ % poses.size()], k, {}, frames); });
+    }
+    std::printf("%4dx%-4d %12.2f %12.2f %7.2fx %14.2f %14.2f %7.2fx\n", w, h, e[0], e[1], e[1] / e[0], g[0], g[1],
+                g[0] > 0 ? g[1] / g[0] : 0.0);
+    rows.push_back({{"width", w},
+                    {"height", h},
+                    {"threads", t},
+                    {"embree_flat", e[0]},
+                    {"embree_lit", e[1]},
+                    {"osmesa_flat", g[0]},
+                    {"osmesa_lit", g[1]}});
+  }
+  return {{"bake_s", bake_s}, {"vertices", lit->positions.size()}, {"panoramas_per_s", rows}};
+}
+
 void runBenchRender(const BenchRenderConfig& cfg) {
   std::vector<std::pair<int, int>> sizes;
   {
@@ -219,6 +270,8 @@ void runBenchRender(const BenchRenderConfig& cfg) {
       scaling[std::to_string(w) + "x" + std::to_string(h)] = most / one;
     }
   }
+  const nlohmann::json light =
+      lightComparison(scene, cams, sizes, *std::max_element(threads.begin(), threads.end()), cfg);
   if (!cfg.out.empty()) {
     const std::filesystem::path dir(cfg.out);
     std::filesystem::create_directories(dir);
@@ -229,7 +282,8 @@ void runBenchRender(const BenchRenderConfig& cfg) {
                        {"positions", cams.size()}}},
                      {"hardware_threads", std::thread::hardware_concurrency()},
                      {"results", results},
-                     {"scaling", scaling}};
+                     {"scaling", scaling},
+                     {"baked_light", light}};
     writeJsonAtomic(dir / "bench_render.json", j);
     writeConfig(dir, "bench render",
                 {{"sizes", cfg.sizes},

@@ -92,9 +92,12 @@ int resolveThreads(int requested) {
 // start only, hence the re-exec), for the training commands: measured on this machine with the in-process keep-heap
 // tuning already on, small preset, batch 32, 6 generated houses: 7 % less CPU per run
 // (docs/results/agent-notebook.md). Skipped when GLIBC_TUNABLES is set at all (`GLIBC_TUNABLES= emnav train`
-// opts out) or /proc/self is unavailable.
-void reexecWithHugePages() {
-  if (std::getenv("GLIBC_TUNABLES")) return;
+// opts out) or /proc/self is unavailable. libgomp, too, reads OMP_WAIT_POLICY only when it loads: passive
+// threads sleep at a barrier instead of spinning, which is what lets the view CNN use 2 threads next to
+// other work (docs/results/README.md, the demo's time).
+void reexecWithHugePages(bool passive_openmp) {
+  const bool heap = !std::getenv("GLIBC_TUNABLES"), omp = passive_openmp && !std::getenv("OMP_WAIT_POLICY");
+  if (!heap && !omp) return;
   std::ifstream f("/proc/self/cmdline", std::ios::binary);
   std::string all((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
   std::vector<std::string> args;
@@ -108,10 +111,12 @@ void reexecWithHugePages() {
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
-  ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  if (heap) ::setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 1);
+  if (omp) ::setenv("OMP_WAIT_POLICY", "passive", 1);
   std::fflush(nullptr);
   ::execv("/proc/self/exe", argv.data());
-  ::unsetenv("GLIBC_TUNABLES");  // exec failed: carry on with the default allocator
+  if (heap) ::unsetenv("GLIBC_TUNABLES");  // exec failed: carry on as we are
+  if (omp) ::unsetenv("OMP_WAIT_POLICY");
 }
 
 std::vector<int> parseIntList(const std::string& opt, const std::string& s) {

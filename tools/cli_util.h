@@ -28,7 +28,9 @@ void writeConfig(const std::filesystem::path& dir, const std::string& command, c
 // Threads to use: 0 -> hardware concurrency.
 int resolveThreads(int requested);
 // Re-executes this process with GLIBC_TUNABLES=glibc.malloc.hugetlb=1 unless the variable is
-// set (LibTorch training is faster with it; see cli_util.cpp). Returns only when it did not.
-void reexecWithHugePages();
+// set (LibTorch training is faster with it; see cli_util.cpp), and with OMP_WAIT_POLICY=passive
+// unless set when `passive_openmp` (for commands whose CNN runs 2 OpenMP threads). Returns only
+// when it did not re-execute.
+void reexecWithHugePages(bool passive_openmp = false);
 
 }  // namespace emnav::tools

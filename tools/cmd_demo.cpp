@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/house_lighting.h"
 #include "scenes/house_style.h"
 #include "scenes/layouts.h"
 #include "tools/cli_util.h"
@@ -57,7 +58,10 @@ struct DemoOptions {
   std::string view_size = "64x48";
   int vision_epochs = -1;  // -1: the features stage's default
   int threads = 2;         // rendering
-  int torch_threads = 1;   // LibTorch: OpenMP spin-waits, so 2 threads lose badly on a shared machine
+  int torch_threads = 1;   // LibTorch in agent training: its small ops gain nothing from a second thread
+  // The view CNN's LibTorch threads: 2 with OMP_WAIT_POLICY=passive (set by the demo's re-exec),
+  // pre-training 1.4x and features 1.75x faster than 1 on 2 cores (docs/results/README.md).
+  int cnn_threads = 2;
   // 8 dialogs per house rather than 4: with the learning-rate decay, val_unseen NDH progress
   // 3.65 m of the shortest agent's 7.82 against 3.22 of 7.41, VLN SR unchanged (0.372 against
   // 0.367; docs/results/agent-notebook.md "Tuning, round 3").
@@ -88,6 +92,9 @@ void visitFields(V& v, DemoOptions& o) {
   v("walls", o.houses.walls,
     Flag("--walls", "wall paints: saturated or homes (mostly white and pale; `emnav gen-houses --walls`)")
         .choices(scenes::wallPaletteNames()));
+  v("light", o.houses.light,
+    Flag("--light", "flat (a headlight) or homes (windows and ceiling lamps, baked; `emnav gen-houses --light`)")
+        .choices(scenes::lightNames()));
   v("seed", o.seed, Flag("--seed", "seed of every stage"));
   v("iterations", run.iterations, Flag("--iterations", "training iterations").positive());
   v("eval_every", run.eval_every,
@@ -104,8 +111,9 @@ void visitFields(V& v, DemoOptions& o) {
   v("vln_per_house", o.vln_per_house, Flag("--vln-per-house", "VLN paths per house").positive());
   v("ndh_per_house", o.ndh_per_house, Flag("--ndh-per-house", "NDH dialogs per house").positive());
   v("threads", o.threads, Flag("--threads", "rendering threads").positive());
-  v("torch_threads", o.torch_threads,
-    Flag("--torch-threads", "LibTorch threads (CNN pre-training, agent training)").positive());
+  v("torch_threads", o.torch_threads, Flag("--torch-threads", "LibTorch threads of agent training").positive());
+  v("cnn_threads", o.cnn_threads,
+    Flag("--cnn-threads", "LibTorch threads of the view CNN (pre-training, features)").positive());
   v("workers", run.train.workers,
     Flag("--workers", "agent training: data-parallel worker threads (each a model replica)").positive());
   v("candidate_context", run.train.model.candidate_context,
@@ -126,7 +134,7 @@ void banner(int k, const char* what) {
 nlohmann::json metricsOnly(const sim::EvalReport& r) { return sim::reportToJson(r, false); }
 
 void runDemo(const DemoOptions& o) {
-  reexecWithHugePages();  // the training stage runs in this process
+  reexecWithHugePages(true);  // the CNN and the training stage run in this process
   const fs::path dir(o.out);
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
   fs::create_directories(dir);
@@ -158,7 +166,7 @@ void runDemo(const DemoOptions& o) {
   if (o.vision_epochs >= 0) vc.epochs = o.vision_epochs;
   vc.seed = o.seed;
   vc.threads = o.threads;
-  vc.torch_threads = o.torch_threads;
+  vc.torch_threads = o.cnn_threads;
   const agent::FeatureBuildResult feats = agent::buildFeatures(houses, tasks / "graphs", dir / "features", vc);
   std::printf("%s %s\n", feats.reused ? "reusing" : "wrote", feats.features.c_str());
   if (!feats.reused) upstream_changed = true;

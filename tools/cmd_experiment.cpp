@@ -17,6 +17,7 @@
 #include "agent/vision/vision_features.h"
 #include "assets/core/atomic_file.h"
 #include "assets/core/error.h"
+#include "scenes/house_lighting.h"
 #include "scenes/house_style.h"
 #include "scenes/layouts.h"
 #include "tools/cli_util.h"
@@ -55,7 +56,7 @@ struct ExperimentOptions {
   int vln_per_house = 20, ndh_per_house = 8;  // the demo's
   std::string view_size = "64x48";
   int vision_epochs = -1;
-  int threads = 2, torch_threads = 1, workers = 2;
+  int threads = 2, torch_threads = 1, cnn_threads = 2, workers = 2;
   int iterations = 3000, eval_every = 250, batch_size = 32;
   int stop_after = 0;
   // --update-doc: rewrite (or --check) a document's marked sections from a results file instead.
@@ -86,7 +87,7 @@ SharedData makeData(const ExperimentOptions& o, const fs::path& dir) {
   agent::VisionTrainConfig vc;
   std::tie(vc.net.width, vc.net.height) = parseSize("--view-size", o.view_size);
   if (o.vision_epochs >= 0) vc.epochs = o.vision_epochs;
-  vc.seed = o.data_seed, vc.threads = o.threads, vc.torch_threads = o.torch_threads;
+  vc.seed = o.data_seed, vc.threads = o.threads, vc.torch_threads = o.cnn_threads;
   const agent::FeatureBuildResult f = agent::buildFeatures(d.houses, d.tasks / "graphs", dir / "features", vc);
   std::printf("%s %s\n", f.reused ? "reusing" : "wrote", f.features.c_str());
   d.features = f.features;
@@ -174,7 +175,7 @@ void plot(const fs::path& dir) {
 }
 
 void runExperiment(const ExperimentOptions& o) {
-  reexecWithHugePages();
+  reexecWithHugePages(true);
   const agent::Plan& plan = agent::planNamed(o.plan);
   const std::vector<int> given = o.seeds.empty() ? std::vector<int>{} : parseIntList("--seeds", o.seeds);
   if (std::set<int>(given.begin(), given.end()).size() != given.size())
@@ -246,6 +247,7 @@ void runExperiment(const ExperimentOptions& o) {
                {"batch_size", o.batch_size},
                {"workers", o.workers},
                {"torch_threads", o.torch_threads},
+               {"cnn_threads", o.cnn_threads},
                {"stop_after_iterations", o.stop_after}});
   std::printf("%zu of %zu runs finished%s; %.0f s\nwrote %s\n      %s\n", finished.size(), runs.size(),
               finished.size() < runs.size() ? " (rerun to continue the others)" : "", secondsSince(t0),
@@ -311,6 +313,9 @@ void addExperimentCommand(CLI::App& app) {
   c->add_option("--walls", o->houses.walls, "wall paints: saturated or homes (`emnav gen-houses --walls`)")
       ->check(CLI::IsMember(scenes::wallPaletteNames()))
       ->capture_default_str();
+  c->add_option("--light", o->houses.light, "flat or homes (windows and lamps, baked: `emnav gen-houses --light`)")
+      ->check(CLI::IsMember(scenes::lightNames()))
+      ->capture_default_str();
   c->add_option("--data-seed", o->data_seed, "seed of houses, tasks and the view CNN")->capture_default_str();
   c->add_option("--vln-per-house", o->vln_per_house, "VLN paths per house")
       ->capture_default_str()
@@ -334,7 +339,10 @@ void addExperimentCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   c->add_option("--threads", o->threads, "rendering threads")->capture_default_str()->check(CLI::PositiveNumber);
-  c->add_option("--torch-threads", o->torch_threads, "LibTorch threads")
+  c->add_option("--torch-threads", o->torch_threads, "LibTorch threads of agent training")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  c->add_option("--cnn-threads", o->cnn_threads, "LibTorch threads of the view CNN (pre-training, features)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   c->add_option("--stop-after-iterations", o->stop_after,

@@ -10,6 +10,7 @@
 #include "render/parallel.h"
 #include "scenes/catalog_furniture.h"
 #include "scenes/house_generator.h"
+#include "scenes/house_lighting.h"
 #include "scenes/layouts.h"
 #include "sim/episodes/task_house_io.h"
 #include "tools/cli_util.h"
@@ -37,6 +38,7 @@ struct GenHousesOptions {
   std::string generator = "classic";
   std::string furniture = "procedural";
   std::string walls = "saturated";
+  std::string light = "flat";
   int floors = 1;
   int min_rooms = 5;
   int max_rooms = 12;
@@ -89,6 +91,7 @@ void run(const GenHousesOptions& o) {
   base.plan.floors = o.floors;
   base.plan.generator = o.generator;
   base.walls = o.walls;
+  base.light = o.light;
   if (o.furniture == "catalog")  // once for every house: the models load once
     base.catalog = std::make_shared<const scenes::CatalogFurniture>(
         assets::loadFurnitureCatalog(assets::defaultFurnitureLibraries()));
@@ -109,6 +112,7 @@ void run(const GenHousesOptions& o) {
   if (o.generator != "classic") config["generator"] = o.generator;  // absent: classic, as before there were two
   if (o.furniture != "procedural") config["furniture"] = o.furniture;
   if (o.walls != "saturated") config["walls"] = o.walls;
+  if (o.light != "flat") config["light"] = o.light;
   writeConfig(out, "gen-houses", config);
   std::vector<nlohmann::json> entries(jobs.size());
   Progress progress("gen-houses", jobs.size(), isatty(2));
@@ -189,6 +193,12 @@ void addGenHousesCommand(CLI::App& app) {
        "wall paints: saturated (eleven colours, the earlier houses') or homes (mostly white and pale, as homes "
        "are painted; scenes/house_style.h)")
       ->check(CLI::IsMember(scenes::wallPaletteNames()))
+      ->capture_default_str();
+  c->add_option("--light", o->light,
+                "flat (the renderers' headlight, the earlier houses') or homes (windows in the outside walls and a "
+                "lamp on each ceiling, daylight and lamps drawn per house, baked into the mesh with soft shadows and "
+                "ambient occlusion; scenes/house_lighting.h)")
+      ->check(CLI::IsMember(scenes::lightNames()))
       ->capture_default_str();
   c->add_option("--floors", o->floors,
                 "floors per house (classic 1 or 2: a walled stair in the hallway strip; each floor has 4..7 rooms "

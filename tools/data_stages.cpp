@@ -22,6 +22,8 @@ nlohmann::json genHousesArgs(const HouseCounts& n, std::uint64_t seed, const std
     for (const char* a : {"--furniture", n.furniture.c_str()}) args.push_back(a);
   if (n.walls != "saturated")
     for (const char* a : {"--walls", n.walls.c_str()}) args.push_back(a);
+  if (n.light != "flat")
+    for (const char* a : {"--light", n.light.c_str()}) args.push_back(a);
   return args;
 }
 

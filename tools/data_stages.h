@@ -19,6 +19,7 @@ struct HouseCounts {
   // "procedural" or "catalog" (`gen-houses --furniture`: models people made, where one fits).
   std::string furniture = "procedural";
   std::string walls = "saturated";  // `gen-houses --walls`
+  std::string light = "flat";       // `gen-houses --light`
   int total() const { return train + val_unseen + test; }
 };
 
