@@ -1,6 +1,7 @@
 #include "render/embree_renderer.h"
 
 #include "assets/core/error.h"
+#include "render/embree_geometry.h"
 #include "render/ray_tracer.h"
 #include "render/thread_pool.h"
 
@@ -158,20 +159,7 @@ class EmbreeRenderer final : public Renderer, public RayTracer {
     rtc_ = rtcNewScene(device_);
     rtcSetSceneBuildQuality(rtc_, RTC_BUILD_QUALITY_MEDIUM);
     const Scene& s = *scene_;
-    if (!s.triangles.empty()) {
-      RTCGeometry geom = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                            3 * sizeof(float), s.positions.size()));
-      for (std::size_t i = 0; i < s.positions.size(); ++i)
-        for (int k = 0; k < 3; ++k) v[3 * i + k] = s.positions[i][k];
-      auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(unsigned), s.triangles.size()));
-      for (std::size_t i = 0; i < s.triangles.size(); ++i)
-        for (int k = 0; k < 3; ++k) idx[3 * i + k] = unsigned(s.triangles[i][k]);
-      rtcCommitGeometry(geom);
-      rtcAttachGeometry(rtc_, geom);
-      rtcReleaseGeometry(geom);
-    }
+    attachTriangles(device_, rtc_, s);
     {
       ScopedFtz ftz;
       rtcCommitScene(rtc_);

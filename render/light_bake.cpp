@@ -1,6 +1,7 @@
 #include "render/light_bake.h"
 
 #include "assets/core/error.h"
+#include "render/embree_geometry.h"
 #include "render/parallel.h"
 
 #include <embree3/rtcore.h>
@@ -42,20 +43,7 @@ class Occlusion {
     device_ = rtcNewDevice("threads=1");
     if (!device_) throw Error("light bake", "cannot create an Embree device");
     scene_ = rtcNewScene(device_);
-    if (!s.triangles.empty()) {
-      RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                            3 * sizeof(float), s.positions.size()));
-      for (std::size_t i = 0; i < s.positions.size(); ++i)
-        for (int k = 0; k < 3; ++k) v[3 * i + k] = s.positions[i][k];
-      auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                                 3 * sizeof(unsigned), s.triangles.size()));
-      for (std::size_t i = 0; i < s.triangles.size(); ++i)
-        for (int k = 0; k < 3; ++k) idx[3 * i + k] = unsigned(s.triangles[i][k]);
-      rtcCommitGeometry(g);
-      rtcAttachGeometry(scene_, g);
-      rtcReleaseGeometry(g);
-    }
+    attachTriangles(device_, scene_, s);
     rtcCommitScene(scene_);
   }
   ~Occlusion() {
