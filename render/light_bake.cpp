@@ -173,12 +173,17 @@ void bakeLight(assets::Scene& scene, const LightRig& rig, const BakeOptions& o) 
   scene.light.resize(nv);
   for (std::size_t i = 0; i < nv; ++i) scene.light[i] = value[sample_of[i]];
   // Glowing objects show their own light.
-  std::map<int, Vec3> glow(rig.emissive.begin(), rig.emissive.end());
-  if (glow.empty()) return;
+  const std::map<int, Vec3> by_material(rig.emissive.begin(), rig.emissive.end()),
+      by_object(rig.emissive_objects.begin(), rig.emissive_objects.end());
+  if (by_material.empty() && by_object.empty()) return;
   for (std::size_t t = 0; t < scene.triangles.size(); ++t) {
-    const auto g = glow.find(scene.triangle_material[t]);
-    if (g == glow.end()) continue;
-    for (int k = 0; k < 3; ++k) scene.light[std::size_t(scene.triangles[t][k])] = g->second;
+    const Vec3* glow = nullptr;
+    if (const auto m = by_material.find(scene.triangle_material[t]); m != by_material.end())
+      glow = &m->second;
+    else if (const auto o = by_object.find(scene.triangle_object[t]); o != by_object.end())
+      glow = &o->second;
+    if (!glow) continue;
+    for (int k = 0; k < 3; ++k) scene.light[std::size_t(scene.triangles[t][k])] = *glow;
   }
 }
 

@@ -37,6 +37,7 @@ struct LightRig {
   Vec3 ambient = Vec3::Constant(0.3f);  // light from everywhere (bounces), times the occlusion
   // Materials that glow: lamp shades and window panes show this light, whatever falls on them.
   std::vector<std::pair<int, Vec3>> emissive;
+  std::vector<std::pair<int, Vec3>> emissive_objects;  // ... and objects (ids), whatever their materials
 };
 
 // Every vertex is lit with the same sample pattern (no randomness), so that neighbours agree.

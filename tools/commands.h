@@ -10,6 +10,7 @@ void addInfoCommand(CLI::App& app);
 void addImportCommand(CLI::App& app);
 void addAuditCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addRelightCommand(CLI::App& app);  // tools/cmd_relight.cpp
 void addGenHousesCommand(CLI::App& app);
 void addGraphCommand(CLI::App& app);
 void addGenTasksCommand(CLI::App& app);

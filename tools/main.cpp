@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   emnav::tools::addImportCommand(app);
   emnav::tools::addAuditCommand(app);
   emnav::tools::addRenderCommand(app);
+  emnav::tools::addRelightCommand(app);
   emnav::tools::addGenHousesCommand(app);
   emnav::tools::addGraphCommand(app);
   emnav::tools::addGenTasksCommand(app);

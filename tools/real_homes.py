@@ -4,7 +4,7 @@ graphed and audited, and, with a trained run, its agent evaluated on them zero-s
 random and shortest-path agents.
 
   tools/real-homes.sh [--run RUN] [--graph-flags "..."] OUT HOME...
-  tools/real-homes.sh [--run RUN] --imported HOUSES OUT    homes already imported: HOUSES/houses.json
+  tools/real-homes.sh [--run RUN [--relight]] --imported HOUSES OUT    homes already imported: HOUSES/houses.json
 
 HOME: a home file (.ifc, .sh3d, a Sweet Home 3D Home.xml or .xml, or any mesh emnav imports), or
 a folder holding one. Its name is the folder's (or the file's stem). Per home, in OUT:
@@ -29,7 +29,9 @@ With --run RUN (an `emnav train` / `emnav demo` run): `gen-tasks` on the importe
 per task the agent, random and shortest agents and the skill above chance,
 (agent - random) / (shortest - random), of VLN SR and NDH goal progress; also per kind of home
 (Sweet Home 3D homes, which share the catalogs' models, apart from IFC ones), from per-episode
-scores (`emnav eval --out`).
+scores (`emnav eval --out`). --relight: the agent sees the homes relit (`emnav relight`, in
+OUT/relit: daylight through their windows and a lamp in each room, baked), as the houses of
+`gen-houses --light homes` are lit; graphs and episodes stay the unlit homes'.
 
 EMNAV: the binary (default build/tools/emnav). Exit status 1 when OUT cannot be written or no
 home imports; a home that fails to import is a row, not a failure."""
@@ -232,13 +234,14 @@ def by_kind(emnav, houses, tasks, evaluation, split, task, key, log):
     return out
 
 
-def zero_shot(emnav, run_dir, houses, out, log):
-    """Per split with episodes and task: agent, random and shortest figures, and the skill."""
+def zero_shot(emnav, run_dir, houses, out, log, render_houses=None):
+    """Per split with episodes and task: agent, random and shortest figures, and the skill.
+    render_houses: the same homes relit (`emnav relight`), whose views the agent sees."""
     tasks, features = os.path.join(out, "tasks"), os.path.join(out, "features")
     config = json.load(open(os.path.join(run_dir, "config.json")))
     vision = os.environ.get("VISION") or os.path.join(os.path.dirname(config["features"]), "vision.pt")
     for cmd in ([emnav, "gen-tasks", "--houses", houses, "--graphs", os.path.join(out, "graphs"), "--out", tasks],
-                [emnav, "features", "--houses", houses, "--graphs", os.path.join(tasks, "graphs"), "--vision", vision,
+                [emnav, "features", "--houses", render_houses or houses, "--graphs", os.path.join(tasks, "graphs"), "--vision", vision,
                  "--out", features, "--no-progress"]):
         code, err, _ = run(cmd, log)
         if code != 0:
@@ -327,6 +330,9 @@ def main(argv):
     ap.add_argument("--imported", help="instead of HOMEs: house folders imported before, HOUSES/houses.json")
     ap.add_argument("--run", help="a trained run: evaluate its agent zero-shot on the homes")
     ap.add_argument("--graph-flags", default="", help="extra `emnav graph` flags")
+    ap.add_argument("--relight", action="store_true",
+                    help="with --run: the agent sees the homes relit (`emnav relight`: windows and room lamps, "
+                         "baked), as `--light homes` houses are; graphs and episodes stay the unlit homes'")
     a = ap.parse_args(argv[1:])
     here = os.path.dirname(os.path.abspath(__file__))
     emnav = os.environ.get("EMNAV") or os.path.join(here, "..", "build", "tools", "emnav")
@@ -365,7 +371,14 @@ def main(argv):
     if not any(r.get("import") == "ok" for r in rows):
         print(f"real-homes: no home imported (see {log})", file=sys.stderr)
         return 1
-    zs = zero_shot(emnav, os.path.abspath(a.run), houses, a.out, log) if a.run else None
+    relit = None
+    if a.run and a.relight:
+        relit = os.path.join(os.path.abspath(a.out), "relit")
+        code, err, _ = run([emnav, "relight", "--houses", houses, "--out", relit], log)
+        if code != 0:
+            print(f"real-homes: relight: {err or 'exit ' + str(code)}", file=sys.stderr)
+            return 1
+    zs = zero_shot(emnav, os.path.abspath(a.run), houses, a.out, log, relit) if a.run else None
     json.dump({"homes": rows, "zero_shot": zs}, open(os.path.join(a.out, "real_homes.json"), "w"), indent=2)
     md = table(rows, zs, a.run)
     open(os.path.join(a.out, "table.md"), "w").write(md)
