@@ -254,7 +254,9 @@ std::unique_ptr<aiScene> assimpScene(const ExportGeometry& g, const std::vector<
 }
 
 // The sidecar describes the triangles in the order the file holds them.
-void writeOrderedSidecar(const Scene& scene, const std::vector<std::uint32_t>& order, const fs::path& path, bool y_up) {
+// `light`: the file carries the scene's baked light (glTF's COLOR_0), which the sidecar says.
+void writeOrderedSidecar(const Scene& scene, const std::vector<std::uint32_t>& order, const fs::path& path, bool y_up,
+                         bool light) {
   const int nobj = int(scene.objects.size());
   Scene ordered;
   ordered.source = path.filename().string();
@@ -262,7 +264,7 @@ void writeOrderedSidecar(const Scene& scene, const std::vector<std::uint32_t>& o
   ordered.categories = scene.categories;
   ordered.regions = scene.regions;
   ordered.positions = scene.positions;
-  ordered.light = scene.light;  // only that there is some: "vertex_light"
+  if (light) ordered.light = scene.light;  // only that there is some: "vertex_light"
   ordered.triangles.reserve(order.size());
   ordered.triangle_object.reserve(order.size());
   for (std::uint32_t t : order) {
@@ -331,7 +333,7 @@ void saveScene(const Scene& scene, const fs::path& path, const ExportOptions& op
     fs::rename(entry.path(), dir / entry.path().filename(), ec);
     if (ec) throw Error((dir / entry.path().filename()).string(), "cannot write: " + ec.message());
   }
-  if (opt.with_sidecar) writeOrderedSidecar(scene, order, path, y_up);
+  if (opt.with_sidecar) writeOrderedSidecar(scene, order, path, y_up, fmt.gltf);
   fs::rename(tmp_mesh, path, ec);
   if (ec) throw Error(path.string(), "cannot write: " + ec.message());
 }

@@ -164,6 +164,9 @@ TEST(LightBake, SurvivesAGlbRoundTrip) {
     const Vec3 l = lightAt(s, back.positions[i], back.normals[i]);
     EXPECT_LT((l - back.light[i]).norm(), 1e-5f) << i;
   }
+  // PLY carries material colours in its vertices, not the light: it reads back unlit.
+  assets::saveScene(s, dir / "lit.ply");
+  EXPECT_TRUE(assets::loadScene(dir / "lit.ply").light.empty());
   // A scene without baked light reads back without it (vertex colours of other files stay colours).
   assets::Scene plain = twoRooms();
   assets::saveScene(plain, dir / "plain.glb");
