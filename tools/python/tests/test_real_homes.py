@@ -1,6 +1,7 @@
 """tools/real_homes.py's zero-shot figures per kind of home, on per-episode scores written for
 the test (the `emnav eval` runs replaced by a stand-in): each kind's skill above chance from its
-own episodes, Sweet Home 3D homes apart from IFC ones, and an eval that fails named."""
+own episodes, Sweet Home 3D homes apart from IFC ones, an eval that fails named, and relit homes
+rendered while the unlit ones give the episodes."""
 import importlib.util
 import json
 from pathlib import Path
@@ -56,3 +57,23 @@ def test_a_failing_eval_is_named(tmp_path, monkeypatch):
     out = real_homes.by_kind("emnav", houses(tmp_path), str(tmp_path / "tasks"), str(tmp_path), "test", "ndh",
                              "sr", str(tmp_path / "log.txt"))
     assert out == {"error": "eval ndh random: no such file"}
+
+
+def test_relit_homes_are_what_the_agent_sees_and_the_unlit_ones_give_the_episodes(tmp_path, monkeypatch):
+    # --relight: gen-tasks (graphs, episodes) on the homes as imported, features rendered from the
+    # relit copies; the first failing step is named.
+    calls = []
+
+    def run(cmd, log):
+        calls.append(cmd)
+        return (1, "stop here", 0.0) if cmd[1] == "features" else (0, "", 0.0)
+    monkeypatch.setattr(real_homes, "run", run)
+    (tmp_path / "run").mkdir()
+    (tmp_path / "run" / "config.json").write_text(json.dumps({"features": "/d/features/features.bin"}))
+    out = real_homes.zero_shot("emnav", str(tmp_path / "run"), "/h/houses", str(tmp_path / "out"),
+                               str(tmp_path / "log.txt"), "/h/relit")
+    assert out == {"error": "features: stop here"}
+    gen_tasks, features = calls
+    assert gen_tasks[gen_tasks.index("--houses") + 1] == "/h/houses"
+    assert features[features.index("--houses") + 1] == "/h/relit"
+    assert features[features.index("--vision") + 1] == "/d/features/vision.pt"
