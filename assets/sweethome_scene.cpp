@@ -51,8 +51,10 @@ Eigen::Affine3f placement(const SweetHomePiece& p, float base_cm) {
   const Eigen::Matrix3f turn = Eigen::AngleAxisf(-p.angle, Vec3::UnitY()).toRotationMatrix();
   if (p.pitch == 0 && p.roll == 0)
     return toEmnav() * Eigen::Translation3f(p.x, base_cm + p.elevation, p.y) * Eigen::Affine3f(turn);
-  const Eigen::Matrix3f tilt = turn * Eigen::AngleAxisf(-p.pitch, Vec3::UnitX()).toRotationMatrix() *
-                               Eigen::AngleAxisf(p.roll, Vec3::UnitZ()).toRotationMatrix();
+  // As Sweet Home 3D 7.0's ModelManager.getPieceOfFurnitureNormalizedModelTransformation (read in
+  // the Debian jar's bytecode): rotZ(-roll) * rotX(-pitch), pitch first, then roll.
+  const Eigen::Matrix3f tilt = turn * Eigen::AngleAxisf(-p.roll, Vec3::UnitZ()).toRotationMatrix() *
+                               Eigen::AngleAxisf(-p.pitch, Vec3::UnitX()).toRotationMatrix();
   float half = 0;  // half the tilted box's height
   for (float sx : {-1.0f, 1.0f})
     for (float sy : {-1.0f, 1.0f})

@@ -239,6 +239,35 @@ TEST(SweetHome, PitchedPiecesFormTheRoofTheFileDraws) {
   fs::remove_all(dir);
 }
 
+// Roll as Sweet Home 3D applies it (rotZ(-roll) after rotX(-pitch), its ModelManager): a
+// positive roll lowers the piece's right side (+x), as the attic beams of 3BedroomHouseWithAttic.xml
+// (roll 28 degrees, the second turned by 180) rise from the eaves to the ridge between them.
+TEST(SweetHome, RolledPiecesTiltAsSweetHome3DTiltsThem) {
+  const fs::path dir = testkit::scratchDir("sh3d_roll");
+  // A unit box's corners (two specks) and its right face (x = 1), the only large face.
+  const std::string obj =
+      "v 0 0 0\nv 0.01 0 0\nv 0 0.01 0\nv 1 1 1\nv 0.99 1 1\nv 1 0.99 1\n"
+      "v 1 0 0\nv 1 1 0\nv 1 1 1\nv 1 0 1\nf 1 2 3\nf 4 5 6\nf 7 8 9 10\n";
+  writeZip(dir / "roll.sh3d", {{"Home.xml",
+                                "<?xml version='1.0'?>\n<home version='6000' wallHeight='250'>\n<pieceOfFurniture "
+                                "name='Board' model='0/m.obj' x='0' y='0' elevation='0' roll='1.5707964' width='100.0' "
+                                "depth='100.0' height='50.0'/>\n</home>\n"},
+                               {"0/m.obj", obj}});
+  writeZip(dir / "catalog.jar", {{"README", "empty"}});
+  const assets::Scene s = assets::loadSweetHome(dir / "roll.sh3d", dir / "catalog.jar", nullptr).scene;
+  float lo = 1e9f, hi = -1e9f, face_z = 0, area = 0;
+  for (const auto& t : s.triangles) {
+    const assets::Vec3 &a = s.positions[std::size_t(t[0])], &b = s.positions[std::size_t(t[1])],
+                       &c = s.positions[std::size_t(t[2])];
+    for (const auto* p : {&a, &b, &c}) lo = std::min(lo, p->z()), hi = std::max(hi, p->z());
+    const float w = 0.5f * (b - a).cross(c - a).norm();
+    face_z += w * (a.z() + b.z() + c.z()) / 3.0f, area += w;
+  }
+  EXPECT_NEAR(hi - lo, 1.0f, 0.02f) << "rolled a quarter turn, the 1 m width stands up";
+  EXPECT_NEAR(face_z / area, lo, 0.02f) << "the right face lies at the bottom";
+  fs::remove_all(dir);
+}
+
 TEST(SweetHome, BadInputIsOneLineAndWritesNothing) {
   const fs::path dir = testkit::scratchDir("sh3d_bad");
   writeFile(dir / "corrupt.sh3d", "PK\x03\x04 this is not really a zip archive");
