@@ -22,20 +22,11 @@ using assets::Scene;
 
 constexpr int kTile = 4;    // 4x4 pixels = one 16-ray packet
 constexpr int kBlock = 16;  // 16x16 pixels = 16 packets = one unit of work (keeps BVH nodes hot)
-constexpr unsigned kMxcsrFtzDaz = 0x8040;
 
 void setFtzDaz() {
   _MM_SET_FLUSH_ZERO_MODE(_MM_FLUSH_ZERO_ON);
   _MM_SET_DENORMALS_ZERO_MODE(_MM_DENORMALS_ZERO_ON);
 }
-
-// FTZ/DAZ in the calling thread for the duration of a call (Embree wants it; the caller's
-// own floating-point mode is restored afterwards).
-struct ScopedFtz {
-  unsigned saved = _mm_getcsr();
-  ScopedFtz() { _mm_setcsr(saved | kMxcsrFtzDaz); }
-  ~ScopedFtz() { _mm_setcsr(saved); }
-};
 
 // Bilinear, wrapping, top row first; returns 0..1 RGB.
 Vec3 sampleTexture(const assets::Texture& t, float u, float v) {

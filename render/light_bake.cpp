@@ -5,9 +5,6 @@
 #include "render/parallel.h"
 
 #include <embree3/rtcore.h>
-#include <pmmintrin.h>
-#include <xmmintrin.h>
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -117,12 +114,6 @@ Vec3 irradiance(const Sample& s, const LightRig& rig, const BakeOptions& o, cons
   return e;
 }
 
-struct ScopedFtz {
-  unsigned saved = _mm_getcsr();
-  ScopedFtz() { _mm_setcsr(saved | 0x8040); }
-  ~ScopedFtz() { _mm_setcsr(saved); }
-};
-
 }  // namespace
 
 void bakeLight(assets::Scene& scene, const LightRig& rig, const BakeOptions& o) {
@@ -165,7 +156,7 @@ void bakeLight(assets::Scene& scene, const LightRig& rig, const BakeOptions& o) 
   parallelFor(
       samples.size(), std::max(1, o.threads),
       [&](std::size_t i, int) {
-        thread_local ScopedFtz ftz;
+        const ScopedFtz ftz;  // per sample: the calling thread, one of the workers, keeps its own mode
         const Vec3 e = irradiance(samples[i], rig, o, occ, pat);
         for (int c = 0; c < 3; ++c) value[i][c] = 1.0f - std::exp(-o.exposure * std::max(0.0f, e[c]));
       },
