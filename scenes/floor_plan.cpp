@@ -35,11 +35,11 @@ float Rect::distanceTo(const Vec2& p) const {
 }
 
 Stretches touchedStretches(const Rect& c, int side, const std::vector<Rect>& others) {
-  const bool vertical = side == 1 || side == 3;
-  const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
+  const bool vertical = !alongX(side);
+  const float line = sideLine(c, side);
   Stretches out;
   for (const Rect& o : others) {
-    const float other = side == 0 ? o.y1 : side == 1 ? o.x0 : side == 2 ? o.y0 : o.x1;
+    const float other = sideLine(o, (side + 2) % 4);
     const float lo = vertical ? std::max(c.y0, o.y0) : std::max(c.x0, o.x0);
     const float hi = vertical ? std::min(c.y1, o.y1) : std::min(c.x1, o.x1);
     if (std::abs(other - line) < 1e-3f && hi > lo) out.push_back({lo, hi});
@@ -57,6 +57,16 @@ Stretches untouchedStretches(const Rect& c, int side, Stretches touched) {
   for (const auto& [lo, hi] : touched) {
     if (lo > at + 1e-3f) out.push_back({at, lo});
     at = std::max(at, hi);
+  }
+  return out;
+}
+
+std::vector<int> doorsOnSide(const FloorPlan& plan, const Room& r, int side) {
+  std::vector<int> out;
+  const float edge = sideLine(r.cell, side);
+  for (int di : r.doors) {
+    const Door& d = plan.doors[std::size_t(di)];
+    if (d.vertical == !alongX(side) && std::abs(d.line - edge) <= 1e-3f) out.push_back(di);
   }
   return out;
 }

@@ -63,6 +63,15 @@ struct Rect {
   float distanceTo(const Vec2& p) const;  // 0 inside
 };
 
+// The sides of a rectangle: 0 south (y0), 1 east (x1), 2 north (y1), 3 west (x0).
+inline bool alongX(int side) { return side == 0 || side == 2; }
+// Side `side`'s line: its y on the south and north sides, its x on the east and west.
+inline float sideLine(const Rect& r, int side) { return side == 0 ? r.y0 : side == 1 ? r.x1 : side == 2 ? r.y1 : r.x0; }
+// The plan direction across side `side`, into the rectangle.
+inline Vec2 inwardNormal(int side) {
+  return side == 0 ? Vec2(0, 1) : side == 1 ? Vec2(-1, 0) : side == 2 ? Vec2(0, -1) : Vec2(1, 0);
+}
+
 // The stretches of side `side` of c (0 south, 1 east, 2 north, 3 west) that rects in `others`
 // touch from across it (in their order), and the rest of that side (sorted): where a room meets
 // the house and where it is outside.
@@ -181,5 +190,8 @@ struct FloorPlan {
   float route_width = 0.6f;
   int attempts = 0;  // layouts tried before one met every rule (for the record)
 };
+
+// The doors in the wall of room r's side `side` (indices into plan.doors, in r.doors' order).
+std::vector<int> doorsOnSide(const FloorPlan& plan, const Room& r, int side);
 
 }  // namespace emnav::scenes

@@ -434,7 +434,7 @@ std::vector<Stretch> exteriorSides(const Draft& d, int i, const std::vector<Rect
   all.insert(all.end(), others.begin(), others.end());
   std::vector<Stretch> out;
   for (int side = 0; side < 4; ++side) {
-    const float line = side == 0 ? c.y0 : side == 1 ? c.x1 : side == 2 ? c.y1 : c.x0;
+    const float line = sideLine(c, side);
     for (const auto& [lo, hi] : untouchedStretches(c, side, touchedStretches(c, side, all)))
       out.push_back({side, line, lo, hi});
   }

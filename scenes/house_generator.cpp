@@ -70,21 +70,17 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
   const float z = room.floor_z, top = z + plan.roomHeight(room);
   for (int side = 0; side < 4; ++side) {
     std::vector<SideDoor> gaps;
-    for (int di : room.doors) {
+    for (int di : doorsOnSide(plan, room, side)) {
       const Door& d = plan.doors[std::size_t(di)];
-      const bool vertical_side = side == 1 || side == 3;
-      if (d.vertical != vertical_side) continue;
-      const float edge = side == 0 ? room.cell.y0 : side == 1 ? room.cell.x1 : side == 2 ? room.cell.y1 : room.cell.x0;
-      if (std::abs(d.line - edge) > 1e-3f) continue;
       const float dz = float(d.level) * plan.storeyHeight();
       gaps.push_back({d.lo, d.hi, dz, dz + d.height});
     }
     for (const Window& w : windows)
       if (w.room == room.index && w.side == side) gaps.push_back({w.lo, w.hi, w.z0, w.z1});
     std::sort(gaps.begin(), gaps.end(), [](const SideDoor& a, const SideDoor& c) { return a.lo < c.lo; });
-    const bool along_x = side == 0 || side == 2;
-    const float fixed = side == 0 ? I.y0 : side == 1 ? I.x1 : side == 2 ? I.y1 : I.x0;
-    const Vec2 n = side == 0 ? Vec2(0, 1) : side == 1 ? Vec2(-1, 0) : side == 2 ? Vec2(0, -1) : Vec2(1, 0);
+    const bool along_x = alongX(side);
+    const float fixed = sideLine(I, side);
+    const Vec2 n = inwardNormal(side);
     auto pt = [&](float s) { return along_x ? Vec2(s, fixed) : Vec2(fixed, s); };
     auto wall = [&](float s0, float s1, float z0, float z1) {
       if (!spans) return wallQuad(b, pt(s0), pt(s1), z0, z1, n, m, obj);

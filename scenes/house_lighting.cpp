@@ -43,11 +43,8 @@ std::vector<Rect> neighbours(const FloorPlan& plan, const Room& r) {
 // The spans along room r's side that its doors take.
 Stretches doorSpans(const FloorPlan& plan, const Room& r, int side) {
   Stretches out;
-  const float edge = side == 0 ? r.cell.y0 : side == 1 ? r.cell.x1 : side == 2 ? r.cell.y1 : r.cell.x0;
-  for (int di : r.doors) {
-    const Door& d = plan.doors[std::size_t(di)];
-    if (d.vertical == (side == 1 || side == 3) && std::abs(d.line - edge) < 1e-3f) out.push_back({d.lo, d.hi});
-  }
+  for (int di : doorsOnSide(plan, r, side))
+    out.push_back({plan.doors[std::size_t(di)].lo, plan.doors[std::size_t(di)].hi});
   return out;
 }
 
@@ -79,7 +76,7 @@ std::vector<Window> planWindows(const FloorPlan& plan) {
     for (int side = 0; side < 4; ++side) {
       const Stretches doors = doorSpans(plan, r, side);
       for (auto [a, b] : untouchedStretches(r.cell, side, touchedStretches(r.cell, side, others))) {
-        const bool along_x = side == 0 || side == 2;
+        const bool along_x = alongX(side);
         a = std::max(a, (along_x ? r.cell.x0 : r.cell.y0) + half + kCornerClearance);
         b = std::min(b, (along_x ? r.cell.x1 : r.cell.y1) - half - kCornerClearance);
         windowsOn(r, side, a, b, doors, r.floor_z, out);
@@ -94,13 +91,14 @@ void clearWindows(const FloorPlan& plan, std::vector<Window>& windows, std::vect
   for (const Window& w : windows) {
     const Room& r = plan.rooms[std::size_t(w.room)];
     const Rect& I = r.interior;
-    const bool along_x = w.side == 0 || w.side == 2;
-    const float face = w.side == 0 ? I.y0 : w.side == 1 ? I.x1 : w.side == 2 ? I.y1 : I.x0;
+    const bool along_x = alongX(w.side);
+    const float face = sideLine(I, w.side);
+    const Vec2 n = inwardNormal(w.side);
     // Does item `it` stand against this window: within 0.3 m of its wall, across its span, up to its sill?
     auto against = [&](const Item& it) {
       const Rect& f = it.footprint;
       const float lo = along_x ? f.x0 : f.y0, hi = along_x ? f.x1 : f.y1;
-      const float gap = w.side == 0 ? f.y0 - face : w.side == 1 ? face - f.x1 : w.side == 2 ? face - f.y1 : f.x0 - face;
+      const float gap = (n.x() + n.y()) * (sideLine(f, w.side) - face);  // from the wall face into the room
       return hi > w.lo && lo < w.hi && gap < 0.3f && r.floor_z + it.top() > w.z0 + 0.05f && r.floor_z + it.z0 < w.z1;
     };
     std::vector<Item>& items = room_items[std::size_t(w.room)];
@@ -133,9 +131,9 @@ render::WindowLight windowGeometry(assets::SceneBuilder& b, const FloorPlan& pla
   const Room& r = plan.rooms[std::size_t(w.room)];
   const Rect& I = r.interior;
   const int side = w.side;
-  const bool along_x = side == 0 || side == 2;
-  const float fixed = side == 0 ? I.y0 : side == 1 ? I.x1 : side == 2 ? I.y1 : I.x0;
-  const Vec2 n = side == 0 ? Vec2(0, 1) : side == 1 ? Vec2(-1, 0) : side == 2 ? Vec2(0, -1) : Vec2(1, 0);
+  const bool along_x = alongX(side);
+  const float fixed = sideLine(I, side);
+  const Vec2 n = inwardNormal(side);
   auto pt = [&](float s) { return along_x ? Vec2(s, fixed) : Vec2(fixed, s); };
   // A 6 cm frame round the pane and a mullion down the middle of a wide one, all flush.
   const float f = 0.06f;
