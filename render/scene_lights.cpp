@@ -1,16 +1,12 @@
 #include "render/scene_lights.h"
 
+#include "assets/room_types.h"
+
 #include <algorithm>
-#include <set>
 #include <string>
 
 namespace emnav::render {
 namespace {
-
-const std::set<std::string>& outdoorLabels() {
-  static const std::set<std::string> s = {"terrace", "balcony", "porch", "garden", "outdoor", "yard", "patio"};
-  return s;
-}
 
 // The area-weighted centre of a polygon (its first vertex for a degenerate one).
 assets::Vec2 centroid(const std::vector<assets::Vec2>& p) {
@@ -52,7 +48,8 @@ LightRig sceneLights(const assets::Scene& s) {
     rig.emissive_objects.push_back({o.id, Vec3(0.85f, 0.9f, 0.95f)});
   }
   for (const assets::Region& r : s.regions) {
-    if (r.polygon.size() < 3 || r.area() < 2.0f || outdoorLabels().count(r.label)) continue;
+    const assets::RoomType* type = assets::roomTypeOfLabel(r.label);
+    if (r.polygon.size() < 3 || r.area() < 2.0f || (type && type->outdoor)) continue;
     const assets::Vec2 c = centroid(r.polygon);
     LampLight L;
     L.position = Vec3(c.x(), c.y(), r.floor_z + r.height - 0.25f);

@@ -9,7 +9,7 @@ namespace emnav::render {
 
 // A window's light shines to the side of its thinnest axis where a room is (both sides when
 // neither is, none when both are: glass between two rooms). Rooms under 2 m² and outdoor rooms
-// (terraces, balconies, gardens) get no lamp.
+// (the room-type table's: terraces, balconies, gardens, roofs) get no lamp.
 LightRig sceneLights(const assets::Scene& scene);
 
 }  // namespace emnav::render

@@ -95,7 +95,7 @@ int resolveThreads(int requested) {
 // opts out) or /proc/self is unavailable. libgomp, too, reads OMP_WAIT_POLICY only when it loads: passive
 // threads sleep at a barrier instead of spinning, which is what lets the view CNN use 2 threads next to
 // other work (docs/results/README.md, the demo's time).
-void reexecWithHugePages(bool passive_openmp) {
+void reexecForTraining(bool passive_openmp) {
   const bool heap = !std::getenv("GLIBC_TUNABLES"), omp = passive_openmp && !std::getenv("OMP_WAIT_POLICY");
   if (!heap && !omp) return;
   std::ifstream f("/proc/self/cmdline", std::ios::binary);

@@ -31,6 +31,6 @@ int resolveThreads(int requested);
 // set (LibTorch training is faster with it; see cli_util.cpp), and with OMP_WAIT_POLICY=passive
 // unless set when `passive_openmp` (for commands whose CNN runs 2 OpenMP threads). Returns only
 // when it did not re-execute.
-void reexecWithHugePages(bool passive_openmp = false);
+void reexecForTraining(bool passive_openmp = false);
 
 }  // namespace emnav::tools

@@ -134,7 +134,7 @@ void banner(int k, const char* what) {
 nlohmann::json metricsOnly(const sim::EvalReport& r) { return sim::reportToJson(r, false); }
 
 void runDemo(const DemoOptions& o) {
-  reexecWithHugePages(true);  // the CNN and the training stage run in this process
+  reexecForTraining(true);  // the CNN and the training stage run in this process
   const fs::path dir(o.out);
   if (fs::exists(dir) && !fs::is_directory(dir)) throw Error(o.out, "exists and is not a folder");
   fs::create_directories(dir);

@@ -175,7 +175,7 @@ void plot(const fs::path& dir) {
 }
 
 void runExperiment(const ExperimentOptions& o) {
-  reexecWithHugePages(true);
+  reexecForTraining(true);
   const agent::Plan& plan = agent::planNamed(o.plan);
   const std::vector<int> given = o.seeds.empty() ? std::vector<int>{} : parseIntList("--seeds", o.seeds);
   if (std::set<int>(given.begin(), given.end()).size() != given.size())

@@ -43,7 +43,7 @@ agent::RunSpec trainDefaults() {
 }
 
 void runTrain(const TrainOptions& o, const FlagOverrides<agent::RunSpec>& flags, const CLI::App& cmd) {
-  reexecWithHugePages();
+  reexecForTraining();
   auto given = [&](const char* name) { return cmd.get_option(name)->count() > 0; };
   agent::RunSpec spec = trainDefaults();
   if (!o.config.empty()) {
