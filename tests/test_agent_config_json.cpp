@@ -177,6 +177,7 @@ constexpr const char* kDefaultVision = R"json({
   "depth_weight": 1.0,
   "epochs": 15,
   "learning_rate": 0.002,
+  "lr_final_fraction": 1.0,
   "max_views_per_epoch": 24000,
   "net": {
     "categories": [],
@@ -207,6 +208,7 @@ constexpr const char* kNonDefaultVision = R"json({
   "depth_weight": 0.5,
   "epochs": 3,
   "learning_rate": 0.001,
+  "lr_final_fraction": 0.25,
   "max_views_per_epoch": 0,
   "net": {
     "categories": [
@@ -305,7 +307,7 @@ VisionTrainConfig nonDefaultVision() {
   c.net.categories = {"chair"};
   c.epochs = 3, c.batch_size = 16, c.learning_rate = 1e-3, c.vfov_degrees = 75.5;
   c.seed = 7, c.threads = 4, c.torch_threads = 2, c.progress = false, c.views_per_node = 36;
-  c.max_views_per_epoch = 0;
+  c.max_views_per_epoch = 0, c.lr_final_fraction = 0.25;
   c.color_jitter = 0.5, c.object_min_fraction = 0.02, c.room_view_min_fraction = 0.1;
   c.depth_weight = 0.5, c.object_weight = 2, c.room_weight = 0, c.view_room_weight = 1;
   return c;
@@ -359,6 +361,9 @@ TEST(AgentConfigJson, VisionConfigWritesAndReadsTheOldJson) {
   json old = toJson(nonDefaultVision());
   old.erase("max_views_per_epoch");
   EXPECT_EQ(visionTrainConfigFromJson(old, "features/config.json").max_views_per_epoch, 24000);
+  // ... and one from before the rate decay, as a constant rate.
+  old.erase("lr_final_fraction");
+  EXPECT_EQ(visionTrainConfigFromJson(old, "features/config.json").lr_final_fraction, 1.0);
 }
 
 TEST(AgentConfigJson, BadFilesGiveOneLineErrorsNamingTheFileAndTheKey) {

@@ -86,6 +86,14 @@ class VisionFixture : public ::testing::Test {
     fs::remove_all(*dir_);
     delete dir_;
   }
+  // A net pre-trained with cfg from torch seed 1: its features of four views.
+  static torch::Tensor pretrainedFeatures(const agent::VisionTrainConfig& cfg) {
+    torch::manual_seed(1);
+    agent::VisionNet net(cfg.net);
+    agent::pretrainVisionNet(net, *views_, cfg);
+    torch::NoGradGuard ng;
+    return net->features(agent::viewBatch(*views_, {0, 1, 2, 40})).clone();
+  }
   static fs::path* dir_;
   static std::vector<agent::VisionHouse>* houses_;
   static agent::LabelSpace* labels_;
@@ -264,15 +272,33 @@ TEST_F(VisionFixture, ColourJitterChangesTrainingRepeatably) {
   cfg.net.num_categories = int(labels_->categories.size());
   auto train = [&](double jitter) {
     cfg.color_jitter = jitter;
-    torch::manual_seed(1);
-    agent::VisionNet net(cfg.net);
-    agent::pretrainVisionNet(net, *views_, cfg);
-    torch::NoGradGuard ng;
-    return net->features(agent::viewBatch(*views_, {0, 1, 2, 40})).clone();
+    return pretrainedFeatures(cfg);
   };
   const torch::Tensor plain = train(0), jittered = train(0.25), again = train(0.25);
   EXPECT_TRUE(torch::equal(jittered, again));
   EXPECT_GT((jittered - plain).abs().max().item<float>(), 1e-4);
+}
+
+// The pre-training rate falls linearly from --lr at the first batch to --lr x --lr-final at the
+// last, and the decay is part of what the net learns (the same seed, another net).
+TEST_F(VisionFixture, LearningRateDecaysOverThePreTrainingBatches) {
+  agent::VisionTrainConfig cfg = tinyConfig();
+  cfg.learning_rate = 2e-3;
+  EXPECT_DOUBLE_EQ(cfg.learningRateAt(7, 11), 2e-3);  // 1 = constant
+  cfg.lr_final_fraction = 0.1;
+  EXPECT_DOUBLE_EQ(cfg.learningRateAt(0, 11), 2e-3);
+  EXPECT_NEAR(cfg.learningRateAt(5, 11), 2e-3 * 0.55, 1e-15);
+  EXPECT_NEAR(cfg.learningRateAt(10, 11), 2e-4, 1e-15);
+  cfg.epochs = 2;
+  cfg.net.num_room_types = int(labels_->room_types.size());
+  cfg.net.num_categories = int(labels_->categories.size());
+  auto train = [&](double final_fraction) {
+    cfg.lr_final_fraction = final_fraction;
+    return pretrainedFeatures(cfg);
+  };
+  const torch::Tensor constant = train(1.0), decayed = train(0.05), again = train(0.05);
+  EXPECT_TRUE(torch::equal(decayed, again));
+  EXPECT_GT((decayed - constant).abs().max().item<float>(), 1e-4);
 }
 
 TEST_F(VisionFixture, BuildFeaturesWritesEveryViewpointAndReuses) {

@@ -112,7 +112,6 @@ agent::RunSpec runSpec(const ExperimentOptions& o, const SharedData& d, const ag
   base.iterations = o.iterations;
   base.eval_every = std::min(o.eval_every, o.iterations);
   base.checkpoint_every = std::max(1, std::min(100, o.iterations));
-  base.eval_splits = {"val_unseen"};  // selection only: val_seen and test are read once, at the end
   base.progress = false;
   base.train.batch_size = o.batch_size;
   base.train.workers = o.workers;
@@ -310,7 +309,7 @@ void addExperimentCommand(CLI::App& app) {
                 "procedural or catalog (models people made: `emnav gen-houses --furniture`)")
       ->check(CLI::IsMember({"procedural", "catalog"}))
       ->capture_default_str();
-  c->add_option("--walls", o->houses.walls, "wall paints: saturated or homes (`emnav gen-houses --walls`)")
+  c->add_option("--walls", o->houses.walls, "wall paints: saturated, homes or textured (`emnav gen-houses --walls`)")
       ->check(CLI::IsMember(scenes::wallPaletteNames()))
       ->capture_default_str();
   c->add_option("--light", o->houses.light, "flat or homes (windows and lamps, baked: `emnav gen-houses --light`)")

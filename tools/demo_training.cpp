@@ -18,6 +18,9 @@ agent::RunSpec demoTraining() {
   // last evaluations do not swing as much (docs/results/agent-notebook.md "Tuning, round 3").
   s.train.learner.lr_final_fraction = 0.1;
   s.eval_every = 250;
+  // Checkpoints are chosen on val_unseen; val_seen and test are read once, at the end. An
+  // evaluation of val_seen every 250 iterations cost the demo 10 % of its training stage.
+  s.eval_splits = {"val_unseen"};
   // Agent training on both cores: one model replica per core, 1.42x the iterations per second
   // of one worker on this idle machine (`emnav bench train --workers 1,2`, docs/results/agent-notebook.md).
   s.train.workers = 2;

@@ -1,4 +1,5 @@
 #include "agent/formats/config.h"
+#include "agent/formats/lr_schedule.h"
 
 #include "agent/formats/env_interface.h"
 #include "assets/core/error.h"
@@ -71,9 +72,7 @@ void ModelConfig::applyPreset(const std::string& name) {
 nlohmann::json toJson(const ModelConfig& c) { return fieldsToJson(c); }
 
 double LearnerConfig::learningRateAt(std::int64_t iteration) const {
-  if (lr_decay_iterations <= 0) return learning_rate;
-  const double t = std::min(1.0, double(std::max<std::int64_t>(0, iteration)) / double(lr_decay_iterations));
-  return learning_rate * (1.0 - t * (1.0 - lr_final_fraction));
+  return linearDecay(learning_rate, lr_final_fraction, iteration, lr_decay_iterations);
 }
 
 nlohmann::json toJson(const LearnerConfig& c) { return fieldsToJson(c); }

@@ -1,6 +1,7 @@
 // Plain configuration of the view CNN and of its pre-training (no torch: tools/ reads it).
 #pragma once
 
+#include "agent/formats/lr_schedule.h"
 #include "assets/core/config_fields.h"
 
 #include <nlohmann/json.hpp>
@@ -28,6 +29,13 @@ struct VisionTrainConfig {
   int epochs = 15;
   int batch_size = 64;
   double learning_rate = 2e-3;
+  // Adam's rate falls linearly over the run to this fraction of learning_rate (1 = constant),
+  // so that the last epochs settle instead of swinging at the starting rate.
+  double lr_final_fraction = 1.0;
+  // The rate of pre-training batch `step` of `steps` (lr_schedule.h).
+  double learningRateAt(std::int64_t step, std::int64_t steps) const {
+    return linearDecay(learning_rate, lr_final_fraction, step, steps - 1);
+  }
   double vfov_degrees = 60;  // of each of the 36 views (MatterSim's default)
   std::uint64_t seed = 1;
   int threads = 2;  // render threads (houses in parallel)
@@ -93,6 +101,8 @@ void visitFields(V& v, VisionTrainConfig& c) {
         .nonNegative());
   v("batch_size", c.batch_size, Flag("--batch-size", "pre-training minibatch").positive());
   v("learning_rate", c.learning_rate, Flag("--lr", "Adam learning rate").positive());
+  v("lr_final_fraction", c.lr_final_fraction,
+    Flag("--lr-final", "learning rate at the last batch, as a fraction of --lr (1 = constant)").range(1e-6, 1.0));
   v("seed", c.seed, Flag("--seed", "random seed (initialisation, sampling)"));
   v("threads", c.threads, Flag("--threads", "render threads (houses in parallel)").positive());
   v("torch_threads", c.torch_threads,

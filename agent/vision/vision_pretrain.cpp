@@ -155,6 +155,8 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
   Progress bar("pre-train CNN", std::size_t(cfg.epochs) * batches, cfg.progress && isatty(2));
   const PosWeights pos_weight{positiveWeights(views.objects, views.labels.categories.size(), train),
                               positiveWeights(views.view_rooms, views.labels.room_types.size(), train)};
+  const auto total_batches = std::int64_t(std::size_t(cfg.epochs) * batches);
+  std::int64_t step = 0;
   std::vector<int> all_views(36);
   std::iota(all_views.begin(), all_views.end(), 0);
   for (int e = 0; e < cfg.epochs; ++e) {
@@ -181,6 +183,8 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
       torch::Tensor x = viewBatch(vs, batch, flip);
       if (cfg.color_jitter > 0) x = jitterColours(x, cfg.color_jitter, rng);
       const Targets t = targets(vs, batch, flip);
+      static_cast<torch::optim::AdamOptions&>(opt.param_groups()[0].options())
+          .lr(cfg.learningRateAt(step++, total_batches));
       opt.zero_grad();
       const Losses l = losses(net->forward(x), t, cfg, pos_weight);
       l.total.backward();
