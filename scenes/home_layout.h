@@ -13,8 +13,9 @@
 //     railed, of their own region labels;
 //   - one to three storeys over the same corridors, joined by a stair in a well beside a
 //     corridor: straight, U, L, winder or spiral (U and spiral stack for three storeys), each
-//     with its foot and its arrival open to the corridor; risers and goings inside
-//     assets/stair_rules.h.
+//     with its foot and its arrival open to the corridor (where the opening above is wider
+//     than the arrival, a balustrade guards the rest: house_generator.cpp); risers and goings
+//     inside assets/stair_rules.h.
 // The door tree, room sizes and the split of a rectangle into rooms are the classic
 // generator's (plan_parts.h). Deterministic per rng.
 #pragma once

@@ -58,12 +58,21 @@ bool overlapping(const std::vector<SideDoor>& gaps) {
   return false;
 }
 
+// What a room's wall faces are drawn with: material m (uv_metres > 0: textured, wall_quad.h),
+// and below low_top above the floor, when low_m >= 0, material low_m (wall tiles).
+struct WallSkin {
+  int m = -1;
+  float uv_metres = 0;
+  int low_m = -1;
+  float low_top = 0, low_uv_metres = 0;
+};
+
 // The four wall faces of a room with their door gaps (wall below and above each gap: a
 // stairwell's walls run through both storeys and have a gap on each).
 // `spans`, when given, keeps per side (0 south, 1 east, 2 north, 3 west) only the wall within
 // its intervals (an outdoor room's walls are the house's, where it touches a room).
 // `windows` (house_lighting.h), of this room, are gaps too, with their panes drawn apart.
-void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int m, int obj,
+void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, const WallSkin& skin, int obj,
                const std::array<std::vector<std::pair<float, float>>, 4>* spans = nullptr,
                const std::vector<Window>& windows = {}) {
   const Rect& I = room.interior;
@@ -82,11 +91,15 @@ void roomWalls(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room,
     const float fixed = sideLine(I, side);
     const Vec2 n = inwardNormal(side);
     auto pt = [&](float s) { return along_x ? Vec2(s, fixed) : Vec2(fixed, s); };
+    const float split = skin.low_m >= 0 ? z + skin.low_top : z;
+    auto face = [&](float s0, float s1, float z0, float z1) {
+      if (z0 < split) wallQuad(b, pt(s0), pt(s1), z0, std::min(z1, split), n, skin.low_m, obj, skin.low_uv_metres, z);
+      if (z1 > split) wallQuad(b, pt(s0), pt(s1), std::max(z0, split), z1, n, skin.m, obj, skin.uv_metres, z);
+    };
     auto wall = [&](float s0, float s1, float z0, float z1) {
-      if (!spans) return wallQuad(b, pt(s0), pt(s1), z0, z1, n, m, obj);
+      if (!spans) return face(s0, s1, z0, z1);
       for (const auto& [lo, hi] : (*spans)[std::size_t(side)])
-        if (std::min(s1, hi) > std::max(s0, lo))
-          wallQuad(b, pt(std::max(s0, lo)), pt(std::min(s1, hi)), z0, z1, n, m, obj);
+        if (std::min(s1, hi) > std::max(s0, lo)) face(std::max(s0, lo), std::min(s1, hi), z0, z1);
     };
     float a = along_x ? I.x0 : I.y0;
     const float end = along_x ? I.x1 : I.y1;
@@ -138,7 +151,7 @@ std::array<std::vector<std::pair<float, float>>, 4> touchedSides(const FloorPlan
 void outdoorEdges(assets::SceneBuilder& b, const FloorPlan& plan, const Room& room, int wall_m, int wall_obj,
                   int rail_m, int rail_obj) {
   const auto touched = touchedSides(plan, room);
-  roomWalls(b, plan, room, wall_m, wall_obj, &touched);
+  roomWalls(b, plan, room, WallSkin{wall_m}, wall_obj, &touched);
   const Rect& c = room.cell;
   const float z = room.floor_z, th = 0.05f;
   for (int side = 0; side < 4; ++side)
@@ -265,6 +278,57 @@ void doorGeometry(assets::SceneBuilder& b, const FloorPlan& plan, const Door& d,
   }
 }
 
+// Where a flight arrives through an opening wider than its arrival (the U's and the spiral's,
+// open along the well's whole corridor side), the rest of that opening is a drop into the well;
+// a balustrade 1 m high guards it on the slab's edge, as stairwells and galleries have. Not
+// where another flight rises from that storey in the same well: its foot is there.
+std::vector<std::pair<float, float>> balustradeSpans(const FloorPlan& plan, const Stair& st) {
+  if (st.top_door < 0 || !plan.rooms[std::size_t(st.room)].ceiling) return {};
+  const Door& d = plan.doors[std::size_t(st.top_door)];
+  auto along = [&](const Vec2& p) { return d.vertical ? p.y() : p.x(); };
+  auto across = [&](const Vec2& p) { return d.vertical ? p.x() : p.y(); };
+  float a0 = d.hi, a1 = d.lo;  // the arrival's extent along the opening
+  if (!st.arrival_poly.empty()) {
+    for (const Vec2& p : st.arrival_poly)
+      if (std::abs(across(p) - d.line) < 1e-3f) a0 = std::min(a0, along(p)), a1 = std::max(a1, along(p));
+  } else if (st.arrival.area() > 0) {
+    a0 = d.vertical ? st.arrival.y0 : st.arrival.x0;
+    a1 = d.vertical ? st.arrival.y1 : st.arrival.x1;
+  }
+  if (a1 <= a0) return {};  // no arrival on this line: the opening is the arrival
+  std::vector<std::pair<float, float>> spans;
+  if (a0 - d.lo > 0.05f) spans.push_back({d.lo, a0});
+  if (d.hi - a1 > 0.05f) spans.push_back({a1, d.hi});
+  return spans;
+}
+
+// The balustrades over `spans` of the stair's top opening: 5 cm thick on its line, 1 m high.
+void balustrades(assets::SceneBuilder& b, const FloorPlan& plan, const Stair& st,
+                 const std::vector<std::pair<float, float>>& spans, int m, int obj) {
+  const Door& d = plan.doors[std::size_t(st.top_door)];
+  const float th = 0.025f;
+  for (const auto& [s0, s1] : spans) {
+    if (d.vertical)
+      b.box(Vec3(d.line - th, s0, st.z1), Vec3(d.line + th, s1, st.z1 + 1.0f), m, obj);
+    else
+      b.box(Vec3(s0, d.line - th, st.z1), Vec3(s1, d.line + th, st.z1 + 1.0f), m, obj);
+  }
+}
+
+// A room's walls: its paint (or paper), material wall_m; tiles below the style's tile height in
+// a tiled room.
+WallSkin wallSkin(const HouseStyle& style, const Room& room, int wall_m, MaterialCache& mats) {
+  const Paint& wp = style.room_walls[std::size_t(room.index)];
+  WallSkin skin{wall_m, wp.texture >= 0 ? wp.uv_metres : 0.0f};
+  const auto& f = style.room_finishes;
+  if (std::size_t(room.index) < f.size() && f[std::size_t(room.index)] == WallFinish::kTiles) {
+    skin.low_m = mats.get(style.wall_tiles);
+    skin.low_top = style.tile_height;
+    skin.low_uv_metres = style.wall_tiles.uv_metres;
+  }
+  return skin;
+}
+
 std::string objName(const std::string& category, std::map<std::string, int>& counts) {
   std::string base = category;
   std::replace(base.begin(), base.end(), ' ', '_');
@@ -389,6 +453,7 @@ House generateHouse(const HouseParams& params) {
     if (complete) break;
   }
   assignRoomPaints(h.style, h.plan, style_rng);
+  assignWallFinishes(h.style, h.plan, wall_rng);
   const FloorPlan& plan = h.plan;
 
   assets::SceneBuilder b;
@@ -436,7 +501,7 @@ House generateHouse(const HouseParams& params) {
       outdoorEdges(b, plan, room, wall_mat[r], wall_obj[r], trim_m,
                    addObject("railing_" + room.name, "railing", room.index, "white"));
     else
-      roomWalls(b, plan, room, wall_mat[r], wall_obj[r], nullptr, windows);
+      roomWalls(b, plan, room, wallSkin(h.style, room, wall_mat[r], mats), wall_obj[r], nullptr, windows);
   }
   for (std::size_t i = 0; i < plan.doors.size(); ++i) {
     const Door& d = plan.doors[i];
@@ -452,6 +517,10 @@ House generateHouse(const HouseParams& params) {
       stairGeometry(b, plan, st, mats.get(h.style.wood), trim_m, so);
     else
       flightGeometry(b, plan, st, mats.get(h.style.wood), so);
+    const auto spans = balustradeSpans(plan, st);
+    if (!spans.empty())
+      balustrades(b, plan, st, spans, trim_m,
+                  addObject("railing_" + plan.rooms[std::size_t(st.room)].name, "railing", st.top_room, "white"));
   }
   std::map<std::string, int> counts;
   std::optional<HouseModelChooser> chooser;
@@ -564,6 +633,9 @@ nlohmann::json houseInfo(const House& h) {
                    : h.style.room_floors[std::size_t(r.index)] == FloorKind::kTile ? "tile"
                                                                                    : "carpet"},
          {"view", {{"position", {v.position.x(), v.position.y(), v.position.z()}}, {"heading", v.heading}}}});
+    const auto& finishes = h.style.room_finishes;
+    if (std::size_t(r.index) < finishes.size())  // `--walls textured` only: other houses' files stay as they were
+      rooms.back()["wall_finish"] = wallFinishName(finishes[std::size_t(r.index)]);
   }
   j["rooms"] = rooms;
   json doors = json::array();

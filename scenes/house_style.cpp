@@ -1,6 +1,7 @@
 #include "scenes/house_style.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -93,19 +94,28 @@ assets::Texture woodTexture(const Vec3& base, Rng& rng) {
   return t;
 }
 
-// Square tiles with grout; the texture holds 2x2 tiles, optionally checkered.
-assets::Texture tileTexture(const Vec3& a, const Vec3& b, bool checker, Rng& rng) {
-  const int n = 128, half = n / 2, grout = 3;
-  auto t = makeTexture("procedural:tile", n);
-  const Vec3 grout_c(0.78f, 0.78f, 0.76f);
-  float tone[4];
-  for (float& v : tone) v = rng.uniform(0.95f, 1.05f);
+// Square tiles with grout lines, per_side x per_side to the texture, optionally checkered (a, b),
+// each tile's tone drawn within 1 +- tone_j, and each texel's within 2 % when texel_noise.
+struct TileGrid {
+  const char* name;
+  int per_side, grout;
+  Vec3 grout_rgb;
+  float tone_j;
+  bool texel_noise;
+};
+assets::Texture tileTexture(const TileGrid& g, const Vec3& a, const Vec3& b, bool checker, Rng& rng) {
+  const int n = 128, cell = n / g.per_side;
+  auto t = makeTexture(g.name, n);
+  std::vector<float> tone(std::size_t(g.per_side * g.per_side));
+  for (float& v : tone) v = rng.uniform(1 - g.tone_j, 1 + g.tone_j);
   for (int y = 0; y < n; ++y)
     for (int x = 0; x < n; ++x) {
-      const int tx = x / half, ty = y / half;
-      const bool g = (x % half) < grout || (y % half) < grout;
+      const int tx = x / cell, ty = y / cell;
       const Vec3 c = (checker && ((tx + ty) & 1)) ? b : a;
-      put(t, x, y, g ? grout_c : Vec3(c * tone[ty * 2 + tx] * rng.uniform(0.98f, 1.02f)));
+      if (x % cell < g.grout || y % cell < g.grout)
+        put(t, x, y, g.grout_rgb);
+      else
+        put(t, x, y, c * tone[std::size_t(ty * g.per_side + tx)] * (g.texel_noise ? rng.uniform(0.98f, 1.02f) : 1.0f));
     }
   return t;
 }
@@ -119,7 +129,32 @@ assets::Texture carpetTexture(const Vec3& base, Rng& rng) {
   return t;
 }
 
+// Wallpaper, 128 texels over 0.64 m: vertical stripes of two widths, or a small motif (a
+// diamond lattice) on the ground colour. Tileable: whole stripes and motifs per repeat.
+assets::Texture wallpaperTexture(const Vec3& ground, const Vec3& figure, bool stripes, Rng& rng) {
+  const int n = 128;
+  auto t = makeTexture("procedural:wallpaper", n);
+  const int period = stripes ? 32 * rng.uniformInt(1, 2) : 32;  // texels: 4 or 2 repeats
+  const int band = std::max(2, int(float(period) * rng.uniform(0.15f, 0.5f)));
+  for (int y = 0; y < n; ++y)
+    for (int x = 0; x < n; ++x) {
+      bool on = false;
+      if (stripes) {
+        on = x % period < band;
+      } else {  // a diamond in every 32-texel cell
+        const int cx = (x % 32) - 16, cy = (y % 32) - 16;
+        on = std::abs(cx) + std::abs(cy) < band / 2 + 2;
+      }
+      put(t, x, y, (on ? figure : ground) * rng.uniform(0.98f, 1.01f));
+    }
+  return t;
+}
+
 }  // namespace
+
+const char* wallFinishName(WallFinish f) {
+  return f == WallFinish::kWallpaper ? "wallpaper" : f == WallFinish::kTiles ? "tiles" : "paint";
+}
 
 const Paint& HouseStyle::floorPaint(FloorKind k) const {
   return k == FloorKind::kWood ? wood_floor : k == FloorKind::kTile ? tile_floor : carpet_floor;
@@ -186,12 +221,73 @@ void saturatedWalls(HouseStyle& s, Rng& rng) {
 }  // namespace
 
 const std::vector<std::string>& wallPaletteNames() {
-  static const std::vector<std::string> v = {"saturated", "homes"};
+  static const std::vector<std::string> v = {"saturated", "homes", "textured"};
   return v;
 }
 
 void paintWalls(HouseStyle& style, const std::string& palette, Rng& rng) {
-  if (palette == "homes") homesWalls(style, rng);
+  if (palette != "homes" && palette != "textured") return;
+  homesWalls(style, rng);
+  if (palette != "textured") return;
+  // A wallpaper: a pale ground and a figure a shade darker, or in a second pale tint.
+  const auto& pale = paleWalls();
+  const Named& ground = rng.chance(0.5) ? whiteWalls()[std::size_t(rng.uniformInt(0, 2))]
+                                        : pale[std::size_t(rng.uniformInt(0, int(pale.size()) - 1))];
+  const Vec3 g = jittered(ground.rgb, rng, 0.02f);
+  const Vec3 f = rng.chance(0.5) ? Vec3(g * rng.uniform(0.78f, 0.9f))
+                                 : jittered(pale[std::size_t(rng.uniformInt(0, int(pale.size()) - 1))].rgb, rng, 0.02f);
+  style.textures.push_back(wallpaperTexture(g, f, rng.chance(0.5), rng));
+  style.wallpaper = Paint{ground.name, Vec3::Ones(), int(style.textures.size()) - 1, 0.64f};
+  // Wall tiles: white in most bathrooms, else a pale glaze; 10, 15 or 20 cm squares.
+  static const std::vector<Named> glazes = {{"white", {0.93f, 0.93f, 0.92f}},
+                                            {"blue", {0.70f, 0.80f, 0.88f}},
+                                            {"green", {0.72f, 0.84f, 0.76f}},
+                                            {"beige", {0.88f, 0.82f, 0.70f}},
+                                            {"grey", {0.74f, 0.75f, 0.76f}}};
+  const Named& glaze = glazes[std::size_t(rng.weighted({6.0, 1.0, 1.0, 1.0, 1.0}))];
+  const Vec3 glaze_rgb = jittered(glaze.rgb, rng, 0.015f);
+  style.textures.push_back(tileTexture({"procedural:wall_tiles", 4, 2, Vec3(0.80f, 0.80f, 0.78f), 0.03f, false},
+                                       glaze_rgb, glaze_rgb, false, rng));
+  const float tile = std::array<float, 3>{0.1f, 0.15f, 0.2f}[std::size_t(rng.uniformInt(0, 2))];
+  style.wall_tiles = Paint{glaze.name, Vec3::Ones(), int(style.textures.size()) - 1, 4 * tile};
+  // Tiled to a course (1.2, 1.5 or 2.1 m) or to the ceiling.
+  style.tile_height = std::array<float, 4>{1.2f, 1.5f, 2.1f, 100.0f}[std::size_t(rng.weighted({1.0, 1.0, 1.5, 1.5}))];
+}
+
+void assignWallFinishes(HouseStyle& s, const FloorPlan& plan, Rng& rng) {
+  s.room_finishes.clear();
+  if (s.wall_tiles.texture < 0) return;
+  s.room_finishes.assign(plan.rooms.size(), WallFinish::kPaint);
+  const bool papered = rng.chance(0.4);
+  std::vector<int> paperable;
+  for (const Room& r : plan.rooms) {
+    const std::size_t i = std::size_t(r.index);
+    switch (r.type) {
+      case RoomType::kBathroom:
+      case RoomType::kToilet:
+        if (rng.chance(0.85)) s.room_finishes[i] = WallFinish::kTiles;
+        break;
+      case RoomType::kLivingRoom:
+      case RoomType::kBedroom:
+      case RoomType::kDiningRoom:
+      case RoomType::kOffice:
+      case RoomType::kHallway:
+        paperable.push_back(r.index);
+        if (papered && rng.chance(1.0 / 3)) s.room_finishes[i] = WallFinish::kWallpaper;
+        break;
+      default: break;
+    }
+  }
+  if (papered && !paperable.empty() && std::none_of(s.room_finishes.begin(), s.room_finishes.end(), [](WallFinish f) {
+        return f == WallFinish::kWallpaper;
+      }))
+    s.room_finishes[std::size_t(paperable[std::size_t(rng.uniformInt(0, int(paperable.size()) - 1))])] =
+        WallFinish::kWallpaper;
+  // What the walls show at eye height names them: the paper, or the tiles from 1.5 m up.
+  for (std::size_t i = 0; i < s.room_finishes.size() && i < s.room_walls.size(); ++i) {
+    if (s.room_finishes[i] == WallFinish::kWallpaper) s.room_walls[i] = s.wallpaper;
+    if (s.room_finishes[i] == WallFinish::kTiles && s.tile_height >= 1.5f) s.room_walls[i].name = s.wall_tiles.name;
+  }
 }
 
 HouseStyle makeHouseStyle(Rng& rng) {
@@ -211,7 +307,8 @@ HouseStyle makeHouseStyle(Rng& rng) {
   const Named& tile = tiles[std::size_t(rng.uniformInt(0, int(tiles.size()) - 1))];
   const bool checker = rng.chance(0.25);
   const Vec3 tile_b = tile.name == std::string("black") ? Vec3(0.9f, 0.9f, 0.88f) : Vec3(0.15f, 0.15f, 0.16f);
-  s.textures.push_back(tileTexture(jittered(tile.rgb, rng, 0.03f), tile_b, checker, rng));
+  s.textures.push_back(tileTexture({"procedural:tile", 2, 3, Vec3(0.78f, 0.78f, 0.76f), 0.05f, true},
+                                   jittered(tile.rgb, rng, 0.03f), tile_b, checker, rng));
   s.tile_floor = Paint{tile.name, Vec3::Ones(), 1, 2.0f * rng.uniform(0.3f, 0.6f)};
 
   static const std::vector<Named> carpets = {{"beige", {0.78f, 0.70f, 0.56f}}, {"grey", {0.52f, 0.52f, 0.54f}},

@@ -228,6 +228,56 @@ TEST(HomeLayout, EveryStairShapeIsClimbed) {
   EXPECT_EQ(climbed, (std::set<std::string>{"L", "U", "spiral", "straight", "winder"}));
 }
 
+// Where a flight arrives through an opening wider than its arrival (the U's and the spiral's,
+// open along the well's corridor side), a balustrade 1 m high guards the rest of the opening on
+// the slab's edge, and none stands where the flight arrives; the flight is still climbed
+// (EveryStairShapeIsClimbed). A straight flight arrives through an opening its own width: none.
+TEST(HomeLayout, TheDropBesideAnArrivalIsGuarded) {
+  std::set<std::string> seen;
+  for (std::uint64_t seed = 100; seed < 160 && seen.size() < 3; ++seed) {
+    const scenes::House h = homesHouse(seed, 2);
+    const scenes::Stair& st = h.plan.stairs.at(0);
+    if (seen.count(st.shape) || (st.shape != "U" && st.shape != "spiral" && st.shape != "straight")) continue;
+    seen.insert(st.shape);
+    const assets::Scene& sc = h.scene;
+    std::vector<const assets::Object*> rails;
+    for (const auto& o : sc.objects)
+      if (sc.categories[std::size_t(o.category)] == "railing" && o.name.rfind("railing_stairs", 0) == 0)
+        rails.push_back(&o);
+    if (st.shape == "straight") {
+      EXPECT_TRUE(rails.empty()) << "seed " << seed;
+      continue;
+    }
+    ASSERT_EQ(rails.size(), 1u) << st.shape << " seed " << seed;
+    const scenes::Door& d = h.plan.doors.at(std::size_t(st.top_door));
+    ASSERT_FALSE(d.vertical);
+    // The arrival's extent along the opening.
+    float a0 = 1e9f, a1 = -1e9f;
+    if (!st.arrival_poly.empty()) {
+      for (const auto& p : st.arrival_poly)
+        if (std::abs(p.y() - d.line) < 1e-3f) a0 = std::min(a0, p.x()), a1 = std::max(a1, p.x());
+    } else {
+      a0 = st.arrival.x0, a1 = st.arrival.x1;
+    }
+    ASSERT_LT(a0, a1);
+    // Every railing triangle on the opening's line, 1 m above the upper floor, beside the arrival.
+    for (std::size_t t = 0; t < sc.triangles.size(); ++t) {
+      if (sc.triangle_object[t] != rails[0]->id) continue;
+      assets::Aabb box;
+      for (int k = 0; k < 3; ++k) box.extend(sc.positions[std::size_t(sc.triangles[t][k])]);
+      EXPECT_NEAR(0.5f * (box.min.y() + box.max.y()), d.line, 0.03f);
+      EXPECT_GE(box.min.z(), st.z1 - 1e-4f);
+      EXPECT_LE(box.max.z(), st.z1 + 1.0f + 1e-4f);
+      EXPECT_GE(box.min.x(), d.lo - 1e-4f);
+      EXPECT_LE(box.max.x(), d.hi + 1e-4f);
+      EXPECT_TRUE(box.max.x() <= a0 + 1e-4f || box.min.x() >= a1 - 1e-4f) << st.shape << ": a railing at the arrival";
+    }
+    EXPECT_GT(rails[0]->bounds.max.x() - rails[0]->bounds.min.x(), 0.5f) << st.shape;
+    EXPECT_NEAR(rails[0]->bounds.max.z() - rails[0]->bounds.min.z(), 1.0f, 1e-3f);
+  }
+  EXPECT_EQ(seen, (std::set<std::string>{"U", "spiral", "straight"}));
+}
+
 // A room walked through to reach another (more than one door: a bedroom before its en-suite or
 // balcony, a hallway) keeps the plan's 0.8 m route between its doors: on the built furniture's
 // triangles (their plan bounds, rugs aside), a disc of radius 0.39 m joins every door of it.

@@ -90,7 +90,9 @@ void visitFields(V& v, DemoOptions& o) {
          "`emnav gen-houses --furniture`)")
         .choices({"procedural", "catalog"}));
   v("walls", o.houses.walls,
-    Flag("--walls", "wall paints: saturated or homes (mostly white and pale; `emnav gen-houses --walls`)")
+    Flag("--walls",
+         "wall paints: saturated, homes (mostly white and pale) or textured (homes, tiled bathrooms, some rooms "
+         "papered; `emnav gen-houses --walls`)")
         .choices(scenes::wallPaletteNames()));
   v("light", o.houses.light,
     Flag("--light", "flat (a headlight) or homes (windows and ceiling lamps, baked; `emnav gen-houses --light`)")

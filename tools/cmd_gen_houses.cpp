@@ -188,10 +188,9 @@ void addGenHousesCommand(CLI::App& app) {
                 "catalogs (sweethome3d, sweethome3d-furniture), where one of the item's category fits its size")
       ->check(CLI::IsMember({"procedural", "catalog"}))
       ->capture_default_str();
-  c->add_option(
-       "--walls", o->walls,
-       "wall paints: saturated (eleven colours, the earlier houses') or homes (mostly white and pale, as homes "
-       "are painted; scenes/house_style.h)")
+  c->add_option("--walls", o->walls,
+                "wall paints: saturated (eleven colours, the earlier houses'), homes (mostly white and pale, as homes "
+                "are painted) or textured (homes, with tiled bathrooms and some rooms papered; scenes/house_style.h)")
       ->check(CLI::IsMember(scenes::wallPaletteNames()))
       ->capture_default_str();
   c->add_option("--light", o->light,
