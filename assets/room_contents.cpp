@@ -26,6 +26,16 @@ constexpr double kBalconyDepth = 2.5;
 // A door this wide is for a car: house doors are at most 1.8 m (a double door), a single
 // garage door 2.1 m or more.
 constexpr float kGarageDoorWidth = 2.1f;
+// Worktops (depth, height in metres), with the few centimetres exporters and users add; a kitchen
+// has at least this much of them (a sink, a hob and the space between: the smallest kitchenettes).
+constexpr double kWorktopDepth[2] = {0.55, 0.67}, kWorktopHeight[2] = {0.84, 1.02};
+constexpr double kKitchenWorktop = 2.0;
+// Every door needs its approach space (about 1.2 x 1.2 m) clear: a room of three doors or more
+// with less floor than this per door is a way through, a hall, not a room to stay in.
+constexpr double kHallAreaPerDoor = 3.0;
+// Under this, a room nobody lives in is a cupboard: the smallest rooms people use (a WC) need
+// their fixture, which would have said so.
+constexpr double kCupboardArea = 2.5;
 
 double distanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   const Vec2 ab = b - a;
@@ -79,6 +89,32 @@ double stairFootprint(const Scene& scene, int region) {
   return a;
 }
 
+// The length of worktop the room's pieces of no named use make: boxes as deep and high as kitchen
+// worktops are built (EN 1116: 600 mm deep, 850-950 mm high; US counters 25 in). Homes drawn
+// with plain boxes for their kitchen cabinets (Sweet Home 3D's texturable box) say no more.
+double worktopLength(const Scene& scene, int region) {
+  double run = 0;
+  for (const Object& o : scene.objects) {
+    const std::string& c = scene.categories[std::size_t(o.category)];
+    if (o.region != region || o.bounds.empty() || (c != "furniture" && c != "cabinet")) continue;
+    const Vec3 s = o.bounds.size();
+    const double depth = std::min(s.x(), s.y()), length = std::max(s.x(), s.y());
+    if (depth >= kWorktopDepth[0] && depth <= kWorktopDepth[1] && s.z() >= kWorktopHeight[0] &&
+        s.z() <= kWorktopHeight[1])
+      run += length;
+  }
+  return run;
+}
+
+// Whether the file draws the house's sanitary and kitchen fixtures anywhere: then a room it leaves
+// empty is empty, not a room whose fixtures were left out (IFC models often hold no furniture).
+bool drawsFixtures(const Scene& scene) {
+  static const std::set<std::string> fixtures = {"toilet", "bathtub", "shower", "washbasin", "stove", "sink"};
+  for (const Object& o : scene.objects)
+    if (fixtures.count(scene.categories[std::size_t(o.category)])) return true;
+  return false;
+}
+
 }  // namespace
 
 int furnitureCount(const Scene& scene, int region) {
@@ -130,6 +166,10 @@ std::string roomTypeFromContents(const Scene& scene, int region) {
   if (stair >= 0.5 * area) return "stairs";
   if (width < 2.0 && length >= 2.5 * width && doors >= 3) return "hallway";
   if (stair > 0 && total == 0) return "hallway";  // stairs rise from halls and landings
+  // What is left said nothing by its categories; its shape and its boxes still do.
+  if (worktopLength(scene, region) >= kKitchenWorktop) return "kitchen";
+  if (doors >= 3 && area < kHallAreaPerDoor * doors) return "hallway";
+  if (total == 0 && doors <= 1 && area < kCupboardArea && drawsFixtures(scene)) return "closet";
   return "";
 }
 

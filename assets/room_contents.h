@@ -18,6 +18,10 @@
 //   stairs taking half its floor             -> stairs
 //   long and narrow (under 2 m wide, 2.5 times as long) with 3 doors or more -> hallway
 //   stairs and nothing else                  -> hallway (stairs rise from halls and landings)
+// and where no category said anything:
+//   boxes as deep and high as worktops, 2 m of them -> kitchen (kitchens drawn with plain boxes)
+//   3 doors or more and under 3 m² a door    -> hallway (door approaches take the floor)
+//   empty, one door or none, under 2.5 m², in a file that draws its fixtures -> closet
 // Furniture categories are assets/furniture_categories.h's, the one table of imports and the
 // generator.
 #pragma once

@@ -17,6 +17,7 @@ struct Piece {
   const char* category;
   float x, y;  // centre, in the room's frame (0..w, 0..d)
   float size = 0.6f, height = 0.8f;
+  float depth = 0;  // along y; 0: as `size`
 };
 
 struct RoomSpec {
@@ -50,9 +51,11 @@ Scene buildRoom(const RoomSpec& s) {
     const float x = s.w * float(k + 1) / float(s.doors + 1);
     b.box(Vec3(x - 0.4f, -0.05f, 0), Vec3(x + 0.4f, 0.05f, 2.0f), m, b.addObject("door", "door"));
   }
-  for (const Piece& p : s.pieces)
-    b.box(Vec3(p.x - p.size / 2, p.y - p.size / 2, 0), Vec3(p.x + p.size / 2, p.y + p.size / 2, p.height), m,
+  for (const Piece& p : s.pieces) {
+    const float d = p.depth > 0 ? p.depth : p.size;
+    b.box(Vec3(p.x - p.size / 2, p.y - d / 2, 0), Vec3(p.x + p.size / 2, p.y + d / 2, p.height), m,
           b.addObject(p.category, p.category));
+  }
   Region r;
   r.name = "room";
   r.label = "unknown";
@@ -122,6 +125,41 @@ TEST(RoomContents, StairsHallwaysAndRoomsThatSayNothing) {
   EXPECT_EQ(furnitureCategoryCounts(s, 0), (std::map<std::string, int>{{"bed", 1}, {"chair", 1}}));
 }
 
+TEST(RoomContents, WhereNoCategorySaysWorktopsDoorsAndSizeDo) {
+  // Kitchen cabinets drawn as plain boxes: 2.4 m of worktop-sized ones make a kitchen; sideboards
+  // (0.45 m deep), tables (0.75 m high) and too short a run do not.
+  auto boxes = [](float depth, float height, float run) {
+    return std::vector<Piece>{{"furniture", 0.1f + run / 4, 2.6f, run / 2, height, depth},
+                              {"furniture", 0.1f + 3 * run / 4, 2.6f, run / 2, height, depth}};
+  };
+  EXPECT_EQ(typeOf({.pieces = boxes(0.6f, 0.9f, 2.4f)}), "kitchen");
+  EXPECT_EQ(typeOf({.pieces = boxes(0.45f, 0.9f, 2.4f)}), "");
+  EXPECT_EQ(typeOf({.pieces = boxes(0.6f, 0.75f, 2.4f)}), "");
+  EXPECT_EQ(typeOf({.pieces = boxes(0.6f, 0.9f, 1.2f)}), "");
+  // A bed among them makes the room a bedroom still.
+  auto with_bed = boxes(0.6f, 0.9f, 2.4f);
+  with_bed.push_back({"bed", 2, 1, 1.4f, 0.5f});
+  EXPECT_EQ(typeOf({.pieces = with_bed}), "bedroom");
+  // Three doors in 6 m² leave no floor to stay on: a hall, even wide; in 16 m² a room.
+  EXPECT_EQ(typeOf({.w = 3, .d = 2, .doors = 3, .pieces = {}}), "hallway");
+  EXPECT_EQ(typeOf({.w = 4, .d = 4, .doors = 3, .pieces = {}}), "");
+  // An empty cupboard-sized room is a closet where the file draws fixtures elsewhere; where it
+  // draws none (an IFC model without furniture) it may be a WC whose toilet was left out.
+  const RoomSpec cupboard = {.w = 1.0f, .d = 1.4f, .pieces = {}};
+  EXPECT_EQ(typeOf(cupboard), "");
+  RoomSpec beside_a_bathroom = cupboard;
+  beside_a_bathroom.pieces = {{"washbasin", 3.0f, 0.7f}};  // outside the room's outline
+  const Scene s = buildRoom(beside_a_bathroom);
+  ASSERT_EQ(s.objects.back().region, -1);
+  EXPECT_EQ(roomTypeFromContents(s, 0), "closet");
+  RoomSpec furnished = beside_a_bathroom;
+  furnished.pieces.push_back({"furniture", 0.5f, 0.7f, 0.3f});
+  EXPECT_EQ(typeOf(furnished), "");
+  RoomSpec larger = beside_a_bathroom;
+  larger.w = 2.0f;  // 2.8 m²: a small room, not a cupboard
+  EXPECT_EQ(typeOf(larger), "");
+}
+
 TEST(RoomOutdoors, NothingOverheadAndOpenSidesMakeABalconyOrATerrace) {
   // Outdoors, against the house: a balcony 1.5 m deep, a terrace 4 m deep, tables and chairs on
   // them (furniture says nothing against the sky).
@@ -169,8 +207,12 @@ TEST(RoomZones, AnOpenPlanIsCutIntoALivingAndAKitchenZone) {
   EXPECT_NEAR(s.regions[1].area(), 4 * (0.7333f + 7.05f) / 2, 0.05f);
   for (const Object& o : s.objects) {
     const std::string& c = s.categories[std::size_t(o.category)];
-    if (c == "stove" || c == "fridge" || c == "sink" || c == "dining table") EXPECT_EQ(o.region, 1) << c;
-    if (c == "sofa" || c == "tv") EXPECT_EQ(o.region, 0) << c;
+    if (c == "stove" || c == "fridge" || c == "sink" || c == "dining table") {
+      EXPECT_EQ(o.region, 1) << c;
+    }
+    if (c == "sofa" || c == "tv") {
+      EXPECT_EQ(o.region, 0) << c;
+    }
   }
   EXPECT_EQ(roomTypeFromContents(s, 1), "kitchen");
   EXPECT_EQ(roomTypeFromContents(s, 0), "living room");
