@@ -82,3 +82,36 @@ TEST(GraphAudit, EdgesThroughOtherGeometryAreFoundButNotThroughDoors) {
             0u)
       << "no wall";
 }
+
+// A stair drawn with every other riser (0.35 m, as Allplan's IFC2x export draws Smiley West's):
+// walking it, the foot is lifted onto each tread before the body moves on, so its risers are no
+// crossing; a box standing on a tread, too high to step onto, still is.
+TEST(GraphAudit, TallDrawnRisersAreNoCrossingButWhatStandsOnTheTreadsIs) {
+  auto scene = [](bool box_on_tread) {
+    assets::SceneBuilder b;
+    const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
+    b.box({-1, -2, -0.2f}, {9, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
+    const int stairs = b.addObject("stairs_0", "stairs");
+    for (int k = 0; k < 8; ++k)
+      b.box({0.28f * float(k), -1, 0}, {0.28f * float(k + 1), 1, 0.35f * float(k + 1)}, m, stairs);
+    b.box({2.24f, -1, 0}, {8.0f, 1, 2.8f}, m, stairs);  // the landing, the storey above's floor
+    if (box_on_tread) b.box({1.15f, -0.3f, 1.75f}, {1.35f, 0.3f, 2.45f}, m, b.addObject("crate", "furniture"));
+    return b.build();
+  };
+  // Ten edges up the flight from feet 1 cm apart: the walk's 10 cm samples fall at every
+  // distance before a riser, so a check from the lower tread would meet some riser's top edge.
+  auto other = [](const assets::Scene& s) {
+    std::vector<NavNode> nodes;
+    std::vector<std::pair<int, int>> edges;
+    for (int j = 0; j < 10; ++j) {
+      nodes.push_back(node("a" + std::to_string(j), -0.5f - 0.01f * float(j), 0));
+      nodes.push_back(node("b" + std::to_string(j), 4.0f, 2.8f));
+      edges.push_back({2 * j, 2 * j + 1});
+    }
+    return auditGraph(s, NavGraph("s", nodes, edges)).other_crossings;
+  };
+  EXPECT_TRUE(other(scene(false)).empty());
+  const auto blocked = other(scene(true));
+  ASSERT_EQ(blocked.size(), 10u);
+  for (const WallCrossing& x : blocked) EXPECT_EQ(x.category, "furniture");
+}

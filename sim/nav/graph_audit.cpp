@@ -252,6 +252,7 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
     // 0.3 m of the other end's floor (a gap in the treads) falls back to the straight line.
     const Vec3 fa = graph.node(e.a).floorPoint(), fb = graph.node(e.b).floorPoint();
     std::vector<Vec3> floor = {fa, fb};
+    bool walked = false;
     if (std::abs(fa.z() - fb.z()) > 0.05f) {
       const int n = std::max(1, int(std::ceil((fb - fa).head<2>().norm() / 0.1f)));
       std::vector<Vec3> walk = {fa};
@@ -263,13 +264,21 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
       if (std::abs(walk.back().z() - fb.z()) <= 0.3f) {
         walk.push_back(fb);
         floor = std::move(walk);
+        walked = true;
       }
     }
+    // A step of the walk is checked from the higher of its two floors: the foot is lifted onto
+    // the next tread before the body moves over it, so a riser drawn taller than the lowest
+    // check (Allplan's schematic 0.35 m ones) is not a crossing, while anything standing on
+    // the treads still is.
     auto crossing = [&](const Index& index) -> WallCrossing {
       for (float h : {0.3f, 1.0f, 1.5f})
-        for (std::size_t k = 0; k + 1 < floor.size(); ++k)
-          if (const int c = index.hits(floor[k] + Vec3(0, 0, h), floor[k + 1] + Vec3(0, 0, h)); c >= 0)
+        for (std::size_t k = 0; k + 1 < floor.size(); ++k) {
+          Vec3 p = floor[k], q = floor[k + 1];
+          if (walked) p.z() = q.z() = std::max(p.z(), q.z());
+          if (const int c = index.hits(p + Vec3(0, 0, h), q + Vec3(0, 0, h)); c >= 0)
             return {e.a, e.b, h, scene.categories[std::size_t(c)]};
+        }
       return {-1, -1, 0, ""};
     };
     if (const WallCrossing x = crossing(walls); x.a >= 0) out.crossings.push_back(x);
