@@ -144,6 +144,27 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
   }
 }
 
+// The floor along an edge from fa to fb: its ends' on a level edge; on a sloped one (a stair)
+// walked from its first end every 10 cm, each step onto the highest surface at most a riser
+// (0.4 m) above the last one and at most 1 m below it, since a chord of a winding stair runs up
+// to half a metre off the treads under it. A walk that does not arrive within 0.3 m of the other
+// end's floor (a gap in the treads) falls back to the straight line; `walked` says which.
+std::vector<Vec3> floorUnderEdge(const FloorHeights& floors, const Vec3& fa, const Vec3& fb, bool& walked) {
+  walked = false;
+  if (std::abs(fa.z() - fb.z()) <= 0.05f) return {fa, fb};
+  const int n = std::max(1, int(std::ceil((fb - fa).head<2>().norm() / 0.1f)));
+  std::vector<Vec3> walk = {fa};
+  for (int k = 1; k < n; ++k) {
+    Vec3 p = fa + (fb - fa) * (float(k) / float(n));
+    p.z() = floors.highest(p.x(), p.y(), walk.back().z() - 1.0f, walk.back().z() + 0.4f).value_or(p.z());
+    walk.push_back(p);
+  }
+  if (std::abs(walk.back().z() - fb.z()) > 0.3f) return {fa, fb};
+  walk.push_back(fb);
+  walked = true;
+  return walk;
+}
+
 }  // namespace
 
 GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float reach) {
@@ -245,28 +266,9 @@ GraphAudit auditGraph(const assets::Scene& scene, const NavGraph& graph, float r
   const FloorHeights floors(scene);
   for (const auto& e : graph.edges()) {
     ++out.edges_checked;
-    // The floor along the edge: its ends' on a level edge; on a sloped one (a stair) walked
-    // from its first end every 10 cm, each step onto the highest surface at most a riser
-    // (0.4 m) above the last one and at most 1 m below it, since a chord of a winding stair
-    // runs up to half a metre off the treads under it. A walk that does not arrive within
-    // 0.3 m of the other end's floor (a gap in the treads) falls back to the straight line.
     const Vec3 fa = graph.node(e.a).floorPoint(), fb = graph.node(e.b).floorPoint();
-    std::vector<Vec3> floor = {fa, fb};
     bool walked = false;
-    if (std::abs(fa.z() - fb.z()) > 0.05f) {
-      const int n = std::max(1, int(std::ceil((fb - fa).head<2>().norm() / 0.1f)));
-      std::vector<Vec3> walk = {fa};
-      for (int k = 1; k < n; ++k) {
-        Vec3 p = fa + (fb - fa) * (float(k) / float(n));
-        p.z() = floors.highest(p.x(), p.y(), walk.back().z() - 1.0f, walk.back().z() + 0.4f).value_or(p.z());
-        walk.push_back(p);
-      }
-      if (std::abs(walk.back().z() - fb.z()) <= 0.3f) {
-        walk.push_back(fb);
-        floor = std::move(walk);
-        walked = true;
-      }
-    }
+    const std::vector<Vec3> floor = floorUnderEdge(floors, fa, fb, walked);
     // A step of the walk is checked from the higher of its two floors: the foot is lifted onto
     // the next tread before the body moves over it, so a riser drawn taller than the lowest
     // check (Allplan's schematic 0.35 m ones) is not a crossing, while anything standing on
