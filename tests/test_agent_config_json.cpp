@@ -196,6 +196,7 @@ constexpr const char* kDefaultVision = R"json({
   "room_view_min_fraction": 0.05,
   "room_weight": 1.0,
   "seed": 1,
+  "shift_fraction": 0.0,
   "threads": 2,
   "torch_threads": 1,
   "vfov_degrees": 60.0,
@@ -232,6 +233,7 @@ constexpr const char* kNonDefaultVision = R"json({
   "room_view_min_fraction": 0.1,
   "room_weight": 0.0,
   "seed": 7,
+  "shift_fraction": 0.1,
   "threads": 4,
   "torch_threads": 2,
   "vfov_degrees": 75.5,
@@ -307,7 +309,7 @@ VisionTrainConfig nonDefaultVision() {
   c.net.categories = {"chair"};
   c.epochs = 3, c.batch_size = 16, c.learning_rate = 1e-3, c.vfov_degrees = 75.5;
   c.seed = 7, c.threads = 4, c.torch_threads = 2, c.progress = false, c.views_per_node = 36;
-  c.max_views_per_epoch = 0, c.lr_final_fraction = 0.25;
+  c.max_views_per_epoch = 0, c.lr_final_fraction = 0.25, c.shift_fraction = 0.1;
   c.color_jitter = 0.5, c.object_min_fraction = 0.02, c.room_view_min_fraction = 0.1;
   c.depth_weight = 0.5, c.object_weight = 2, c.room_weight = 0, c.view_room_weight = 1;
   return c;
@@ -364,6 +366,9 @@ TEST(AgentConfigJson, VisionConfigWritesAndReadsTheOldJson) {
   // ... and one from before the rate decay, as a constant rate.
   old.erase("lr_final_fraction");
   EXPECT_EQ(visionTrainConfigFromJson(old, "features/config.json").lr_final_fraction, 1.0);
+  // ... and one from before the shifted views, unshifted.
+  old.erase("shift_fraction");
+  EXPECT_EQ(visionTrainConfigFromJson(old, "features/config.json").shift_fraction, 0.0);
 }
 
 TEST(AgentConfigJson, BadFilesGiveOneLineErrorsNamingTheFileAndTheKey) {

@@ -263,20 +263,24 @@ TEST_F(VisionFixture, PretrainingLowersTheLossOnTrainHousesOnly) {
   EXPECT_LT(ev["depth"]["log_mae"].get<double>(), 1.0);
 }
 
-// Colour jitter is part of pre-training (it changes what the net learns) and is seeded (the
-// same config trains the same net).
-TEST_F(VisionFixture, ColourJitterChangesTrainingRepeatably) {
+// Colour jitter and shifted views are part of pre-training (they change what the net learns)
+// and are seeded (the same config trains the same net).
+TEST_F(VisionFixture, AugmentationsChangeTrainingRepeatably) {
   agent::VisionTrainConfig cfg = tinyConfig();
   cfg.epochs = 1;
   cfg.net.num_room_types = int(labels_->room_types.size());
   cfg.net.num_categories = int(labels_->categories.size());
-  auto train = [&](double jitter) {
+  auto train = [&](double jitter, double shift) {
     cfg.color_jitter = jitter;
+    cfg.shift_fraction = shift;
     return pretrainedFeatures(cfg);
   };
-  const torch::Tensor plain = train(0), jittered = train(0.25), again = train(0.25);
+  const torch::Tensor plain = train(0, 0), jittered = train(0.25, 0), again = train(0.25, 0);
   EXPECT_TRUE(torch::equal(jittered, again));
   EXPECT_GT((jittered - plain).abs().max().item<float>(), 1e-4);
+  const torch::Tensor shifted = train(0, 0.1), shifted_again = train(0, 0.1);
+  EXPECT_TRUE(torch::equal(shifted, shifted_again));
+  EXPECT_GT((shifted - plain).abs().max().item<float>(), 1e-4);
 }
 
 // The pre-training rate falls linearly from --lr at the first batch to --lr x --lr-final at the

@@ -58,6 +58,9 @@ struct VisionTrainConfig {
   // houses). 0 = off. 0.5 recognised unseen rooms better (per node 0.644 against 0.488) but
   // the agent trained on those features did worse (docs/results/agent-notebook.md "Tuning, round 4").
   double color_jitter = 0.25;
+  // Geometric augmentation beside the mirror image every other view gets: each view moved by up
+  // to this fraction of its width and height (vision_pretrain.cpp shiftViews). 0 = off.
+  double shift_fraction = 0.0;
   double object_min_fraction = 0.01;     // a category is "visible" from this share of the pixels
   double room_view_min_fraction = 0.05;  // a room type is "seen" from this share of the pixels
   // Pre-training loss mix. view_room: the room types a view sees (vision_dataset.h). Off by
@@ -94,6 +97,9 @@ void visitFields(V& v, VisionTrainConfig& c) {
   v("color_jitter", c.color_jitter,
     Flag("--color-jitter", "pre-training colour augmentation: brightness and channel gains in [1-J, 1+J] (0 = off)")
         .range(0.0, 0.95));
+  v("shift_fraction", c.shift_fraction,
+    Flag("--shift", "pre-training geometric augmentation: views moved by up to this fraction of their size (0 = off)")
+        .range(0.0, 0.25));
   v("view_room_weight", c.view_room_weight,
     Flag("--view-room-weight",
          "pre-training weight of the room types each view sees, through doors too (0 = off; "

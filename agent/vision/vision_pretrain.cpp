@@ -104,6 +104,25 @@ torch::Tensor jitterColours(const torch::Tensor& x, double j, std::mt19937_64& r
   return (x * g).clamp_(0, 1);
 }
 
+// Per view: moved by whole pixels, at most `fraction` of its width and of its height each way,
+// its edge pixels repeated into the gap, so that the net cannot lean on where in the frame a
+// door or a bed's edge falls. The targets stay: the depth grid's cells are a quarter of the view
+// wide, and the objects and rooms a view sees hardly change at these shifts.
+torch::Tensor shiftViews(const torch::Tensor& x, double fraction, std::mt19937_64& rng) {
+  const std::int64_t h = x.size(2), w = x.size(3);
+  const auto kx = std::int64_t(std::lround(fraction * double(w))), ky = std::int64_t(std::lround(fraction * double(h)));
+  if (kx == 0 && ky == 0) return x;
+  namespace F = torch::nn::functional;
+  const torch::Tensor padded = F::pad(x, F::PadFuncOptions({kx, kx, ky, ky}).mode(torch::kReplicate));
+  std::uniform_int_distribution<std::int64_t> ux(0, 2 * kx), uy(0, 2 * ky);
+  torch::Tensor out = torch::empty_like(x);
+  for (std::int64_t i = 0; i < x.size(0); ++i) {
+    const std::int64_t dx = ux(rng), dy = uy(rng);
+    out[i].copy_(padded[i].narrow(1, dy, h).narrow(2, dx, w));
+  }
+  return out;
+}
+
 // Positive weights of a multi-label BCE from the train views' label prevalence p:
 // sqrt((1 - p) / p), clamped to [1, 10], so that rare labels are not simply never predicted.
 torch::Tensor positiveWeights(const std::vector<std::uint8_t>& labels, std::size_t width,
@@ -182,6 +201,7 @@ nlohmann::json pretrainVisionNet(VisionNet& net, const ViewSet& views, const Vis
       for (std::size_t i = 0; i < flip.size(); ++i) flip[i] = coin(rng);
       torch::Tensor x = viewBatch(vs, batch, flip);
       if (cfg.color_jitter > 0) x = jitterColours(x, cfg.color_jitter, rng);
+      if (cfg.shift_fraction > 0) x = shiftViews(x, cfg.shift_fraction, rng);
       const Targets t = targets(vs, batch, flip);
       static_cast<torch::optim::AdamOptions&>(opt.param_groups()[0].options())
           .lr(cfg.learningRateAt(step++, total_batches));
