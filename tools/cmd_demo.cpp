@@ -163,7 +163,7 @@ void runDemo(const DemoOptions& o) {
   // 3. Vision features (buildFeatures reuses its own output when inputs and config match).
   banner(3, "renders, view CNN pre-training (train houses only), features");
   t0 = Clock::now();
-  agent::VisionTrainConfig vc;
+  agent::VisionTrainConfig vc = demoVision();
   std::tie(vc.net.width, vc.net.height) = parseSize("--view-size", o.view_size);
   if (o.vision_epochs >= 0) vc.epochs = o.vision_epochs;
   vc.seed = o.seed;

@@ -84,7 +84,7 @@ SharedData makeData(const ExperimentOptions& o, const fs::path& dir) {
       genTasksArgs(d.houses, d.tasks, o.data_seed, o.vln_per_house, o.ndh_per_house, o.threads);
   runStage(stages, "houses", house_args, d.houses, d.houses / "houses.json", addGenHousesCommand, changed);
   runStage(stages, "tasks", task_args, d.tasks, d.tasks / "config.json", addGenTasksCommand, changed);
-  agent::VisionTrainConfig vc;
+  agent::VisionTrainConfig vc = demoVision();
   std::tie(vc.net.width, vc.net.height) = parseSize("--view-size", o.view_size);
   if (o.vision_epochs >= 0) vc.epochs = o.vision_epochs;
   vc.seed = o.data_seed, vc.threads = o.threads, vc.torch_threads = o.cnn_threads;

@@ -33,4 +33,12 @@ agent::RunSpec demoTraining() {
   return s;
 }
 
+agent::VisionTrainConfig demoVision() {
+  agent::VisionTrainConfig c;
+  // Views shifted by up to 6 % of their size: chosen on val_unseen, where the agent selected
+  // higher in 4 of 4 paired runs (two CNN seeds; docs/results/README.md "2026-12-25 (afternoon)").
+  c.shift_fraction = 0.06;
+  return c;
+}
+
 }  // namespace emnav::tools
