@@ -2,7 +2,8 @@
 // (Debian assimp-testmodels; 0.177 m risers, wedge treads, 1.44 m under the upper slab's
 // edge) joins its two floors; Sweet Home 3D's stair models (Debian sweethome3d's jar, scaled
 // as its example homes place them) join a ground slab and an upper slab with an opening over
-// the stair. Negative cases: a 0.5 m ledge between two floors, and a wall, connect nothing.
+// the stair; a stair drawn with every other riser, its treads plates, is climbed tread by tread
+// from its foot. Negative cases: a 0.5 m ledge between two floors, and a wall, connect nothing.
 #include "assets/core/error.h"
 #include "assets/importer.h"
 #include "assets/scene_builder.h"
@@ -213,4 +214,53 @@ TEST(Stairs, ALedgeOrAWallDoesNotJoinFloors) {
   EXPECT_GT(fw.lower, 0);
   EXPECT_GT(fw.upper, 0);
   EXPECT_FALSE(fw.joined) << "walked through a wall";
+}
+
+// A stair drawn as Allplan's IFC2x export draws Smiley West's: every other riser (0.34 m, climbed
+// at its drawn riser), each tread a 3 cm plate, the flight 0.8 m between walls (the least a
+// dwelling's main stair may be), up to the upper slab 2.72 m up through its opening. Its units'
+// storeys were joined or not by the graph's seed (2 of 5 units cut off at seed 1).
+assets::Scene platedFlight() {
+  const float rise = 0.34f, going = 0.3f, width = 0.8f;
+  return twoFloors(8 * rise, 0.0f, 0.0f, width, 7 * going, [&](assets::SceneBuilder& b, int obj, int m) {
+    for (int k = 1; k < 8; ++k)
+      b.box({0.0f, going * float(k - 1), rise * float(k) - 0.03f}, {width, going * float(k), rise * float(k)}, m, obj);
+    const int walls = b.addObject("wall_1", "wall");
+    b.box({-0.1f, -1.0f, 0.0f}, {0.0f, 7 * going, 7.2f}, m, walls);
+    b.box({width, -1.0f, 0.0f}, {width + 0.1f, 7 * going, 7.2f}, m, walls);
+  });
+}
+
+TEST(Stairs, AStepIsOntoTheTreadAboveNotUnderIt) {
+  // From the front of one tread onto the next and back: the foot goes onto the plate 0.34 m up
+  // (down), not onto the tread behind with the body under the plate (out over the edge).
+  const auto mesh = std::make_shared<const CollisionMesh>(platedFlight());
+  const PhysicsWorld world(mesh);
+  for (int k = 1; k < 7; ++k) {
+    SCOPED_TRACE("tread " + std::to_string(k));
+    const float y = 0.3f * float(k) - 0.05f, z = 0.34f * float(k);
+    const Vec3 on(0.4f, y, z), next(0.4f, y + 0.1f, z + 0.34f);
+    ASSERT_TRUE(world.fitsOnStair(on));
+    const auto f = world.step(on, next.x(), next.y());
+    ASSERT_TRUE(f.has_value());
+    EXPECT_NEAR(f->z(), next.z(), 0.01f);
+    EXPECT_TRUE(world.canMoveStraight(on, next));
+    EXPECT_TRUE(world.canMoveStraight(next, on));
+  }
+}
+
+TEST(Stairs, ADrawnFlightJoinsItsFloorsFromItsFoot) {
+  // The floor at the flight's foot, where the capsule no longer fits, is on the stair: a drawn
+  // riser above it (not a body's step) is its tread. Every seed's graph climbs from it.
+  const assets::Scene scene = platedFlight();
+  int joined = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    GraphBuilderConfig cfg;
+    cfg.seed = seed;
+    const Floors f = floorsOf(buildNavGraph(scene, cfg), 8 * 0.34f);
+    EXPECT_GT(f.lower, 0);
+    EXPECT_GT(f.upper, 0);
+    joined += f.joined;
+  }
+  EXPECT_EQ(joined, 8);
 }
