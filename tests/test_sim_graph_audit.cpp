@@ -1,12 +1,15 @@
 // emnav audit's wall check on stairs: the floor under a sloped edge is walked over the treads,
 // so a wall under a landing that the stair climbs over is not a crossing (the Sweet Home 3D
 // Mezzanine house's level-0 wall under its upper floor's edge), while a wall across the same
-// flight, and one across a level edge, still are. Other geometry than walls and doors is
-// checked the same way.
+// flight, and one across a level edge, still are; a drawn stair's edges (0.35 m risers) are
+// walked from either end. Other geometry than walls and doors is checked the same way.
 #include "assets/scene_builder.h"
 #include "sim/nav/graph_audit.h"
 
 #include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
 
 using namespace emnav;
 using namespace emnav::sim;
@@ -114,4 +117,58 @@ TEST(GraphAudit, TallDrawnRisersAreNoCrossingButWhatStandsOnTheTreadsIs) {
   const auto blocked = other(scene(true));
   ASSERT_EQ(blocked.size(), 10u);
   for (const WallCrossing& x : blocked) EXPECT_EQ(x.category, "furniture");
+}
+
+// The same drawn stair's edges between treads, each given from its upper end and from its lower
+// one, ending anywhere on a tread (a front edge included, where the walk's last step is a whole
+// drawn riser): walked either way, none is a crossing.
+TEST(GraphAudit, ADrawnStairsEdgesWalkedEitherWayAreNoCrossing) {
+  assets::SceneBuilder b;
+  const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
+  b.box({-1, -2, -0.2f}, {9, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
+  const int stairs = b.addObject("stairs_0", "stairs");
+  for (int k = 0; k < 8; ++k)
+    b.box({0.28f * float(k), -1, 0}, {0.28f * float(k + 1), 1, 0.35f * float(k + 1)}, m, stairs);
+  b.box({2.24f, -1, 0}, {8.0f, 1, 2.8f}, m, stairs);
+  const assets::Scene scene = b.build();
+  std::vector<NavNode> nodes;
+  std::vector<std::pair<int, int>> edges;
+  auto on = [&](float x) {  // a node on the tread or floor under x
+    const int k = std::clamp(int(std::floor(x / 0.28f)), -1, 8);
+    nodes.push_back(node("n" + std::to_string(nodes.size()), x, 0.35f * float(k + 1)));
+    return int(nodes.size()) - 1;
+  };
+  for (float lo : {-0.4f, 0.01f, 0.15f, 0.27f, 0.55f})
+    for (float hi : {0.85f, 1.0f, 1.13f, 1.41f, 1.69f, 2.3f}) {
+      const int a = on(lo), c = on(hi);
+      edges.push_back({a, c});
+      const int d = on(hi), e = on(lo);
+      edges.push_back({d, e});
+    }
+  const GraphAudit audit = auditGraph(scene, NavGraph("s", nodes, edges));
+  EXPECT_EQ(audit.edges_checked, int(edges.size()));
+  EXPECT_TRUE(audit.other_crossings.empty()) << audit.other_crossings.size() << " of " << edges.size();
+}
+
+// An island in no room of a file that has rooms (floor outside the building under a balcony or
+// an overhang, as round Smiley West's basement) is named so, not as a storey cut off.
+TEST(GraphAudit, AnIslandInNoRoomOfTheFileIsNamedSo) {
+  auto audit = [](int island_room) {
+    assets::SceneBuilder b;
+    const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
+    b.box({-1, -2, -0.2f}, {12, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
+    assets::Region r;
+    r.label = "living room", r.name = "living", r.polygon = {{-1, -2}, {5, -2}, {5, 2}, {-1, 2}};
+    b.addRegion(r);
+    std::vector<NavNode> nodes = {node("a", 0.5f, 0), node("b", 2.5f, 0), node("c", 8, -0.3f), node("d", 10, -0.3f)};
+    nodes[0].room = nodes[1].room = 0;
+    nodes[2].room = nodes[3].room = island_room;
+    nodes[2].floor = nodes[3].floor = 1;
+    return auditGraph(b.build(), NavGraph("s", nodes, {{0, 1}, {2, 3}})).components;
+  };
+  const auto outside = audit(-1), inside = audit(0);
+  ASSERT_EQ(outside.size(), 2u);
+  EXPECT_EQ(outside[1].reason.rfind("in no room of the file", 0), 0u) << outside[1].reason;
+  ASSERT_EQ(inside.size(), 2u);
+  EXPECT_EQ(inside[1].reason, "a level of its own, and the scene has no stairs");
 }

@@ -104,9 +104,10 @@ bool doorsLeadTo(const std::vector<std::vector<int>>& doors, const std::vector<i
   return false;
 }
 
-// Each island's cause (components sorted largest first): a level of its own, with or without
-// stairs in the scene (named, or for a mesh that names none, found by their geometry:
-// stair_detection.h, looked for only when needed), or cut off on a shared level.
+// Each island's cause (components sorted largest first): in no room of a file that has rooms,
+// a level of its own, with or without stairs in the scene (named, or for a mesh that names
+// none, found by their geometry: stair_detection.h, looked for only when needed), or cut off on
+// a shared level.
 void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo>& comps) {
   const int stairs = scene.categoryId("stairs");
   const bool named_stairs = stairs >= 0 && std::any_of(scene.objects.begin(), scene.objects.end(),
@@ -130,7 +131,11 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
     std::vector<int> shared;
     std::set_intersection(comps[c].levels.begin(), comps[c].levels.end(), comps[0].levels.begin(),
                           comps[0].levels.end(), std::back_inserter(shared));
-    if (shared.empty())
+    if (!scene.regions.empty() && comps[c].rooms.empty())
+      comps[c].reason =
+          "in no room of the file: floor outside the building (under a balcony or an overhang) or one the file "
+          "gives no space";
+    else if (shared.empty())
       comps[c].reason = hasStairs() ? "a level of its own: no edge climbs the stairs to it"
                                     : "a level of its own, and the scene has no stairs";
     else if (!doorsLeadTo(doors(), comps[c].rooms, comps[0].rooms))
@@ -146,23 +151,37 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
 
 // The floor along an edge from fa to fb: its ends' on a level edge; on a sloped one (a stair)
 // walked from its first end every 10 cm, each step onto the highest surface at most a riser
-// (0.4 m) above the last one and at most 1 m below it, since a chord of a winding stair runs up
-// to half a metre off the treads under it. A walk that does not arrive within 0.3 m of the other
-// end's floor (a gap in the treads) falls back to the straight line; `walked` says which.
+// above the last one and at most 1 m below it, since a chord of a winding stair runs up to half
+// a metre off the treads under it. The walk arrives when its last step to the other end is at
+// most a riser; else it is walked from the other end, and where neither arrives (a gap in the
+// treads) the straight line stands for it; `walked` says which.
+constexpr float kRiser = 0.4f;  // above a drawn riser (Allplan's 0.35 m, stair_rules.h)
 std::vector<Vec3> floorUnderEdge(const FloorHeights& floors, const Vec3& fa, const Vec3& fb, bool& walked) {
   walked = false;
   if (std::abs(fa.z() - fb.z()) <= 0.05f) return {fa, fb};
   const int n = std::max(1, int(std::ceil((fb - fa).head<2>().norm() / 0.1f)));
-  std::vector<Vec3> walk = {fa};
-  for (int k = 1; k < n; ++k) {
-    Vec3 p = fa + (fb - fa) * (float(k) / float(n));
-    p.z() = floors.highest(p.x(), p.y(), walk.back().z() - 1.0f, walk.back().z() + 0.4f).value_or(p.z());
-    walk.push_back(p);
+  auto walk = [&](const Vec3& from, const Vec3& to) {
+    std::vector<Vec3> w = {from};
+    for (int k = 1; k < n; ++k) {
+      Vec3 p = from + (to - from) * (float(k) / float(n));
+      p.z() = floors.highest(p.x(), p.y(), w.back().z() - 1.0f, w.back().z() + kRiser).value_or(p.z());
+      w.push_back(p);
+    }
+    w.push_back(to);
+    return w;
+  };
+  auto arrives = [](const std::vector<Vec3>& w) { return std::abs(w[w.size() - 2].z() - w.back().z()) <= kRiser; };
+  std::vector<Vec3> w = walk(fa, fb);
+  if (!arrives(w)) {
+    // Walked down, the highest surface within a riser can be the other flight's tread beside
+    // the chord (a U stair's inner edge), where walking up from the lower end keeps to the
+    // flight the chord climbs.
+    w = walk(fb, fa);
+    if (!arrives(w)) return {fa, fb};
+    std::reverse(w.begin(), w.end());
   }
-  if (std::abs(walk.back().z() - fb.z()) > 0.3f) return {fa, fb};
-  walk.push_back(fb);
   walked = true;
-  return walk;
+  return w;
 }
 
 }  // namespace
