@@ -14,6 +14,14 @@ if [[ ${1:-} == --sanitize ]]; then
   shift
 fi
 bash tools/install-deps.sh --test
+# The tests' scratch folders (and those of the emnav runs they start) go into the build tree,
+# emptied before each run, instead of piling up in /tmp.
+scratch() {
+  TMPDIR="$(cd "$1" && pwd)/test-tmp"
+  export TMPDIR TEST_TMPDIR=$TMPDIR
+  rm -rf "$TMPDIR"
+  mkdir -p "$TMPDIR"
+}
 if [[ $sanitize != 0 ]]; then
   BUILD=${EMNAV_BUILD_DIR:-build-asan}
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DEMNAV_SANITIZE=ON >/dev/null
@@ -22,6 +30,7 @@ if [[ $sanitize != 0 ]]; then
   export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:halt_on_error=1:$(grep -v '^#' "$san/asan.options" | paste -sd:)"
   export LSAN_OPTIONS="suppressions=$san/lsan.supp:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$san/ubsan.supp"
+  scratch "$BUILD"
   # The Python modules are skipped: an instrumented extension cannot load into Debian's
   # uninstrumented python3 without preloading libasan into the interpreter itself.
   (cd "$BUILD" && ctest --output-on-failure -j "$(nproc)" -E '^python_' "$@")
@@ -30,6 +39,7 @@ fi
 BUILD=${EMNAV_BUILD_DIR:-build}
 cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build "$BUILD" -j "$(nproc)"
+scratch "$BUILD"
 (cd "$BUILD" && ctest --output-on-failure -j "$(nproc)" "$@")
 if [[ ${EMNAV_FUZZ_SMOKE:-1} != 0 ]]; then
   build=$(cd "$BUILD" && pwd)

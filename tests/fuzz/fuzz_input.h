@@ -23,8 +23,8 @@ namespace emnav::fuzz {
 inline const std::filesystem::path& scratch() {
   static const std::filesystem::path dir = [] {
     const char* base = std::getenv("EMNAV_FUZZ_SCRATCH");
-    std::filesystem::path d =
-        std::filesystem::path(base ? base : "/tmp") / ("emnav_fuzz_" + std::to_string(::getpid()));
+    std::filesystem::path d = (base ? std::filesystem::path(base) : std::filesystem::temp_directory_path()) /
+                              ("emnav_fuzz_" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
     std::atexit([] {
       std::error_code ec;
