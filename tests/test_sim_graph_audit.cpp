@@ -86,18 +86,29 @@ TEST(GraphAudit, EdgesThroughOtherGeometryAreFoundButNotThroughDoors) {
       << "no wall";
 }
 
+namespace {
+
+// A floor and a flight of 8 risers of 0.35 m on 0.28 m treads up to a landing 2.8 m up (the
+// storey above's floor); returns the material.
+int drawnStair(assets::SceneBuilder& b) {
+  const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
+  b.box({-1, -2, -0.2f}, {9, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
+  const int stairs = b.addObject("stairs_0", "stairs");
+  for (int k = 0; k < 8; ++k)
+    b.box({0.28f * float(k), -1, 0}, {0.28f * float(k + 1), 1, 0.35f * float(k + 1)}, m, stairs);
+  b.box({2.24f, -1, 0}, {8.0f, 1, 2.8f}, m, stairs);
+  return m;
+}
+
+}  // namespace
+
 // A stair drawn with every other riser (0.35 m, as Allplan's IFC2x export draws Smiley West's):
 // walking it, the foot is lifted onto each tread before the body moves on, so its risers are no
 // crossing; a box standing on a tread, too high to step onto, still is.
 TEST(GraphAudit, TallDrawnRisersAreNoCrossingButWhatStandsOnTheTreadsIs) {
   auto scene = [](bool box_on_tread) {
     assets::SceneBuilder b;
-    const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
-    b.box({-1, -2, -0.2f}, {9, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
-    const int stairs = b.addObject("stairs_0", "stairs");
-    for (int k = 0; k < 8; ++k)
-      b.box({0.28f * float(k), -1, 0}, {0.28f * float(k + 1), 1, 0.35f * float(k + 1)}, m, stairs);
-    b.box({2.24f, -1, 0}, {8.0f, 1, 2.8f}, m, stairs);  // the landing, the storey above's floor
+    const int m = drawnStair(b);
     if (box_on_tread) b.box({1.15f, -0.3f, 1.75f}, {1.35f, 0.3f, 2.45f}, m, b.addObject("crate", "furniture"));
     return b.build();
   };
@@ -124,12 +135,7 @@ TEST(GraphAudit, TallDrawnRisersAreNoCrossingButWhatStandsOnTheTreadsIs) {
 // drawn riser): walked either way, none is a crossing.
 TEST(GraphAudit, ADrawnStairsEdgesWalkedEitherWayAreNoCrossing) {
   assets::SceneBuilder b;
-  const int m = b.addMaterial("concrete", Vec3(0.6f, 0.6f, 0.6f));
-  b.box({-1, -2, -0.2f}, {9, 2, 0.0f}, m, b.addObject("floor_0", "floor"));
-  const int stairs = b.addObject("stairs_0", "stairs");
-  for (int k = 0; k < 8; ++k)
-    b.box({0.28f * float(k), -1, 0}, {0.28f * float(k + 1), 1, 0.35f * float(k + 1)}, m, stairs);
-  b.box({2.24f, -1, 0}, {8.0f, 1, 2.8f}, m, stairs);
+  drawnStair(b);
   const assets::Scene scene = b.build();
   std::vector<NavNode> nodes;
   std::vector<std::pair<int, int>> edges;
