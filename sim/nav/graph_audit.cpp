@@ -2,6 +2,7 @@
 
 #include "assets/plan_grid.h"
 #include "assets/room_types.h"
+#include "assets/stair_rules.h"
 #include "sim/nav/dwellings.h"
 #include "sim/nav/stair_detection.h"
 
@@ -155,7 +156,7 @@ void nameIslandCauses(const assets::Scene& scene, std::vector<GraphComponentInfo
 // a metre off the treads under it. The walk arrives when its last step to the other end is at
 // most a riser; else it is walked from the other end, and where neither arrives (a gap in the
 // treads) the straight line stands for it; `walked` says which.
-constexpr float kRiser = 0.4f;  // above a drawn riser (Allplan's 0.35 m, stair_rules.h)
+constexpr float kRiser = assets::kStairDrawnRiseMax;  // the highest riser any stair is climbed at
 std::vector<Vec3> floorUnderEdge(const FloorHeights& floors, const Vec3& fa, const Vec3& fb, bool& walked) {
   walked = false;
   if (std::abs(fa.z() - fb.z()) <= 0.05f) return {fa, fb};

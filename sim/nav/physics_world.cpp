@@ -285,9 +285,8 @@ constexpr float kRing[8][2] = {{1, 0},  {0.7071f, 0.7071f},   {0, 1},  {-0.7071f
 
 bool PhysicsWorld::onStair(const Vec3& p) const {
   // A stair's tread (a walkable triangle of the scene's stairs) under the body or within two
-  // radii of it, within a step of p's height (the drawn riser's on a stair drawn with fewer steps:
-  // the floor at its foot is on it).
-  const float probe = std::max(body_.max_step, mesh_->impl().schematic_rise) + 0.01f;
+  // radii of it, within a stair step of p's height (so the floor at a drawn flight's foot is on it).
+  const float probe = stairRise() + 0.01f;
   const auto& stairs = mesh_->impl().stairs;
   auto tread = [&](const Vec3& q) {
     const btVector3 from = bt(q + Vec3(0, 0, probe)), to = bt(q - Vec3(0, 0, probe));
@@ -309,12 +308,15 @@ bool PhysicsWorld::fitsOnStair(const Vec3& p) const {
 
 std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y) const {
   if (body_.stair_lift <= 0 || !mesh_->impl().any_stairs) return std::nullopt;
+  return stairStep(from, x, y, stairRise());
+}
+
+float PhysicsWorld::stairRise() const {
   // A stair drawn with fewer, higher steps than were built (stair_rules.h) is climbed at its
   // drawn riser: the foot looks that far for the tread ahead, up or down (looking only a body's
   // step, it found the tread behind and left the body out over the edge; other stairs are not
   // changed).
-  const float drawn = mesh_->impl().schematic_rise;
-  return stairStep(from, x, y, drawn > body_.max_step ? drawn + 0.01f : body_.max_step);
+  return std::max(body_.max_step, mesh_->impl().schematic_rise);
 }
 
 std::optional<Vec3> PhysicsWorld::stairStep(const Vec3& from, float x, float y, float max_step) const {

@@ -163,6 +163,8 @@ class PhysicsWorld {
   void placeAgent(const Vec3& floor_point, float inflate) const;
   bool upperBodyFits(const Vec3& foot_at_centre) const;
   bool onStair(const Vec3& floor_point) const;
+  // The highest step the stair rule climbs: the body's max_step, or a drawn stair's riser.
+  float stairRise() const;
   std::optional<Vec3> stairStep(const Vec3& from, float x, float y) const;
   std::optional<Vec3> stairStep(const Vec3& from, float x, float y, float max_step) const;
   struct Impl;
